@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(marsadcs VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MARSADCS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MARSADCS_TESTS "Build the Catch2 tests" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(MARSADCS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+# Sources include one another as "engine/x.hpp", "render/y.hpp", ...
+set(MARSADCS_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Version and commit for provenance.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+                OUTPUT_VARIABLE MARSADCS_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT MARSADCS_GIT_COMMIT)
+  set(MARSADCS_GIT_COMMIT "unknown")
+endif()
+
+add_subdirectory(engine)
+add_subdirectory(io)
+add_subdirectory(render)
+add_subdirectory(report)
+add_subdirectory(app)
+if(MARSADCS_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,67 @@
+// marsadcs bench: engine cost per step (the speed target lives here, never in tests).
+#include <chrono>
+#include <cstdio>
+
+#include "app/command.hpp"
+#include "engine/simulate.hpp"
+
+namespace marsadcs::app {
+namespace {
+
+struct BenchOptions {
+  double dt = 0.01;
+  int repeats = 3;
+} opt;
+
+int run_bench() {
+  using clock = std::chrono::steady_clock;
+  Scenario s = paper_scenario();
+  s.dt = opt.dt;
+  validate(s);
+  std::printf("engine benchmark, mission case, %g s simulated\n", s.mission_duration);
+  // Per-step cost without logging: the sink only folds one number so nothing is optimised away.
+  double best_ns = 1e300;
+  long steps = 0;
+  double checksum = 0.0;
+  for (int r = 0; r < opt.repeats; ++r) {
+    steps = 0;
+    const auto t0 = clock::now();
+    simulate_each(s, Case::mission, std::nullopt, [&](const Sample& x) {
+      checksum += x.sigma_BN[0];
+      ++steps;
+    });
+    const double ns = std::chrono::duration<double, std::nano>(clock::now() - t0).count();
+    best_ns = std::min(best_ns, ns / steps);
+  }
+  std::printf("  dt = %g s: %ld steps, best of %d: %.1f ns/step (orbits, mode, reference, control, RK4)\n",
+              s.dt, steps, opt.repeats, best_ns);
+  // Whole mission at the paper's step, with the Trajectory in memory.
+  s.dt = 1.0;
+  double best_ms = 1e300;
+  size_t n = 0;
+  for (int r = 0; r < opt.repeats; ++r) {
+    const auto t0 = clock::now();
+    const Trajectory tr = simulate(s, Case::mission);
+    best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(clock::now() - t0).count());
+    n = tr.samples.size();
+  }
+  std::printf("  dt = 1 s: whole mission (%zu samples, events located) in %.3f ms\n", n, best_ms);
+  std::printf("  (checksum %.6f)\n", checksum);
+  return 0;
+}
+
+const RegisterCommand reg{{90,
+                           [](CLI::App& root) {
+                             auto* sub = root.add_subcommand(
+                                 "bench", "Print engine speed figures. Example: marsadcs bench");
+                             sub->add_option("--dt", opt.dt, "Step for the per-step figure [s]")
+                                 ->capture_default_str();
+                             sub->add_option("--repeats", opt.repeats, "Repetitions (best is shown)")
+                                 ->capture_default_str()
+                                 ->check(CLI::Range(1, 100));
+                             return sub;
+                           },
+                           run_bench}};
+
+}  // namespace
+}  // namespace marsadcs::app

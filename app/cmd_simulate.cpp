@@ -1,0 +1,89 @@
+// marsadcs simulate: one case to CSV (plus switch events for the mission).
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include "app/command.hpp"
+#include "io/files.hpp"
+#include "io/scenario_toml.hpp"
+#include "io/trajectory_csv.hpp"
+
+namespace marsadcs::app {
+
+Scenario scenario_or_paper(const std::string& path) {
+  return path.empty() ? paper_scenario() : load_scenario(path);
+}
+
+namespace {
+
+struct SimulateOptions {
+  std::string scenario, kase = "mission", out, events;
+  std::optional<double> dt, duration;
+} opt;
+
+int run_simulate() {
+  Scenario s = scenario_or_paper(opt.scenario);
+  const Case c = case_from_name(opt.kase);
+  if (opt.dt) {
+    if (!std::isfinite(*opt.dt) || *opt.dt <= 0.0)
+      throw InputError("--dt must be a finite number > 0 s");
+    s.dt = *opt.dt;
+  }
+  if (opt.duration) {
+    if (!std::isfinite(*opt.duration) || *opt.duration <= 0.0)
+      throw InputError("--duration must be a finite number > 0 s");
+    (c == Case::mission ? s.mission_duration : s.mode_duration) = *opt.duration;
+  }
+  validate(s);
+  const Trajectory tr = simulate(s, c);
+  if (opt.out.empty()) {
+    write_trajectory_csv(std::cout, tr.samples);
+    std::cout.flush();
+  } else {
+    write_atomically(opt.out, [&](std::ostream& o) { write_trajectory_csv(o, tr.samples); });
+  }
+  if (c == Case::mission) {
+    const std::string events = !opt.events.empty() ? opt.events
+                               : opt.out.empty()   ? ""
+                                                   : events_path_for(opt.out);
+    if (!events.empty())
+      write_atomically(events, [&](std::ostream& o) { write_events_csv(o, tr.events); });
+    for (const auto& e : tr.events)
+      std::fprintf(stderr, "switch %-5s -> %-5s located at t = %.3f s, controller switched at step t = %g s\n",
+                   mode_name(e.from), mode_name(e.to), e.t_located, e.t_step);
+    if (!events.empty()) std::fprintf(stderr, "events: %s\n", events.c_str());
+  }
+  if (!opt.out.empty())
+    std::fprintf(stderr, "%s: %zu samples, t = 0 .. %g s, dt = %g s, case %s, GMO secondary axis %s\n",
+                 opt.out.c_str(), tr.samples.size(), tr.samples.back().t, s.dt, case_name(c),
+                 axis_name(s.modes.gmo_secondary_axis));
+  return 0;
+}
+
+const RegisterCommand reg{{20,
+                           [](CLI::App& root) {
+                             auto* sub = root.add_subcommand(
+                                 "simulate",
+                                 "Simulate one case and write its trajectory CSV (stdout when no "
+                                 "--out). Example: marsadcs simulate --case mission --out mission.csv");
+                             sub->add_option("--scenario", opt.scenario,
+                                             "Scenario TOML file (default: the paper's scenario)");
+                             sub->add_option("--case", opt.kase,
+                                             "sun | nadir | gmo | mission | free (torque-free)")
+                                 ->capture_default_str()
+                                 ->check(CLI::IsMember({"sun", "nadir", "gmo", "mission", "free"}));
+                             sub->add_option("--dt", opt.dt, "RK4 step [s] (overrides the scenario)");
+                             sub->add_option("--duration", opt.duration,
+                                             "Simulated time [s] (default: mission_duration or "
+                                             "mode_duration of the scenario)");
+                             sub->add_option("--out", opt.out, "Trajectory CSV to write");
+                             sub->add_option("--events", opt.events,
+                                             "Switch events CSV for the mission (default: "
+                                             "OUT with _events.csv)");
+                             return sub;
+                           },
+                           run_simulate}};
+
+}  // namespace
+}  // namespace marsadcs::app

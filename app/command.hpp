@@ -1,0 +1,37 @@
+#pragma once
+/// Subcommand registry: each app/cmd_*.cpp registers one subcommand with a static Command
+/// object, so the front end (main.cpp) never changes when a stage is added.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace marsadcs::app {
+
+struct Command {
+  int order;  // position in --help
+  // Adds the subcommand and its options to the root app; returns the subcommand.
+  std::function<CLI::App*(CLI::App& root)> setup;
+  // Runs it after parsing; returns the exit code (0 ok, 1 runtime failure, 2 bad input).
+  std::function<int()> run;
+};
+
+std::vector<Command>& commands();
+
+struct RegisterCommand {
+  RegisterCommand(Command c) { commands().push_back(std::move(c)); }
+};
+
+/// "WxH" -> (w, h) with 16 <= w, h <= 8192; throws InputError otherwise.
+std::pair<int, int> parse_size(const std::string& text);
+
+}  // namespace marsadcs::app
+
+namespace marsadcs {
+struct Scenario;
+}
+
+namespace marsadcs::app {
+/// The scenario at path, or the built-in (paper) scenario when path is empty.
+Scenario scenario_or_paper(const std::string& path);
+}  // namespace marsadcs::app

@@ -1,0 +1,59 @@
+// marsadcs front end: parse arguments, run one subcommand, map errors to exit codes.
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+
+#include "app/command.hpp"
+#include "engine/types.hpp"
+
+namespace marsadcs::app {
+
+std::vector<Command>& commands() {
+  static std::vector<Command> all;
+  return all;
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw InputError("--size '" + text + "': width and height must lie in 16..8192 pixels");
+  return {w, h};
+}
+
+}  // namespace marsadcs::app
+
+int main(int argc, char** argv) {
+  using namespace marsadcs;
+  CLI::App root{
+      "marsadcs: attitude dynamics and control of a nanosatellite in low Mars orbit "
+      "(simulate, render, plot, report), headless"};
+  root.require_subcommand(1);
+  root.set_version_flag("--version", std::string("marsadcs ") + MARSADCS_VERSION + " (" +
+                                         MARSADCS_GIT_COMMIT + ")");
+  auto& cmds = app::commands();
+  std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.order < b.order; });
+  std::vector<CLI::App*> subs;
+  for (auto& c : cmds) subs.push_back(c.setup(root));
+  try {
+    root.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = root.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  for (size_t i = 0; i < cmds.size(); ++i) {
+    if (!subs[i]->parsed()) continue;
+    try {
+      return cmds[i].run();
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "marsadcs %s: error: %s\n", subs[i]->get_name().c_str(), e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "marsadcs %s: error: %s\n", subs[i]->get_name().c_str(), e.what());
+      return 1;
+    }
+  }
+  return 2;
+}

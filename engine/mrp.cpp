@@ -1,0 +1,85 @@
+#include "mrp.hpp"
+
+#include <cmath>
+
+namespace marsadcs {
+
+Mat3 tilde(const Vec3& a) {
+  Mat3 m;
+  m << 0.0, -a.z(), a.y(),
+       a.z(), 0.0, -a.x(),
+      -a.y(), a.x(), 0.0;
+  return m;
+}
+
+Mat3 mrp_to_dcm(const Vec3& sigma) {
+  const double s2 = sigma.squaredNorm();
+  const Mat3 st = tilde(sigma);
+  const double d = 1.0 + s2;
+  return Mat3::Identity() + (8.0 * st * st - 4.0 * (1.0 - s2) * st) / (d * d);
+}
+
+Vec3 dcm_to_mrp(const Mat3& C) {
+  // Sheppard: pick the largest of the four squared quaternion components for the square root.
+  const double tr = C.trace();
+  const double b2[4] = {(1.0 + tr) / 4.0, (1.0 + 2.0 * C(0, 0) - tr) / 4.0,
+                        (1.0 + 2.0 * C(1, 1) - tr) / 4.0, (1.0 + 2.0 * C(2, 2) - tr) / 4.0};
+  int k = 0;
+  for (int i = 1; i < 4; ++i)
+    if (b2[i] > b2[k]) k = i;
+  double b[4];
+  const double bk = std::sqrt(b2[k]);
+  switch (k) {
+    case 0:
+      b[0] = bk;
+      b[1] = (C(1, 2) - C(2, 1)) / (4.0 * bk);
+      b[2] = (C(2, 0) - C(0, 2)) / (4.0 * bk);
+      b[3] = (C(0, 1) - C(1, 0)) / (4.0 * bk);
+      break;
+    case 1:
+      b[1] = bk;
+      b[0] = (C(1, 2) - C(2, 1)) / (4.0 * bk);
+      b[2] = (C(0, 1) + C(1, 0)) / (4.0 * bk);
+      b[3] = (C(2, 0) + C(0, 2)) / (4.0 * bk);
+      break;
+    case 2:
+      b[2] = bk;
+      b[0] = (C(2, 0) - C(0, 2)) / (4.0 * bk);
+      b[1] = (C(0, 1) + C(1, 0)) / (4.0 * bk);
+      b[3] = (C(1, 2) + C(2, 1)) / (4.0 * bk);
+      break;
+    default:
+      b[3] = bk;
+      b[0] = (C(0, 1) - C(1, 0)) / (4.0 * bk);
+      b[1] = (C(2, 0) + C(0, 2)) / (4.0 * bk);
+      b[2] = (C(1, 2) + C(2, 1)) / (4.0 * bk);
+      break;
+  }
+  // Short rotation: beta0 >= 0 gives |sigma| <= 1.
+  if (b[0] < 0.0)
+    for (double& x : b) x = -x;
+  const double d = 1.0 + b[0];
+  return Vec3(b[1] / d, b[2] / d, b[3] / d);
+}
+
+Vec3 mrp_shadow(const Vec3& sigma) { return -sigma / sigma.squaredNorm(); }
+
+Vec3 mrp_short(const Vec3& sigma) {
+  return sigma.squaredNorm() > 1.0 ? mrp_shadow(sigma) : sigma;
+}
+
+Mat3 mrp_B(const Vec3& sigma) {
+  const double s2 = sigma.squaredNorm();
+  return (1.0 - s2) * Mat3::Identity() + 2.0 * tilde(sigma) + 2.0 * sigma * sigma.transpose();
+}
+
+Vec3 mrp_rate(const Vec3& sigma_BN, const Vec3& omega_BN_B) {
+  // Expanded form of 1/4 [B] w, avoiding the 3x3 product.
+  const double s2 = sigma_BN.squaredNorm();
+  return 0.25 * ((1.0 - s2) * omega_BN_B + 2.0 * sigma_BN.cross(omega_BN_B) +
+                 2.0 * sigma_BN.dot(omega_BN_B) * sigma_BN);
+}
+
+double mrp_angle(const Vec3& sigma) { return 4.0 * std::atan(sigma.norm()); }
+
+}  // namespace marsadcs

@@ -1,0 +1,39 @@
+#pragma once
+/// The constant description of one run (INTERFACE.md "Scenario file"); the built-in one is the
+/// paper's (Table 1, Eq. 2-3, gains by Eq. 32-33). Units are the engine's (km, s, rad, rad/s).
+#include <string>
+
+#include "control.hpp"
+#include "orbit.hpp"
+#include "reference.hpp"
+
+namespace marsadcs {
+
+struct Scenario {
+  double mu = 42828.3;            // Mars [km^3/s^2]
+  double mars_radius = 3396.19;   // [km]
+  CircularOrbit lmo, gmo;         // radius [km], angles [rad]
+  Vec3 inertia;                   // principal inertia = body axes [kg m^2]
+  Vec3 sigma0_BN;                 // MRP at t = 0 [-]
+  Vec3 omega0_BN_B;               // [rad/s] at t = 0
+  ControlDesign control;          // gains: design rule or explicit
+  ModeRules modes;                // comm_angle [rad], GMO secondary axis
+  double dt = 1.0;                // RK4 step [s]
+  double mission_duration = 6500.0;  // [s]
+  double mode_duration = 600.0;      // single-mode cases [s]
+};
+
+/// The paper's scenario.
+Scenario paper_scenario();
+
+/// Gains the scenario's design gives (explicit values or the design rule).
+PdGains scenario_gains(const Scenario& s);
+
+/// Checks every physical constraint (positive and finite values, LMO above the surface, the two
+/// orbits distinct, angles in range). Throws InputError naming the key, e.g.
+/// "lmo.altitude: the LMO orbit radius 3000 km is inside Mars (radius 3396.19 km)".
+void validate(const Scenario& s);
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;  // [rad/deg]
+
+}  // namespace marsadcs

@@ -1,0 +1,194 @@
+#include "simulate.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "mrp.hpp"
+
+namespace marsadcs {
+
+const char* mode_name(Mode m) {
+  switch (m) {
+    case Mode::sun: return "sun";
+    case Mode::nadir: return "nadir";
+    case Mode::gmo: return "gmo";
+    default: return "none";
+  }
+}
+
+Mode mode_from_name(const std::string& n) {
+  if (n == "sun") return Mode::sun;
+  if (n == "nadir") return Mode::nadir;
+  if (n == "gmo") return Mode::gmo;
+  if (n == "none") return Mode::none;
+  throw InputError("unknown mode '" + n + "' (allowed: sun, nadir, gmo, none)");
+}
+
+const char* case_name(Case c) {
+  switch (c) {
+    case Case::free: return "free";
+    case Case::sun: return "sun";
+    case Case::nadir: return "nadir";
+    case Case::gmo: return "gmo";
+    default: return "mission";
+  }
+}
+
+Case case_from_name(const std::string& n) {
+  for (Case c : {Case::free, Case::sun, Case::nadir, Case::gmo, Case::mission})
+    if (n == case_name(c)) return c;
+  throw InputError("unknown case '" + n + "' (allowed: sun, nadir, gmo, mission, free)");
+}
+
+double case_duration(const Scenario& s, Case c) {
+  return c == Case::mission ? s.mission_duration : s.mode_duration;
+}
+
+Mode mission_mode_at(const Scenario& s, double t) {
+  const Orbit lmo(s.lmo, s.mu), gmo(s.gmo, s.mu);
+  return select_mode(lmo.r_N(t), gmo.r_N(t), s.modes);
+}
+
+std::vector<SwitchEvent> locate_switches(const Scenario& s, double t0, double t1, double dt) {
+  const Orbit lmo(s.lmo, s.mu), gmo(s.gmo, s.mu);
+  auto mode_at = [&](double t) { return select_mode(lmo.r_N(t), gmo.r_N(t), s.modes); };
+  std::vector<SwitchEvent> out;
+  Mode prev = mode_at(t0);
+  double t_prev = t0;
+  for (long k = 1;; ++k) {
+    const double t = std::min(t0 + k * dt, t1);
+    const Mode m = mode_at(t);
+    if (m != prev) {
+      // Bisection on "mode still equals prev"; 1e-7 s is far below the 1 ms reported.
+      double a = t_prev, b = t;
+      while (b - a > 1e-7) {
+        const double mid = 0.5 * (a + b);
+        (mode_at(mid) == prev ? a : b) = mid;
+      }
+      out.push_back({0.5 * (a + b), t, prev, m});
+      prev = m;
+    }
+    t_prev = t;
+    if (t >= t1) break;
+  }
+  return out;
+}
+
+namespace {
+
+// Everything evaluated at the start of a step.
+class StepModel {
+ public:
+  StepModel(const Scenario& s, Case c)
+      : s_(s), c_(c), lmo_(s.lmo, s.mu), gmo_(s.gmo, s.mu), gains_(scenario_gains(s)) {}
+
+  void evaluate(double t, const AttitudeState& x, Sample& out) const {
+    const OrbitPoint p_lmo = lmo_.at(t), p_gmo = gmo_.at(t);
+    out.t = t;
+    out.sigma_BN = x.sigma_BN;
+    out.omega_BN_B = x.omega_BN_B;
+    out.r_LMO_N = p_lmo.r_N;
+    out.r_GMO_N = p_gmo.r_N;
+    out.mode = mode_for(p_lmo.r_N, p_gmo.r_N);
+    if (out.mode == Mode::none) {
+      out.sigma_BR = x.sigma_BN;
+      out.omega_BR_B = x.omega_BN_B;
+      out.u_B.setZero();
+      return;
+    }
+    const Reference ref = reference(out.mode, p_lmo, p_gmo, t);
+    // Attitude errors (Eq. 22-25).
+    const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
+    out.sigma_BR = dcm_to_mrp(dcm_BN * ref.dcm_RN.transpose());
+    out.omega_BR_B = x.omega_BN_B - dcm_BN * ref.omega_RN_N;
+    out.u_B = pd_control(gains_, out.sigma_BR, out.omega_BR_B);
+  }
+
+  const PdGains& gains() const { return gains_; }
+
+ private:
+  Mode mode_for(const Vec3& r_LMO_N, const Vec3& r_GMO_N) const {
+    switch (c_) {
+      case Case::free: return Mode::none;
+      case Case::sun: return Mode::sun;
+      case Case::nadir: return Mode::nadir;
+      case Case::gmo: return Mode::gmo;
+      default: return select_mode(r_LMO_N, r_GMO_N, s_.modes);
+    }
+  }
+
+  Reference reference(Mode m, const OrbitPoint& p_lmo, const OrbitPoint& p_gmo, double t) const {
+    switch (m) {
+      case Mode::sun: return sun_reference();
+      case Mode::nadir: return nadir_reference(p_lmo, lmo_.theta_dot());
+      default: return gmo_reference(p_lmo, p_gmo, s_.modes.gmo_secondary_axis, t);
+    }
+  }
+
+  const Scenario& s_;
+  Case c_;
+  Orbit lmo_, gmo_;
+  PdGains gains_;
+};
+
+[[noreturn]] void non_finite(double t, const char* quantity, double dt) {
+  char msg[256];
+  std::snprintf(msg, sizeof msg,
+                "integration diverged: %s became non-finite in the step ending at t = %.6g s "
+                "(dt = %g s); use a smaller simulation.dt",
+                quantity, t, dt);
+  throw SimulationError(msg);
+}
+
+}  // namespace
+
+void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
+                   const std::function<void(const Sample&)>& sink,
+                   std::vector<SwitchEvent>* events) {
+  const double T = duration ? *duration : case_duration(s, c);
+  if (!std::isfinite(T) || T < 0.0) throw InputError("duration must be a finite number >= 0 s");
+  if (!std::isfinite(s.dt) || !(s.dt > 0.0)) throw InputError("dt must be a finite number > 0 s");
+  const StepModel model(s, c);
+  AttitudeState x{s.sigma0_BN, s.omega0_BN_B};
+  Sample sample;
+  // Steps at t_k = k dt; the last one is shortened to end exactly at T.
+  const long n = static_cast<long>(std::ceil(T / s.dt - 1e-9));
+  double t = 0.0, t_prev = 0.0;
+  Mode prev_mode = Mode::none;
+  for (long k = 0;; ++k) {
+    model.evaluate(t, x, sample);
+    if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt);
+    if (events && k > 0 && sample.mode != prev_mode) {
+      // Locate the crossing inside the step just taken.
+      auto found = locate_switches(s, t_prev, t, t - t_prev);
+      for (auto& e : found) {
+        e.t_step = t;
+        events->push_back(e);
+      }
+    }
+    prev_mode = sample.mode;
+    sink(sample);
+    if (k >= n) break;
+    const double t_next = std::min((k + 1) * s.dt, T);
+    x = rk4_step(x, s.inertia, sample.u_B, t_next - t);
+    t_prev = t;
+    if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);
+    if (!x.omega_BN_B.allFinite() || x.omega_BN_B.norm() > 1e6)
+      non_finite(t_next, "omega_BN_B", s.dt);
+    t = t_next;
+  }
+}
+
+Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration) {
+  Trajectory tr;
+  tr.kase = c;
+  tr.dt = s.dt;
+  tr.gains = scenario_gains(s);
+  const double T = duration ? *duration : case_duration(s, c);
+  if (std::isfinite(T) && s.dt > 0.0) tr.samples.reserve(static_cast<size_t>(T / s.dt) + 2);
+  simulate_each(s, c, duration, [&](const Sample& smp) { tr.samples.push_back(smp); },
+                c == Case::mission ? &tr.events : nullptr);
+  return tr;
+}
+
+}  // namespace marsadcs

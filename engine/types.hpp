@@ -1,0 +1,37 @@
+#pragma once
+/// Frames and notation used throughout marsadcs (Schaub & Junkins, as in the paper):
+///   N   Mars-centred inertial frame, n2 points at the Sun (NOTES.md erratum 1), n3 = Mars pole.
+///   H   Hill frame of the LMO craft {i_r, i_theta, i_h}; O is the generic orbit frame.
+///   B   LMO body frame: sensor on +b1, antenna on -b1, solar array normal b3.
+///   R_s Sun-pointing reference, R_n nadir-pointing reference, R_c GMO (comm) pointing reference.
+/// Names: sigma_BN is the MRP of B relative to N; omega_BN_B is B's rate relative to N in B
+/// components; dcm_BN is [BN], which maps N components to B components; r_LMO_N is a position in N.
+/// Units inside the engine: km, s, rad, rad/s, kg m^2, N m.
+#include <Eigen/Dense>
+#include <stdexcept>
+#include <string>
+
+namespace marsadcs {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+/// Pointing mode of the LMO craft (Table 2 of the paper). None: no reference (torque-free case).
+enum class Mode { none = 0, sun = 1, nadir = 2, gmo = 3 };
+
+/// "sun", "nadir", "gmo" or "none".
+const char* mode_name(Mode m);
+/// Inverse of mode_name; throws InputError for any other text.
+Mode mode_from_name(const std::string& name);
+
+/// An error the user can fix (bad scenario, bad file, degenerate geometry). Message is one line.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A numerical failure during integration (non-finite state); names time and quantity.
+struct SimulationError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace marsadcs

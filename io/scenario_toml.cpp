@@ -1,0 +1,273 @@
+#include "scenario_toml.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+#include <vector>
+
+namespace marsadcs {
+
+namespace {
+
+// Allowed keys per table, in file order, for "unknown key" messages and suggestions.
+const std::map<std::string, std::vector<std::string>> kKeys = {
+    {"mars", {"mu", "radius"}},
+    {"lmo", {"radius", "altitude", "inclination", "raan", "theta0"}},
+    {"gmo", {"radius", "altitude", "inclination", "raan", "theta0"}},
+    {"spacecraft", {"inertia", "sigma0", "omega0"}},
+    {"control", {"decay_time", "damping", "K", "P"}},
+    {"modes", {"comm_angle", "gmo_secondary_axis"}},
+    {"simulation", {"dt", "mission_duration", "mode_duration"}},
+};
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> d(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t prev = d[0];
+    d[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t cur = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      prev = cur;
+    }
+  }
+  return d[b.size()];
+}
+
+std::string suggestion(const std::string& key, const std::vector<std::string>& allowed) {
+  std::string best;
+  size_t best_d = 3;
+  for (const auto& k : allowed) {
+    const size_t dd = edit_distance(key, k);
+    if (dd < best_d) best_d = dd, best = k;
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& k : v) s += (s.empty() ? "" : ", ") + k;
+  return s;
+}
+
+class Reader {
+ public:
+  Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const toml::source_region& where, const std::string& msg) const {
+    std::ostringstream os;
+    os << source_;
+    if (where.begin.line > 0) os << ":" << where.begin.line;
+    os << ": " << msg;
+    throw InputError(os.str());
+  }
+
+  double number(const toml::node& n, const std::string& key) const {
+    if (auto v = n.value<double>(); v && (n.is_floating_point() || n.is_integer())) {
+      if (!std::isfinite(*v)) fail(n.source(), key + ": must be a finite number, got " + text(n));
+      return *v;
+    }
+    fail(n.source(), key + ": must be a number, got " + type_name(n));
+  }
+
+  Vec3 vec3(const toml::node& n, const std::string& key) const {
+    const toml::array* arr = n.as_array();
+    if (!arr) fail(n.source(), key + ": must be an array of 3 numbers, got " + type_name(n));
+    if (arr->size() != 3)
+      fail(n.source(), key + ": must be an array of 3 numbers, got " +
+                           std::to_string(arr->size()) + " element(s)");
+    Vec3 v;
+    for (int i = 0; i < 3; ++i) v[i] = number(*arr->get(i), key + "[" + std::to_string(i) + "]");
+    return v;
+  }
+
+  std::string string(const toml::node& n, const std::string& key) const {
+    if (auto v = n.value<std::string>(); v && n.is_string()) return *v;
+    fail(n.source(), key + ": must be a string, got " + type_name(n));
+  }
+
+  static std::string type_name(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer:
+      case toml::node_type::floating_point: return "a number";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::table: return "a table";
+      default: return "a date/time";
+    }
+  }
+
+  static std::string text(const toml::node& n) {
+    std::ostringstream os;
+    n.visit([&](auto&& v) { os << v; });
+    return os.str();
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& source) {
+  Reader rd(source);
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << source << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
+    throw InputError(os.str());
+  }
+  Scenario s = paper_scenario();
+  double lmo_altitude = 0.0, gmo_altitude = 0.0;
+  bool lmo_alt = false, gmo_alt = false;
+  const toml::node* lmo_radius_node = nullptr;
+  const toml::node* lmo_alt_node = nullptr;
+  const toml::node* first_orbit_node[2] = {nullptr, nullptr};
+
+  for (auto&& [section_key, section_node] : root) {
+    const std::string section(section_key.str());
+    auto it = kKeys.find(section);
+    if (it == kKeys.end()) {
+      std::vector<std::string> names;
+      for (auto& kv : kKeys) names.push_back(kv.first);
+      rd.fail(section_node.source(), "unknown section [" + section + "]" +
+                                         suggestion(section, names) + "; allowed: " + join(names));
+    }
+    const toml::table* tbl = section_node.as_table();
+    if (!tbl) rd.fail(section_node.source(), "'" + section + "' must be a table [" + section + "]");
+    for (auto&& [k, node] : *tbl) {
+      const std::string key(k.str());
+      const std::string full = section + "." + key;
+      const auto& allowed = it->second;
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        rd.fail(node.source(), "unknown key '" + key + "' in [" + section + "]" +
+                                   suggestion(key, allowed) + "; allowed: " + join(allowed));
+      auto deg = [&](double& out) { out = rd.number(node, full) * kDeg; };
+      if (section == "mars") {
+        (key == "mu" ? s.mu : s.mars_radius) = rd.number(node, full);
+      } else if (section == "lmo" || section == "gmo") {
+        const bool is_lmo = section == "lmo";
+        CircularOrbit& o = is_lmo ? s.lmo : s.gmo;
+        if (!first_orbit_node[is_lmo ? 0 : 1]) first_orbit_node[is_lmo ? 0 : 1] = &node;
+        if (key == "radius") {
+          o.radius = rd.number(node, full);
+          if (is_lmo) lmo_radius_node = &node;
+        } else if (key == "altitude") {
+          (is_lmo ? lmo_altitude : gmo_altitude) = rd.number(node, full);
+          (is_lmo ? lmo_alt : gmo_alt) = true;
+          if (is_lmo) lmo_alt_node = &node;
+        } else if (key == "inclination") deg(o.inclination);
+        else if (key == "raan") deg(o.raan);
+        else deg(o.theta0);
+        if (tbl->contains("radius") && tbl->contains("altitude"))
+          rd.fail(node.source(), "[" + section + "] gives both radius and altitude; give one");
+      } else if (section == "spacecraft") {
+        const Vec3 v = rd.vec3(node, full);
+        if (key == "inertia") s.inertia = v;
+        else if (key == "sigma0") s.sigma0_BN = v;
+        else s.omega0_BN_B = v * kDeg;
+      } else if (section == "control") {
+        const double v = rd.number(node, full);
+        if (key == "decay_time") s.control.decay_time = v;
+        else if (key == "damping") s.control.damping = v;
+        else if (key == "K") s.control.K = v;
+        else s.control.P = v;
+      } else if (section == "modes") {
+        if (key == "comm_angle") deg(s.modes.comm_angle);
+        else {
+          const std::string a = rd.string(node, full);
+          if (a == "n2") s.modes.gmo_secondary_axis = SecondaryAxis::n2;
+          else if (a == "n3") s.modes.gmo_secondary_axis = SecondaryAxis::n3;
+          else rd.fail(node.source(), full + ": unknown axis '" + a + "' (allowed: \"n2\", \"n3\")");
+        }
+      } else {
+        const double v = rd.number(node, full);
+        if (key == "dt") s.dt = v;
+        else if (key == "mission_duration") s.mission_duration = v;
+        else s.mode_duration = v;
+      }
+    }
+  }
+  // Altitudes are above [mars].radius, whichever order the keys came in.
+  if (lmo_alt) s.lmo.radius = s.mars_radius + lmo_altitude;
+  if (gmo_alt) s.gmo.radius = s.mars_radius + gmo_altitude;
+  (void)lmo_radius_node;
+  (void)lmo_alt_node;
+
+  // Physical checks, reported at the line of the offending key when it is in the file.
+  try {
+    validate(s);
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    const std::string key = msg.substr(0, msg.find(':'));
+    const size_t dot = key.find('.');
+    toml::source_region where{};
+    if (dot != std::string::npos) {
+      const std::string sec = key.substr(0, dot), k = key.substr(dot + 1);
+      if (auto* node = root.at_path(sec + "." + k).node()) where = node->source();
+      else if ((sec == "lmo" || sec == "gmo") && k == "radius") {
+        if (auto* alt = root.at_path(sec + ".altitude").node()) where = alt->source();
+      }
+      if (where.begin.line == 0)
+        if (auto* tbl = root.at_path(sec).node()) where = tbl->source();
+    } else if (auto* tbl = root.at_path(key).node()) {
+      where = tbl->source();
+    }
+    rd.fail(where, msg);
+  }
+  return s;
+}
+
+Scenario load_scenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open scenario file (does it exist and is it readable?)");
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size < 0) throw InputError(path + ": cannot read scenario file (is it a regular file?)");
+  if (size > (1 << 20)) throw InputError(path + ": scenario file is larger than 1 MiB; not a scenario");
+  in.seekg(0);
+  std::string text(static_cast<size_t>(size), '\0');
+  in.read(text.data(), size);
+  if (text.find('\0') != std::string::npos)
+    throw InputError(path + ": scenario file contains NUL bytes; it is not a TOML text file");
+  return parse_scenario(text, path);
+}
+
+std::string scenario_to_toml(const Scenario& s) {
+  std::ostringstream os;
+  os.precision(17);
+  auto v3 = [&](const Vec3& v, double f) {
+    os << "[" << v[0] * f << ", " << v[1] * f << ", " << v[2] * f << "]";
+  };
+  auto orbit = [&](const char* name, const CircularOrbit& o) {
+    os << "\n[" << name << "]\nradius = " << o.radius << "\ninclination = " << o.inclination / kDeg
+       << "\nraan = " << o.raan / kDeg << "\ntheta0 = " << o.theta0 / kDeg << "\n";
+  };
+  os << "[mars]\nmu = " << s.mu << "\nradius = " << s.mars_radius << "\n";
+  orbit("lmo", s.lmo);
+  orbit("gmo", s.gmo);
+  os << "\n[spacecraft]\ninertia = ";
+  v3(s.inertia, 1.0);
+  os << "\nsigma0 = ";
+  v3(s.sigma0_BN, 1.0);
+  os << "\nomega0 = ";
+  v3(s.omega0_BN_B, 1.0 / kDeg);
+  os << "\n\n[control]\ndecay_time = " << s.control.decay_time << "\ndamping = " << s.control.damping
+     << "\n";
+  if (s.control.K) os << "K = " << *s.control.K << "\n";
+  if (s.control.P) os << "P = " << *s.control.P << "\n";
+  os << "\n[modes]\ncomm_angle = " << s.modes.comm_angle / kDeg << "\ngmo_secondary_axis = \""
+     << axis_name(s.modes.gmo_secondary_axis) << "\"\n";
+  os << "\n[simulation]\ndt = " << s.dt << "\nmission_duration = " << s.mission_duration
+     << "\nmode_duration = " << s.mode_duration << "\n";
+  return os.str();
+}
+
+}  // namespace marsadcs

@@ -1,0 +1,21 @@
+#pragma once
+/// Scenario files (TOML, INTERFACE.md). Every key optional; a missing key keeps the paper's
+/// value. Unknown keys, wrong types, wrong array lengths, non-finite and out-of-range values are
+/// InputErrors of the form "FILE:LINE: key: what is allowed".
+#include <string>
+#include <string_view>
+
+#include "engine/scenario.hpp"
+
+namespace marsadcs {
+
+/// Parses TOML text; source names the file in messages.
+Scenario parse_scenario(std::string_view text, const std::string& source);
+
+/// Reads and parses a file (InputError when missing, unreadable, too large or not UTF-8 text).
+Scenario load_scenario(const std::string& path);
+
+/// The scenario as TOML with every key (user units), for provenance in run folders.
+std::string scenario_to_toml(const Scenario& s);
+
+}  // namespace marsadcs

@@ -1,0 +1,202 @@
+#include "trajectory_csv.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "files.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+const char* const kVectors[] = {"sigma_BN", "omega_BN_B", "sigma_BR", "omega_BR_B",
+                                "u_B",      "r_LMO_N",    "r_GMO_N"};
+constexpr int kColumns = 2 + 7 * 3;
+
+Vec3 Sample::*const kFields[] = {&Sample::sigma_BN, &Sample::omega_BN_B, &Sample::sigma_BR,
+                                 &Sample::omega_BR_B, &Sample::u_B, &Sample::r_LMO_N,
+                                 &Sample::r_GMO_N};
+
+void append_double(std::string& line, double v) {
+  char buf[32];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  line.append(buf, res.ptr);
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = line.find(',', start);
+    std::string cell = line.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    // Tolerate spaces around cells and a CR from Windows line ends.
+    while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\r')) cell.pop_back();
+    size_t f = cell.find_first_not_of(' ');
+    cells.push_back(f == std::string::npos ? "" : cell.substr(f));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return cells;
+}
+
+[[noreturn]] void fail(const std::string& source, size_t line, const std::string& msg) {
+  throw InputError(source + ":" + std::to_string(line) + ": " + msg);
+}
+
+double parse_number(const std::string& cell, const std::string& source, size_t line,
+                    const std::string& column) {
+  double v = 0.0;
+  const char* b = cell.data();
+  const char* e = b + cell.size();
+  auto res = std::from_chars(b, e, v);
+  if (cell.empty() || res.ec != std::errc() || res.ptr != e)
+    fail(source, line, "column '" + column + "': '" + cell.substr(0, 40) + "' is not a number");
+  if (!std::isfinite(v)) fail(source, line, "column '" + column + "': value is not finite");
+  return v;
+}
+
+// Splits text into lines, keeping 1-based line numbers; skips blank lines.
+template <class F>
+void for_each_line(const std::string& text, F&& f) {
+  size_t start = 0, number = 0;
+  while (start < text.size()) {
+    size_t nl = text.find('\n', start);
+    if (nl == std::string::npos) nl = text.size();
+    ++number;
+    std::string line = text.substr(start, nl - start);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty()) f(line, number);
+    start = nl + 1;
+  }
+}
+
+}  // namespace
+
+std::string trajectory_csv_header() {
+  std::string h = "t,mode";
+  for (const char* v : kVectors)
+    for (int i = 1; i <= 3; ++i) h += std::string(",") + v + "_" + std::to_string(i);
+  return h;
+}
+
+std::string format_double(double v) {
+  std::string s;
+  append_double(s, v);
+  return s;
+}
+
+void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples) {
+  out << trajectory_csv_header() << "\n";
+  std::string line;
+  for (const Sample& s : samples) {
+    line.clear();
+    append_double(line, s.t);
+    line += ',';
+    line += mode_name(s.mode);
+    for (auto field : kFields)
+      for (int i = 0; i < 3; ++i) {
+        line += ',';
+        append_double(line, (s.*field)[i]);
+      }
+    line += '\n';
+    out << line;
+  }
+}
+
+void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events) {
+  out << "t_located_s,t_step_s,from,to\n";
+  for (const auto& e : events)
+    out << format_double(e.t_located) << "," << format_double(e.t_step) << ","
+        << mode_name(e.from) << "," << mode_name(e.to) << "\n";
+}
+
+std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::string& source) {
+  if (text.find('\0') != std::string::npos)
+    throw InputError(source + ": contains NUL bytes; not a trajectory CSV");
+  std::vector<Sample> samples;
+  bool header_seen = false;
+  std::vector<std::string> expected = split(trajectory_csv_header());
+  for_each_line(text, [&](const std::string& line, size_t number) {
+    const auto cells = split(line);
+    if (!header_seen) {
+      for (size_t i = 0; i < expected.size(); ++i) {
+        if (i >= cells.size())
+          fail(source, number, "header is missing column '" + expected[i] +
+                                   "' (expected: " + trajectory_csv_header() + ")");
+        if (cells[i] != expected[i])
+          fail(source, number, "header column " + std::to_string(i + 1) + " is '" +
+                                   cells[i].substr(0, 40) + "', expected '" + expected[i] + "'");
+      }
+      if (cells.size() > expected.size())
+        fail(source, number, "unknown extra column '" + cells[expected.size()].substr(0, 40) + "'");
+      header_seen = true;
+      return;
+    }
+    if (cells.size() != static_cast<size_t>(kColumns))
+      fail(source, number, "row has " + std::to_string(cells.size()) + " cells, expected " +
+                               std::to_string(kColumns) + " (truncated file?)");
+    Sample s{};
+    s.t = parse_number(cells[0], source, number, "t");
+    try {
+      s.mode = mode_from_name(cells[1]);
+    } catch (const InputError& e) {
+      fail(source, number, std::string("column 'mode': ") + e.what());
+    }
+    int c = 2;
+    for (auto field : kFields)
+      for (int i = 0; i < 3; ++i, ++c)
+        (s.*field)[i] = parse_number(cells[c], source, number, expected[c]);
+    if (!samples.empty() && !(s.t > samples.back().t))
+      fail(source, number, "column 't': times must increase (" + format_double(s.t) +
+                               " after " + format_double(samples.back().t) + ")");
+    samples.push_back(s);
+  });
+  if (!header_seen) throw InputError(source + ": empty file; expected a trajectory CSV with header " + trajectory_csv_header());
+  if (samples.empty()) throw InputError(source + ": no data rows after the header");
+  return samples;
+}
+
+std::vector<Sample> read_trajectory_csv(const std::string& path) {
+  return parse_trajectory_csv(read_file(path, "trajectory CSV"), path);
+}
+
+std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source) {
+  std::vector<SwitchEvent> events;
+  bool header_seen = false;
+  for_each_line(text, [&](const std::string& line, size_t number) {
+    const auto cells = split(line);
+    if (!header_seen) {
+      if (line != "t_located_s,t_step_s,from,to")
+        fail(source, number, "header must be t_located_s,t_step_s,from,to");
+      header_seen = true;
+      return;
+    }
+    if (cells.size() != 4) fail(source, number, "row must have 4 cells");
+    SwitchEvent e{};
+    e.t_located = parse_number(cells[0], source, number, "t_located_s");
+    e.t_step = parse_number(cells[1], source, number, "t_step_s");
+    try {
+      e.from = mode_from_name(cells[2]);
+      e.to = mode_from_name(cells[3]);
+    } catch (const InputError& err) {
+      fail(source, number, err.what());
+    }
+    events.push_back(e);
+  });
+  if (!header_seen) throw InputError(source + ": empty events file");
+  return events;
+}
+
+std::vector<SwitchEvent> read_events_csv(const std::string& path) {
+  return parse_events_csv(read_file(path, "switch events CSV"), path);
+}
+
+std::string events_path_for(const std::string& csv_path) {
+  const std::string ext = ".csv";
+  if (csv_path.size() > ext.size() && csv_path.compare(csv_path.size() - ext.size(), ext.size(), ext) == 0)
+    return csv_path.substr(0, csv_path.size() - ext.size()) + "_events.csv";
+  return csv_path + "_events.csv";
+}
+
+}  // namespace marsadcs
