@@ -1,0 +1,90 @@
+// Rigid-body dynamics and RK4: conservation laws and convergence order.
+#include <catch2/catch.hpp>
+
+#include "engine/dynamics.hpp"
+#include "engine/mrp.hpp"
+#include "engine/scenario.hpp"
+#include "engine/simulate.hpp"
+
+using namespace marsadcs;
+
+namespace {
+AttitudeState integrate(AttitudeState x, const Vec3& inertia, double dt, double T) {
+  const long n = std::lround(T / dt);
+  for (long k = 0; k < n; ++k) x = rk4_step(x, inertia, Vec3::Zero(), dt);
+  return x;
+}
+}  // namespace
+
+TEST_CASE("Euler's equation (Eq. 26 with erratum 3) for a hand-computed state", "[engine]") {
+  const Vec3 inertia(10, 5, 7.5), w(0.1, -0.2, 0.3), L(0.01, 0.02, -0.03);
+  const AttitudeState d = state_rate({Vec3::Zero(), w}, inertia, L);
+  // I1 w1' = (I2 - I3) w2 w3 + L1, and cyclic.
+  const Vec3 expected((((5 - 7.5) * -0.2 * 0.3) + 0.01) / 10, (((7.5 - 10) * 0.3 * 0.1) + 0.02) / 5,
+                      (((10 - 5) * 0.1 * -0.2) - 0.03) / 7.5);
+  CHECK((d.omega_BN_B - expected).norm() < 1e-16);
+}
+
+TEST_CASE("torque-free motion conserves inertial momentum and energy", "[engine]") {
+  const Scenario s = paper_scenario();
+  const Trajectory tr = simulate(s, Case::free, 6500.0);
+  REQUIRE(tr.samples.size() == 6501);
+  const AttitudeState x0{tr.samples.front().sigma_BN, tr.samples.front().omega_BN_B};
+  const Vec3 H0 = angular_momentum_N(x0, s.inertia);
+  const double T0 = kinetic_energy(x0, s.inertia);
+  double worst_H = 0, worst_T = 0;
+  for (const Sample& smp : tr.samples) {
+    const AttitudeState x{smp.sigma_BN, smp.omega_BN_B};
+    worst_H = std::max(worst_H, (angular_momentum_N(x, s.inertia) - H0).norm() / H0.norm());
+    worst_T = std::max(worst_T, std::abs(kinetic_energy(x, s.inertia) - T0) / T0);
+    REQUIRE(smp.u_B.norm() == 0.0);
+  }
+  // RK4's local error per step is ~ (|w| dt)^5 / 120 with |w| ~ 0.05 rad/s, dt = 1 s: ~3e-9
+  // relative; over 6500 steps the bound is ~2e-5. The drift must stay below 1e-5 (and a wrong
+  // sign in Eq. 28, erratum 3, makes energy change by O(1) within seconds).
+  CHECK(worst_H < 1e-5);
+  CHECK(worst_T < 1e-5);
+  INFO("relative drift H " << worst_H << ", T " << worst_T);
+}
+
+TEST_CASE("RK4 global error falls about 16x when the step halves", "[engine]") {
+  const Vec3 inertia(10, 5, 7.5);
+  // A faster tumble than the paper's so the error is far above rounding.
+  const AttitudeState x0{Vec3(0.3, -0.4, 0.5), Vec3(0.3, 0.5, -0.6)};
+  const double T = 60.0;
+  const AttitudeState ref = integrate(x0, inertia, 1.0 / 64, T);
+  auto err = [&](double dt) {
+    const AttitudeState x = integrate(x0, inertia, dt, T);
+    // Compare attitudes through the DCM (the shadow switch makes sigma discontinuous).
+    return (mrp_to_dcm(x.sigma_BN) - mrp_to_dcm(ref.sigma_BN)).norm() +
+           (x.omega_BN_B - ref.omega_BN_B).norm();
+  };
+  const double e1 = err(0.5), e2 = err(0.25), e3 = err(0.125);
+  INFO("errors " << e1 << " " << e2 << " " << e3);
+  // Fourth order: ratio 2^4 = 16 asymptotically; 12..20 allows the O(dt^5) terms at these steps.
+  CHECK(e1 / e2 > 12.0);
+  CHECK(e1 / e2 < 20.0);
+  CHECK(e2 / e3 > 12.0);
+  CHECK(e2 / e3 < 20.0);
+}
+
+TEST_CASE("the shadow switch keeps |sigma_BN| <= 1 without changing the attitude", "[engine]") {
+  const Vec3 inertia(10, 5, 7.5);
+  AttitudeState x{Vec3(0.0, 0.0, 0.95), Vec3(0.0, 0.0, 0.2)};
+  const AttitudeState raw_next = [&] {
+    // One step without the switch, by hand, for comparison of the attitude.
+    AttitudeState y = x;
+    const auto f = [&](const AttitudeState& a) { return state_rate(a, inertia, Vec3::Zero()); };
+    const double h = 1.0;
+    const AttitudeState k1 = f(y);
+    const AttitudeState k2 = f({y.sigma_BN + h / 2 * k1.sigma_BN, y.omega_BN_B + h / 2 * k1.omega_BN_B});
+    const AttitudeState k3 = f({y.sigma_BN + h / 2 * k2.sigma_BN, y.omega_BN_B + h / 2 * k2.omega_BN_B});
+    const AttitudeState k4 = f({y.sigma_BN + h * k3.sigma_BN, y.omega_BN_B + h * k3.omega_BN_B});
+    return AttitudeState{y.sigma_BN + h / 6 * (k1.sigma_BN + 2 * k2.sigma_BN + 2 * k3.sigma_BN + k4.sigma_BN),
+                         y.omega_BN_B + h / 6 * (k1.omega_BN_B + 2 * k2.omega_BN_B + 2 * k3.omega_BN_B + k4.omega_BN_B)};
+  }();
+  REQUIRE(raw_next.sigma_BN.norm() > 1.0);  // the step crosses 180 degrees
+  const AttitudeState next = rk4_step(x, inertia, Vec3::Zero(), 1.0);
+  CHECK(next.sigma_BN.norm() <= 1.0);
+  CHECK((mrp_to_dcm(next.sigma_BN) - mrp_to_dcm(raw_next.sigma_BN)).norm() < 1e-14);
+}

@@ -1,0 +1,256 @@
+// Closed-loop cases against the paper's results and against an independent implementation of
+// the NOTES.md conventions written here from the equations, sharing no engine code.
+#include <array>
+#include <catch2/catch.hpp>
+
+#include "engine/mrp.hpp"
+#include "engine/simulate.hpp"
+
+using namespace marsadcs;
+
+namespace {
+
+// ---- Independent reference implementation (plain arrays of Eigen, paper equations) ----------
+struct Independent {
+  Scenario s;
+  double P, K;
+
+  Mat3 dcm_HN(const CircularOrbit& o, double t) const {
+    using AA = Eigen::AngleAxisd;
+    const double th = o.theta0 + std::sqrt(s.mu / (o.radius * o.radius * o.radius)) * t;
+    // [NH] = R3(Omega) R1(i) R3(theta) as active rotations; [HN] is its transpose.
+    return (AA(o.raan, Vec3::UnitZ()) * AA(o.inclination, Vec3::UnitX()) * AA(th, Vec3::UnitZ()))
+        .toRotationMatrix()
+        .transpose();
+  }
+  Vec3 pos(const CircularOrbit& o, double t) const { return o.radius * dcm_HN(o, t).row(0).transpose(); }
+
+  Mat3 dcm_RcN(double t) const {
+    const Vec3 dr = pos(s.gmo, t) - pos(s.lmo, t);
+    const Vec3 a = s.modes.gmo_secondary_axis == SecondaryAxis::n2 ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+    Mat3 m;
+    m.row(0) = -dr.normalized();
+    m.row(1) = dr.cross(a).normalized();
+    m.row(2) = m.row(0).cross(m.row(1));
+    return m;
+  }
+
+  // Reference DCM and N-frame rate for a mode at time t.
+  std::pair<Mat3, Vec3> reference(Mode m, double t) const {
+    if (m == Mode::sun) {
+      Mat3 c;
+      c << -1, 0, 0, 0, 0, 1, 0, 1, 0;
+      return {c, Vec3::Zero()};
+    }
+    if (m == Mode::nadir) {
+      const Mat3 hn = dcm_HN(s.lmo, t);
+      Mat3 c = hn;
+      c.row(0) *= -1;
+      c.row(2) *= -1;
+      const double n = std::sqrt(s.mu / std::pow(s.lmo.radius, 3));
+      return {c, n * hn.row(2).transpose()};
+    }
+    // GMO: rate from a central difference of the DCM (h = 1e-3 s: error ~1e-13 rad/s).
+    const double h = 1e-3;
+    const Mat3 c = dcm_RcN(t);
+    const Mat3 W = (dcm_RcN(t + h) - dcm_RcN(t - h)) / (2 * h) * c.transpose();
+    return {c, c.transpose() * Vec3(W(1, 2), W(2, 0), W(0, 1))};
+  }
+
+  Mode mode(double t) const {
+    const Vec3 rl = pos(s.lmo, t), rg = pos(s.gmo, t);
+    if (rl[1] > 0) return Mode::sun;
+    const double phi = std::acos(std::clamp(rl.dot(rg) / (rl.norm() * rg.norm()), -1.0, 1.0));
+    return phi < s.modes.comm_angle ? Mode::gmo : Mode::nadir;
+  }
+
+  static Mat3 skew(const Vec3& v) {
+    Mat3 m;
+    m << 0, -v[2], v[1], v[2], 0, -v[0], -v[1], v[0], 0;
+    return m;
+  }
+  static Mat3 mrp_dcm(const Vec3& q) {  // Eq. 22
+    const double q2 = q.squaredNorm();
+    const Mat3 S = skew(q);
+    return Mat3::Identity() + (8 * S * S - 4 * (1 - q2) * S) / ((1 + q2) * (1 + q2));
+  }
+  static Vec3 dcm_mrp(const Mat3& C) {  // Eq. 24 (fine away from 180 degrees)
+    const double z = std::sqrt(C.trace() + 1);
+    return Vec3(C(1, 2) - C(2, 1), C(2, 0) - C(0, 2), C(0, 1) - C(1, 0)) / (z * (z + 2));
+  }
+
+  using X = Eigen::Matrix<double, 6, 1>;
+  X rate(const X& x, const Vec3& L) const {
+    const Vec3 q = x.head<3>(), w = x.tail<3>();
+    const Mat3 I = s.inertia.asDiagonal();
+    X d;
+    d.head<3>() = 0.25 * ((1 - q.squaredNorm()) * Mat3::Identity() + 2 * skew(q) + 2 * q * q.transpose()) * w;
+    d.tail<3>() = I.inverse() * (-skew(w) * I * w + L);
+    return d;
+  }
+
+  // sigma_BN at every step of case c.
+  std::vector<Vec3> run(Case c, double T) const {
+    X x;
+    x << s.sigma0_BN, s.omega0_BN_B;
+    std::vector<Vec3> out;
+    const long n = std::lround(T / s.dt);
+    for (long k = 0; k <= n; ++k) {
+      const double t = k * s.dt;
+      out.push_back(x.head<3>());
+      if (k == n) break;
+      Vec3 L = Vec3::Zero();
+      if (c != Case::free) {
+        const Mode m = c == Case::mission ? mode(t) : c == Case::sun ? Mode::sun
+                       : c == Case::nadir ? Mode::nadir : Mode::gmo;
+        const auto [RN, wRN] = reference(m, t);
+        const Mat3 BN = mrp_dcm(x.head<3>());
+        Vec3 sBR = dcm_mrp(BN * RN.transpose());
+        if (sBR.squaredNorm() > 1) sBR = -sBR / sBR.squaredNorm();
+        const Vec3 wBR = x.tail<3>() - BN * wRN;
+        L = -K * sBR - P * wBR;
+      }
+      const double h = s.dt;
+      const X k1 = rate(x, L), k2 = rate(x + h / 2 * k1, L), k3 = rate(x + h / 2 * k2, L),
+              k4 = rate(x + h * k3, L);
+      x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+      if (x.head<3>().squaredNorm() > 1) x.head<3>() = -x.head<3>() / x.head<3>().squaredNorm();
+    }
+    return out;
+  }
+};
+
+double settling_time(const Trajectory& tr) {
+  // 95 % settling: the last time the pointing error exceeds 5 % of its initial value.
+  const double e0 = mrp_angle(tr.samples.front().sigma_BR);
+  double ts = 0;
+  for (const Sample& s : tr.samples)
+    if (mrp_angle(s.sigma_BR) > 0.05 * e0) ts = s.t;
+  return ts;
+}
+
+}  // namespace
+
+TEST_CASE("single-mode cases settle near 3 T_max = 360 s", "[engine]") {
+  const Scenario s = paper_scenario();
+  for (Case c : {Case::sun, Case::nadir, Case::gmo}) {
+    const Trajectory tr = simulate(s, c);
+    REQUIRE(tr.samples.size() == 601);
+    const Sample& last = tr.samples.back();
+    INFO(case_name(c) << ": final error " << mrp_angle(last.sigma_BR) / kDeg << " deg, settling "
+                      << settling_time(tr) << " s");
+    // Linear theory: envelope exp(-t / T_max), 5 % after 3 T = 360 s; the large initial error
+    // (~170 deg for Sun pointing) and the under-damped axes move it. The paper says "approximately
+    // matches 360 s"; 25 % around it separates a correct controller from a mistuned one (a gain
+    // off by 2x moves T by 2x).
+    CHECK(settling_time(tr) > 0.75 * 360.0);
+    CHECK(settling_time(tr) < 1.25 * 360.0);
+    // After 600 s = 5 T the error envelope is e^-5 < 1 % of the start.
+    CHECK(mrp_angle(last.sigma_BR) < 0.01 * mrp_angle(tr.samples.front().sigma_BR));
+    CHECK(last.omega_BR_B.norm() < 1e-3 * kDeg * 100);
+    for (const Sample& smp : tr.samples) REQUIRE(smp.mode == (c == Case::sun ? Mode::sun : c == Case::nadir ? Mode::nadir : Mode::gmo));
+  }
+}
+
+TEST_CASE("mission switches Sun -> nadir -> GMO -> nadir -> Sun at the paper's times", "[engine]") {
+  const Scenario s = paper_scenario();
+  const Trajectory tr = simulate(s, Case::mission);
+  REQUIRE(tr.samples.size() == 6501);
+  REQUIRE(tr.events.size() == 4);
+  const Mode order[5] = {Mode::sun, Mode::nadir, Mode::gmo, Mode::nadir, Mode::sun};
+  const double paper[4] = {1917, 3056, 4066, 5469};
+  CHECK(tr.samples.front().mode == Mode::sun);
+  for (int i = 0; i < 4; ++i) {
+    const SwitchEvent& e = tr.events[i];
+    CHECK(e.from == order[i]);
+    CHECK(e.to == order[i + 1]);
+    // The paper quotes whole seconds ("approximately"): within 1 s (NOTES.md).
+    CHECK(std::abs(e.t_located - paper[i]) < 1.0);
+    // The controller switches at the first step after the crossing.
+    CHECK(e.t_step == std::ceil(e.t_located));
+    const auto k = static_cast<size_t>(e.t_step);
+    CHECK(tr.samples[k].mode == e.to);
+    CHECK(tr.samples[k - 1].mode == e.from);
+    // The located crossing is a real root: the mode differs 1 ms either side of it.
+    CHECK(mission_mode_at(s, e.t_located - 1e-3) == e.from);
+    CHECK(mission_mode_at(s, e.t_located + 1e-3) == e.to);
+  }
+}
+
+TEST_CASE("switch times depend only on the orbits, not on the step", "[engine]") {
+  Scenario s = paper_scenario();
+  const auto a = locate_switches(s, 0, 6500, 1.0);
+  const auto b = locate_switches(s, 0, 6500, 0.3);
+  REQUIRE(a.size() == b.size());
+  // Bisection stops at 1e-7 s; two independent bisections agree to 2e-7 s.
+  for (size_t i = 0; i < a.size(); ++i) CHECK(std::abs(a[i].t_located - b[i].t_located) < 2e-7);
+}
+
+TEST_CASE("engine agrees with an independent implementation at every step", "[engine]") {
+  struct Variant {
+    const char* name;
+    void (*edit)(Scenario&);
+  };
+  const Variant variants[] = {
+      {"paper", [](Scenario&) {}},
+      {"n3 axis, dt 0.5", [](Scenario& s) { s.modes.gmo_secondary_axis = SecondaryAxis::n3; s.dt = 0.5; }},
+      {"other orbit, inertia, gains, state", [](Scenario& s) {
+         s.lmo.radius = 3396.19 + 550.0;
+         s.lmo.inclination = 55 * kDeg;
+         s.lmo.raan = -30 * kDeg;
+         s.lmo.theta0 = 10 * kDeg;
+         s.gmo.theta0 = 200 * kDeg;
+         s.inertia = Vec3(4, 9, 6);
+         s.sigma0_BN = Vec3(-0.2, 0.6, 0.1);
+         s.omega0_BN_B = Vec3(-2, 0.5, 1.5) * kDeg;
+         s.control.decay_time = 90;
+         s.control.damping = 0.9;
+         s.modes.comm_angle = 45 * kDeg;
+         s.dt = 2.0;
+       }},
+  };
+  for (const auto& v : variants) {
+    Scenario s = paper_scenario();
+    v.edit(s);
+    const PdGains g = scenario_gains(s);
+    const Independent ind{s, g.P, g.K};
+    for (Case c : {Case::free, Case::sun, Case::nadir, Case::gmo, Case::mission}) {
+      const double T = c == Case::mission ? 6500.0 : 600.0;
+      const Trajectory tr = simulate(s, c, T);
+      const std::vector<Vec3> expected = ind.run(c, T);
+      REQUIRE(tr.samples.size() == expected.size());
+      double worst = 0;
+      for (size_t k = 0; k < expected.size(); ++k)
+        worst = std::max(worst, (tr.samples[k].sigma_BN - expected[k]).norm());
+      INFO(v.name << ", case " << case_name(c) << ": worst |d sigma_BN| = " << worst);
+      // Same equations, different code paths (Eq. 24 vs Sheppard, AngleAxis vs Eq. 7, central
+      // difference vs analytic omega_Rc): differences are rounding, ~1e-13, kept by the stable
+      // loop. 1e-8 is the agreement the engine issue asks for.
+      CHECK(worst < 1e-8);
+    }
+  }
+}
+
+TEST_CASE("samples start at t = 0 with the scenario's initial state", "[engine]") {
+  const Scenario s = paper_scenario();
+  const Trajectory tr = simulate(s, Case::sun, 10.5);
+  REQUIRE(tr.samples.size() == 12);  // 0, 1, ..., 10, then a shortened step to 10.5
+  CHECK(tr.samples.front().t == 0.0);
+  CHECK(tr.samples.back().t == 10.5);
+  CHECK(tr.samples.front().sigma_BN == s.sigma0_BN);
+  CHECK(tr.samples.front().omega_BN_B == s.omega0_BN_B);
+  // The torque logged at a step is the PD law on that step's errors (zero-order hold).
+  const Sample& x = tr.samples[5];
+  CHECK((x.u_B - pd_control(tr.gains, x.sigma_BR, x.omega_BR_B)).norm() < 1e-18);
+}
+
+TEST_CASE("a step so large that integration diverges is a SimulationError", "[engine]") {
+  Scenario s = paper_scenario();
+  s.dt = 400.0;  // far beyond the RK4 stability limit for T = 60 s axes
+  try {
+    simulate(s, Case::sun, 1e6);
+    FAIL("expected SimulationError");
+  } catch (const SimulationError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("non-finite") && Catch::Contains("t = "));
+  }
+}
