@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The README's test command (and all that .ci/run calls): set up, build, run every test.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+start=$(date +%s)
+bash scripts/build.sh
+echo "== unit, CLI, render, golden, report and browser tests (ctest)"
+ctest --test-dir build --output-on-failure -j "$(nproc)"
+# Extra suites (sanitizers, fuzzing) when present.
+if [ -x scripts/sanitize.sh ]; then echo "== sanitizers"; bash scripts/sanitize.sh; fi
+if [ -x fuzz/run.sh ]; then echo "== fuzzing"; bash fuzz/run.sh; fi
+echo "== all tests passed in $(( $(date +%s) - start )) s"
