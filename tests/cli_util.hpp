@@ -1,0 +1,53 @@
+#pragma once
+// Runs the built marsadcs binary for CLI tests: exit code, stdout and stderr.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace marsadcs::test {
+
+struct CmdResult {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+/// A fresh empty scratch folder under the build tree for one test.
+inline std::string scratch_dir(const std::string& name) {
+  const std::string dir = std::string(MARSADCS_TEST_OUT) + "/" + name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// Runs `marsadcs ARGS` (ARGS already shell-quoted by the caller), capturing both streams.
+inline CmdResult run_marsadcs(const std::string& args, const std::string& scratch) {
+  const std::string out = scratch + "/.stdout", err = scratch + "/.stderr";
+  const std::string cmd = std::string("'") + MARSADCS_BIN + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  CmdResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+inline int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace marsadcs::test

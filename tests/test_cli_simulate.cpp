@@ -1,0 +1,71 @@
+// marsadcs simulate through the real binary: outputs, exit codes, one-line errors.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "cli_util.hpp"
+#include "io/trajectory_csv.hpp"
+
+using namespace marsadcs;
+using namespace marsadcs::test;
+namespace fs = std::filesystem;
+
+TEST_CASE("simulate --case mission writes the trajectory and its switch events", "[cli]") {
+  const std::string dir = scratch_dir("cli_simulate_mission");
+  const CmdResult r = run_marsadcs("simulate --case mission --out '" + dir + "/mission.csv'", dir);
+  REQUIRE(r.exit_code == 0);
+  const auto samples = read_trajectory_csv(dir + "/mission.csv");
+  CHECK(samples.size() == 6501);
+  CHECK(samples.back().t == 6500.0);
+  const auto events = read_events_csv(dir + "/mission_events.csv");
+  REQUIRE(events.size() == 4);
+  CHECK(std::abs(events[0].t_located - 1917) < 1.0);  // paper: ~1917 s
+  // Nothing but the two outputs is left in the folder (no temporaries).
+  int files = 0;
+  for (auto& e : fs::directory_iterator(dir)) files += e.is_regular_file();
+  CHECK(files == 2);
+}
+
+TEST_CASE("simulate to stdout, with --dt and --duration", "[cli]") {
+  const std::string dir = scratch_dir("cli_simulate_stdout");
+  const CmdResult r = run_marsadcs("simulate --case nadir --dt 0.5 --duration 20", dir);
+  REQUIRE(r.exit_code == 0);
+  const auto samples = parse_trajectory_csv(r.out, "stdout");
+  CHECK(samples.size() == 41);
+  CHECK(samples[1].t == 0.5);
+  CHECK(samples[1].mode == Mode::nadir);
+}
+
+TEST_CASE("simulate: bad usage and bad input exit 2 with one line and no output", "[cli]") {
+  const std::string dir = scratch_dir("cli_simulate_bad");
+  struct Bad {
+    std::string args, fragment;
+  };
+  const Bad cases[] = {
+      {"simulate --case tumble", "tumble"},
+      {"simulate --dt -1", "--dt"},
+      {"simulate --duration nan", "--duration"},
+      {"simulate --scenario '" + dir + "/missing.toml'", "cannot open"},
+      {"simulate --bogus", "bogus"},
+  };
+  for (const auto& b : cases) {
+    const CmdResult r = run_marsadcs(b.args + " --out '" + dir + "/x.csv'", dir);
+    INFO(b.args << " -> " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(b.fragment));
+    CHECK(!fs::exists(dir + "/x.csv"));
+  }
+  const CmdResult r = run_marsadcs("simulate --out /nonexistent-folder/x.csv", dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("/nonexistent-folder/x.csv"));
+  CHECK(count_lines(r.err) == 1);
+}
+
+TEST_CASE("every subcommand has --help", "[cli]") {
+  const std::string dir = scratch_dir("cli_help");
+  for (const char* sub : {"", "simulate", "bench"}) {
+    const CmdResult r = run_marsadcs(std::string(sub) + " --help", dir);
+    INFO(sub);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Catch::Contains("Usage") || Catch::Contains("USAGE") || Catch::Contains("Options"));
+  }
+}

@@ -1,0 +1,121 @@
+// Scenario TOML and trajectory CSV: the shipped scenario, round trips, error locations.
+#include <catch2/catch.hpp>
+#include <sstream>
+
+#include "io/scenario_toml.hpp"
+#include "io/trajectory_csv.hpp"
+
+using namespace marsadcs;
+
+namespace {
+void check_same(const Scenario& a, const Scenario& b) {
+  CHECK(a.mu == b.mu);
+  CHECK(a.mars_radius == b.mars_radius);
+  for (auto [x, y] : {std::pair{a.lmo, b.lmo}, std::pair{a.gmo, b.gmo}}) {
+    CHECK(x.radius == Approx(y.radius).epsilon(1e-15));
+    // Degrees -> radians conversions: one rounding each.
+    CHECK(x.inclination == Approx(y.inclination).epsilon(1e-15));
+    CHECK(x.raan == Approx(y.raan).epsilon(1e-15));
+    CHECK(x.theta0 == Approx(y.theta0).epsilon(1e-15));
+  }
+  CHECK(a.inertia == b.inertia);
+  CHECK(a.sigma0_BN == b.sigma0_BN);
+  CHECK((a.omega0_BN_B - b.omega0_BN_B).norm() < 1e-17);
+  CHECK(scenario_gains(a).K == Approx(scenario_gains(b).K).epsilon(1e-15));
+  CHECK(scenario_gains(a).P == Approx(scenario_gains(b).P).epsilon(1e-15));
+  CHECK(a.modes.comm_angle == Approx(b.modes.comm_angle).epsilon(1e-15));
+  CHECK(a.modes.gmo_secondary_axis == b.modes.gmo_secondary_axis);
+  CHECK(a.dt == b.dt);
+  CHECK(a.mission_duration == b.mission_duration);
+  CHECK(a.mode_duration == b.mode_duration);
+}
+
+std::string error_of(const std::string& toml) {
+  try {
+    parse_scenario(toml, "test.toml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST_CASE("the shipped paper.toml is the built-in scenario", "[io]") {
+  check_same(load_scenario(std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/paper.toml"),
+             paper_scenario());
+  check_same(parse_scenario("", "empty.toml"), paper_scenario());
+}
+
+TEST_CASE("scenario_to_toml round-trips", "[io]") {
+  Scenario s = paper_scenario();
+  s.lmo.inclination = 12.345 * kDeg;
+  s.control.K = 0.02;
+  s.modes.gmo_secondary_axis = SecondaryAxis::n3;
+  s.dt = 0.25;
+  check_same(parse_scenario(scenario_to_toml(s), "roundtrip.toml"), s);
+}
+
+TEST_CASE("altitude is above the given Mars radius, in either key order", "[io]") {
+  const Scenario s = parse_scenario("[lmo]\naltitude = 500\n[mars]\nradius = 3000\n", "t.toml");
+  CHECK(s.lmo.radius == 3500.0);
+}
+
+TEST_CASE("scenario errors name file, line, key and what is allowed", "[io]") {
+  CHECK_THAT(error_of("[control]\ndecay_time = 100\ngainz = 3\n"),
+             Catch::StartsWith("test.toml:3: unknown key 'gainz' in [control]"));
+  CHECK_THAT(error_of("[lmo]\ninclination = \"thirty\"\n"),
+             Catch::StartsWith("test.toml:2: lmo.inclination: must be a number"));
+  CHECK_THAT(error_of("[spacecraft]\n\ninertia = [1, 2]\n"),
+             Catch::StartsWith("test.toml:3: spacecraft.inertia: must be an array of 3 numbers"));
+  CHECK_THAT(error_of("[lmo]\naltitude = -500\n"),
+             Catch::StartsWith("test.toml:2: lmo.radius") && Catch::Contains("inside Mars"));
+  CHECK_THAT(error_of("[modes]\ngmo_secondary_axis = \"n1\"\n"),
+             Catch::StartsWith("test.toml:2:") && Catch::Contains("n2"));
+  CHECK_THAT(error_of("[simulation]\ndt = nan\n"), Catch::StartsWith("test.toml:2: simulation.dt"));
+  CHECK_THAT(error_of("[mars\nmu = 1\n"), Catch::StartsWith("test.toml:1: TOML syntax error"));
+  CHECK_THAT(error_of("[contrl]\n"), Catch::Contains("did you mean 'control'"));
+}
+
+TEST_CASE("trajectory CSV round-trips every double exactly", "[io]") {
+  Scenario s = paper_scenario();
+  const Trajectory tr = simulate(s, Case::mission, 200.0);
+  std::ostringstream os;
+  write_trajectory_csv(os, tr.samples);
+  const std::string text = os.str();
+  CHECK(text.substr(0, text.find('\n')) == trajectory_csv_header());
+  const auto back = parse_trajectory_csv(text, "mem.csv");
+  REQUIRE(back.size() == tr.samples.size());
+  for (size_t k = 0; k < back.size(); ++k) {
+    REQUIRE(back[k].t == tr.samples[k].t);
+    REQUIRE(back[k].mode == tr.samples[k].mode);
+    REQUIRE(back[k].sigma_BN == tr.samples[k].sigma_BN);  // bit-exact: shortest round-trip text
+    REQUIRE(back[k].u_B == tr.samples[k].u_B);
+    REQUIRE(back[k].r_GMO_N == tr.samples[k].r_GMO_N);
+  }
+}
+
+TEST_CASE("trajectory CSV errors name the line and column", "[io]") {
+  const std::string header = trajectory_csv_header() + "\n";
+  std::string good = "0,sun";
+  for (int i = 0; i < 21; ++i) good += ",0.5";
+  auto err = [](const std::string& text) {
+    try {
+      parse_trajectory_csv(text, "x.csv");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  CHECK(err(header + good + "\n") == "(no error)");
+  CHECK_THAT(err(""), Catch::Contains("empty"));
+  CHECK_THAT(err(header), Catch::Contains("no data rows"));
+  CHECK_THAT(err(header + good.substr(0, good.size() - 4) + "\n"), Catch::StartsWith("x.csv:2:"));
+  std::string bad = good;
+  bad.replace(bad.find("0.5"), 3, "abc");
+  CHECK_THAT(err(header + bad + "\n"), Catch::StartsWith("x.csv:2: column 'sigma_BN_1'"));
+  std::string bad_mode = good;
+  bad_mode.replace(2, 3, "xyz");
+  CHECK_THAT(err(header + bad_mode + "\n"), Catch::Contains("unknown mode"));
+  CHECK_THAT(err("t,mode,sigma_BN_1\n" + good + "\n"), Catch::StartsWith("x.csv:1: header"));
+  CHECK_THAT(err(header + good + "\n" + good + "\n"), Catch::StartsWith("x.csv:3:") && Catch::Contains("increase"));
+}
