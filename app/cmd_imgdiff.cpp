@@ -1,0 +1,94 @@
+// marsadcs imgdiff: compare PNG files or folders of PNGs (render/imgdiff.hpp); exit 0 within
+// tolerance, 1 different, 2 error.
+#include <cmath>
+#include <cstdio>
+
+#include "app/command.hpp"
+#include "engine/types.hpp"
+#include "render/imgdiff.hpp"
+
+namespace marsadcs::app {
+namespace {
+
+struct ImgdiffOptions {
+  std::string expected, actual, diff;
+  DiffTolerance tol;
+  int amplify = 8;
+  bool quiet = false;
+} opt;
+
+void check_options() {
+  if (opt.tol.channel_tolerance < 0 || opt.tol.channel_tolerance > 255)
+    throw InputError("--channel-tolerance must lie in 0..255 levels");
+  if (!std::isfinite(opt.tol.max_fraction) || opt.tol.max_fraction < 0.0 || opt.tol.max_fraction > 1.0)
+    throw InputError("--max-fraction must lie in 0..1 (a fraction of the pixels, not a percentage)");
+  if (!std::isfinite(opt.tol.max_mean) || opt.tol.max_mean < 0.0)
+    throw InputError("--max-mean must be a finite number >= 0 levels");
+  if (opt.amplify < 1 || opt.amplify > 255) throw InputError("--amplify must lie in 1..255");
+}
+
+int run_imgdiff() {
+  check_options();
+  std::vector<PairResult> results;
+  try {
+    results = compare_paths(opt.expected, opt.actual, opt.tol, opt.diff, opt.amplify);
+  } catch (const std::exception& e) {
+    // Any failure here is an error (2), never "different" (1).
+    std::fprintf(stderr, "marsadcs imgdiff: error: %s\n", e.what());
+    return 2;
+  }
+  // One line per pair: errors on stderr, figures on stdout.
+  int within = 0, different = 0, missing = 0, errors = 0;
+  for (const auto& r : results) {
+    const std::string line = format_result(r, opt.tol);
+    switch (r.status) {
+      case PairStatus::within: ++within; break;
+      case PairStatus::different: ++different; break;
+      case PairStatus::error: ++errors; break;
+      default: ++missing; break;
+    }
+    if (r.status == PairStatus::error)
+      std::fprintf(stderr, "%s\n", line.c_str());
+    else if (!(opt.quiet && r.status == PairStatus::within))
+      std::printf("%s\n", line.c_str());
+  }
+  if (results.size() > 1 || missing > 0)
+    std::printf("imgdiff: %zu pairs: %d within tolerance, %d different, %d missing, %d errors\n",
+                results.size(), within, different, missing, errors);
+  std::fflush(stdout);
+  return exit_code(results);
+}
+
+const RegisterCommand reg{
+    {80,
+     [](CLI::App& root) {
+       auto* sub = root.add_subcommand(
+           "imgdiff",
+           "Compare two PNG files, or two folders of PNGs paired by relative path; exit 0 within "
+           "tolerance, 1 different, 2 error. Example: marsadcs imgdiff tests/golden out/plots "
+           "--diff /tmp/diffs");
+       sub->add_option("EXPECTED", opt.expected, "Expected PNG file or folder")->required();
+       sub->add_option("ACTUAL", opt.actual, "Actual PNG file or folder")->required();
+       sub->add_option("--diff", opt.diff,
+                       "Write the amplified difference image here (a PNG path for two files, a "
+                       "folder for two folders): red = over tolerance, blue = within, magenta = "
+                       "outside the other image");
+       sub->add_option("--channel-tolerance", opt.tol.channel_tolerance,
+                       "Levels (0..255) a channel may differ and still agree")
+           ->capture_default_str();
+       sub->add_option("--max-fraction", opt.tol.max_fraction,
+                       "Fraction (0..1) of pixels allowed over the channel tolerance")
+           ->capture_default_str();
+       sub->add_option("--max-mean", opt.tol.max_mean,
+                       "Largest mean |difference| over R, G, B [levels]")
+           ->capture_default_str();
+       sub->add_option("--amplify", opt.amplify,
+                       "Diff image brightness per level of difference")
+           ->capture_default_str();
+       sub->add_flag("--quiet", opt.quiet, "Print only the pairs that differ (and the summary)");
+       return sub;
+     },
+     run_imgdiff}};
+
+}  // namespace
+}  // namespace marsadcs::app
