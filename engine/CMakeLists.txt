@@ -3,3 +3,10 @@ file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(marsadcs_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(marsadcs_engine PUBLIC ${MARSADCS_ROOT})
 target_link_libraries(marsadcs_engine PUBLIC Eigen3::Eigen)
+# The per-step loop crosses several small functions (mrp_rate, state_rate, ...): let the
+# optimiser inline across files in optimised builds.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT MARSADCS_IPO OUTPUT MARSADCS_IPO_MSG LANGUAGES CXX)
+if(MARSADCS_IPO AND NOT MARSADCS_SANITIZE)
+  set_property(TARGET marsadcs_engine PROPERTY INTERPROCEDURAL_OPTIMIZATION TRUE)
+endif()

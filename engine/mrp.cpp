@@ -73,13 +73,6 @@ Mat3 mrp_B(const Vec3& sigma) {
   return (1.0 - s2) * Mat3::Identity() + 2.0 * tilde(sigma) + 2.0 * sigma * sigma.transpose();
 }
 
-Vec3 mrp_rate(const Vec3& sigma_BN, const Vec3& omega_BN_B) {
-  // Expanded form of 1/4 [B] w, avoiding the 3x3 product.
-  const double s2 = sigma_BN.squaredNorm();
-  return 0.25 * ((1.0 - s2) * omega_BN_B + 2.0 * sigma_BN.cross(omega_BN_B) +
-                 2.0 * sigma_BN.dot(omega_BN_B) * sigma_BN);
-}
-
 double mrp_angle(const Vec3& sigma) { return 4.0 * std::atan(sigma.norm()); }
 
 }  // namespace marsadcs

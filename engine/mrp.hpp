@@ -24,8 +24,12 @@ Vec3 mrp_short(const Vec3& sigma);
 /// [B(sigma)] = (1 - s^2) I + 2 [s~] + 2 s s^T (paper Eq. 27, Schaub & Junkins Eq. 3.163).
 Mat3 mrp_B(const Vec3& sigma);
 
-/// MRP kinematics: sigma_dot = 1/4 [B(sigma)] omega_BN_B.
-Vec3 mrp_rate(const Vec3& sigma_BN, const Vec3& omega_BN_B);
+/// MRP kinematics: sigma_dot = 1/4 [B(sigma)] omega_BN_B (expanded, no 3x3 product).
+inline Vec3 mrp_rate(const Vec3& sigma_BN, const Vec3& omega_BN_B) {
+  const double s2 = sigma_BN.squaredNorm();
+  return 0.25 * ((1.0 - s2) * omega_BN_B + 2.0 * sigma_BN.cross(omega_BN_B) +
+                 2.0 * sigma_BN.dot(omega_BN_B) * sigma_BN);
+}
 
 /// Principal rotation angle [rad] of an MRP: 4 atan(|sigma|), in [0, pi] for |sigma| <= 1.
 double mrp_angle(const Vec3& sigma);

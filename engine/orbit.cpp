@@ -14,7 +14,10 @@ Orbit::Orbit(const CircularOrbit& elements, double mu)
 
 Mat3 Orbit::dcm_ON(double t) const {
   const double th = theta(t);
-  const double cT = std::cos(th), sT = std::sin(th);
+  return dcm_ON(std::cos(th), std::sin(th));
+}
+
+Mat3 Orbit::dcm_ON(double cT, double sT) const {
   Mat3 m;
   m << cT * cO_ - sT * ci_ * sO_, cT * sO_ + sT * ci_ * cO_, sT * si_,
       -sT * cO_ - cT * ci_ * sO_, -sT * sO_ + cT * ci_ * cO_, cT * si_,

@@ -30,6 +30,8 @@ class Orbit {
   double speed() const { return el_.radius * theta_dot_; }  // sqrt(mu / r) [km/s]
   /// [ON] from the 3-1-3 set (Omega, i, theta(t)).
   Mat3 dcm_ON(double t) const;
+  /// [ON] from cos and sin of theta(t).
+  Mat3 dcm_ON(double cos_theta, double sin_theta) const;
   /// r_N = [ON]^T (r, 0, 0), v_N = [ON]^T (0, sqrt(mu/r), 0)  (Eq. 5-6).
   OrbitPoint at(double t) const;
   Vec3 r_N(double t) const;

@@ -87,8 +87,13 @@ double lmo_gmo_angle(const Vec3& r_LMO_N, const Vec3& r_GMO_N) {
 }
 
 Mode select_mode(const Vec3& r_LMO_N, const Vec3& r_GMO_N, const ModeRules& rules) {
+  return select_mode_cos(r_LMO_N, r_GMO_N, std::cos(rules.comm_angle));
+}
+
+Mode select_mode_cos(const Vec3& r_LMO_N, const Vec3& r_GMO_N, double cos_comm_angle) {
   if (r_LMO_N.y() > 0.0) return Mode::sun;
-  return lmo_gmo_angle(r_LMO_N, r_GMO_N) < rules.comm_angle ? Mode::gmo : Mode::nadir;
+  const double c = r_LMO_N.dot(r_GMO_N) / (r_LMO_N.norm() * r_GMO_N.norm());
+  return c > cos_comm_angle ? Mode::gmo : Mode::nadir;
 }
 
 }  // namespace marsadcs

@@ -46,6 +46,10 @@ struct ModeRules {
 /// else nadir.
 Mode select_mode(const Vec3& r_LMO_N, const Vec3& r_GMO_N, const ModeRules& rules);
 
+/// The same test with cos(comm_angle) precomputed (phi < a  <=>  cos(phi) > cos(a) on [0, pi]),
+/// for the per-step loop.
+Mode select_mode_cos(const Vec3& r_LMO_N, const Vec3& r_GMO_N, double cos_comm_angle);
+
 /// phi of Eq. 34 [rad].
 double lmo_gmo_angle(const Vec3& r_LMO_N, const Vec3& r_GMO_N);
 

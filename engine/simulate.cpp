@@ -80,7 +80,12 @@ namespace {
 class StepModel {
  public:
   StepModel(const Scenario& s, Case c)
-      : s_(s), c_(c), lmo_(s.lmo, s.mu), gmo_(s.gmo, s.mu), gains_(scenario_gains(s)) {}
+      : s_(s),
+        c_(c),
+        lmo_(s.lmo, s.mu),
+        gmo_(s.gmo, s.mu),
+        gains_(scenario_gains(s)),
+        cos_comm_angle_(std::cos(s.modes.comm_angle)) {}
 
   void evaluate(double t, const AttitudeState& x, Sample& out) const {
     const OrbitPoint p_lmo = lmo_.at(t), p_gmo = gmo_.at(t);
@@ -113,7 +118,7 @@ class StepModel {
       case Case::sun: return Mode::sun;
       case Case::nadir: return Mode::nadir;
       case Case::gmo: return Mode::gmo;
-      default: return select_mode(r_LMO_N, r_GMO_N, s_.modes);
+      default: return select_mode_cos(r_LMO_N, r_GMO_N, cos_comm_angle_);
     }
   }
 
@@ -129,6 +134,7 @@ class StepModel {
   Case c_;
   Orbit lmo_, gmo_;
   PdGains gains_;
+  double cos_comm_angle_;
 };
 
 [[noreturn]] void non_finite(double t, const char* quantity, double dt) {
