@@ -2,8 +2,6 @@
 // then `marsadcs imgdiff` through the built binary: output lines and exit codes.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -13,55 +11,26 @@
 
 #include "render/imgdiff.hpp"
 #include "render/png_io.hpp"
+#include "cli_util.hpp"
+#include "image_util.hpp"
 
 using namespace marsadcs;
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch_dir(const std::string& name) {
-  const fs::path dir = fs::path(MARSADCS_TEST_OUT) / "imgdiff" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using marsadcs::test::edge_image;
+using marsadcs::test::noise_image;
 
-// Black left of column edge_x, white from it on.
-Image edge_image(int width, int height, int edge_x) {
-  Image img = make_image(width, height);
-  for (int y = 0; y < height; ++y)
-    for (int x = edge_x; x < width; ++x) img.pixel(x, y)[0] = img.pixel(x, y)[1] = img.pixel(x, y)[2] = 255;
-  return img;
-}
+// A fresh scratch folder of this test.
+fs::path scratch_dir(const std::string& name) { return marsadcs::test::scratch_dir("imgdiff/" + name); }
 
-Image noise_image(int width, int height, std::uint32_t seed) {
-  Image img = make_image(width, height);
-  for (auto& v : img.rgba) {
-    seed = seed * 1664525u + 1013904223u;
-    v = static_cast<std::uint8_t>(seed >> 24);
-  }
-  return img;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Runs marsadcs with args; returns the exit status, stdout and stderr in out/err.
-int run_marsadcs(const std::string& args, std::string* out, std::string* err) {
-  const fs::path dir = fs::path(MARSADCS_TEST_OUT) / "imgdiff";
-  fs::create_directories(dir);
-  const fs::path o = dir / "cli_stdout.txt", e = dir / "cli_stderr.txt";
-  const std::string cmd = std::string("'") + MARSADCS_BIN + "' " + args + " >'" + o.string() +
-                          "' 2>'" + e.string() + "'";
-  const int status = std::system(cmd.c_str());
-  if (out) *out = slurp(o);
-  if (err) *err = slurp(e);
-  REQUIRE(WIFEXITED(status));
-  return WEXITSTATUS(status);
+// Runs marsadcs with args in the test's scratch folder; exit code, stdout, stderr.
+int run_marsadcs(const std::string& args, const fs::path& scratch, std::string* out, std::string* err) {
+  const auto r = marsadcs::test::run_marsadcs(args, scratch.string());
+  *out = r.out;
+  *err = r.err;
+  return r.exit_code;
 }
 
 // Shell-quoted path (built with += : GCC 12 warns falsely on "'" + s + "'").
@@ -251,13 +220,13 @@ TEST_CASE("marsadcs imgdiff: files, exit codes and the diff image", "[cli]") {
   std::string out, err;
 
   SECTION("identical: exit 0, one OK line") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "a_copy.png"), &out, &err) == 0);
+    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "a_copy.png"), root, &out, &err) == 0);
     CHECK_THAT(out, Catch::StartsWith("OK ") && Catch::Contains("0.000 % of pixels over 16 levels"));
   }
   SECTION("shifted edge: exit 1, figures, diff image written") {
     const fs::path diff = root / "diff.png";
     CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "shifted.png") + " --diff " + q(diff),
-                       &out, &err) == 1);
+                       root, &out, &err) == 1);
     CHECK_THAT(out, Catch::StartsWith("DIFF ") && Catch::Contains("1.000 % of pixels over 16 levels") &&
                         Catch::Contains("(60 px") && Catch::Contains("worst pixel (50, 0)"));
     const Image d = read_png(diff.string());
@@ -268,24 +237,24 @@ TEST_CASE("marsadcs imgdiff: files, exit codes and the diff image", "[cli]") {
   SECTION("thresholds on the command line: 1 % allowed passes the shifted edge") {
     CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "shifted.png") +
                            " --max-fraction 0.01 --max-mean 3",
-                       &out, &err) == 0);
+                       root, &out, &err) == 0);
   }
   SECTION("size mismatch: exit 1") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "taller.png"), &out, &err) == 1);
+    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "taller.png"), root, &out, &err) == 1);
     CHECK_THAT(out, Catch::Contains("size differs: expected 100x60, actual 100x61"));
   }
   SECTION("not a PNG: exit 2, one line on stderr") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "text.png"), &out, &err) == 2);
+    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "text.png"), root, &out, &err) == 2);
     CHECK_THAT(err, Catch::Contains("not a PNG file"));
-    CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+    CHECK(marsadcs::test::count_lines(err) == 1);
   }
   SECTION("missing file: exit 2") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "nope.png"), &out, &err) == 2);
+    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "nope.png"), root, &out, &err) == 2);
     CHECK_THAT(err, Catch::Contains("no such file or folder"));
   }
   SECTION("bad threshold: exit 2") {
     CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "a.png") + " --max-fraction 5",
-                       &out, &err) == 2);
+                       root, &out, &err) == 2);
     CHECK_THAT(err, Catch::Contains("--max-fraction"));
   }
 }
@@ -298,13 +267,13 @@ TEST_CASE("marsadcs imgdiff: folders with a missing file exit 1 and list it", "[
   for (const char* n : {"x.png", "y.png"}) write_png((root / "e" / n).string(), img);
   write_png((root / "a/x.png").string(), img);
   std::string out, err;
-  CHECK(run_marsadcs("imgdiff " + q(root / "e") + " " + q(root / "a") + " --diff " + q(root / "d"), &out,
-                     &err) == 1);
+  CHECK(run_marsadcs("imgdiff " + q(root / "e") + " " + q(root / "a") + " --diff " + q(root / "d"), root,
+                     &out, &err) == 1);
   CHECK_THAT(out, Catch::Contains("OK      x.png: ") &&
                       Catch::Contains("MISSING y.png: only in expected, not in actual") &&
                       Catch::Contains("imgdiff: 2 pairs: 1 within tolerance, 0 different, 1 missing, 0 errors"));
   CHECK(fs::exists(root / "d/x.png"));
   // With the file present on both sides the folders agree.
   write_png((root / "a/y.png").string(), img);
-  CHECK(run_marsadcs("imgdiff " + q(root / "e") + " " + q(root / "a"), &out, &err) == 0);
+  CHECK(run_marsadcs("imgdiff " + q(root / "e") + " " + q(root / "a"), root, &out, &err) == 0);
 }

@@ -10,14 +10,18 @@
 
 #include "engine/types.hpp"
 #include "render/png_io.hpp"
+#include "cli_util.hpp"
+#include "image_util.hpp"
 
 using namespace marsadcs;
+using marsadcs::test::noise_image;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string scratch(const std::string& name) {
-  const fs::path dir = fs::path(MARSADCS_TEST_OUT) / "png_io";
+// A file in the test's own scratch folder (ctest runs test cases in parallel).
+std::string scratch(const std::string& folder, const std::string& name) {
+  const fs::path dir = fs::path(MARSADCS_TEST_OUT) / "png_io" / folder;
   fs::create_directories(dir);
   return (dir / name).string();
 }
@@ -77,31 +81,16 @@ void write_bytes(const std::string& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 std::vector<std::uint8_t> rgba_of(const Image& img, int x, int y) {
   const auto* p = img.pixel(x, y);
   return {p[0], p[1], p[2], p[3]};
-}
-
-// A deterministic image where every byte varies (LCG), alpha included.
-Image noise_image(int width, int height, std::uint32_t seed) {
-  Image img = make_image(width, height);
-  for (auto& v : img.rgba) {
-    seed = seed * 1664525u + 1013904223u;
-    v = static_cast<std::uint8_t>(seed >> 24);
-  }
-  return img;
 }
 
 }  // namespace
 
 TEST_CASE("read_png: a hand-made RGB PNG decodes with row 0 = top and opaque alpha", "[io]") {
   // Top row red, green; bottom row blue, white (colour type 2 = RGB, no alpha channel).
-  const std::string path = scratch("hand_rgb.png");
+  const std::string path = scratch("hand", "hand_rgb.png");
   write_bytes(path, hand_made_png(2, 2, 2, {std::string("\xFF\0\0\0\xFF\0", 6),
                                             std::string("\0\0\xFF\xFF\xFF\xFF", 6)}));
   const Image img = read_png(path);
@@ -115,7 +104,7 @@ TEST_CASE("read_png: a hand-made RGB PNG decodes with row 0 = top and opaque alp
 }
 
 TEST_CASE("read_png: a grey PNG expands to RGBA", "[io]") {
-  const std::string path = scratch("hand_grey.png");
+  const std::string path = scratch("hand", "hand_grey.png");
   write_bytes(path, hand_made_png(1, 2, 0, {"\x0A", "\xC8"}));  // 10 over 200
   const Image img = read_png(path);
   REQUIRE(img.width == 1);
@@ -125,10 +114,10 @@ TEST_CASE("read_png: a grey PNG expands to RGBA", "[io]") {
 }
 
 TEST_CASE("write_png: round trip is exact and the header holds width, height, RGBA8", "[io]") {
-  const std::string path = scratch("round_trip.png");
+  const std::string path = scratch("round_trip", "round_trip.png");
   const Image img = noise_image(37, 23, 7u);  // odd sizes catch stride mistakes
   write_png(path, img);
-  const std::string bytes = read_bytes(path);
+  const std::string bytes = marsadcs::test::slurp(path);
   // IHDR starts at byte 16: width, height (big-endian), depth 8, colour type 6 (RGBA).
   REQUIRE(bytes.size() > 33);
   CHECK(bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
@@ -143,7 +132,7 @@ TEST_CASE("write_png: round trip is exact and the header holds width, height, RG
 }
 
 TEST_CASE("write_png then read_png keeps row 0 = top", "[io]") {
-  const std::string path = scratch("top_row.png");
+  const std::string path = scratch("top_row", "top_row.png");
   Image img = make_image(3, 4, 0, 0, 0, 255);
   for (int x = 0; x < 3; ++x) img.pixel(x, 0)[0] = 255;  // red top row only
   write_png(path, img);
@@ -153,20 +142,20 @@ TEST_CASE("write_png then read_png keeps row 0 = top", "[io]") {
 }
 
 TEST_CASE("read_png: missing, non-PNG and truncated files give clear InputErrors", "[io]") {
-  const std::string missing = scratch("does_not_exist.png");
+  const std::string missing = scratch("errors", "does_not_exist.png");
   fs::remove(missing);
   REQUIRE_THROWS_AS(read_png(missing), InputError);
   REQUIRE_THROWS_WITH(read_png(missing), Catch::StartsWith(missing) && Catch::Contains("cannot open"));
 
-  const std::string text = scratch("not_png.png");
+  const std::string text = scratch("errors", "not_png.png");
   write_bytes(text, "hello, this is text\n");
   REQUIRE_THROWS_AS(read_png(text), InputError);
   REQUIRE_THROWS_WITH(read_png(text), text + ": not a PNG file");
 
-  const std::string good = scratch("to_truncate.png");
+  const std::string good = scratch("errors", "to_truncate.png");
   write_png(good, noise_image(64, 64, 3u));
-  const std::string bytes = read_bytes(good);
-  const std::string cut = scratch("truncated.png");
+  const std::string bytes = marsadcs::test::slurp(good);
+  const std::string cut = scratch("errors", "truncated.png");
   write_bytes(cut, bytes.substr(0, bytes.size() / 2));
   REQUIRE_THROWS_AS(read_png(cut), InputError);
   REQUIRE_THROWS_WITH(read_png(cut), Catch::StartsWith(cut) && Catch::Contains("truncated"));
@@ -175,13 +164,13 @@ TEST_CASE("read_png: missing, non-PNG and truncated files give clear InputErrors
 }
 
 TEST_CASE("write_png: a malformed image or unwritable folder throws and leaves no file", "[io]") {
-  const std::string path = scratch("malformed.png");
+  const std::string path = scratch("write_errors", "malformed.png");
   fs::remove(path);
   Image bad = make_image(4, 4);
   bad.rgba.pop_back();
   REQUIRE_THROWS_AS(write_png(path, bad), InputError);
   CHECK_FALSE(fs::exists(path));
-  REQUIRE_THROWS_AS(write_png(scratch("no_such_folder/x.png"), make_image(2, 2)), InputError);
+  REQUIRE_THROWS_AS(write_png(scratch("write_errors", "no_such_folder/x.png"), make_image(2, 2)), InputError);
 }
 
 TEST_CASE("PngWriteQueue writes every pushed image exactly", "[io]") {
@@ -190,12 +179,12 @@ TEST_CASE("PngWriteQueue writes every pushed image exactly", "[io]") {
     PngWriteQueue queue(2);  // fewer slots than images: push must block and resume
     for (int i = 0; i < 8; ++i) {
       images.push_back(noise_image(20 + i, 10, 100u + static_cast<std::uint32_t>(i)));
-      queue.push(scratch("queue_" + std::to_string(i) + ".png"), images.back());
+      queue.push(scratch("queue", "queue_" + std::to_string(i) + ".png"), images.back());
     }
     queue.finish();
   }
   for (int i = 0; i < 8; ++i) {
-    const Image back = read_png(scratch("queue_" + std::to_string(i) + ".png"));
+    const Image back = read_png(scratch("queue", "queue_" + std::to_string(i) + ".png"));
     CHECK(back.width == 20 + i);
     CHECK(back.rgba == images[static_cast<std::size_t>(i)].rgba);
   }
@@ -203,8 +192,8 @@ TEST_CASE("PngWriteQueue writes every pushed image exactly", "[io]") {
 
 TEST_CASE("PngWriteQueue rethrows a worker error from finish and later pushes", "[io]") {
   PngWriteQueue queue(1);
-  queue.push(scratch("no_such_folder/a.png"), make_image(2, 2));
+  queue.push(scratch("queue_error", "no_such_folder/a.png"), make_image(2, 2));
   REQUIRE_THROWS_AS(queue.finish(), InputError);
-  REQUIRE_THROWS_WITH(queue.push(scratch("later.png"), make_image(2, 2)),
+  REQUIRE_THROWS_WITH(queue.push(scratch("queue_error", "later.png"), make_image(2, 2)),
                       Catch::Contains("no_such_folder"));
 }
