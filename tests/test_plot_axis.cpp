@@ -1,0 +1,225 @@
+// Plot axes without GL: nice ticks, ranges, labels, linear/log mapping, min/max decimation.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "render/plot_axis.hpp"
+#include "render/plot_decimate.hpp"
+
+using namespace marsadcs;
+
+namespace {
+
+// Mantissa of a positive value in [1, 10).
+double mantissa(double v) { return v / std::pow(10.0, std::floor(std::log10(v))); }
+
+bool is_nice(double step) {
+  const double m = mantissa(step);
+  // 1e-9 relative: pow/log10 round-trip error is ~1e-15; anything larger is a wrong mantissa.
+  return std::fabs(m - 1) < 1e-9 || std::fabs(m - 2) < 1e-9 || std::fabs(m - 5) < 1e-9 ||
+         std::fabs(m - 10) < 1e-8;
+}
+
+// Checks every property a tick set must have, independently of how it was computed.
+void check_ticks(AxisRange r, int target) {
+  INFO("range [" << r.lo << ", " << r.hi << "], target " << target);
+  const LinearTicks t = linear_ticks(r, target);
+  REQUIRE(is_nice(t.step));
+  REQUIRE(t.values.size() >= 2);
+  REQUIRE(t.values.size() <= static_cast<size_t>(2 * target + 1));
+  const double span = r.hi - r.lo;
+  for (size_t i = 0; i < t.values.size(); ++i) {
+    const double v = t.values[i];
+    REQUIRE(std::isfinite(v));
+    // Inside the range, up to rounding of k * step (1e-9 of the span).
+    REQUIRE(v >= r.lo - 1e-9 * span);
+    REQUIRE(v <= r.hi + 1e-9 * span);
+    // An integer multiple of the step: 1e-6 leaves room for k up to 1e9 in double.
+    const double k = v / t.step;
+    REQUIRE(std::fabs(k - std::round(k)) < 1e-6);
+    if (i > 0) REQUIRE(t.values[i] - t.values[i - 1] == Approx(t.step).epsilon(1e-6));
+  }
+  // No nice multiple of the step is left out at either end.
+  REQUIRE(t.values.front() - t.step < r.lo + 1e-9 * span);
+  REQUIRE(t.values.back() + t.step > r.hi - 1e-9 * span);
+}
+
+}  // namespace
+
+TEST_CASE("nice_step picks 1, 2 or 5 x 10^n at or above the raw step", "[plot]") {
+  CHECK(nice_step(1.0) == Approx(1.0));
+  CHECK(nice_step(1.01) == Approx(2.0));
+  CHECK(nice_step(2.0) == Approx(2.0));
+  CHECK(nice_step(2.3) == Approx(5.0));
+  CHECK(nice_step(7.0) == Approx(10.0));
+  CHECK(nice_step(0.0031) == Approx(0.005));
+  CHECK(nice_step(3e-300) == Approx(5e-300));
+  CHECK(nice_step(1.2e250) == Approx(2e250));
+  // Unusable input falls back to 1 instead of NaN.
+  CHECK(nice_step(0.0) == 1.0);
+  CHECK(nice_step(-3.0) == 1.0);
+  CHECK(nice_step(std::nan("")) == 1.0);
+}
+
+TEST_CASE("linear ticks are nice over tiny, huge, negative and offset ranges", "[plot]") {
+  const AxisRange ranges[] = {
+      {0, 1},          {0, 6500},      {-1, 1},          {-0.0123, 0.0456}, {-7.3, -2.1},
+      {1e-15, 3e-15},  {-2e-300, 7e-300}, {-1e200, 1e200}, {3e250, 9e299},  {1e9, 1e9 + 1},
+      {-1e300, 1e300}, {0.999, 1.001}, {123456, 123789},  {-0.5, 1e-6}};
+  for (auto r : ranges)
+    for (int target : {3, 6, 10}) check_ticks(r, target);
+}
+
+TEST_CASE("known tick sets", "[plot]") {
+  const LinearTicks t = linear_ticks({0, 6500}, 6);
+  // 6500 / 6 = 1083 -> step 2000: 0, 2000, 4000, 6000.
+  REQUIRE(t.values.size() == 4);
+  CHECK(t.step == Approx(2000));
+  CHECK(t.values[3] == Approx(6000));
+  const TickLabels l = linear_tick_labels(linear_ticks({-1, 1}, 6));
+  // Step 0.5 (2/6 -> 0.5): -1.0 ... 1.0 with one decimal and an exact "0".
+  REQUIRE(l.text.size() == 5);
+  CHECK(l.text[0] == "-1.0");
+  CHECK(l.text[2] == "0");
+  CHECK(l.text[4] == "1.0");
+  CHECK(l.exponent == 0);
+}
+
+TEST_CASE("tick labels: rounding noise hidden, common exponent for tiny and huge", "[plot]") {
+  // 0.1 * 3 = 0.30000000000000004 must read 0.3.
+  const TickLabels a = linear_tick_labels(linear_ticks({0, 1}, 10));
+  REQUIRE(a.text.size() == 11);
+  CHECK(a.text[3] == "0.3");
+  // Torques of a few 1e-4 N m: labels divided by 10^-4.
+  const TickLabels b = linear_tick_labels(linear_ticks({-4e-4, 8e-4}, 6));
+  CHECK(b.exponent == -4);
+  CHECK(b.text.front() == "-4");
+  CHECK(b.text.back() == "8");
+  const TickLabels c = linear_tick_labels(linear_ticks({0, 3e7}, 3));
+  CHECK(c.exponent == 7);
+  CHECK(c.text.back() == "3");
+}
+
+TEST_CASE("zero-width and non-finite ranges still give a usable axis", "[plot]") {
+  AxisRange r = linear_range(5, 5);
+  CHECK(r.lo == Approx(4.5));
+  CHECK(r.hi == Approx(5.5));
+  check_ticks(r, 6);
+  r = linear_range(0, 0);
+  CHECK(r.lo == -1.0);
+  CHECK(r.hi == 1.0);
+  r = linear_range(-2e-9, -2e-9);
+  CHECK(r.lo < -2e-9);
+  CHECK(r.hi > -2e-9);
+  check_ticks(r, 6);
+  r = linear_range(std::nan(""), std::nan(""));
+  CHECK(r.lo == 0.0);
+  CHECK(r.hi == 1.0);
+  // A zero-width range handed straight to the tick generator is widened there too.
+  const LinearTicks t3 = linear_ticks({3, 3}, 6);
+  REQUIRE(t3.values.size() >= 2);
+  CHECK(t3.values.front() <= 3.0);
+  CHECK(t3.values.back() >= 3.0);
+  // Margin: 5 % of the span on each side.
+  r = linear_range(0, 10, 0.05);
+  CHECK(r.lo == Approx(-0.5));
+  CHECK(r.hi == Approx(10.5));
+}
+
+TEST_CASE("log range and ticks: whole decades, zeros and negatives ignored", "[plot]") {
+  AxisRange r = log_range({0.0, -3.0, 2e-3, 45.0, std::nan("")});
+  CHECK(r.lo == Approx(1e-3));
+  CHECK(r.hi == Approx(1e2));
+  // At most 4 decades: the top ones are kept.
+  r = log_range({1e-12, 5.0}, 4);
+  CHECK(r.lo == Approx(1e-3));
+  CHECK(r.hi == Approx(10));
+  // A single value still spans one decade; no positive value gives [1, 10].
+  r = log_range({1.0});
+  CHECK(r.lo == Approx(1.0));
+  CHECK(r.hi == Approx(10.0));
+  r = log_range({0.0, -1.0});
+  CHECK(r.lo == 1.0);
+  CHECK(r.hi == 10.0);
+
+  const LogTicks t = log_ticks({1e-3, 1e2}, 8);
+  REQUIRE(t.major.size() == 6);
+  CHECK(t.exponents.front() == -3);
+  CHECK(t.exponents.back() == 2);
+  // 5 full decades x 8 minor ticks (2..9).
+  CHECK(t.minor.size() == 40);
+  const LogTicks u = log_ticks({1e-10, 1e10}, 5);
+  // 21 decades, at most 5 labels: a stride of ceil(21 / 5) = 5 decades, no minor ticks.
+  REQUIRE(u.major.size() >= 2);
+  CHECK(u.major.size() <= 5);
+  CHECK(u.minor.empty());
+  for (size_t i = 0; i < u.exponents.size(); ++i) {
+    CHECK(u.exponents[i] % 5 == 0);
+    if (i > 0) CHECK(u.exponents[i] - u.exponents[i - 1] == 5);
+  }
+}
+
+TEST_CASE("linear mapping puts lo, hi and interior values where the formula says", "[plot]") {
+  const AxisMap m{ScaleKind::linear, {-2, 6}, 100, 500};
+  CHECK(m.to_px(-2) == Approx(100));
+  CHECK(m.to_px(6) == Approx(500));
+  CHECK(m.to_px(0) == Approx(200));  // a quarter of the way: 100 + 400 / 4
+  CHECK(m.from_px(m.to_px(3.7)) == Approx(3.7));
+  // A vertical axis (pixels grow downwards).
+  const AxisMap v{ScaleKind::linear, {0, 1}, 600, 100};
+  CHECK(v.to_px(0.25) == Approx(475));
+  // Never NaN, never infinite.
+  CHECK(v.to_px(std::nan("")) == Approx(600));
+  CHECK(std::isfinite(v.to_px(std::numeric_limits<double>::infinity())));
+}
+
+TEST_CASE("log mapping: decades evenly spaced, non-positive values on the lower edge", "[plot]") {
+  const AxisMap m{ScaleKind::log10, {1e-2, 1e2}, 700, 100};  // 4 decades over 600 px
+  CHECK(m.to_px(1e-2) == Approx(700));
+  CHECK(m.to_px(1e2) == Approx(100));
+  CHECK(m.to_px(1.0) == Approx(400));
+  CHECK(m.to_px(10.0) == Approx(250));
+  CHECK(m.to_px(std::sqrt(10.0)) == Approx(325));
+  CHECK(m.from_px(m.to_px(0.37)) == Approx(0.37));
+  // The stated rule: zero, negatives and NaN sit on the axis minimum.
+  CHECK(m.to_px(0.0) == Approx(700));
+  CHECK(m.to_px(-5.0) == Approx(700));
+  CHECK(m.to_px(std::nan("")) == Approx(700));
+  // Positive values below the range lie below the edge (clipped when drawn), still finite.
+  CHECK(m.to_px(1e-300) > 700);
+  CHECK(std::isfinite(m.to_px(1e-300)));
+  CHECK(m.to_px(5e-324) <= kPixelLimit);
+}
+
+TEST_CASE("min/max decimation keeps every column's extremes and ends", "[plot]") {
+  // 100000 samples of a fast sine plus one spike over 200 pixel columns.
+  const int n = 100000, cols = 200;
+  std::vector<double> x(n), y(n);
+  for (int i = 0; i < n; ++i) {
+    x[i] = cols * static_cast<double>(i) / n;
+    y[i] = std::sin(0.01 * i) + (i == 54321 ? 50.0 : 0.0);
+  }
+  const auto keep = decimate_minmax(x, y);
+  REQUIRE(keep.size() <= static_cast<size_t>(4 * cols));
+  REQUIRE(keep.front() == 0);
+  REQUIRE(keep.back() == static_cast<size_t>(n - 1));
+  for (size_t i = 1; i < keep.size(); ++i) REQUIRE(keep[i] > keep[i - 1]);
+  // Independent check: the min and max of each column appear among the kept values.
+  for (int c = 0; c < cols; ++c) {
+    double lo = INFINITY, hi = -INFINITY, klo = INFINITY, khi = -INFINITY;
+    for (int i = 0; i < n; ++i)
+      if (std::floor(x[i]) == c) lo = std::min(lo, y[i]), hi = std::max(hi, y[i]);
+    for (size_t k : keep)
+      if (std::floor(x[k]) == c) klo = std::min(klo, y[k]), khi = std::max(khi, y[k]);
+    REQUIRE(klo == lo);
+    REQUIRE(khi == hi);
+  }
+  // The spike survives.
+  bool spike = false;
+  for (size_t k : keep) spike |= (k == 54321);
+  CHECK(spike);
+  // Short series pass through whole; non-finite points are dropped.
+  CHECK(decimate_minmax({0, 1, 2}, {1, 2, 3}).size() == 3);
+  CHECK(decimate_minmax({0, 1, 2}, {1, std::nan(""), 3}).size() == 2);
+}
