@@ -1,0 +1,82 @@
+// marsadcs bench-plot: time to write every plot of the mission case (target < 1 s).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/command.hpp"
+#include "render/plot_draw.hpp"
+#include "render/plots.hpp"
+
+namespace marsadcs::app {
+namespace {
+
+struct BenchPlotOptions {
+  std::string out, size = "1200x700";
+  int repeats = 3;
+} opt;
+
+int run_bench_plot() {
+  namespace fs = std::filesystem;
+  using clock = std::chrono::steady_clock;
+  auto ms_since = [](clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(clock::now() - t).count();
+  };
+  const auto [w, h] = parse_size(opt.size);
+  const Scenario s = paper_scenario();
+  const Trajectory tr = simulate(s, Case::mission);
+  const std::string dir = opt.out.empty() ? (fs::temp_directory_path() / "marsadcs-bench-plot").string() : opt.out;
+  PlotOptions po;
+  po.width = w;
+  po.height = h;
+  po.title_prefix = "Mission";
+  std::printf("plot benchmark: mission case, %zu samples per series, %zu switch events, %dx%d\n",
+              tr.samples.size(), tr.events.size(), w, h);
+
+  // Whole write_plots (GL context, fonts, layout, drawing, read-back, PNG encoding).
+  double best = 1e300;
+  std::size_t files = 0;
+  for (int r = 0; r < std::max(1, opt.repeats); ++r) {
+    const auto t0 = clock::now();
+    files = write_plots(tr.samples, tr.events, dir, po).size();
+    const double ms = ms_since(t0);
+    best = std::min(best, ms);
+    std::printf("  run %d: %zu PNGs in %.1f ms\n", r + 1, files, ms);
+  }
+  std::printf("  best of %d: %.1f ms for all %zu plots (target < 1000 ms) -> %s\n", opt.repeats, best, files, dir.c_str());
+
+  // Where the time goes, with one renderer kept alive.
+  auto t0 = clock::now();
+  PlotRenderer renderer;
+  const double setup_ms = ms_since(t0);
+  const auto figs = case_figures(tr.samples, tr.events, po);
+  double layout_ms = 0, draw_ms = 0;
+  for (const auto& f : figs) {
+    t0 = clock::now();
+    const PlotScene scene = renderer.layout(f.figure);
+    layout_ms += ms_since(t0);
+    t0 = clock::now();
+    renderer.draw(scene);
+    draw_ms += ms_since(t0);
+  }
+  std::printf("  parts: GL context + font atlas %.1f ms, layout/decimation %.1f ms, draw + read-back %.1f ms "
+              "(PNG encoding overlaps on a second thread)\n",
+              setup_ms, layout_ms, draw_ms);
+  std::printf("  renderer: %s\n", renderer.renderer().c_str());
+  return 0;
+}
+
+const RegisterCommand reg{{92,
+                           [](CLI::App& root) {
+                             auto* sub = root.add_subcommand(
+                                 "bench-plot",
+                                 "Print the time to write all plots of the mission case. Example: "
+                                 "marsadcs bench-plot");
+                             sub->add_option("--out", opt.out, "Folder for the PNGs (default: a temp folder)");
+                             sub->add_option("--size", opt.size, "WIDTHxHEIGHT of each plot [px]")->capture_default_str();
+                             sub->add_option("--repeats", opt.repeats, "Repetitions")->capture_default_str();
+                             return sub;
+                           },
+                           run_bench_plot}};
+
+}  // namespace
+}  // namespace marsadcs::app

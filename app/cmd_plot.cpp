@@ -1,0 +1,69 @@
+// marsadcs plot: time-history PNGs of one trajectory CSV (and its switch events).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/command.hpp"
+#include "io/trajectory_csv.hpp"
+#include "render/plots.hpp"
+
+namespace marsadcs::app {
+namespace {
+
+struct PlotCmdOptions {
+  std::string trajectory, events, out, size = "1200x700", title;
+} opt;
+
+int run_plot() {
+  namespace fs = std::filesystem;
+  const auto t0 = std::chrono::steady_clock::now();
+  // Read and check every input before anything is written.
+  const auto [w, h] = parse_size(opt.size);
+  const std::vector<Sample> samples = read_trajectory_csv(opt.trajectory);
+  std::string events_path = opt.events;
+  if (events_path.empty() && fs::exists(events_path_for(opt.trajectory)))
+    events_path = events_path_for(opt.trajectory);
+  const std::vector<SwitchEvent> events =
+      events_path.empty() ? std::vector<SwitchEvent>{} : read_events_csv(events_path);
+
+  PlotOptions po;
+  po.width = w;
+  po.height = h;
+  po.title_prefix = opt.title.empty() ? fs::path(opt.trajectory).stem().string() : opt.title;
+  if (!po.title_prefix.empty()) po.title_prefix[0] = static_cast<char>(std::toupper(po.title_prefix[0]));
+  const auto names = write_plots(samples, events, opt.out, po);
+
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::fprintf(stderr, "%s: %zu plots (%dx%d) from %zu samples%s in %.2f s:", opt.out.c_str(),
+               names.size(), w, h, samples.size(),
+               events_path.empty() ? "" : (", " + std::to_string(events.size()) + " switch events").c_str(), s);
+  for (const auto& n : names) std::fprintf(stderr, " %s", n.c_str());
+  std::fprintf(stderr, "\n");
+  return 0;
+}
+
+const RegisterCommand reg{{40,
+                           [](CLI::App& root) {
+                             auto* sub = root.add_subcommand(
+                                 "plot",
+                                 "Time-history plots (PNG) of a trajectory CSV: sigma_BN, omega_BN, "
+                                 "sigma_BR, omega_BR, u, pointing_error, mode_timeline, summary. "
+                                 "Example: marsadcs plot --trajectory mission.csv --out plots");
+                             sub->add_option("--trajectory", opt.trajectory, "Trajectory CSV (from simulate)")
+                                 ->required();
+                             sub->add_option("--events", opt.events,
+                                             "Switch events CSV (default: TRAJECTORY with _events.csv "
+                                             "when that file exists)");
+                             sub->add_option("--out", opt.out, "Folder for the PNGs (created when missing)")
+                                 ->required();
+                             sub->add_option("--size", opt.size, "WIDTHxHEIGHT of each plot [px]; the "
+                                                                 "summary grid is 1.5 W x 2 H")
+                                 ->capture_default_str();
+                             sub->add_option("--title", opt.title,
+                                             "Title prefix (default: the CSV file name, e.g. 'Mission')");
+                             return sub;
+                           },
+                           run_plot}};
+
+}  // namespace
+}  // namespace marsadcs::app

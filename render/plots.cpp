@@ -1,0 +1,209 @@
+#include "render/plots.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/mrp.hpp"
+#include "engine/scenario.hpp"
+#include "render/palette.hpp"
+#include "render/plot_draw.hpp"
+#include "render/png_io.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+Rgba rgba(Rgb c, std::uint8_t a = 255) { return {c.r, c.g, c.b, a}; }
+
+// Seconds or minutes, by the run's length.
+struct TimeAxis {
+  double per_second = 1.0;  // axis units per second
+  std::string label = "t [s]", unit = "s";
+};
+
+TimeAxis time_axis(const std::vector<Sample>& samples) {
+  if (samples.back().t - samples.front().t > kMinutesAbove) return {1.0 / 60.0, "t [min]", "min"};
+  return {};
+}
+
+// A contiguous run of one mode, [t0, t1] in axis units.
+struct ModeSpan {
+  double t0, t1;
+  Mode mode;
+};
+
+std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples, const TimeAxis& ta) {
+  std::vector<ModeSpan> spans;
+  for (const Sample& s : samples) {
+    const double t = s.t * ta.per_second;
+    if (spans.empty() || spans.back().mode != s.mode) {
+      if (!spans.empty()) spans.back().t1 = t;
+      spans.push_back({t, t, s.mode});
+    }
+  }
+  spans.back().t1 = samples.back().t * ta.per_second;
+  return spans;
+}
+
+// What every time-history panel shares: time axis, mode shading, switch markers.
+struct CaseContext {
+  TimeAxis ta;
+  std::vector<double> t;  // axis units
+  std::vector<ModeSpan> spans;
+  std::vector<SwitchEvent> events;
+  bool modes_vary = false;
+  AxisRange t_range;
+};
+
+Panel time_panel(const CaseContext& c, std::string title, std::string y_label) {
+  Panel p;
+  p.title = std::move(title);
+  p.x.label = c.ta.label;
+  p.x.range = c.t_range;
+  p.y.label = std::move(y_label);
+  if (c.modes_vary) {
+    for (const auto& s : c.spans) p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), mode_name(s.mode)});
+    for (const auto& e : c.events) p.markers.push_back({e.t_located * c.ta.per_second, "", {70, 70, 70, 200}});
+    p.marker_legend = "mode switch";
+  }
+  return p;
+}
+
+// A panel of the three components of one vector quantity, scaled by `scale`.
+Panel vector_panel(const CaseContext& c, const std::vector<Sample>& samples, Vec3 Sample::*field,
+                   double scale, std::string title, std::string y_label, const std::string& symbol) {
+  Panel p = time_panel(c, std::move(title), std::move(y_label));
+  for (int i = 0; i < 3; ++i) {
+    Series s;
+    s.label = symbol + "_{" + std::to_string(i + 1) + "}";
+    s.color = rgba(axis_color(i));
+    s.x = c.t;
+    s.y.reserve(samples.size());
+    for (const Sample& smp : samples) s.y.push_back((smp.*field)[i] * scale);
+    p.series.push_back(std::move(s));
+  }
+  return p;
+}
+
+Panel pointing_error_panel(const CaseContext& c, const std::vector<Sample>& samples) {
+  Panel p = time_panel(c, "Pointing error \u03a6", "\u03a6 [deg]");
+  p.y.scale = ScaleKind::log10;
+  Series s;
+  s.label = "\u03a6 = 4 arctan|\u03c3_{B/R}|";
+  s.color = {25, 25, 25, 255};
+  s.x = c.t;
+  for (const Sample& smp : samples) s.y.push_back(mrp_angle(smp.sigma_BR) / kDeg);
+  p.series.push_back(std::move(s));
+  return p;
+}
+
+// Mode timeline: one bar row per mode, switches marked and labelled with their time.
+Panel mode_timeline_panel(const CaseContext& c) {
+  Panel p = time_panel(c, "Pointing mode", "");
+  p.bands.clear();
+  const Mode order[] = {Mode::sun, Mode::nadir, Mode::gmo, Mode::none};
+  std::vector<Mode> shown;
+  for (Mode m : order)
+    for (const auto& s : c.spans)
+      if (s.mode == m) {
+        shown.push_back(m);
+        break;
+      }
+  // Top row first: the first mode of `order` gets the highest value.
+  for (std::size_t i = 0; i < shown.size(); ++i)
+    p.y.categories.push_back({static_cast<double>(shown.size() - i), mode_name(shown[i])});
+  p.y.range = AxisRange{0.4, shown.size() + 0.6};
+  for (const auto& s : c.spans) {
+    const auto row = std::find(shown.begin(), shown.end(), s.mode) - shown.begin();
+    const double y = static_cast<double>(shown.size() - row);
+    p.bars.push_back({s.t0, s.t1, y - 0.3, y + 0.3, rgba(mode_color(s.mode)), mode_name(s.mode)});
+  }
+  for (auto& m : p.markers) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.1f %s", m.x, c.ta.unit.c_str());
+    m.label = buf;
+  }
+  return p;
+}
+
+std::string titled(const PlotOptions& opt, const std::string& title) {
+  return opt.title_prefix.empty() ? title : opt.title_prefix + ": " + title;
+}
+
+}  // namespace
+
+std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
+                                      const std::vector<SwitchEvent>& events,
+                                      const PlotOptions& opt) {
+  if (samples.empty()) throw InputError("empty trajectory: nothing to plot");
+  CaseContext c;
+  c.ta = time_axis(samples);
+  for (const Sample& s : samples) c.t.push_back(s.t * c.ta.per_second);
+  c.spans = mode_spans(samples, c.ta);
+  c.events = events;
+  c.modes_vary = c.spans.size() > 1 || !events.empty();
+  c.t_range = linear_range(c.t.front(), c.t.back(), 0.0);
+
+  // The six panels, in the order of the summary grid (two columns).
+  const double deg = 1.0 / kDeg;
+  struct Named {
+    std::string file;
+    Panel panel;
+  };
+  std::vector<Named> panels;
+  panels.push_back({"sigma_BN.png", vector_panel(c, samples, &Sample::sigma_BN, 1.0, "Attitude \u03c3_{B/N}", "\u03c3_{B/N} [-]", "\u03c3")});
+  panels.push_back({"omega_BN.png", vector_panel(c, samples, &Sample::omega_BN_B, deg, "Angular velocity \u03c9_{B/N}", "\u03c9_{B/N} [deg/s]", "\u03c9")});
+  panels.push_back({"sigma_BR.png", vector_panel(c, samples, &Sample::sigma_BR, 1.0, "Attitude error \u03c3_{B/R}", "\u03c3_{B/R} [-]", "\u03c3")});
+  panels.push_back({"omega_BR.png", vector_panel(c, samples, &Sample::omega_BR_B, deg, "Rate error \u03c9_{B/R}", "\u03c9_{B/R} [deg/s]", "\u03c9")});
+  panels.push_back({"u.png", vector_panel(c, samples, &Sample::u_B, 1.0, "Control torque u", "u [N m]", "u")});
+  panels.push_back({"pointing_error.png", pointing_error_panel(c, samples)});
+
+  std::vector<NamedFigure> out;
+  Figure summary;
+  summary.width = opt.width * 3 / 2;
+  summary.height = opt.height * 2;
+  summary.cols = 2;
+  summary.title = opt.title_prefix.empty() ? "Attitude control time histories" : opt.title_prefix;
+  for (auto& n : panels) {
+    summary.panels.push_back(n.panel);
+    Figure f;
+    f.width = opt.width;
+    f.height = opt.height;
+    n.panel.title = titled(opt, n.panel.title);
+    f.panels.push_back(std::move(n.panel));
+    out.push_back({n.file, std::move(f)});
+  }
+  if (c.modes_vary) {
+    Figure f;
+    f.width = opt.width;
+    f.height = std::max(240, opt.height * 45 / 100);
+    f.panels.push_back(mode_timeline_panel(c));
+    f.panels.back().title = titled(opt, f.panels.back().title);
+    out.push_back({"mode_timeline.png", std::move(f)});
+  }
+  out.push_back({"summary.png", std::move(summary)});
+  return out;
+}
+
+std::vector<std::string> write_plots(const std::vector<Sample>& samples,
+                                     const std::vector<SwitchEvent>& events,
+                                     const std::string& out_dir, const PlotOptions& opt) {
+  const std::vector<NamedFigure> figs = case_figures(samples, events, opt);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir + ": cannot create the plot folder (" + ec.message() + ")");
+  // Draw each figure; PNG encoding overlaps with drawing the next one.
+  PlotRenderer renderer;
+  PngWriteQueue queue(2);
+  std::vector<std::string> names;
+  for (const auto& f : figs) {
+    queue.push((std::filesystem::path(out_dir) / f.file).string(), renderer.render(f.figure));
+    names.push_back(f.file);
+  }
+  queue.finish();
+  return names;
+}
+
+}  // namespace marsadcs
