@@ -14,6 +14,18 @@ struct PlotCmdOptions {
   std::string trajectory, events, out, size = "1200x700", title;
 } opt;
 
+// Title prefix from the CSV name: the case names read as the paper's figure titles.
+std::string title_for(const std::string& stem) {
+  const std::pair<const char*, const char*> cases[] = {{"sun", "Sun pointing"},
+                                                       {"nadir", "Nadir pointing"},
+                                                       {"gmo", "GMO pointing"},
+                                                       {"mission", "Full mission"},
+                                                       {"free", "Torque-free motion"}};
+  for (const auto& [name, title] : cases)
+    if (stem == name) return title;
+  return stem;
+}
+
 int run_plot() {
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
@@ -29,8 +41,7 @@ int run_plot() {
   PlotOptions po;
   po.width = w;
   po.height = h;
-  po.title_prefix = opt.title.empty() ? fs::path(opt.trajectory).stem().string() : opt.title;
-  if (!po.title_prefix.empty()) po.title_prefix[0] = static_cast<char>(std::toupper(po.title_prefix[0]));
+  po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.trajectory).stem().string()) : opt.title;
   const auto names = write_plots(samples, events, opt.out, po);
 
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -60,7 +71,7 @@ const RegisterCommand reg{{40,
                                                                  "summary grid is 1.5 W x 2 H")
                                  ->capture_default_str();
                              sub->add_option("--title", opt.title,
-                                             "Title prefix (default: the CSV file name, e.g. 'Mission')");
+                                             "Title prefix (default: from the CSV name; mission.csv -> 'Full mission')");
                              return sub;
                            },
                            run_plot}};

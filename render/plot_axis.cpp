@@ -16,7 +16,18 @@ bool degenerate(double lo, double hi) {
   return !(hi - lo > mag * 1e-12);
 }
 
+// The nice step below a nice step: 5 -> 2 -> 1 -> 0.5 ...
+double smaller_nice(double step) {
+  const double m = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+  return step * (m < 3.5 ? 0.5 : 0.4);
+}
+
 }  // namespace
+
+std::string with_minus_sign(std::string text) {
+  if (!text.empty() && text[0] == '-') text.replace(0, 1, kMinusSign);
+  return text;
+}
 
 double nice_step(double raw) {
   if (!(raw > 0.0) || !std::isfinite(raw)) return 1.0;
@@ -75,7 +86,12 @@ LinearTicks linear_ticks(AxisRange r, int target) {
   r.lo = clamp_limit(r.lo);
   r.hi = clamp_limit(r.hi);
   LinearTicks t;
-  t.step = nice_step(r.hi / target - r.lo / target);
+  // Of the nice steps just above and just below span / target, the one whose tick count is
+  // nearer the target (ties: fewer ticks).
+  const double raw = r.hi / target - r.lo / target;
+  const double up = nice_step(raw), down = smaller_nice(up);
+  auto count = [&](double step) { return std::floor(r.hi / step) - std::ceil(r.lo / step) + 1; };
+  t.step = std::fabs(count(down) - target) < std::fabs(count(up) - target) ? down : up;
   for (;;) {
     // Integer multiples of the step (no accumulated rounding); 1e-9 slack keeps the ends.
     const double k0 = std::ceil(r.lo / t.step - 1e-9);
@@ -86,9 +102,8 @@ LinearTicks linear_ticks(AxisRange r, int target) {
         t.values.push_back(k == 0.0 ? 0.0 : k * t.step);
       return t;
     }
-    // Fewer than two ticks: the next smaller nice step (5 -> 2 -> 1 -> 0.5 ...).
-    const double m = t.step / std::pow(10.0, std::floor(std::log10(t.step) + 1e-9));
-    t.step *= m < 3.5 ? 0.5 : 0.4;
+    // Fewer than two ticks: the next smaller nice step.
+    t.step = smaller_nice(t.step);
   }
 }
 
@@ -129,7 +144,7 @@ TickLabels linear_tick_labels(const LinearTicks& t) {
     char buf[64];
     if (std::fabs(v) < t.step * 1e-9) std::snprintf(buf, sizeof buf, "0");
     else std::snprintf(buf, sizeof buf, "%.*f", decimals, v * scale);
-    out.text.emplace_back(buf);
+    out.text.push_back(with_minus_sign(buf));
   }
   return out;
 }

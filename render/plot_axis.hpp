@@ -40,7 +40,8 @@ AxisRange linear_range(double data_min, double data_max, double margin = 0.05);
 AxisRange log_range(const std::vector<double>& values, int max_decades = 8);
 
 /// Major tick values of a linear axis: the multiples k * step of one nice step inside [lo, hi],
-/// with step chosen so that there are about `target` ticks (never more than 2 * target + 1).
+/// the step being the nice value whose tick count is nearest `target` (at least 2 ticks, never
+/// more than 2 * target + 1).
 struct LinearTicks {
   std::vector<double> values;
   double step = 1.0;
@@ -56,9 +57,15 @@ struct LogTicks {
 };
 LogTicks log_ticks(AxisRange r, int max_major = 8);
 
+/// The typographic minus (U+2212) used in tick labels, as in printed figures.
+inline constexpr const char* kMinusSign = "\u2212";
+/// text with a leading '-' replaced by kMinusSign.
+std::string with_minus_sign(std::string text);
+
 /// Labels for linear ticks with one common number of decimals. When the largest |tick| is
 /// >= 1e5 or < 1e-3 the ticks are divided by 10^exponent (shown once beside the axis as
-/// "x10^exponent"); otherwise exponent = 0. A tick within step * 1e-9 of zero reads "0".
+/// "x10^exponent"); otherwise exponent = 0. A tick within step * 1e-9 of zero reads "0";
+/// negative labels start with kMinusSign.
 struct TickLabels {
   std::vector<std::string> text;
   int exponent = 0;

@@ -93,10 +93,10 @@ AxisTicks make_ticks(const AxisSpec& spec, AxisRange r, int target) {
         t.labels.push_back(name);
       }
   } else if (spec.scale == ScaleKind::log10) {
-    const LogTicks lt = log_ticks(r, target);
+    const LogTicks lt = log_ticks(r, target + 2);
     t.major = lt.major;
     t.minor = lt.minor;
-    for (int k : lt.exponents) t.labels.push_back("10^{" + std::to_string(k) + "}");
+    for (int k : lt.exponents) t.labels.push_back("10^{" + with_minus_sign(std::to_string(k)) + "}");
   } else {
     const LinearTicks lt = linear_ticks(r, target);
     const TickLabels tl = linear_tick_labels(lt);
@@ -181,7 +181,7 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, Pa
   if (!p.title.empty()) top += st.title_px + st.pad * 0.6f;
   const std::vector<LegendEntry> entries = p.legend ? legend_entries(p) : std::vector<LegendEntry>{};
   const std::string exponent_text =
-      yt.exponent != 0 ? "\u00d710^{" + std::to_string(yt.exponent) + "}" : "";
+      yt.exponent != 0 ? "\u00d710^{" + with_minus_sign(std::to_string(yt.exponent)) + "}" : "";
   const float exponent_w = exponent_text.empty() ? 0 : w.width_of(exponent_text, st.tick_px) + st.pad * 2;
   // Legend rows: entries fill rows right-aligned to the plot, wrapping when too wide.
   std::vector<std::vector<std::size_t>> rows;
@@ -216,15 +216,17 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, Pa
   auto X = [&](double v) { return static_cast<float>(mx.to_px(v)); };
   auto Y = [&](double v) { return static_cast<float>(my.to_px(v)); };
 
-  // Shaded intervals and bars under everything else.
+  // Shaded intervals under everything else.
   for (const auto& b : p.bands) w.fill({X(b.x0), plot.y0, X(b.x1), plot.y1}, b.color, plot);
-  for (const auto& b : p.bars)
-    w.fill({X(b.x0), std::min(Y(b.y0), Y(b.y1)), X(b.x1), std::max(Y(b.y0), Y(b.y1))}, b.color, plot);
 
   // Light grid at the major ticks (lighter at log minor ticks); lines on pixel centres.
   for (double v : yt.minor) w.line({plot.x0, round_px(Y(v)) + 0.5f}, {plot.x1, round_px(Y(v)) + 0.5f}, st.minor_grid, 1, plot);
   for (double v : xt.major) w.line({round_px(X(v)) + 0.5f, plot.y0}, {round_px(X(v)) + 0.5f, plot.y1}, st.grid, 1, plot);
   for (double v : yt.major) w.line({plot.x0, round_px(Y(v)) + 0.5f}, {plot.x1, round_px(Y(v)) + 0.5f}, st.grid, 1, plot);
+
+  // Opaque bars above the grid.
+  for (const auto& b : p.bars)
+    w.fill({X(b.x0), std::min(Y(b.y0), Y(b.y1)), X(b.x1), std::max(Y(b.y0), Y(b.y1))}, b.color, plot);
 
   // Series: map, decimate per pixel column, one polyline each.
   std::vector<double> px, py;
@@ -239,8 +241,11 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, Pa
     ScenePath path{{}, s.color, s.width, plot};
     for (std::size_t i : decimate_minmax(px, py))
       path.points.push_back({static_cast<float>(px[i]), static_cast<float>(py[i])});
-    // A single point still shows as a short dash.
-    if (path.points.size() == 1) path.points.push_back({path.points[0].x + 1, path.points[0].y});
+    // A single point still shows, as a short dash centred on it.
+    if (path.points.size() == 1) {
+      const Vec2f q = path.points[0];
+      path.points = {{q.x - 4, q.y}, {q.x + 4, q.y}};
+    }
     if (!path.points.empty()) w.scene.items.push_back(std::move(path));
   }
 

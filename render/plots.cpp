@@ -118,7 +118,7 @@ Panel mode_timeline_panel(const CaseContext& c) {
   for (const auto& s : c.spans) {
     const auto row = std::find(shown.begin(), shown.end(), s.mode) - shown.begin();
     const double y = static_cast<double>(shown.size() - row);
-    p.bars.push_back({s.t0, s.t1, y - 0.3, y + 0.3, rgba(mode_color(s.mode)), mode_name(s.mode)});
+    p.bars.push_back({s.t0, s.t1, y - 0.3, y + 0.3, rgba(mode_color(s.mode)), ""});
   }
   for (auto& m : p.markers) {
     char buf[48];

@@ -73,14 +73,16 @@ TEST_CASE("linear ticks are nice over tiny, huge, negative and offset ranges", "
 
 TEST_CASE("known tick sets", "[plot]") {
   const LinearTicks t = linear_ticks({0, 6500}, 6);
-  // 6500 / 6 = 1083 -> step 2000: 0, 2000, 4000, 6000.
-  REQUIRE(t.values.size() == 4);
-  CHECK(t.step == Approx(2000));
-  CHECK(t.values[3] == Approx(6000));
+  // 6500 / 6 = 1083: step 2000 gives 4 ticks, step 1000 gives 7; 7 is nearer 6.
+  REQUIRE(t.values.size() == 7);
+  CHECK(t.step == Approx(1000));
+  CHECK(t.values[6] == Approx(6000));
+  // 1.8 / 8 = 0.225: step 0.5 gives 4 ticks over [-0.9, 0.9], step 0.2 gives 9; 9 is nearer 8.
+  CHECK(linear_ticks({-0.9, 0.9}, 8).step == Approx(0.2));
   const TickLabels l = linear_tick_labels(linear_ticks({-1, 1}, 6));
   // Step 0.5 (2/6 -> 0.5): -1.0 ... 1.0 with one decimal and an exact "0".
   REQUIRE(l.text.size() == 5);
-  CHECK(l.text[0] == "-1.0");
+  CHECK(l.text[0] == "\u22121.0");  // typographic minus
   CHECK(l.text[2] == "0");
   CHECK(l.text[4] == "1.0");
   CHECK(l.exponent == 0);
@@ -94,7 +96,7 @@ TEST_CASE("tick labels: rounding noise hidden, common exponent for tiny and huge
   // Torques of a few 1e-4 N m: labels divided by 10^-4.
   const TickLabels b = linear_tick_labels(linear_ticks({-4e-4, 8e-4}, 6));
   CHECK(b.exponent == -4);
-  CHECK(b.text.front() == "-4");
+  CHECK(b.text.front() == "\u22124");
   CHECK(b.text.back() == "8");
   const TickLabels c = linear_tick_labels(linear_ticks({0, 3e7}, 3));
   CHECK(c.exponent == 7);

@@ -14,10 +14,14 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Polylines of one colour clipped to the first panel's plot area (data lines, not legend swatches).
 std::vector<const ScenePath*> paths_of(const PlotScene& s, Rgba color) {
   std::vector<const ScenePath*> out;
+  const RectF& r = s.panels.at(0).plot;
   for (const auto& it : s.items)
-    if (const auto* p = std::get_if<ScenePath>(&it); p && p->color == color) out.push_back(p);
+    if (const auto* p = std::get_if<ScenePath>(&it);
+        p && p->color == color && p->clip.x0 == r.x0 && p->clip.y0 == r.y0 && p->clip.x1 == r.x1)
+      out.push_back(p);
   return out;
 }
 
@@ -74,13 +78,21 @@ TEST_CASE("a sine's polyline lies where the axis formula puts it; legend names i
   // y auto range: [-1, 1] plus 5 % margin each side = [-1.1, 1.1]; x fixed [0, 200].
   auto px_x = [&](double t) { return r.x0 + t / 200.0 * (r.x1 - r.x0); };
   auto px_y = [&](double v) { return r.y1 - (v + 1.1) / 2.2 * (r.y1 - r.y0); };
-  // Peaks at t = 25, 125 s, troughs at 75, 175 s, zero crossings at 0, 50, 100 s. The path
-  // holds one point per sample column extreme; 1 px covers decimation and float rounding.
-  for (double t : {0.0, 25.0, 50.0, 75.0, 100.0, 125.0, 175.0}) {
+  // Every drawn point is a sample (t a multiple of 0.1 s) at the pixel the formula gives;
+  // 0.02 px allows float rounding of coordinates near 1000 px (~1e-4 px).
+  for (const auto& q : paths[0]->points) {
+    const double t = (q.x - r.x0) / (r.x1 - r.x0) * 200.0;
+    INFO("point (" << q.x << ", " << q.y << "), t = " << t);
+    REQUIRE(std::fabs(t * 10 - std::round(t * 10)) < 1e-3);
+    const double ts = std::round(t * 10) / 10;
+    CHECK(std::fabs(q.y - px_y(std::sin(2 * kPi * ts / 100.0))) < 0.02);
+  }
+  // Peaks at t = 25, 125 s and troughs at 75, 175 s survive decimation exactly.
+  for (double t : {25.0, 75.0, 125.0, 175.0}) {
     const Vec2f q = nearest_x(*paths[0], static_cast<float>(px_x(t)));
     INFO("t = " << t);
     CHECK(std::fabs(q.x - px_x(t)) < 1.0);
-    CHECK(std::fabs(q.y - px_y(std::sin(2 * kPi * t / 100.0))) < 1.0);
+    CHECK(std::fabs(q.y - px_y(std::sin(2 * kPi * t / 100.0))) < 0.02);
   }
   // Clipped to the plot area; decimated to at most 4 points per pixel column.
   CHECK(paths[0]->clip.x0 == r.x0);
@@ -93,7 +105,7 @@ TEST_CASE("a sine's polyline lies where the axis formula puts it; legend names i
   CHECK(has_text(sc, "0"));
   CHECK(has_text(sc, "100"));
   CHECK(has_text(sc, "200"));
-  CHECK(has_text(sc, "-1.0"));
+  CHECK(has_text(sc, "\u22121.0"));
   CHECK(has_text(sc, "1.0"));
 }
 
@@ -139,7 +151,7 @@ TEST_CASE("a constant series plots at mid-height; log axis puts zeros on the low
   for (const auto& q : pts) CHECK(std::isfinite(q.y));
   // Decade labels with superscript exponents.
   CHECK(has_text(sc, "10"));
-  CHECK(has_text(sc, "-2"));
+  CHECK(has_text(sc, "\u22122"));
   CHECK(has_text(sc, "2"));
 }
 
@@ -170,6 +182,7 @@ std::vector<Sample> two_mode_samples(double t_end, double dt) {
     s.sigma_BR = s.sigma_BN;
     s.omega_BR_B = s.omega_BN_B;
     s.u_B = Vec3::Zero();
+    s.r_LMO_N = s.r_GMO_N = Vec3::Zero();
     v.push_back(s);
   }
   return v;
