@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
       "marsadcs: attitude dynamics and control of a nanosatellite in low Mars orbit "
       "(simulate, render, plot, report), headless"};
   root.require_subcommand(1);
+  root.failure_message([](const CLI::App*, const CLI::Error& e) { return "marsadcs: error: " + std::string(e.what()) + " (see --help)\n"; });
   root.set_version_flag("--version", std::string("marsadcs ") + MARSADCS_VERSION + " (" +
                                          MARSADCS_GIT_COMMIT + ")");
   auto& cmds = app::commands();

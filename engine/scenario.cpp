@@ -26,7 +26,7 @@ void fail(const std::string& key, const std::string& what) { throw InputError(ke
 void positive(const std::string& key, double v, const char* unit) {
   if (!std::isfinite(v) || !(v > 0.0)) {
     std::ostringstream os;
-    os << "must be a finite number > 0 " << unit << ", got " << v;
+    os << "must be a finite number > 0" << (*unit ? " " : "") << unit << ", got " << v;
     fail(key, os.str());
   }
 }
@@ -44,8 +44,20 @@ void angle_range(const std::string& key, double v, double lo_deg, double hi_deg)
   }
 }
 
+// Beyond this the orbit leaves Mars' sphere of influence (~5.8e5 km) by far, and r^3 overflows.
+constexpr double kMaxRadius = 1e7;  // [km]
+
+void at_most(const std::string& key, double v, double max, const char* unit) {
+  if (v > max) {
+    std::ostringstream os;
+    os << "must be at most " << max << " " << unit << ", got " << v;
+    fail(key, os.str());
+  }
+}
+
 void check_orbit(const std::string& name, const CircularOrbit& o, double mars_radius) {
   positive(name + ".radius", o.radius, "km");
+  at_most(name + ".radius", o.radius, kMaxRadius, "km");
   if (o.radius <= mars_radius) {
     std::ostringstream os;
     os << "the " << name << " orbit radius " << o.radius << " km is inside Mars (radius "
@@ -62,6 +74,7 @@ void check_orbit(const std::string& name, const CircularOrbit& o, double mars_ra
 void validate(const Scenario& s) {
   positive("mars.mu", s.mu, "km^3/s^2");
   positive("mars.radius", s.mars_radius, "km");
+  at_most("mars.radius", s.mars_radius, kMaxRadius, "km");
   check_orbit("lmo", s.lmo, s.mars_radius);
   check_orbit("gmo", s.gmo, s.mars_radius);
   if (s.lmo.radius == s.gmo.radius && s.lmo.inclination == s.gmo.inclination &&
@@ -72,18 +85,43 @@ void validate(const Scenario& s) {
     finite("spacecraft.sigma0", s.sigma0_BN[i]);
     finite("spacecraft.omega0", s.omega0_BN_B[i]);
   }
+  // An MRP this long is a rotation within 1e-3 rad of 360 deg; beyond, |sigma|^4 overflows soon.
+  if (s.sigma0_BN.stableNorm() > 1e3) {
+    std::ostringstream os;
+    os << "|sigma0| must be at most 1000 (give the shadow set -sigma/|sigma|^2), got "
+       << s.sigma0_BN.stableNorm();
+    fail("spacecraft.sigma0", os.str());
+  }
+  // 100 revolutions per second: far beyond any nanosatellite tumble.
+  at_most("spacecraft.omega0", s.omega0_BN_B.stableNorm() / kDeg, 36000.0, "deg/s in norm");
   positive("control.decay_time", s.control.decay_time, "s");
   positive("control.damping", s.control.damping, "");
   if (s.control.K) positive("control.K", *s.control.K, "N m");
   if (s.control.P) positive("control.P", *s.control.P, "N m s");
   if (!std::isfinite(s.modes.comm_angle) || s.modes.comm_angle <= 0.0 ||
-      s.modes.comm_angle > 180.0 * kDeg)
-    fail("modes.comm_angle", "must lie in (0, 180] deg");
+      s.modes.comm_angle > 180.0 * kDeg) {
+    std::ostringstream os;
+    os << "must lie in (0, 180] deg, got " << s.modes.comm_angle / kDeg << " deg";
+    fail("modes.comm_angle", os.str());
+  }
+  // The design rule can overflow (K = P^2 / (xi^2 I_min)) even from finite inputs.
+  const PdGains g = scenario_gains(s);
+  if (!std::isfinite(g.K) || !std::isfinite(g.P) || !(g.K > 0.0) || !(g.P > 0.0)) {
+    std::ostringstream os;
+    os << "the gains come out as K = " << g.K << " N m, P = " << g.P
+       << " N m s; they must be finite and > 0 (change decay_time, damping or give K and P)";
+    fail("control", os.str());
+  }
   positive("simulation.dt", s.dt, "s");
   positive("simulation.mission_duration", s.mission_duration, "s");
   positive("simulation.mode_duration", s.mode_duration, "s");
-  if (s.dt > s.mission_duration || s.dt > s.mode_duration)
-    fail("simulation.dt", "the step must not exceed the durations");
+  if (s.dt > s.mission_duration || s.dt > s.mode_duration) {
+    std::ostringstream os;
+    os << "the step must not exceed the durations, got dt = " << s.dt
+       << " s, mission_duration = " << s.mission_duration
+       << " s, mode_duration = " << s.mode_duration << " s";
+    fail("simulation.dt", os.str());
+  }
   // Bound the work so a typo cannot ask for billions of steps.
   const double steps = std::max(s.mission_duration, s.mode_duration) / s.dt;
   if (steps > 5e7) {

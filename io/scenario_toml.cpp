@@ -1,6 +1,7 @@
 #include "scenario_toml.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -127,47 +128,60 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
   Scenario s = paper_scenario();
   double lmo_altitude = 0.0, gmo_altitude = 0.0;
   bool lmo_alt = false, gmo_alt = false;
-  const toml::node* lmo_radius_node = nullptr;
-  const toml::node* lmo_alt_node = nullptr;
-  const toml::node* first_orbit_node[2] = {nullptr, nullptr};
+
+  // A file without a single key is almost surely the wrong file, not "use every default".
+  if (root.empty())
+    throw InputError(source + ": scenario file has no keys; give at least one [section] with a "
+                              "key (see assets/scenarios/paper.toml)");
+  std::vector<std::string> section_names;
+  for (auto& kv : kKeys) section_names.push_back(kv.first);
 
   for (auto&& [section_key, section_node] : root) {
     const std::string section(section_key.str());
     auto it = kKeys.find(section);
-    if (it == kKeys.end()) {
-      std::vector<std::string> names;
-      for (auto& kv : kKeys) names.push_back(kv.first);
-      rd.fail(section_node.source(), "unknown section [" + section + "]" +
-                                         suggestion(section, names) + "; allowed: " + join(names));
-    }
     const toml::table* tbl = section_node.as_table();
-    if (!tbl) rd.fail(section_node.source(), "'" + section + "' must be a table [" + section + "]");
+    // A bare key above every [section] header.
+    if (it == kKeys.end() && !tbl && !section_node.is_array_of_tables()) {
+      std::string home;
+      for (auto& kv : kKeys)
+        if (std::find(kv.second.begin(), kv.second.end(), section) != kv.second.end())
+          home += (home.empty() ? "" : " or ") + ("[" + kv.first + "]");
+      rd.fail(section_node.source(),
+              section + ": keys must sit inside a section" +
+                  (home.empty() ? "; allowed sections: " + join(section_names)
+                                : " (put it under " + home + ")"));
+    }
+    if (it == kKeys.end())
+      rd.fail(section_node.source(), section + ": unknown section" +
+                                         suggestion(section, section_names) +
+                                         "; allowed sections: " + join(section_names));
+    if (!tbl)
+      rd.fail(section_node.source(),
+              section + ": must be a table written [" + section + "], got " + rd.type_name(section_node));
     for (auto&& [k, node] : *tbl) {
       const std::string key(k.str());
       const std::string full = section + "." + key;
       const auto& allowed = it->second;
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        rd.fail(node.source(), "unknown key '" + key + "' in [" + section + "]" +
-                                   suggestion(key, allowed) + "; allowed: " + join(allowed));
+        rd.fail(node.source(), full + ": unknown key" + suggestion(key, allowed) +
+                                   "; allowed in [" + section + "]: " + join(allowed));
       auto deg = [&](double& out) { out = rd.number(node, full) * kDeg; };
       if (section == "mars") {
         (key == "mu" ? s.mu : s.mars_radius) = rd.number(node, full);
       } else if (section == "lmo" || section == "gmo") {
         const bool is_lmo = section == "lmo";
         CircularOrbit& o = is_lmo ? s.lmo : s.gmo;
-        if (!first_orbit_node[is_lmo ? 0 : 1]) first_orbit_node[is_lmo ? 0 : 1] = &node;
         if (key == "radius") {
           o.radius = rd.number(node, full);
-          if (is_lmo) lmo_radius_node = &node;
         } else if (key == "altitude") {
           (is_lmo ? lmo_altitude : gmo_altitude) = rd.number(node, full);
           (is_lmo ? lmo_alt : gmo_alt) = true;
-          if (is_lmo) lmo_alt_node = &node;
         } else if (key == "inclination") deg(o.inclination);
         else if (key == "raan") deg(o.raan);
         else deg(o.theta0);
         if (tbl->contains("radius") && tbl->contains("altitude"))
-          rd.fail(node.source(), "[" + section + "] gives both radius and altitude; give one");
+          rd.fail(node.source(), full + ": give either radius or altitude in [" + section +
+                                     "], not both");
       } else if (section == "spacecraft") {
         const Vec3 v = rd.vec3(node, full);
         if (key == "inertia") s.inertia = v;
@@ -198,8 +212,6 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
   // Altitudes are above [mars].radius, whichever order the keys came in.
   if (lmo_alt) s.lmo.radius = s.mars_radius + lmo_altitude;
   if (gmo_alt) s.gmo.radius = s.mars_radius + gmo_altitude;
-  (void)lmo_radius_node;
-  (void)lmo_alt_node;
 
   // Physical checks, reported at the line of the offending key when it is in the file.
   try {
@@ -208,24 +220,33 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     const std::string msg = e.what();
     const std::string key = msg.substr(0, msg.find(':'));
     const size_t dot = key.find('.');
+    // The first of these paths present in the file locates the message.
+    std::vector<std::string> paths = {key};
+    if (key == "lmo.radius" || key == "gmo.radius")
+      paths = {key, key.substr(0, 4) + "altitude", "mars.radius"};
+    else if (key == "gmo")
+      paths = {"gmo", "lmo"};
+    else if (key == "control")
+      paths = {"control.decay_time", "control.damping", "control.K", "control.P",
+               "spacecraft.inertia", "control"};
+    else if (key == "simulation.dt")
+      paths = {key, "simulation.mission_duration", "simulation.mode_duration"};
+    if (dot != std::string::npos) paths.push_back(key.substr(0, dot));
     toml::source_region where{};
-    if (dot != std::string::npos) {
-      const std::string sec = key.substr(0, dot), k = key.substr(dot + 1);
-      if (auto* node = root.at_path(sec + "." + k).node()) where = node->source();
-      else if ((sec == "lmo" || sec == "gmo") && k == "radius") {
-        if (auto* alt = root.at_path(sec + ".altitude").node()) where = alt->source();
+    for (const auto& p : paths)
+      if (auto* node = root.at_path(p).node(); node && node->source().begin.line > 0) {
+        where = node->source();
+        break;
       }
-      if (where.begin.line == 0)
-        if (auto* tbl = root.at_path(sec).node()) where = tbl->source();
-    } else if (auto* tbl = root.at_path(key).node()) {
-      where = tbl->source();
-    }
     rd.fail(where, msg);
   }
   return s;
 }
 
 Scenario load_scenario(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a folder, expected a scenario TOML file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open scenario file (does it exist and is it readable?)");
   in.seekg(0, std::ios::end);

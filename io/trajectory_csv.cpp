@@ -56,16 +56,20 @@ double parse_number(const std::string& cell, const std::string& source, size_t l
   return v;
 }
 
-// Splits text into lines, keeping 1-based line numbers; skips blank lines.
+// Splits text into lines, keeping 1-based line numbers; skips blank lines. Every row the
+// writer makes ends in a newline, so a last line without one means the file was cut short.
 template <class F>
-void for_each_line(const std::string& text, F&& f) {
+void for_each_line(const std::string& text, const std::string& source, F&& f) {
   size_t start = 0, number = 0;
   while (start < text.size()) {
     size_t nl = text.find('\n', start);
-    if (nl == std::string::npos) nl = text.size();
+    const bool cut = nl == std::string::npos;
+    if (cut) nl = text.size();
     ++number;
     std::string line = text.substr(start, nl - start);
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (cut && !line.empty())
+      fail(source, number, "last line has no line end: the file was cut short (truncated?)");
     if (!line.empty()) f(line, number);
     start = nl + 1;
   }
@@ -94,10 +98,17 @@ void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples)
     append_double(line, s.t);
     line += ',';
     line += mode_name(s.mode);
+    int c = 0;
     for (auto field : kFields)
-      for (int i = 0; i < 3; ++i) {
+      for (int i = 0; i < 3; ++i, ++c) {
+        const double v = (s.*field)[i];
+        // Last line of defence: a CSV never carries NaN or inf.
+        if (!std::isfinite(v))
+          throw SimulationError("refusing to write a non-finite " + std::string(kVectors[c / 3]) +
+                                "_" + std::to_string(i + 1) + " at t = " + format_double(s.t) +
+                                " s");
         line += ',';
-        append_double(line, (s.*field)[i]);
+        append_double(line, v);
       }
     line += '\n';
     out << line;
@@ -117,7 +128,7 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
   std::vector<Sample> samples;
   bool header_seen = false;
   std::vector<std::string> expected = split(trajectory_csv_header());
-  for_each_line(text, [&](const std::string& line, size_t number) {
+  for_each_line(text, source, [&](const std::string& line, size_t number) {
     const auto cells = split(line);
     if (!header_seen) {
       for (size_t i = 0; i < expected.size(); ++i) {
@@ -164,7 +175,7 @@ std::vector<Sample> read_trajectory_csv(const std::string& path) {
 std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source) {
   std::vector<SwitchEvent> events;
   bool header_seen = false;
-  for_each_line(text, [&](const std::string& line, size_t number) {
+  for_each_line(text, source, [&](const std::string& line, size_t number) {
     const auto cells = split(line);
     if (!header_seen) {
       if (line != "t_located_s,t_step_s,from,to")

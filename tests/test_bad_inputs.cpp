@@ -1,0 +1,281 @@
+// Bad input never crashes, never writes half a file, and says in one line what was wrong.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "cli_run.hpp"
+#include "engine/simulate.hpp"
+#include "io/scenario_toml.hpp"
+#include "io/trajectory_csv.hpp"
+
+namespace fs = std::filesystem;
+using namespace marsadcs;
+using marsadcs::test::CliResult;
+using marsadcs::test::entries_in;
+using marsadcs::test::fresh_dir;
+using marsadcs::test::run_marsadcs;
+
+namespace {
+
+const fs::path kBadDir = fs::path(MARSADCS_SOURCE_DIR) / "tests" / "data" / "bad";
+
+// What one corpus file must produce.
+struct BadCase {
+  fs::path file;
+  std::string fragment;           // the error line must contain it
+  int line = 0;                   // FILE:LINE it must name; 0 when the parser cannot know
+  std::vector<std::string> args;  // extra simulate arguments
+};
+
+std::string trim(std::string s) {
+  s.erase(0, s.find_first_not_of(" \t"));
+  s.erase(s.find_last_not_of(" \t\r") + 1);
+  return s;
+}
+
+// "# expect:", "# line:", "# args:" header comments of a corpus file.
+BadCase read_header(const fs::path& file) {
+  BadCase c{file, "", 0, {}};
+  std::ifstream in(file);
+  std::string l;
+  while (std::getline(in, l) && l.rfind("# ", 0) == 0) {
+    const std::string v = trim(l.substr(l.find(':') + 1));
+    if (l.rfind("# expect:", 0) == 0) c.fragment = v;
+    else if (l.rfind("# line:", 0) == 0) c.line = std::stoi(v);
+    else if (l.rfind("# args:", 0) == 0) {
+      std::istringstream ws(v);
+      for (std::string w; ws >> w;) c.args.push_back(w);
+    }
+  }
+  return c;
+}
+
+// MANIFEST.txt rows "file | line or - | fragment" for files without a header.
+std::vector<BadCase> read_manifest() {
+  std::vector<BadCase> cases;
+  std::ifstream in(kBadDir / "MANIFEST.txt");
+  for (std::string l; std::getline(in, l);) {
+    if (l.empty() || l[0] == '#') continue;
+    const size_t a = l.find('|'), b = l.find('|', a + 1);
+    REQUIRE(b != std::string::npos);
+    const std::string line = trim(l.substr(a + 1, b - a - 1));
+    cases.push_back({kBadDir / trim(l.substr(0, a)), trim(l.substr(b + 1)),
+                     line == "-" ? 0 : std::stoi(line), {}});
+  }
+  return cases;
+}
+
+std::vector<BadCase> corpus() {
+  std::vector<BadCase> cases = read_manifest();
+  std::vector<fs::path> listed;
+  for (auto& c : cases) listed.push_back(c.file);
+  std::vector<fs::path> files;
+  for (auto& e : fs::directory_iterator(kBadDir))
+    if (e.path().extension() == ".toml" &&
+        std::find(listed.begin(), listed.end(), e.path()) == listed.end())
+      files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (auto& f : files) {
+    cases.push_back(read_header(f));
+    INFO(f.string() << " has no '# expect:' header and is not in MANIFEST.txt");
+    CHECK(!cases.back().fragment.empty());
+  }
+  return cases;
+}
+
+// The failure contract: exit code, one line on stderr naming the fragment, nothing on stdout,
+// nothing left in out_dir.
+void check_clean_failure(const CliResult& r, int exit_code, const std::string& fragment,
+                         const fs::path& out_dir) {
+  INFO("stderr: " << r.err);
+  CHECK(r.exit_code == exit_code);
+  CHECK(r.err.find(fragment) != std::string::npos);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(r.err.back() == '\n');
+  CHECK(r.err.find("error: ") != std::string::npos);
+  CHECK(r.out.empty());
+  CHECK(entries_in(out_dir).empty());
+}
+
+// simulate --scenario FILE --out DIR/out.csv must fail with exit 2 as the case says.
+void check_bad_scenario(const BadCase& c, const std::string& scratch) {
+  INFO("scenario " << c.file.filename().string() << " expects '" << c.fragment << "'");
+  const fs::path out_dir = fresh_dir(scratch + "/out"), log_dir = fresh_dir(scratch + "/log");
+  std::vector<std::string> args{"simulate", "--scenario", c.file.string(), "--out",
+                                (out_dir / "out.csv").string()};
+  args.insert(args.end(), c.args.begin(), c.args.end());
+  const CliResult r = run_marsadcs(args, log_dir);
+  check_clean_failure(r, 2, c.fragment, out_dir);
+  if (c.line > 0)
+    CHECK(r.err.find(c.file.string() + ":" + std::to_string(c.line) + ": ") != std::string::npos);
+  // Library level: the same error as an InputError, with the same fragment.
+  try {
+    const Scenario s = load_scenario(c.file.string());
+    const auto it = std::find(c.args.begin(), c.args.end(), "--case");
+    simulate(s, it == c.args.end() ? Case::mission : case_from_name(*(it + 1)));
+    FAIL("no InputError from load_scenario + simulate");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find(c.fragment) != std::string::npos);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every scenario in tests/data/bad is refused with its one-line error", "[cli][io]") {
+  const auto cases = corpus();
+  // The issue asks for at least 40 bad scenario files.
+  REQUIRE(cases.size() >= 40);
+  for (const auto& c : cases) check_bad_scenario(c, "bad/" + c.file.stem().string());
+}
+
+TEST_CASE("a huge, a missing and a folder scenario are refused", "[cli][io]") {
+  const fs::path dir = fresh_dir("bad_generated");
+  // 2 MiB of valid TOML comments: above the 1 MiB scenario limit.
+  const fs::path huge = dir / "huge.toml";
+  {
+    std::ofstream o(huge);
+    o << "[mars]\nmu = 42828.3\n";
+    for (int i = 0; i < 32768; ++i) o << "# " << std::string(62, 'x') << "\n";
+  }
+  REQUIRE(fs::file_size(huge) > (2u << 20) - 1);
+  const std::vector<BadCase> cases = {
+      {huge, "larger than 1 MiB", 0, {}},
+      {dir / "no_such_file.toml", "cannot open scenario file", 0, {}},
+      {dir, "is a folder, expected a scenario", 0, {}},
+  };
+  for (const auto& c : cases) check_bad_scenario(c, "bad_generated_run/" + c.file.filename().string());
+}
+
+TEST_CASE("simulate refuses bad options and unwritable outputs in one line", "[cli]") {
+  const fs::path log_dir = fresh_dir("bad_options/log");
+  const fs::path out_dir = fresh_dir("bad_options/out");
+  const std::string out = (out_dir / "x.csv").string();
+  // A regular file standing where a folder should be.
+  const fs::path not_a_folder = out_dir.parent_path() / "plain_file";
+  std::ofstream(not_a_folder) << "x";
+  struct Opt {
+    std::vector<std::string> args;
+    std::string fragment;
+  };
+  const std::vector<Opt> opts = {
+      {{"--dt", "-1", "--out", out}, "--dt must be a finite number > 0"},
+      {{"--dt", "0", "--out", out}, "--dt must be a finite number > 0"},
+      {{"--dt", "nan", "--out", out}, "--dt must be a finite number > 0"},
+      {{"--duration", "-5", "--out", out}, "--duration must be a finite number > 0"},
+      {{"--duration", "inf", "--out", out}, "--duration must be a finite number > 0"},
+      {{"--dt", "abc", "--out", out}, "--dt"},
+      {{"--case", "spin", "--out", out}, "spin"},
+      {{"--bogus", "--out", out}, "--bogus"},
+      {{"--case", "sun", "--out", (out_dir / "missing_folder" / "x.csv").string()}, "cannot write"},
+      {{"--case", "sun", "--out", (not_a_folder / "x.csv").string()}, "cannot write"},
+      // The output path is an existing folder: the finished file cannot replace it.
+      {{"--case", "sun", "--out", out_dir.string()}, out_dir.string() + ":"},
+  };
+  for (const auto& o : opts) {
+    std::vector<std::string> args{"simulate"};
+    args.insert(args.end(), o.args.begin(), o.args.end());
+    INFO("simulate " << o.args[0] << " " << o.args[1]);
+    check_clean_failure(run_marsadcs(args, log_dir), 2, o.fragment, out_dir);
+  }
+  // No temporary file left beside the outputs either.
+  auto left = entries_in(out_dir.parent_path());
+  std::sort(left.begin(), left.end());
+  CHECK(left == std::vector<std::string>{"log", "out", "plain_file"});
+}
+
+namespace {
+
+// A short valid trajectory CSV (6 rows of the sun case) to corrupt.
+std::string valid_csv() {
+  std::ostringstream os;
+  write_trajectory_csv(os, simulate(paper_scenario(), Case::sun, 5.0).samples);
+  return os.str();
+}
+
+// Line n (1-based) of text, without its newline.
+std::string line_of(const std::string& text, int n) {
+  std::istringstream in(text);
+  std::string l;
+  for (int i = 0; i < n; ++i) std::getline(in, l);
+  return l;
+}
+
+std::string replace_line(const std::string& text, int n, const std::string& with) {
+  const std::string old = line_of(text, n);
+  std::string t = text;
+  t.replace(t.find(old), old.size(), with);
+  return t;
+}
+
+// Row n with cell c (0-based) replaced.
+std::string replace_cell(const std::string& text, int n, int c, const std::string& with) {
+  std::string row = line_of(text, n);
+  size_t b = 0;
+  for (int i = 0; i < c; ++i) b = row.find(',', b) + 1;
+  row.replace(b, row.find(',', b) - b, with);
+  return replace_line(text, n, row);
+}
+
+}  // namespace
+
+TEST_CASE("corrupt trajectory CSVs are refused with FILE:LINE", "[io]") {
+  const std::string good = valid_csv();
+  REQUIRE_NOTHROW(parse_trajectory_csv(good, "good.csv"));
+  const std::string header = line_of(good, 1);
+  struct Bad {
+    std::string name, text, fragment;
+  };
+  const std::vector<Bad> bad = {
+      {"empty", "", "bad.csv: empty file"},
+      {"blank lines only", "\n\n\n", "bad.csv: empty file"},
+      {"header only", header + "\n", "bad.csv: no data rows"},
+      {"truncated mid-row", good.substr(0, good.size() - 20), "bad.csv:7: last line has no line end"},
+      {"row cut short", replace_line(good, 3, line_of(good, 3).substr(0, 40)), "bad.csv:3: row has"},
+      {"text in a number", replace_cell(good, 4, 5, "fast"), "bad.csv:4: column 'omega_BN_B_1': 'fast' is not a number"},
+      {"number with junk", replace_cell(good, 2, 0, "1.0s"), "bad.csv:2: column 't': '1.0s' is not a number"},
+      {"empty cell", replace_cell(good, 2, 3, ""), "bad.csv:2: column 'sigma_BN_2'"},
+      {"nan cell", replace_cell(good, 5, 10, "nan"), "bad.csv:5: column 'sigma_BR_3': value is not finite"},
+      {"inf cell", replace_cell(good, 5, 22, "-inf"), "bad.csv:5: column 'r_GMO_N_3': value is not finite"},
+      {"unknown mode", replace_cell(good, 2, 1, "spin"), "bad.csv:2: column 'mode': unknown mode 'spin'"},
+      {"times not increasing", replace_cell(good, 4, 0, "0.5"), "bad.csv:4: column 't': times must increase"},
+      {"missing column", replace_line(good, 1, header.substr(0, header.rfind(','))), "bad.csv:1: header is missing column 'r_GMO_N_3'"},
+      {"renamed column", replace_line(good, 1, replace_cell(header + "\n", 1, 2, "sigma_1")), "bad.csv:1: header column 3 is 'sigma_1'"},
+      {"extra column", replace_line(good, 1, header + ",extra"), "bad.csv:1: unknown extra column 'extra'"},
+      {"NUL bytes", std::string("t,mode\0\n", 8), "bad.csv: contains NUL bytes"},
+      {"a PNG", std::string("\x89PNG\r\n\x1a\n", 8), "bad.csv:1: header column 1"},
+  };
+  for (const auto& b : bad) {
+    INFO(b.name);
+    try {
+      parse_trajectory_csv(b.text, "bad.csv");
+      FAIL("accepted");
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      INFO(msg);
+      CHECK(msg.find(b.fragment) != std::string::npos);
+      CHECK(msg.find('\n') == std::string::npos);
+    }
+  }
+  const fs::path dir = fresh_dir("bad_csv");
+  CHECK_THROWS_WITH(read_trajectory_csv((dir / "none.csv").string()),
+                    Catch::Contains("none.csv: cannot open trajectory CSV file"));
+  CHECK_THROWS_WITH(read_trajectory_csv(dir.string()), Catch::Contains("is a folder"));
+}
+
+TEST_CASE("corrupt switch-event CSVs are refused with FILE:LINE", "[io]") {
+  const std::string header = "t_located_s,t_step_s,from,to\n";
+  REQUIRE(parse_events_csv(header + "1917.4,1918,sun,nadir\n", "e.csv").size() == 1);
+  CHECK_THROWS_WITH(parse_events_csv("", "e.csv"), Catch::Contains("e.csv: empty events file"));
+  CHECK_THROWS_WITH(parse_events_csv("t,from\n", "e.csv"), Catch::Contains("e.csv:1: header must be"));
+  CHECK_THROWS_WITH(parse_events_csv(header + "1917.4,1918,sun\n", "e.csv"),
+                    Catch::Contains("e.csv:2: row must have 4 cells"));
+  CHECK_THROWS_WITH(parse_events_csv(header + "soon,1918,sun,nadir\n", "e.csv"),
+                    Catch::Contains("e.csv:2: column 't_located_s'"));
+  CHECK_THROWS_WITH(parse_events_csv(header + "1917.4,1918,sun,up\n", "e.csv"),
+                    Catch::Contains("e.csv:2: unknown mode 'up'"));
+  CHECK_THROWS_WITH(parse_events_csv(header + "1917.4,1918,sun,nadir", "e.csv"),
+                    Catch::Contains("e.csv:2: last line has no line end"));
+}
