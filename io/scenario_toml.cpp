@@ -115,7 +115,9 @@ class Reader {
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view text, const std::string& source) {
+namespace {
+
+Scenario parse(std::string_view text, const std::string& source, bool require_keys) {
   Reader rd(source);
   toml::table root;
   try {
@@ -130,7 +132,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
   bool lmo_alt = false, gmo_alt = false;
 
   // A file without a single key is almost surely the wrong file, not "use every default".
-  if (root.empty())
+  if (require_keys && root.empty())
     throw InputError(source + ": scenario file has no keys; give at least one [section] with a "
                               "key (see assets/scenarios/paper.toml)");
   std::vector<std::string> section_names;
@@ -152,9 +154,9 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
                                 : " (put it under " + home + ")"));
     }
     if (it == kKeys.end())
-      rd.fail(section_node.source(), section + ": unknown section" +
+      rd.fail(section_node.source(), "unknown section [" + section + "]" +
                                          suggestion(section, section_names) +
-                                         "; allowed sections: " + join(section_names));
+                                         "; allowed: " + join(section_names));
     if (!tbl)
       rd.fail(section_node.source(),
               section + ": must be a table written [" + section + "], got " + rd.type_name(section_node));
@@ -163,8 +165,8 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
       const std::string full = section + "." + key;
       const auto& allowed = it->second;
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        rd.fail(node.source(), full + ": unknown key" + suggestion(key, allowed) +
-                                   "; allowed in [" + section + "]: " + join(allowed));
+        rd.fail(node.source(), "unknown key '" + key + "' in [" + section + "]" +
+                                   suggestion(key, allowed) + "; allowed: " + join(allowed));
       auto deg = [&](double& out) { out = rd.number(node, full) * kDeg; };
       if (section == "mars") {
         (key == "mu" ? s.mu : s.mars_radius) = rd.number(node, full);
@@ -243,6 +245,12 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
   return s;
 }
 
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& source) {
+  return parse(text, source, false);
+}
+
 Scenario load_scenario(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
@@ -258,7 +266,7 @@ Scenario load_scenario(const std::string& path) {
   in.read(text.data(), size);
   if (text.find('\0') != std::string::npos)
     throw InputError(path + ": scenario file contains NUL bytes; it is not a TOML text file");
-  return parse_scenario(text, path);
+  return parse(text, path, true);
 }
 
 std::string scenario_to_toml(const Scenario& s) {

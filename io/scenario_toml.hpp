@@ -9,10 +9,11 @@
 
 namespace marsadcs {
 
-/// Parses TOML text; source names the file in messages.
+/// Parses TOML text; source names the file in messages. Empty text gives the paper's scenario.
 Scenario parse_scenario(std::string_view text, const std::string& source);
 
-/// Reads and parses a file (InputError when missing, unreadable, too large or not UTF-8 text).
+/// Reads and parses a file (InputError when missing, a folder, larger than 1 MiB, not UTF-8
+/// text, or without a single key: an empty scenario file is taken for the wrong file).
 Scenario load_scenario(const std::string& path);
 
 /// The scenario as TOML with every key (user units), for provenance in run folders.
