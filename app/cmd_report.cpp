@@ -1,0 +1,39 @@
+// marsadcs report: re-assemble DIR/index.html from the files of a run folder.
+#include <cstdio>
+
+#include "app/command.hpp"
+#include "report/html.hpp"
+
+namespace marsadcs::app {
+namespace {
+
+struct ReportOptions {
+  std::string run;
+} opt;
+
+int run_report() {
+  const RunAnalysis a = write_report(opt.run, std::string(MARSADCS_SOURCE_DIR) + "/assets/report.css");
+  int pass = 0, fail = 0;
+  for (const Check& c : a.checks) {
+    pass += c.status == CheckStatus::pass;
+    fail += c.status == CheckStatus::fail;
+    if (c.status == CheckStatus::fail)
+      std::fprintf(stderr, "check FAILED: %s: %s (%s)\n", c.name.c_str(), c.measured.c_str(), c.requirement.c_str());
+  }
+  std::printf("report: %s/%s  (%d checks pass, %d fail)\n", opt.run.c_str(), RunLayout::index().c_str(), pass, fail);
+  return 0;
+}
+
+const RegisterCommand reg{{50,
+                           [](CLI::App& root) {
+                             auto* sub = root.add_subcommand(
+                                 "report",
+                                 "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a "
+                                 "run folder. Example: marsadcs report --run out");
+                             sub->add_option("--run", opt.run, "Run folder written by `marsadcs run`")->required();
+                             return sub;
+                           },
+                           run_report}};
+
+}  // namespace
+}  // namespace marsadcs::app

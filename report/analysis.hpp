@@ -1,0 +1,53 @@
+#pragma once
+/// Everything the report says about a run, computed from the files of a run folder (the
+/// trajectories and events, never pixels): per-case metrics, the mission's slews and switch
+/// comparison, the gains and Eq. 31 per-axis response, and the verification checks.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/control.hpp"
+#include "engine/scenario.hpp"
+#include "report/checks.hpp"
+#include "report/metrics.hpp"
+#include "report/run_folder.hpp"
+
+namespace marsadcs {
+
+/// Conservation tolerance of the torque-free case [-]: RK4 at dt = 1 s drifts ~4e-8 over
+/// 600 s (16x less per halving of dt); a wrong dynamics term drifts O(1).
+constexpr double kConservationTolerance = 1e-6;
+
+struct CaseAnalysis {
+  Case kase = Case::sun;
+  std::vector<Sample> samples;
+  CaseMetrics metrics;                 // single-mode: whole run; mission: until the first switch
+  std::vector<KeyFrame> key_frames;
+};
+
+struct RunAnalysis {
+  std::string dir;
+  Scenario scenario;
+  PdGains gains;
+  AxisResponse axes;
+  double T_max = 0.0;                  // largest T_i [s]
+  bool paper_orbits = false, paper_control = false;
+  std::map<Case, CaseAnalysis> cases;
+  std::vector<SwitchEvent> events;
+  std::vector<SlewMetrics> slews;
+  std::vector<SwitchComparison> switches;
+  Conservation conservation;
+  std::vector<Check> checks;
+  PaperValues paper;
+};
+
+/// Reads DIR/scenario.toml and every CASE/CASE.csv (+ mission events); InputError naming the
+/// missing or malformed file.
+RunAnalysis analyse_run(const std::string& dir);
+
+/// Analysis of trajectories already in memory (same results as from their files).
+RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
+                    std::vector<SwitchEvent> events);
+
+}  // namespace marsadcs

@@ -1,0 +1,528 @@
+#include "html.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+#include "io/files.hpp"
+#include "io/trajectory_csv.hpp"
+#include "report/sha256.hpp"
+
+namespace fs = std::filesystem;
+
+namespace marsadcs {
+
+std::string html_escape(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (char ch : text) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// printf-style number formatting (fixed precision everywhere in the report).
+template <class... A>
+std::string fmt(const char* f, A... args) {
+  const int n = std::snprintf(nullptr, 0, f, args...);
+  std::string out(static_cast<std::size_t>(std::max(n, 0)) + 1, '\0');
+  std::snprintf(out.data(), out.size(), f, args...);
+  out.pop_back();
+  return out;
+}
+
+std::string opt_s(const std::optional<double>& v, const char* f = "%.1f") {
+  return v ? fmt(f, *v) : std::string("not settled");
+}
+
+std::string vec3(const Vec3& v, const char* f, double scale = 1.0) {
+  return fmt(f, v[0] * scale) + " / " + fmt(f, v[1] * scale) + " / " + fmt(f, v[2] * scale);
+}
+
+const char* case_title(Case c) {
+  switch (c) {
+    case Case::sun: return "Sun pointing";
+    case Case::nadir: return "Nadir pointing";
+    case Case::gmo: return "GMO (communication) pointing";
+    case Case::mission: return "Full mission";
+    case Case::free: return "Torque-free motion";
+  }
+  return "";
+}
+
+const char* mode_label(Mode m) {
+  switch (m) {
+    case Mode::sun: return "Sun";
+    case Mode::nadir: return "nadir";
+    case Mode::gmo: return "GMO";
+    case Mode::none: return "none";
+  }
+  return "";
+}
+
+// A table; cells are HTML already (callers escape text).
+struct Table {
+  explicit Table(std::vector<std::string> h, std::string c = "") : head(std::move(h)), cls(std::move(c)) {}
+  std::vector<std::string> head;
+  std::string cls;
+  std::vector<std::vector<std::string>> rows;
+  std::string html() const {
+    std::ostringstream o;
+    o << "<div class=\"table-wrap\"><table" << (cls.empty() ? "" : " class=\"" + cls + "\"")
+      << "><thead><tr>";
+    for (const auto& h : head) o << "<th scope=\"col\">" << h << "</th>";
+    o << "</tr></thead><tbody>\n";
+    for (const auto& r : rows) {
+      o << "<tr>";
+      for (std::size_t i = 0; i < r.size(); ++i)
+        o << (i == 0 ? "<th scope=\"row\">" : "<td>") << r[i] << (i == 0 ? "</th>" : "</td>");
+      o << "</tr>\n";
+    }
+    o << "</tbody></table></div>\n";
+    return o.str();
+  }
+};
+
+std::string badge(CheckStatus s) {
+  const char* cls = s == CheckStatus::pass ? "pass" : s == CheckStatus::fail ? "fail" : "na";
+  return std::string("<span class=\"badge ") + cls + "\">" + check_status_name(s) + "</span>";
+}
+
+// Human captions of the plot files write_plots produces.
+std::string plot_caption(const std::string& file) {
+  static const std::pair<const char*, const char*> known[] = {
+      {"sigma_BN.png", "Attitude &sigma;<sub>B/N</sub> (MRP)"},
+      {"omega_BN.png", "Body rate &omega;<sub>B/N</sub>"},
+      {"sigma_BR.png", "Attitude error &sigma;<sub>B/R</sub> (MRP)"},
+      {"omega_BR.png", "Rate error &omega;<sub>B/R</sub>"},
+      {"u.png", "Control torque u<sub>B</sub>"},
+      {"pointing_error.png", "Pointing error (principal angle of [BR])"},
+      {"summary.png", "Summary"},
+      {"mode_timeline.png", "Mode timeline"}};
+  for (const auto& [f, c] : known)
+    if (file == f) return c;
+  return html_escape(fs::path(file).stem().string());
+}
+
+class Page {
+ public:
+  Page(const RunAnalysis& a, const Provenance& p) : a_(a), p_(p) {}
+
+  std::string build() {
+    head();
+    hero();
+    nav();
+    o_ << "<main>\n";
+    scenario_section();
+    gains_section();
+    glance_section();
+    for (Case c : {Case::sun, Case::nadir, Case::gmo}) case_section(c);
+    mission_section();
+    verification_section();
+    provenance_section();
+    o_ << "</main>\n";
+    footer();
+    return o_.str();
+  }
+
+ private:
+  const RunAnalysis& a_;
+  const Provenance& p_;
+  std::ostringstream o_;
+
+  bool exists(const std::string& rel) const {
+    std::error_code ec;
+    return fs::exists(fs::path(a_.dir) / rel, ec);
+  }
+  const CaseAnalysis* kase(Case c) const {
+    auto it = a_.cases.find(c);
+    return it == a_.cases.end() ? nullptr : &it->second;
+  }
+  std::string renderer() const {
+    for (Case c : run_cases())
+      if (auto r = read_render_info(RunLayout{a_.dir}.path(RunLayout::render_info(c))))
+        if (!r->renderer.empty()) return r->renderer;
+    return "";
+  }
+  int passed() const {
+    return int(std::count_if(a_.checks.begin(), a_.checks.end(),
+                             [](const Check& c) { return c.status == CheckStatus::pass; }));
+  }
+  int failed() const {
+    return int(std::count_if(a_.checks.begin(), a_.checks.end(),
+                             [](const Check& c) { return c.status == CheckStatus::fail; }));
+  }
+
+  void head() {
+    o_ << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+          "<meta name=\"color-scheme\" content=\"light dark\">\n"
+          "<title>marsadcs report: LMO nanosatellite attitude control</title>\n"
+          "<link rel=\"stylesheet\" href=\""
+       << RunLayout::css() << "\">\n</head>\n<body>\n";
+  }
+
+  void hero() {
+    const Scenario& s = a_.scenario;
+    o_ << "<header class=\"hero\"><div class=\"wrap\">\n"
+          "<p class=\"kicker\">marsadcs mission report</p>\n"
+          "<h1>Attitude control of a nanosatellite in low Mars orbit</h1>\n"
+          "<p class=\"lede\">PD control on MRPs tracking Sun, nadir and GMO (communication) "
+          "references, with autonomous mode switching (Savidge, <em>Attitude Dynamics and "
+          "Control of a Nano-Satellite Orbiting Mars</em>). Scenario: "
+       << html_escape(p_.scenario_source.empty() ? "unknown" : p_.scenario_source)
+       << "; GMO secondary axis " << axis_name(s.modes.gmo_secondary_axis) << "; RK4 step "
+       << fmt("%g", s.dt) << " s.</p>\n<div class=\"cards\">\n";
+    const int n = int(a_.checks.size()), pass = passed(), fail = failed();
+    card(fail ? "fail" : "pass", "Verification", fmt("%d / %d", pass, n),
+         fail ? fmt("%d failed", fail) : "checks passed");
+    std::string settle;
+    for (Case c : {Case::sun, Case::nadir, Case::gmo})
+      if (auto* k = kase(c)) settle += (settle.empty() ? "" : " / ") + opt_s(k->metrics.settling_time, "%.0f");
+    card("", "95 % settling, Sun / nadir / GMO", settle + " s", fmt("3 T<sub>max</sub> = %.0f s", 3 * a_.T_max), true);
+    card("", "Mode switches", fmt("%zu", a_.events.size()),
+         a_.events.empty() ? std::string("none") : switch_list(), true);
+    card("", "Gains", fmt("P = %.4g", a_.gains.P), fmt("K = %.4g N m &middot; P in N m s", a_.gains.K), true);
+    o_ << "</div></div></header>\n";
+  }
+
+  std::string switch_list() const {
+    std::string s;
+    for (const auto& e : a_.events) s += (s.empty() ? "" : ", ") + fmt("%.0f", e.t_located);
+    return "at " + s + " s";
+  }
+
+  void card(const std::string& cls, const std::string& label, const std::string& value,
+            const std::string& note, bool note_is_html = false) {
+    o_ << "<div class=\"card " << cls << "\"><span class=\"label\">" << html_escape(label)
+       << "</span><span class=\"value\">" << html_escape(value) << "</span><span class=\"sub\">"
+       << (note_is_html ? note : html_escape(note)) << "</span></div>\n";
+  }
+
+  void nav() {
+    o_ << "<nav class=\"toc\" aria-label=\"Sections\"><div class=\"wrap\">"
+          "<a href=\"#scenario\">Scenario</a><a href=\"#gains\">Gains</a>"
+          "<a href=\"#glance\">At a glance</a><a href=\"#sun\">Sun</a><a href=\"#nadir\">Nadir</a>"
+          "<a href=\"#gmo\">GMO</a><a href=\"#mission\">Mission</a>"
+          "<a href=\"#verification\">Verification</a><a href=\"#provenance\">Provenance</a>"
+          "</div></nav>\n";
+  }
+
+  void scenario_section() {
+    const Scenario& s = a_.scenario;
+    o_ << "<section id=\"scenario\"><h2>Scenario as run</h2>\n"
+          "<p>Two circular Mars orbits (Table 1 of the paper; inertial frame N with n<sub>2</sub> "
+          "towards the Sun and n<sub>3</sub> the Mars pole), the LMO craft's inertia and initial "
+          "attitude state (Eq. 2-3). The full scenario file is <a href=\""
+       << RunLayout::scenario() << "\">" << RunLayout::scenario() << "</a>.</p>\n";
+    Table orbits{{"Craft", "a [km]", "altitude [km]", "e [-]", "i [deg]", "&Omega; [deg]",
+                  "&theta;<sub>0</sub> [deg]", "period [min]"}};
+    for (auto [name, o] : {std::pair{"LMO", &s.lmo}, std::pair{"GMO", &s.gmo}})
+      orbits.rows.push_back({name, fmt("%.2f", o->radius), fmt("%.2f", o->radius - s.mars_radius),
+                             "0", fmt("%.2f", o->inclination / kDeg), fmt("%.2f", o->raan / kDeg),
+                             fmt("%.2f", o->theta0 / kDeg),
+                             fmt("%.2f", 2 * M_PI * std::sqrt(std::pow(o->radius, 3) / s.mu) / 60.0)});
+    o_ << "<h3>Orbits</h3>\n" << orbits.html();
+    Table body{{"Quantity", "Value", "Unit"}};
+    body.rows = {
+        {"Inertia diag(I<sub>1</sub>, I<sub>2</sub>, I<sub>3</sub>)", vec3(s.inertia, "%.3f"), "kg m<sup>2</sup>"},
+        {"Initial attitude &sigma;<sub>B/N</sub>(0)", vec3(s.sigma0_BN, "%.4f"), "-"},
+        {"Initial rate &omega;<sub>B/N</sub>(0) in B", vec3(s.omega0_BN_B, "%.3f", 1.0 / kDeg), "deg/s"},
+        {"Mars &mu;", fmt("%.1f", s.mu), "km<sup>3</sup>/s<sup>2</sup>"},
+        {"Mars radius", fmt("%.2f", s.mars_radius), "km"}};
+    o_ << "<h3>Spacecraft</h3>\n" << body.html();
+    Table rules{{"Rule", "Value", "Unit"}};
+    rules.rows = {
+        {"Sun pointing (R<sub>s</sub>)", "r<sub>LMO,2</sub> &gt; 0 (sunlit half)", ""},
+        {"GMO pointing (R<sub>c</sub>)", fmt("r<sub>LMO,2</sub> &le; 0 and &phi; &lt; %.2f", s.modes.comm_angle / kDeg), "deg"},
+        {"Nadir pointing (R<sub>n</sub>)", fmt("r<sub>LMO,2</sub> &le; 0 and &phi; &ge; %.2f", s.modes.comm_angle / kDeg), "deg"},
+        {"GMO frame secondary axis", std::string("r<sub>2</sub> = &Delta;r &times; ") +
+                                         axis_name(s.modes.gmo_secondary_axis) + " / |&hellip;|", ""},
+        {"Integrator", fmt("RK4, fixed step %g, torque held over each step", s.dt), "s"},
+        {"Mission duration", fmt("%.0f", s.mission_duration), "s"},
+        {"Single-mode case duration", fmt("%.0f", s.mode_duration), "s"}};
+    o_ << "<h3>Mode rules and simulation</h3>\n" << rules.html() << "</section>\n";
+  }
+
+  void gains_section() {
+    const Scenario& s = a_.scenario;
+    const bool rule = !s.control.K && !s.control.P;
+    o_ << "<section id=\"gains\"><h2>Gains and linear response</h2>\n<p>Control law "
+          "u<sub>B</sub> = &minus;K &sigma;<sub>B/R</sub> &minus; P &omega;<sub>B/R</sub> (Eq. 29). ";
+    if (rule)
+      o_ << fmt("Design rule (Eq. 32-33): the largest decay time is T<sub>max</sub> = %g s, so P = "
+                "2 I<sub>max</sub> / T<sub>max</sub>; the largest damping ratio is &xi;<sub>max</sub> = %g, "
+                "so K = P<sup>2</sup> / (&xi;<sub>max</sub><sup>2</sup> I<sub>min</sub>).",
+                s.control.decay_time, s.control.damping);
+    else
+      o_ << "Explicit gains from the scenario file (the design rule is not used).";
+    o_ << "</p>\n";
+    const bool paper = a_.paper_control;
+    Table g{{"Gain", "Value", "Unit", "Paper (Eq. 32-33)"}};
+    g.rows = {{"P", fmt("%.6f", a_.gains.P), "N m s", paper ? fmt("%.6f (1/6)", 1.0 / 6.0) : "&mdash;"},
+              {"K", fmt("%.6f", a_.gains.K), "N m", paper ? fmt("%.6f (1/180)", 1.0 / 180.0) : "&mdash;"}};
+    o_ << g.html();
+    Table ax{{"Axis", "I<sub>i</sub> [kg m<sup>2</sup>]", "T<sub>i</sub> [s]", "paper T<sub>i</sub> [s]",
+              "&xi;<sub>i</sub> [-]", "paper &xi;<sub>i</sub> [-]", "&omega;<sub>n,i</sub> [rad/s]"}};
+    for (int i = 0; i < 3; ++i)
+      ax.rows.push_back({fmt("b<sub>%d</sub>", i + 1), fmt("%.3f", s.inertia[i]),
+                         fmt("%.2f", a_.axes.decay_time[i]),
+                         paper ? fmt("%.0f", a_.paper.decay_time[i]) : "&mdash;",
+                         fmt("%.4f", a_.axes.damping[i]),
+                         paper ? fmt("%.4f", a_.paper.damping[i]) : "&mdash;",
+                         fmt("%.6f", a_.axes.natural_frequency[i])});
+    o_ << "<h3>Per-axis closed loop (Eq. 30-31)</h3>\n"
+          "<p>T<sub>i</sub> = 2 I<sub>i</sub> / P, &xi;<sub>i</sub> = P / &radic;(K I<sub>i</sub>), "
+          "&omega;<sub>n,i</sub> = &radic;(K I<sub>i</sub>) / (2 I<sub>i</sub>).</p>\n"
+       << ax.html() << "</section>\n";
+  }
+
+  std::vector<std::string> metric_cells(const CaseMetrics& m) const {
+    return {opt_s(m.settling_time), fmt("%.2f", m.initial_error_deg),
+            fmt("%.1f", 100 * m.peak_overshoot), fmt("%.3f", 1e3 * m.peak_torque.maxCoeff()),
+            fmt("%.3f", m.final_error_deg), fmt("%.4f", m.final_rate_error_deg_s)};
+  }
+
+  void glance_section() {
+    o_ << "<section id=\"glance\"><h2>Results at a glance</h2>\n<p>Metrics from the "
+          "trajectories (not from images). The pointing error is the principal angle of [BR], "
+          "4 atan |&sigma;<sub>B/R</sub>|; the 95 % settling time is when it last enters 5 % of its "
+          "largest value; overshoot is the largest swing of a &sigma;<sub>B/R</sub> component past "
+          "zero, in % of the largest |&sigma;<sub>B/R</sub>|. Mission: the initial acquisition, up "
+          "to the first switch.</p>\n";
+    Table t{{"Case", "95 % settling [s]", "initial error [deg]", "peak overshoot [%]",
+             "peak |u<sub>i</sub>| [mN m]", "final error [deg]", "final rate error [deg/s]"}};
+    for (Case c : {Case::sun, Case::nadir, Case::gmo, Case::mission})
+      if (auto* k = kase(c)) {
+        std::vector<std::string> r{std::string("<a href=\"#") + case_name(c) + "\">" + case_title(c) + "</a>"};
+        for (auto& cell : metric_cells(k->metrics)) r.push_back(cell);
+        t.rows.push_back(r);
+      }
+    o_ << t.html() << fmt("<p class=\"note\">Linear estimate: 3 T<sub>max</sub> = %.0f s.</p>\n", 3 * a_.T_max)
+       << "</section>\n";
+  }
+
+  void metrics_table(const CaseMetrics& m) {
+    Table t{{"Metric", "Value", "Unit"}};
+    t.rows = {{"95 % settling time of the pointing error", opt_s(m.settling_time),
+               fmt("s (3 T<sub>max</sub> = %.0f s)", 3 * a_.T_max)},
+              {"Initial / peak pointing error", fmt("%.2f / %.2f", m.initial_error_deg, m.peak_error_deg), "deg"},
+              {"Overshoot past zero, &sigma;<sub>1</sub> / &sigma;<sub>2</sub> / &sigma;<sub>3</sub>",
+               vec3(m.overshoot, "%.1f", 100.0), "% of max |&sigma;<sub>B/R</sub>|"},
+              {"Peak torque |u<sub>1</sub>| / |u<sub>2</sub>| / |u<sub>3</sub>|", vec3(m.peak_torque, "%.3f", 1e3), "mN m"},
+              {"Final pointing error", fmt("%.3f", m.final_error_deg), "deg"},
+              {"Final rate error |&omega;<sub>B/R</sub>|", fmt("%.4f", m.final_rate_error_deg_s), "deg/s"}};
+    o_ << t.html();
+  }
+
+  // Video (with poster), key frames, plots and downloads of one case.
+  void media(Case c) {
+    const auto* k = kase(c);
+    const std::string video = RunLayout::video(c), stills = RunLayout::stills_dir(c);
+    std::string poster;
+    if (k && !k->key_frames.empty() && exists(stills + "/" + k->key_frames.front().file))
+      poster = stills + "/" + k->key_frames.front().file;
+    if (exists(video)) {
+      auto info = read_render_info(RunLayout{a_.dir}.path(RunLayout::render_info(c)));
+      o_ << "<figure class=\"video\"><video controls muted playsinline preload=\"metadata\""
+         << (poster.empty() ? "" : " poster=\"" + poster + "\"") << "><source src=\"" << video
+         << "\" type=\"video/mp4\">Your browser cannot play H.264 video; <a href=\"" << video
+         << "\">download it</a>.</video><figcaption>Animation";
+      if (info && info->every > 0)
+        o_ << fmt(": one frame every %g s of simulated time, %d frames", info->every, info->frames);
+      o_ << ".</figcaption></figure>\n";
+    } else {
+      o_ << "<p class=\"note\">No video in this run folder.</p>\n";
+    }
+    if (k) {
+      std::string frames;
+      for (const KeyFrame& f : k->key_frames)
+        if (exists(stills + "/" + f.file))
+          frames += "<figure><a href=\"" + stills + "/" + f.file + "\"><img src=\"" + stills + "/" +
+                    f.file + "\" alt=\"" + html_escape(f.label) + fmt(" frame at t = %.0f s", f.t) +
+                    "\" loading=\"lazy\"></a><figcaption>" + html_escape(f.label) +
+                    fmt(", t = %.0f s", f.t) + "</figcaption></figure>\n";
+      if (!frames.empty()) o_ << "<h3>Key frames</h3>\n<div class=\"grid frames\">\n" << frames << "</div>\n";
+    }
+    plots(c, c == Case::mission ? "mode_timeline.png" : "");
+    o_ << "<p class=\"downloads\">";
+    if (exists(RunLayout::csv(c)))
+      o_ << "<a class=\"button\" href=\"" << RunLayout::csv(c) << "\">Trajectory CSV</a>";
+    if (c == Case::mission && exists(RunLayout::events()))
+      o_ << "<a class=\"button\" href=\"" << RunLayout::events() << "\">Switch events CSV</a>";
+    if (exists(video)) o_ << "<a class=\"button\" href=\"" << video << "\">Video (MP4)</a>";
+    if (exists(RunLayout::frames_dir(c))) o_ << "<a class=\"button\" href=\"" << RunLayout::frames_dir(c) << "/\">Animation frames (PNG)</a>";
+    o_ << "</p>\n";
+  }
+
+  // Plot images of a case in the plotter's display order (skip: shown elsewhere).
+  void plots(Case c, const std::string& skip) {
+    const RunLayout L{a_.dir};
+    std::vector<std::string> files = read_lines(L.path(RunLayout::plots_list(c)));
+    if (files.empty()) {
+      std::error_code ec;
+      for (const auto& e : fs::directory_iterator(L.path(RunLayout::plots_dir(c)), ec))
+        if (e.path().extension() == ".png") files.push_back(e.path().filename().string());
+      std::sort(files.begin(), files.end());
+    }
+    std::string figs;
+    for (const auto& f : files) {
+      const std::string rel = RunLayout::plots_dir(c) + "/" + f;
+      if (f == skip || !exists(rel)) continue;
+      figs += "<figure><a href=\"" + rel + "\"><img src=\"" + rel + "\" alt=\"" +
+              html_escape(f) + " plot\" loading=\"lazy\"></a><figcaption>" + plot_caption(f) +
+              "</figcaption></figure>\n";
+    }
+    if (!figs.empty()) o_ << "<h3>Plots</h3>\n<div class=\"grid plots\">\n" << figs << "</div>\n";
+  }
+
+  void case_section(Case c) {
+    const auto* k = kase(c);
+    if (!k) return;
+    static const char* what[] = {"", "R<sub>s</sub>: b<sub>3</sub> (solar array normal) towards the Sun +n<sub>2</sub>, b<sub>1</sub> along &minus;n<sub>1</sub>",
+                                 "R<sub>n</sub>: b<sub>1</sub> (sensors) towards nadir, b<sub>2</sub> along the velocity",
+                                 "R<sub>c</sub>: &minus;b<sub>1</sub> (antenna) towards the GMO craft"};
+    o_ << "<section id=\"" << case_name(c) << "\"><h2>" << case_title(c) << "</h2>\n<p>Tracks "
+       << what[int(c)] << fmt(" from t = 0 for %.0f s, starting from Eq. 2.</p>\n", k->samples.back().t);
+    metrics_table(k->metrics);
+    media(c);
+    o_ << "</section>\n";
+  }
+
+  void mission_section() {
+    const auto* k = kase(Case::mission);
+    if (!k) return;
+    o_ << "<section id=\"mission\"><h2>Full mission</h2>\n"
+       << fmt("<p>%.0f s from Table 1 and Eq. 2 with autonomous switching by Table 2. Each switch "
+              "is located on the continuous orbit geometry (root finding, reported to 1 ms); the "
+              "controller switches at the first step after it.</p>\n",
+              k->samples.back().t);
+    const std::string timeline = RunLayout::plots_dir(Case::mission) + "/mode_timeline.png";
+    if (exists(timeline))
+      o_ << "<figure class=\"wide\"><img src=\"" << timeline
+         << "\" alt=\"Mode timeline plot\"><figcaption>Mode timeline</figcaption></figure>\n";
+    Table sw{{"#", "located crossing [s]", "controller step [s]", "from", "to", "paper [s]",
+              "difference [s]"}};
+    for (std::size_t i = 0; i < a_.switches.size(); ++i) {
+      const auto& r = a_.switches[i];
+      sw.rows.push_back({fmt("%zu", i + 1), fmt("%.3f", r.event.t_located), fmt("%.1f", r.event.t_step),
+                         mode_label(r.event.from), mode_label(r.event.to),
+                         r.has_paper ? fmt("~%.0f", r.paper_time) : "&mdash;",
+                         r.has_paper ? fmt("%+.3f", r.difference) : "&mdash;"});
+    }
+    o_ << "<h3>Mode switches</h3>\n";
+    if (!a_.paper_orbits)
+      o_ << "<p class=\"note\">The orbits or mode rules differ from the paper's: its switch times do not apply.</p>\n";
+    o_ << sw.html();
+    Table sl{{"#", "slew", "from step [s]", "error at switch [deg]", "95 % settled after [s]",
+              "peak overshoot [%]", "peak |u<sub>i</sub>| [mN m]", "paper [s]"}};
+    for (std::size_t i = 0; i < a_.slews.size(); ++i) {
+      const auto& s = a_.slews[i];
+      sl.rows.push_back({fmt("%zu", i + 1), std::string(mode_label(s.event.from)) + " &rarr; " + mode_label(s.event.to),
+                         fmt("%.1f", s.metrics.t_begin), fmt("%.2f", s.metrics.initial_error_deg),
+                         opt_s(s.metrics.settling_time), fmt("%.1f", 100 * s.metrics.peak_overshoot),
+                         fmt("%.3f", 1e3 * s.metrics.peak_torque.maxCoeff()),
+                         a_.paper_orbits ? fmt("~%.0f", a_.paper.slew) : "&mdash;"});
+    }
+    o_ << "<h3>Slew after each switch</h3>\n<p>From the controller's switch step to the next switch "
+          "(or the end); settled = 95 % of the pointing error at that step.</p>\n"
+       << sl.html();
+    o_ << "<h3>Initial acquisition (t = 0 to the first switch)</h3>\n";
+    metrics_table(k->metrics);
+    const Sample& last = k->samples.back();
+    o_ << "<p>" << fmt("At the end (t = %.0f s, mode %s): pointing error %.4f deg, rate error %.5f deg/s.",
+                       last.t, mode_label(last.mode), pointing_error_deg(last), rate_error_deg_s(last))
+       << "</p>\n";
+    media(Case::mission);
+    o_ << "</section>\n";
+  }
+
+  void verification_section() {
+    o_ << "<section id=\"verification\"><h2>Verification</h2>\n"
+       << fmt("<p>%d of %zu checks pass.</p>\n", passed(), a_.checks.size());
+    Table t{{"Check", "Criterion", "Measured", "Result"}, "checks"};
+    for (const Check& c : a_.checks)
+      t.rows.push_back({html_escape(c.name), html_escape(c.requirement), html_escape(c.measured), badge(c.status)});
+    o_ << t.html();
+    if (const auto* k = kase(Case::free)) {
+      o_ << "<details><summary>Torque-free case (momentum and energy check)</summary>\n"
+         << fmt("<p>No control torque for %.0f s from Eq. 2. Largest relative drift of the inertial "
+                "angular momentum H<sub>N</sub> = [NB] I &omega;: %.2e; of the kinetic energy: %.2e.</p>\n",
+                k->samples.back().t, a_.conservation.momentum_drift, a_.conservation.energy_drift);
+      media(Case::free);
+      o_ << "</details>\n";
+    }
+    o_ << "</section>\n";
+  }
+
+  void provenance_section() {
+    const RunLayout L{a_.dir};
+    std::string scen_hash;
+    std::error_code ec;
+    if (fs::exists(L.path(RunLayout::scenario()), ec))
+      scen_hash = sha256_hex(read_file(L.path(RunLayout::scenario()), "scenario"));
+    Table t{{"Item", "Value"}};
+    t.rows = {{"Program", html_escape("marsadcs " + p_.version)},
+              {"Git commit", "<code>" + html_escape(p_.git_commit) + "</code>"},
+              {"Scenario source", html_escape(p_.scenario_source)},
+              {"Scenario source SHA-256", "<code>" + html_escape(p_.scenario_sha256) + "</code>"},
+              {"scenario.toml SHA-256", "<code>" + html_escape(scen_hash) + "</code>"},
+              {"Renderer (GL_RENDERER / GL_VERSION)", html_escape(renderer().empty() ? "not rendered" : renderer())},
+              {"Date (UTC)", html_escape(p_.date_utc)},
+              {"Run time [s]", fmt("%.1f", p_.run_seconds)},
+              {"CPU cores", fmt("%d", p_.cpu_cores)},
+              {"Command", "<code>" + html_escape(p_.command) + "</code>"}};
+    o_ << "<section id=\"provenance\"><h2>Provenance</h2>\n" << t.html();
+    if (!p_.stages.empty()) {
+      double total = 0.0;
+      for (const auto& s : p_.stages) total += s.seconds;
+      Table st{{"Stage", "Wall time [s]", "Share of stage time"}};
+      for (const auto& s : p_.stages) {
+        const double pct = total > 0 ? 100.0 * s.seconds / total : 0.0;
+        st.rows.push_back({html_escape(s.name), fmt("%.2f", s.seconds),
+                           fmt("<span class=\"bar\"><span style=\"width:%.1f%%\"></span></span> ", pct) +
+                               fmt("%.0f %%", pct)});
+      }
+      o_ << "<h3>Where the time went</h3>\n<p>Stages run in parallel on the available cores, so "
+            "their sum exceeds the run time.</p>\n"
+         << st.html();
+    }
+    o_ << "</section>\n";
+  }
+
+  void footer() {
+    o_ << "<footer><div class=\"wrap\"><p>Generated by marsadcs " << html_escape(p_.version)
+       << " on " << html_escape(p_.date_utc)
+       << ". Mars surface map: Debian openuniverse-common <code>mars.jpg</code> (GPL-2+) when "
+          "installed, otherwise a procedural map. Paper: G. Savidge, University of Colorado "
+          "Boulder.</p></div></footer>\n</body>\n</html>\n";
+  }
+};
+
+}  // namespace
+
+std::string report_html(const RunAnalysis& a, const Provenance& p) { return Page(a, p).build(); }
+
+RunAnalysis write_report(const std::string& run_dir, const std::string& css_path) {
+  const RunLayout L{run_dir};
+  RunAnalysis a = analyse_run(run_dir);
+  const Provenance p = read_provenance(L.path(RunLayout::provenance()));
+  const std::string css = read_file(css_path, "stylesheet");
+  write_atomically(L.path(RunLayout::css()), [&](std::ostream& o) { o << css; });
+  const std::string page = report_html(a, p);
+  write_atomically(L.path(RunLayout::index()), [&](std::ostream& o) { o << page; });
+  return a;
+}
+
+}  // namespace marsadcs

@@ -1,0 +1,48 @@
+#pragma once
+/// Parallel stages as child processes (each child owns its GL context, ImGui state and ffmpeg,
+/// so nothing is shared between threads), with a stop flag raised by SIGINT / SIGTERM. Each
+/// child runs in its own process group: stopping kills the child and whatever it started.
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace marsadcs {
+
+/// Thrown when SIGINT or SIGTERM arrived; signal is the signal number.
+struct Interrupted : std::runtime_error {
+  explicit Interrupted(int sig);
+  int signal;
+};
+
+/// Installs SIGINT / SIGTERM handlers that only raise the stop flag (no SA_RESTART).
+void install_stop_handlers();
+/// The signal that raised the stop flag, or 0.
+int stop_signal();
+/// Throws Interrupted when the stop flag is up.
+void throw_if_stopped();
+
+struct Job {
+  std::string name;                // for progress and timings, e.g. "render mission"
+  std::vector<std::string> argv;   // argv[0] is the program path
+  double weight = 1.0;             // expected cost: heavier jobs start first
+};
+
+struct JobResult {
+  std::string name;
+  double seconds = 0.0;            // wall time [s]
+  long max_rss_kb = 0;             // peak resident memory of the child [kB]
+};
+
+/// Progress: jobs done, jobs total, names of the running jobs.
+using JobProgress = std::function<void(int done, int total, const std::vector<std::string>& running)>;
+
+/// Runs every job, at most parallel at a time. On a failed job, or when the stop flag rises,
+/// stops the running children (SIGTERM to their group, SIGKILL after 0.5 s) and throws
+/// (std::runtime_error naming the job and its exit status, or Interrupted).
+std::vector<JobResult> run_jobs(std::vector<Job> jobs, int parallel, const JobProgress& progress);
+
+/// Path of the running executable (/proc/self/exe resolved).
+std::string self_exe();
+
+}  // namespace marsadcs

@@ -1,0 +1,101 @@
+#pragma once
+/// The run folder: what `marsadcs run` writes and `marsadcs report` reads back.
+///   index.html, report.css, scenario.toml (the scenario as run), provenance.toml
+///   CASE/CASE.csv                 trajectory (CASE in sun nadir gmo mission free)
+///   mission/mission_events.csv    switch events
+///   CASE/plots/*.png, CASE/plots/plots.txt (file names in display order)
+///   CASE/stills/start.png, mid_slew.png, settled.png   key frames
+///   CASE/frames/frame_NNNNN.png   animation frames, CASE/CASE.mp4 video
+///   CASE/render.toml              frames, seconds, renderer, video written
+/// Plus the safe replacement of a previous run folder by a finished temporary one.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/simulate.hpp"
+
+namespace marsadcs {
+
+/// The cases of a run in report order; free (torque-free) is the physics check.
+const std::vector<Case>& run_cases();
+
+/// Paths inside a run folder (dir has no trailing slash).
+struct RunLayout {
+  std::string dir;
+  std::string path(const std::string& rel) const { return dir + "/" + rel; }
+  static std::string case_dir(Case c) { return case_name(c); }
+  static std::string csv(Case c) { return case_dir(c) + "/" + case_name(c) + ".csv"; }
+  static std::string events() { return "mission/mission_events.csv"; }
+  static std::string plots_dir(Case c) { return case_dir(c) + "/plots"; }
+  static std::string plots_list(Case c) { return plots_dir(c) + "/plots.txt"; }
+  static std::string stills_dir(Case c) { return case_dir(c) + "/stills"; }
+  static std::string frames_dir(Case c) { return case_dir(c) + "/frames"; }
+  static std::string video(Case c) { return case_dir(c) + "/" + case_name(c) + ".mp4"; }
+  static std::string render_info(Case c) { return case_dir(c) + "/render.toml"; }
+  static std::string scenario() { return "scenario.toml"; }
+  static std::string provenance() { return "provenance.toml"; }
+  static std::string css() { return "report.css"; }
+  static std::string index() { return "index.html"; }
+};
+
+/// One key frame: file name (in CASE/stills/), caption and simulation time [s].
+struct KeyFrame {
+  std::string file, label;
+  double t = 0.0;
+};
+/// Key frames of a case: start (t = 0), mid-slew and settled. Single-mode cases: the initial
+/// acquisition; mission: the slew after the first switch. Settled = the 95 % settling time,
+/// mid-slew = half of it (the end of the window when the case never settles).
+std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
+                                 const std::vector<SwitchEvent>& events);
+
+/// Where the time of one stage went.
+struct StageTime {
+  std::string name;
+  double seconds = 0.0;  // wall time [s]
+};
+
+/// Who made the run, from what, when.
+struct Provenance {
+  std::string version, git_commit;   // program version and commit
+  std::string scenario_source;       // file given with --scenario, or "built-in (paper)"
+  std::string scenario_sha256;       // of the source file bytes, or of scenario.toml when built-in
+  std::string date_utc;              // ISO 8601, e.g. 2026-12-13T19:20:00Z
+  std::string command;               // the command line
+  double run_seconds = 0.0;          // wall time of the whole run [s]
+  int cpu_cores = 0;
+  std::vector<StageTime> stages;
+};
+void write_provenance(const std::string& path, const Provenance& p);
+Provenance read_provenance(const std::string& path);  // InputError when missing or malformed
+
+/// What rendering a case produced (from RenderStats), stored as CASE/render.toml.
+struct RenderInfo {
+  int frames = 0;
+  double seconds = 0.0;
+  std::string renderer;  // GL_RENDERER / GL_VERSION
+  bool video_written = false;
+  double every = 0.0;     // simulated seconds per frame
+  int width = 0, height = 0;
+};
+void write_render_info(const std::string& path, const RenderInfo& r);
+std::optional<RenderInfo> read_render_info(const std::string& path);  // nullopt when absent
+
+/// Plot file names in display order (plots.txt, one a line).
+void write_lines(const std::string& path, const std::vector<std::string>& lines);
+std::vector<std::string> read_lines(const std::string& path);  // empty when absent
+
+/// Current UTC time as 2026-12-13T19:20:00Z.
+std::string utc_now_iso();
+
+/// A fresh temporary folder beside target (same file system): TARGET.tmp-PID-N.
+std::string make_temp_dir_beside(const std::string& target);
+
+/// True when dir holds a previous run (provenance.toml present) or is empty: safe to replace.
+bool replaceable_run_dir(const std::string& dir);
+
+/// Moves the finished folder tmp to target: an atomic exchange when target exists (the old run
+/// is then removed), else a rename. InputError when target exists and is not replaceable.
+void replace_dir(const std::string& tmp, const std::string& target);
+
+}  // namespace marsadcs
