@@ -142,7 +142,7 @@ int run_run() {
     std::vector<Job> work;
     const std::string exe = self_exe();
     for (Case c : run_cases()) {
-      const double duration = traj[c].samples.back().t;
+      [[maybe_unused]] const double duration = traj[c].samples.back().t;
 #ifdef MARSADCS_HAVE_PLOTS
       work.push_back({std::string("plots ") + case_name(c),
                       {exe, "run-task", "--dir", tmp.path, "--kind", "plots", "--case", case_name(c)},
