@@ -225,6 +225,17 @@ int run_run() {
   }
 }
 
+const char* case_title(Case c) {
+  switch (c) {
+    case Case::sun: return "Sun pointing";
+    case Case::nadir: return "Nadir pointing";
+    case Case::gmo: return "GMO pointing";
+    case Case::mission: return "Mission";
+    case Case::free: return "Torque-free";
+  }
+  return "";
+}
+
 // One plots or render task inside a run folder (a child of run).
 int run_task() {
   // Die with the parent run, whatever killed it.
@@ -239,6 +250,7 @@ int run_task() {
 #ifdef MARSADCS_HAVE_PLOTS
     fs::create_directories(L.path(RunLayout::plots_dir(c)));
     PlotOptions po;
+    po.title_prefix = case_title(c);
     const auto files = write_plots(samples, events, L.path(RunLayout::plots_dir(c)), po);
     write_lines(L.path(RunLayout::plots_list(c)), files);
     return 0;

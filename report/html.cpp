@@ -108,7 +108,7 @@ std::string plot_caption(const std::string& file) {
       {"omega_BR.png", "Rate error &omega;<sub>B/R</sub>"},
       {"u.png", "Control torque u<sub>B</sub>"},
       {"pointing_error.png", "Pointing error (principal angle of [BR])"},
-      {"summary.png", "Summary"},
+      {"summary.png", "Summary of the six panels (click for full size)"},
       {"mode_timeline.png", "Mode timeline"}};
   for (const auto& [f, c] : known)
     if (file == f) return c;
@@ -376,15 +376,19 @@ class Page {
         if (e.path().extension() == ".png") files.push_back(e.path().filename().string());
       std::sort(files.begin(), files.end());
     }
-    std::string figs;
+    // The summary grid full width first, then the single plots two by two.
+    std::string summary, figs;
     for (const auto& f : files) {
       const std::string rel = RunLayout::plots_dir(c) + "/" + f;
       if (f == skip || !exists(rel)) continue;
-      figs += "<figure><a href=\"" + rel + "\"><img src=\"" + rel + "\" alt=\"" +
-              html_escape(f) + " plot\" loading=\"lazy\"></a><figcaption>" + plot_caption(f) +
-              "</figcaption></figure>\n";
+      const std::string fig = "<figure" + std::string(f == "summary.png" ? " class=\"wide\"" : "") +
+                              "><a href=\"" + rel + "\"><img src=\"" + rel + "\" alt=\"" +
+                              html_escape(f) + " plot\" loading=\"lazy\"></a><figcaption>" +
+                              plot_caption(f) + "</figcaption></figure>\n";
+      (f == "summary.png" ? summary : figs) += fig;
     }
-    if (!figs.empty()) o_ << "<h3>Plots</h3>\n<div class=\"grid plots\">\n" << figs << "</div>\n";
+    if (!summary.empty() || !figs.empty()) o_ << "<h3>Plots</h3>\n" << summary;
+    if (!figs.empty()) o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
   }
 
   void case_section(Case c) {

@@ -9,7 +9,7 @@ PKGS=(
   fonts-dejavu-core ffmpeg
 )
 # Optional extras: a real Mars map and a browser for the report test.
-EXTRA=(openuniverse-common chromium)
+EXTRA=(openuniverse-common chromium nodejs)
 missing=()
 for p in "${PKGS[@]}" "${EXTRA[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

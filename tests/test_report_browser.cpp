@@ -1,0 +1,61 @@
+// A real browser opens the report of a real (short) run from disk: headless Chromium driven by
+// tests/browser/check_page.mjs (Node, Chrome DevTools Protocol over a pipe, no npm packages).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <regex>
+
+#include "cli_util.hpp"
+
+using namespace marsadcs::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+int count(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t p = 0; (p = text.find(what, p)) != std::string::npos; p += what.size()) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("report opens in headless Chromium: images load, videos play, no errors", "[browser]") {
+  // What the test needs must be there: fail loudly, never pass silently.
+  if (std::system("command -v node >/dev/null 2>&1") != 0)
+    FAIL("node not found: install Debian's nodejs (scripts/setup.sh) to run the [browser] test");
+  if (!fs::exists("/usr/bin/chromium"))
+    FAIL("/usr/bin/chromium not found: install Debian's chromium (scripts/setup.sh)");
+  const std::string dir = scratch_dir("report-browser");
+  std::ofstream(dir + "/short.toml") << "[simulation]\nmission_duration = 2200.0\nmode_duration = 200.0\n";
+  const fs::path out = fs::path(dir) / "out";
+  const CmdResult run = run_marsadcs("run --scenario '" + dir + "/short.toml' --out '" + out.string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  // Screenshot beside the other test outputs, for a person to look at.
+  const std::string shot = std::string(MARSADCS_TEST_OUT) + "/report-browser-screenshot.png";
+  const std::string cmd = "node '" + std::string(MARSADCS_SOURCE_DIR) + "/tests/browser/check_page.mjs' '" +
+                          (out / "index.html").string() + "' '" + shot + "' >'" + dir + "/check.json' 2>'" + dir +
+                          "/check.err'";
+  const int status = std::system(cmd.c_str());
+  const std::string json = slurp(dir + "/check.json");
+  INFO(json.substr(0, 4000));
+  INFO(slurp(dir + "/check.err"));
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+  CHECK(count(json, "\"brokenImages\":[]") == 1);
+  CHECK(count(json, "\"badVideos\":[]") == 1);
+  CHECK(count(json, "\"errors\":[]") == 1);
+  // Every section, the plots (8 per case for 5 cases at most) and, when rendered, the 3 key
+  // frames and a poster-less video count per case.
+  for (const char* id : {"\"scenario\"", "\"gains\"", "\"sun\"", "\"nadir\"", "\"gmo\"", "\"mission\"",
+                         "\"verification\"", "\"provenance\""})
+    CHECK(count(json, id) >= 1);
+  const int images = count(json, "\"naturalWidth\"");
+  CHECK(images >= 30);
+  const int videos = count(json, "\"readyState\"");
+  const bool rendered = fs::exists(out / "mission" / "mission.mp4");
+  CHECK(videos == (rendered ? 4 + int(fs::exists(out / "free" / "free.mp4")) : 0));
+  CHECK(fs::file_size(shot) > 10000);
+  std::printf("report screenshot: %s (%d images, %d videos)\n", shot.c_str(), images, videos);
+}

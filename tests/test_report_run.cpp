@@ -1,0 +1,142 @@
+// marsadcs run and report end to end: a user scenario, atomic replacement, interruption, bad input.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <thread>
+#include <unistd.h>
+
+#include "cli_util.hpp"
+#include "report/sha256.hpp"
+
+using namespace marsadcs;
+using namespace marsadcs::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+// Folders named OUT.tmp-* left beside out.
+int temp_folders_beside(const fs::path& out) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(out.parent_path()))
+    n += e.path().filename().string().rfind(out.filename().string() + ".tmp-", 0) == 0;
+  return n;
+}
+
+// A previous run: a marker provenance.toml and a sentinel file.
+void fake_previous_run(const fs::path& dir) {
+  fs::create_directories(dir);
+  std::ofstream(dir / "provenance.toml") << "version = \"previous\"\n";
+  std::ofstream(dir / "sentinel.txt") << "from the previous run";
+}
+
+}  // namespace
+
+TEST_CASE("run with a user scenario: tables show its values; report re-assembles the page", "[cli]") {
+  const std::string dir = scratch_dir("run-user");
+  const std::string scen = dir + "/user.toml";
+  // Changed orbit and gains, short runs.
+  std::ofstream(scen) << "[lmo]\naltitude = 500.0\n[control]\ndecay_time = 100.0\n"
+                         "[simulation]\nmission_duration = 900.0\nmode_duration = 150.0\n";
+  const fs::path out = fs::path(dir) / "out";
+  fake_previous_run(out);
+  const CmdResult r = run_marsadcs("run --scenario '" + scen + "' --out '" + out.string() + "'", dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(has(r.out, "index.html"));
+  CHECK(has(r.out, "total"));  // the stage summary
+  const std::string html = slurp((out / "index.html").string());
+  CHECK(has(html, "<td>3896.19</td>"));   // a = 3396.19 + 500 km
+  CHECK(has(html, "<td>0.200000</td>"));  // P = 2 I_max / T_max = 2 * 10 / 100
+  CHECK(has(html, "<td>0.008000</td>"));  // K = P^2 / (xi_max^2 I_min) = 0.04 / 5
+  CHECK(has(html, "<td>100.00</td>"));    // T_1 = 2 I_1 / P
+  CHECK(has(html, "<td>75.00</td>"));     // T_3 = 2 * 7.5 / 0.2
+  CHECK_FALSE(has(html, "~1917"));        // the paper's switch times do not apply
+  // Provenance names the file and its hash (sha256 checked against FIPS vectors elsewhere).
+  const std::string prov = slurp((out / "provenance.toml").string());
+  CHECK(has(prov, sha256_hex(slurp(scen))));
+  CHECK(has(html, sha256_hex(slurp(scen))));
+  // The previous run was replaced as a whole; no temporary folder is left.
+  CHECK_FALSE(fs::exists(out / "sentinel.txt"));
+  CHECK(temp_folders_beside(out) == 0);
+  for (const char* f : {"sun/sun.csv", "nadir/nadir.csv", "gmo/gmo.csv", "mission/mission.csv",
+                        "mission/mission_events.csv", "free/free.csv", "scenario.toml", "report.css"})
+    CHECK(fs::exists(out / f));
+
+  // report: the same page again from the files alone.
+  fs::remove(out / "index.html");
+  const CmdResult rep = run_marsadcs("report --run '" + out.string() + "'", dir);
+  INFO(rep.err);
+  REQUIRE(rep.exit_code == 0);
+  CHECK(slurp((out / "index.html").string()) == html);
+}
+
+TEST_CASE("run interrupted midway by SIGTERM leaves the previous run folder as it was", "[cli]") {
+  const std::string dir = scratch_dir("run-interrupt");
+  const fs::path out = fs::path(dir) / "out";
+  fake_previous_run(out);
+  const pid_t pid = ::fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    ::freopen("/dev/null", "w", stdout);
+    ::freopen((dir + "/stderr.txt").c_str(), "w", stderr);
+    ::execl(MARSADCS_BIN, MARSADCS_BIN, "run", "--out", out.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait until the work is under way (the temporary folder holds the CSVs), then stop it.
+  bool started = false;
+  for (int i = 0; i < 600 && !started; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (const auto& e : fs::directory_iterator(dir))
+      if (e.path().filename().string().rfind("out.tmp-", 0) == 0 && fs::exists(e.path() / "mission" / "mission.csv"))
+        started = true;
+  }
+  REQUIRE(started);
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  int status = 0;
+  REQUIRE(::waitpid(pid, &status, WNOHANG) == 0);  // still running: the signal lands midway
+  const auto t0 = std::chrono::steady_clock::now();
+  ::kill(pid, SIGTERM);
+  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  std::printf("run stopped %.3f s after SIGTERM\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
+  CHECK(has(slurp(dir + "/stderr.txt"), "left as it was"));
+  // The previous run untouched, nothing half-written, no temporary folder.
+  CHECK(slurp((out / "sentinel.txt").string()) == "from the previous run");
+  CHECK(slurp((out / "provenance.toml").string()) == "version = \"previous\"\n");
+  CHECK_FALSE(fs::exists(out / "index.html"));
+  CHECK(temp_folders_beside(out) == 0);
+}
+
+TEST_CASE("run refuses bad input with one line and touches nothing", "[cli]") {
+  const std::string dir = scratch_dir("run-bad");
+  // A folder that is not a run folder is never replaced.
+  const fs::path foreign = fs::path(dir) / "docs";
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "notes.txt") << "mine";
+  CmdResult r = run_marsadcs("run --out '" + foreign.string() + "'", dir);
+  CHECK(r.exit_code == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK(has(r.err, "not a marsadcs run folder"));
+  CHECK(slurp((foreign / "notes.txt").string()) == "mine");
+  // Missing scenario file.
+  r = run_marsadcs("run --scenario '" + dir + "/absent.toml' --out '" + dir + "/o'", dir);
+  CHECK(r.exit_code == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK_FALSE(fs::exists(dir + "/o"));
+  CHECK(temp_folders_beside(fs::path(dir) / "o") == 0);
+  // Bad size.
+  r = run_marsadcs("run --size 10x10 --out '" + dir + "/o'", dir);
+  CHECK(r.exit_code == 2);
+  CHECK_FALSE(fs::exists(dir + "/o"));
+  // report of a folder that is not a run.
+  r = run_marsadcs("report --run '" + foreign.string() + "'", dir);
+  CHECK(r.exit_code == 2);
+  CHECK(count_lines(r.err) == 1);
+  CHECK_FALSE(fs::exists(foreign / "index.html"));
+}
