@@ -50,17 +50,23 @@ int run_bench_plot() {
   const double setup_ms = ms_since(t0);
   const auto figs = case_figures(tr.samples, tr.events, po);
   double layout_ms = 0, draw_ms = 0;
+  std::string per_figure;
   for (const auto& f : figs) {
     t0 = clock::now();
     const PlotScene scene = renderer.layout(f.figure);
     layout_ms += ms_since(t0);
     t0 = clock::now();
     renderer.draw(scene);
-    draw_ms += ms_since(t0);
+    const double ms = ms_since(t0);
+    draw_ms += ms;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " %s %.0f", f.file.c_str(), ms);
+    per_figure += buf;
   }
   std::printf("  parts: GL context + font atlas %.1f ms, layout/decimation %.1f ms, draw + read-back %.1f ms "
               "(PNG encoding overlaps on a second thread)\n",
               setup_ms, layout_ms, draw_ms);
+  std::printf("  draw + read-back per figure [ms]:%s\n", per_figure.c_str());
   std::printf("  renderer: %s\n", renderer.renderer().c_str());
   return 0;
 }

@@ -150,7 +150,10 @@ std::vector<LegendEntry> legend_entries(const Panel& p) {
 
 constexpr float kSwatch = 26, kSwatchGap = 6, kEntryGap = 22;
 
-void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, PanelGeometry& geo) {
+// Lays out one panel in its cell and emits it; the plot area starts at least min_inset
+// pixels right of the cell (to align the panels of one grid column).
+void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, float min_inset,
+                  PanelGeometry& geo) {
   // Data ranges and ticks (tick counts from the cell size).
   std::vector<double> xs, ys;
   for (const auto& s : p.series) {
@@ -172,7 +175,7 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, Pa
   for (const auto& l : xt.labels) xtick_half = std::max(xtick_half, 0.5f * w.width_of(l, st.tick_px));
   RectF plot;
   const float ylabel_w = p.y.label.empty() ? 0.0f : st.label_px * 1.3f + st.pad * 0.5f;
-  plot.x0 = round_px(cell.x0 + st.pad + ylabel_w + ytick_w + st.tick_length + 5);
+  plot.x0 = round_px(cell.x0 + std::max(min_inset, st.pad + ylabel_w + ytick_w + st.tick_length + 5));
   plot.x1 = round_px(cell.x1 - std::max(st.pad * 2, xtick_half + 4));
 
   // Vertical layout: title, legend rows, marker labels, plot, x tick labels, x label.
@@ -362,11 +365,24 @@ PlotScene build_scene(const Figure& fig, const TextWidth& measure) {
   const int cols = std::max(1, fig.cols);
   const int rows = std::max<int>(1, (static_cast<int>(fig.panels.size()) + cols - 1) / cols);
   const float cw = static_cast<float>(fig.width) / cols, ch = (fig.height - top) / rows;
-  for (std::size_t i = 0; i < fig.panels.size(); ++i) {
+  auto cell_of = [&](std::size_t i) {
     const int r = static_cast<int>(i) / cols, c = static_cast<int>(i) % cols;
-    const RectF cell{c * cw, top + r * ch, (c + 1) * cw, top + (r + 1) * ch};
+    return RectF{c * cw, top + r * ch, (c + 1) * cw, top + (r + 1) * ch};
+  };
+  // First pass into a scratch scene: the widest left inset of each column.
+  std::vector<float> inset(cols, 0.0f);
+  if (rows > 1) {
+    PlotScene scratch;
+    Writer sw{scratch, measure, full};
+    for (std::size_t i = 0; i < fig.panels.size(); ++i) {
+      PanelGeometry geo;
+      layout_panel(sw, fig.panels[i], cell_of(i), fig.style, 0.0f, geo);
+      inset[i % cols] = std::max(inset[i % cols], geo.plot.x0 - cell_of(i).x0);
+    }
+  }
+  for (std::size_t i = 0; i < fig.panels.size(); ++i) {
     PanelGeometry geo;
-    layout_panel(w, fig.panels[i], cell, fig.style, geo);
+    layout_panel(w, fig.panels[i], cell_of(i), fig.style, inset[i % cols], geo);
     scene.panels.push_back(geo);
   }
   return scene;
