@@ -50,6 +50,14 @@ struct Bar {
   std::string label;   // legend entry (one per distinct label); empty = none
 };
 
+/// One legend entry: a line swatch, a filled patch or a dashed line, and its text (markup).
+struct LegendItem {
+  enum Kind { line, patch, dash } kind = line;
+  Rgba color;
+  std::string label;
+  float width = 2.0f;  // [px] of a line swatch
+};
+
 struct AxisSpec {
   std::string label;                    // with the unit, e.g. "t [s]"
   ScaleKind scale = ScaleKind::linear;
@@ -77,8 +85,8 @@ struct PlotStyle {
   Rgba background{255, 255, 255, 255};
   Rgba text{20, 20, 20, 255};
   Rgba frame{60, 60, 60, 255};
-  Rgba grid{222, 222, 222, 255};
-  Rgba minor_grid{240, 240, 240, 255};
+  Rgba grid{0, 0, 0, 34};         // translucent, so it reads the same over mode shading
+  Rgba minor_grid{0, 0, 0, 14};
   float tick_length = 6.0f;   // [px], outward
   float pad = 10.0f;          // [px] between blocks
 };
@@ -86,6 +94,7 @@ struct PlotStyle {
 struct Figure {
   int width = 1200, height = 700;   // [px]
   std::string title;                // figure title above the grid (empty = none)
+  std::vector<LegendItem> legend;   // shared legend under the title (e.g. the mode colours)
   int cols = 1;                     // panels fill rows of `cols`
   std::vector<Panel> panels;
   PlotStyle style;

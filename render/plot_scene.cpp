@@ -124,31 +124,66 @@ AxisRange axis_range(const AxisSpec& spec, const std::vector<double>& values) {
   return linear_range(lo, hi, spec.categories.empty() ? spec.margin : 0.0);
 }
 
-// Legend entry: a line swatch, a filled patch or a dashed line.
-struct LegendEntry {
-  enum Kind { line, patch, dash } kind;
-  Rgba color;
-  std::string label;
-  float width = 2;
-};
-
-std::vector<LegendEntry> legend_entries(const Panel& p) {
-  std::vector<LegendEntry> out;
-  auto add_once = [&](LegendEntry e) {
+std::vector<LegendItem> legend_entries(const Panel& p) {
+  std::vector<LegendItem> out;
+  auto add_once = [&](LegendItem e) {
     if (e.label.empty()) return;
     for (const auto& o : out)
       if (o.label == e.label && o.kind == e.kind) return;
     out.push_back(std::move(e));
   };
-  for (const auto& s : p.series) add_once({LegendEntry::line, s.color, s.label, s.width});
-  for (const auto& b : p.bands) add_once({LegendEntry::patch, b.color, b.label});
-  for (const auto& b : p.bars) add_once({LegendEntry::patch, b.color, b.label});
-  if (!p.markers.empty())
-    add_once({LegendEntry::dash, p.markers.front().color, p.marker_legend});
+  for (const auto& s : p.series) add_once({LegendItem::line, s.color, s.label, s.width});
+  for (const auto& b : p.bands) add_once({LegendItem::patch, b.color, b.label});
+  for (const auto& b : p.bars) add_once({LegendItem::patch, b.color, b.label});
+  if (!p.markers.empty()) add_once({LegendItem::dash, p.markers.front().color, p.marker_legend});
   return out;
 }
 
 constexpr float kSwatch = 26, kSwatchGap = 6, kEntryGap = 22;
+
+// Legend entries broken into rows no wider than `avail` pixels.
+struct LegendRows {
+  std::vector<std::vector<std::size_t>> rows;
+  std::vector<float> width;
+  float row_h = 0;
+  float height() const { return rows.size() * row_h; }
+};
+
+LegendRows legend_rows(const Writer& w, const std::vector<LegendItem>& items, int px, float avail) {
+  LegendRows l;
+  l.row_h = px + 8.0f;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const float ew = kSwatch + kSwatchGap + w.width_of(items[i].label, px);
+    if (l.rows.empty() || l.width.back() + kEntryGap + ew > avail) {
+      l.rows.push_back({});
+      l.width.push_back(-kEntryGap);
+    }
+    l.rows.back().push_back(i);
+    l.width.back() += kEntryGap + ew;
+  }
+  return l;
+}
+
+// Draws the rows from `top`, each aligned at x_anchor (halign 0 left, 0.5 centre, 1 right).
+void draw_legend(Writer& w, const std::vector<LegendItem>& items, const LegendRows& l, int px,
+                 Rgba text, float x_anchor, float halign, float top) {
+  for (std::size_t r = 0; r < l.rows.size(); ++r) {
+    float x = x_anchor - halign * l.width[r];
+    const float yc = top + r * l.row_h + 0.5f * l.row_h;
+    for (std::size_t i : l.rows[r]) {
+      const LegendItem& e = items[i];
+      if (e.kind == LegendItem::patch)
+        w.fill({x + 5, yc - 7, x + kSwatch - 5, yc + 7}, e.color, w.full);
+      else if (e.kind == LegendItem::dash)
+        w.dashed({x, yc}, {x + kSwatch, yc}, e.color, 1.5f, w.full, 6, 4);
+      else
+        w.line({x, yc}, {x + kSwatch, yc}, e.color, std::max(2.0f, e.width), w.full);
+      x += kSwatch + kSwatchGap;
+      w.text(e.label, x, yc, px, text, 0.0f, 0.5f);
+      x += w.width_of(e.label, px) + kEntryGap;
+    }
+  }
+}
 
 // Lays out one panel in its cell and emits it; the plot area starts at least min_inset
 // pixels right of the cell (to align the panels of one grid column).
@@ -166,8 +201,8 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, fl
   }
   const AxisRange xr = axis_range(p.x, xs), yr = axis_range(p.y, ys);
   const float cw = cell.x1 - cell.x0, ch = cell.y1 - cell.y0;
-  const AxisTicks xt = make_ticks(p.x, xr, std::clamp(static_cast<int>(cw / 120), 3, 10));
-  const AxisTicks yt = make_ticks(p.y, yr, std::clamp(static_cast<int>(ch / 70), 3, 8));
+  const AxisTicks xt = make_ticks(p.x, xr, std::clamp(static_cast<int>(cw / 110), 3, 10));
+  const AxisTicks yt = make_ticks(p.y, yr, std::clamp(static_cast<int>(ch / 60), 3, 8));
 
   // Horizontal layout: y label | y tick labels | ticks | plot | room for the last x label.
   float ytick_w = 0, xtick_half = 0;
@@ -182,26 +217,15 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, fl
   float top = cell.y0 + st.pad;
   const float title_top = top;
   if (!p.title.empty()) top += st.title_px + st.pad * 0.6f;
-  const std::vector<LegendEntry> entries = p.legend ? legend_entries(p) : std::vector<LegendEntry>{};
+  const std::vector<LegendItem> entries = p.legend ? legend_entries(p) : std::vector<LegendItem>{};
   const std::string exponent_text =
       yt.exponent != 0 ? "\u00d710^{" + with_minus_sign(std::to_string(yt.exponent)) + "}" : "";
   const float exponent_w = exponent_text.empty() ? 0 : w.width_of(exponent_text, st.tick_px) + st.pad * 2;
-  // Legend rows: entries fill rows right-aligned to the plot, wrapping when too wide.
-  std::vector<std::vector<std::size_t>> rows;
-  std::vector<float> row_w;
-  const float avail = std::max(50.0f, plot.x1 - plot.x0 - exponent_w);
-  for (std::size_t i = 0; i < entries.size(); ++i) {
-    const float ew = kSwatch + kSwatchGap + w.width_of(entries[i].label, st.legend_px);
-    if (rows.empty() || row_w.back() + kEntryGap + ew > avail) {
-      rows.push_back({});
-      row_w.push_back(-kEntryGap);
-    }
-    rows.back().push_back(i);
-    row_w.back() += kEntryGap + ew;
-  }
-  const float row_h = st.legend_px + 8.0f;
+  // Legend rows right-aligned to the plot, wrapping when too wide; the exponent sits at left.
+  const LegendRows legend =
+      legend_rows(w, entries, st.legend_px, std::max(50.0f, plot.x1 - plot.x0 - exponent_w));
   const float legend_top = top;
-  top += std::max(rows.size() * row_h, exponent_text.empty() ? 0.0f : row_h);
+  top += std::max(legend.height(), exponent_text.empty() ? 0.0f : st.legend_px + 8.0f);
   bool marker_labels = false;
   for (const auto& m : p.markers) marker_labels |= !m.label.empty();
   if (marker_labels) top += st.small_px + 6;
@@ -223,7 +247,9 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, fl
   for (const auto& b : p.bands) w.fill({X(b.x0), plot.y0, X(b.x1), plot.y1}, b.color, plot);
 
   // Light grid at the major ticks (lighter at log minor ticks); lines on pixel centres.
-  for (double v : yt.minor) w.line({plot.x0, round_px(Y(v)) + 0.5f}, {plot.x1, round_px(Y(v)) + 0.5f}, st.minor_grid, 1, plot);
+  // Minor grid only where decades are tall enough (120 px) not to crowd the plot.
+  if (!yt.minor.empty() && std::fabs(Y(10 * yr.lo) - Y(yr.lo)) >= 120)
+    for (double v : yt.minor) w.line({plot.x0, round_px(Y(v)) + 0.5f}, {plot.x1, round_px(Y(v)) + 0.5f}, st.minor_grid, 1, plot);
   for (double v : xt.major) w.line({round_px(X(v)) + 0.5f, plot.y0}, {round_px(X(v)) + 0.5f, plot.y1}, st.grid, 1, plot);
   for (double v : yt.major) w.line({plot.x0, round_px(Y(v)) + 0.5f}, {plot.x1, round_px(Y(v)) + 0.5f}, st.grid, 1, plot);
 
@@ -289,23 +315,7 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, fl
   if (!p.title.empty())
     w.text(p.title, 0.5f * (plot.x0 + plot.x1), title_top, st.title_px, st.text, 0.5f, 0.0f);
 
-  // Legend rows, right-aligned to the plot.
-  for (std::size_t r = 0; r < rows.size(); ++r) {
-    float x = plot.x1 - row_w[r];
-    const float yc = legend_top + r * row_h + 0.5f * row_h;
-    for (std::size_t i : rows[r]) {
-      const LegendEntry& e = entries[i];
-      if (e.kind == LegendEntry::patch)
-        w.fill({x + 5, yc - 7, x + kSwatch - 5, yc + 7}, e.color, all);
-      else if (e.kind == LegendEntry::dash)
-        w.dashed({x, yc}, {x + kSwatch, yc}, e.color, 1.5f, all, 6, 4);
-      else
-        w.line({x, yc}, {x + kSwatch, yc}, e.color, std::max(2.0f, e.width), all);
-      x += kSwatch + kSwatchGap;
-      w.text(e.label, x, yc, st.legend_px, st.text, 0.0f, 0.5f);
-      x += w.width_of(e.label, st.legend_px) + kEntryGap;
-    }
-  }
+  draw_legend(w, entries, legend, st.legend_px, st.text, plot.x1, 1.0f, legend_top);
 }
 
 }  // namespace
@@ -361,6 +371,13 @@ PlotScene build_scene(const Figure& fig, const TextWidth& measure) {
   if (!fig.title.empty()) {
     w.text(fig.title, 0.5f * fig.width, fig.style.pad, title_px, fig.style.text, 0.5f, 0.0f);
     top = fig.style.pad * 1.5f + title_px;
+  }
+  // Shared legend, centred under the title.
+  if (!fig.legend.empty()) {
+    const LegendRows l = legend_rows(w, fig.legend, fig.style.legend_px, fig.width - 4 * fig.style.pad);
+    draw_legend(w, fig.legend, l, fig.style.legend_px, fig.style.text, 0.5f * fig.width, 0.5f,
+                std::max(top, fig.style.pad));
+    top = std::max(top, fig.style.pad) + l.height();
   }
   const int cols = std::max(1, fig.cols);
   const int rows = std::max<int>(1, (static_cast<int>(fig.panels.size()) + cols - 1) / cols);

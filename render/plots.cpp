@@ -66,7 +66,7 @@ Panel time_panel(const CaseContext& c, std::string title, std::string y_label) {
   if (c.modes_vary) {
     for (const auto& s : c.spans) p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), mode_name(s.mode)});
     for (const auto& e : c.events) p.markers.push_back({e.t_located * c.ta.per_second, "", {70, 70, 70, 200}});
-    p.marker_legend = "mode switch";
+    if (!c.events.empty()) p.marker_legend = "mode switch";
   }
   return p;
 }
@@ -128,6 +128,34 @@ Panel mode_timeline_panel(const CaseContext& c) {
   return p;
 }
 
+// Smaller type for small panels (cells under 850 x 420 px), so plots keep their area.
+PlotStyle style_for(double cell_w, double cell_h) {
+  PlotStyle st;
+  if (cell_w < 850 || cell_h < 420) {
+    st.title_px = 18;
+    st.label_px = st.tick_px = st.legend_px = st.small_px = 14;
+    st.pad = 8;
+    st.tick_length = 5;
+  }
+  return st;
+}
+
+// The summary's shared legend: the modes present and the switch marker (taken off the panels).
+void share_mode_legend(Figure& summary) {
+  for (auto& p : summary.panels) {
+    for (auto& b : p.bands) {
+      const LegendItem item{LegendItem::patch, b.color, b.label};
+      bool known = false;
+      for (const auto& l : summary.legend) known |= l.label == item.label;
+      if (!known) summary.legend.push_back(item);
+      b.label.clear();
+    }
+    if (!p.marker_legend.empty() && !p.markers.empty() && &p == &summary.panels.back())
+      summary.legend.push_back({LegendItem::dash, p.markers.front().color, p.marker_legend});
+  }
+  for (auto& p : summary.panels) p.marker_legend.clear();
+}
+
 std::string titled(const PlotOptions& opt, const std::string& title) {
   return opt.title_prefix.empty() ? title : opt.title_prefix + ": " + title;
 }
@@ -166,11 +194,13 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   summary.height = opt.height * 2;
   summary.cols = 2;
   summary.title = opt.title_prefix.empty() ? "Attitude control time histories" : opt.title_prefix;
+  summary.style = style_for(summary.width / 2.0, summary.height / 3.0);
   for (auto& n : panels) {
     summary.panels.push_back(n.panel);
     Figure f;
     f.width = opt.width;
     f.height = opt.height;
+    f.style = style_for(f.width, f.height);
     n.panel.title = titled(opt, n.panel.title);
     f.panels.push_back(std::move(n.panel));
     out.push_back({n.file, std::move(f)});
@@ -179,10 +209,12 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
     Figure f;
     f.width = opt.width;
     f.height = std::max(240, opt.height * 45 / 100);
+    f.style = style_for(f.width, opt.height);
     f.panels.push_back(mode_timeline_panel(c));
     f.panels.back().title = titled(opt, f.panels.back().title);
     out.push_back({"mode_timeline.png", std::move(f)});
   }
+  share_mode_legend(summary);
   out.push_back({"summary.png", std::move(summary)});
   return out;
 }
