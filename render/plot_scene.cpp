@@ -139,7 +139,8 @@ std::vector<LegendItem> legend_entries(const Panel& p) {
   return out;
 }
 
-constexpr float kSwatch = 26, kSwatchGap = 6, kEntryGap = 22;
+// Legend geometry in units of the legend font size: swatch length, swatch-text gap, entry gap.
+constexpr float kSwatchEm = 1.45f, kSwatchGapEm = 0.35f, kEntryGapEm = 1.1f;
 
 // Legend entries broken into rows no wider than `avail` pixels.
 struct LegendRows {
@@ -153,13 +154,13 @@ LegendRows legend_rows(const Writer& w, const std::vector<LegendItem>& items, in
   LegendRows l;
   l.row_h = px + 8.0f;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    const float ew = kSwatch + kSwatchGap + w.width_of(items[i].label, px);
-    if (l.rows.empty() || l.width.back() + kEntryGap + ew > avail) {
+    const float ew = (kSwatchEm + kSwatchGapEm) * px + w.width_of(items[i].label, px);
+    if (l.rows.empty() || l.width.back() + kEntryGapEm * px + ew > avail) {
       l.rows.push_back({});
-      l.width.push_back(-kEntryGap);
+      l.width.push_back(-kEntryGapEm * px);
     }
     l.rows.back().push_back(i);
-    l.width.back() += kEntryGap + ew;
+    l.width.back() += kEntryGapEm * px + ew;
   }
   return l;
 }
@@ -169,18 +170,19 @@ void draw_legend(Writer& w, const std::vector<LegendItem>& items, const LegendRo
                  Rgba text, float x_anchor, float halign, float top) {
   for (std::size_t r = 0; r < l.rows.size(); ++r) {
     float x = x_anchor - halign * l.width[r];
+    const float sw = kSwatchEm * px, half = 0.4f * px;
     const float yc = top + r * l.row_h + 0.5f * l.row_h;
     for (std::size_t i : l.rows[r]) {
       const LegendItem& e = items[i];
       if (e.kind == LegendItem::patch)
-        w.fill({x + 5, yc - 7, x + kSwatch - 5, yc + 7}, e.color, w.full);
+        w.fill({x + 0.2f * sw, yc - half, x + 0.8f * sw, yc + half}, e.color, w.full);
       else if (e.kind == LegendItem::dash)
-        w.dashed({x, yc}, {x + kSwatch, yc}, e.color, 1.5f, w.full, 6, 4);
+        w.dashed({x, yc}, {x + sw, yc}, e.color, 1.5f, w.full, 0.3f * sw, 0.2f * sw);
       else
-        w.line({x, yc}, {x + kSwatch, yc}, e.color, std::max(2.0f, e.width), w.full);
-      x += kSwatch + kSwatchGap;
+        w.line({x, yc}, {x + sw, yc}, e.color, std::max(2.0f, e.width), w.full);
+      x += sw + kSwatchGapEm * px;
       w.text(e.label, x, yc, px, text, 0.0f, 0.5f);
-      x += w.width_of(e.label, px) + kEntryGap;
+      x += w.width_of(e.label, px) + kEntryGapEm * px;
     }
   }
 }
