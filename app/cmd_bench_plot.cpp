@@ -2,6 +2,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <sys/resource.h>
 
 #include "app/command.hpp"
 #include "render/plot_draw.hpp"
@@ -14,6 +15,13 @@ struct BenchPlotOptions {
   std::string out, size = "1200x700";
   int repeats = 3;
 } opt;
+
+// CPU time of the whole process (all threads, llvmpipe's and the PNG encoder's) [ms].
+double cpu_ms() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
 
 int run_bench_plot() {
   namespace fs = std::filesystem;
@@ -31,16 +39,21 @@ int run_bench_plot() {
   po.title_prefix = "Mission";
   std::printf("plot benchmark: mission case, %zu samples per series, %zu switch events, %dx%d\n",
               tr.samples.size(), tr.events.size(), w, h);
+  // The machine is shared: wall times include waiting for a core; CPU time is the work done.
+  double load[1] = {0};
+  if (getloadavg(load, 1) == 1) std::printf("  load average before: %.2f\n", load[0]);
 
   // Whole write_plots (GL context, fonts, layout, drawing, read-back, PNG encoding).
   double best = 1e300;
   std::size_t files = 0;
   for (int r = 0; r < std::max(1, opt.repeats); ++r) {
     const auto t0 = clock::now();
+    const double cpu0 = cpu_ms();
     files = write_plots(tr.samples, tr.events, dir, po).size();
     const double ms = ms_since(t0);
     best = std::min(best, ms);
-    std::printf("  run %d: %zu PNGs in %.1f ms\n", r + 1, files, ms);
+    std::printf("  run %d: %zu PNGs in %.1f ms wall, %.1f ms CPU (all threads)\n", r + 1, files, ms,
+                cpu_ms() - cpu0);
   }
   std::printf("  best of %d: %.1f ms for all %zu plots (target < 1000 ms) -> %s\n", opt.repeats, best, files, dir.c_str());
 
