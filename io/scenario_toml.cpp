@@ -167,7 +167,8 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
       if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
         rd.fail(node.source(), "unknown key '" + key + "' in [" + section + "]" +
                                    suggestion(key, allowed) + "; allowed: " + join(allowed));
-      auto deg = [&](double& out) { out = rd.number(node, full) * kDeg; };
+      const toml::node& value = node;  // clang < 16 cannot capture a structured binding
+      auto deg = [&](double& out) { out = rd.number(value, full) * kDeg; };
       if (section == "mars") {
         (key == "mu" ? s.mu : s.mars_radius) = rd.number(node, full);
       } else if (section == "lmo" || section == "gmo") {

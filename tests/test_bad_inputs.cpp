@@ -279,3 +279,74 @@ TEST_CASE("corrupt switch-event CSVs are refused with FILE:LINE", "[io]") {
   CHECK_THROWS_WITH(parse_events_csv(header + "1917.4,1918,sun,nadir", "e.csv"),
                     Catch::Contains("e.csv:2: last line has no line end"));
 }
+
+TEST_CASE("plot, imgdiff, report and run refuse bad inputs in one line, writing nothing", "[cli]") {
+  const fs::path in = fresh_dir("bad_commands/in"), out = fresh_dir("bad_commands/out");
+  const fs::path log = fresh_dir("bad_commands/log");
+  const fs::path plain = fresh_dir("bad_commands/plain") / "plain_file";  // a file, not a folder
+  std::ofstream(plain) << "x";
+  // Inputs: one good CSV and PNG, and broken variants.
+  const std::string good = valid_csv();
+  const std::string header = line_of(good, 1);
+  auto put = [&](const std::string& name, const std::string& text) {
+    std::ofstream(in / name, std::ios::binary) << text;
+    return (in / name).string();
+  };
+  const std::string good_csv = put("good.csv", good);
+  // A real PNG to compare and to cut short.
+  REQUIRE(run_marsadcs({"plot", "--trajectory", good_csv, "--out", (in / "plots").string(),
+                        "--size", "64x48"},
+                       log)
+              .exit_code == 0);
+  const std::string png = (in / "plots" / "u.png").string();
+  const std::string png_bytes = slurp(png);
+  REQUIRE(png_bytes.size() > 100);
+  const std::string plots = (out / "plots").string(), run_dir = (out / "run").string();
+  struct Bad {
+    std::vector<std::string> args;
+    std::string fragment;
+  };
+  const std::vector<Bad> bad = {
+      // plot: missing, empty, truncated and corrupt trajectory CSVs
+      {{"plot", "--trajectory", (in / "none.csv").string(), "--out", plots}, "none.csv: cannot open"},
+      {{"plot", "--trajectory", put("empty.csv", ""), "--out", plots}, "empty.csv: empty file"},
+      {{"plot", "--trajectory", put("header.csv", header + "\n"), "--out", plots}, "no data rows"},
+      {{"plot", "--trajectory", put("cut.csv", good.substr(0, good.size() / 2)), "--out", plots},
+       "cut.csv:4: "},
+      {{"plot", "--trajectory", put("text.csv", replace_cell(good, 3, 7, "x1")), "--out", plots},
+       "text.csv:3: column 'omega_BN_B_3': 'x1' is not a number"},
+      {{"plot", "--trajectory", put("nocol.csv", replace_line(good, 1, "t,mode")), "--out", plots},
+       "nocol.csv:1: header is missing column 'sigma_BN_1'"},
+      {{"plot", "--trajectory", in.string(), "--out", plots}, "is a folder"},
+      {{"plot", "--trajectory", good_csv, "--events",
+        put("ev.csv", "t_located_s,t_step_s,from,to\n1,2,sun,moon\n"), "--out", plots},
+       "ev.csv:2: unknown mode 'moon'"},
+      // plot: sizes out of range, unwritable output folder
+      {{"plot", "--trajectory", good_csv, "--out", plots, "--size", "8x8"}, "16..8192"},
+      {{"plot", "--trajectory", good_csv, "--out", plots, "--size", "100000x100"}, "16..8192"},
+      {{"plot", "--trajectory", good_csv, "--out", plots, "--size", "wide"}, "expected WIDTHxHEIGHT"},
+      {{"plot", "--trajectory", good_csv, "--out", (plain / "plots").string()}, plain.string()},
+      // imgdiff: missing, not-a-PNG and truncated PNGs, bad tolerances
+      {{"imgdiff", (in / "none.png").string(), png}, "none.png"},
+      {{"imgdiff", put("text.png", "not a png\n"), png}, "text.png"},
+      {{"imgdiff", png, put("cut.png", png_bytes.substr(0, png_bytes.size() / 2))}, "cut.png"},
+      {{"imgdiff", png, png, "--channel-tolerance", "300"}, "--channel-tolerance"},
+      {{"imgdiff", png, png, "--max-fraction", "5"}, "--max-fraction"},
+      {{"imgdiff", png, in.string()}, "cannot compare a file with a folder"},
+      // report: no run folder, or a folder that is not one
+      {{"report", "--run", (out / "none").string()}, "none"},
+      {{"report", "--run", fresh_dir("bad_commands/notrun").string()}, "notrun"},
+      // run: bad scenario, size out of range, unwritable output folder
+      {{"run", "--scenario", (kBadDir / "nan_mu.toml").string(), "--out", run_dir},
+       "nan_mu.toml:4: mars.mu"},
+      {{"run", "--size", "8x8", "--out", run_dir}, "16..8192"},
+      {{"run", "--out", (plain / "run").string()}, plain.string()},
+  };
+  for (const auto& b : bad) {
+    std::string cmd;
+    for (const auto& a : b.args) cmd += a + " ";
+    INFO("marsadcs " << cmd);
+    check_clean_failure(run_marsadcs(b.args, log), 2, b.fragment, out);
+    CHECK(fs::is_regular_file(plain));
+  }
+}

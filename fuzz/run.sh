@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, ASan + UBSan) for the scenario parser and the trajectory
+# CSV reader into build-fuzz/, then runs each for FUZZ_SECONDS (default 60) from the seed corpus
+# in fuzz/corpus/. Exit 0 only when both ran the whole time without a crash; prints one summary
+# line. Crash inputs land in build-fuzz/artifacts/ (turn each into a regression test).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+out=${FUZZ_BUILD_DIR:-$root/build-fuzz}
+seconds=${FUZZ_SECONDS:-60}
+cxx=${FUZZ_CXX:-clang++}
+mkdir -p "$out/obj" "$out/artifacts"
+
+flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+       -fno-sanitize-recover=undefined -I"$root" $(pkg-config --cflags eigen3)
+       -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1)
+libs=(-ltomlplusplus)
+
+# Library sources the targets need (engine + the two readers), compiled once for both; an
+# object is rebuilt when its source or any engine/io header is newer.
+newest_header=$(ls -t "$root"/engine/*.hpp "$root"/io/*.hpp | head -1)
+objs=()
+for src in "$root"/engine/*.cpp "$root"/io/scenario_toml.cpp "$root"/io/trajectory_csv.cpp \
+           "$root"/io/files.cpp; do
+  obj="$out/obj/$(basename "$(dirname "$src")")_$(basename "$src" .cpp).o"
+  objs+=("$obj")
+  [[ "$obj" -nt "$src" && "$obj" -nt "$newest_header" ]] && continue
+  "$cxx" "${flags[@]}" -c "$src" -o "$obj" &
+  while (( $(jobs -r | wc -l) >= 2 )); do wait -n; done
+done
+wait
+for t in scenario trajectory_csv; do
+  "$cxx" "${flags[@]}" -fsanitize=fuzzer "$root/fuzz/fuzz_$t.cpp" "${objs[@]}" "${libs[@]}" \
+    -o "$out/fuzz_$t"
+done
+
+# Run each target; the working corpus grows in build-fuzz, the seeds in the repo stay as they are.
+summary=()
+status=0
+for t in scenario:scenario:toml.dict trajectory_csv:csv:csv.dict; do
+  IFS=: read -r name seeds dict <<<"$t"
+  work="$out/corpus_$name"
+  mkdir -p "$work"
+  log="$out/fuzz_$name.log"
+  if UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+     "$out/fuzz_$name" "$work" "$root/fuzz/corpus/$seeds" -dict="$root/fuzz/$dict" \
+       -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+       -print_final_stats=1 -artifact_prefix="$out/artifacts/${name}-" >"$log" 2>&1; then
+    execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+    summary+=("$name ${seconds}s ${execs:-?} execs ok")
+  else
+    status=1
+    summary+=("$name CRASH (see $log, artifacts in $out/artifacts)")
+    tail -n 40 "$log" >&2
+  fi
+done
+echo "fuzz: ${summary[0]}; ${summary[1]}"
+exit $status

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Configures and builds a second tree (build-sanitize/) with -DMARSADCS_SANITIZE=ON
+# (AddressSanitizer + UndefinedBehaviorSanitizer, any UB is fatal), then runs the [engine], [io],
+# [cli], [gl] and [plot] tests under it; [cli] tests run the sanitized binary as well. Exit 0
+# only when every test passes with no sanitizer report; prints one summary line.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
+jobs=${SANITIZE_JOBS:-2}
+log="$build/sanitize-tests.log"
+
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMARSADCS_SANITIZE=ON >/dev/null
+cmake --build "$build" -j"$jobs" >"$build/sanitize-build.log" 2>&1 || {
+  tail -n 30 "$build/sanitize-build.log" >&2
+  echo "sanitize: build FAILED (see $build/sanitize-build.log)"
+  exit 1
+}
+
+# Leaks count as errors, except inside Mesa/LLVM (llvmpipe keeps caches for the process life).
+supp="$build/lsan.supp"
+printf 'leak:libOSMesa\nleak:libgallium\nleak:libLLVM\nleak:libglapi\n' >"$supp"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+export LSAN_OPTIONS=suppressions=$supp:print_suppressions=0
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+
+spec='[engine],[io],[cli],[gl],[plot]'
+if "$build/tests/marsadcs_tests" "$spec" >"$log" 2>&1 && ! grep -qE 'ERROR: (Address|Leak)Sanitizer|runtime error:' "$log"; then
+  echo "sanitize: ASan+UBSan clean, $(grep -oE '[0-9]+ assertions in [0-9]+ test cases' "$log" | tail -1) ($spec)"
+else
+  grep -E -B2 -A25 'ERROR: (Address|Leak)Sanitizer|runtime error:|FAILED' "$log" | head -n 80 >&2 || true
+  echo "sanitize: FAILED under ASan+UBSan (see $log)"
+  exit 1
+fi
