@@ -17,6 +17,7 @@ using marsadcs::test::CliResult;
 using marsadcs::test::entries_in;
 using marsadcs::test::fresh_dir;
 using marsadcs::test::run_marsadcs;
+using marsadcs::test::slurp;
 
 namespace {
 
@@ -95,7 +96,8 @@ void check_clean_failure(const CliResult& r, int exit_code, const std::string& f
   CHECK(r.err.find(fragment) != std::string::npos);
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(r.err.back() == '\n');
-  CHECK(r.err.find("error: ") != std::string::npos);
+  // "marsadcs CMD: error: ..."; imgdiff reports a failed pair as "ERROR   PATH: ...".
+  CHECK((r.err.find("error: ") != std::string::npos || r.err.rfind("ERROR ", 0) == 0));
   CHECK(r.out.empty());
   CHECK(entries_in(out_dir).empty());
 }
