@@ -1,5 +1,5 @@
-// SIGINT or SIGTERM during `marsadcs run` stops it, removes its temporary folder and leaves the
-// previous report in the output folder as it was.
+// SIGINT (Ctrl-C) during `marsadcs run` stops it, removes its temporary folder and leaves the
+// previous report in the output folder as it was (SIGTERM: tests/test_report_run.cpp).
 #include <catch2/catch.hpp>
 
 #include <fcntl.h>
@@ -68,9 +68,9 @@ int wait_for(pid_t pid, std::chrono::seconds limit) {
 
 }  // namespace
 
-TEST_CASE("an interrupted run removes its temporary folder and keeps the previous report",
+TEST_CASE("Ctrl-C during run removes its temporary folder and keeps the previous report",
           "[cli]") {
-  for (int sig : {SIGINT, SIGTERM}) {
+  for (int sig : {SIGINT}) {
     INFO("signal " << strsignal(sig));
     const fs::path base = marsadcs::test::scratch_dir("interrupt_" + std::to_string(sig));
     const fs::path out = base / "out", log = base / "log";
