@@ -239,3 +239,13 @@ TEST_CASE("case figures: single mode has no shading or timeline; long runs in mi
   CHECK(figs[0].figure.panels[0].series[0].x.back() == Approx(240.0));
   CHECK_THROWS_AS(case_figures({}, {}, PlotOptions{}), InputError);
 }
+
+TEST_CASE("tiny values get a common x10^n beside the axis and short tick labels", "[plot]") {
+  // u of a few 1e-6 N m: ticks -2e-6 ... 6e-6 read -2 ... 6 with x10^-6 shown once.
+  Series u{"u", {0, 100, 200}, {-2.4e-6, 6.1e-6, 0.0}, kBlue, 2.0f};
+  const PlotScene sc = build_scene(one_panel(u));
+  CHECK(has_text(sc, "\u00d710"));
+  CHECK(has_text(sc, "\u22126"));
+  CHECK(has_text(sc, "6"));
+  CHECK(!has_text(sc, "0.000006"));
+}
