@@ -11,6 +11,8 @@ namespace marsadcs {
 
 namespace {
 constexpr int kFontSizes[4] = {14, 18, 24, 32};  // [px]
+// Latin-1, Greek (omega, sigma), punctuation, subscripts, arrows and maths symbols (<=).
+constexpr ImWchar kGlyphRanges[] = {0x0020, 0x00FF, 0x0370, 0x03FF, 0x2000, 0x22FF, 0};
 }
 
 ImGuiHeadless::ImGuiHeadless(const std::string& font_path) {
@@ -27,7 +29,7 @@ ImGuiHeadless::ImGuiHeadless(const std::string& font_path) {
   io.DisplaySize = ImVec2(1280, 720);
   // One atlas with the four sizes; oversampling 2x1 as imgui's default.
   for (int i = 0; i < 4; ++i) {
-    fonts_[i] = io.Fonts->AddFontFromFileTTF(font_path.c_str(), float(kFontSizes[i]));
+    fonts_[i] = io.Fonts->AddFontFromFileTTF(font_path.c_str(), float(kFontSizes[i]), nullptr, kGlyphRanges);
     if (!fonts_[i]) {
       ImGui::DestroyContext(ctx_);
       ImGui::SetCurrentContext(previous);

@@ -1,0 +1,75 @@
+// marsadcs render: mission frames (PNG) and an MP4 from a trajectory CSV.
+#include <cstdio>
+#include <filesystem>
+
+#include "app/command.hpp"
+#include "io/trajectory_csv.hpp"
+#include "render/frames.hpp"
+
+namespace marsadcs::app {
+namespace {
+
+struct RenderCliOptions {
+  std::string trajectory, events, scenario, out, video, texture, size = "1280x720";
+  double every = 10.0, fps = 30.0;
+  bool procedural = false, quiet = false;
+} opt;
+
+int run_render() {
+  // Everything the user gives is checked before anything is written.
+  const auto [w, h] = parse_size(opt.size);
+  const Scenario s = scenario_or_paper(opt.scenario);
+  const std::vector<Sample> samples = read_trajectory_csv(opt.trajectory);
+  std::vector<SwitchEvent> events;
+  const std::string events_path = !opt.events.empty() ? opt.events : events_path_for(opt.trajectory);
+  if (!opt.events.empty() || std::filesystem::exists(events_path)) events = read_events_csv(events_path);
+  RenderOptions r;
+  r.width = w;
+  r.height = h;
+  r.every = opt.every;
+  r.fps = opt.fps;
+  r.frames_dir = opt.out;
+  r.video_path = opt.video;
+  r.mars_texture = opt.texture;
+  r.procedural_mars = opt.procedural;
+  r.progress = !opt.quiet;
+  const RenderStats st = render_frames(s, samples, events, r);
+  std::fprintf(stderr, "%s: %d frames %dx%d in %.1f s (%.1f frames/s), Mars map: %s, renderer: %s\n",
+               opt.out.c_str(), st.frames, w, h, st.seconds, st.frames / std::max(st.seconds, 1e-9),
+               st.mars_map.c_str(), st.renderer.c_str());
+  if (!opt.video.empty()) {
+    if (!st.video_written) return 1;  // asked for a video and got none (message printed above)
+    std::fprintf(stderr, "video: %s\n", opt.video.c_str());
+  }
+  return 0;
+}
+
+const RegisterCommand reg{{40,
+                           [](CLI::App& root) {
+                             auto* sub = root.add_subcommand(
+                                 "render",
+                                 "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV. "
+                                 "Example: marsadcs render --trajectory m.csv --out frames --video m.mp4");
+                             sub->add_option("--trajectory", opt.trajectory, "Trajectory CSV (from simulate)")
+                                 ->required();
+                             sub->add_option("--events", opt.events,
+                                             "Switch events CSV (default: TRAJECTORY with _events.csv, if present)");
+                             sub->add_option("--scenario", opt.scenario,
+                                             "Scenario TOML the trajectory came from (default: the paper's)");
+                             sub->add_option("--out", opt.out, "Folder for frame_00000.png ...")->required();
+                             sub->add_option("--every", opt.every, "Simulated time between frames [s]")
+                                 ->capture_default_str();
+                             sub->add_option("--size", opt.size, "Frame size WxH [px]")->capture_default_str();
+                             sub->add_option("--video", opt.video, "Also write an H.264 MP4 (needs ffmpeg)");
+                             sub->add_option("--fps", opt.fps, "Video frame rate [frames/s]")->capture_default_str();
+                             sub->add_option("--mars-texture", opt.texture,
+                                             "Equirectangular Mars map (JPEG/PNG); default: openuniverse's "
+                                             "mars.jpg when installed, else the procedural map");
+                             sub->add_flag("--procedural-mars", opt.procedural, "Use the built-in procedural Mars map");
+                             sub->add_flag("--quiet", opt.quiet, "No progress line");
+                             return sub;
+                           },
+                           run_render}};
+
+}  // namespace
+}  // namespace marsadcs::app

@@ -1,0 +1,222 @@
+// render_frames / render_still: context, map, scenes, HUD, PNG queue and video per run.
+#include "render/frames.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "render/gl_context.hpp"
+#include "render/gl_draw.hpp"
+#include "render/hud.hpp"
+#include "render/imgui_headless.hpp"
+#include "render/mars_map.hpp"
+#include "render/png_io.hpp"
+#include "render/scene.hpp"
+#include "render/video.hpp"
+
+namespace marsadcs {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Everything one frame needs, made once per run.
+class FrameRenderer {
+ public:
+  FrameRenderer(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                const RenderOptions& opt, const MarsMap& map)
+      : gl_(opt.width, opt.height, opt.msaa),
+        drawer_(map.image),
+        builder_(s, samples),
+        spans_(mode_spans(samples)),
+        samples_(samples),
+        events_(events),
+        width_(opt.width),
+        height_(opt.height) {}
+
+  void render(std::size_t i, Image& out) {
+    gl_.bind();
+    const FrameScenes f = builder_.build(i, width_, height_);
+    drawer_.draw(f.overview, width_, height_);
+    drawer_.draw(f.closeup, width_, height_);
+    const HudInput in{&samples_[i], samples_.front().t, samples_.back().t, &spans_, &events_};
+    draw_hud(ui_, f, in, width_, height_);
+    gl_.read_into(out);
+  }
+
+  std::string renderer() const { return gl_.renderer(); }
+
+ private:
+  GlContext gl_;  // first: everything below needs the current context
+  ImGuiHeadless ui_;
+  GlDrawer drawer_;
+  SceneBuilder builder_;
+  std::vector<ModeSpan> spans_;
+  const std::vector<Sample>& samples_;
+  const std::vector<SwitchEvent>& events_;
+  int width_, height_;
+};
+
+std::size_t nearest_index(const std::vector<Sample>& samples, double t) {
+  const auto it = std::lower_bound(samples.begin(), samples.end(), t,
+                                   [](const Sample& x, double v) { return x.t < v; });
+  if (it == samples.begin()) return 0;
+  if (it == samples.end()) return samples.size() - 1;
+  const std::size_t k = std::size_t(it - samples.begin());
+  return (it->t - t) < (t - samples[k - 1].t) ? k : k - 1;
+}
+
+void check_samples(const std::vector<Sample>& samples) {
+  if (samples.empty()) throw InputError("the trajectory has no samples");
+}
+
+// Moves the finished frames from tmp into dir (replacing an older frame set), removes tmp.
+void move_frames_into_place(const fs::path& tmp, const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::exists(dir)) {
+    fs::rename(tmp, dir, ec);
+    if (!ec) return;
+  }
+  fs::create_directories(dir, ec);
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("frame_", 0) == 0 && e.path().extension() == ".png") fs::remove(e.path(), ec);
+  }
+  for (const auto& e : fs::directory_iterator(tmp)) {
+    fs::rename(e.path(), dir / e.path().filename(), ec);
+    if (ec) throw InputError(dir.string() + ": cannot move frames into place: " + ec.message());
+  }
+  fs::remove_all(tmp, ec);
+}
+
+// Removes the temporary frames folder unless released.
+struct TempDir {
+  fs::path path;
+  bool keep = false;
+  ~TempDir() {
+    std::error_code ec;
+    if (!keep && !path.empty()) fs::remove_all(path, ec);
+  }
+};
+
+}  // namespace
+
+void validate_render_options(const RenderOptions& opt) {
+  if (opt.width < 16 || opt.height < 16 || opt.width > 8192 || opt.height > 8192)
+    throw InputError("frame size " + std::to_string(opt.width) + "x" + std::to_string(opt.height) +
+                     ": width and height must lie in 16..8192 pixels");
+  if (!std::isfinite(opt.every) || opt.every <= 0)
+    throw InputError("--every must be a finite time > 0 s");
+  if (!std::isfinite(opt.fps) || opt.fps <= 0 || opt.fps > 240)
+    throw InputError("--fps must lie in (0, 240] frames/s");
+  if (opt.msaa < 0 || opt.msaa > 16) throw InputError("msaa must lie in 0..16 samples");
+}
+
+std::vector<std::size_t> frame_sample_indices(const std::vector<Sample>& samples, double every) {
+  std::vector<std::size_t> out;
+  if (samples.empty()) return out;
+  const double t0 = samples.front().t, t1 = samples.back().t;
+  // Small slack so t1 itself is included despite rounding of k * every.
+  for (long k = 0;; ++k) {
+    const double t = t0 + double(k) * every;
+    if (t > t1 + 1e-9 * std::max(1.0, std::abs(t1))) break;
+    out.push_back(nearest_index(samples, t));
+  }
+  return out;
+}
+
+RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
+                          const std::vector<SwitchEvent>& events, const RenderOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  validate_render_options(opt);
+  check_samples(samples);
+  if (opt.frames_dir.empty() && opt.video_path.empty())
+    throw InputError("nothing to render: give a frames folder and/or a video file");
+  const MarsMap map = choose_mars_map(opt.mars_texture, opt.procedural_mars);
+  const std::vector<std::size_t> indices = frame_sample_indices(samples, opt.every);
+
+  // Outputs: a temporary frames folder beside the target, the video through a temporary file.
+  TempDir tmp;
+  if (!opt.frames_dir.empty()) {
+    tmp.path = fs::path(opt.frames_dir).lexically_normal();
+    if (tmp.path.filename().empty()) tmp.path = tmp.path.parent_path();
+    tmp.path += ".tmp" + std::to_string(::getpid());
+    std::error_code ec;
+    fs::create_directories(tmp.path, ec);
+    if (ec)
+      throw InputError(opt.frames_dir + ": cannot create the frames folder (" + ec.message() + ")");
+  }
+  std::optional<VideoEncoder> video;
+  if (!opt.video_path.empty()) {
+    if (ffmpeg_available())
+      video.emplace(opt.video_path, opt.width, opt.height, opt.fps);
+    else
+      std::fprintf(stderr, "marsadcs render: ffmpeg not found on PATH: video %s not written "
+                           "(install ffmpeg; frames are still written)\n", opt.video_path.c_str());
+  }
+
+  FrameRenderer renderer(s, samples, events, opt, map);
+  RenderStats stats;
+  stats.renderer = renderer.renderer();
+  stats.mars_map = map.source;
+  {
+    PngWriteQueue queue(3);
+    auto last_print = std::chrono::steady_clock::now();
+    for (std::size_t n = 0; n < indices.size(); ++n) {
+      Image img;
+      renderer.render(indices[n], img);
+      if (video) video->add(img);
+      if (!tmp.path.empty()) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05zu.png", n);
+        queue.push((tmp.path / name).string(), std::move(img));
+      }
+      // Progress line, at most twice a second.
+      const auto now = std::chrono::steady_clock::now();
+      if (opt.progress && (now - last_print > std::chrono::milliseconds(500) || n + 1 == indices.size())) {
+        const double el = std::chrono::duration<double>(now - start).count();
+        std::fprintf(stderr, "\rrender: frame %zu/%zu  t = %.0f s  %.1f frames/s   ", n + 1, indices.size(),
+                     samples[indices[n]].t, double(n + 1) / std::max(el, 1e-9));
+        last_print = now;
+      }
+    }
+    queue.finish();
+  }
+  if (opt.progress) std::fputc('\n', stderr);
+  if (video) {
+    video->finish();
+    stats.video_written = true;
+  }
+  if (!tmp.path.empty()) {
+    move_frames_into_place(tmp.path, fs::path(opt.frames_dir));
+    tmp.keep = true;
+  }
+  stats.frames = int(indices.size());
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stats;
+}
+
+void render_stills(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                   const std::vector<std::pair<double, std::string>>& shots, const RenderOptions& opt) {
+  validate_render_options(opt);
+  check_samples(samples);
+  const MarsMap map = choose_mars_map(opt.mars_texture, opt.procedural_mars);
+  FrameRenderer renderer(s, samples, events, opt, map);
+  Image img;
+  for (const auto& [t, path] : shots) {
+    renderer.render(nearest_index(samples, t), img);
+    write_png(path, img);
+  }
+}
+
+void render_still(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                  double t, const std::string& png_path, const RenderOptions& opt) {
+  render_stills(s, samples, events, {{t, png_path}}, opt);
+}
+
+}  // namespace marsadcs

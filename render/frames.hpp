@@ -1,0 +1,58 @@
+#pragma once
+/// Mission frames and animations (APIS.md): for every `every` seconds of simulated time the
+/// sample nearest that time is drawn (overview + close-up + HUD, 4x MSAA), written as
+/// frame_00000.png ... through a PngWriteQueue (PNG encoding overlaps the next frame) and, when
+/// asked, piped into ffmpeg for an H.264 MP4. Outputs go to temporary names and are moved into
+/// place at the end, so a failure leaves no half-written folder or video.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/scenario.hpp"
+#include "engine/simulate.hpp"
+
+namespace marsadcs {
+
+struct RenderOptions {
+  int width = 1280, height = 720;
+  double every = 10.0;             // s of simulated time between frames
+  std::string frames_dir;          // frame_00000.png ... ; empty = no PNG frames
+  std::string video_path;          // .mp4 (H.264, yuv420p, via ffmpeg pipe); empty = no video
+  std::string mars_texture;        // empty = auto (openuniverse mars.jpg if present, else procedural)
+  bool procedural_mars = false;    // force the built-in procedural map (golden tests)
+  bool progress = true;            // progress line on stderr
+  double fps = 30.0;               // video frame rate [1/s]
+  int msaa = 4;                    // samples per pixel
+};
+
+struct RenderStats {
+  int frames = 0;
+  double seconds = 0;              // wall time of render_frames [s]
+  std::string renderer;            // GL_RENDERER / GL_VERSION
+  bool video_written = false;
+  std::string mars_map;            // "procedural" or the texture file used
+};
+
+/// Checks sizes, times and options; InputError with a one-line reason.
+void validate_render_options(const RenderOptions& opt);
+
+/// Indices of the samples drawn: the sample nearest t0 + k * every for k = 0, 1, ... while
+/// t0 + k * every <= t_last (t0, t_last: first and last sample times).
+std::vector<std::size_t> frame_sample_indices(const std::vector<Sample>& samples, double every);
+
+/// Renders frames (and a video). ffmpeg missing: a message on stderr, frames still written,
+/// video_written = false.
+RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
+                          const std::vector<SwitchEvent>& events, const RenderOptions& opt);
+
+/// One still at the sample nearest time t (key frames for the report), written atomically.
+void render_still(const Scenario& s, const std::vector<Sample>& samples,
+                  const std::vector<SwitchEvent>& events, double t, const std::string& png_path,
+                  const RenderOptions& opt);
+
+/// Several stills with one context and one map upload: (t [s], png path) pairs.
+void render_stills(const Scenario& s, const std::vector<Sample>& samples,
+                   const std::vector<SwitchEvent>& events,
+                   const std::vector<std::pair<double, std::string>>& shots, const RenderOptions& opt);
+
+}  // namespace marsadcs

@@ -1,0 +1,35 @@
+#pragma once
+/// MP4 video through an ffmpeg pipe: raw RGBA frames on ffmpeg's stdin, H.264 (libx264) in
+/// yuv420p so browsers play it, +faststart so it streams. Written to a temporary file beside
+/// the target and renamed by finish(); a failed or abandoned encode leaves nothing behind.
+#include <cstdio>
+#include <string>
+
+#include "render/image.hpp"
+
+namespace marsadcs {
+
+/// True when an executable `ffmpeg` is on PATH.
+bool ffmpeg_available();
+
+class VideoEncoder {
+ public:
+  /// Starts ffmpeg for width x height frames at fps frames per second. Throws InputError when the
+  /// target folder is not writable and std::runtime_error when ffmpeg cannot be started.
+  VideoEncoder(const std::string& path, int width, int height, double fps);
+  ~VideoEncoder();  // abandons an unfinished video (temporary file removed)
+  VideoEncoder(const VideoEncoder&) = delete;
+  VideoEncoder& operator=(const VideoEncoder&) = delete;
+
+  void add(const Image& frame);
+  /// Closes the pipe, checks ffmpeg's exit status and moves the video into place.
+  void finish();
+  int frames() const { return frames_; }
+
+ private:
+  std::string path_, tmp_, log_;
+  int width_, height_, frames_ = 0;
+  FILE* pipe_ = nullptr;
+};
+
+}  // namespace marsadcs
