@@ -1,0 +1,75 @@
+// marsadcs bench-render: frames/s of the whole frame pipeline (scene, GL, HUD, read-back, PNG).
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "app/command.hpp"
+#include "render/frames.hpp"
+
+namespace marsadcs::app {
+namespace {
+
+struct BenchRenderOptions {
+  int frames = 300;
+  std::string size = "1280x720", video;
+  int msaa = 4;
+  bool keep = false;
+} opt;
+
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+int run_bench_render() {
+  const auto [w, h] = parse_size(opt.size);
+  // The paper's mission, sampled so that exactly opt.frames frames span it.
+  const Scenario s = paper_scenario();
+  const Trajectory tr = simulate(s, Case::mission);
+  RenderOptions r;
+  r.width = w;
+  r.height = h;
+  r.msaa = opt.msaa;
+  r.every = (tr.samples.back().t - tr.samples.front().t) / std::max(1, opt.frames - 1);
+  r.frames_dir = (std::filesystem::temp_directory_path() / ("marsadcs-bench-render-" + std::to_string(::getpid()))).string();
+  r.video_path = opt.video;
+  r.progress = false;
+  std::printf("render benchmark: %d frames %dx%d, %dx MSAA, PNG writing%s included, paper mission\n",
+              opt.frames, w, h, r.msaa, opt.video.empty() ? "" : " and H.264 video");
+  const double rss_before = peak_rss_mb();
+  const RenderStats st = render_frames(s, tr.samples, tr.events, r);
+  std::printf("  %d frames in %.2f s: %.1f frames/s end to end (context, map, shaders included)\n", st.frames,
+              st.seconds, st.frames / std::max(st.seconds, 1e-9));
+  std::printf("  peak RSS %.0f MB (%.0f MB before rendering)\n", peak_rss_mb(), rss_before);
+  std::printf("  renderer: %s, Mars map: %s\n", st.renderer.c_str(), st.mars_map.c_str());
+  if (opt.keep)
+    std::printf("  frames kept in %s\n", r.frames_dir.c_str());
+  else
+    std::filesystem::remove_all(r.frames_dir);
+  return 0;
+}
+
+const RegisterCommand reg{{91,
+                           [](CLI::App& root) {
+                             auto* sub = root.add_subcommand(
+                                 "bench-render",
+                                 "Print frames/s and peak memory of mission frame rendering (PNG writing "
+                                 "included). Example: marsadcs bench-render --frames 1000");
+                             sub->add_option("--frames", opt.frames, "Number of frames")
+                                 ->capture_default_str()
+                                 ->check(CLI::Range(1, 100000));
+                             sub->add_option("--size", opt.size, "Frame size WxH [px]")->capture_default_str();
+                             sub->add_option("--msaa", opt.msaa, "Samples per pixel")
+                                 ->capture_default_str()
+                                 ->check(CLI::Range(0, 16));
+                             sub->add_option("--video", opt.video, "Also encode an MP4 to this file");
+                             sub->add_flag("--keep", opt.keep, "Keep the frames (printed folder)");
+                             return sub;
+                           },
+                           run_bench_render}};
+
+}  // namespace
+}  // namespace marsadcs::app
