@@ -15,13 +15,18 @@
 
 namespace marsadcs {
 
-/// Thresholds. The defaults pass llvmpipe on another CPU class (a fraction of a percent of
-/// pixels, mostly on edges, off by a few levels) and fail real changes (see README, "Image
-/// regression testing", and tests/test_golden.cpp, where they are proved on real frames).
+/// Thresholds. Measured on this project's goldens (480x270 frames, 640x400 plots) against
+/// llvmpipe made to generate code for other CPU classes (GALLIUM_OVERRIDE_CPU_CAPS=sse4.1, sse2,
+/// nosse: no AVX/FMA, down to scalar code): channels move by at most 23 levels, at most 3 pixels
+/// (0.002 %) move by more than 16, and the mean stays under 0.09 levels. Deliberate small changes
+/// move far more: one axis arrow missing in the close-up 0.04 %, the attitude turned by 2 degrees
+/// 0.3 %, a plot curve shifted by 1.5 px 0.9 % of the pixels by more than 16 levels.
+/// tests/test_golden*.cpp check both sides on every run.
 struct DiffTolerance {
-  int channel_tolerance = 16;    // [levels] a channel may differ by this much and still agree
-  double max_fraction = 0.002;   // [-] fraction of pixels allowed over channel_tolerance (0.2 %)
-  double max_mean = 0.5;         // [levels] mean |expected - actual| over R, G, B
+  int channel_tolerance = 16;    // [levels] anti-aliasing / FMA round-off stays well below this
+  double max_fraction = 1e-4;    // [-] 0.01 % of pixels (13 px of a 480x270 frame) may exceed it
+  double max_mean = 0.5;         // [levels] mean |expected - actual| over R, G, B: catches global
+                                 // shifts (lighting, colour) that stay under channel_tolerance
 };
 
 /// Figures of one comparison. When the sizes differ only the sizes are meaningful.
@@ -44,7 +49,7 @@ DiffStats compare_images(const Image& expected, const Image& actual, int channel
 /// Sizes match and criteria (2) and (3) of the header hold.
 bool within_tolerance(const DiffStats& d, const DiffTolerance& tol);
 
-/// One line of figures, e.g. "3.141 % of pixels over 16 levels (limit 0.200 %), mean |diff|
+/// One line of figures, e.g. "3.141 % of pixels over 16 levels (limit 0.010 %), mean |diff|
 /// 1.27 levels (limit 0.50), PSNR 27.3 dB, worst pixel (120, 45): expected #ff0000ff actual
 /// #000000ff (255 levels)", or "size differs: expected 480x270, actual 640x360".
 std::string describe(const DiffStats& d, const DiffTolerance& tol);

@@ -158,7 +158,7 @@ TEST_CASE("compare_paths: folders pair by relative path; one-sided files are dif
   fs::create_directories(a / "sub");
   const Image base = noise_image(20, 10, 9u);
   Image changed = base;
-  changed.pixel(3, 4)[0] ^= 0x80;  // 128 levels on one pixel of 200: 0.5 % > 0.2 %
+  changed.pixel(3, 4)[0] ^= 0x80;  // 128 levels on one pixel of 200: 0.5 % > 0.01 %
   write_png((e / "same.png").string(), base);
   write_png((a / "same.png").string(), base);
   write_png((e / "changed.png").string(), base);
