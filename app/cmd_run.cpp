@@ -265,9 +265,12 @@ int run_task() {
   ro.height = h;
   ro.every = task.every;
   ro.progress = false;
+  // Key frames with one context, then the frames and the video.
   fs::create_directories(L.path(RunLayout::stills_dir(c)));
+  std::vector<std::pair<double, std::string>> shots;
   for (const KeyFrame& k : key_frames(c, samples, events))
-    render_still(s, samples, events, k.t, L.path(RunLayout::stills_dir(c) + "/" + k.file), ro);
+    shots.emplace_back(k.t, L.path(RunLayout::stills_dir(c) + "/" + k.file));
+  render_stills(s, samples, events, shots, ro);
   ro.video_path = L.path(RunLayout::video(c));
   if (task.frames) {
     ro.frames_dir = L.path(RunLayout::frames_dir(c));
@@ -275,7 +278,7 @@ int run_task() {
   }
   const RenderStats st = render_frames(s, samples, events, ro);
   write_render_info(L.path(RunLayout::render_info(c)),
-                    {st.frames, st.seconds, st.renderer, st.video_written, task.every, w, h});
+                    {st.frames, st.seconds, st.renderer, st.video_written, task.every, w, h, st.mars_map});
   return 0;
 #else
   (void)s;

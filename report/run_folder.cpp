@@ -103,7 +103,8 @@ void write_render_info(const std::string& path, const RenderInfo& r) {
                                {"video_written", r.video_written},
                                {"every", r.every},
                                {"width", r.width},
-                               {"height", r.height}});
+                               {"height", r.height},
+                               {"mars_map", r.mars_map}});
 }
 
 std::optional<RenderInfo> read_render_info(const std::string& path) {
@@ -118,6 +119,7 @@ std::optional<RenderInfo> read_render_info(const std::string& path) {
   r.every = t["every"].value_or(0.0);
   r.width = static_cast<int>(t["width"].value_or(std::int64_t{0}));
   r.height = static_cast<int>(t["height"].value_or(std::int64_t{0}));
+  r.mars_map = t["mars_map"].value_or(std::string());
   return r;
 }
 

@@ -77,6 +77,7 @@ struct RenderInfo {
   bool video_written = false;
   double every = 0.0;     // simulated seconds per frame
   int width = 0, height = 0;
+  std::string mars_map;   // "procedural" or the texture file used
 };
 void write_render_info(const std::string& path, const RenderInfo& r);
 std::optional<RenderInfo> read_render_info(const std::string& path);  // nullopt when absent

@@ -69,7 +69,8 @@ fs::path make_fixture(const std::string& name, const Scenario& s, bool media) {
       write_png(L.path(RunLayout::stills_dir(Case::sun)) + "/" + f);
     write_bytes(L.path(RunLayout::video(Case::sun)), "not really a video");
     write_render_info(L.path(RunLayout::render_info(Case::sun)),
-                      {121, 3.5, "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6", true, 5.0, 960, 540});
+                      {121, 3.5, "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6", true, 5.0, 960, 540,
+                       "/usr/share/openuniverse/textures/mars.jpg"});
   }
   return dir;
 }
@@ -165,6 +166,7 @@ TEST_CASE("report from a fixture run folder: sections, values, links", "[report]
     // 12.25 s with one decimal: 12.2 or 12.3 depending on the C library's tie rounding.
     CHECK(std::regex_search(html, std::regex(R"(<td>12\.[23]</td>)")));
     CHECK(has(html, "render mission"));
+    CHECK(has(html, "<code>mars.jpg</code> from Debian's openuniverse-common"));  // map credit
     CHECK(has(html, sha256_hex(slurp(dir / "scenario.toml"))));
   }
   SECTION("media: plots in display order, stills, video with poster") {

@@ -4,7 +4,8 @@
 // play and has loaded its metadata, and that nothing was logged as an error. Saves a full-page
 // screenshot. Prints one JSON line with the findings; exit 0 when all checks pass, 1 when one
 // fails, 2 on bad usage or when the browser cannot be driven.
-//   node check_page.mjs INDEX.html SCREENSHOT.png [--chromium PATH] [--width PX]
+//   node check_page.mjs INDEX.html SCREENSHOT.png [--chromium PATH] [--width PX] [--dark]
+// (--width 390 shows the phone layout, --dark the prefers-color-scheme: dark colours).
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -12,11 +13,12 @@ import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
 const args = process.argv.slice(2);
-const opt = { chromium: '/usr/bin/chromium', width: 1280 };
+const opt = { chromium: '/usr/bin/chromium', width: 1280, dark: false };
 const pos = [];
 for (let i = 0; i < args.length; ++i) {
   if (args[i] === '--chromium') opt.chromium = args[++i];
   else if (args[i] === '--width') opt.width = Number(args[++i]);
+  else if (args[i] === '--dark') opt.dark = true;
   else pos.push(args[i]);
 }
 if (pos.length !== 2) {
@@ -88,7 +90,9 @@ try {
       errors.push(`log: ${m.params.entry.text} ${m.params.entry.url ?? ''}`.trim());
   });
   for (const d of ['Page', 'Runtime', 'Log']) await send(`${d}.enable`, {}, sessionId);
-  await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: 900, deviceScaleFactor: 1, mobile: false }, sessionId);
+  const mobile = opt.width < 600;
+  await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: 900, deviceScaleFactor: 1, mobile }, sessionId);
+  if (opt.dark) await send('Emulation.setEmulatedMedia', { features: [{ name: 'prefers-color-scheme', value: 'dark' }] }, sessionId);
   await send('Page.navigate', { url: pathToFileURL(resolve(page)).href }, sessionId);
   for (let i = 0; i < 300 && !loaded; ++i) await sleep(100);
   if (!loaded) throw new Error('page did not fire its load event within 30 s');
@@ -119,7 +123,7 @@ try {
   if (r.exceptionDetails) throw new Error('probe failed: ' + JSON.stringify(r.exceptionDetails));
   const found = r.result.value;
   // Full-page screenshot at the page's own height.
-  await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: Math.min(found.height, 16000), deviceScaleFactor: 1, mobile: false }, sessionId);
+  await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: Math.min(found.height, 16000), deviceScaleFactor: 1, mobile }, sessionId);
   await sleep(300);
   const png = await send('Page.captureScreenshot', { format: 'png', captureBeyondViewport: true }, sessionId);
   writeFileSync(shot, Buffer.from(png.data, 'base64'));
