@@ -40,12 +40,15 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 std::string css_path() { return std::string(MARSADCS_SOURCE_DIR) + "/assets/report.css"; }
 
-// Video settings per case: frame size for all, simulated seconds per frame.
+// Video settings per case, sized for the 60 s budget on 2 cores (llvmpipe, 4x MSAA at
+// 960x540: ~85 ms of CPU per frame with its PNG): simulated seconds per frame and frame rate.
 struct VideoPlan {
-  int width = 960, height = 540;
-  double every_single = 5.0;    // single-mode cases, 600 s -> 121 frames
-  double every_mission = 10.0;  // mission, 6500 s -> 651 frames
+  double every_single = 6.0;    // single-mode cases, 600 s -> 101 frames
+  double every_mission = 20.0;  // mission, 6500 s -> 326 frames
+  double fps_single = 15.0;     // -> a 6.7 s video
+  double fps_mission = 24.0;    // -> a 13.6 s video
   double every(Case c) const { return c == Case::mission ? every_mission : every_single; }
+  double fps(Case c) const { return c == Case::mission ? fps_mission : fps_single; }
 };
 
 struct RunOptions {
@@ -56,7 +59,7 @@ struct RunOptions {
 
 struct TaskOptions {
   std::string dir, kind, kase, size = "960x540";
-  double every = 10.0;
+  double every = 10.0, fps = 30.0;
   bool frames = true;
 } task;
 
@@ -138,7 +141,7 @@ int run_run() {
     stages.push_back({"write CSVs", since(ts)});
 
     // Stage 2: plots and renders as child processes, at most `jobs` at a time.
-    const VideoPlan plan{};
+    [[maybe_unused]] const VideoPlan plan{};
     std::vector<Job> work;
     const std::string exe = self_exe();
     for (Case c : run_cases()) {
@@ -153,12 +156,12 @@ int run_run() {
         const double every = plan.every(c);
         work.push_back({std::string("render ") + case_name(c),
                         {exe, "run-task", "--dir", tmp.path, "--kind", "render", "--case", case_name(c),
-                         "--size", opt.size, "--every", format_double(every), opt.frames ? "--frames" : "--no-frames"},
+                         "--size", opt.size, "--every", format_double(every), "--fps", format_double(plan.fps(c)),
+                         opt.frames ? "--frames" : "--no-frames"},
                         3.0 + duration / every});
       }
 #endif
     }
-    (void)plan;
     ts = Clock::now();
     long max_child_rss = 0;
     const auto results = run_jobs(work, jobs, [&](int done, int total, const std::vector<std::string>& running) {
@@ -264,6 +267,7 @@ int run_task() {
   ro.width = w;
   ro.height = h;
   ro.every = task.every;
+  ro.fps = task.fps;
   ro.progress = false;
   // Key frames with one context, then the frames and the video.
   fs::create_directories(L.path(RunLayout::stills_dir(c)));
@@ -315,6 +319,7 @@ const RegisterCommand reg_task{
        sub->add_option("--case", task.kase)->required();
        sub->add_option("--size", task.size);
        sub->add_option("--every", task.every);
+       sub->add_option("--fps", task.fps);
        sub->add_flag("--frames,!--no-frames", task.frames);
        return sub;
      },
