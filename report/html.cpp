@@ -392,8 +392,13 @@ class Page {
                               plot_caption(f) + "</figcaption></figure>\n";
       (f == "summary.png" ? summary : figs) += fig;
     }
-    if (!summary.empty() || !figs.empty()) o_ << "<h3>Plots</h3>\n" << summary;
-    if (!figs.empty()) o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
+    if (summary.empty() && figs.empty()) return;
+    o_ << "<h3>Plots</h3>\n" << summary;
+    if (summary.empty())
+      o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
+    else if (!figs.empty())
+      o_ << "<details><summary>Each plot at full size</summary>\n<div class=\"grid plots\">\n" << figs
+         << "</div></details>\n";
   }
 
   void case_section(Case c) {
