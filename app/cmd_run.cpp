@@ -20,14 +20,8 @@
 #include "report/jobs.hpp"
 #include "report/run_folder.hpp"
 #include "report/sha256.hpp"
-#if __has_include("render/frames.hpp")
 #include "render/frames.hpp"
-#define MARSADCS_HAVE_FRAMES 1
-#endif
-#if __has_include("render/plots.hpp")
 #include "render/plots.hpp"
-#define MARSADCS_HAVE_PLOTS 1
-#endif
 
 namespace fs = std::filesystem;
 
@@ -141,17 +135,14 @@ int run_run() {
     stages.push_back({"write CSVs", since(ts)});
 
     // Stage 2: plots and renders as child processes, at most `jobs` at a time.
-    [[maybe_unused]] const VideoPlan plan{};
+    const VideoPlan plan{};
     std::vector<Job> work;
     const std::string exe = self_exe();
     for (Case c : run_cases()) {
-      [[maybe_unused]] const double duration = traj[c].samples.back().t;
-#ifdef MARSADCS_HAVE_PLOTS
+      const double duration = traj[c].samples.back().t;
       work.push_back({std::string("plots ") + case_name(c),
                       {exe, "run-task", "--dir", tmp.path, "--kind", "plots", "--case", case_name(c)},
                       1.0 + duration / 6500.0});
-#endif
-#ifdef MARSADCS_HAVE_FRAMES
       if (c != Case::free) {
         const double every = plan.every(c);
         work.push_back({std::string("render ") + case_name(c),
@@ -160,7 +151,6 @@ int run_run() {
                          opt.frames ? "--frames" : "--no-frames"},
                         3.0 + duration / every});
       }
-#endif
     }
     ts = Clock::now();
     long max_child_rss = 0;
@@ -250,18 +240,13 @@ int run_task() {
   const std::vector<SwitchEvent> events =
       c == Case::mission ? read_events_csv(L.path(RunLayout::events())) : std::vector<SwitchEvent>{};
   if (task.kind == "plots") {
-#ifdef MARSADCS_HAVE_PLOTS
     fs::create_directories(L.path(RunLayout::plots_dir(c)));
     PlotOptions po;
     po.title_prefix = case_title(c);
     const auto files = write_plots(samples, events, L.path(RunLayout::plots_dir(c)), po);
     write_lines(L.path(RunLayout::plots_list(c)), files);
     return 0;
-#else
-    throw std::runtime_error("this build has no plotter (render/plots.hpp)");
-#endif
   }
-#ifdef MARSADCS_HAVE_FRAMES
   const auto [w, h] = parse_size(task.size);
   RenderOptions ro;
   ro.width = w;
@@ -284,10 +269,6 @@ int run_task() {
   write_render_info(L.path(RunLayout::render_info(c)),
                     {st.frames, st.seconds, st.renderer, st.video_written, task.every, w, h, st.mars_map});
   return 0;
-#else
-  (void)s;
-  throw std::runtime_error("this build has no renderer (render/frames.hpp)");
-#endif
 }
 
 const RegisterCommand reg{
