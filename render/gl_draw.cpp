@@ -22,6 +22,7 @@ constexpr float kPi = 3.14159265358979f;
 
 struct Vertex {
   glm::vec3 pos, normal;
+  glm::vec2 uv{0.0f};  // map coordinates (sphere only): u = lon / 2 pi + 1/2, v = colatitude / pi
 };
 
 struct MeshData {
@@ -32,11 +33,12 @@ struct MeshData {
 // Appends a quad (two triangles) of four vertices sharing one normal.
 void quad(MeshData& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::vec3 n) {
   const auto base = std::uint32_t(m.vertices.size());
-  for (const auto& p : {a, b, c, d}) m.vertices.push_back({p, n});
+  for (const auto& p : {a, b, c, d}) m.vertices.push_back({p, n, {}});
   for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + k);
 }
 
-// UV sphere of radius 1 (positions double as normals).
+// UV sphere of radius 1 (positions double as normals); the seam column is duplicated with
+// u = 1.5 vs 0.5 (the texture repeats), so interpolated map coordinates never jump.
 MeshData sphere_mesh(int slices, int stacks) {
   MeshData m;
   for (int j = 0; j <= stacks; ++j) {
@@ -44,7 +46,7 @@ MeshData sphere_mesh(int slices, int stacks) {
     for (int i = 0; i <= slices; ++i) {
       const float ph = 2 * kPi * i / slices;
       const glm::vec3 p(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
-      m.vertices.push_back({p, p});
+      m.vertices.push_back({p, p, {float(i) / slices + 0.5f, float(j) / stacks}});
     }
   }
   for (int j = 0; j < stacks; ++j)
@@ -83,10 +85,10 @@ MeshData round_mesh(bool cone_tip, int segments = 40) {
     // Side with smooth normals per edge.
     const auto base = std::uint32_t(m.vertices.size());
     const glm::vec3 n0 = glm::normalize(r0 + glm::vec3(0, 0, slope)), n1 = glm::normalize(r1 + glm::vec3(0, 0, slope));
-    m.vertices.push_back({r0, n0});
-    m.vertices.push_back({r1, n1});
-    m.vertices.push_back({top1, n1});
-    m.vertices.push_back({top0, n0});
+    m.vertices.push_back({r0, n0, {}});
+    m.vertices.push_back({r1, n1, {}});
+    m.vertices.push_back({top1, n1, {}});
+    m.vertices.push_back({top0, n0, {}});
     for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) m.indices.push_back(base + k);
     // Caps as fans of triangles (degenerate quads).
     quad(m, glm::vec3(0), r1, r0, r0, glm::vec3(0, 0, -1));
@@ -145,6 +147,8 @@ GpuMesh upload(const MeshData& m) {
   glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), nullptr);
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(sizeof(glm::vec3)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(2 * sizeof(glm::vec3)));
   g.count = GLsizei(m.indices.size());
   glBindVertexArray(0);
   return g;

@@ -264,12 +264,12 @@ void SceneBuilder::add_closeup(Scene& sc, std::size_t i) const {
   const float len = 2.7f * s;
   for (int k = 0; k < 3; ++k) {
     add_arrow(sc, ArrowRole::body, k, r_lmo, r_lmo + len * b[k], rgba(axis_color(k)), 0.05f * s, false);
-    sc.labels.push_back({r_lmo + (len + 0.35f * s) * b[k], "b" + std::to_string(k + 1), rgba(axis_color(k)), 18});
+    sc.labels.push_back({r_lmo + (len + 0.35f * s) * b[k], std::string{'b', char('1' + k)}, rgba(axis_color(k)), 18});
     if (x.mode != Mode::none) {
       const Rgb c = axis_color(k);
       const glm::vec4 light(glm::mix(glm::vec3(rgba(c)), glm::vec3(1), 0.35f), 0.6f);
       add_arrow(sc, ArrowRole::reference, k, r_lmo, r_lmo + len * r[k], light, 3.0f, true);
-      sc.labels.push_back({r_lmo + (len + 0.35f * s) * r[k], "r" + std::to_string(k + 1), light, 14, true});
+      sc.labels.push_back({r_lmo + (len + 0.35f * s) * r[k], std::string{'r', char('1' + k)}, light, 14, true});
     }
   }
   // Pointing cues from the craft: Sun, GMO line of sight (comm), nadir (nadir mode).

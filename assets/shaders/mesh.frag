@@ -1,29 +1,17 @@
-// Materials: 0 Mars (equirectangular map, soft terminator, thin sunlit limb glow), 1 lit
+// Materials: 0 Mars (equirectangular map, lon from n1 towards n2, soft terminator, thin sunlit limb glow), 1 lit
 // (Lambert + Blinn specular, two-sided), 2 unlit, 3 glow (soft halo, additive blending).
 #version 330 core
 in vec3 v_world;
 in vec3 v_normal;
-in vec3 v_local;
+in vec2 v_uv;
 uniform int u_material;
 uniform vec4 u_color;
 uniform vec3 u_sun;    // unit vector to the Sun
 uniform vec3 u_eye;    // camera position [world]
-uniform float u_spin;  // Mars rotation about n3 [rad]
+uniform float u_spin;  // Mars rotation about n3 [rad]: shifts the map in longitude
 uniform sampler2D u_map;
 out vec4 o_color;
 const float PI = 3.14159265358979;
-
-// Map colour at unit vector p (N components): lon from n1 towards n2, lat from n3.
-vec3 mars_albedo(vec3 p) {
-  float lon = atan(p.y, p.x) - u_spin;
-  vec2 uv = vec2(lon / (2.0 * PI) + 0.5, acos(clamp(p.z, -1.0, 1.0)) / PI);
-  // Derivatives from a copy of u that is continuous across the seam, so no seam line appears.
-  vec2 uv2 = vec2(fract(uv.x + 0.5) - 0.5, uv.y);
-  vec2 dx = dFdx(uv), dy = dFdy(uv);
-  vec2 dx2 = dFdx(uv2), dy2 = dFdy(uv2);
-  if (abs(dx2.x) + abs(dy2.x) < abs(dx.x) + abs(dy.x)) { dx = dx2; dy = dy2; }
-  return textureGrad(u_map, vec2(fract(uv.x), uv.y), dx, dy).rgb;
-}
 
 void main() {
   vec3 n = normalize(v_normal);
@@ -31,7 +19,7 @@ void main() {
   if (u_material == 0) {
     float ndl = dot(n, u_sun);
     float day = smoothstep(-0.04, 0.18, ndl) * (0.30 + 0.80 * max(ndl, 0.0));
-    vec3 albedo = mars_albedo(normalize(v_local));
+    vec3 albedo = texture(u_map, vec2(v_uv.x - u_spin / (2.0 * PI), v_uv.y)).rgb;
     vec3 c = albedo * (day + 0.07) + vec3(0.006, 0.009, 0.02);
     float rim = pow(1.0 - max(dot(n, V), 0.0), 3.0);
     c += rim * vec3(0.85, 0.50, 0.32) * 0.55 * smoothstep(-0.15, 0.35, ndl);
