@@ -133,7 +133,7 @@ TEST_CASE("every scenario in tests/data/bad is refused with its one-line error",
   for (const auto& c : cases) check_bad_scenario(c, "bad/" + c.file.stem().string());
 }
 
-TEST_CASE("a huge, a missing and a folder scenario are refused", "[cli][io]") {
+TEST_CASE("huge missing and folder scenarios are refused", "[cli][io]") {
   const fs::path dir = fresh_dir("bad_generated");
   // 2 MiB of valid TOML comments: above the 1 MiB scenario limit.
   const fs::path huge = dir / "huge.toml";
@@ -282,7 +282,7 @@ TEST_CASE("corrupt switch-event CSVs are refused with FILE:LINE", "[io]") {
                     Catch::Contains("e.csv:2: last line has no line end"));
 }
 
-TEST_CASE("plot, imgdiff, report and run refuse bad inputs in one line, writing nothing", "[cli]") {
+TEST_CASE("plot render imgdiff report and run refuse bad inputs in one line", "[cli]") {
   const fs::path in = fresh_dir("bad_commands/in"), out = fresh_dir("bad_commands/out");
   const fs::path log = fresh_dir("bad_commands/log");
   const fs::path plain = fresh_dir("bad_commands/plain") / "plain_file";  // a file, not a folder
@@ -344,7 +344,27 @@ TEST_CASE("plot, imgdiff, report and run refuse bad inputs in one line, writing 
       {{"run", "--size", "8x8", "--out", run_dir}, "16..8192"},
       {{"run", "--out", (plain / "run").string()}, plain.string()},
   };
-  for (const auto& b : bad) {
+  // render: the same CSV checks plus --every, --size, --fps; loudly skipped until it exists.
+  const std::vector<Bad> render_bad = {
+      {{"render", "--trajectory", (in / "none.csv").string(), "--out", plots}, "none.csv: cannot open"},
+      {{"render", "--trajectory", (in / "cut.csv").string(), "--out", plots}, "cut.csv:4: "},
+      {{"render", "--trajectory", (in / "text.csv").string(), "--out", plots}, "text.csv:3: "},
+      {{"render", "--trajectory", good_csv, "--out", plots, "--every", "0"}, "--every must be"},
+      {{"render", "--trajectory", good_csv, "--out", plots, "--every", "-5"}, "--every must be"},
+      {{"render", "--trajectory", good_csv, "--out", plots, "--every", "nan"}, "--every must be"},
+      {{"render", "--trajectory", good_csv, "--out", plots, "--size", "8x8"}, "16..8192"},
+      {{"render", "--trajectory", good_csv, "--out", plots, "--scenario",
+        (kBadDir / "nan_mu.toml").string()},
+       "nan_mu.toml:4: mars.mu"},
+      {{"render", "--trajectory", good_csv, "--out", (plain / "frames").string()}, plain.string()},
+  };
+  std::vector<Bad> all = bad;
+  if (run_marsadcs({"render", "--help"}, log).out.find("--every") != std::string::npos)
+    all.insert(all.end(), render_bad.begin(), render_bad.end());
+  else
+    WARN("SKIPPED: no `render` subcommand in this build: " << render_bad.size()
+                                                           << " render bad-input cases not run");
+  for (const auto& b : all) {
     std::string cmd;
     for (const auto& a : b.args) cmd += a + " ";
     INFO("marsadcs " << cmd);
