@@ -271,16 +271,18 @@ Scenario load_scenario(const std::string& path) {
 }
 
 std::string scenario_to_toml(const Scenario& s) {
+  // -0.0 would print as "-0", which reads back as the integer 0: write +0 so text round-trips.
+  auto zero_sign = [](double v) { return v + 0.0; };
   std::ostringstream os;
   os.precision(17);
   auto v3 = [&](const Vec3& v, double f) {
-    os << "[" << v[0] * f << ", " << v[1] * f << ", " << v[2] * f << "]";
+    os << "[" << zero_sign(v[0] * f) << ", " << zero_sign(v[1] * f) << ", " << zero_sign(v[2] * f) << "]";
   };
   auto orbit = [&](const char* name, const CircularOrbit& o) {
-    os << "\n[" << name << "]\nradius = " << o.radius << "\ninclination = " << o.inclination / kDeg
-       << "\nraan = " << o.raan / kDeg << "\ntheta0 = " << o.theta0 / kDeg << "\n";
+    os << "\n[" << name << "]\nradius = " << zero_sign(o.radius) << "\ninclination = " << zero_sign(o.inclination / kDeg)
+       << "\nraan = " << zero_sign(o.raan / kDeg) << "\ntheta0 = " << zero_sign(o.theta0 / kDeg) << "\n";
   };
-  os << "[mars]\nmu = " << s.mu << "\nradius = " << s.mars_radius << "\n";
+  os << "[mars]\nmu = " << zero_sign(s.mu) << "\nradius = " << zero_sign(s.mars_radius) << "\n";
   orbit("lmo", s.lmo);
   orbit("gmo", s.gmo);
   os << "\n[spacecraft]\ninertia = ";
@@ -289,14 +291,14 @@ std::string scenario_to_toml(const Scenario& s) {
   v3(s.sigma0_BN, 1.0);
   os << "\nomega0 = ";
   v3(s.omega0_BN_B, 1.0 / kDeg);
-  os << "\n\n[control]\ndecay_time = " << s.control.decay_time << "\ndamping = " << s.control.damping
+  os << "\n\n[control]\ndecay_time = " << zero_sign(s.control.decay_time) << "\ndamping = " << zero_sign(s.control.damping)
      << "\n";
-  if (s.control.K) os << "K = " << *s.control.K << "\n";
-  if (s.control.P) os << "P = " << *s.control.P << "\n";
-  os << "\n[modes]\ncomm_angle = " << s.modes.comm_angle / kDeg << "\ngmo_secondary_axis = \""
+  if (s.control.K) os << "K = " << zero_sign(*s.control.K) << "\n";
+  if (s.control.P) os << "P = " << zero_sign(*s.control.P) << "\n";
+  os << "\n[modes]\ncomm_angle = " << zero_sign(s.modes.comm_angle / kDeg) << "\ngmo_secondary_axis = \""
      << axis_name(s.modes.gmo_secondary_axis) << "\"\n";
-  os << "\n[simulation]\ndt = " << s.dt << "\nmission_duration = " << s.mission_duration
-     << "\nmode_duration = " << s.mode_duration << "\n";
+  os << "\n[simulation]\ndt = " << zero_sign(s.dt) << "\nmission_duration = " << zero_sign(s.mission_duration)
+     << "\nmode_duration = " << zero_sign(s.mode_duration) << "\n";
   return os.str();
 }
 
