@@ -37,7 +37,7 @@ struct Band {
 };
 
 /// A vertical marker line at x (e.g. a mode switch), dashed, with an optional label at the top.
-struct Marker {
+struct EventMarker {
   double x = 0;
   std::string label;
   Rgba color{60, 60, 60, 200};
@@ -73,7 +73,7 @@ struct Panel {
   AxisSpec x, y;
   std::vector<Series> series;
   std::vector<Band> bands;
-  std::vector<Marker> markers;
+  std::vector<EventMarker> markers;
   std::string marker_legend;  // legend text for the markers (e.g. "mode switch"); empty = none
   std::vector<Bar> bars;
   bool legend = true;

@@ -2,8 +2,7 @@
 // fail against the sun-frame golden. The frame pipeline of render_frames is written out here from
 // the public API (context, HUD, drawer, scene builder) so the scene can be edited before drawing;
 // a guard test pins that, unedited, it draws exactly what render_stills draws.
-// (Separate from test_golden.cpp: render/scene.hpp and render/plots.hpp both define
-// marsadcs::Marker, so no file can include both.)
+// (Kept in its own file from test_golden.cpp for clarity.)
 #include <catch2/catch.hpp>
 
 #include <functional>
