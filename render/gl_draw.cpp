@@ -128,6 +128,10 @@ GLuint program(const char* vs, const char* gs, const char* fs, const char* name)
   return p;
 }
 
+// "Over" compositing: colour by source alpha; destination alpha stays 1 over an opaque
+// background (a plain glBlendFunc would store a*a + (1 - a) there, i.e. < 255 in the PNG).
+void blend_over() { glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA); }
+
 struct GpuMesh {
   GLuint vao = 0, vbo = 0, ibo = 0;
   GLsizei count = 0;
@@ -380,7 +384,7 @@ void GlDrawer::draw(const Scene& s, int frame_width, int frame_height) {
   glEnable(GL_PROGRAM_POINT_SIZE);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  blend_over();
   d.draw_stars(view, proj);
 
   // Scene-wide uniforms of the mesh program.
@@ -416,7 +420,7 @@ void GlDrawer::draw(const Scene& s, int frame_width, int frame_height) {
   d.draw_meshes(d.translucent, view_proj);
   glBlendFunc(GL_ONE, GL_ONE);
   d.draw_meshes(glows, view_proj);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  blend_over();
   glDepthMask(GL_TRUE);
   glDisable(GL_SCISSOR_TEST);
   glBindVertexArray(0);

@@ -20,13 +20,23 @@ ImU32 col(const glm::vec4& c) {
   return IM_COL32(b(c.r), b(c.g), b(c.b), b(c.a));
 }
 
+// A font at an exact pixel size: the nearest atlas font, scaled, so text keeps to the layout
+// (which scales with k) at every frame size.
+struct Face {
+  ImFont* font;
+  float size;  // [px]
+};
+
+Face face(ImGuiHeadless& ui, float px) { return {ui.font(int(std::lround(px))), px}; }
+
 // Text with a dark drop shadow so it reads over bright Mars and dark space alike.
-void text(ImDrawList* dl, ImFont* f, ImVec2 p, ImU32 c, const char* s) {
-  dl->AddText(f, f->FontSize, ImVec2(p.x + 1, p.y + 1), IM_COL32(0, 0, 0, 200), s);
-  dl->AddText(f, f->FontSize, p, c, s);
+void text(ImDrawList* dl, Face f, ImVec2 p, ImU32 c, const char* s) {
+  const float d = std::max(1.0f, f.size / 14.0f);
+  dl->AddText(f.font, f.size, ImVec2(p.x + d, p.y + d), IM_COL32(0, 0, 0, 200), s);
+  dl->AddText(f.font, f.size, p, c, s);
 }
 
-ImVec2 text_size(ImFont* f, const char* s) { return f->CalcTextSizeA(f->FontSize, 1e9f, 0.0f, s); }
+ImVec2 text_size(Face f, const char* s) { return f.font->CalcTextSizeA(f.size, 1e9f, 0.0f, s); }
 
 bool inside(const Viewport& v, const glm::vec2& p) {
   return p.x >= v.x && p.x < v.x + v.w && p.y >= v.y && p.y < v.y + v.h;
@@ -37,9 +47,9 @@ void draw_labels(ImDrawList* dl, ImGuiHeadless& ui, const Scene& s, float k, con
   for (const Label& l : s.labels) {
     const auto p = project_to_frame(s, l.pos);
     if (!p || !inside(s.viewport, *p) || (hide && inside(*hide, *p)) || hidden_by_mars(s, l.pos)) continue;
-    ImFont* f = ui.font(int(std::lround(l.px * k)));
+    const Face f = face(ui, float(l.px) * k);
     const ImVec2 at = l.below ? ImVec2(p->x - text_size(f, l.text.c_str()).x - 4 * k, p->y + 2 * k)
-                              : ImVec2(p->x + 6 * k, p->y - f->FontSize - 2 * k);
+                              : ImVec2(p->x + 6 * k, p->y - f.size - 2 * k);
     text(dl, f, at, col(l.color), l.text.c_str());
   }
 }
@@ -60,7 +70,7 @@ void draw_timeline(ImDrawList* dl, ImGuiHeadless& ui, const HudInput& in, int wi
   const double span = std::max(in.t_end - in.t_begin, 1e-9);
   const auto xt = [&](double t) { return float(x0 + (x1 - x0) * (t - in.t_begin) / span); };
   dl->AddRectFilled(ImVec2(x0 - 8 * k, y0 - 30 * k), ImVec2(x1 + 8 * k, height - 6 * k), IM_COL32(0, 0, 0, 140), 6 * k);
-  ImFont* small = ui.font(int(std::lround(14 * k)));
+  const Face small = face(ui, 14 * k);
   for (const ModeSpan& m : *in.spans)
     dl->AddRectFilled(ImVec2(xt(m.t0), y0), ImVec2(std::max(xt(m.t1), xt(m.t0) + 1), y0 + h), col(mode_color(m.mode)));
   dl->AddRect(ImVec2(x0, y0), ImVec2(x1, y0 + h), IM_COL32(255, 255, 255, 90));
@@ -94,8 +104,8 @@ void draw_timeline(ImDrawList* dl, ImGuiHeadless& ui, const HudInput& in, int wi
 
 // Top-left panel: time, mode label, the three figures.
 void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, float k) {
-  ImFont* big = ui.font(int(std::lround(24 * k)));
-  ImFont* mid = ui.font(int(std::lround(18 * k)));
+  const Face big = face(ui, 24 * k);
+  const Face mid = face(ui, 18 * k);
   const float px = 16 * k, py = 14 * k, w = 330 * k;
   dl->AddRectFilled(ImVec2(px - 8 * k, py - 6 * k), ImVec2(px + w, py + 168 * k), IM_COL32(0, 0, 0, 150), 8 * k);
   char buf[96];
@@ -106,7 +116,7 @@ void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, float k) {
   const ImVec2 sz = text_size(mid, label);
   const float ly = py + 34 * k;
   dl->AddRectFilled(ImVec2(px, ly), ImVec2(px + sz.x + 16 * k, ly + sz.y + 8 * k), col(mode_color(x.mode)), 5 * k);
-  dl->AddText(mid, mid->FontSize, ImVec2(px + 8 * k, ly + 4 * k), IM_COL32(10, 10, 14, 255), label);
+  dl->AddText(mid.font, mid.size, ImVec2(px + 8 * k, ly + 4 * k), IM_COL32(10, 10, 14, 255), label);
   // Figures.
   const HudFigures f = hud_figures(x);
   const char* names[3] = {"pointing error", "|\xCF\x89 B/R|", "|u|"};  // omega
@@ -123,7 +133,7 @@ void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, float k) {
 
 // Overview legend (bottom left, above the timeline).
 void draw_legend(ImDrawList* dl, ImGuiHeadless& ui, int width, int height, float k) {
-  ImFont* small = ui.font(int(std::lround(14 * k)));
+  const Face small = face(ui, 14 * k);
   const float x = width - 330 * k;
   float y = height - 150 * k;
   const auto entry = [&](ImU32 c, bool dashed, const char* s) {
@@ -159,7 +169,9 @@ HudFigures hud_figures(const Sample& x) {
 }
 
 void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, int width, int height) {
-  const float k = float(height) / 720.0f;  // layout designed at 720 px height
+  // Layout designed at 1280x720 and scaled with the frame, but never below 0.6 (text of 8.4 px
+  // and more): smaller frames get a relatively larger HUD rather than unreadable text.
+  const float k = std::max(0.6f, std::min(float(height) / 720.0f, float(width) / 1280.0f));
   ui.begin(width, height);
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   draw_markers(dl, scenes.overview, k, &scenes.closeup.viewport);
@@ -168,8 +180,10 @@ void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, 
   // Inset frame and caption.
   const Viewport& v = scenes.closeup.viewport;
   dl->AddRect(ImVec2(v.x - 1, v.y - 1), ImVec2(v.x + v.w + 1, v.y + v.h + 1), IM_COL32(230, 230, 230, 200), 0, 0, 2 * k);
-  ImFont* small = ui.font(int(std::lround(14 * k)));
+  const Face small = face(ui, 14 * k);
+  // The full caption where the inset is wide enough for it, a short one otherwise.
   const char* cap = "close-up following the LMO nanosat:  b solid,  r (reference) dashed";
+  if (text_size(small, cap).x > float(v.w) - 12 * k) cap = "close-up:  b solid,  r dashed";
   dl->AddRectFilled(ImVec2(v.x, v.y + v.h - 20 * k), ImVec2(v.x + v.w, v.y + v.h), IM_COL32(0, 0, 0, 150));
   text(dl, small, ImVec2(v.x + 6 * k, v.y + v.h - 18 * k), IM_COL32(230, 230, 230, 255), cap);
   draw_panel(dl, ui, *in.sample, k);

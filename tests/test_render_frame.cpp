@@ -92,4 +92,10 @@ TEST_CASE("frame: Mars disc where the camera puts it, sunlit side brighter, HUD 
   const Viewport v = SceneBuilder::closeup_viewport(640, 360);
   const std::uint8_t* border = img.pixel(v.x + v.w / 2, v.y - 1);
   CHECK(int(border[0]) > 150);
+
+  // Frames are opaque images: translucent items (reference cones, labels, glows) blend over an
+  // opaque background, so no pixel may carry alpha < 255 into the PNG.
+  std::size_t not_opaque = 0;
+  for (std::size_t k = 3; k < img.rgba.size(); k += 4) not_opaque += img.rgba[k] != 255;
+  CHECK(not_opaque == 0);
 }
