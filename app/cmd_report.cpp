@@ -12,7 +12,7 @@ struct ReportOptions {
 } opt;
 
 int run_report() {
-  const RunAnalysis a = write_report(opt.run, std::string(MARSADCS_SOURCE_DIR) + "/assets/report.css");
+  const RunAnalysis a = write_report(opt.run);
   int pass = 0, fail = 0;
   for (const Check& c : a.checks) {
     pass += c.status == CheckStatus::pass;

@@ -32,7 +32,6 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string css_path() { return std::string(MARSADCS_SOURCE_DIR) + "/assets/report.css"; }
 
 // Video settings per case, sized for the 60 s budget on 2 cores (llvmpipe, 4x MSAA at
 // 960x540: ~85 ms of CPU per frame with its PNG): simulated seconds per frame and frame rate.
@@ -181,7 +180,7 @@ int run_run() {
     p.stages = stages;
     p.run_seconds = since(t0);
     write_provenance(L.path(RunLayout::provenance()), p);
-    const RunAnalysis a = write_report(tmp.path, css_path());
+    const RunAnalysis a = write_report(tmp.path);
     stages.push_back({"report (index.html)", since(ts)});
     throw_if_stopped();
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/files.hpp"
+#include "report/css_embedded.hpp"
 #include "io/trajectory_csv.hpp"
 #include "report/sha256.hpp"
 
@@ -534,12 +535,11 @@ class Page {
 
 std::string report_html(const RunAnalysis& a, const Provenance& p) { return Page(a, p).build(); }
 
-RunAnalysis write_report(const std::string& run_dir, const std::string& css_path) {
+RunAnalysis write_report(const std::string& run_dir) {
   const RunLayout L{run_dir};
   RunAnalysis a = analyse_run(run_dir);
   const Provenance p = read_provenance(L.path(RunLayout::provenance()));
-  const std::string css = read_file(css_path, "stylesheet");
-  write_atomically(L.path(RunLayout::css()), [&](std::ostream& o) { o << css; });
+  write_atomically(L.path(RunLayout::css()), [&](std::ostream& o) { o << kReportCss; });
   const std::string page = report_html(a, p);
   write_atomically(L.path(RunLayout::index()), [&](std::ostream& o) { o << page; });
   return a;

@@ -15,8 +15,8 @@ std::string html_escape(std::string_view text);
 /// The page as a string (files referenced relative to a.dir).
 std::string report_html(const RunAnalysis& a, const Provenance& p);
 
-/// Reads the run folder, writes DIR/index.html atomically and copies css_path to
-/// DIR/report.css. Returns the analysis (for the caller's summary of the checks).
-RunAnalysis write_report(const std::string& run_dir, const std::string& css_path);
+/// Reads the run folder, writes DIR/index.html and DIR/report.css (assets/report.css, embedded
+/// at build time) atomically. Returns the analysis (for the caller's summary of the checks).
+RunAnalysis write_report(const std::string& run_dir);
 
 }  // namespace marsadcs

@@ -126,9 +126,14 @@ TEST_CASE("provenance and render info survive a round trip", "[report]") {
 
 TEST_CASE("report from a fixture run folder: sections, values, links", "[report]") {
   const fs::path dir = make_fixture("report-fixture", paper_scenario(), true);
-  const std::string css = std::string(MARSADCS_SOURCE_DIR) + "/assets/report.css";
-  const RunAnalysis a = write_report(dir.string(), css);
+  const RunAnalysis a = write_report(dir.string());
   const std::string html = slurp(dir / "index.html");
+
+  SECTION("the stylesheet beside the page is assets/report.css (embedded at build time)") {
+    const std::string css = slurp(fs::path(MARSADCS_SOURCE_DIR) / "assets" / "report.css");
+    REQUIRE(css.size() > 100);
+    CHECK(slurp(dir / "report.css") == css);
+  }
 
   SECTION("every section is there") {
     for (const char* id : {"scenario", "gains", "glance", "sun", "nadir", "gmo", "mission", "verification", "provenance"})
@@ -197,7 +202,7 @@ TEST_CASE("report of a user scenario drops the paper's comparisons", "[report]")
   s.mission_duration = 2500.0;
   s.mode_duration = 300.0;
   const fs::path dir = make_fixture("report-fixture-user", s, false);
-  const RunAnalysis a = write_report(dir.string(), std::string(MARSADCS_SOURCE_DIR) + "/assets/report.css");
+  const RunAnalysis a = write_report(dir.string());
   const std::string html = slurp(dir / "index.html");
   CHECK(has(html, "<td>3896.19</td>"));
   CHECK(has(html, "<td>0.200000</td>"));  // P = 2 * 10 / 100
@@ -213,7 +218,7 @@ TEST_CASE("report of an incomplete run folder names the missing file", "[report]
   const fs::path dir = make_fixture("report-fixture-broken", paper_scenario(), false);
   fs::remove(dir / "gmo" / "gmo.csv");
   try {
-    write_report(dir.string(), std::string(MARSADCS_SOURCE_DIR) + "/assets/report.css");
+    write_report(dir.string());
     FAIL("no error for a missing CSV");
   } catch (const InputError& e) {
     CHECK(has(e.what(), "gmo.csv"));
