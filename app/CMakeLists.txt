@@ -3,7 +3,6 @@ file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(marsadcs ${APP_SOURCES})
 target_link_libraries(marsadcs PRIVATE marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
 target_compile_definitions(marsadcs PRIVATE MARSADCS_VERSION="${PROJECT_VERSION}"
-                                            MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}"
-                                            MARSADCS_SOURCE_DIR="${MARSADCS_ROOT}")
+                                            MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}")
 # The binary lives at build/marsadcs (INTERFACE.md).
 set_target_properties(marsadcs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
