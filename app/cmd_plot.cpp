@@ -11,7 +11,8 @@ namespace marsadcs::app {
 namespace {
 
 struct PlotCmdOptions {
-  std::string trajectory, events, out, size = "1200x700", title;
+  TrajectoryInput in;
+  std::string out, size = "1200x700", title;
 } opt;
 
 // Title prefix from the CSV name: the case names read as the paper's figure titles.
@@ -31,17 +32,15 @@ int run_plot() {
   const auto t0 = std::chrono::steady_clock::now();
   // Read and check every input before anything is written.
   const auto [w, h] = parse_size(opt.size);
-  const std::vector<Sample> samples = read_trajectory_csv(opt.trajectory);
-  std::string events_path = opt.events;
-  if (events_path.empty() && fs::exists(events_path_for(opt.trajectory)))
-    events_path = events_path_for(opt.trajectory);
-  const std::vector<SwitchEvent> events =
-      events_path.empty() ? std::vector<SwitchEvent>{} : read_events_csv(events_path);
+  const LoadedTrajectory tr = opt.in.load();
+  const std::vector<Sample>& samples = tr.samples;
+  const std::vector<SwitchEvent>& events = tr.events;
+  const std::string& events_path = tr.events_path;
 
   PlotOptions po;
   po.width = w;
   po.height = h;
-  po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.trajectory).stem().string()) : opt.title;
+  po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.in.trajectory).stem().string()) : opt.title;
   const auto names = write_plots(samples, events, opt.out, po);
 
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -60,11 +59,7 @@ const RegisterCommand reg{{40,
                                  "Time-history plots (PNG) of a trajectory CSV: sigma_BN, omega_BN, "
                                  "sigma_BR, omega_BR, u, pointing_error, mode_timeline, summary. "
                                  "Example: marsadcs plot --trajectory mission.csv --out plots");
-                             sub->add_option("--trajectory", opt.trajectory, "Trajectory CSV (from simulate)")
-                                 ->required();
-                             sub->add_option("--events", opt.events,
-                                             "Switch events CSV (default: TRAJECTORY with _events.csv "
-                                             "when that file exists)");
+                             opt.in.add_options(sub);
                              sub->add_option("--out", opt.out, "Folder for the PNGs (created when missing)")
                                  ->required();
                              sub->add_option("--size", opt.size, "WIDTHxHEIGHT of each plot [px]; the "

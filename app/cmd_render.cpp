@@ -10,7 +10,8 @@ namespace marsadcs::app {
 namespace {
 
 struct RenderCliOptions {
-  std::string trajectory, events, scenario, out, video, texture, size = "1280x720";
+  TrajectoryInput in;
+  std::string scenario, out, video, texture, size = "1280x720";
   double every = 10.0, fps = 30.0;
   bool procedural = false, quiet = false;
 } opt;
@@ -19,10 +20,7 @@ int run_render() {
   // Everything the user gives is checked before anything is written.
   const auto [w, h] = parse_size(opt.size);
   const Scenario s = scenario_or_paper(opt.scenario);
-  const std::vector<Sample> samples = read_trajectory_csv(opt.trajectory);
-  std::vector<SwitchEvent> events;
-  const std::string events_path = !opt.events.empty() ? opt.events : events_path_for(opt.trajectory);
-  if (!opt.events.empty() || std::filesystem::exists(events_path)) events = read_events_csv(events_path);
+  const LoadedTrajectory tr = opt.in.load();
   RenderOptions r;
   r.width = w;
   r.height = h;
@@ -33,7 +31,7 @@ int run_render() {
   r.mars_texture = opt.texture;
   r.procedural_mars = opt.procedural;
   r.progress = !opt.quiet;
-  const RenderStats st = render_frames(s, samples, events, r);
+  const RenderStats st = render_frames(s, tr.samples, tr.events, r);
   std::fprintf(stderr, "%s: %d frames %dx%d in %.1f s (%.1f frames/s), Mars map: %s, renderer: %s\n",
                opt.out.c_str(), st.frames, w, h, st.seconds, st.frames / std::max(st.seconds, 1e-9),
                st.mars_map.c_str(), st.renderer.c_str());
@@ -50,10 +48,7 @@ const RegisterCommand reg{{40,
                                  "render",
                                  "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV. "
                                  "Example: marsadcs render --trajectory m.csv --out frames --video m.mp4");
-                             sub->add_option("--trajectory", opt.trajectory, "Trajectory CSV (from simulate)")
-                                 ->required();
-                             sub->add_option("--events", opt.events,
-                                             "Switch events CSV (default: TRAJECTORY with _events.csv, if present)");
+                             opt.in.add_options(sub);
                              sub->add_option("--scenario", opt.scenario,
                                              "Scenario TOML the trajectory came from (default: the paper's)");
                              sub->add_option("--out", opt.out, "Folder for frame_00000.png ...")->required();

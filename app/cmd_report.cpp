@@ -13,13 +13,7 @@ struct ReportOptions {
 
 int run_report() {
   const RunAnalysis a = write_report(opt.run);
-  int pass = 0, fail = 0;
-  for (const Check& c : a.checks) {
-    pass += c.status == CheckStatus::pass;
-    fail += c.status == CheckStatus::fail;
-    if (c.status == CheckStatus::fail)
-      std::fprintf(stderr, "check FAILED: %s: %s (%s)\n", c.name.c_str(), c.measured.c_str(), c.requirement.c_str());
-  }
+  const auto [pass, fail] = print_failed_checks(a.checks);
   std::printf("report: %s/%s  (%d checks pass, %d fail)\n", opt.run.c_str(), RunLayout::index().c_str(), pass, fail);
   return 0;
 }

@@ -190,13 +190,7 @@ int run_run() {
     progress.done();
 
     // Summary: checks, then where the time went.
-    int pass = 0, fail = 0;
-    for (const Check& c : a.checks) {
-      pass += c.status == CheckStatus::pass;
-      fail += c.status == CheckStatus::fail;
-      if (c.status == CheckStatus::fail)
-        std::fprintf(stderr, "check FAILED: %s: %s (%s)\n", c.name.c_str(), c.measured.c_str(), c.requirement.c_str());
-    }
+    const auto [pass, fail] = print_failed_checks(a.checks);
     rusage self{};
     ::getrusage(RUSAGE_SELF, &self);
     std::printf("report: %s/index.html  (%d checks pass, %d fail, %zu switches)\n", out.c_str(), pass, fail,

@@ -11,10 +11,6 @@
 
 namespace marsadcs::app {
 
-Scenario scenario_or_paper(const std::string& path) {
-  return path.empty() ? paper_scenario() : load_scenario(path);
-}
-
 namespace {
 
 struct SimulateOptions {

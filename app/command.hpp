@@ -6,6 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "engine/simulate.hpp"
+
+namespace marsadcs {
+struct Check;
+}
+
 namespace marsadcs::app {
 
 struct Command {
@@ -25,13 +31,24 @@ struct RegisterCommand {
 /// "WxH" -> (w, h) with 16 <= w, h <= 8192; throws InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);
 
-}  // namespace marsadcs::app
-
-namespace marsadcs {
-struct Scenario;
-}
-
-namespace marsadcs::app {
 /// The scenario at path, or the built-in (paper) scenario when path is empty.
 Scenario scenario_or_paper(const std::string& path);
+
+struct LoadedTrajectory {
+  std::vector<Sample> samples;
+  std::vector<SwitchEvent> events;
+  std::string events_path;  // empty when no events file was read
+};
+
+/// --trajectory FILE (required) and --events FILE, shared by plot and render.
+struct TrajectoryInput {
+  std::string trajectory, events;
+  void add_options(CLI::App* sub);
+  /// Reads the CSV and the events file (given, or TRAJECTORY_events.csv when it exists).
+  LoadedTrajectory load() const;
+};
+
+/// Prints each failed check to stderr; returns (passed, failed).
+std::pair<int, int> print_failed_checks(const std::vector<Check>& checks);
+
 }  // namespace marsadcs::app

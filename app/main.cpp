@@ -6,25 +6,6 @@
 #include "app/command.hpp"
 #include "engine/types.hpp"
 
-namespace marsadcs::app {
-
-std::vector<Command>& commands() {
-  static std::vector<Command> all;
-  return all;
-}
-
-std::pair<int, int> parse_size(const std::string& text) {
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
-  if (w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw InputError("--size '" + text + "': width and height must lie in 16..8192 pixels");
-  return {w, h};
-}
-
-}  // namespace marsadcs::app
-
 int main(int argc, char** argv) {
   using namespace marsadcs;
   CLI::App root{

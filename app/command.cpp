@@ -1,0 +1,61 @@
+// Pieces several subcommands share: the command registry, --size parsing, scenario and
+// trajectory inputs, the summary of failed checks.
+#include "app/command.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/types.hpp"
+#include "io/scenario_toml.hpp"
+#include "io/trajectory_csv.hpp"
+#include "report/checks.hpp"
+
+namespace marsadcs::app {
+
+std::vector<Command>& commands() {
+  static std::vector<Command> all;
+  return all;
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  int w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+  if (w < 16 || h < 16 || w > 8192 || h > 8192)
+    throw InputError("--size '" + text + "': width and height must lie in 16..8192 pixels");
+  return {w, h};
+}
+
+Scenario scenario_or_paper(const std::string& path) {
+  return path.empty() ? paper_scenario() : load_scenario(path);
+}
+
+void TrajectoryInput::add_options(CLI::App* sub) {
+  sub->add_option("--trajectory", trajectory, "Trajectory CSV (from simulate)")->required();
+  sub->add_option("--events", events,
+                  "Switch events CSV (default: TRAJECTORY with _events.csv, when that file exists)");
+}
+
+LoadedTrajectory TrajectoryInput::load() const {
+  LoadedTrajectory out;
+  out.samples = read_trajectory_csv(trajectory);
+  out.events_path = events;
+  if (out.events_path.empty() && std::filesystem::exists(events_path_for(trajectory)))
+    out.events_path = events_path_for(trajectory);
+  if (!out.events_path.empty()) out.events = read_events_csv(out.events_path);
+  return out;
+}
+
+std::pair<int, int> print_failed_checks(const std::vector<Check>& checks) {
+  int pass = 0, fail = 0;
+  for (const Check& c : checks) {
+    pass += c.status == CheckStatus::pass;
+    fail += c.status == CheckStatus::fail;
+    if (c.status == CheckStatus::fail)
+      std::fprintf(stderr, "check FAILED: %s: %s (%s)\n", c.name.c_str(), c.measured.c_str(), c.requirement.c_str());
+  }
+  return {pass, fail};
+}
+
+}  // namespace marsadcs::app
