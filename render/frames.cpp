@@ -39,15 +39,22 @@ class FrameRenderer {
         width_(opt.width),
         height_(opt.height) {}
 
-  void render(std::size_t i, Image& out) {
+  // Draws frame i into the context's target (not read back yet).
+  void draw(std::size_t i) {
     gl_.bind();
     const FrameScenes f = builder_.build(i, width_, height_);
     drawer_.draw(f.overview, width_, height_);
     drawer_.draw(f.closeup, width_, height_);
     const HudInput in{&samples_[i], samples_.front().t, samples_.back().t, &spans_, &events_};
     draw_hud(ui_, f, in, width_, height_);
+  }
+
+  void render(std::size_t i, Image& out) {
+    draw(i);
     gl_.read_into(out);
   }
+
+  GlContext& gl() { return gl_; }
 
   std::string renderer() const { return gl_.renderer(); }
 
@@ -167,15 +174,24 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
   {
     PngWriteQueue queue(3);
     auto last_print = std::chrono::steady_clock::now();
-    for (std::size_t n = 0; n < indices.size(); ++n) {
+    // Frame n - 1 is taken from the read-back pipeline once frame n has been drawn, so the
+    // rasterizer threads work on one frame while this thread builds the next.
+    std::size_t delivered = 0;
+    const auto deliver_oldest = [&] {
       Image img;
-      renderer.render(indices[n], img);
+      renderer.gl().read_end(img);
       if (video) video->add(img);
       if (!tmp.path.empty()) {
         char name[32];
-        std::snprintf(name, sizeof name, "frame_%05zu.png", n);
+        std::snprintf(name, sizeof name, "frame_%05zu.png", delivered);
         queue.push((tmp.path / name).string(), std::move(img));
       }
+      ++delivered;
+    };
+    for (std::size_t n = 0; n < indices.size(); ++n) {
+      renderer.draw(indices[n]);
+      renderer.gl().read_begin();
+      if (renderer.gl().pending_reads() == GlContext::kMaxPendingReads) deliver_oldest();
       // Progress line, at most twice a second.
       const auto now = std::chrono::steady_clock::now();
       if (opt.progress && (now - last_print > std::chrono::milliseconds(500) || n + 1 == indices.size())) {
@@ -185,6 +201,7 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
         last_print = now;
       }
     }
+    while (renderer.gl().pending_reads() > 0) deliver_oldest();
     queue.finish();
   }
   if (opt.progress) std::fputc('\n', stderr);

@@ -28,7 +28,11 @@ struct GlContext::Impl {
   int width = 0, height = 0, samples = 0;
   GLuint draw_fbo = 0, draw_color = 0, draw_depth = 0;  // multisampled (or plain) target
   GLuint resolve_fbo = 0, resolve_color = 0;            // single-sample target for read-back
-  std::vector<std::uint8_t> rows;                       // bottom-up pixels from glReadPixels
+  // Pixel buffers of the pipelined read-back: a ring of kMaxPendingReads, oldest at pbo_tail.
+  GLuint pbo[GlContext::kMaxPendingReads] = {};
+  GLsync fence[GlContext::kMaxPendingReads] = {};
+  int pbo_tail = 0, pending = 0;
+  std::size_t pbo_bytes = 0;
 
   void make_current() {
     if (OSMesaGetCurrentContext() == ctx) return;
@@ -37,6 +41,14 @@ struct GlContext::Impl {
   }
 
   void destroy_targets() {
+    for (int k = 0; k < GlContext::kMaxPendingReads; ++k) {
+      if (fence[k]) glDeleteSync(fence[k]);
+      fence[k] = nullptr;
+    }
+    glDeleteBuffers(GlContext::kMaxPendingReads, pbo);
+    for (GLuint& b : pbo) b = 0;
+    pending = pbo_tail = 0;
+    pbo_bytes = 0;
     if (draw_fbo) glDeleteFramebuffers(1, &draw_fbo);
     if (resolve_fbo) glDeleteFramebuffers(1, &resolve_fbo);
     GLuint rbs[] = {draw_color, draw_depth, resolve_color};
@@ -63,6 +75,13 @@ struct GlContext::Impl {
   }
 
   void create_targets() {
+    pbo_bytes = std::size_t(width) * height * 4;
+    glGenBuffers(GlContext::kMaxPendingReads, pbo);
+    for (GLuint b : pbo) {
+      glBindBuffer(GL_PIXEL_PACK_BUFFER, b);
+      glBufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(pbo_bytes), nullptr, GL_STREAM_READ);
+    }
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     // Plain single-sample colour target that read() reads from.
     resolve_color = renderbuffer(1, GL_RGBA8, width, height);
     glGenFramebuffers(1, &resolve_fbo);
@@ -145,7 +164,14 @@ Image GlContext::read() {
 }
 
 void GlContext::read_into(Image& img) {
+  if (impl_->pending) throw std::logic_error("GlContext::read_into with pipelined reads pending");
+  read_begin();
+  read_end(img);
+}
+
+void GlContext::read_begin() {
   Impl& d = *impl_;
+  if (d.pending >= kMaxPendingReads) throw std::logic_error("GlContext::read_begin: too many pending reads");
   d.make_current();
   // Resolve the multisampled target into the plain one.
   if (d.samples > 1) {
@@ -153,23 +179,54 @@ void GlContext::read_into(Image& img) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, d.resolve_fbo);
     glBlitFramebuffer(0, 0, d.width, d.height, 0, 0, d.width, d.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  // Read bottom-up rows, then flip so row 0 is the top.
-  const std::size_t row_bytes = std::size_t(d.width) * 4;
-  d.rows.resize(row_bytes * d.height);
+  // Queue the copy into the next free pixel buffer (bottom-up rows) and fence it.
+  const int k = (d.pbo_tail + d.pending) % kMaxPendingReads;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, d.resolve_fbo);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, d.pbo[k]);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, d.width, d.height, GL_RGBA, GL_UNSIGNED_BYTE, d.rows.data());
-  img.width = d.width;
-  img.height = d.height;
-  img.rgba.resize(d.rows.size());
-  for (int y = 0; y < d.height; ++y)
-    std::memcpy(img.rgba.data() + std::size_t(y) * row_bytes,
-                d.rows.data() + std::size_t(d.height - 1 - y) * row_bytes, row_bytes);
+  glReadPixels(0, 0, d.width, d.height, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  d.fence[k] = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();  // hand the frame to the rasterizer threads now
+  ++d.pending;
   // Back to drawing into the frame's target.
   glBindFramebuffer(GL_FRAMEBUFFER, d.target());
   if (const GLenum err = glGetError(); err != GL_NO_ERROR)
     throw std::runtime_error("OpenGL error " + hex(err) + " during the frame");
 }
+
+void GlContext::read_end(Image& img) {
+  Impl& d = *impl_;
+  if (d.pending == 0) throw std::logic_error("GlContext::read_end without read_begin");
+  d.make_current();
+  const int k = d.pbo_tail;
+  glClientWaitSync(d.fence[k], GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(60) * 1000000000u);
+  glDeleteSync(d.fence[k]);
+  d.fence[k] = nullptr;
+  d.pbo_tail = (d.pbo_tail + 1) % kMaxPendingReads;
+  --d.pending;
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, d.pbo[k]);
+  const auto* rows = static_cast<const std::uint8_t*>(
+      glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(d.pbo_bytes), GL_MAP_READ_BIT));
+  if (!rows) {
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    throw std::runtime_error("OpenGL: cannot map the read-back buffer (error " + hex(glGetError()) + ")");
+  }
+  // Flip while copying so row 0 is the top.
+  const std::size_t row_bytes = std::size_t(d.width) * 4;
+  img.width = d.width;
+  img.height = d.height;
+  img.rgba.resize(d.pbo_bytes);
+  for (int y = 0; y < d.height; ++y)
+    std::memcpy(img.rgba.data() + std::size_t(y) * row_bytes, rows + std::size_t(d.height - 1 - y) * row_bytes,
+                row_bytes);
+  glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  if (const GLenum err = glGetError(); err != GL_NO_ERROR)
+    throw std::runtime_error("OpenGL error " + hex(err) + " during read-back");
+}
+
+int GlContext::pending_reads() const { return impl_->pending; }
 
 std::string GlContext::renderer() const {
   impl_->make_current();

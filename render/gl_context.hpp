@@ -24,8 +24,18 @@ class GlContext {
   void bind();
   /// Resolves MSAA into a plain FBO, reads RGBA8 pixels and flips them so row 0 is the top.
   Image read();
-  /// read() into an existing image (no allocation when the size is unchanged).
+  /// read() into an existing image (no allocation when the size is unchanged). Throws
+  /// std::logic_error when pipelined reads are pending.
   void read_into(Image& img);
+
+  /// Pipelined read-back, so llvmpipe rasterizes frame n while the caller builds frame n + 1:
+  /// read_begin() resolves the frame and queues its copy into a pixel buffer without waiting;
+  /// read_end() waits for the oldest queued frame and copies it into img (row 0 at the top).
+  /// At most kMaxPendingReads frames may be queued; read_begin() throws std::logic_error beyond.
+  static constexpr int kMaxPendingReads = 2;
+  void read_begin();
+  void read_end(Image& img);
+  int pending_reads() const;
   /// "GL_RENDERER / GL_VERSION".
   std::string renderer() const;
   int width() const;

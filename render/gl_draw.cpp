@@ -19,6 +19,9 @@ namespace marsadcs {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
+// Spheres smaller than this on screen [px radius] are drawn with the 32 x 16 mesh: its facets
+// are then under half a pixel off the true outline.
+constexpr float kSmallSpherePx = 40.0f;
 
 struct Vertex {
   glm::vec3 pos, normal;
@@ -177,6 +180,8 @@ struct LineDraw {
 struct GlDrawer::Impl {
   GLuint mesh_prog = 0, line_prog = 0, star_prog = 0;
   GpuMesh meshes[4];  // indexed by MeshKind
+  GpuMesh small_sphere;  // coarse sphere for spheres that cover few pixels
+  float px_per_unit = 1.0f;  // projected pixels per world unit at unit view depth (this scene)
   GLuint map_tex = 0;
   GLuint line_vao = 0, line_vbo = 0;
   GLuint star_vao = 0, star_vbo = 0;
@@ -266,6 +271,14 @@ struct GlDrawer::Impl {
     }
   }
 
+  // Screen radius [px] of a sphere item (its largest axis scale) seen at its centre's depth.
+  float projected_radius_px(const MeshItem& m, const glm::mat4& view_proj) const {
+    const float w = (view_proj * m.model[3]).w;
+    const float r = std::max({glm::length(glm::vec3(m.model[0])), glm::length(glm::vec3(m.model[1])),
+                              glm::length(glm::vec3(m.model[2]))});
+    return w <= r ? 1e9f : r * px_per_unit / (w - r);
+  }
+
   void draw_meshes(const std::vector<MeshItem>& items, const glm::mat4& view_proj) {
     glUseProgram(mesh_prog);
     glUniformMatrix4fv(glGetUniformLocation(mesh_prog, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
@@ -279,10 +292,16 @@ struct GlDrawer::Impl {
       glUniformMatrix3fv(loc_normal, 1, GL_FALSE, glm::value_ptr(normal));
       glUniform4fv(loc_color, 1, glm::value_ptr(m.color));
       glUniform1i(loc_material, int(m.material));
-      const GpuMesh& g = meshes[int(m.kind)];
+      // Spheres are closed and wound counter-clockwise seen from outside: their back halves are
+      // culled before rasterization.
+      const bool sphere = m.kind == MeshKind::sphere;
+      if (sphere) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+      const GpuMesh& g = sphere && projected_radius_px(m, view_proj) < kSmallSpherePx ? small_sphere
+                                                                                         : meshes[int(m.kind)];
       glBindVertexArray(g.vao);
       glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
     }
+    glDisable(GL_CULL_FACE);
   }
 
   void draw_lines(const std::vector<LineItem>& lines, const glm::mat4& view_proj, const Viewport& vp) {
@@ -341,6 +360,7 @@ GlDrawer::GlDrawer(const Image& mars_map) : impl_(std::make_unique<Impl>()) {
   d.line_prog = program(kShader_line_vert, kShader_line_geom, kShader_line_frag, "line");
   d.star_prog = program(kShader_stars_vert, nullptr, kShader_stars_frag, "stars");
   d.meshes[int(MeshKind::sphere)] = upload(sphere_mesh(128, 64));
+  d.small_sphere = upload(sphere_mesh(32, 16));
   d.meshes[int(MeshKind::box)] = upload(box_mesh());
   d.meshes[int(MeshKind::cylinder)] = upload(round_mesh(false));
   d.meshes[int(MeshKind::cone)] = upload(round_mesh(true));
@@ -353,7 +373,8 @@ GlDrawer::GlDrawer(const Image& mars_map) : impl_(std::make_unique<Impl>()) {
 
 GlDrawer::~GlDrawer() {
   Impl& d = *impl_;
-  for (GpuMesh& g : d.meshes) {
+  for (GpuMesh* gp : {&d.meshes[0], &d.meshes[1], &d.meshes[2], &d.meshes[3], &d.small_sphere}) {
+    GpuMesh& g = *gp;
     glDeleteBuffers(1, &g.vbo);
     glDeleteBuffers(1, &g.ibo);
     glDeleteVertexArrays(1, &g.vao);
@@ -381,6 +402,7 @@ void GlDrawer::draw(const Scene& s, int frame_width, int frame_height) {
   (void)frame_width;
 
   const glm::mat4 view = view_matrix(s.camera), proj = projection_matrix(s), view_proj = proj * view;
+  d.px_per_unit = proj[1][1] * 0.5f * float(vp.h);
   glEnable(GL_PROGRAM_POINT_SIZE);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);

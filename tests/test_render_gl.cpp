@@ -77,6 +77,45 @@ TEST_CASE("GlContext: clear colour plus one unlit quad gives exact pixels, row 0
   }
 }
 
+TEST_CASE("GlContext: pipelined read-back returns the frames in the order they were drawn", "[gl]") {
+  GlContext gl(8, 6, 4);
+  const auto clear_to = [&](int r, int g, int b) {
+    gl.bind();
+    glClearColor(r / 255.0f, g / 255.0f, b / 255.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  };
+  const auto uniform = [](const Image& img, int r, int g, int b) {
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const std::uint8_t* p = img.pixel(x, y);
+        if (p[0] != r || p[1] != g || p[2] != b || p[3] != 255) return false;
+      }
+    return true;
+  };
+  Image none;
+  CHECK_THROWS_AS(gl.read_end(none), std::logic_error);  // nothing queued
+  // Frame 1 red, frame 2 green are both queued before either is fetched: frame 2's drawing must
+  // not leak into frame 1's copy.
+  clear_to(255, 0, 0);
+  gl.read_begin();
+  clear_to(0, 255, 0);
+  gl.read_begin();
+  CHECK(gl.pending_reads() == 2);
+  CHECK_THROWS_AS(gl.read_begin(), std::logic_error);  // the ring holds two
+  Image a, b;
+  CHECK_THROWS_AS(gl.read_into(a), std::logic_error);  // a plain read would jump the queue
+  gl.read_end(a);
+  clear_to(0, 0, 255);  // drawn while frame 2 is still queued
+  gl.read_begin();
+  gl.read_end(b);
+  Image c;
+  gl.read_end(c);
+  CHECK(gl.pending_reads() == 0);
+  CHECK(uniform(a, 255, 0, 0));
+  CHECK(uniform(b, 0, 255, 0));
+  CHECK(uniform(c, 0, 0, 255));
+}
+
 TEST_CASE("GlContext: renderer string names llvmpipe/OpenGL and resize changes the read size", "[gl]") {
   GlContext gl(16, 16);
   CHECK(gl.renderer().find(" / ") != std::string::npos);
