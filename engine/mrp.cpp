@@ -13,10 +13,17 @@ Mat3 tilde(const Vec3& a) {
 }
 
 Mat3 mrp_to_dcm(const Vec3& sigma) {
+  // [C] = I + (8 [s~]^2 - 4 (1 - s^2) [s~]) / (1 + s^2)^2 with [s~]^2 = s s^T - s^2 I, written out
+  // (no 3x3 product).
   const double s2 = sigma.squaredNorm();
-  const Mat3 st = tilde(sigma);
-  const double d = 1.0 + s2;
-  return Mat3::Identity() + (8.0 * st * st - 4.0 * (1.0 - s2) * st) / (d * d);
+  const double d = 1.0 + s2, k8 = 8.0 / (d * d), k4 = 4.0 * (1.0 - s2) / (d * d);
+  const double diag = 1.0 - k8 * s2;
+  const double x = sigma.x(), y = sigma.y(), z = sigma.z();
+  Mat3 C;
+  C << diag + k8 * x * x, k8 * x * y + k4 * z, k8 * x * z - k4 * y,
+      k8 * x * y - k4 * z, diag + k8 * y * y, k8 * y * z + k4 * x,
+      k8 * x * z + k4 * y, k8 * y * z - k4 * x, diag + k8 * z * z;
+  return C;
 }
 
 Vec3 dcm_to_mrp(const Mat3& C) {

@@ -88,20 +88,21 @@ class StepModel {
         cos_comm_angle_(std::cos(s.modes.comm_angle)) {}
 
   void evaluate(double t, const AttitudeState& x, Sample& out) const {
-    const OrbitPoint p_lmo = lmo_.at(t), p_gmo = gmo_.at(t);
+    // The GMO's frame and velocity are needed in comm mode only; its position always (mode rule).
+    const OrbitPoint p_lmo = lmo_.at(t);
     out.t = t;
     out.sigma_BN = x.sigma_BN;
     out.omega_BN_B = x.omega_BN_B;
     out.r_LMO_N = p_lmo.r_N;
-    out.r_GMO_N = p_gmo.r_N;
-    out.mode = mode_for(p_lmo.r_N, p_gmo.r_N);
+    out.r_GMO_N = gmo_.r_N(t);
+    out.mode = mode_for(p_lmo.r_N, out.r_GMO_N);
     if (out.mode == Mode::none) {
       out.sigma_BR = x.sigma_BN;
       out.omega_BR_B = x.omega_BN_B;
       out.u_B.setZero();
       return;
     }
-    const Reference ref = reference(out.mode, p_lmo, p_gmo, t);
+    const Reference ref = reference(out.mode, p_lmo, t);
     // Attitude errors (Eq. 22-25).
     const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
     out.sigma_BR = dcm_to_mrp(dcm_BN * ref.dcm_RN.transpose());
@@ -122,11 +123,11 @@ class StepModel {
     }
   }
 
-  Reference reference(Mode m, const OrbitPoint& p_lmo, const OrbitPoint& p_gmo, double t) const {
+  Reference reference(Mode m, const OrbitPoint& p_lmo, double t) const {
     switch (m) {
       case Mode::sun: return sun_reference();
       case Mode::nadir: return nadir_reference(p_lmo, lmo_.theta_dot());
-      default: return gmo_reference(p_lmo, p_gmo, s_.modes.gmo_secondary_axis, t);
+      default: return gmo_reference(p_lmo, gmo_.at(t), s_.modes.gmo_secondary_axis, t);
     }
   }
 
