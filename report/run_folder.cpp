@@ -28,15 +28,20 @@ std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
                                  const std::vector<SwitchEvent>& events) {
   if (samples.empty()) return {};
   // The slew shown: the initial acquisition, or the mission's first switch.
+  // The mission's window ends before the second switch's step (as in the report's slew table):
+  // that step already has the next slew's large error.
   double t0 = samples.front().t;
   double t1 = samples.back().t;
-  if (c == Case::mission && !events.empty()) {
-    t0 = events[0].t_step;
-    if (events.size() > 1) t1 = events[1].t_step;
-  } else if (c == Case::mission) {
-    t1 = samples.back().t;
+  CaseMetrics m;
+  const std::vector<SlewMetrics> slews =
+      c == Case::mission ? slew_metrics(samples, events) : std::vector<SlewMetrics>{};
+  if (!slews.empty()) {
+    t0 = slews[0].event.t_step;
+    t1 = slews[0].metrics.t_end;
+    m = slews[0].metrics;
+  } else {
+    m = window_metrics(samples, t0, t1);
   }
-  const CaseMetrics m = window_metrics(samples, t0, t1);
   const double settled = t0 + m.settling_time.value_or(t1 - t0);
   const double mid = 0.5 * (t0 + settled);
   const bool first = c != Case::mission || events.empty();

@@ -7,6 +7,7 @@
 #include "engine/mrp.hpp"
 #include "report/checks.hpp"
 #include "report/metrics.hpp"
+#include "report/run_folder.hpp"
 
 using namespace marsadcs;
 
@@ -131,6 +132,25 @@ TEST_CASE("slew metrics split the mission at each switch step", "[report]") {
   CHECK(*slews[0].metrics.settling_time == Approx(60.0 * std::log(20.0)).margin(0.01));
   CHECK(slews[1].metrics.initial_error_deg == Approx(20.0).epsilon(1e-12));
   CHECK(slews[1].metrics.t_end == 1200.0);
+}
+
+TEST_CASE("mission key frames: mid-slew and settled inside the first slew, before the next switch", "[report]") {
+  // Same exact decays as above: the first slew (from t = 300 s, T = 60 s) settles after
+  // T ln 20 = 179.7 s, long before the second switch at 700 s whose step has a 20 deg error.
+  auto theta = [](double t) {
+    const double t0 = t < 300 ? 0 : t < 700 ? 300 : 700;
+    const double a = t < 300 ? 10 : t < 700 ? 40 : 20;
+    return a * kDeg * std::exp(-(t - t0) / 60.0);
+  };
+  const auto samples = about_b1(theta, 1.0, 1201);
+  const std::vector<SwitchEvent> ev{{299.6, 300.0, Mode::sun, Mode::nadir},
+                                    {699.2, 700.0, Mode::nadir, Mode::gmo}};
+  const auto frames = key_frames(Case::mission, samples, ev);
+  REQUIRE(frames.size() == 3);
+  CHECK(frames[0].t == 0.0);
+  const double settled = 300.0 + 60.0 * std::log(20.0);
+  CHECK(frames[2].t == Approx(settled).margin(0.01));  // linear interpolation between 1 s samples
+  CHECK(frames[1].t == Approx(0.5 * (300.0 + settled)).margin(0.01));
 }
 
 TEST_CASE("all_finite finds a NaN anywhere in a sample", "[report]") {
