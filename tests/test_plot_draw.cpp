@@ -9,13 +9,14 @@
 #include "render/plot_draw.hpp"
 #include "render/plots.hpp"
 #include "render/png_io.hpp"
+#include "plot_util.hpp"
 
 using namespace marsadcs;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-const Rgba kLine{31, 119, 180, 255};
+const Rgba kLine = test::kPlotBlue;
 
 // Largest per-channel difference between a pixel and a colour.
 int channel_diff(const Image& img, int x, int y, Rgba c) {
@@ -55,21 +56,14 @@ const SceneText* find_text(const PlotScene& s, const std::string& text) {
 }  // namespace
 
 TEST_CASE("a drawn sine has its line pixels where the mapping puts them, legend readable", "[plot]") {
-  Figure f;
-  f.width = 800;
-  f.height = 500;
-  Panel p;
-  p.title = "sine";
-  p.x.label = "t [s]";
-  p.x.range = AxisRange{0, 200};
-  p.y.label = "amplitude [-]";
   Series s{"sin(2\u03c0t/100)", {}, {}, kLine, 2.0f};
   for (int i = 0; i <= 2000; ++i) {
     s.x.push_back(0.1 * i);
     s.y.push_back(std::sin(2 * kPi * 0.1 * i / 100.0));
   }
-  p.series.push_back(s);
-  f.panels.push_back(p);
+  AxisSpec y;
+  y.label = "amplitude [-]";
+  const Figure f = test::one_panel(s, y, "sine");
 
   PlotRenderer renderer;
   const PlotScene scene = renderer.layout(f);

@@ -7,6 +7,7 @@
 #include "render/palette.hpp"
 #include "render/plot_scene.hpp"
 #include "render/plots.hpp"
+#include "plot_util.hpp"
 
 using namespace marsadcs;
 
@@ -39,22 +40,8 @@ Vec2f nearest_x(const ScenePath& p, float px_x) {
   return best;
 }
 
-const Rgba kBlue{31, 119, 180, 255};
-
-Figure one_panel(Series s, AxisSpec y = {}) {
-  Figure f;
-  f.width = 800;
-  f.height = 500;
-  Panel p;
-  p.title = "test signal";
-  p.x.label = "t [s]";
-  p.x.range = AxisRange{0, 200};
-  p.y = y;
-  p.y.label = y.label.empty() ? "y [-]" : y.label;
-  p.series.push_back(std::move(s));
-  f.panels.push_back(std::move(p));
-  return f;
-}
+const Rgba kBlue = test::kPlotBlue;
+using test::one_panel;
 
 Series sine() {
   Series s{"sine", {}, {}, kBlue, 2.0f};

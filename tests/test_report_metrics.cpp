@@ -32,6 +32,18 @@ std::vector<Sample> about_b1(F theta_rad, double dt, int n) {
   return out;
 }
 
+// A mission-like error: 10 deg at t = 0, reset to 40 deg at the switch step t = 300 s and to
+// 20 deg at t = 700 s, each decaying exponentially with T = 60 s.
+double two_switch_error(double t) {
+  const double t0 = t < 300 ? 0 : t < 700 ? 300 : 700;
+  const double a = t < 300 ? 10 : t < 700 ? 40 : 20;
+  return a * kDeg * std::exp(-(t - t0) / 60.0);
+}
+
+std::vector<SwitchEvent> two_switch_events() {
+  return {{299.6, 300.0, Mode::sun, Mode::nadir}, {699.2, 700.0, Mode::nadir, Mode::gmo}};
+}
+
 }  // namespace
 
 TEST_CASE("95 % settling time of an exponential decay is T ln 20", "[report]") {
@@ -114,15 +126,8 @@ TEST_CASE("window metrics of an exact pointing-error decay", "[report]") {
 }
 
 TEST_CASE("slew metrics split the mission at each switch step", "[report]") {
-  // Error resets to 40 deg at t = 300 s and 20 deg at t = 700 s, decaying with T = 60 s.
-  auto theta = [](double t) {
-    const double t0 = t < 300 ? 0 : t < 700 ? 300 : 700;
-    const double a = t < 300 ? 10 : t < 700 ? 40 : 20;
-    return a * kDeg * std::exp(-(t - t0) / 60.0);
-  };
-  const auto samples = about_b1(theta, 1.0, 1201);
-  const std::vector<SwitchEvent> ev{{299.6, 300.0, Mode::sun, Mode::nadir},
-                                    {699.2, 700.0, Mode::nadir, Mode::gmo}};
+  const auto samples = about_b1(two_switch_error, 1.0, 1201);
+  const std::vector<SwitchEvent> ev = two_switch_events();
   const auto slews = slew_metrics(samples, ev);
   REQUIRE(slews.size() == 2);
   CHECK(slews[0].metrics.t_begin == 300.0);
@@ -135,16 +140,10 @@ TEST_CASE("slew metrics split the mission at each switch step", "[report]") {
 }
 
 TEST_CASE("mission key frames: mid-slew and settled inside the first slew, before the next switch", "[report]") {
-  // Same exact decays as above: the first slew (from t = 300 s, T = 60 s) settles after
-  // T ln 20 = 179.7 s, long before the second switch at 700 s whose step has a 20 deg error.
-  auto theta = [](double t) {
-    const double t0 = t < 300 ? 0 : t < 700 ? 300 : 700;
-    const double a = t < 300 ? 10 : t < 700 ? 40 : 20;
-    return a * kDeg * std::exp(-(t - t0) / 60.0);
-  };
-  const auto samples = about_b1(theta, 1.0, 1201);
-  const std::vector<SwitchEvent> ev{{299.6, 300.0, Mode::sun, Mode::nadir},
-                                    {699.2, 700.0, Mode::nadir, Mode::gmo}};
+  // The first slew (from t = 300 s, T = 60 s) settles after T ln 20 = 179.7 s, long before the
+  // second switch at 700 s whose step has a 20 deg error.
+  const auto samples = about_b1(two_switch_error, 1.0, 1201);
+  const std::vector<SwitchEvent> ev = two_switch_events();
   const auto frames = key_frames(Case::mission, samples, ev);
   REQUIRE(frames.size() == 3);
   CHECK(frames[0].t == 0.0);
