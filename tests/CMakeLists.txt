@@ -4,6 +4,10 @@ file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(marsadcs_tests ${TEST_SOURCES})
 target_link_libraries(marsadcs_tests PRIVATE marsadcs_render marsadcs_report marsadcs_io Catch2::Catch2WithMain)
 add_dependencies(marsadcs_tests marsadcs)
+# Catch2's single header, Eigen and the standard headers most test files use, parsed once: the
+# test build is most of the build (and is done twice in CI, plain and sanitized).
+target_precompile_headers(marsadcs_tests PRIVATE <catch2/catch.hpp> <Eigen/Dense> <filesystem> <fstream>
+                          <string> <vector> <cmath>)
 target_compile_definitions(marsadcs_tests PRIVATE
   MARSADCS_BIN="$<TARGET_FILE:marsadcs>"
   MARSADCS_SOURCE_DIR="${MARSADCS_ROOT}"

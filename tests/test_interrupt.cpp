@@ -35,8 +35,8 @@ std::vector<fs::path> temp_folders_beside(const fs::path& target) {
 
 // Starts MARSADCS_BIN args... with stdout/stderr into files; returns the pid.
 pid_t spawn_marsadcs(std::vector<std::string> args, const fs::path& log_dir) {
-  args.insert(args.begin(), MARSADCS_BIN);
-  std::vector<char*> argv;
+  std::string program = MARSADCS_BIN;
+  std::vector<char*> argv{program.data()};
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   posix_spawn_file_actions_t fa;
