@@ -34,7 +34,8 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 
 // Video settings per case, sized for the 60 s budget on 2 cores (llvmpipe, 4x MSAA at
-// 960x540: ~85 ms of CPU per frame with its PNG): simulated seconds per frame and frame rate.
+// 1280x720: the whole run took 29 s here, 20 s at 960x540): simulated seconds per frame and
+// frame rate.
 struct VideoPlan {
   double every_single = 6.0;    // single-mode cases, 600 s -> 101 frames
   double every_mission = 20.0;  // mission, 6500 s -> 326 frames
@@ -45,13 +46,13 @@ struct VideoPlan {
 };
 
 struct RunOptions {
-  std::string scenario, out = "out", size = "960x540";
+  std::string scenario, out = "out", size = "1280x720";
   int jobs = 0;
   bool frames = true;
 } opt;
 
 struct TaskOptions {
-  std::string dir, kind, kase, size = "960x540";
+  std::string dir, kind, kase, size = "1280x720";
   double every = 10.0, fps = 30.0;
   bool frames = true;
 } task;
@@ -90,7 +91,7 @@ std::string command_line() {
   std::string cmd = "marsadcs run";
   if (!opt.scenario.empty()) cmd += " --scenario " + opt.scenario;
   cmd += " --out " + opt.out;
-  if (opt.size != "960x540") cmd += " --size " + opt.size;
+  if (opt.size != "1280x720") cmd += " --size " + opt.size;
   return cmd;
 }
 
