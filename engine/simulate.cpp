@@ -180,7 +180,7 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
     x = rk4_step(x, s.inertia, sample.u_B, t_next - t);
     t_prev = t;
     if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);
-    if (!x.omega_BN_B.allFinite() || x.omega_BN_B.norm() > 1e6)
+    if (!x.omega_BN_B.allFinite() || x.omega_BN_B.squaredNorm() > 1e12)  // |omega| > 1e6 rad/s
       non_finite(t_next, "omega_BN_B", s.dt);
     t = t_next;
   }
