@@ -99,3 +99,32 @@ TEST_CASE("frame: Mars disc where the camera puts it, sunlit side brighter, HUD 
   for (std::size_t k = 3; k < img.rgba.size(); k += 4) not_opaque += img.rgba[k] != 255;
   CHECK(not_opaque == 0);
 }
+
+TEST_CASE("render_frames: frame k of a run is the still of sample k (pipelined read-back keeps order)", "[gl]") {
+  // The frames loop fetches frame k - 1 only after frame k is drawn; an off-by-one or a frame
+  // read before it is finished would show here. Stills are drawn one at a time with a plain
+  // read, in a fresh context, so they are the independent reference; same inputs, same
+  // llvmpipe, so the pixels must agree exactly.
+  const std::string dir = test::scratch_dir("render_frame_order");
+  const Scenario s = paper_scenario();
+  const Trajectory tr = simulate(s, Case::sun, 200.0);
+  RenderOptions opt;
+  opt.width = 320;
+  opt.height = 180;
+  opt.every = 50.0;  // t = 0, 50, ..., 200 s: 5 frames, an odd count
+  opt.procedural_mars = true;
+  opt.progress = false;
+  opt.frames_dir = dir + "/frames";
+  const RenderStats st = render_frames(s, tr.samples, tr.events, opt);
+  REQUIRE(st.frames == 5);
+  for (int k = 0; k < 5; ++k) {
+    CAPTURE(k);
+    const std::string still = dir + "/still_" + std::to_string(k) + ".png";
+    render_still(s, tr.samples, tr.events, 50.0 * k, still, opt);
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%05d.png", k);
+    const Image a = read_png(opt.frames_dir + name), b = read_png(still);
+    REQUIRE(a.width == b.width);
+    CHECK(a.rgba == b.rgba);
+  }
+}
