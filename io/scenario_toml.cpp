@@ -1,6 +1,8 @@
 #include "scenario_toml.hpp"
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -68,6 +70,9 @@ class Reader {
   }
 
   double number(const toml::node& n, const std::string& key) const {
+    // An integer that no double holds exactly (|i| > 2^53, e.g. 9999999999999991) is rounded to
+    // the nearest double, as a float literal with the same digits would be.
+    if (auto i = n.value_exact<std::int64_t>(); i && n.is_integer()) return static_cast<double>(*i);
     if (auto v = n.value<double>(); v && (n.is_floating_point() || n.is_integer())) {
       if (!std::isfinite(*v)) fail(n.source(), key + ": must be a finite number, got " + text(n));
       return *v;
@@ -271,10 +276,17 @@ Scenario load_scenario(const std::string& path) {
 }
 
 std::string scenario_to_toml(const Scenario& s) {
-  // -0.0 would print as "-0", which reads back as the integer 0: write +0 so text round-trips.
-  auto zero_sign = [](double v) { return v + 0.0; };
+  // Every number as a TOML float that reads back to the same double: the shortest round-trip
+  // digits, with ".0" added when they look like an integer (9999999999999992 would read back as
+  // an integer), and +0 for -0.0 (which prints "-0").
+  auto zero_sign = [](double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v + 0.0);
+    std::string t(buf, r.ptr);
+    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+    return t;
+  };
   std::ostringstream os;
-  os.precision(17);
   auto v3 = [&](const Vec3& v, double f) {
     os << "[" << zero_sign(v[0] * f) << ", " << zero_sign(v[1] * f) << ", " << zero_sign(v[2] * f) << "]";
   };

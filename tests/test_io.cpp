@@ -55,6 +55,22 @@ TEST_CASE("scenario_to_toml round-trips", "[io]") {
   check_same(parse_scenario(scenario_to_toml(s), "roundtrip.toml"), s);
 }
 
+TEST_CASE("scenario_to_toml writes integer-valued doubles as floats (fuzzer find)", "[io]") {
+  // 9999999999999991 is above 2^53: the double nearest it is 9999999999999992, whose shortest
+  // digits have no decimal point; written bare they read back as a TOML integer.
+  Scenario s = paper_scenario();
+  s.inertia = Vec3(9999999999999991.0, 5.0, 0.5);
+  s.mu = 1e16;
+  const std::string text = scenario_to_toml(s);
+  CAPTURE(text);
+  const Scenario back = parse_scenario(text, "roundtrip.toml");
+  CHECK(back.inertia[0] == 9999999999999992.0);
+  CHECK(back.mu == 1e16);
+  // And an integer literal above 2^53 is read as the nearest double, not refused.
+  const Scenario big = parse_scenario("[spacecraft]\ninertia = [9007199254740993, 5, 0.5]\n", "big.toml");
+  CHECK(big.inertia[0] == 9007199254740992.0);
+}
+
 TEST_CASE("altitude is above the given Mars radius, in either key order", "[io]") {
   const Scenario s = parse_scenario("[lmo]\naltitude = 500\n[mars]\nradius = 3000\n", "t.toml");
   CHECK(s.lmo.radius == 3500.0);
