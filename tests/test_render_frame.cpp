@@ -40,17 +40,24 @@ int count_near(const Image& img, int x0, int y0, int x1, int y1, std::array<int,
   return n;
 }
 
+// Render options of a test: WxH, the built-in Mars map (no dependence on installed textures),
+// no progress line.
+RenderOptions quiet_procedural(int width, int height) {
+  RenderOptions opt;
+  opt.width = width;
+  opt.height = height;
+  opt.procedural_mars = true;
+  opt.progress = false;
+  return opt;
+}
+
 }  // namespace
 
 TEST_CASE("frame: Mars disc where the camera puts it, sunlit side brighter, HUD text present", "[gl]") {
   const std::string dir = test::scratch_dir("render_frame_content");
   const Scenario s = paper_scenario();
   const Trajectory tr = simulate(s, Case::mission, 60.0);
-  RenderOptions opt;
-  opt.width = 640;
-  opt.height = 360;
-  opt.procedural_mars = true;
-  opt.progress = false;
+  const RenderOptions opt = quiet_procedural(640, 360);
   const std::string png = dir + "/still.png";
   render_still(s, tr.samples, tr.events, 0.0, png, opt);
   const Image img = read_png(png);
@@ -108,12 +115,8 @@ TEST_CASE("render_frames: frame k of a run is the still of sample k (pipelined r
   const std::string dir = test::scratch_dir("render_frame_order");
   const Scenario s = paper_scenario();
   const Trajectory tr = simulate(s, Case::sun, 200.0);
-  RenderOptions opt;
-  opt.width = 320;
-  opt.height = 180;
+  RenderOptions opt = quiet_procedural(320, 180);
   opt.every = 50.0;  // t = 0, 50, ..., 200 s: 5 frames, an odd count
-  opt.procedural_mars = true;
-  opt.progress = false;
   opt.frames_dir = dir + "/frames";
   const RenderStats st = render_frames(s, tr.samples, tr.events, opt);
   REQUIRE(st.frames == 5);
