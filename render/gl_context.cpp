@@ -32,7 +32,8 @@ struct GlContext::Impl {
   GLuint pbo[GlContext::kMaxPendingReads] = {};
   GLsync fence[GlContext::kMaxPendingReads] = {};
   int pbo_tail = 0, pending = 0;
-  std::size_t pbo_bytes = 0;
+
+  std::size_t frame_bytes() const { return std::size_t(width) * height * 4; }
 
   void make_current() {
     if (OSMesaGetCurrentContext() == ctx) return;
@@ -48,7 +49,6 @@ struct GlContext::Impl {
     glDeleteBuffers(GlContext::kMaxPendingReads, pbo);
     for (GLuint& b : pbo) b = 0;
     pending = pbo_tail = 0;
-    pbo_bytes = 0;
     if (draw_fbo) glDeleteFramebuffers(1, &draw_fbo);
     if (resolve_fbo) glDeleteFramebuffers(1, &resolve_fbo);
     GLuint rbs[] = {draw_color, draw_depth, resolve_color};
@@ -75,11 +75,10 @@ struct GlContext::Impl {
   }
 
   void create_targets() {
-    pbo_bytes = std::size_t(width) * height * 4;
     glGenBuffers(GlContext::kMaxPendingReads, pbo);
     for (GLuint b : pbo) {
       glBindBuffer(GL_PIXEL_PACK_BUFFER, b);
-      glBufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(pbo_bytes), nullptr, GL_STREAM_READ);
+      glBufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(frame_bytes()), nullptr, GL_STREAM_READ);
     }
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     // Plain single-sample colour target that read() reads from.
@@ -200,14 +199,16 @@ void GlContext::read_end(Image& img) {
   if (d.pending == 0) throw std::logic_error("GlContext::read_end without read_begin");
   d.make_current();
   const int k = d.pbo_tail;
-  glClientWaitSync(d.fence[k], GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(60) * 1000000000u);
+  const GLenum waited = glClientWaitSync(d.fence[k], GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(60) * 1000000000u);
   glDeleteSync(d.fence[k]);
   d.fence[k] = nullptr;
   d.pbo_tail = (d.pbo_tail + 1) % kMaxPendingReads;
   --d.pending;
+  if (waited != GL_ALREADY_SIGNALED && waited != GL_CONDITION_SATISFIED)
+    throw std::runtime_error("OpenGL: frame read-back did not finish within 60 s");
   glBindBuffer(GL_PIXEL_PACK_BUFFER, d.pbo[k]);
   const auto* rows = static_cast<const std::uint8_t*>(
-      glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(d.pbo_bytes), GL_MAP_READ_BIT));
+      glMapBufferRange(GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(d.frame_bytes()), GL_MAP_READ_BIT));
   if (!rows) {
     glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
     throw std::runtime_error("OpenGL: cannot map the read-back buffer (error " + hex(glGetError()) + ")");
@@ -216,7 +217,7 @@ void GlContext::read_end(Image& img) {
   const std::size_t row_bytes = std::size_t(d.width) * 4;
   img.width = d.width;
   img.height = d.height;
-  img.rgba.resize(d.pbo_bytes);
+  img.rgba.resize(d.frame_bytes());
   for (int y = 0; y < d.height; ++y)
     std::memcpy(img.rgba.data() + std::size_t(y) * row_bytes, rows + std::size_t(d.height - 1 - y) * row_bytes,
                 row_bytes);
