@@ -181,7 +181,6 @@ struct GlDrawer::Impl {
   GLuint mesh_prog = 0, line_prog = 0, star_prog = 0;
   GpuMesh meshes[4];  // indexed by MeshKind
   GpuMesh small_sphere;  // coarse sphere for spheres that cover few pixels
-  float px_per_unit = 1.0f;  // projected pixels per world unit at unit view depth (this scene)
   GLuint map_tex = 0;
   GLuint line_vao = 0, line_vbo = 0;
   GLuint star_vao = 0, star_vbo = 0;
@@ -271,15 +270,16 @@ struct GlDrawer::Impl {
     }
   }
 
-  // Screen radius [px] of a sphere item (its largest axis scale) seen at its centre's depth.
-  float projected_radius_px(const MeshItem& m, const glm::mat4& view_proj) const {
+  // Screen radius [px] of a sphere item (its largest axis scale) seen at its centre's depth;
+  // px_per_unit: projected pixels per world unit at unit view depth.
+  static float projected_radius_px(const MeshItem& m, const glm::mat4& view_proj, float px_per_unit) {
     const float w = (view_proj * m.model[3]).w;
     const float r = std::max({glm::length(glm::vec3(m.model[0])), glm::length(glm::vec3(m.model[1])),
                               glm::length(glm::vec3(m.model[2]))});
     return w <= r ? 1e9f : r * px_per_unit / (w - r);
   }
 
-  void draw_meshes(const std::vector<MeshItem>& items, const glm::mat4& view_proj) {
+  void draw_meshes(const std::vector<MeshItem>& items, const glm::mat4& view_proj, float px_per_unit) {
     glUseProgram(mesh_prog);
     glUniformMatrix4fv(glGetUniformLocation(mesh_prog, "u_view_proj"), 1, GL_FALSE, glm::value_ptr(view_proj));
     const GLint loc_model = glGetUniformLocation(mesh_prog, "u_model");
@@ -296,7 +296,7 @@ struct GlDrawer::Impl {
       // culled before rasterization.
       const bool sphere = m.kind == MeshKind::sphere;
       if (sphere) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
-      const GpuMesh& g = sphere && projected_radius_px(m, view_proj) < kSmallSpherePx ? small_sphere
+      const GpuMesh& g = sphere && projected_radius_px(m, view_proj, px_per_unit) < kSmallSpherePx ? small_sphere
                                                                                          : meshes[int(m.kind)];
       glBindVertexArray(g.vao);
       glDrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
@@ -402,7 +402,7 @@ void GlDrawer::draw(const Scene& s, int frame_width, int frame_height) {
   (void)frame_width;
 
   const glm::mat4 view = view_matrix(s.camera), proj = projection_matrix(s), view_proj = proj * view;
-  d.px_per_unit = proj[1][1] * 0.5f * float(vp.h);
+  const float px_per_unit = proj[1][1] * 0.5f * float(vp.h);
   glEnable(GL_PROGRAM_POINT_SIZE);
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);
@@ -430,7 +430,7 @@ void GlDrawer::draw(const Scene& s, int frame_width, int frame_height) {
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LEQUAL);
-  d.draw_meshes(d.solid, view_proj);
+  d.draw_meshes(d.solid, view_proj, px_per_unit);
   d.draw_lines(s.lines, view_proj, vp);
   d.draw_lines(arrow_lines, view_proj, vp);
   // Translucent surfaces test depth but do not write it; glows add light.
@@ -439,9 +439,9 @@ void GlDrawer::draw(const Scene& s, int frame_width, int frame_height) {
   for (const MeshItem& m : d.translucent)
     if (m.material == Material::glow) glows.push_back(m);
   std::erase_if(d.translucent, [](const MeshItem& m) { return m.material == Material::glow; });
-  d.draw_meshes(d.translucent, view_proj);
+  d.draw_meshes(d.translucent, view_proj, px_per_unit);
   glBlendFunc(GL_ONE, GL_ONE);
-  d.draw_meshes(glows, view_proj);
+  d.draw_meshes(glows, view_proj, px_per_unit);
   blend_over();
   glDepthMask(GL_TRUE);
   glDisable(GL_SCISSOR_TEST);
