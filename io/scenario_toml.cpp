@@ -286,28 +286,50 @@ std::string scenario_to_toml(const Scenario& s) {
     if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
     return t;
   };
+  // Angles are held in radians, read as degrees * kDeg: write the shortest degree value that
+  // reads back to the same radians bit for bit, which is what the user typed ("30.0", where
+  // rad / kDeg gives 29.999999999999996). Candidates: rad / kDeg rounded to 1..17 digits, then
+  // its neighbouring doubles; rad / kDeg itself when none maps back exactly.
+  auto degrees = [&](double rad) {
+    const double deg = rad / kDeg;
+    char buf[64];
+    for (int digits = 1; digits <= 17; ++digits) {
+      const auto r = std::to_chars(buf, buf + sizeof buf, deg, std::chars_format::general, digits);
+      double back = 0.0;
+      std::from_chars(buf, r.ptr, back);
+      if (back * kDeg == rad) return zero_sign(back);
+    }
+    double up = deg, down = deg;
+    for (int k = 0; k < 4; ++k) {
+      up = std::nextafter(up, HUGE_VAL);
+      down = std::nextafter(down, -HUGE_VAL);
+      if (up * kDeg == rad) return zero_sign(up);
+      if (down * kDeg == rad) return zero_sign(down);
+    }
+    return zero_sign(deg);
+  };
   std::ostringstream os;
-  auto v3 = [&](const Vec3& v, double f) {
-    os << "[" << zero_sign(v[0] * f) << ", " << zero_sign(v[1] * f) << ", " << zero_sign(v[2] * f) << "]";
+  auto v3 = [&](const Vec3& v, auto&& text) {
+    os << "[" << text(v[0]) << ", " << text(v[1]) << ", " << text(v[2]) << "]";
   };
   auto orbit = [&](const char* name, const CircularOrbit& o) {
-    os << "\n[" << name << "]\nradius = " << zero_sign(o.radius) << "\ninclination = " << zero_sign(o.inclination / kDeg)
-       << "\nraan = " << zero_sign(o.raan / kDeg) << "\ntheta0 = " << zero_sign(o.theta0 / kDeg) << "\n";
+    os << "\n[" << name << "]\nradius = " << zero_sign(o.radius) << "\ninclination = " << degrees(o.inclination)
+       << "\nraan = " << degrees(o.raan) << "\ntheta0 = " << degrees(o.theta0) << "\n";
   };
   os << "[mars]\nmu = " << zero_sign(s.mu) << "\nradius = " << zero_sign(s.mars_radius) << "\n";
   orbit("lmo", s.lmo);
   orbit("gmo", s.gmo);
   os << "\n[spacecraft]\ninertia = ";
-  v3(s.inertia, 1.0);
+  v3(s.inertia, zero_sign);
   os << "\nsigma0 = ";
-  v3(s.sigma0_BN, 1.0);
+  v3(s.sigma0_BN, zero_sign);
   os << "\nomega0 = ";
-  v3(s.omega0_BN_B, 1.0 / kDeg);
+  v3(s.omega0_BN_B, degrees);
   os << "\n\n[control]\ndecay_time = " << zero_sign(s.control.decay_time) << "\ndamping = " << zero_sign(s.control.damping)
      << "\n";
   if (s.control.K) os << "K = " << zero_sign(*s.control.K) << "\n";
   if (s.control.P) os << "P = " << zero_sign(*s.control.P) << "\n";
-  os << "\n[modes]\ncomm_angle = " << zero_sign(s.modes.comm_angle / kDeg) << "\ngmo_secondary_axis = \""
+  os << "\n[modes]\ncomm_angle = " << degrees(s.modes.comm_angle) << "\ngmo_secondary_axis = \""
      << axis_name(s.modes.gmo_secondary_axis) << "\"\n";
   os << "\n[simulation]\ndt = " << zero_sign(s.dt) << "\nmission_duration = " << zero_sign(s.mission_duration)
      << "\nmode_duration = " << zero_sign(s.mode_duration) << "\n";
