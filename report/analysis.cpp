@@ -1,9 +1,42 @@
 #include "analysis.hpp"
 
+#include <cmath>
+
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 
 namespace marsadcs {
+
+namespace {
+
+// Every value the report derives from the scenario and the trajectories, by name, for the
+// "no non-finite value" check (an extreme but valid scenario can overflow one of them).
+std::vector<std::pair<std::string, double>> derived_values(const RunAnalysis& a) {
+  std::vector<std::pair<std::string, double>> v = {
+      {"P", a.gains.P}, {"K", a.gains.K}, {"LMO period", a.lmo_period}, {"GMO period", a.gmo_period},
+      {"torque-free momentum drift", a.conservation.momentum_drift},
+      {"torque-free energy drift", a.conservation.energy_drift}};
+  for (int i = 0; i < 3; ++i) {
+    const std::string axis = std::to_string(i + 1);
+    v.insert(v.end(), {{"T_" + axis, a.axes.decay_time[i]},
+                       {"xi_" + axis, a.axes.damping[i]},
+                       {"omega_n," + axis, a.axes.natural_frequency[i]}});
+  }
+  auto add_metrics = [&](const std::string& what, const CaseMetrics& m) {
+    v.insert(v.end(), {{what + " settling time", m.settling_time.value_or(0.0)},
+                       {what + " initial error", m.initial_error_deg},
+                       {what + " peak error", m.peak_error_deg},
+                       {what + " overshoot", m.peak_overshoot},
+                       {what + " peak torque", m.peak_torque.maxCoeff()},
+                       {what + " final error", m.final_error_deg},
+                       {what + " final rate error", m.final_rate_error_deg_s}});
+  };
+  for (const auto& [c, ca] : a.cases) add_metrics(case_name(c), ca.metrics);
+  for (std::size_t k = 0; k < a.slews.size(); ++k) add_metrics("slew " + std::to_string(k + 1), a.slews[k].metrics);
+  return v;
+}
+
+}  // namespace
 
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
                     std::vector<SwitchEvent> events) {
@@ -12,6 +45,10 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
   a.gains = scenario_gains(s);
   a.axes = axis_response(s.inertia, a.gains);
   a.T_max = a.axes.decay_time.maxCoeff();
+  // 2 pi sqrt(r^3 / mu), as r sqrt(r / mu) so that r^3 does not overflow first.
+  auto period = [&](const CircularOrbit& o) { return 2 * M_PI * o.radius * std::sqrt(o.radius / s.mu); };
+  a.lmo_period = period(s.lmo);
+  a.gmo_period = period(s.gmo);
   a.paper_orbits = has_paper_orbits(s);
   a.paper_control = has_paper_control(s);
   a.events = std::move(events);
@@ -47,7 +84,7 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
   }
   std::vector<std::pair<std::string, const std::vector<Sample>*>> all;
   for (auto& [c, ca] : a.cases) all.emplace_back(case_name(c), &ca.samples);
-  a.checks.push_back(check_finite(all));
+  a.checks.push_back(check_finite(all, derived_values(a)));
   return a;
 }
 

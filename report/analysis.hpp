@@ -32,6 +32,7 @@ struct RunAnalysis {
   PdGains gains;
   AxisResponse axes;
   double T_max = 0.0;                  // largest T_i [s]
+  double lmo_period = 0.0, gmo_period = 0.0;  // orbit periods 2 pi sqrt(r^3 / mu) [s]
   bool paper_orbits = false, paper_control = false;
   std::map<Case, CaseAnalysis> cases;
   std::vector<SwitchEvent> events;

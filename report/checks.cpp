@@ -2,25 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <limits>
 
 #include "engine/dynamics.hpp"
+#include "report/number_format.hpp"
 
 namespace marsadcs {
 
 namespace {
 
-std::string fmt(const char* f, double a) {
-  char b[96];
-  std::snprintf(b, sizeof b, f, a);
-  return b;
-}
-
-std::string fmt2(const char* f, double a, double c) {
-  char b[128];
-  std::snprintf(b, sizeof b, f, a, c);
-  return b;
-}
+std::string num(double x, int decimals) { return reader_number(x, decimals); }
 
 bool close_rel(double a, double b, double rel) { return std::abs(a - b) <= rel * std::abs(b); }
 
@@ -63,14 +54,14 @@ Check check_gain_design(const Scenario& s, const PdGains& gains) {
   const double T_max = r.decay_time.maxCoeff(), xi_max = r.damping.maxCoeff();
   Check c;
   c.name = "Gains satisfy the design rule (Eq. 32-33)";
-  c.measured = fmt2("max T_i = %.4f s, max xi_i = %.4f", T_max, xi_max);
+  c.measured = "max T_i = " + num(T_max, 4) + " s, max xi_i = " + num(xi_max, 4);
   if (s.control.K || s.control.P) {
     c.requirement = "explicit gains in the scenario: design rule not used";
     c.status = CheckStatus::not_applicable;
     return c;
   }
-  c.requirement = fmt2("max T_i = T_max = %.4g s and max xi_i = xi_max = %.4g", s.control.decay_time,
-                       s.control.damping);
+  c.requirement = "max T_i = T_max = " + num(s.control.decay_time, 0) + " s and max xi_i = xi_max = " +
+                  num(s.control.damping, 0);
   // 1e-9 relative: the rule is closed-form, so only rounding (~1e-16) separates the two sides.
   c.status = pass_if(close_rel(T_max, s.control.decay_time, 1e-9) &&
                      close_rel(xi_max, s.control.damping, 1e-9));
@@ -79,19 +70,24 @@ Check check_gain_design(const Scenario& s, const PdGains& gains) {
 
 Check check_settling(const std::string& case_label, const CaseMetrics& m, double T_max) {
   Check c;
-  const double target = 3.0 * T_max;
-  c.name = case_label + " case settles near 3 T_max";
-  // 25 %: 3 T is the linear first-order estimate (ln 20 = 3.0) of the slowest axis; the
+  const double bound = 1.25 * 3.0 * T_max;
+  c.name = case_label + " case settles within 1.25 x 3 T_max";
+  // An upper bound: settling faster than the linear estimate is better, not a failure. 3 T is
+  // the linear first-order estimate (ln 20 = 3.0) of the slowest axis; 25 % margin because the
   // nonlinear response from a large initial error and rate differs from it by tens of percent.
-  c.requirement = fmt2("95 %% settling time within 25 %% of 3 T_max = %.1f s (%.1f ..", target,
-                       0.75 * target) + fmt(" %.1f s)", 1.25 * target);
-  if (!m.settling_time) {
-    c.measured = "not settled by the end of the run";
+  c.requirement = "95 % settling time <= 1.25 x 3 T_max = " + num(bound, 1) + " s";
+  if (m.settling_time) {
+    c.measured = num(*m.settling_time, 1) + " s";
+    c.status = pass_if(*m.settling_time <= bound);
+  } else if (m.t_end - m.t_begin > bound) {
+    c.measured = "not settled by the end of the run (" + num(m.t_end - m.t_begin, 1) + " s)";
     c.status = CheckStatus::fail;
-    return c;
+  } else {
+    // Still outside the band when a run shorter than the bound ends: it may yet settle in time.
+    c.measured = "not settled within the run's " + num(m.t_end - m.t_begin, 1) +
+                 " s, which ends before the bound (lengthen [simulation] mode_duration)";
+    c.status = CheckStatus::not_applicable;
   }
-  c.measured = fmt("%.1f s", *m.settling_time);
-  c.status = pass_if(std::abs(*m.settling_time - target) <= 0.25 * target);
   return c;
 }
 
@@ -113,8 +109,7 @@ Check check_switch_times(const std::vector<SwitchEvent>& events, bool applies,
     worst = std::max(worst, std::abs(events[k].t_located - paper.switch_times[k]));
     ok = ok && events[k].to == paper.switch_to[k];
   }
-  c.measured = std::to_string(events.size()) + " switches, largest difference " +
-               fmt("%.3f s", worst);
+  c.measured = std::to_string(events.size()) + " switches, largest difference " + num(worst, 3) + " s";
   c.status = pass_if(ok && worst <= 1.0);
   return c;
 }
@@ -123,38 +118,65 @@ Conservation conservation_drift(const std::vector<Sample>& free_samples, const V
   Conservation c;
   if (free_samples.empty()) return c;
   auto state = [](const Sample& x) { return AttitudeState{x.sigma_BN, x.omega_BN_B}; };
+  // Relative to the initial values; a craft at rest (H0 = T0 = 0) has nothing to drift from,
+  // so the smallest normal double stands in for them instead of 0/0 = NaN.
+  constexpr double tiny = std::numeric_limits<double>::min();
   const Vec3 H0 = angular_momentum_N(state(free_samples.front()), inertia);
   const double T0 = kinetic_energy(state(free_samples.front()), inertia);
+  const double H0_norm = std::max(H0.norm(), tiny), T0_ref = std::max(T0, tiny);
   for (const Sample& x : free_samples) {
     c.momentum_drift = std::max(
-        c.momentum_drift, (angular_momentum_N(state(x), inertia) - H0).norm() / H0.norm());
+        c.momentum_drift, (angular_momentum_N(state(x), inertia) - H0).norm() / H0_norm);
     c.energy_drift =
-        std::max(c.energy_drift, std::abs(kinetic_energy(state(x), inertia) - T0) / T0);
+        std::max(c.energy_drift, std::abs(kinetic_energy(state(x), inertia) - T0) / T0_ref);
   }
   return c;
 }
 
 std::vector<Check> check_conservation(const Conservation& c, double tolerance) {
-  const std::string req = fmt("largest relative drift over the run <= %.0e", tolerance);
-  return {{"Torque-free angular momentum H_N conserved", req, fmt("%.2e", c.momentum_drift),
+  const std::string req = "largest relative drift over the run <= " + num(tolerance, 0);
+  return {{"Torque-free angular momentum H_N conserved", req, num(c.momentum_drift, 2),
            pass_if(c.momentum_drift <= tolerance)},
-          {"Torque-free kinetic energy T conserved", req, fmt("%.2e", c.energy_drift),
+          {"Torque-free kinetic energy T conserved", req, num(c.energy_drift, 2),
            pass_if(c.energy_drift <= tolerance)}};
 }
 
-Check check_finite(const std::vector<std::pair<std::string, const std::vector<Sample>*>>& cases) {
-  Check c{"No non-finite value", "every number of every trajectory is finite", "", CheckStatus::pass};
+Check check_finite(const std::vector<std::pair<std::string, const std::vector<Sample>*>>& cases,
+                   const std::vector<std::pair<std::string, double>>& derived) {
+  Check c{"No non-finite value",
+          "every number of every trajectory and every value derived from them is finite", "",
+          CheckStatus::pass};
   std::size_t n = 0;
   std::string bad;
+  auto name_bad = [&](const std::string& what) { bad += (bad.empty() ? "" : ", ") + what; };
   for (const auto& [name, samples] : cases) {
     n += samples->size();
-    if (!all_finite(*samples)) bad += (bad.empty() ? "" : ", ") + name;
+    if (!all_finite(*samples)) name_bad(name + " trajectory");
   }
+  for (const auto& [name, value] : derived)
+    if (!std::isfinite(value)) name_bad(name);
   c.measured = bad.empty() ? std::to_string(n) + " samples in " + std::to_string(cases.size()) +
-                                 " cases, all finite"
-                           : "non-finite values in " + bad;
+                                 " cases and " + std::to_string(derived.size()) + " derived values, all finite"
+                           : "not finite: " + bad;
   c.status = pass_if(bad.empty());
   return c;
+}
+
+CheckTally tally(const std::vector<Check>& checks) {
+  CheckTally t;
+  for (const Check& c : checks) {
+    t.pass += c.status == CheckStatus::pass;
+    t.fail += c.status == CheckStatus::fail;
+    t.not_applicable += c.status == CheckStatus::not_applicable;
+  }
+  return t;
+}
+
+std::string tally_text(const CheckTally& t) {
+  std::string s = std::to_string(t.pass) + " of " + std::to_string(t.pass + t.fail) + " applicable checks pass";
+  if (t.fail) s += ", " + std::to_string(t.fail) + " fail";
+  if (t.not_applicable) s += " (" + std::to_string(t.not_applicable) + " n/a)";
+  return s;
 }
 
 std::vector<SwitchComparison> compare_switches(const std::vector<SwitchEvent>& events,

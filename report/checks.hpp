@@ -39,7 +39,9 @@ struct Check {
 /// rule of Eq. 32-33), to 1e-9 relative. n/a when explicit gains override the rule.
 Check check_gain_design(const Scenario& s, const PdGains& gains);
 
-/// The 95 % settling time of one single-mode case lies within 25 % of 3 T_max.
+/// The 95 % settling time of one single-mode case is at most 1.25 x 3 T_max (an upper bound:
+/// faster is fine). Not settled: a failure when the run lasted longer than the bound, n/a when
+/// it ended before it.
 Check check_settling(const std::string& case_label, const CaseMetrics& m, double T_max);
 
 /// Every located switch time within 1 s of the paper's, in the paper's order and modes.
@@ -54,8 +56,18 @@ struct Conservation {
 Conservation conservation_drift(const std::vector<Sample>& free_samples, const Vec3& inertia);
 std::vector<Check> check_conservation(const Conservation& c, double tolerance);
 
-/// Every number of every trajectory finite.
-Check check_finite(const std::vector<std::pair<std::string, const std::vector<Sample>*>>& cases);
+/// Every number of every trajectory, and every derived value shown in the report (name, value),
+/// finite; the measured text names those that are not.
+Check check_finite(const std::vector<std::pair<std::string, const std::vector<Sample>*>>& cases,
+                   const std::vector<std::pair<std::string, double>>& derived = {});
+
+/// How many checks pass, fail and do not apply (n/a counts as neither).
+struct CheckTally {
+  int pass = 0, fail = 0, not_applicable = 0;
+};
+CheckTally tally(const std::vector<Check>& checks);
+/// "7 of 7 applicable checks pass (1 n/a)", "6 of 7 applicable checks pass, 1 fail".
+std::string tally_text(const CheckTally& t);
 
 /// One row of the switch comparison: the k-th located switch beside the paper's k-th time.
 struct SwitchComparison {

@@ -1,13 +1,16 @@
 #include "html.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <tuple>
 
 #include "io/files.hpp"
 #include "report/css_embedded.hpp"
+#include "report/number_format.hpp"
 #include "io/trajectory_csv.hpp"
 #include "report/sha256.hpp"
 
@@ -33,22 +36,19 @@ std::string html_escape(std::string_view text) {
 
 namespace {
 
-// printf-style number formatting (fixed precision everywhere in the report).
-template <class... A>
-std::string fmt(const char* f, A... args) {
-  const int n = std::snprintf(nullptr, 0, f, args...);
-  std::string out(static_cast<std::size_t>(std::max(n, 0)) + 1, '\0');
-  std::snprintf(out.data(), out.size(), f, args...);
-  out.pop_back();
-  return out;
+// Every number on the page goes through reader_number (report/number_format.hpp): at least 3
+// significant digits, scientific notation for huge and tiny values, "not finite" for inf/NaN.
+std::string num(double x, int decimals) { return reader_number(x, decimals); }
+
+// With an explicit sign for differences ("+0.426").
+std::string signed_num(double x, int decimals) { return (x > 0 ? "+" : "") + num(x, decimals); }
+
+std::string opt_s(const std::optional<double>& v, int decimals = 1) {
+  return v ? num(*v, decimals) : std::string("not settled");
 }
 
-std::string opt_s(const std::optional<double>& v, const char* f = "%.1f") {
-  return v ? fmt(f, *v) : std::string("not settled");
-}
-
-std::string vec3(const Vec3& v, const char* f, double scale = 1.0) {
-  return fmt(f, v[0] * scale) + " / " + fmt(f, v[1] * scale) + " / " + fmt(f, v[2] * scale);
+std::string vec3(const Vec3& v, int decimals, double scale = 1.0) {
+  return num(v[0] * scale, decimals) + " / " + num(v[1] * scale, decimals) + " / " + num(v[2] * scale, decimals);
 }
 
 const char* case_title(Case c) {
@@ -100,20 +100,42 @@ std::string badge(CheckStatus s) {
   return std::string("<span class=\"badge ") + cls + "\">" + check_status_name(s) + "</span>";
 }
 
-// Human captions of the plot files write_plots produces.
-std::string plot_caption(const std::string& file) {
-  static const std::pair<const char*, const char*> known[] = {
-      {"sigma_BN.png", "Attitude &sigma;<sub>B/N</sub> (MRP)"},
-      {"omega_BN.png", "Body rate &omega;<sub>B/N</sub>"},
-      {"sigma_BR.png", "Attitude error &sigma;<sub>B/R</sub> (MRP)"},
-      {"omega_BR.png", "Rate error &omega;<sub>B/R</sub>"},
-      {"u.png", "Control torque u<sub>B</sub>"},
-      {"pointing_error.png", "Pointing error (principal angle of [BR])"},
-      {"summary.png", "Summary of the six panels (click for full size)"},
-      {"mode_timeline.png", "Mode timeline"}};
-  for (const auto& [f, c] : known)
-    if (file == f) return c;
-  return html_escape(fs::path(file).stem().string());
+// Caption (HTML) and alternative text (plain: what the image shows, for a reader who cannot
+// see it) of the plot files write_plots produces.
+struct PlotText {
+  std::string caption, alt;
+};
+PlotText plot_text(Case c, const std::string& file) {
+  static const std::tuple<const char*, const char*, const char*> known[] = {
+      {"sigma_BN.png", "Attitude &sigma;<sub>B/N</sub> (MRP)",
+       "attitude sigma_B/N, the three MRP components [-] vs time"},
+      {"omega_BN.png", "Body rate &omega;<sub>B/N</sub>",
+       "body rate omega_B/N, the three body-axis components [deg/s] vs time"},
+      {"sigma_BR.png", "Attitude error &sigma;<sub>B/R</sub> (MRP)",
+       "attitude error sigma_B/R, the three MRP components [-] vs time"},
+      {"omega_BR.png", "Rate error &omega;<sub>B/R</sub>",
+       "rate error omega_B/R, the three body-axis components [deg/s] vs time"},
+      {"u.png", "Control torque u<sub>B</sub>", "control torque u_B, the three body-axis components [N m] vs time"},
+      {"pointing_error.png", "Pointing error (principal angle of [BR])",
+       "pointing error 4 atan|sigma_B/R| [deg] vs time, log axis"},
+      {"summary.png", "Summary of the six panels (click for full size)",
+       "six panels vs time: sigma_B/N, omega_B/N, sigma_B/R, omega_B/R, torque u_B and the pointing error"},
+      {"mode_timeline.png", "Mode timeline",
+       "mode timeline: when Sun, nadir and GMO pointing are active, each switch marked with its time"}};
+  const std::string prefix = std::string(case_title(c)) + ": ";
+  for (const auto& [f, caption, alt] : known)
+    if (file == f) return {caption, prefix + alt};
+  const std::string stem = fs::path(file).stem().string();
+  return {html_escape(stem), prefix + "plot " + stem};
+}
+
+// What a key frame shows, for its alternative text.
+std::string key_frame_alt(Case c, const KeyFrame& f) {
+  std::string label = f.label;
+  if (!label.empty()) label[0] = char(std::tolower(static_cast<unsigned char>(label[0])));
+  return std::string(case_title(c)) + ", " + label + " frame at t = " + reader_number(f.t, 0) +
+         " s: Mars with both orbits and the craft, and a close-up of the nanosatellite with its body "
+         "axes (solid) and the reference axes (dashed)";
 }
 
 class Page {
@@ -161,14 +183,6 @@ class Page {
     const auto r = render_info();
     return r ? r->renderer : "";
   }
-  int passed() const {
-    return int(std::count_if(a_.checks.begin(), a_.checks.end(),
-                             [](const Check& c) { return c.status == CheckStatus::pass; }));
-  }
-  int failed() const {
-    return int(std::count_if(a_.checks.begin(), a_.checks.end(),
-                             [](const Check& c) { return c.status == CheckStatus::fail; }));
-  }
 
   void head() {
     o_ << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -189,23 +203,26 @@ class Page {
           "Control of a Nano-Satellite Orbiting Mars</em>). Scenario: "
        << html_escape(p_.scenario_source.empty() ? "unknown" : p_.scenario_source)
        << "; GMO secondary axis " << axis_name(s.modes.gmo_secondary_axis) << "; RK4 step "
-       << fmt("%g", s.dt) << " s.</p>\n<div class=\"cards\">\n";
-    const int n = int(a_.checks.size()), pass = passed(), fail = failed();
-    card(fail ? "fail" : "pass", "Verification", fmt("%d / %d", pass, n),
-         fail ? fmt("%d failed", fail) : "checks passed");
+       << num(s.dt, 0) << " s.</p>\n<div class=\"cards\">\n";
+    // n/a checks (e.g. the paper's switch times for other orbits) neither pass nor fail.
+    const CheckTally n = tally(a_.checks);
+    card(n.fail ? "fail" : "pass", "Verification",
+         std::to_string(n.pass) + " / " + std::to_string(n.pass + n.fail),
+         (n.fail ? std::to_string(n.fail) + " failed" : std::string("checks passed")) +
+             (n.not_applicable ? ", " + std::to_string(n.not_applicable) + " n/a" : ""));
     std::string settle;
     for (Case c : {Case::sun, Case::nadir, Case::gmo})
-      if (auto* k = kase(c)) settle += (settle.empty() ? "" : " / ") + opt_s(k->metrics.settling_time, "%.0f");
-    card("", "95 % settling, Sun / nadir / GMO", settle + " s", fmt("3 T<sub>max</sub> = %.0f s", 3 * a_.T_max), true);
-    card("", "Mode switches", fmt("%zu", a_.events.size()),
+      if (auto* k = kase(c)) settle += (settle.empty() ? "" : " / ") + opt_s(k->metrics.settling_time, 0);
+    card("", "95 % settling, Sun / nadir / GMO", settle + " s", "3 T<sub>max</sub> = " + num(3 * a_.T_max, 0) + " s", true);
+    card("", "Mode switches", std::to_string(a_.events.size()),
          a_.events.empty() ? std::string("none") : switch_list(), true);
-    card("", "PD gains (Eq. 29)", fmt("P = %.4g N m s", a_.gains.P), fmt("K = %.4g N m", a_.gains.K));
+    card("", "PD gains (Eq. 29)", "P = " + num(a_.gains.P, 4) + " N m s", "K = " + num(a_.gains.K, 4) + " N m");
     o_ << "</div></div></header>\n";
   }
 
   std::string switch_list() const {
     std::string s;
-    for (const auto& e : a_.events) s += (s.empty() ? "" : ", ") + fmt("%.0f", e.t_located);
+    for (const auto& e : a_.events) s += (s.empty() ? "" : ", ") + num(e.t_located, 0);
     return "at " + s + " s";
   }
 
@@ -234,30 +251,29 @@ class Page {
        << RunLayout::scenario() << "\">" << RunLayout::scenario() << "</a>.</p>\n";
     Table orbits{{"Craft", "a [km]", "altitude [km]", "e [-]", "i [deg]", "&Omega; [deg]",
                   "&theta;<sub>0</sub> [deg]", "period [min]"}};
-    for (auto [name, o] : {std::pair{"LMO", &s.lmo}, std::pair{"GMO", &s.gmo}})
-      orbits.rows.push_back({name, fmt("%.2f", o->radius), fmt("%.2f", o->radius - s.mars_radius),
-                             "0", fmt("%.2f", o->inclination / kDeg), fmt("%.2f", o->raan / kDeg),
-                             fmt("%.2f", o->theta0 / kDeg),
-                             fmt("%.2f", 2 * M_PI * std::sqrt(std::pow(o->radius, 3) / s.mu) / 60.0)});
+    for (auto [name, o, period] : {std::tuple{"LMO", &s.lmo, a_.lmo_period}, std::tuple{"GMO", &s.gmo, a_.gmo_period}})
+      orbits.rows.push_back({name, num(o->radius, 2), num(o->radius - s.mars_radius, 2),
+                             "0", num(o->inclination / kDeg, 2), num(o->raan / kDeg, 2),
+                             num(o->theta0 / kDeg, 2), num(period / 60.0, 2)});
     o_ << "<h3>Orbits</h3>\n" << orbits.html();
     Table body{{"Quantity", "Value", "Unit"}};
     body.rows = {
-        {"Inertia diag(I<sub>1</sub>, I<sub>2</sub>, I<sub>3</sub>)", vec3(s.inertia, "%.3f"), "kg m<sup>2</sup>"},
-        {"Initial attitude &sigma;<sub>B/N</sub>(0)", vec3(s.sigma0_BN, "%.4f"), "-"},
-        {"Initial rate &omega;<sub>B/N</sub>(0) in B", vec3(s.omega0_BN_B, "%.3f", 1.0 / kDeg), "deg/s"},
-        {"Mars &mu;", fmt("%.1f", s.mu), "km<sup>3</sup>/s<sup>2</sup>"},
-        {"Mars radius", fmt("%.2f", s.mars_radius), "km"}};
+        {"Inertia diag(I<sub>1</sub>, I<sub>2</sub>, I<sub>3</sub>)", vec3(s.inertia, 3), "kg m<sup>2</sup>"},
+        {"Initial attitude &sigma;<sub>B/N</sub>(0)", vec3(s.sigma0_BN, 4), "-"},
+        {"Initial rate &omega;<sub>B/N</sub>(0) in B", vec3(s.omega0_BN_B, 3, 1.0 / kDeg), "deg/s"},
+        {"Mars &mu;", num(s.mu, 1), "km<sup>3</sup>/s<sup>2</sup>"},
+        {"Mars radius", num(s.mars_radius, 2), "km"}};
     o_ << "<h3>Spacecraft</h3>\n" << body.html();
     Table rules{{"Rule", "Value", "Unit"}};
     rules.rows = {
         {"Sun pointing (R<sub>s</sub>)", "r<sub>LMO,2</sub> &gt; 0 (sunlit half)", ""},
-        {"GMO pointing (R<sub>c</sub>)", fmt("r<sub>LMO,2</sub> &le; 0 and &phi; &lt; %.2f", s.modes.comm_angle / kDeg), "deg"},
-        {"Nadir pointing (R<sub>n</sub>)", fmt("r<sub>LMO,2</sub> &le; 0 and &phi; &ge; %.2f", s.modes.comm_angle / kDeg), "deg"},
+        {"GMO pointing (R<sub>c</sub>)", "r<sub>LMO,2</sub> &le; 0 and &phi; &lt; " + num(s.modes.comm_angle / kDeg, 2), "deg"},
+        {"Nadir pointing (R<sub>n</sub>)", "r<sub>LMO,2</sub> &le; 0 and &phi; &ge; " + num(s.modes.comm_angle / kDeg, 2), "deg"},
         {"GMO frame secondary axis", std::string("r<sub>2</sub> = &Delta;r &times; ") +
                                          axis_name(s.modes.gmo_secondary_axis) + " / |&hellip;|", ""},
-        {"Integrator", fmt("RK4, fixed step %g, torque held over each step", s.dt), "s"},
-        {"Mission duration", fmt("%.0f", s.mission_duration), "s"},
-        {"Single-mode case duration", fmt("%.0f", s.mode_duration), "s"}};
+        {"Integrator", "RK4, fixed step " + num(s.dt, 0) + ", torque held over each step", "s"},
+        {"Mission duration", num(s.mission_duration, 0), "s"},
+        {"Single-mode case duration", num(s.mode_duration, 0), "s"}};
     o_ << "<h3>Mode rules and simulation</h3>\n" << rules.html() << "</section>\n";
   }
 
@@ -267,27 +283,27 @@ class Page {
     o_ << "<section id=\"gains\"><h2>Gains and linear response</h2>\n<p>Control law "
           "u<sub>B</sub> = &minus;K &sigma;<sub>B/R</sub> &minus; P &omega;<sub>B/R</sub> (Eq. 29). ";
     if (rule)
-      o_ << fmt("Design rule (Eq. 32-33): the largest decay time is T<sub>max</sub> = %g s, so P = "
-                "2 I<sub>max</sub> / T<sub>max</sub>; the largest damping ratio is &xi;<sub>max</sub> = %g, "
-                "so K = P<sup>2</sup> / (&xi;<sub>max</sub><sup>2</sup> I<sub>min</sub>).",
-                s.control.decay_time, s.control.damping);
+      o_ << "Design rule (Eq. 32-33): the largest decay time is T<sub>max</sub> = " << num(s.control.decay_time, 0)
+         << " s, so P = 2 I<sub>max</sub> / T<sub>max</sub>; the largest damping ratio is &xi;<sub>max</sub> = "
+         << num(s.control.damping, 0)
+         << ", so K = P<sup>2</sup> / (&xi;<sub>max</sub><sup>2</sup> I<sub>min</sub>).";
     else
       o_ << "Explicit gains from the scenario file (the design rule is not used).";
     o_ << "</p>\n";
     const bool paper = a_.paper_control;
     Table g{{"Gain", "Value", "Unit", "Paper (Eq. 32-33)"}};
-    g.rows = {{"P", fmt("%.6f", a_.gains.P), "N m s", paper ? fmt("%.6f (1/6)", 1.0 / 6.0) : "&mdash;"},
-              {"K", fmt("%.6f", a_.gains.K), "N m", paper ? fmt("%.6f (1/180)", 1.0 / 180.0) : "&mdash;"}};
+    g.rows = {{"P", num(a_.gains.P, 6), "N m s", paper ? num(1.0 / 6.0, 6) + " (1/6)" : "&mdash;"},
+              {"K", num(a_.gains.K, 6), "N m", paper ? num(1.0 / 180.0, 6) + " (1/180)" : "&mdash;"}};
     o_ << g.html();
     Table ax{{"Axis", "I<sub>i</sub> [kg m<sup>2</sup>]", "T<sub>i</sub> [s]", "paper T<sub>i</sub> [s]",
               "&xi;<sub>i</sub> [-]", "paper &xi;<sub>i</sub> [-]", "&omega;<sub>n,i</sub> [rad/s]"}};
     for (int i = 0; i < 3; ++i)
-      ax.rows.push_back({fmt("b<sub>%d</sub>", i + 1), fmt("%.3f", s.inertia[i]),
-                         fmt("%.2f", a_.axes.decay_time[i]),
-                         paper ? fmt("%.0f", a_.paper.decay_time[i]) : "&mdash;",
-                         fmt("%.4f", a_.axes.damping[i]),
-                         paper ? fmt("%.4f", a_.paper.damping[i]) : "&mdash;",
-                         fmt("%.6f", a_.axes.natural_frequency[i])});
+      ax.rows.push_back({"b<sub>" + std::to_string(i + 1) + "</sub>", num(s.inertia[i], 3),
+                         num(a_.axes.decay_time[i], 2),
+                         paper ? num(a_.paper.decay_time[i], 0) : "&mdash;",
+                         num(a_.axes.damping[i], 4),
+                         paper ? num(a_.paper.damping[i], 4) : "&mdash;",
+                         num(a_.axes.natural_frequency[i], 6)});
     o_ << "<h3>Per-axis closed loop (Eq. 30-31)</h3>\n"
           "<p>T<sub>i</sub> = 2 I<sub>i</sub> / P, &xi;<sub>i</sub> = P / &radic;(K I<sub>i</sub>), "
           "&omega;<sub>n,i</sub> = &radic;(K I<sub>i</sub>) / (2 I<sub>i</sub>).</p>\n"
@@ -295,9 +311,9 @@ class Page {
   }
 
   std::vector<std::string> metric_cells(const CaseMetrics& m) const {
-    return {opt_s(m.settling_time), fmt("%.2f", m.initial_error_deg),
-            fmt("%.1f", 100 * m.peak_overshoot), fmt("%.3f", 1e3 * m.peak_torque.maxCoeff()),
-            fmt("%.3f", m.final_error_deg), fmt("%.4f", m.final_rate_error_deg_s)};
+    return {opt_s(m.settling_time), num(m.initial_error_deg, 2),
+            num(100 * m.peak_overshoot, 1), num(1e3 * m.peak_torque.maxCoeff(), 3),
+            num(m.final_error_deg, 3), num(m.final_rate_error_deg_s, 4)};
   }
 
   void glance_section() {
@@ -315,20 +331,20 @@ class Page {
         for (auto& cell : metric_cells(k->metrics)) r.push_back(cell);
         t.rows.push_back(r);
       }
-    o_ << t.html() << fmt("<p class=\"note\">Linear estimate: 3 T<sub>max</sub> = %.0f s.</p>\n", 3 * a_.T_max)
+    o_ << t.html() << "<p class=\"note\">Linear estimate: 3 T<sub>max</sub> = " + num(3 * a_.T_max, 0) + " s.</p>\n"
        << "</section>\n";
   }
 
   void metrics_table(const CaseMetrics& m) {
     Table t{{"Metric", "Value", "Unit"}};
     t.rows = {{"95 % settling time of the pointing error", opt_s(m.settling_time),
-               fmt("s (3 T<sub>max</sub> = %.0f s)", 3 * a_.T_max)},
-              {"Initial / peak pointing error", fmt("%.2f / %.2f", m.initial_error_deg, m.peak_error_deg), "deg"},
+               "s (3 T<sub>max</sub> = " + num(3 * a_.T_max, 0) + " s)"},
+              {"Initial / peak pointing error", num(m.initial_error_deg, 2) + " / " + num(m.peak_error_deg, 2), "deg"},
               {"Overshoot past zero, &sigma;<sub>1</sub> / &sigma;<sub>2</sub> / &sigma;<sub>3</sub>",
-               vec3(m.overshoot, "%.1f", 100.0), "% of max |&sigma;<sub>B/R</sub>|"},
-              {"Peak torque |u<sub>1</sub>| / |u<sub>2</sub>| / |u<sub>3</sub>|", vec3(m.peak_torque, "%.3f", 1e3), "mN m"},
-              {"Final pointing error", fmt("%.3f", m.final_error_deg), "deg"},
-              {"Final rate error |&omega;<sub>B/R</sub>|", fmt("%.4f", m.final_rate_error_deg_s), "deg/s"}};
+               vec3(m.overshoot, 1, 100.0), "% of max |&sigma;<sub>B/R</sub>|"},
+              {"Peak torque |u<sub>1</sub>| / |u<sub>2</sub>| / |u<sub>3</sub>|", vec3(m.peak_torque, 3, 1e3), "mN m"},
+              {"Final pointing error", num(m.final_error_deg, 3), "deg"},
+              {"Final rate error |&omega;<sub>B/R</sub>|", num(m.final_rate_error_deg_s, 4), "deg/s"}};
     o_ << t.html();
   }
 
@@ -346,7 +362,7 @@ class Page {
          << "\" type=\"video/mp4\">Your browser cannot play H.264 video; <a href=\"" << video
          << "\">download it</a>.</video><figcaption>Animation";
       if (info && info->every > 0)
-        o_ << fmt(": one frame every %g s of simulated time, %d frames", info->every, info->frames);
+        o_ << ": one frame every " << num(info->every, 0) << " s of simulated time, " << info->frames << " frames";
       o_ << ".</figcaption></figure>\n";
     } else {
       o_ << "<p class=\"note\">No video in this run folder.</p>\n";
@@ -356,9 +372,9 @@ class Page {
       for (const KeyFrame& f : k->key_frames)
         if (exists(stills + "/" + f.file))
           frames += "<figure><a href=\"" + stills + "/" + f.file + "\"><img src=\"" + stills + "/" +
-                    f.file + "\" alt=\"" + html_escape(f.label) + fmt(" frame at t = %.0f s", f.t) +
+                    f.file + "\" alt=\"" + html_escape(key_frame_alt(c, f)) +
                     "\" loading=\"lazy\"></a><figcaption>" + html_escape(f.label) +
-                    fmt(", t = %.0f s", f.t) + "</figcaption></figure>\n";
+                    ", t = " + num(f.t, 0) + " s" + "</figcaption></figure>\n";
       if (!frames.empty()) o_ << "<h3>Key frames</h3>\n<div class=\"grid frames\">\n" << frames << "</div>\n";
     }
     plots(c, c == Case::mission ? "mode_timeline.png" : "");
@@ -387,10 +403,11 @@ class Page {
     for (const auto& f : files) {
       const std::string rel = RunLayout::plots_dir(c) + "/" + f;
       if (f == skip || !exists(rel)) continue;
+      const PlotText text = plot_text(c, f);
       const std::string fig = "<figure" + std::string(f == "summary.png" ? " class=\"wide\"" : "") +
                               "><a href=\"" + rel + "\"><img src=\"" + rel + "\" alt=\"" +
-                              html_escape(f) + " plot\" loading=\"lazy\"></a><figcaption>" +
-                              plot_caption(f) + "</figcaption></figure>\n";
+                              html_escape(text.alt) + "\" loading=\"lazy\"></a><figcaption>" +
+                              text.caption + "</figcaption></figure>\n";
       (f == "summary.png" ? summary : figs) += fig;
     }
     if (summary.empty() && figs.empty()) return;
@@ -409,7 +426,7 @@ class Page {
                                  "R<sub>n</sub>: b<sub>1</sub> (sensors) towards nadir, b<sub>2</sub> along the velocity",
                                  "R<sub>c</sub>: &minus;b<sub>1</sub> (antenna) towards the GMO craft"};
     o_ << "<section id=\"" << case_name(c) << "\"><h2>" << case_title(c) << "</h2>\n<p>Tracks "
-       << what[int(c)] << fmt(" from t = 0 for %.0f s, starting from Eq. 2.</p>\n", k->samples.back().t);
+       << what[int(c)] << " from t = 0 for " << num(k->samples.back().t, 0) << " s, starting from Eq. 2.</p>\n";
     metrics_table(k->metrics);
     media(c);
     o_ << "</section>\n";
@@ -419,22 +436,23 @@ class Page {
     const auto* k = kase(Case::mission);
     if (!k) return;
     o_ << "<section id=\"mission\"><h2>Full mission</h2>\n"
-       << fmt("<p>%.0f s from Table 1 and Eq. 2 with autonomous switching by Table 2. Each switch "
-              "is located on the continuous orbit geometry (root finding, reported to 1 ms); the "
-              "controller switches at the first step after it.</p>\n",
-              k->samples.back().t);
+       << "<p>" << num(k->samples.back().t, 0)
+       << " s from Table 1 and Eq. 2 with autonomous switching by Table 2. Each switch is located on "
+          "the continuous orbit geometry (root finding, reported to 1 ms); the controller switches at "
+          "the first step after it.</p>\n";
     const std::string timeline = RunLayout::plots_dir(Case::mission) + "/mode_timeline.png";
     if (exists(timeline))
-      o_ << "<figure class=\"wide\"><img src=\"" << timeline
-         << "\" alt=\"Mode timeline plot\"><figcaption>Mode timeline</figcaption></figure>\n";
+      o_ << "<figure class=\"wide\"><img src=\"" << timeline << "\" alt=\""
+         << html_escape(plot_text(Case::mission, "mode_timeline.png").alt)
+         << "\"><figcaption>Mode timeline</figcaption></figure>\n";
     Table sw{{"#", "located crossing [s]", "controller step [s]", "from", "to", "paper [s]",
               "difference [s]"}};
     for (std::size_t i = 0; i < a_.switches.size(); ++i) {
       const auto& r = a_.switches[i];
-      sw.rows.push_back({fmt("%zu", i + 1), fmt("%.3f", r.event.t_located), fmt("%.1f", r.event.t_step),
+      sw.rows.push_back({std::to_string(i + 1), num(r.event.t_located, 3), num(r.event.t_step, 1),
                          mode_label(r.event.from), mode_label(r.event.to),
-                         r.has_paper ? fmt("~%.0f", r.paper_time) : "&mdash;",
-                         r.has_paper ? fmt("%+.3f", r.difference) : "&mdash;"});
+                         r.has_paper ? "~" + num(r.paper_time, 0) : "&mdash;",
+                         r.has_paper ? signed_num(r.difference, 3) : "&mdash;"});
     }
     o_ << "<h3>Mode switches</h3>\n";
     if (!a_.paper_orbits)
@@ -444,11 +462,11 @@ class Page {
               "peak overshoot [%]", "peak |u<sub>i</sub>| [mN m]", "paper [s]"}};
     for (std::size_t i = 0; i < a_.slews.size(); ++i) {
       const auto& s = a_.slews[i];
-      sl.rows.push_back({fmt("%zu", i + 1), std::string(mode_label(s.event.from)) + " &rarr; " + mode_label(s.event.to),
-                         fmt("%.1f", s.metrics.t_begin), fmt("%.2f", s.metrics.initial_error_deg),
-                         opt_s(s.metrics.settling_time), fmt("%.1f", 100 * s.metrics.peak_overshoot),
-                         fmt("%.3f", 1e3 * s.metrics.peak_torque.maxCoeff()),
-                         a_.paper_orbits ? fmt("~%.0f", a_.paper.slew) : "&mdash;"});
+      sl.rows.push_back({std::to_string(i + 1), std::string(mode_label(s.event.from)) + " &rarr; " + mode_label(s.event.to),
+                         num(s.metrics.t_begin, 1), num(s.metrics.initial_error_deg, 2),
+                         opt_s(s.metrics.settling_time), num(100 * s.metrics.peak_overshoot, 1),
+                         num(1e3 * s.metrics.peak_torque.maxCoeff(), 3),
+                         a_.paper_orbits ? "~" + num(a_.paper.slew, 0) : "&mdash;"});
     }
     o_ << "<h3>Slew after each switch</h3>\n<p>From the controller's switch step to the next switch "
           "(or the end); settled = 95 % of the pointing error at that step.</p>\n"
@@ -456,25 +474,26 @@ class Page {
     o_ << "<h3>Initial acquisition (t = 0 to the first switch)</h3>\n";
     metrics_table(k->metrics);
     const Sample& last = k->samples.back();
-    o_ << "<p>" << fmt("At the end (t = %.0f s, mode %s): pointing error %.4f deg, rate error %.5f deg/s.",
-                       last.t, mode_label(last.mode), pointing_error_deg(last), rate_error_deg_s(last))
-       << "</p>\n";
+    o_ << "<p>At the end (t = " << num(last.t, 0) << " s, mode " << mode_label(last.mode) << "): pointing error "
+       << num(pointing_error_deg(last), 4) << " deg, rate error " << num(rate_error_deg_s(last), 5) << " deg/s.</p>\n";
     media(Case::mission);
     o_ << "</section>\n";
   }
 
   void verification_section() {
     o_ << "<section id=\"verification\"><h2>Verification</h2>\n"
-       << fmt("<p>%d of %zu checks pass.</p>\n", passed(), a_.checks.size());
+       << "<p>" << tally_text(tally(a_.checks)) << ".</p>\n";
     Table t{{"Check", "Criterion", "Measured", "Result"}, "checks"};
     for (const Check& c : a_.checks)
       t.rows.push_back({html_escape(c.name), html_escape(c.requirement), html_escape(c.measured), badge(c.status)});
     o_ << t.html();
     if (const auto* k = kase(Case::free)) {
       o_ << "<details><summary>Torque-free case (momentum and energy check)</summary>\n"
-         << fmt("<p>No control torque for %.0f s from Eq. 2. Largest relative drift of the inertial "
-                "angular momentum H<sub>N</sub> = [NB] I &omega;: %.2e; of the kinetic energy: %.2e.</p>\n",
-                k->samples.back().t, a_.conservation.momentum_drift, a_.conservation.energy_drift);
+         << "<p>No control torque for " << num(k->samples.back().t, 0)
+         << " s from Eq. 2. Largest relative drift of the inertial angular momentum H<sub>N</sub> = [NB] I "
+            "&omega;: "
+         << num(a_.conservation.momentum_drift, 2) << "; of the kinetic energy: "
+         << num(a_.conservation.energy_drift, 2) << ".</p>\n";
       media(Case::free);
       o_ << "</details>\n";
     }
@@ -495,8 +514,8 @@ class Page {
               {"scenario.toml SHA-256", "<code>" + html_escape(scen_hash) + "</code>"},
               {"Renderer (GL_RENDERER / GL_VERSION)", html_escape(renderer().empty() ? "not rendered" : renderer())},
               {"Date (UTC)", html_escape(p_.date_utc)},
-              {"Run time [s]", fmt("%.1f", p_.run_seconds)},
-              {"CPU cores", fmt("%d", p_.cpu_cores)},
+              {"Run time [s]", num(p_.run_seconds, 1)},
+              {"CPU cores", std::to_string(p_.cpu_cores)},
               {"Command", "<code>" + html_escape(p_.command) + "</code>"}};
     o_ << "<section id=\"provenance\"><h2>Provenance</h2>\n" << t.html();
     if (!p_.stages.empty()) {
@@ -504,10 +523,11 @@ class Page {
       for (const auto& s : p_.stages) total += s.seconds;
       Table st{{"Stage", "Wall time [s]", "Share of stage time"}};
       for (const auto& s : p_.stages) {
-        const double pct = total > 0 ? 100.0 * s.seconds / total : 0.0;
-        st.rows.push_back({html_escape(s.name), fmt("%.2f", s.seconds),
-                           fmt("<span class=\"bar\"><span style=\"width:%.1f%%\"></span></span> ", pct) +
-                               fmt("%.0f %%", pct)});
+        double pct = total > 0 ? 100.0 * s.seconds / total : 0.0;
+        if (!(pct >= 0.0 && pct <= 100.0)) pct = 0.0;  // an edited provenance.toml: no bar
+        st.rows.push_back({html_escape(s.name), num(s.seconds, 2),
+                           "<span class=\"bar\"><span style=\"width:" + std::to_string(int(std::lround(pct))) +
+                               "%\"></span></span> " + num(pct, 0) + " %"});
       }
       o_ << "<h3>Where the time went</h3>\n<p>Stages run in parallel on the available cores, so "
             "their sum exceeds the run time.</p>\n"

@@ -1,7 +1,10 @@
 // The HTML report from a fixture run folder (report/html.hpp, run_folder.hpp, sha256.hpp).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -11,6 +14,7 @@
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 #include "report/html.hpp"
+#include "report/number_format.hpp"
 #include "report/sha256.hpp"
 
 using namespace marsadcs;
@@ -252,4 +256,171 @@ TEST_CASE("replace_dir swaps in a finished run and refuses foreign folders", "[r
   CHECK(slurp(foreign / "thesis.tex") == "precious");
   fs::remove_all(tmp);
   CHECK(std::distance(fs::directory_iterator(base), fs::directory_iterator()) == 2);  // out, home
+}
+
+namespace {
+
+// Every alt="..." value of the page.
+std::vector<std::string> alt_texts(const std::string& html) {
+  std::vector<std::string> out;
+  const std::regex attr(R"(alt=\"([^\"]*)\")");
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it)
+    out.push_back((*it)[1]);
+  return out;
+}
+
+// The value and note of the hero's "Verification" card.
+std::pair<std::string, std::string> verification_card(const std::string& html) {
+  std::smatch m;
+  const std::regex card(
+      R"(<span class=\"label\">Verification</span><span class=\"value\">([^<]*)</span><span class=\"sub\">([^<]*)</span>)");
+  REQUIRE(std::regex_search(html, m, card));
+  return {m[1], m[2]};
+}
+
+}  // namespace
+
+TEST_CASE("reader_number: bounded length and 3 significant digits over the whole double range", "[report]") {
+  // Known answers: the page's fixed-precision tables keep their look...
+  CHECK(reader_number(3796.19, 2) == "3796.19");
+  CHECK(reader_number(20424.2, 2) == "20424.20");
+  CHECK(reader_number(1.0 / 6.0, 6) == "0.166667");
+  CHECK(reader_number(325.2, 0) == "325");
+  CHECK(reader_number(0.05, 3) == "0.050");
+  // ...small values keep 3 significant digits instead of rounding to 0.00...
+  CHECK(reader_number(0.0123, 2) == "0.0123");
+  CHECK(reader_number(0.001, 0) == "0.001");
+  CHECK(reader_number(45.0, 0) == "45");
+  // ...huge and tiny ones are scientific, zero has no sign, non-finite values are named.
+  CHECK(reader_number(1e300, 1) == "1.000e+300");
+  CHECK(reader_number(-2.5e-310, 2) == "-2.500e-310");
+  CHECK(reader_number(1e6, 0) == "1.000e+06");
+  CHECK(reader_number(-0.0, 2) == "0.00");
+  CHECK(reader_number(HUGE_VAL, 2) == "not finite");
+  CHECK(reader_number(-HUGE_VAL, 2) == "not finite");
+  CHECK(reader_number(std::nan(""), 2) == "not finite");
+
+  // Properties on every binary exponent from the smallest denormal to the largest double, a
+  // few mantissas each, both signs, decimals 0..6: the length bound holds, no "inf"/"nan", and
+  // the text parses back to within kReaderNumberPrecision (3 significant digits: 0.5 % of x).
+  // The denormal grid (4.9e-324 apart) adds at most 0.05 % of x for values >= 1000 grid steps
+  // (4 significant digits, 0.05 %, put smaller ones on their exact grid point), still inside.
+  std::size_t n = 0;
+  for (int e = -1074; e <= 1023; ++e)
+    for (double mantissa : {1.0, 1.2345678, 1.5, 1.999999999})
+      for (double sign : {1.0, -1.0}) {
+        const double x = sign * std::ldexp(mantissa, e);
+        if (x == 0.0 || !std::isfinite(x)) continue;
+        for (int d = 0; d <= 6; ++d, ++n) {
+          const std::string t = reader_number(x, d);
+          INFO(x << " with " << d << " decimals: '" << t << "'");
+          REQUIRE(int(t.size()) <= reader_number_max_chars(d));
+          REQUIRE(t.find("inf") == std::string::npos);
+          REQUIRE(t.find("nan") == std::string::npos);
+          char* end = nullptr;
+          const double back = std::strtod(t.c_str(), &end);
+          REQUIRE(*end == '\0');
+          REQUIRE(std::abs(back - x) <= kReaderNumberPrecision * std::abs(x));
+          // Fixed notation exactly in [1e-3, 1e6), scientific outside.
+          REQUIRE((t.find('e') == std::string::npos) == (std::abs(x) >= 1e-3 && std::abs(x) < 1e6));
+        }
+      }
+  CHECK(n > 50000);
+}
+
+TEST_CASE("report of a finite but extreme scenario: no inf, no 300-digit numbers", "[report]") {
+  // Mars mu = 1e-320 (a denormal): the orbits stand still and their period 2 pi sqrt(r^3/mu)
+  // overflows a double. Inertia 1e150 times the paper's: the same motion (the design rule scales
+  // P and K with I), with gains and torques near 1e149, which %f printed with 150 digits.
+  Scenario s = paper_scenario();
+  s.mu = 1e-320;
+  s.inertia *= 1e150;
+  s.mission_duration = 2000.0;
+  const fs::path dir = make_fixture("report-fixture-extreme", s, false);
+  const RunAnalysis a = write_report(dir.string());
+  const std::string html = slurp(dir / "index.html");
+  CHECK_FALSE(std::regex_search(html, std::regex(R"(\b-?(inf|nan)\b)", std::regex::icase)));
+  CHECK_FALSE(std::regex_search(html, std::regex(R"(\d{16,})")));
+  // P = 2 I_max / T_max = 2e151 / 120 = 1.6667e149; shown with 4 significant digits.
+  CHECK(has(html, "<td>1.667e+149</td>"));
+  // The overflowed period is named, and the verification table says it.
+  CHECK(has(html, "<td>not finite</td>"));
+  const auto finite = std::find_if(a.checks.begin(), a.checks.end(),
+                                   [](const Check& c) { return c.name == "No non-finite value"; });
+  REQUIRE(finite != a.checks.end());
+  CHECK(finite->status == CheckStatus::fail);
+  CHECK(has(finite->measured, "LMO period"));
+  CHECK(has(finite->measured, "GMO period"));
+  CHECK(has(html, html_escape(finite->measured)));
+}
+
+TEST_CASE("report header counts n/a checks as neither passing nor failing", "[report]") {
+  // Other orbits: the paper's switch times do not apply (n/a); every other check passes.
+  Scenario s = paper_scenario();
+  s.lmo.raan += 10.0 * kDeg;
+  const fs::path dir = make_fixture("report-fixture-na", s, false);
+  const RunAnalysis a = write_report(dir.string());
+  const std::string html = slurp(dir / "index.html");
+  int pass = 0, fail = 0, na = 0;
+  for (const Check& c : a.checks) {
+    pass += c.status == CheckStatus::pass;
+    fail += c.status == CheckStatus::fail;
+    na += c.status == CheckStatus::not_applicable;
+  }
+  REQUIRE(na >= 1);
+  REQUIRE(fail == 0);
+  const auto [value, note] = verification_card(html);
+  CHECK(value == std::to_string(pass) + " / " + std::to_string(pass));
+  CHECK(note == "checks passed, " + std::to_string(na) + " n/a");
+  CHECK(has(html, "<p>" + std::to_string(pass) + " of " + std::to_string(pass) + " applicable checks pass (" +
+                      std::to_string(na) + " n/a).</p>"));
+}
+
+TEST_CASE("report image alt texts describe the image, not the file", "[report]") {
+  const fs::path dir = make_fixture("report-fixture-alt", paper_scenario(), true);
+  write_report(dir.string());
+  const auto alts = alt_texts(slurp(dir / "index.html"));
+  REQUIRE(alts.size() >= 5);  // 2 plots and 3 key frames of the sun case
+  for (const auto& alt : alts) {
+    INFO(alt);
+    CHECK_FALSE(has(alt, ".png"));
+    CHECK(alt.size() > 40);
+  }
+  CHECK(std::count(alts.begin(), alts.end(),
+                   "Sun pointing: control torque u_B, the three body-axis components [N m] vs time") == 1);
+  CHECK(std::count(alts.begin(), alts.end(),
+                   "Sun pointing: attitude sigma_B/N, the three MRP components [-] vs time") == 1);
+}
+
+TEST_CASE("scenario.toml of a run writes angles as the user typed them", "[report][io]") {
+  // Angles are held in radians (degrees * kDeg); written back in degrees, 30 must not become
+  // 29.999999999999996. Integers come back with ".0" (every number of the file is a float).
+  const std::string typed =
+      "[lmo]\ninclination = 30\nraan = 20\ntheta0 = 60\n"
+      "[gmo]\ninclination = 12.34\nraan = 0.1\ntheta0 = 250\n"
+      "[spacecraft]\nomega0 = [1.00, 1.75, -2.20]\n"
+      "[modes]\ncomm_angle = 35\n";
+  const Scenario s = parse_scenario(typed, "typed.toml");
+  const std::string text = scenario_to_toml(s);
+  for (const char* line : {"inclination = 30.0\n", "raan = 20.0\n", "theta0 = 60.0\n", "inclination = 12.34\n",
+                           "raan = 0.1\n", "theta0 = 250.0\n", "omega0 = [1.0, 1.75, -2.2]\n",
+                           "comm_angle = 35.0\n"}) {
+    INFO(line << text);
+    CHECK(has(text, line));
+  }
+  // Every decimal with two places in -360..360 (a 0.37 deg grid, 1947 values): written as the
+  // shortest digits of that decimal, and read back to the same radians bit for bit.
+  Scenario g = paper_scenario();
+  for (int k = -36000; k <= 36000; k += 37) {
+    const double deg = k / 100.0;  // the double nearest the decimal, as a parser reads it
+    g.lmo.raan = deg * kDeg;
+    const std::string out = scenario_to_toml(g);
+    char expect[64];
+    const auto r = std::to_chars(expect, expect + sizeof expect, deg);
+    std::string want(expect, r.ptr);
+    if (want.find('.') == std::string::npos) want += ".0";
+    INFO(k);
+    REQUIRE(has(out, "\nraan = " + want + "\n"));
+    REQUIRE(parse_scenario(out, "again.toml").lmo.raan == g.lmo.raan);
+  }
 }

@@ -177,14 +177,47 @@ TEST_CASE("gain design check passes the rule's gains and fails others", "[report
   CHECK_FALSE(has_paper_control(s));
 }
 
-TEST_CASE("settling check accepts 3 T_max +- 25 %", "[report]") {
+TEST_CASE("settling check is an upper bound: settled by 1.25 x 3 T_max", "[report]") {
   CaseMetrics m;
+  m.t_end = 600.0;
   m.settling_time = 430.0;
   CHECK(check_settling("Sun", m, 120.0).status == CheckStatus::pass);
   m.settling_time = 460.0;  // > 1.25 * 360 = 450
   CHECK(check_settling("Sun", m, 120.0).status == CheckStatus::fail);
+  // Settling much faster than the linear estimate is better, never a failure.
+  m.settling_time = 100.0;
+  CHECK(check_settling("Sun", m, 120.0).status == CheckStatus::pass);
+  m.settling_time = 0.0;  // never left the band
+  CHECK(check_settling("Sun", m, 120.0).status == CheckStatus::pass);
+  // Not settled after a 600 s run, longer than the 450 s bound: failed.
   m.settling_time.reset();
   CHECK(check_settling("Sun", m, 120.0).status == CheckStatus::fail);
+  // Not settled when a 300 s run ends, before the bound: cannot tell, n/a.
+  m.t_end = 300.0;
+  const Check short_run = check_settling("Sun", m, 120.0);
+  CHECK(short_run.status == CheckStatus::not_applicable);
+  CHECK(short_run.measured.find("mode_duration") != std::string::npos);
+}
+
+TEST_CASE("a tally of checks counts n/a as neither passing nor failing", "[report]") {
+  const std::vector<Check> checks{{"a", "", "", CheckStatus::pass},
+                                  {"b", "", "", CheckStatus::not_applicable},
+                                  {"c", "", "", CheckStatus::pass}};
+  const CheckTally t = tally(checks);
+  CHECK(t.pass == 2);
+  CHECK(t.fail == 0);
+  CHECK(t.not_applicable == 1);
+  CHECK(tally_text(t) == "2 of 2 applicable checks pass (1 n/a)");
+  CHECK(tally_text(tally({{"a", "", "", CheckStatus::fail}})) == "0 of 1 applicable checks pass, 1 fail");
+}
+
+TEST_CASE("the finite check names a non-finite derived value", "[report]") {
+  const auto samples = about_b1([](double) { return 0.0; }, 1.0, 3);
+  const std::vector<std::pair<std::string, const std::vector<Sample>*>> cases{{"sun", &samples}};
+  CHECK(check_finite(cases, {{"P", 0.2}, {"xi_1", 1.0}}).status == CheckStatus::pass);
+  const Check c = check_finite(cases, {{"P", 0.2}, {"xi_1", HUGE_VAL}, {"LMO period", NAN}});
+  CHECK(c.status == CheckStatus::fail);
+  CHECK(c.measured == "not finite: xi_1, LMO period");
 }
 
 TEST_CASE("switch time check against the paper's 1917, 3056, 4066, 5469 s", "[report]") {
@@ -222,6 +255,11 @@ TEST_CASE("conservation drift is the relative change of H_N and T", "[report]") 
   const auto checks = check_conservation(c, 1e-2);
   CHECK(checks[0].status == CheckStatus::pass);
   CHECK(checks[1].status == CheckStatus::fail);
+  // A craft at rest (H_N = 0, T = 0 throughout) has drifted by nothing, not by 0/0.
+  for (auto& x : samples) x.omega_BN_B = Vec3::Zero();
+  const Conservation rest = conservation_drift(samples, Vec3(10, 5, 7.5));
+  CHECK(rest.momentum_drift == 0.0);
+  CHECK(rest.energy_drift == 0.0);
 }
 
 TEST_CASE("overshoot against a reference and per axis in window metrics", "[report]") {
