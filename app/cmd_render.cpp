@@ -1,5 +1,6 @@
 // marsadcs render: mission frames (PNG) and an MP4 from a trajectory CSV.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "app/command.hpp"
@@ -15,6 +16,23 @@ struct RenderCliOptions {
   double every = 10.0, fps = 30.0;
   bool procedural = false, quiet = false;
 } opt;
+
+// --fps in 1..240, checked before any frame is drawn. Below 1 frame/s each frame stands for
+// seconds (ffmpeg itself fails only at the very end below ~1e-5 frames/s, "Application provided
+// duration ... is invalid"); above 240 no display shows the frames. A slower animation: fewer
+// frames (a larger --every) at a low rate.
+CLI::Validator fps_range() {
+  return CLI::Validator(
+      [](std::string& text) {
+        char* end = nullptr;
+        const double fps = std::strtod(text.c_str(), &end);
+        if (end != text.c_str() + text.size() || !(fps >= 1.0 && fps <= 240.0))
+          return "'" + text + "' is not a frame rate in 1..240 frames/s; use 1 for the slowest playback, "
+                 "and a larger --every for fewer frames";
+        return std::string();
+      },
+      "", "fps_range");
+}
 
 int run_render() {
   // Everything the user gives is checked before anything is written.
@@ -56,11 +74,15 @@ const RegisterCommand reg{{40,
                                  ->capture_default_str();
                              sub->add_option("--size", opt.size, "Frame size WxH [px]")->capture_default_str();
                              sub->add_option("--video", opt.video, "Also write an H.264 MP4 (needs ffmpeg)");
-                             sub->add_option("--fps", opt.fps, "Video frame rate [frames/s]")->capture_default_str();
-                             sub->add_option("--mars-texture", opt.texture,
-                                             "Equirectangular Mars map (JPEG/PNG); default: openuniverse's "
-                                             "mars.jpg when installed, else the procedural map");
-                             sub->add_flag("--procedural-mars", opt.procedural, "Use the built-in procedural Mars map");
+                             sub->add_option("--fps", opt.fps, "Video frame rate [frames/s], 1..240")
+                                 ->capture_default_str()
+                                 ->check(fps_range());
+                             auto* texture = sub->add_option(
+                                 "--mars-texture", opt.texture,
+                                 "Equirectangular Mars map (JPEG/PNG); default: openuniverse's "
+                                 "mars.jpg when installed, else the procedural map");
+                             sub->add_flag("--procedural-mars", opt.procedural, "Use the built-in procedural Mars map")
+                                 ->excludes(texture);
                              sub->add_flag("--quiet", opt.quiet, "No progress line");
                              return sub;
                            },

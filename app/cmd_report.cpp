@@ -9,12 +9,14 @@ namespace {
 
 struct ReportOptions {
   std::string run;
+  bool strict = false;
 } opt;
 
 int run_report() {
   const RunAnalysis a = write_report(opt.run);
-  const auto [pass, fail] = print_failed_checks(a.checks);
-  std::printf("report: %s/%s  (%d checks pass, %d fail)\n", opt.run.c_str(), RunLayout::index().c_str(), pass, fail);
+  const std::string index = opt.run + "/" + RunLayout::index();
+  std::printf("report: %s  (%s)\n", index.c_str(), tally_text(print_failed_checks(a.checks, opt.strict)).c_str());
+  strict_verdict(a.checks, opt.strict, index);
   return 0;
 }
 
@@ -25,6 +27,7 @@ const RegisterCommand reg{{50,
                                  "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a "
                                  "run folder. Example: marsadcs report --run out");
                              sub->add_option("--run", opt.run, "Run folder written by `marsadcs run`")->required();
+                             add_strict_flag(sub, opt.strict);
                              return sub;
                            },
                            run_report}};

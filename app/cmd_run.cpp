@@ -48,7 +48,7 @@ struct VideoPlan {
 struct RunOptions {
   std::string scenario, out = "out", size = "1280x720";
   int jobs = 0;
-  bool frames = true;
+  bool frames = true, strict = false;
 } opt;
 
 struct TaskOptions {
@@ -92,6 +92,7 @@ std::string command_line() {
   if (!opt.scenario.empty()) cmd += " --scenario " + opt.scenario;
   cmd += " --out " + opt.out;
   if (opt.size != "1280x720") cmd += " --size " + opt.size;
+  if (opt.strict) cmd += " --strict";
   return cmd;
 }
 
@@ -191,16 +192,18 @@ int run_run() {
     progress.done();
 
     // Summary: checks, then where the time went.
-    const auto [pass, fail] = print_failed_checks(a.checks);
+    const CheckTally checks = print_failed_checks(a.checks, opt.strict);
     rusage self{};
     ::getrusage(RUSAGE_SELF, &self);
-    std::printf("report: %s/index.html  (%d checks pass, %d fail, %zu switches)\n", out.c_str(), pass, fail,
+    std::printf("report: %s/index.html  (%s, %zu switches)\n", out.c_str(), tally_text(checks).c_str(),
                 a.events.size());
     std::printf("%-34s %9s\n", "stage", "wall [s]");
     for (const auto& st : stages) std::printf("%-34s %9.2f\n", st.name.c_str(), st.seconds);
     std::printf("%-34s %9.2f  (%d parallel jobs)\n", "plots + renders, wall", parallel_wall, jobs);
     std::printf("%-34s %9.2f\n", "total", since(t0));
     std::printf("peak memory: run %.0f MB, largest task %.0f MB\n", self.ru_maxrss / 1024.0, max_child_rss / 1024.0);
+    std::fflush(stdout);
+    strict_verdict(a.checks, opt.strict, out + "/index.html");
     return 0;
   } catch (const Interrupted& e) {
     progress.done();
@@ -280,6 +283,7 @@ const RegisterCommand reg{
            ->check(CLI::Range(1, 64));
        sub->add_flag("--frames,!--no-frames", opt.frames,
                      "Also keep the animation frames as PNG files (default: on)");
+       add_strict_flag(sub, opt.strict);
        return sub;
      },
      run_run}};

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 
 #include "engine/types.hpp"
 #include "io/scenario_toml.hpp"
@@ -15,6 +16,21 @@ namespace marsadcs::app {
 std::vector<Command>& commands() {
   static std::vector<Command> all;
   return all;
+}
+
+void add_strict_flag(CLI::App* sub, bool& strict) {
+  sub->add_flag("--strict", strict,
+                "Exit 1 when a verification check fails (the report is still written); for CI");
+}
+
+void refuse_empty_values(CLI::App* sub) {
+  static const CLI::Validator non_empty(
+      [](std::string& value) {
+        return value.empty() ? std::string("empty value; give a value or leave the option out") : std::string();
+      },
+      "", "non_empty");
+  for (CLI::Option* o : sub->get_options())
+    if (o->get_expected_min() > 0) o->check(non_empty);
 }
 
 std::pair<int, int> parse_size(const std::string& text) {
@@ -47,15 +63,22 @@ LoadedTrajectory TrajectoryInput::load() const {
   return out;
 }
 
-std::pair<int, int> print_failed_checks(const std::vector<Check>& checks) {
-  int pass = 0, fail = 0;
-  for (const Check& c : checks) {
-    pass += c.status == CheckStatus::pass;
-    fail += c.status == CheckStatus::fail;
-    if (c.status == CheckStatus::fail)
-      std::fprintf(stderr, "check FAILED: %s: %s (%s)\n", c.name.c_str(), c.measured.c_str(), c.requirement.c_str());
-  }
-  return {pass, fail};
+CheckTally print_failed_checks(const std::vector<Check>& checks, bool strict) {
+  if (!strict)
+    for (const Check& c : checks)
+      if (c.status == CheckStatus::fail)
+        std::fprintf(stderr, "check FAILED: %s: %s (%s)\n", c.name.c_str(), c.measured.c_str(), c.requirement.c_str());
+  return tally(checks);
+}
+
+void strict_verdict(const std::vector<Check>& checks, bool strict, const std::string& report) {
+  const CheckTally t = tally(checks);
+  if (!strict || t.fail == 0) return;
+  std::string failed;
+  for (const Check& c : checks)
+    if (c.status == CheckStatus::fail) failed += (failed.empty() ? "" : "; ") + c.name + ": " + c.measured;
+  throw std::runtime_error("--strict: " + std::to_string(t.fail) + " of " + std::to_string(t.pass + t.fail) +
+                           " applicable checks failed (" + failed + "); see the verification table of " + report);
 }
 
 }  // namespace marsadcs::app

@@ -8,9 +8,7 @@
 
 #include "engine/simulate.hpp"
 
-namespace marsadcs {
-struct Check;
-}
+#include "report/checks.hpp"
 
 namespace marsadcs::app {
 
@@ -27,6 +25,13 @@ std::vector<Command>& commands();
 struct RegisterCommand {
   RegisterCommand(Command c) { commands().push_back(std::move(c)); }
 };
+
+/// --strict of run and report: failed verification checks make the command exit 1 (for CI).
+void add_strict_flag(CLI::App* sub, bool& strict);
+
+/// Refuses an empty value ("--dt ''") for every option of sub that takes one, with a message
+/// naming the option; main applies it to every subcommand.
+void refuse_empty_values(CLI::App* sub);
 
 /// "WxH" -> (w, h) with 16 <= w, h <= 8192; throws InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);
@@ -48,7 +53,12 @@ struct TrajectoryInput {
   LoadedTrajectory load() const;
 };
 
-/// Prints each failed check to stderr; returns (passed, failed).
-std::pair<int, int> print_failed_checks(const std::vector<Check>& checks);
+/// Prints each failed check to stderr, one line each (none with strict: strict_verdict says it
+/// in one line); returns how many pass, fail and do not apply.
+CheckTally print_failed_checks(const std::vector<Check>& checks, bool strict);
+
+/// --strict of run and report: when a check failed, throws the one-line error (exit 1) naming
+/// every failed check and the report that shows them. Call it after the report is written.
+void strict_verdict(const std::vector<Check>& checks, bool strict, const std::string& report);
 
 }  // namespace marsadcs::app

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "app/command.hpp"
 #include "engine/types.hpp"
@@ -12,13 +13,32 @@ int main(int argc, char** argv) {
       "marsadcs: attitude dynamics and control of a nanosatellite in low Mars orbit "
       "(simulate, render, plot, report), headless"};
   root.require_subcommand(1);
-  root.failure_message([](const CLI::App*, const CLI::Error& e) { return "marsadcs: error: " + std::string(e.what()) + " (see --help)\n"; });
+  root.failure_message([](const CLI::App*, const CLI::Error& e) {
+    // CLI11 says "--a excludes --b"; say what to do about it too.
+    const char* advice = dynamic_cast<const CLI::ExcludesError*>(&e) ? ": give only one of them" : "";
+    return "marsadcs: error: " + std::string(e.what()) + advice + " (see --help)\n";
+  });
   root.set_version_flag("--version", std::string("marsadcs ") + MARSADCS_VERSION + " (" +
                                          MARSADCS_GIT_COMMIT + ")");
   auto& cmds = app::commands();
   std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.order < b.order; });
   std::vector<CLI::App*> subs;
-  for (auto& c : cmds) subs.push_back(c.setup(root));
+  std::string names;  // the public subcommands, for messages
+  for (auto& c : cmds) {
+    subs.push_back(c.setup(root));
+    app::refuse_empty_values(subs.back());
+    if (!subs.back()->get_group().empty()) names += (names.empty() ? "" : ", ") + subs.back()->get_name();
+  }
+  // The first word names the subcommand: say so when it is none, before CLI11's "A subcommand
+  // is required" or "arguments were not expected".
+  const std::string first = argc > 1 ? argv[1] : "";
+  const bool known = std::any_of(subs.begin(), subs.end(), [&](CLI::App* s) { return s->get_name() == first; });
+  if (argc < 2 || (!known && (first.empty() || first[0] != '-'))) {
+    std::fprintf(stderr, "marsadcs: error: %s; one of: %s (see marsadcs --help)\n",
+                 argc < 2 ? "a subcommand is required" : ("unknown subcommand '" + first + "'").c_str(),
+                 names.c_str());
+    return 2;
+  }
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
