@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "files.hpp"
@@ -40,6 +41,22 @@ std::vector<std::string> split(const std::string& line) {
   return cells;
 }
 
+// Text for a message with bytes outside printable ASCII as \xHH, so an invisible character
+// (a UTF-16 mark, a no-break space) shows where it is.
+std::string visible(const std::string& text) {
+  std::string out;
+  for (unsigned char c : text) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  return out;
+}
+
 [[noreturn]] void fail(const std::string& source, size_t line, const std::string& msg) {
   throw InputError(source + ":" + std::to_string(line) + ": " + msg);
 }
@@ -60,7 +77,8 @@ double parse_number(const std::string& cell, const std::string& source, size_t l
 // writer makes ends in a newline, so a last line without one means the file was cut short.
 template <class F>
 void for_each_line(const std::string& text, const std::string& source, F&& f) {
-  size_t start = 0, number = 0;
+  // A UTF-8 byte-order mark (spreadsheets write one) is not part of the first column's name.
+  size_t start = text.rfind("\xEF\xBB\xBF", 0) == 0 ? 3 : 0, number = 0;
   while (start < text.size()) {
     size_t nl = text.find('\n', start);
     const bool cut = nl == std::string::npos;
@@ -137,7 +155,7 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
                                    "' (expected: " + trajectory_csv_header() + ")");
         if (cells[i] != expected[i])
           fail(source, number, "header column " + std::to_string(i + 1) + " is '" +
-                                   cells[i].substr(0, 40) + "', expected '" + expected[i] + "'");
+                                   visible(cells[i].substr(0, 40)) + "', expected '" + expected[i] + "'");
       }
       if (cells.size() > expected.size())
         fail(source, number, "unknown extra column '" + cells[expected.size()].substr(0, 40) + "'");

@@ -7,6 +7,7 @@
 #include <stb_perlin.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +20,11 @@ namespace marsadcs {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// Largest side of the map handed to GL: llvmpipe and every desktop GL driver take 4096.
+constexpr int kMarsTextureSide = 4096;
+// Largest side of a texture file read at all: llvmpipe's GL_MAX_TEXTURE_SIZE (16384).
+constexpr int kMaxMarsTextureSide = 16384;
 
 struct Crater {
   double x, y, z;   // unit centre
@@ -93,6 +99,15 @@ MarsMap load_mars_map(const std::string& path) {
   if (!std::ifstream(path, std::ios::binary).good())
     throw InputError(path + ": cannot read the Mars texture (no such file or not readable)");
   int w = 0, h = 0, n = 0;
+  // The size first, from the header: a map larger than the renderer takes is refused before it
+  // is decoded (decoding is bounded by a 16384x8192 map, 512 MiB of RGBA).
+  const std::int64_t max_side = kMaxMarsTextureSide;
+  if (stbi_info(path.c_str(), &w, &h, &n) &&
+      (w > max_side || h > max_side || std::int64_t(w) * h > max_side * max_side / 2))
+    throw InputError(path + ": Mars texture " + std::to_string(w) + "x" + std::to_string(h) +
+                     " exceeds the renderer's maximum " + std::to_string(max_side) + "x" +
+                     std::to_string(max_side / 2) + "; scale it down (an equirectangular map is twice "
+                     "as wide as tall, e.g. 4096x2048)");
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &w, &h, &n, 4), stbi_image_free);
   if (!data)
     throw InputError(path + ": cannot read the Mars texture (" + stbi_failure_reason() +
@@ -100,12 +115,14 @@ MarsMap load_mars_map(const std::string& path) {
   if (w < 8 || h < 4)
     throw InputError(path + ": Mars texture too small (" + std::to_string(w) + "x" + std::to_string(h) + ")");
   Image img;
-  // Shrink very large maps so the texture fits every GL implementation.
-  const int out_w = std::min(w, 4096), out_h = std::max(1, int(std::lround(double(h) * out_w / w)));
+  // Shrink large maps so that both sides fit every GL implementation (kMarsTextureSide), keeping
+  // the aspect ratio.
+  const double shrink = std::min(1.0, double(kMarsTextureSide) / std::max(w, h));
+  const int out_w = std::max(1, int(std::lround(w * shrink))), out_h = std::max(1, int(std::lround(h * shrink)));
   img.width = out_w;
   img.height = out_h;
   img.rgba.resize(std::size_t(out_w) * out_h * 4);
-  if (out_w == w)
+  if (out_w == w && out_h == h)
     std::copy(data.get(), data.get() + img.rgba.size(), img.rgba.begin());
   else
     stbir_resize_uint8(data.get(), w, h, 0, img.rgba.data(), out_w, out_h, 0, 4);

@@ -20,7 +20,8 @@ inline constexpr const char* kOpenUniverseMarsJpg = "/usr/share/openuniverse/tex
 /// The built-in map, width x width/2 pixels; the same bytes on every run.
 MarsMap procedural_mars_map(int width = 1024);
 
-/// A map from an image file (JPEG, PNG, ... through stb_image), shrunk to at most 4096 px wide.
+/// A map from an image file (JPEG, PNG, ... through stb_image), shrunk to at most 4096 px a side;
+/// a file larger than 16384x8192 (or over 16384 px a side) is refused before decoding.
 /// InputError "PATH: cannot read the Mars texture (reason)" when it cannot be read or decoded.
 MarsMap load_mars_map(const std::string& path);
 
