@@ -30,7 +30,7 @@ void refuse_empty_values(CLI::App* sub) {
       },
       "", "non_empty");
   for (CLI::Option* o : sub->get_options())
-    if (o->get_expected_min() > 0) o->check(non_empty);
+    if (o->get_expected_min() > 0) o->transform(non_empty);  // first, before the option's own checks
 }
 
 std::pair<int, int> parse_size(const std::string& text) {

@@ -102,13 +102,17 @@ MarsMap load_mars_map(const std::string& path) {
   // The size first, from the header: a map larger than the renderer takes is refused before it
   // is decoded (decoding is bounded by a 16384x8192 map, 512 MiB of RGBA).
   const std::int64_t max_side = kMaxMarsTextureSide;
+  auto too_large = [&](const std::string& size) {
+    return InputError(path + ": Mars texture " + size + "exceeds the renderer's maximum " + std::to_string(max_side) +
+                      "x" + std::to_string(max_side / 2) + "; scale it down (an equirectangular map is twice as "
+                      "wide as tall, e.g. 4096x2048)");
+  };
   if (stbi_info(path.c_str(), &w, &h, &n) &&
       (w > max_side || h > max_side || std::int64_t(w) * h > max_side * max_side / 2))
-    throw InputError(path + ": Mars texture " + std::to_string(w) + "x" + std::to_string(h) +
-                     " exceeds the renderer's maximum " + std::to_string(max_side) + "x" +
-                     std::to_string(max_side / 2) + "; scale it down (an equirectangular map is twice "
-                     "as wide as tall, e.g. 4096x2048)");
+    throw too_large(std::to_string(w) + "x" + std::to_string(h) + " ");
   std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &w, &h, &n, 4), stbi_image_free);
+  // stb_image refuses sizes beyond its own limits (1 GiB decoded) without telling them.
+  if (!data && std::string(stbi_failure_reason()) == "too large") throw too_large("");
   if (!data)
     throw InputError(path + ": cannot read the Mars texture (" + stbi_failure_reason() +
                      "; expected an equirectangular JPEG or PNG)");

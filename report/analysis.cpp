@@ -77,7 +77,8 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
       label[0] = static_cast<char>(std::toupper(label[0]));
       a.checks.push_back(check_settling(c == Case::gmo ? "GMO" : label, a.cases[c].metrics, a.T_max));
     }
-  if (a.cases.count(Case::mission)) a.checks.push_back(check_switch_times(a.events, a.paper_orbits, a.paper));
+  if (a.cases.count(Case::mission))
+    a.checks.push_back(check_switch_times(a.events, a.paper_orbits, a.paper, a.cases[Case::mission].samples.back().t));
   if (a.cases.count(Case::free)) {
     a.conservation = conservation_drift(a.cases[Case::free].samples, s.inertia);
     for (Check& c : check_conservation(a.conservation, kConservationTolerance)) a.checks.push_back(c);

@@ -92,13 +92,20 @@ Check check_settling(const std::string& case_label, const CaseMetrics& m, double
 }
 
 Check check_switch_times(const std::vector<SwitchEvent>& events, bool applies,
-                         const PaperValues& paper) {
+                         const PaperValues& paper, double mission_end) {
   Check c;
   c.name = "Mission switch times match the paper";
   c.requirement = "located switch times within 1 s of 1917, 3056, 4066, 5469 s, modes "
                   "sun > nadir > gmo > nadir > sun";
   if (!applies) {
     c.requirement = "scenario orbits or mode rules differ from the paper's: no published times";
+    c.measured = std::to_string(events.size()) + " switches";
+    c.status = CheckStatus::not_applicable;
+    return c;
+  }
+  if (const double last = paper.switch_times.back(); !(mission_end >= last + 1.0)) {
+    c.requirement = "the mission ends at " + num(mission_end, 0) + " s, before the paper's last switch at " +
+                    num(last, 0) + " s (lengthen [simulation] mission_duration)";
     c.measured = std::to_string(events.size()) + " switches";
     c.status = CheckStatus::not_applicable;
     return c;

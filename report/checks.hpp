@@ -1,6 +1,7 @@
 #pragma once
 /// Verification of a run against the design rule, the paper and physics, each check with the
 /// measured value, and the paper comparisons (switch times, per-axis response of Eq. 31).
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -44,9 +45,11 @@ Check check_gain_design(const Scenario& s, const PdGains& gains);
 /// it ended before it.
 Check check_settling(const std::string& case_label, const CaseMetrics& m, double T_max);
 
-/// Every located switch time within 1 s of the paper's, in the paper's order and modes.
+/// Every located switch time within 1 s of the paper's, in the paper's order and modes. n/a
+/// when the orbits differ from the paper's (applies false) or the mission ends (mission_end [s])
+/// less than 1 s after the paper's last switch.
 Check check_switch_times(const std::vector<SwitchEvent>& events, bool applies,
-                         const PaperValues& paper = {});
+                         const PaperValues& paper = {}, double mission_end = HUGE_VAL);
 
 /// Torque-free case: relative drift of |H_N - H_N(0)| / |H_N(0)| and |T - T(0)| / T(0).
 struct Conservation {

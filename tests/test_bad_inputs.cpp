@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <tuple>
 
 #include "cli_run.hpp"
 #include "engine/simulate.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
+#include "render/png_io.hpp"
 
 namespace fs = std::filesystem;
 using namespace marsadcs;
@@ -371,4 +373,134 @@ TEST_CASE("plot render imgdiff report and run refuse bad inputs in one line", "[
     check_clean_failure(run_marsadcs(b.args, log), 2, b.fragment, out);
     CHECK(fs::is_regular_file(plain));
   }
+}
+
+TEST_CASE("messages name the problem and what to do", "[cli]") {
+  const fs::path in = fresh_dir("messages/in"), out = fresh_dir("messages/out"), log = fresh_dir("messages/log");
+  const std::string csv = (in / "sun.csv").string();
+  std::ofstream(csv) << valid_csv();
+  const std::string frames = (out / "frames").string();
+  struct Bad {
+    std::vector<std::string> args;
+    std::string fragment;
+  };
+  std::vector<Bad> bad = {
+      // The first word is not a subcommand: named, with the list to choose from.
+      {{"frobnicate"}, "unknown subcommand 'frobnicate'; one of: run, simulate, plot, render, report, imgdiff"},
+      {{"simulat", "--case", "sun"}, "unknown subcommand 'simulat'; one of: run, simulate"},
+      {{"Run"}, "unknown subcommand 'Run'"},
+      {{}, "a subcommand is required; one of: run, simulate"},
+      // Frame rates ffmpeg would only reject at the end of the job (or players cannot show).
+      {{"render", "--trajectory", csv, "--out", frames, "--fps", "0.001"}, "--fps: '0.001' is not a frame rate in 1..240"},
+      {{"render", "--trajectory", csv, "--out", frames, "--fps", "0.5"}, "use 1 for the slowest playback"},
+      {{"render", "--trajectory", csv, "--out", frames, "--fps", "241"}, "not a frame rate in 1..240"},
+      {{"render", "--trajectory", csv, "--out", frames, "--fps", "nan"}, "not a frame rate in 1..240"},
+      {{"render", "--trajectory", csv, "--out", frames, "--fps", "1e999"}, "not a frame rate in 1..240"},
+      // Two Mars maps asked for: one of them would be ignored.
+      {{"render", "--trajectory", csv, "--out", frames, "--procedural-mars", "--mars-texture", csv},
+       "--mars-texture excludes --procedural-mars: give only one of them"},
+      {{"render", "--trajectory", csv, "--out", frames, "--mars-texture", csv, "--procedural-mars"},
+       "give only one of them"},
+  };
+  // An empty value is never silently the default, in any subcommand.
+  const std::vector<std::vector<std::string>> empty_value = {
+      {"simulate", "--dt"}, {"simulate", "--duration"}, {"simulate", "--scenario"}, {"simulate", "--out"},
+      {"simulate", "--events"}, {"simulate", "--case"}, {"plot", "--trajectory"}, {"plot", "--out"},
+      {"plot", "--size"}, {"plot", "--events"}, {"plot", "--title"}, {"render", "--trajectory"},
+      {"render", "--out"}, {"render", "--every"}, {"render", "--size"}, {"render", "--video"},
+      {"render", "--fps"}, {"render", "--scenario"}, {"render", "--mars-texture"}, {"render", "--events"},
+      {"run", "--scenario"}, {"run", "--out"}, {"run", "--size"}, {"run", "--jobs"}, {"report", "--run"},
+      {"imgdiff", "--diff"}, {"bench-render", "--size"}};
+  for (const auto& e : empty_value) {
+    std::vector<std::string> args{e[0], e[1], ""};
+    // The required options, so that only the empty one is wrong.
+    if (e[0] == "plot" || e[0] == "render") {
+      if (e[1] != "--trajectory") args.insert(args.end(), {"--trajectory", csv});
+      if (e[1] != "--out") args.insert(args.end(), {"--out", frames});
+    }
+    if (e[0] == "imgdiff") args.insert(args.end(), {csv, csv});
+    bad.push_back({args, e[1] + ": empty value; give a value or leave the option out"});
+  }
+  bad.push_back({{"imgdiff", "", csv}, "empty value"});
+  for (const auto& b : bad) {
+    std::string cmd;
+    for (const auto& a : b.args) cmd += "'" + a + "' ";
+    INFO("marsadcs " << cmd);
+    check_clean_failure(run_marsadcs(b.args, log), 2, b.fragment, out);
+  }
+}
+
+TEST_CASE("an oversized Mars texture is refused before any frame, naming its size and the limit", "[cli][gl]") {
+  const fs::path in = fresh_dir("texture/in"), out = fresh_dir("texture/out"), log = fresh_dir("texture/log");
+  const std::string csv = (in / "sun.csv").string();
+  std::ofstream(csv) << valid_csv();
+  // Taller or wider than llvmpipe's GL_MAX_TEXTURE_SIZE of 16384 (GL error 0x0501 before).
+  // Then maps over the 16384x8192 pixel budget, made by writing their size into the header of
+  // a small PNG (big-endian width and height at bytes 16..23; the decoder never gets that far).
+  auto header_says = [&](int w, int h) {
+    const std::string png = (in / ("map_" + std::to_string(w) + "x" + std::to_string(h) + ".png")).string();
+    write_png(png, make_image(16, 8, 180, 90, 40));
+    std::string bytes = slurp(png);
+    for (int k = 0; k < 4; ++k) {
+      bytes[16 + k] = char((unsigned(w) >> (24 - 8 * k)) & 0xff);
+      bytes[20 + k] = char((unsigned(h) >> (24 - 8 * k)) & 0xff);
+    }
+    std::ofstream(png, std::ios::binary) << bytes;
+    return png;
+  };
+  std::vector<std::tuple<int, int, std::string>> maps;
+  for (auto [w, h] : {std::pair{64, 16400}, std::pair{16385, 64}}) {
+    const std::string png = (in / ("map_" + std::to_string(w) + "x" + std::to_string(h) + ".png")).string();
+    write_png(png, make_image(w, h, 180, 90, 40));
+    maps.emplace_back(w, h, png);
+  }
+  for (auto [w, h] : {std::pair{16384, 16384}, std::pair{12000, 12000}, std::pair{100000, 50000}})
+    maps.emplace_back(w, h, header_says(w, h));
+  for (const auto& [w, h, png] : maps) {
+    INFO(png);
+    check_clean_failure(run_marsadcs({"render", "--trajectory", csv, "--out", (out / "frames").string(),
+                                      "--size", "160x90", "--mars-texture", png, "--quiet"},
+                                     log),
+                        2,
+                        // stb_image itself refuses to read the size of the largest ("too large").
+                        "Mars texture " + (w < 100000 ? std::to_string(w) + "x" + std::to_string(h) + " " : "") +
+                            "exceeds the renderer's maximum 16384x8192; scale it down",
+                        out);
+  }
+  // A tall map within the limit is shrunk to 4096 a side and drawn.
+  const std::string tall = (in / "tall.png").string();
+  write_png(tall, make_image(64, 6000, 180, 90, 40));
+  const CliResult r = run_marsadcs({"render", "--trajectory", csv, "--out", (out / "frames").string(),
+                                    "--size", "160x90", "--mars-texture", tall, "--quiet"},
+                                   log);
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(fs::exists(out / "frames" / "frame_00000.png"));
+}
+
+TEST_CASE("a UTF-8 byte-order mark before a CSV header is accepted; invisible header bytes are shown", "[io]") {
+  const std::string good = valid_csv(), bom = "\xEF\xBB\xBF";
+  const auto plain = parse_trajectory_csv(good, "plain.csv");
+  const auto marked = parse_trajectory_csv(bom + good, "bom.csv");
+  REQUIRE(marked.size() == plain.size());
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    CHECK(marked[i].t == plain[i].t);
+    CHECK(marked[i].u_B == plain[i].u_B);
+  }
+  const std::string events = "t_located_s,t_step_s,from,to\n1917.4,1918,sun,nadir\n";
+  CHECK(parse_events_csv(bom + events, "bom_events.csv").size() == 1);
+  // A BOM anywhere but the start, or a no-break space, is named byte by byte.
+  CHECK_THROWS_WITH(parse_trajectory_csv(bom + bom + good, "two.csv"),
+                    Catch::Contains("header column 1 is '\\xEF\\xBB\\xBFt'"));
+  CHECK_THROWS_WITH(parse_trajectory_csv(replace_line(good, 1, "t,\xC2\xA0mode" + line_of(good, 1).substr(6)), "nbsp.csv"),
+                    Catch::Contains("header column 2 is '\\xC2\\xA0mode'"));
+  // And through the CLI: a spreadsheet's CSV plots.
+  const fs::path dir = fresh_dir("bom");
+  std::ofstream(dir / "sun.csv", std::ios::binary) << bom << good;
+  const CliResult r = run_marsadcs({"plot", "--trajectory", (dir / "sun.csv").string(), "--out",
+                                    (dir / "plots").string(), "--size", "160x90"},
+                                   dir / "log");
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(fs::exists(dir / "plots" / "u.png"));
 }

@@ -10,6 +10,7 @@
 #include <regex>
 #include <set>
 
+#include "cli_util.hpp"
 #include "io/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
@@ -423,4 +424,35 @@ TEST_CASE("scenario.toml of a run writes angles as the user typed them", "[repor
     REQUIRE(has(out, "\nraan = " + want + "\n"));
     REQUIRE(parse_scenario(out, "again.toml").lmo.raan == g.lmo.raan);
   }
+}
+
+TEST_CASE("report --strict exits 1 in one line when a check fails, 0 when all pass", "[report][cli]") {
+  using marsadcs::test::run_marsadcs;
+  // The paper's scenario passes every check.
+  const fs::path paper = make_fixture("report-strict-paper", paper_scenario(), false);
+  auto r = run_marsadcs("report --strict --run '" + paper.string() + "'", paper.string());
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(has(r.out, "8 of 8 applicable checks pass"));
+  CHECK(r.err.empty());
+  // Overdamped (xi_max = 5): the slow root of I s^2 + P s + K, about K / P = P / (25 I_min),
+  // is ~10x slower than T_max = 10 s, so 95 % settling takes far longer than the
+  // 1.25 x 3 T_max = 37.5 s bound, and the 100 s cases end after the bound: the settling checks fail.
+  Scenario s = paper_scenario();
+  s.control.decay_time = 10.0;
+  s.control.damping = 5.0;
+  s.mode_duration = 100.0;
+  s.mission_duration = 100.0;
+  const fs::path slow = make_fixture("report-strict-slow", s, false);
+  r = run_marsadcs("report --run '" + slow.string() + "'", slow.string());
+  CHECK(r.exit_code == 0);  // without --strict a failed check is reported, not an error
+  CHECK(has(r.err, "check FAILED: Sun case settles within 1.25 x 3 T_max"));
+  fs::remove(slow / "index.html");
+  r = run_marsadcs("report --strict --run '" + slow.string() + "'", slow.string());
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK(has(r.err, "marsadcs report: error: --strict: 3 of "));
+  CHECK(has(r.err, "Sun case settles within 1.25 x 3 T_max"));
+  CHECK(fs::exists(slow / "index.html"));  // the report is still written
 }

@@ -227,6 +227,10 @@ TEST_CASE("switch time check against the paper's 1917, 3056, 4066, 5469 s", "[re
                               {5468.5, 5469, Mode::nadir, Mode::sun}};
   CHECK(check_switch_times(ev, true).status == CheckStatus::pass);
   CHECK(check_switch_times(ev, false).status == CheckStatus::not_applicable);
+  // A mission that ends before the paper's last switch (+1 s) cannot be held to it: n/a.
+  CHECK(check_switch_times(ev, true, PaperValues{}, 6500.0).status == CheckStatus::pass);
+  CHECK(check_switch_times({}, true, PaperValues{}, 600.0).status == CheckStatus::not_applicable);
+  CHECK(check_switch_times(ev, true, PaperValues{}, 5469.5).status == CheckStatus::not_applicable);
   const auto rows = compare_switches(ev, true);
   REQUIRE(rows.size() == 4);
   CHECK(rows[1].difference == Approx(-0.8).epsilon(1e-9));

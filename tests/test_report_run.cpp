@@ -140,3 +140,28 @@ TEST_CASE("run refuses bad input with one line and touches nothing", "[cli]") {
   CHECK(count_lines(r.err) == 1);
   CHECK_FALSE(fs::exists(foreign / "index.html"));
 }
+
+TEST_CASE("run --strict: a failed check exits 1 with one error line; the run folder is written", "[cli]") {
+  const std::string dir = scratch_dir("run-strict");
+  const std::string scen = dir + "/slow.toml";
+  // Overdamped (xi_max = 5, T_max = 10 s): the slow root, about K / P = P / (25 I_min), settles
+  // ~10x slower than the 1.25 x 3 T_max = 37.5 s bound, within the 100 s cases: checks fail.
+  // Short cases and small frames keep the run to a few seconds.
+  std::ofstream(scen) << "[control]\ndecay_time = 10.0\ndamping = 5.0\n"
+                         "[simulation]\nmission_duration = 100.0\nmode_duration = 100.0\n";
+  const fs::path out = fs::path(dir) / "out";
+  const CmdResult r = run_marsadcs("run --strict --no-frames --size 160x90 --scenario '" + scen + "' --out '" +
+                                       out.string() + "'",
+                                   dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  // Progress lines come first; the verdict is the one error line, and the last.
+  CHECK(r.err.find("error:") == r.err.rfind("error:"));
+  const std::string last = r.err.substr(r.err.rfind('\n', r.err.size() - 2) + 1);
+  CHECK(has(last, "marsadcs run: error: --strict: 3 of "));
+  CHECK(has(last, "Sun case settles within 1.25 x 3 T_max"));
+  CHECK_FALSE(has(r.err, "check FAILED"));  // not repeated line by line
+  CHECK(fs::exists(out / "index.html"));
+  CHECK(has(slurp((out / "provenance.toml").string()), "--strict"));
+  CHECK(temp_folders_beside(out) == 0);
+}
