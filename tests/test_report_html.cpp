@@ -80,14 +80,17 @@ fs::path make_fixture(const std::string& name, const Scenario& s, bool media) {
   return dir;
 }
 
-// Every src="..." and href="..." value of the page.
-std::vector<std::string> references(const std::string& html) {
+// Every value of the attributes named by names ("src|href") in the page.
+std::vector<std::string> attribute_values(const std::string& html, const std::string& names) {
   std::vector<std::string> out;
-  const std::regex attr(R"((?:src|href|poster)=\"([^\"]*)\")");
+  const std::regex attr("(?:" + names + R"()=\"([^\"]*)\")");
   for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it)
     out.push_back((*it)[1]);
   return out;
 }
+
+// Every src="...", href="..." and poster="..." value of the page.
+std::vector<std::string> references(const std::string& html) { return attribute_values(html, "src|href|poster"); }
 
 bool has(const std::string& html, const std::string& text) { return html.find(text) != std::string::npos; }
 
@@ -261,15 +264,6 @@ TEST_CASE("replace_dir swaps in a finished run and refuses foreign folders", "[r
 
 namespace {
 
-// Every alt="..." value of the page.
-std::vector<std::string> alt_texts(const std::string& html) {
-  std::vector<std::string> out;
-  const std::regex attr(R"(alt=\"([^\"]*)\")");
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator(); ++it)
-    out.push_back((*it)[1]);
-  return out;
-}
-
 // The value and note of the hero's "Verification" card.
 std::pair<std::string, std::string> verification_card(const std::string& html) {
   std::smatch m;
@@ -380,7 +374,7 @@ TEST_CASE("report header counts n/a checks as neither passing nor failing", "[re
 TEST_CASE("report image alt texts describe the image, not the file", "[report]") {
   const fs::path dir = make_fixture("report-fixture-alt", paper_scenario(), true);
   write_report(dir.string());
-  const auto alts = alt_texts(slurp(dir / "index.html"));
+  const auto alts = attribute_values(slurp(dir / "index.html"), "alt");
   REQUIRE(alts.size() >= 5);  // 2 plots and 3 key frames of the sun case
   for (const auto& alt : alts) {
     INFO(alt);
