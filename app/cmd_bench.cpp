@@ -26,7 +26,7 @@ int run_bench() {
   for (int r = 0; r < opt.repeats; ++r) {
     steps = 0;
     const auto t0 = clock::now();
-    simulate_each(s, Case::mission, std::nullopt, [&](const Sample& x) {
+    simulate_each(s, Case::full_mission(), std::nullopt, [&](const Sample& x) {
       checksum += x.sigma_BN[0];
       ++steps;
     });
@@ -41,7 +41,7 @@ int run_bench() {
   size_t n = 0;
   for (int r = 0; r < opt.repeats; ++r) {
     const auto t0 = clock::now();
-    const Trajectory tr = simulate(s, Case::mission);
+    const Trajectory tr = simulate(s, Case::full_mission());
     best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(clock::now() - t0).count());
     n = tr.samples.size();
   }

@@ -31,7 +31,7 @@ int run_bench_plot() {
   };
   const auto [w, h] = parse_size(opt.size);
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::mission);
+  const Trajectory tr = simulate(s, Case::full_mission());
   const std::string dir = opt.out.empty() ? (fs::temp_directory_path() / "marsadcs-bench-plot").string() : opt.out;
   PlotOptions po;
   po.width = w;

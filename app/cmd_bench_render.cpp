@@ -28,7 +28,7 @@ int run_bench_render() {
   const auto [w, h] = parse_size(opt.size);
   // The paper's mission, sampled so that exactly opt.frames frames span it.
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::mission);
+  const Trajectory tr = simulate(s, Case::full_mission());
   RenderOptions r;
   r.width = w;
   r.height = h;

@@ -15,15 +15,10 @@ struct PlotCmdOptions {
   std::string out, size = "1200x700", title;
 } opt;
 
-// Title prefix from the CSV name: the case names read as the paper's figure titles.
+// Title prefix from the CSV name: a case name (sun.csv, mission.csv, ...) gives the case's title.
 std::string title_for(const std::string& stem) {
-  const std::pair<const char*, const char*> cases[] = {{"sun", "Sun pointing"},
-                                                       {"nadir", "Nadir pointing"},
-                                                       {"gmo", "GMO pointing"},
-                                                       {"mission", "Full mission"},
-                                                       {"free", "Torque-free motion"}};
-  for (const auto& [name, title] : cases)
-    if (stem == name) return title;
+  for (Case c : all_cases())
+    if (stem == case_name(c)) return case_title(c);
   return stem;
 }
 

@@ -41,8 +41,8 @@ struct VideoPlan {
   double every_mission = 20.0;  // mission, 6500 s -> 326 frames
   double fps_single = 15.0;     // -> a 6.7 s video
   double fps_mission = 24.0;    // -> a 13.6 s video
-  double every(Case c) const { return c == Case::mission ? every_mission : every_single; }
-  double fps(Case c) const { return c == Case::mission ? fps_mission : fps_single; }
+  double every(Case c) const { return c.mission ? every_mission : every_single; }
+  double fps(Case c) const { return c.mission ? fps_mission : fps_single; }
 };
 
 struct RunOptions {
@@ -118,7 +118,7 @@ int run_run() {
     auto ts = Clock::now();
     progress.line("simulating 5 cases");
     std::map<Case, Trajectory> traj;
-    for (Case c : run_cases()) {
+    for (Case c : all_cases()) {
       traj[c] = simulate(s, c);
       throw_if_stopped();
     }
@@ -126,24 +126,24 @@ int run_run() {
     ts = Clock::now();
     const std::string scenario_text = scenario_to_toml(s);
     write_atomically(L.path(RunLayout::scenario()), [&](std::ostream& o) { o << scenario_text; });
-    for (Case c : run_cases()) {
+    for (Case c : all_cases()) {
       fs::create_directories(L.path(RunLayout::case_dir(c)));
       write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, traj[c].samples); });
       throw_if_stopped();
     }
-    write_atomically(L.path(RunLayout::events()), [&](std::ostream& o) { write_events_csv(o, traj[Case::mission].events); });
+    write_atomically(L.path(RunLayout::events()), [&](std::ostream& o) { write_events_csv(o, traj[Case::full_mission()].events); });
     stages.push_back({"write CSVs", since(ts)});
 
     // Stage 2: plots and renders as child processes, at most `jobs` at a time.
     const VideoPlan plan{};
     std::vector<Job> work;
     const std::string exe = self_exe();
-    for (Case c : run_cases()) {
+    for (Case c : all_cases()) {
       const double duration = traj[c].samples.back().t;
       work.push_back({std::string("plots ") + case_name(c),
                       {exe, "run-task", "--dir", tmp.path, "--kind", "plots", "--case", case_name(c)},
                       1.0 + duration / 6500.0});
-      if (c != Case::free) {
+      if (!c.is_free()) {
         const double every = plan.every(c);
         work.push_back({std::string("render ") + case_name(c),
                         {exe, "run-task", "--dir", tmp.path, "--kind", "render", "--case", case_name(c),
@@ -212,17 +212,6 @@ int run_run() {
   }
 }
 
-const char* case_title(Case c) {
-  switch (c) {
-    case Case::sun: return "Sun pointing";
-    case Case::nadir: return "Nadir pointing";
-    case Case::gmo: return "GMO pointing";
-    case Case::mission: return "Mission";
-    case Case::free: return "Torque-free";
-  }
-  return "";
-}
-
 // One plots or render task inside a run folder (a child of run).
 int run_task() {
   // Die with the parent run, whatever killed it.
@@ -232,7 +221,7 @@ int run_task() {
   const Scenario s = load_scenario(L.path(RunLayout::scenario()));
   const std::vector<Sample> samples = read_trajectory_csv(L.path(RunLayout::csv(c)));
   const std::vector<SwitchEvent> events =
-      c == Case::mission ? read_events_csv(L.path(RunLayout::events())) : std::vector<SwitchEvent>{};
+      c.mission ? read_events_csv(L.path(RunLayout::events())) : std::vector<SwitchEvent>{};
   if (task.kind == "plots") {
     fs::create_directories(L.path(RunLayout::plots_dir(c)));
     PlotOptions po;

@@ -29,7 +29,7 @@ int run_simulate() {
   if (opt.duration) {
     if (!std::isfinite(*opt.duration) || *opt.duration <= 0.0)
       throw InputError("--duration must be a finite number > 0 s");
-    (c == Case::mission ? s.mission_duration : s.mode_duration) = *opt.duration;
+    (c.mission ? s.mission_duration : s.mode_duration) = *opt.duration;
   }
   validate(s);
   const Trajectory tr = simulate(s, c);
@@ -39,7 +39,7 @@ int run_simulate() {
   } else {
     write_atomically(opt.out, [&](std::ostream& o) { write_trajectory_csv(o, tr.samples); });
   }
-  if (c == Case::mission) {
+  if (c.mission) {
     const std::string events = !opt.events.empty() ? opt.events
                                : opt.out.empty()   ? ""
                                                    : events_path_for(opt.out);
@@ -52,7 +52,7 @@ int run_simulate() {
   }
   if (!opt.out.empty())
     std::fprintf(stderr, "%s: %zu samples, t = 0 .. %g s, dt = %g s, case %s, GMO secondary axis %s\n",
-                 opt.out.c_str(), tr.samples.size(), tr.samples.back().t, s.dt, case_name(c),
+                 opt.out.c_str(), tr.samples.size(), tr.samples.back().t, s.dt, case_name(c).c_str(),
                  axis_name(s.modes.gmo_secondary_axis));
   return 0;
 }
@@ -65,10 +65,7 @@ const RegisterCommand reg{{20,
                                  "--out). Example: marsadcs simulate --case mission --out mission.csv");
                              sub->add_option("--scenario", opt.scenario,
                                              "Scenario TOML file (default: the paper's scenario)");
-                             sub->add_option("--case", opt.kase,
-                                             "sun | nadir | gmo | mission | free (torque-free)")
-                                 ->capture_default_str()
-                                 ->check(CLI::IsMember({"sun", "nadir", "gmo", "mission", "free"}));
+                             add_case_option(sub, opt.kase);
                              sub->add_option("--dt", opt.dt, "RK4 step [s] (overrides the scenario)");
                              sub->add_option("--duration", opt.duration,
                                              "Simulated time [s] (default: mission_duration or "

@@ -17,6 +17,18 @@ std::vector<Command>& commands() {
   return all;
 }
 
+CLI::Option* add_case_option(CLI::App* sub, std::string& target) {
+  std::vector<std::string> names;
+  std::string help;
+  for (Case c : all_cases()) {
+    names.push_back(case_name(c));
+    help += (help.empty() ? "" : " | ") + names.back();
+  }
+  return sub->add_option("--case", target, help + " (free: torque-free; mission: switching by Table 2)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(names));
+}
+
 std::pair<int, int> parse_size(const std::string& text) {
   int w = 0, h = 0;
   char x = 0, extra = 0;

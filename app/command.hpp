@@ -28,6 +28,9 @@ struct RegisterCommand {
   RegisterCommand(Command c) { commands().push_back(std::move(c)); }
 };
 
+/// --case NAME, one of the cases of the mode table (sun, nadir, gmo, ...), mission or free.
+CLI::Option* add_case_option(CLI::App* sub, std::string& target);
+
 /// "WxH" -> (w, h) with 16 <= w, h <= 8192; throws InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);
 

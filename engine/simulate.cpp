@@ -7,41 +7,39 @@
 
 namespace marsadcs {
 
-const char* mode_name(Mode m) {
-  switch (m) {
-    case Mode::sun: return "sun";
-    case Mode::nadir: return "nadir";
-    case Mode::gmo: return "gmo";
-    default: return "none";
-  }
+std::string case_name(Case c) {
+  if (c.mission) return "mission";
+  return c.is_free() ? "free" : mode_name(c.mode);
 }
 
-Mode mode_from_name(const std::string& n) {
-  if (n == "sun") return Mode::sun;
-  if (n == "nadir") return Mode::nadir;
-  if (n == "gmo") return Mode::gmo;
-  if (n == "none") return Mode::none;
-  throw InputError("unknown mode '" + n + "' (allowed: sun, nadir, gmo, none)");
+std::string case_title(Case c) {
+  if (c.mission) return "Full mission";
+  return c.is_free() ? "Torque-free motion" : mode_info(c.mode).label;
 }
 
-const char* case_name(Case c) {
-  switch (c) {
-    case Case::free: return "free";
-    case Case::sun: return "sun";
-    case Case::nadir: return "nadir";
-    case Case::gmo: return "gmo";
-    default: return "mission";
-  }
+const std::vector<Case>& all_cases() {
+  static const std::vector<Case> cases = [] {
+    std::vector<Case> out;
+    for (Mode m : pointing_modes()) out.push_back(Case::single(m));
+    out.push_back(Case::full_mission());
+    out.push_back(Case::free());
+    return out;
+  }();
+  return cases;
 }
 
 Case case_from_name(const std::string& n) {
-  for (Case c : {Case::free, Case::sun, Case::nadir, Case::gmo, Case::mission})
+  std::string allowed;
+  for (Case c : all_cases()) {
     if (n == case_name(c)) return c;
-  throw InputError("unknown case '" + n + "' (allowed: sun, nadir, gmo, mission, free)");
+    if (!allowed.empty()) allowed += ", ";
+    allowed += case_name(c);
+  }
+  throw InputError("unknown case '" + n + "' (allowed: " + allowed + ")");
 }
 
 double case_duration(const Scenario& s, Case c) {
-  return c == Case::mission ? s.mission_duration : s.mode_duration;
+  return c.mission ? s.mission_duration : s.mode_duration;
 }
 
 Mode mission_mode_at(const Scenario& s, double t) {
@@ -114,21 +112,11 @@ class StepModel {
 
  private:
   Mode mode_for(const Vec3& r_LMO_N, const Vec3& r_GMO_N) const {
-    switch (c_) {
-      case Case::free: return Mode::none;
-      case Case::sun: return Mode::sun;
-      case Case::nadir: return Mode::nadir;
-      case Case::gmo: return Mode::gmo;
-      default: return select_mode_cos(r_LMO_N, r_GMO_N, cos_comm_angle_);
-    }
+    return c_.mission ? select_mode_cos(r_LMO_N, r_GMO_N, cos_comm_angle_) : c_.mode;
   }
 
   Reference reference(Mode m, const OrbitPoint& p_lmo, double t) const {
-    switch (m) {
-      case Mode::sun: return sun_reference();
-      case Mode::nadir: return nadir_reference(p_lmo, lmo_.theta_dot());
-      default: return gmo_reference(p_lmo, gmo_.at(t), s_.modes.gmo_secondary_axis, t);
-    }
+    return mode_info(m).reference(ReferenceContext{s_, lmo_, gmo_}, p_lmo, t);
   }
 
   const Scenario& s_;
@@ -186,15 +174,25 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
   }
 }
 
+std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples) {
+  std::vector<ModeSpan> spans;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const double t_next = k + 1 < samples.size() ? samples[k + 1].t : samples[k].t;
+    if (spans.empty() || spans.back().mode != samples[k].mode)
+      spans.push_back({samples[k].t, t_next, samples[k].mode});
+    else
+      spans.back().t1 = t_next;
+  }
+  return spans;
+}
+
 Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration) {
   Trajectory tr;
-  tr.kase = c;
-  tr.dt = s.dt;
   tr.gains = scenario_gains(s);
   const double T = duration ? *duration : case_duration(s, c);
   if (std::isfinite(T) && s.dt > 0.0) tr.samples.reserve(static_cast<size_t>(T / s.dt) + 2);
   simulate_each(s, c, duration, [&](const Sample& smp) { tr.samples.push_back(smp); },
-                c == Case::mission ? &tr.events : nullptr);
+                c.mission ? &tr.events : nullptr);
   return tr;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The closed-loop simulation (paper sections IX-XI, NOTES.md "Numerical conventions"):
+/// The closed-loop simulation (paper sections IX-XI; conventions in docs/paper-errata.md):
 /// fixed-step RK4; mode, reference and torque evaluated once at the start of each step and the
 /// torque held over the step; MRP shadow switch after each step.
 #include <functional>
@@ -7,14 +7,31 @@
 #include <vector>
 
 #include "dynamics.hpp"
+#include "modes.hpp"
 #include "scenario.hpp"
 
 namespace marsadcs {
 
-/// free: torque-free; sun / nadir / gmo: track that reference from t = 0; mission: Table 2.
-enum class Case { free, sun, nadir, gmo, mission };
-const char* case_name(Case c);
-Case case_from_name(const std::string& name);  // throws InputError
+/// What to simulate: one pointing mode tracked from t = 0 (a "single-mode" case; mode none is
+/// the torque-free case), or the mission, which switches modes by Table 2.
+struct Case {
+  bool mission = false;
+  Mode mode = Mode::none;  // single-mode cases: the tracked mode; none for the mission
+  /// Order: single-mode cases in Mode order (torque-free first), then the mission.
+  friend constexpr auto operator<=>(const Case&, const Case&) = default;
+  static constexpr Case single(Mode m) { return {false, m}; }
+  static constexpr Case free() { return {false, Mode::none}; }
+  static constexpr Case full_mission() { return {true, Mode::none}; }
+  constexpr bool is_free() const { return !mission && mode == Mode::none; }
+};
+/// The case's name: the mode's CSV spelling for single-mode cases, "free" and "mission".
+std::string case_name(Case c);
+/// Title of a case: the mode's label, "Full mission", "Torque-free motion".
+std::string case_title(Case c);
+/// Every case in report order: the pointing modes (mode table order), the mission, torque-free.
+const std::vector<Case>& all_cases();
+/// Inverse of case_name; throws InputError naming the allowed names.
+Case case_from_name(const std::string& name);
 
 /// One logged step: everything later stages need, so nothing is recomputed downstream.
 /// For the free case (mode none) the reference is N itself: sigma_BR = sigma_BN, u = 0.
@@ -30,6 +47,16 @@ struct Sample {
   Vec3 r_GMO_N;      // [km]
 };
 
+/// A run of one mode: [t0, t1) in mode, t1 = the time of the first sample of the next run (of
+/// the last sample for the last run).
+struct ModeSpan {
+  double t0, t1;  // [s]
+  Mode mode;
+};
+
+/// Run-length mode spans of a sample list (t of sample 0 to t of the last).
+std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples);
+
 /// A mode switch: the crossing located on the continuous orbit geometry (bisection to 1e-7 s)
 /// and the step time at which the controller first used the new mode.
 struct SwitchEvent {
@@ -39,8 +66,6 @@ struct SwitchEvent {
 };
 
 struct Trajectory {
-  Case kase = Case::mission;
-  double dt = 0.0;                  // [s]
   PdGains gains;
   std::vector<Sample> samples;
   std::vector<SwitchEvent> events;  // mission only

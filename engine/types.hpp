@@ -17,9 +17,10 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
 /// Pointing mode of the LMO craft (Table 2 of the paper). None: no reference (torque-free case).
+/// Each value has one row in the mode table (engine/modes.hpp): spelling, labels, colour, frame.
 enum class Mode { none = 0, sun = 1, nadir = 2, gmo = 3 };
 
-/// "sun", "nadir", "gmo" or "none".
+/// The mode's CSV spelling from the mode table ("sun", ..., "none").
 const char* mode_name(Mode m);
 /// Inverse of mode_name; throws InputError for any other text.
 Mode mode_from_name(const std::string& name);

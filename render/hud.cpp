@@ -89,9 +89,9 @@ void draw_timeline(ImDrawList* dl, ImGuiHeadless& ui, const HudInput& in, int wi
   float lx = x0;
   text(dl, small, ImVec2(lx, y0 - 19 * k), IM_COL32(210, 210, 210, 255), "mode timeline:");
   lx += text_size(small, "mode timeline:").x + 10 * k;
-  for (Mode m : {Mode::sun, Mode::nadir, Mode::gmo, Mode::none}) {
-    dl->AddRectFilled(ImVec2(lx, y0 - 15 * k), ImVec2(lx + 12 * k, y0 - 5 * k), col(mode_color(m)), 2 * k);
-    const char* name = m == Mode::gmo ? "gmo (comm)" : mode_name(m);
+  for (const ModeInfo& row : mode_table()) {
+    dl->AddRectFilled(ImVec2(lx, y0 - 15 * k), ImVec2(lx + 12 * k, y0 - 5 * k), col(mode_color(row.mode)), 2 * k);
+    const char* name = row.legend;
     text(dl, small, ImVec2(lx + 16 * k, y0 - 19 * k), IM_COL32(230, 230, 230, 255), name);
     lx += text_size(small, name).x + 30 * k;
   }
@@ -112,7 +112,7 @@ void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, float k) {
   std::snprintf(buf, sizeof buf, "t = %.0f s  (%02d:%02d min)", x.t, int(x.t) / 60, int(x.t) % 60);
   text(dl, big, ImVec2(px, py), IM_COL32(255, 255, 255, 255), buf);
   // Mode as a coloured label.
-  const char* label = mode_label(x.mode);
+  const char* label = mode_info(x.mode).banner;
   const ImVec2 sz = text_size(mid, label);
   const float ly = py + 34 * k;
   dl->AddRectFilled(ImVec2(px, ly), ImVec2(px + sz.x + 16 * k, ly + sz.y + 8 * k), col(mode_color(x.mode)), 5 * k);
@@ -153,16 +153,6 @@ void draw_legend(ImDrawList* dl, ImGuiHeadless& ui, int width, int height, float
 }
 
 }  // namespace
-
-const char* mode_label(Mode m) {
-  switch (m) {
-    case Mode::sun: return "SUN POINTING";
-    case Mode::nadir: return "NADIR POINTING";
-    case Mode::gmo: return "GMO COMM POINTING";
-    case Mode::none: break;
-  }
-  return "NO CONTROL (torque-free)";
-}
 
 HudFigures hud_figures(const Sample& x) {
   return {mrp_angle(x.sigma_BR) * kRadToDeg, x.omega_BR_B.norm() * kRadToDeg, x.u_B.norm()};

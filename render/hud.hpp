@@ -27,9 +27,6 @@ struct HudFigures {
 };
 HudFigures hud_figures(const Sample& x);
 
-/// Human text of a mode, e.g. "SUN POINTING".
-const char* mode_label(Mode m);
-
 /// Draws the HUD into the bound framebuffer (ImGui frame begin .. end_and_draw inside).
 void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, int width, int height);
 

@@ -1,12 +1,12 @@
 #pragma once
 /// The one colour palette of marsadcs, shared by frames, HUD and plots so a mode or an axis has
-/// the same colour everywhere: sun = warm orange, nadir = teal blue, gmo = magenta purple,
-/// none = grey; axis 1/2/3 (b1 b2 b3, r1 r2 r3, vector components 1..3) = red / green / blue.
+/// the same colour everywhere. Mode colours live in the mode table (engine/modes.hpp: sun warm
+/// orange, nadir teal blue, gmo magenta purple, none grey); axis 1/2/3 (b1 b2 b3, r1 r2 r3, vector components 1..3) = red / green / blue.
 /// sRGB 8-bit values; rgbf() gives them in [0, 1].
 #include <array>
 #include <cstdint>
 
-#include "engine/types.hpp"
+#include "engine/modes.hpp"
 
 namespace marsadcs {
 
@@ -18,10 +18,6 @@ struct Rgb {
 };
 
 namespace palette {
-constexpr Rgb sun{240, 160, 32};     // warm orange-yellow
-constexpr Rgb nadir{32, 156, 196};   // teal blue
-constexpr Rgb gmo{196, 72, 200};     // magenta purple
-constexpr Rgb none{140, 140, 140};   // grey
 constexpr Rgb axis1{230, 57, 70};    // red:   b1, r1, component 1
 constexpr Rgb axis2{60, 190, 90};    // green: b2, r2, component 2
 constexpr Rgb axis3{60, 120, 240};   // blue:  b3, r3, component 3
@@ -30,15 +26,10 @@ constexpr Rgb gmo_orbit{150, 200, 255};  // GMO orbit curve
 constexpr Rgb sunlight{255, 236, 160};   // Sun direction arrow
 }  // namespace palette
 
-/// Colour of a pointing mode.
-constexpr Rgb mode_color(Mode m) {
-  switch (m) {
-    case Mode::sun: return palette::sun;
-    case Mode::nadir: return palette::nadir;
-    case Mode::gmo: return palette::gmo;
-    case Mode::none: break;
-  }
-  return palette::none;
+/// Colour of a pointing mode, from the mode table.
+inline Rgb mode_color(Mode m) {
+  const auto& c = mode_info(m).rgb;
+  return {c[0], c[1], c[2]};
 }
 
 /// Colour of axis / component i = 0, 1, 2.

@@ -28,22 +28,13 @@ TimeAxis time_axis(const std::vector<Sample>& samples) {
   return {};
 }
 
-// A contiguous run of one mode, [t0, t1] in axis units.
-struct ModeSpan {
-  double t0, t1;
-  Mode mode;
-};
-
+// The mode spans in axis units.
 std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples, const TimeAxis& ta) {
-  std::vector<ModeSpan> spans;
-  for (const Sample& s : samples) {
-    const double t = s.t * ta.per_second;
-    if (spans.empty() || spans.back().mode != s.mode) {
-      if (!spans.empty()) spans.back().t1 = t;
-      spans.push_back({t, t, s.mode});
-    }
+  std::vector<ModeSpan> spans = mode_spans(samples);
+  for (ModeSpan& s : spans) {
+    s.t0 *= ta.per_second;
+    s.t1 *= ta.per_second;
   }
-  spans.back().t1 = samples.back().t * ta.per_second;
   return spans;
 }
 
@@ -103,15 +94,14 @@ Panel pointing_error_panel(const CaseContext& c, const std::vector<Sample>& samp
 Panel mode_timeline_panel(const CaseContext& c) {
   Panel p = time_panel(c, "Pointing mode", "");
   p.bands.clear();
-  const Mode order[] = {Mode::sun, Mode::nadir, Mode::gmo, Mode::none};
   std::vector<Mode> shown;
-  for (Mode m : order)
+  for (const ModeInfo& row : mode_table())
     for (const auto& s : c.spans)
-      if (s.mode == m) {
-        shown.push_back(m);
+      if (s.mode == row.mode) {
+        shown.push_back(row.mode);
         break;
       }
-  // Top row first: the first mode of `order` gets the highest value.
+  // Top row first: the first mode of the mode table gets the highest value.
   for (std::size_t i = 0; i < shown.size(); ++i)
     p.y.categories.push_back({static_cast<double>(shown.size() - i), mode_name(shown[i])});
   p.y.range = AxisRange{0.4, shown.size() + 0.6};

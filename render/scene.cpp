@@ -121,18 +121,6 @@ bool hidden_by_mars(const Scene& s, const glm::vec3& p) {
   return u > 0 && u < 0.999f;
 }
 
-std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples) {
-  std::vector<ModeSpan> spans;
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const double t_next = k + 1 < samples.size() ? samples[k + 1].t : samples[k].t;
-    if (spans.empty() || spans.back().mode != samples[k].mode)
-      spans.push_back({samples[k].t, t_next, samples[k].mode});
-    else
-      spans.back().t1 = t_next;
-  }
-  return spans;
-}
-
 std::array<glm::vec3, 3> SceneBuilder::body_axes_N(const Sample& x) {
   const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
   return {to_glm(dcm_BN.row(0).transpose()), to_glm(dcm_BN.row(1).transpose()),
@@ -227,9 +215,9 @@ void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
   sc.labels.push_back({glm::vec3(0, mars_radius_ * 2.75f, 0), "to Sun (n2)", rgba(palette::sunlight), 18});
   // Pointing cues: LMO -> GMO line of sight (comm) or the nadir line.
   if (x.mode == Mode::gmo)
-    sc.lines.push_back({{r_lmo, r_gmo}, {rgba(palette::gmo)}, 2.5f, 0.0f, true});
+    sc.lines.push_back({{r_lmo, r_gmo}, {rgba(mode_color(Mode::gmo))}, 2.5f, 0.0f, true});
   if (x.mode == Mode::nadir)
-    sc.lines.push_back({{r_lmo, glm::normalize(r_lmo) * mars_radius_}, {rgba(palette::nadir)}, 3.0f, 0.0f, true});
+    sc.lines.push_back({{r_lmo, glm::normalize(r_lmo) * mars_radius_}, {rgba(mode_color(Mode::nadir))}, 3.0f, 0.0f, true});
   // The nanosat (enlarged), its marker and body triad.
   const float s = craft_scale_overview();
   add_nanosat(sc, x, s);
@@ -278,13 +266,13 @@ void SceneBuilder::add_closeup(Scene& sc, std::size_t i) const {
   sc.labels.push_back({sun_tip, "Sun", rgba(palette::sunlight), 14});
   if (x.mode == Mode::gmo) {
     const glm::vec3 tip = r_lmo + 4.2f * s * glm::normalize(r_gmo - r_lmo);
-    sc.lines.push_back({{r_lmo, tip}, {rgba(palette::gmo)}, 3.0f, 0.0f, true});
-    sc.labels.push_back({tip, "to GMO", rgba(palette::gmo), 14});
+    sc.lines.push_back({{r_lmo, tip}, {rgba(mode_color(Mode::gmo))}, 3.0f, 0.0f, true});
+    sc.labels.push_back({tip, "to GMO", rgba(mode_color(Mode::gmo)), 14});
   }
   if (x.mode == Mode::nadir) {
     const glm::vec3 ground = glm::normalize(r_lmo) * mars_radius_;
-    sc.lines.push_back({{r_lmo, ground}, {rgba(palette::nadir)}, 3.0f, 0.0f, true});
-    sc.labels.push_back({r_lmo - 4.2f * s * glm::normalize(r_lmo), "nadir", rgba(palette::nadir), 14});
+    sc.lines.push_back({{r_lmo, ground}, {rgba(mode_color(Mode::nadir))}, 3.0f, 0.0f, true});
+    sc.labels.push_back({r_lmo - 4.2f * s * glm::normalize(r_lmo), "nadir", rgba(mode_color(Mode::nadir)), 14});
   }
   // Camera in the Hill frame: above, behind and beside the craft, radial up.
   const glm::vec3 i_r = glm::normalize(r_lmo);

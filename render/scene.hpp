@@ -112,15 +112,6 @@ std::optional<glm::vec2> project_to_frame(const Scene& s, const glm::vec3& world
 /// s.occluder_radius at the origin) before reaching p.
 bool hidden_by_mars(const Scene& s, const glm::vec3& p);
 
-/// A mode run of the timeline: [t0, t1) in mode.
-struct ModeSpan {
-  double t0, t1;  // [s]
-  Mode mode;
-};
-
-/// Run-length mode spans of a sample list (t of sample 0 to t of the last).
-std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples);
-
 /// The two views of one frame.
 struct FrameScenes {
   Scene overview;  // inertial: Mars, both orbits, both craft, fills the frame

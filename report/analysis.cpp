@@ -21,28 +21,25 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
     ca.samples = std::move(samples);
     if (ca.samples.empty()) throw InputError(std::string(case_name(c)) + ": empty trajectory");
     // Mission: the initial acquisition, up to the first switch.
-    const double end = c == Case::mission && !a.events.empty()
+    const double end = c.mission && !a.events.empty()
                            ? std::nextafter(a.events.front().t_step, -1e300)
                            : ca.samples.back().t;
     ca.metrics = window_metrics(ca.samples, ca.samples.front().t, end);
-    ca.key_frames = key_frames(c, ca.samples, c == Case::mission ? a.events
+    ca.key_frames = key_frames(c, ca.samples, c.mission ? a.events
                                                                  : std::vector<SwitchEvent>{});
     a.cases.emplace(c, std::move(ca));
   }
-  if (a.cases.count(Case::mission)) a.slews = slew_metrics(a.cases[Case::mission].samples, a.events);
+  if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events);
   a.switches = compare_switches(a.events, a.paper_orbits, a.paper);
 
   // Verification checks, in the order the report lists them.
   a.checks.push_back(check_gain_design(s, a.gains));
-  for (Case c : {Case::sun, Case::nadir, Case::gmo})
-    if (a.cases.count(c)) {
-      std::string label = case_name(c);
-      label[0] = static_cast<char>(std::toupper(label[0]));
-      a.checks.push_back(check_settling(c == Case::gmo ? "GMO" : label, a.cases[c].metrics, a.T_max));
-    }
-  if (a.cases.count(Case::mission)) a.checks.push_back(check_switch_times(a.events, a.paper_orbits, a.paper));
-  if (a.cases.count(Case::free)) {
-    a.conservation = conservation_drift(a.cases[Case::free].samples, s.inertia);
+  for (Mode m : pointing_modes())
+    if (auto it = a.cases.find(Case::single(m)); it != a.cases.end())
+      a.checks.push_back(check_settling(mode_info(m).short_label, it->second.metrics, a.T_max));
+  if (a.cases.count(Case::full_mission())) a.checks.push_back(check_switch_times(a.events, a.paper_orbits, a.paper));
+  if (a.cases.count(Case::free())) {
+    a.conservation = conservation_drift(a.cases[Case::free()].samples, s.inertia);
     for (Check& c : check_conservation(a.conservation, kConservationTolerance)) a.checks.push_back(c);
   }
   std::vector<std::pair<std::string, const std::vector<Sample>*>> all;
@@ -55,7 +52,7 @@ RunAnalysis analyse_run(const std::string& dir) {
   const RunLayout L{dir};
   const Scenario s = load_scenario(L.path(RunLayout::scenario()));
   std::map<Case, std::vector<Sample>> trajectories;
-  for (Case c : run_cases()) trajectories[c] = read_trajectory_csv(L.path(RunLayout::csv(c)));
+  for (Case c : all_cases()) trajectories[c] = read_trajectory_csv(L.path(RunLayout::csv(c)));
   RunAnalysis a = analyse(s, std::move(trajectories), read_events_csv(L.path(RunLayout::events())));
   a.dir = dir;
   return a;

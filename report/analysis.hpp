@@ -20,7 +20,7 @@ namespace marsadcs {
 constexpr double kConservationTolerance = 1e-6;
 
 struct CaseAnalysis {
-  Case kase = Case::sun;
+  Case kase = Case::single(Mode::sun);
   std::vector<Sample> samples;
   CaseMetrics metrics;                 // single-mode: whole run; mission: until the first switch
   std::vector<KeyFrame> key_frames;

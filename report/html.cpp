@@ -51,25 +51,27 @@ std::string vec3(const Vec3& v, const char* f, double scale = 1.0) {
   return fmt(f, v[0] * scale) + " / " + fmt(f, v[1] * scale) + " / " + fmt(f, v[2] * scale);
 }
 
-const char* case_title(Case c) {
-  switch (c) {
-    case Case::sun: return "Sun pointing";
-    case Case::nadir: return "Nadir pointing";
-    case Case::gmo: return "GMO (communication) pointing";
-    case Case::mission: return "Full mission";
-    case Case::free: return "Torque-free motion";
-  }
-  return "";
-}
+const char* mode_label(Mode m) { return mode_info(m).short_label; }
 
-const char* mode_label(Mode m) {
-  switch (m) {
-    case Mode::sun: return "Sun";
-    case Mode::nadir: return "nadir";
-    case Mode::gmo: return "GMO";
-    case Mode::none: return "none";
+// Plain text of the mode table as HTML: "R_s" -> R<sub>s</sub>, "b3"/"n2" -> b<sub>3</sub>.
+std::string subscripts(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool word_start = i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1]));
+    const bool next_digit = i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1]));
+    const bool word_end = i + 2 >= text.size() || !std::isalnum(static_cast<unsigned char>(text[i + 2]));
+    if (c == '_' && i + 1 < text.size()) {
+      out += "<sub>" + html_escape(text.substr(i + 1, 1)) + "</sub>";
+      ++i;
+    } else if ((c == 'b' || c == 'n' || c == 'r') && word_start && next_digit && word_end) {
+      out += std::string(1, c) + "<sub>" + text[i + 1] + "</sub>";
+      ++i;
+    } else {
+      out += html_escape(text.substr(i, 1));
+    }
   }
-  return "";
+  return out;
 }
 
 // A table; cells are HTML already (callers escape text).
@@ -128,7 +130,7 @@ class Page {
     scenario_section();
     gains_section();
     glance_section();
-    for (Case c : {Case::sun, Case::nadir, Case::gmo}) case_section(c);
+    for (Mode m : pointing_modes()) case_section(Case::single(m));
     mission_section();
     verification_section();
     provenance_section();
@@ -152,7 +154,7 @@ class Page {
   }
   // The first render info of the run (renderer string, Mars map), if anything was rendered.
   std::optional<RenderInfo> render_info() const {
-    for (Case c : run_cases())
+    for (Case c : all_cases())
       if (auto r = read_render_info(RunLayout{a_.dir}.path(RunLayout::render_info(c))))
         if (!r->renderer.empty()) return r;
     return std::nullopt;
@@ -193,10 +195,13 @@ class Page {
     const int n = int(a_.checks.size()), pass = passed(), fail = failed();
     card(fail ? "fail" : "pass", "Verification", fmt("%d / %d", pass, n),
          fail ? fmt("%d failed", fail) : "checks passed");
-    std::string settle;
-    for (Case c : {Case::sun, Case::nadir, Case::gmo})
-      if (auto* k = kase(c)) settle += (settle.empty() ? "" : " / ") + opt_s(k->metrics.settling_time, "%.0f");
-    card("", "95 % settling, Sun / nadir / GMO", settle + " s", fmt("3 T<sub>max</sub> = %.0f s", 3 * a_.T_max), true);
+    std::string settle, names;
+    for (Mode m : pointing_modes())
+      if (auto* k = kase(Case::single(m))) {
+        settle += (settle.empty() ? "" : " / ") + opt_s(k->metrics.settling_time, "%.0f");
+        names += (names.empty() ? "" : " / ") + std::string(mode_info(m).short_label);
+      }
+    card("", "95 % settling, " + names, settle + " s", fmt("3 T<sub>max</sub> = %.0f s", 3 * a_.T_max), true);
     card("", "Mode switches", fmt("%zu", a_.events.size()),
          a_.events.empty() ? std::string("none") : switch_list(), true);
     card("", "PD gains (Eq. 29)", fmt("P = %.4g N m s", a_.gains.P), fmt("K = %.4g N m", a_.gains.K));
@@ -309,8 +314,8 @@ class Page {
           "to the first switch.</p>\n";
     Table t{{"Case", "95 % settling [s]", "initial error [deg]", "peak overshoot [%]",
              "peak |u<sub>i</sub>| [mN m]", "final error [deg]", "final rate error [deg/s]"}};
-    for (Case c : {Case::sun, Case::nadir, Case::gmo, Case::mission})
-      if (auto* k = kase(c)) {
+    for (Case c : all_cases())
+      if (auto* k = c.is_free() ? nullptr : kase(c)) {
         std::vector<std::string> r{std::string("<a href=\"#") + case_name(c) + "\">" + case_title(c) + "</a>"};
         for (auto& cell : metric_cells(k->metrics)) r.push_back(cell);
         t.rows.push_back(r);
@@ -361,11 +366,11 @@ class Page {
                     fmt(", t = %.0f s", f.t) + "</figcaption></figure>\n";
       if (!frames.empty()) o_ << "<h3>Key frames</h3>\n<div class=\"grid frames\">\n" << frames << "</div>\n";
     }
-    plots(c, c == Case::mission ? "mode_timeline.png" : "");
+    plots(c, c.mission ? "mode_timeline.png" : "");
     o_ << "<p class=\"downloads\">";
     if (exists(RunLayout::csv(c)))
       o_ << "<a class=\"button\" href=\"" << RunLayout::csv(c) << "\">Trajectory CSV</a>";
-    if (c == Case::mission && exists(RunLayout::events()))
+    if (c.mission && exists(RunLayout::events()))
       o_ << "<a class=\"button\" href=\"" << RunLayout::events() << "\">Switch events CSV</a>";
     if (exists(video)) o_ << "<a class=\"button\" href=\"" << video << "\">Video (MP4)</a>";
     if (exists(RunLayout::frames_dir(c))) o_ << "<a class=\"button\" href=\"" << RunLayout::frames_dir(c) << "/\">Animation frames (PNG)</a>";
@@ -405,25 +410,23 @@ class Page {
   void case_section(Case c) {
     const auto* k = kase(c);
     if (!k) return;
-    static const char* what[] = {"", "R<sub>s</sub>: b<sub>3</sub> (solar array normal) towards the Sun +n<sub>2</sub>, b<sub>1</sub> along &minus;n<sub>1</sub>",
-                                 "R<sub>n</sub>: b<sub>1</sub> (sensors) towards nadir, b<sub>2</sub> along the velocity",
-                                 "R<sub>c</sub>: &minus;b<sub>1</sub> (antenna) towards the GMO craft"};
+    const ModeInfo& m = mode_info(c.mode);
     o_ << "<section id=\"" << case_name(c) << "\"><h2>" << case_title(c) << "</h2>\n<p>Tracks "
-       << what[int(c)] << fmt(" from t = 0 for %.0f s, starting from Eq. 2.</p>\n", k->samples.back().t);
+       << subscripts(m.frame) << ": " << subscripts(m.description) << fmt(" from t = 0 for %.0f s, starting from Eq. 2.</p>\n", k->samples.back().t);
     metrics_table(k->metrics);
     media(c);
     o_ << "</section>\n";
   }
 
   void mission_section() {
-    const auto* k = kase(Case::mission);
+    const auto* k = kase(Case::full_mission());
     if (!k) return;
     o_ << "<section id=\"mission\"><h2>Full mission</h2>\n"
        << fmt("<p>%.0f s from Table 1 and Eq. 2 with autonomous switching by Table 2. Each switch "
               "is located on the continuous orbit geometry (root finding, reported to 1 ms); the "
               "controller switches at the first step after it.</p>\n",
               k->samples.back().t);
-    const std::string timeline = RunLayout::plots_dir(Case::mission) + "/mode_timeline.png";
+    const std::string timeline = RunLayout::plots_dir(Case::full_mission()) + "/mode_timeline.png";
     if (exists(timeline))
       o_ << "<figure class=\"wide\"><img src=\"" << timeline
          << "\" alt=\"Mode timeline plot\"><figcaption>Mode timeline</figcaption></figure>\n";
@@ -459,7 +462,7 @@ class Page {
     o_ << "<p>" << fmt("At the end (t = %.0f s, mode %s): pointing error %.4f deg, rate error %.5f deg/s.",
                        last.t, mode_label(last.mode), pointing_error_deg(last), rate_error_deg_s(last))
        << "</p>\n";
-    media(Case::mission);
+    media(Case::full_mission());
     o_ << "</section>\n";
   }
 
@@ -470,12 +473,12 @@ class Page {
     for (const Check& c : a_.checks)
       t.rows.push_back({html_escape(c.name), html_escape(c.requirement), html_escape(c.measured), badge(c.status)});
     o_ << t.html();
-    if (const auto* k = kase(Case::free)) {
+    if (const auto* k = kase(Case::free())) {
       o_ << "<details><summary>Torque-free case (momentum and energy check)</summary>\n"
          << fmt("<p>No control torque for %.0f s from Eq. 2. Largest relative drift of the inertial "
                 "angular momentum H<sub>N</sub> = [NB] I &omega;: %.2e; of the kinetic energy: %.2e.</p>\n",
                 k->samples.back().t, a_.conservation.momentum_drift, a_.conservation.energy_drift);
-      media(Case::free);
+      media(Case::free());
       o_ << "</details>\n";
     }
     o_ << "</section>\n";

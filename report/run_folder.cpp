@@ -19,11 +19,6 @@ namespace fs = std::filesystem;
 
 namespace marsadcs {
 
-const std::vector<Case>& run_cases() {
-  static const std::vector<Case> all{Case::sun, Case::nadir, Case::gmo, Case::mission, Case::free};
-  return all;
-}
-
 std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
                                  const std::vector<SwitchEvent>& events) {
   if (samples.empty()) return {};
@@ -34,7 +29,7 @@ std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
   double t1 = samples.back().t;
   CaseMetrics m;
   const std::vector<SlewMetrics> slews =
-      c == Case::mission ? slew_metrics(samples, events) : std::vector<SlewMetrics>{};
+      c.mission ? slew_metrics(samples, events) : std::vector<SlewMetrics>{};
   if (!slews.empty()) {
     t0 = slews[0].event.t_step;
     t1 = slews[0].metrics.t_end;
@@ -44,7 +39,7 @@ std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
   }
   const double settled = t0 + m.settling_time.value_or(t1 - t0);
   const double mid = 0.5 * (t0 + settled);
-  const bool first = c != Case::mission || events.empty();
+  const bool first = !c.mission || events.empty();
   return {{"start.png", "Start", samples.front().t},
           {"mid_slew.png", first ? "Mid-slew" : "Mid-slew after the first switch", mid},
           {"settled.png", first ? "Settled (95 %)" : "Settled after the first switch", settled}};

@@ -16,9 +16,6 @@
 
 namespace marsadcs {
 
-/// The cases of a run in report order; free (torque-free) is the physics check.
-const std::vector<Case>& run_cases();
-
 /// Paths inside a run folder (dir has no trailing slash).
 struct RunLayout {
   std::string dir;

@@ -30,7 +30,7 @@ fs::path failure_dir() {
 }
 
 const Trajectory& mission() {
-  static const Trajectory tr = simulate(paper_scenario(), Case::mission);
+  static const Trajectory tr = simulate(paper_scenario(), Case::full_mission());
   return tr;
 }
 

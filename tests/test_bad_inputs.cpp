@@ -117,7 +117,7 @@ void check_bad_scenario(const BadCase& c, const std::string& scratch) {
   try {
     const Scenario s = load_scenario(c.file.string());
     const auto it = std::find(c.args.begin(), c.args.end(), "--case");
-    simulate(s, it == c.args.end() ? Case::mission : case_from_name(*(it + 1)));
+    simulate(s, it == c.args.end() ? Case::full_mission() : case_from_name(*(it + 1)));
     FAIL("no InputError from load_scenario + simulate");
   } catch (const InputError& e) {
     CHECK(std::string(e.what()).find(c.fragment) != std::string::npos);
@@ -193,7 +193,7 @@ namespace {
 // A short valid trajectory CSV (6 rows of the sun case) to corrupt.
 std::string valid_csv() {
   std::ostringstream os;
-  write_trajectory_csv(os, simulate(paper_scenario(), Case::sun, 5.0).samples);
+  write_trajectory_csv(os, simulate(paper_scenario(), Case::single(Mode::sun), 5.0).samples);
   return os.str();
 }
 

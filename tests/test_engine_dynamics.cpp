@@ -27,7 +27,7 @@ TEST_CASE("Euler's equation (Eq. 26 with erratum 3) for a hand-computed state", 
 
 TEST_CASE("torque-free motion conserves inertial momentum and energy", "[engine]") {
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::free, 6500.0);
+  const Trajectory tr = simulate(s, Case::free(), 6500.0);
   REQUIRE(tr.samples.size() == 6501);
   const AttitudeState x0{tr.samples.front().sigma_BN, tr.samples.front().omega_BN_B};
   const Vec3 H0 = angular_momentum_N(x0, s.inertia);

@@ -100,9 +100,9 @@ struct Independent {
       out.push_back(x.head<3>());
       if (k == n) break;
       Vec3 L = Vec3::Zero();
-      if (c != Case::free) {
-        const Mode m = c == Case::mission ? mode(t) : c == Case::sun ? Mode::sun
-                       : c == Case::nadir ? Mode::nadir : Mode::gmo;
+      if (!c.is_free()) {
+        const Mode m = c.mission ? mode(t) : c == Case::single(Mode::sun) ? Mode::sun
+                       : c == Case::single(Mode::nadir) ? Mode::nadir : Mode::gmo;
         const auto [RN, wRN] = reference(m, t);
         const Mat3 BN = mrp_dcm(x.head<3>());
         Vec3 sBR = dcm_mrp(BN * RN.transpose());
@@ -133,7 +133,7 @@ double settling_time(const Trajectory& tr) {
 
 TEST_CASE("single-mode cases settle near 3 T_max = 360 s", "[engine]") {
   const Scenario s = paper_scenario();
-  for (Case c : {Case::sun, Case::nadir, Case::gmo}) {
+  for (Mode m : pointing_modes()) if (const Case c = Case::single(m); true) {
     const Trajectory tr = simulate(s, c);
     REQUIRE(tr.samples.size() == 601);
     const Sample& last = tr.samples.back();
@@ -148,13 +148,13 @@ TEST_CASE("single-mode cases settle near 3 T_max = 360 s", "[engine]") {
     // After 600 s = 5 T the error envelope is e^-5 < 1 % of the start.
     CHECK(mrp_angle(last.sigma_BR) < 0.01 * mrp_angle(tr.samples.front().sigma_BR));
     CHECK(last.omega_BR_B.norm() < 1e-3 * kDeg * 100);
-    for (const Sample& smp : tr.samples) REQUIRE(smp.mode == (c == Case::sun ? Mode::sun : c == Case::nadir ? Mode::nadir : Mode::gmo));
+    for (const Sample& smp : tr.samples) REQUIRE(smp.mode == (c == Case::single(Mode::sun) ? Mode::sun : c == Case::single(Mode::nadir) ? Mode::nadir : Mode::gmo));
   }
 }
 
 TEST_CASE("mission switches Sun -> nadir -> GMO -> nadir -> Sun at the paper's times", "[engine]") {
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::mission);
+  const Trajectory tr = simulate(s, Case::full_mission());
   REQUIRE(tr.samples.size() == 6501);
   REQUIRE(tr.events.size() == 4);
   const Mode order[5] = {Mode::sun, Mode::nadir, Mode::gmo, Mode::nadir, Mode::sun};
@@ -214,8 +214,8 @@ TEST_CASE("engine agrees with an independent implementation at every step", "[en
     v.edit(s);
     const PdGains g = scenario_gains(s);
     const Independent ind{s, g.P, g.K};
-    for (Case c : {Case::free, Case::sun, Case::nadir, Case::gmo, Case::mission}) {
-      const double T = c == Case::mission ? 6500.0 : 600.0;
+    for (Case c : {Case::free(), Case::single(Mode::sun), Case::single(Mode::nadir), Case::single(Mode::gmo), Case::full_mission()}) {
+      const double T = c.mission ? 6500.0 : 600.0;
       const Trajectory tr = simulate(s, c, T);
       const std::vector<Vec3> expected = ind.run(c, T);
       REQUIRE(tr.samples.size() == expected.size());
@@ -233,7 +233,7 @@ TEST_CASE("engine agrees with an independent implementation at every step", "[en
 
 TEST_CASE("samples start at t = 0 with the scenario's initial state", "[engine]") {
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::sun, 10.5);
+  const Trajectory tr = simulate(s, Case::single(Mode::sun), 10.5);
   REQUIRE(tr.samples.size() == 12);  // 0, 1, ..., 10, then a shortened step to 10.5
   CHECK(tr.samples.front().t == 0.0);
   CHECK(tr.samples.back().t == 10.5);
@@ -248,7 +248,7 @@ TEST_CASE("a step so large that integration diverges is a SimulationError", "[en
   Scenario s = paper_scenario();
   s.dt = 400.0;  // far beyond the RK4 stability limit for T = 60 s axes
   try {
-    simulate(s, Case::sun, 1e6);
+    simulate(s, Case::single(Mode::sun), 1e6);
     FAIL("expected SimulationError");
   } catch (const SimulationError& e) {
     CHECK_THAT(e.what(), Catch::Contains("non-finite") && Catch::Contains("t = "));

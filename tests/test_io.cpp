@@ -94,7 +94,7 @@ TEST_CASE("scenario errors name file, line, key and what is allowed", "[io]") {
 
 TEST_CASE("trajectory CSV round-trips every double exactly", "[io]") {
   Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::mission, 200.0);
+  const Trajectory tr = simulate(s, Case::full_mission(), 200.0);
   std::ostringstream os;
   write_trajectory_csv(os, tr.samples);
   const std::string text = os.str();

@@ -56,7 +56,7 @@ RenderOptions quiet_procedural(int width, int height) {
 TEST_CASE("frame: Mars disc where the camera puts it, sunlit side brighter, HUD text present", "[gl]") {
   const std::string dir = test::scratch_dir("render_frame_content");
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::mission, 60.0);
+  const Trajectory tr = simulate(s, Case::full_mission(), 60.0);
   const RenderOptions opt = quiet_procedural(640, 360);
   const std::string png = dir + "/still.png";
   render_still(s, tr.samples, tr.events, 0.0, png, opt);
@@ -90,7 +90,7 @@ TEST_CASE("frame: Mars disc where the camera puts it, sunlit side brighter, HUD 
 
   // HUD: white time text in the top-left panel, the sun-mode label in its palette colour.
   const int white = count_near(img, 0, 0, 200, 22, {255, 255, 255}, 40);
-  const auto sun = palette::sun;
+  const auto sun = mode_color(Mode::sun);
   const int label = count_near(img, 0, 18, 200, 50, {sun.r, sun.g, sun.b}, 12);
   CAPTURE(white, label);
   CHECK(white > 40);   // the glyphs of "t = 0 s (00:00 min)" at 14 px cover hundreds of pixels
@@ -114,7 +114,7 @@ TEST_CASE("render_frames: frame k of a run is the still of sample k (pipelined r
   // llvmpipe, so the pixels must agree exactly.
   const std::string dir = test::scratch_dir("render_frame_order");
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::sun, 200.0);
+  const Trajectory tr = simulate(s, Case::single(Mode::sun), 200.0);
   RenderOptions opt = quiet_procedural(320, 180);
   opt.every = 50.0;  // t = 0, 50, ..., 200 s: 5 frames, an odd count
   opt.frames_dir = dir + "/frames";

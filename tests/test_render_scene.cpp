@@ -101,7 +101,7 @@ TEST_CASE("scene (no GL): body triad = rows of [BN] at the LMO position, referen
 
 TEST_CASE("scene (no GL): the close-up camera looks at the nanosat, centred in the inset", "[gl]") {
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::mission, 1200.0);
+  const Trajectory tr = simulate(s, Case::full_mission(), 1200.0);
   const SceneBuilder builder(s, tr.samples);
   for (std::size_t i : {std::size_t(0), std::size_t(600), std::size_t(1200)}) {
     CAPTURE(i);
@@ -127,7 +127,7 @@ TEST_CASE("scene (no GL): the close-up camera looks at the nanosat, centred in t
 
 TEST_CASE("scene (no GL): the LMO and GMO markers lie on their orbit curves", "[gl]") {
   const Scenario s = paper_scenario();
-  const Trajectory tr = simulate(s, Case::mission);
+  const Trajectory tr = simulate(s, Case::full_mission());
   const SceneBuilder builder(s, tr.samples);
   // A 360-point polygon inscribed in a circle of radius r deviates from it by at most the sagitta
   // r (1 - cos(pi / 360)) = 1.45e-4 Mm for the LMO, 7.8e-4 Mm for the GMO; plus float rounding.

@@ -44,11 +44,11 @@ fs::path make_fixture(const std::string& name, const Scenario& s, bool media) {
   fs::create_directories(dir);
   const RunLayout L{dir.string()};
   write_bytes(L.path(RunLayout::scenario()), scenario_to_toml(s));
-  for (Case c : run_cases()) {
+  for (Case c : all_cases()) {
     const Trajectory tr = simulate(s, c);
     fs::create_directories(L.path(RunLayout::case_dir(c)));
     write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, tr.samples); });
-    if (c == Case::mission)
+    if (c.mission)
       write_atomically(L.path(RunLayout::events()), [&](std::ostream& o) { write_events_csv(o, tr.events); });
   }
   Provenance p;
@@ -63,12 +63,12 @@ fs::path make_fixture(const std::string& name, const Scenario& s, bool media) {
   p.stages = {{"simulate (5 cases)", 0.5}, {"render mission", 11.75}};
   write_provenance(L.path(RunLayout::provenance()), p);
   if (media) {
-    for (const char* f : {"sigma_BN.png", "u.png"}) write_png(L.path(RunLayout::plots_dir(Case::sun)) + "/" + f);
-    write_lines(L.path(RunLayout::plots_list(Case::sun)), {"u.png", "sigma_BN.png"});
+    for (const char* f : {"sigma_BN.png", "u.png"}) write_png(L.path(RunLayout::plots_dir(Case::single(Mode::sun))) + "/" + f);
+    write_lines(L.path(RunLayout::plots_list(Case::single(Mode::sun))), {"u.png", "sigma_BN.png"});
     for (const char* f : {"start.png", "mid_slew.png", "settled.png"})
-      write_png(L.path(RunLayout::stills_dir(Case::sun)) + "/" + f);
-    write_bytes(L.path(RunLayout::video(Case::sun)), "not really a video");
-    write_render_info(L.path(RunLayout::render_info(Case::sun)),
+      write_png(L.path(RunLayout::stills_dir(Case::single(Mode::sun))) + "/" + f);
+    write_bytes(L.path(RunLayout::video(Case::single(Mode::sun))), "not really a video");
+    write_render_info(L.path(RunLayout::render_info(Case::single(Mode::sun))),
                       {121, 3.5, "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6", true, 5.0, 960, 540,
                        "/usr/share/openuniverse/textures/mars.jpg"});
   }

@@ -144,7 +144,7 @@ TEST_CASE("mission key frames: mid-slew and settled inside the first slew, befor
   // second switch at 700 s whose step has a 20 deg error.
   const auto samples = about_b1(two_switch_error, 1.0, 1201);
   const std::vector<SwitchEvent> ev = two_switch_events();
-  const auto frames = key_frames(Case::mission, samples, ev);
+  const auto frames = key_frames(Case::full_mission(), samples, ev);
   REQUIRE(frames.size() == 3);
   CHECK(frames[0].t == 0.0);
   const double settled = 300.0 + 60.0 * std::log(20.0);
