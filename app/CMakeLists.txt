@@ -4,5 +4,5 @@ add_executable(marsadcs ${APP_SOURCES})
 target_link_libraries(marsadcs PRIVATE marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
 target_compile_definitions(marsadcs PRIVATE MARSADCS_VERSION="${PROJECT_VERSION}"
                                             MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}")
-# The binary lives at build/marsadcs (INTERFACE.md).
+# The binary lives at build/marsadcs (the README's commands use that path).
 set_target_properties(marsadcs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

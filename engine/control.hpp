@@ -1,5 +1,5 @@
 #pragma once
-/// PD attitude control (paper section X, Eq. 29-33, NOTES.md erratum 5).
+/// PD attitude control (paper section X, Eq. 29-33, docs/paper-errata.md erratum 5).
 #include <optional>
 
 #include "types.hpp"

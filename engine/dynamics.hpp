@@ -1,5 +1,5 @@
 #pragma once
-/// Rigid-body attitude dynamics and RK4 (paper section IX, Eq. 26-28, NOTES.md erratum 3).
+/// Rigid-body attitude dynamics and RK4 (paper section IX, Eq. 26-28, docs/paper-errata.md erratum 3).
 #include "types.hpp"
 
 namespace marsadcs {

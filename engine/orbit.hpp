@@ -1,5 +1,5 @@
 #pragma once
-/// Circular two-body orbits (paper sections III-IV, Eq. 4-8, [ON] of NOTES.md erratum 2).
+/// Circular two-body orbits (paper sections III-IV, Eq. 4-8, [ON] of docs/paper-errata.md erratum 2).
 #include "types.hpp"
 
 namespace marsadcs {

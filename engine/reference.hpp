@@ -1,5 +1,5 @@
 #pragma once
-/// Pointing reference frames (paper sections V-VII, NOTES.md errata 4 and 6) and the mode
+/// Pointing reference frames (paper sections V-VII; docs/paper-errata.md errata 4 and 6) and the mode
 /// rules of Table 2.
 #include "orbit.hpp"
 
@@ -12,7 +12,7 @@ struct Reference {
 };
 
 /// Second axis of the GMO-pointing frame: r2 = (dr x a) / |dr x a| with a = n2 (the paper) or
-/// a = n3 (the course version); see NOTES.md.
+/// a = n3 (the course version); see docs/paper-errata.md.
 enum class SecondaryAxis { n2, n3 };
 const char* axis_name(SecondaryAxis a);
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The constant description of one run (INTERFACE.md "Scenario file"); the built-in one is the
+/// The constant description of one run (the README's "Scenario files" section); the built-in one is the
 /// paper's (Table 1, Eq. 2-3, gains by Eq. 32-33). Units are the engine's (km, s, rad, rad/s).
 #include <string>
 
@@ -34,6 +34,6 @@ PdGains scenario_gains(const Scenario& s);
 /// "lmo.altitude: the LMO orbit radius 3000 km is inside Mars (radius 3396.19 km)".
 void validate(const Scenario& s);
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;  // [rad/deg]
+constexpr double kDeg = kPi / 180.0;  // [rad/deg]
 
 }  // namespace marsadcs

@@ -1,6 +1,6 @@
 #pragma once
 /// Frames and notation used throughout marsadcs (Schaub & Junkins, as in the paper):
-///   N   Mars-centred inertial frame, n2 points at the Sun (NOTES.md erratum 1), n3 = Mars pole.
+///   N   Mars-centred inertial frame, n2 points at the Sun (docs/paper-errata.md erratum 1), n3 = Mars pole.
 ///   H   Hill frame of the LMO craft {i_r, i_theta, i_h}; O is the generic orbit frame.
 ///   B   LMO body frame: sensor on +b1, antenna on -b1, solar array normal b3.
 ///   R_s Sun-pointing reference, R_n nadir-pointing reference, R_c GMO (comm) pointing reference.
@@ -12,6 +12,9 @@
 #include <string>
 
 namespace marsadcs {
+
+/// pi, the one definition (float users take float(kPi)).
+constexpr double kPi = 3.14159265358979323846;
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;

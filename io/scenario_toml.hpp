@@ -1,5 +1,5 @@
 #pragma once
-/// Scenario files (TOML, INTERFACE.md). Every key optional; a missing key keeps the paper's
+/// Scenario files (TOML; keys in the README's "Scenario files" section). Every key optional; a missing key keeps the paper's
 /// value. Unknown keys, wrong types, wrong array lengths, non-finite and out-of-range values are
 /// InputErrors of the form "FILE:LINE: key: what is allowed".
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-/// Trajectory CSV (INTERFACE.md): header
+/// Trajectory CSV (columns in the README's "Outputs" section): header
 ///   t,mode,sigma_BN_1..3,omega_BN_B_1..3,sigma_BR_1..3,omega_BR_B_1..3,u_B_1..3,r_LMO_N_1..3,r_GMO_N_1..3
 /// units t [s], omega [rad/s], u [N m], r [km]; numbers in shortest round-trip form.
 /// Switch events file (mission): header t_located_s,t_step_s,from,to.

@@ -1,5 +1,5 @@
 #pragma once
-/// Mission frames and animations (APIS.md): for every `every` seconds of simulated time the
+/// Mission frames and animations : for every `every` seconds of simulated time the
 /// sample nearest that time is drawn (overview + close-up + HUD, 4x MSAA), written as
 /// frame_00000.png ... through a PngWriteQueue (PNG encoding overlaps the next frame) and, when
 /// asked, piped into ffmpeg for an H.264 MP4. Outputs go to temporary names and are moved into

@@ -18,7 +18,7 @@ namespace marsadcs {
 
 namespace {
 
-constexpr float kPi = 3.14159265358979f;
+constexpr float kPif = float(kPi);
 // Spheres smaller than this on screen [px radius] are drawn with the 32 x 16 mesh: its facets
 // are then under half a pixel off the true outline.
 constexpr float kSmallSpherePx = 40.0f;
@@ -45,9 +45,9 @@ void quad(MeshData& m, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, glm::
 MeshData sphere_mesh(int slices, int stacks) {
   MeshData m;
   for (int j = 0; j <= stacks; ++j) {
-    const float th = kPi * j / stacks;
+    const float th = kPif * j / stacks;
     for (int i = 0; i <= slices; ++i) {
-      const float ph = 2 * kPi * i / slices;
+      const float ph = 2 * kPif * i / slices;
       const glm::vec3 p(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
       m.vertices.push_back({p, p, {float(i) / slices + 0.5f, float(j) / stacks}});
     }
@@ -81,7 +81,7 @@ MeshData round_mesh(bool cone_tip, int segments = 40) {
   MeshData m;
   const float slope = cone_tip ? 1.0f : 0.0f;  // normal z-component before normalising
   for (int i = 0; i < segments; ++i) {
-    const float a0 = 2 * kPi * i / segments, a1 = 2 * kPi * (i + 1) / segments;
+    const float a0 = 2 * kPif * i / segments, a1 = 2 * kPif * (i + 1) / segments;
     const glm::vec3 r0(std::cos(a0), std::sin(a0), 0), r1(std::cos(a1), std::sin(a1), 0);
     const glm::vec3 top0 = cone_tip ? glm::vec3(0, 0, 1) : r0 + glm::vec3(0, 0, 1);
     const glm::vec3 top1 = cone_tip ? glm::vec3(0, 0, 1) : r1 + glm::vec3(0, 0, 1);
@@ -198,7 +198,7 @@ struct GlDrawer::Impl {
       return (state >> 8) / float(1u << 24);
     };
     for (int k = 0; k < 900; ++k) {
-      const float z = 2 * next() - 1, a = 2 * kPi * next(), s = std::sqrt(1 - z * z);
+      const float z = 2 * next() - 1, a = 2 * kPif * next(), s = std::sqrt(1 - z * z);
       const float m = next();
       data.insert(data.end(), {s * std::cos(a), s * std::sin(a), z, m > 0.97f ? 2.5f : 1.5f,
                                0.25f + 0.75f * m * m * m});

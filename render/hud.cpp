@@ -12,7 +12,7 @@ namespace marsadcs {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = 180.0 / kPi;
 
 ImU32 col(const Rgb& c, float alpha = 1.0f) { return IM_COL32(c.r, c.g, c.b, int(alpha * 255)); }
 ImU32 col(const glm::vec4& c) {

@@ -18,7 +18,6 @@ namespace marsadcs {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 struct Crater {
   double x, y, z;   // unit centre

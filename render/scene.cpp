@@ -14,7 +14,6 @@ namespace marsadcs {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMarsSpinRate = 7.0882e-5;  // Mars sidereal rotation rate [rad/s]
 constexpr int kOrbitPoints = 360;            // polyline vertices per closed orbit curve
 

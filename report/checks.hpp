@@ -9,7 +9,7 @@
 
 namespace marsadcs {
 
-/// The paper's published values (section X-XI, NOTES.md "Expected results").
+/// The paper's published values (section X-XI, docs/paper-errata.md "Expected results").
 struct PaperValues {
   std::vector<double> switch_times{1917.0, 3056.0, 4066.0, 5469.0};  // [s]
   std::vector<Mode> switch_to{Mode::nadir, Mode::gmo, Mode::nadir, Mode::sun};

@@ -243,7 +243,7 @@ class Page {
       orbits.rows.push_back({name, fmt("%.2f", o->radius), fmt("%.2f", o->radius - s.mars_radius),
                              "0", fmt("%.2f", o->inclination / kDeg), fmt("%.2f", o->raan / kDeg),
                              fmt("%.2f", o->theta0 / kDeg),
-                             fmt("%.2f", 2 * M_PI * std::sqrt(std::pow(o->radius, 3) / s.mu) / 60.0)});
+                             fmt("%.2f", 2 * kPi * std::sqrt(std::pow(o->radius, 3) / s.mu) / 60.0)});
     o_ << "<h3>Orbits</h3>\n" << orbits.html();
     Table body{{"Quantity", "Value", "Unit"}};
     body.rows = {

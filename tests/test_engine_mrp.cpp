@@ -32,7 +32,7 @@ TEST_CASE("MRP about b3 gives the principal-axis rotation DCM", "[engine]") {
 }
 
 TEST_CASE("Eigen's toRotationMatrix is [NB], the transpose of mrp_to_dcm", "[engine]") {
-  // Pins the convention trap of ARCHITECTURE.md: Eigen rotates vectors (active), [BN] maps frames.
+  // Pins a convention trap: Eigen rotates vectors (active), [BN] maps frames.
   const Vec3 axis = Vec3(1, 2, -0.5).normalized();
   const double angle = 1.1;
   const Mat3 dcm_NB = Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis)).toRotationMatrix();

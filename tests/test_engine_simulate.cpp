@@ -1,5 +1,5 @@
 // Closed-loop cases against the paper's results and against an independent implementation of
-// the NOTES.md conventions written here from the equations, sharing no engine code.
+// the conventions of docs/paper-errata.md written here from the equations, sharing no engine code.
 #include <array>
 #include <catch2/catch.hpp>
 
@@ -164,7 +164,7 @@ TEST_CASE("mission switches Sun -> nadir -> GMO -> nadir -> Sun at the paper's t
     const SwitchEvent& e = tr.events[i];
     CHECK(e.from == order[i]);
     CHECK(e.to == order[i + 1]);
-    // The paper quotes whole seconds ("approximately"): within 1 s (NOTES.md).
+    // The paper quotes whole seconds ("approximately"): within 1 s.
     CHECK(std::abs(e.t_located - paper[i]) < 1.0);
     // The controller switches at the first step after the crossing.
     CHECK(e.t_step == std::ceil(e.t_located));
