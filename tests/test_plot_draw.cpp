@@ -15,7 +15,6 @@ using namespace marsadcs;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 const Rgba kLine = test::kPlotBlue;
 
 // Largest per-channel difference between a pixel and a colour.
