@@ -108,7 +108,7 @@ TEST_CASE("a near-180-degree attitude error gives the short rotation and converg
   // tan(alpha/4) a and [BR] is a rotation alpha - 180 deg about a, so the short-rotation error is
   // sigma_BR = tan((alpha - 180deg)/4) a (for alpha > 0), +tan((alpha + 180deg)/4) a (alpha < 0)
   // and +-a at alpha = 0.
-  const double kPi = 3.14159265358979323846;
+
   const Vec3 a = Vec3(0.0, 1.0, 1.0) / std::sqrt(2.0);
   const double P = 2.0 * 10.0 / 120.0, K = P * P / 5.0;  // design rule of the paper (Eq. 32-33)
   const fs::path dir = fresh_dir("numerics_180");

@@ -13,7 +13,6 @@ using namespace marsadcs;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Polylines of one colour clipped to the first panel's plot area (data lines, not legend swatches).
 std::vector<const ScenePath*> paths_of(const PlotScene& s, Rgba color) {

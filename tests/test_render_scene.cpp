@@ -13,7 +13,6 @@ using namespace marsadcs;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Elementary rotation matrices written out (Schaub & Junkins Eq. 3.32): [M1(a)], [M3(a)] map
 // components of the old frame to the rotated frame.
