@@ -32,6 +32,8 @@ void add_strict_flag(CLI::App* sub, bool& strict);
 /// Refuses an empty value ("--dt ''") for every option of sub that takes one, with a message
 /// naming the option; main applies it to every subcommand.
 void refuse_empty_values(CLI::App* sub);
+/// --case NAME, one of the cases of the mode table (sun, nadir, gmo, ...), mission or free.
+CLI::Option* add_case_option(CLI::App* sub, std::string& target);
 
 /// "WxH" -> (w, h) with 16 <= w, h <= 8192; throws InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);

@@ -19,7 +19,6 @@ namespace marsadcs {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Largest side of the map handed to GL: llvmpipe and every desktop GL driver take 4096.
 constexpr int kMarsTextureSide = 4096;
