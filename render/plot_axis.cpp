@@ -16,6 +16,21 @@ bool degenerate(double lo, double hi) {
   return !(hi - lo > mag * 1e-12);
 }
 
+// [lo, hi] widened to at least kAxisMinSpan about its centre.
+AxisRange at_least_min_span(double lo, double hi) {
+  if (hi - lo >= kAxisMinSpan) return {lo, hi};
+  const double c = 0.5 * lo + 0.5 * hi;
+  return {c - 0.5 * kAxisMinSpan, c + 0.5 * kAxisMinSpan};
+}
+
+// v * 10^-e; beyond 10^+-300 as two factors, so that it neither overflows nor underflows on
+// the way for any exponent of a finite double (10^324 alone is inf).
+double scale_by_ten_to_minus(double v, int e) {
+  if (e >= -300 && e <= 300) return v * std::pow(10.0, -e);
+  const int half = e / 2;
+  return v * std::pow(10.0, -half) * std::pow(10.0, half - e);
+}
+
 // The nice step below a nice step: 5 -> 2 -> 1 -> 0.5 ...
 double smaller_nice(double step) {
   const double m = step / std::pow(10.0, std::floor(std::log10(step) + 1e-9));
@@ -31,6 +46,8 @@ std::string with_minus_sign(std::string text) {
 
 double nice_step(double raw) {
   if (!(raw > 0.0) || !std::isfinite(raw)) return 1.0;
+  // Below the normal range 10^e is inexact or zero: work 300 decades up and scale back.
+  if (raw < 1e-300) return nice_step(raw * 1e300) * 1e-300;
   const double e = std::floor(std::log10(raw));
   const double p = std::pow(10.0, e);
   const double f = raw / p;
@@ -54,10 +71,10 @@ AxisRange linear_range(double data_min, double data_max, double margin) {
     const double v = 0.5 * lo + 0.5 * hi;
     if (v == 0.0) return {-1.0, 1.0};
     const double d = 0.1 * std::fabs(v);
-    return {v - d, v + d};
+    return at_least_min_span(v - d, v + d);
   }
   const double m = (hi - lo) * std::max(0.0, margin);
-  return {lo - m, hi + m};
+  return at_least_min_span(lo - m, hi + m);
 }
 
 AxisRange log_range(const std::vector<double>& values, int max_decades) {
@@ -81,7 +98,8 @@ AxisRange log_range(const std::vector<double>& values, int max_decades) {
 
 LinearTicks linear_ticks(AxisRange r, int target) {
   target = std::clamp(target, 2, 20);
-  if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo > r.hi || degenerate(r.lo, r.hi))
+  if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || r.lo > r.hi || degenerate(r.lo, r.hi) ||
+      r.hi - r.lo < kAxisMinSpan)
     r = linear_range(r.lo, r.hi, 0.0);
   r.lo = clamp_limit(r.lo);
   r.hi = clamp_limit(r.hi);
@@ -92,7 +110,9 @@ LinearTicks linear_ticks(AxisRange r, int target) {
   const double up = nice_step(raw), down = smaller_nice(up);
   auto count = [&](double step) { return std::floor(r.hi / step) - std::ceil(r.lo / step) + 1; };
   t.step = std::fabs(count(down) - target) < std::fabs(count(up) - target) ? down : up;
-  for (;;) {
+  // Each pass at least halves the step; from a span of at least kAxisMinSpan (and at least
+  // 1e-12 of the magnitude) two ticks fit within a few passes, so 64 is a bound never reached.
+  for (int pass = 0; pass < 64 && t.step > 0.0; ++pass) {
     // Integer multiples of the step (no accumulated rounding); 1e-9 slack keeps the ends.
     const double k0 = std::ceil(r.lo / t.step - 1e-9);
     const double k1 = std::floor(r.hi / t.step + 1e-9);
@@ -105,6 +125,11 @@ LinearTicks linear_ticks(AxisRange r, int target) {
     // Fewer than two ticks: the next smaller nice step.
     t.step = smaller_nice(t.step);
   }
+  // Not reached for any range above (the tests sweep the whole double range); the ends still
+  // make a usable axis.
+  t.step = r.hi - r.lo;
+  t.values = {r.lo, r.hi};
+  return t;
 }
 
 LogTicks log_ticks(AxisRange r, int max_major) {
@@ -137,13 +162,12 @@ TickLabels linear_tick_labels(const LinearTicks& t) {
   for (double v : t.values) maxabs = std::max(maxabs, std::fabs(v));
   if (maxabs >= 1e5 || (maxabs > 0.0 && maxabs < 1e-3))
     out.exponent = static_cast<int>(std::floor(std::log10(maxabs) + 1e-9));
-  const double scale = std::pow(10.0, -out.exponent);
-  const double step = t.step * scale;
+  const double step = scale_by_ten_to_minus(t.step, out.exponent);
   const int decimals = std::clamp(static_cast<int>(-std::floor(std::log10(step) + 1e-9)), 0, 15);
   for (double v : t.values) {
     char buf[64];
     if (std::fabs(v) < t.step * 1e-9) std::snprintf(buf, sizeof buf, "0");
-    else std::snprintf(buf, sizeof buf, "%.*f", decimals, v * scale);
+    else std::snprintf(buf, sizeof buf, "%.*f", decimals, scale_by_ten_to_minus(v, out.exponent));
     out.text.push_back(with_minus_sign(buf));
   }
   return out;

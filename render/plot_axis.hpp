@@ -22,6 +22,10 @@ struct AxisRange {
 /// Largest magnitude accepted for axis limits; larger (or infinite) data are clamped to it so
 /// that differences of limits never overflow.
 inline constexpr double kAxisLimit = 1e300;
+/// Narrowest span a linear axis resolves. A narrower range (a constant series of denormal-small
+/// values, say) is widened to this span about its centre, so that steps, ticks and labels stay
+/// normal doubles: a step below ~1e-308 loses its digits and can underflow to zero.
+inline constexpr double kAxisMinSpan = 1e-300;
 /// Mapped pixel coordinates are clamped to [-kPixelLimit, kPixelLimit].
 inline constexpr double kPixelLimit = 1e6;
 
@@ -30,13 +34,15 @@ double nice_step(double raw);
 
 /// Range for a linear axis showing every finite value in [data_min, data_max] with `margin`
 /// (fraction of the span) added on both sides. A zero-width range (a constant series, or a span
-/// below 1e-12 of the magnitude) becomes v +- 10 % of |v|, or [-1, 1] for v = 0. Non-finite
-/// input gives [0, 1].
+/// below 1e-12 of the magnitude) becomes v +- 10 % of |v|, or [-1, 1] for v = 0; a range still
+/// narrower than kAxisMinSpan is widened to it. Data beyond +-kAxisLimit count as +-kAxisLimit.
+/// Non-finite input gives [0, 1].
 AxisRange linear_range(double data_min, double data_max, double margin = 0.05);
 
 /// Range for a log axis from the positive finite values among `values`: whole decades
 /// [10^floor(log10 min), 10^ceil(log10 max)], at least one decade, at most max_decades (the top
-/// decades are kept). No positive value gives [1, 10].
+/// decades are kept). No positive value gives [1, 10]. Values are taken as clamped to
+/// [1e-300, kAxisLimit]: smaller positive values (denormals included) sit on the lower edge.
 AxisRange log_range(const std::vector<double>& values, int max_decades = 8);
 
 /// Major tick values of a linear axis: the multiples k * step of one nice step inside [lo, hi],

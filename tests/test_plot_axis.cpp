@@ -1,6 +1,7 @@
 // Plot axes without GL: nice ticks, ranges, labels, linear/log mapping, min/max decimation.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -224,4 +225,127 @@ TEST_CASE("min/max decimation keeps every column's extremes and ends", "[plot]")
   // Short series pass through whole; non-finite points are dropped.
   CHECK(decimate_minmax({0, 1, 2}, {1, 2, 3}).size() == 3);
   CHECK(decimate_minmax({0, 1, 2}, {1, std::nan(""), 3}).size() == 2);
+}
+
+namespace {
+
+// The values of the whole-range sweep: 0, the extremes of double (denormal minimum, smallest
+// normal, largest finite) and 10^e for e from -323.5 to 308 in steps of 0.37 (about 1700 values
+// of irregular mantissas), with both signs.
+std::vector<double> whole_double_range() {
+  std::vector<double> v = {0.0, std::numeric_limits<double>::denorm_min(),
+                           3 * std::numeric_limits<double>::denorm_min(),
+                           std::numeric_limits<double>::min(), std::numeric_limits<double>::max()};
+  for (double e = -323.5; e <= 308.2; e += 0.37) v.push_back(std::pow(10.0, e));
+  const std::size_t n = v.size();
+  for (std::size_t i = 0; i < n; ++i) v.push_back(-v[i]);
+  return v;
+}
+
+// Every property an axis for data in [a, b] must have, whatever the magnitudes: a finite range
+// that covers the data (as clamped to +-kAxisLimit, the documented rule), at least two and at
+// most 2 target + 1 finite, strictly increasing ticks inside it, and labels that are finite text
+// and pairwise distinct. Returns false (after INFO) instead of REQUIRE so a sweep of a million
+// cases stays fast; the caller REQUIREs.
+bool linear_axis_ok(double a, double b, int target) {
+  const AxisRange r = linear_range(std::min(a, b), std::max(a, b));
+  const double lo = std::clamp(std::min(a, b), -kAxisLimit, kAxisLimit);
+  const double hi = std::clamp(std::max(a, b), -kAxisLimit, kAxisLimit);
+  if (!std::isfinite(r.lo) || !std::isfinite(r.hi) || !(r.lo < r.hi)) return false;
+  if (!(r.lo <= lo && r.hi >= hi)) return false;
+  const LinearTicks t = linear_ticks(r, target);
+  if (t.values.size() < 2 || t.values.size() > static_cast<std::size_t>(2 * target + 1)) return false;
+  for (std::size_t i = 0; i < t.values.size(); ++i) {
+    // Inside the range up to the rounding of k * step (1e-9 of the span, as in check_ticks).
+    const double slack = 1e-9 * (r.hi - r.lo);
+    if (!std::isfinite(t.values[i]) || t.values[i] < r.lo - slack || t.values[i] > r.hi + slack)
+      return false;
+    if (i > 0 && !(t.values[i] > t.values[i - 1])) return false;
+  }
+  const TickLabels l = linear_tick_labels(t);
+  for (std::size_t i = 0; i < l.text.size(); ++i) {
+    if (l.text[i].find("inf") != std::string::npos || l.text[i].find("nan") != std::string::npos)
+      return false;
+    if (i > 0 && l.text[i] == l.text[i - 1]) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("linear axes finish and make sense over the whole double range", "[plot]") {
+  // The old tick search looped forever on a constant 3 x denorm_min (its +-10 % margin
+  // underflowed to zero width) and printed "inf" labels for a constant 1e-310.
+  const std::vector<double> v = whole_double_range();
+  std::size_t cases = 0;
+  // Constant series of every magnitude and sign.
+  for (double a : v)
+    for (int target : {3, 6, 10}) {
+      INFO("constant " << a << ", target " << target);
+      REQUIRE(linear_axis_ok(a, a, target));
+      ++cases;
+    }
+  // Ranges between any two magnitudes (a thinned grid of pairs), and a hair-wide range at each.
+  for (std::size_t i = 0; i < v.size(); i += 3)
+    for (std::size_t j = 0; j < v.size(); j += 7) {
+      INFO("range " << v[i] << " .. " << v[j]);
+      REQUIRE(linear_axis_ok(v[i], v[j], 6));
+      REQUIRE(linear_axis_ok(v[i], v[i] * (1 + 1e-15) + v[j] * 1e-3, 6));
+      cases += 2;
+    }
+  // Spans that overflow: -max .. max (max - min = inf) and either extreme with zero.
+  const double big = std::numeric_limits<double>::max();
+  for (auto [a, b] : {std::pair{-big, big}, {0.0, big}, {-big, 0.0}, {-big, -big / 2}}) {
+    INFO("range " << a << " .. " << b);
+    REQUIRE(linear_axis_ok(a, b, 6));
+  }
+  CHECK(cases > 100000);
+}
+
+TEST_CASE("log axes finish and make sense over the whole double range", "[plot]") {
+  const std::vector<double> v = whole_double_range();
+  for (std::size_t i = 0; i < v.size(); i += 5)
+    for (std::size_t j = 0; j < v.size(); j += 13) {
+      INFO("values " << v[i] << ", " << v[j]);
+      const AxisRange r = log_range({v[i], v[j]});
+      REQUIRE(r.lo > 0.0);
+      REQUIRE(std::isfinite(r.hi));
+      REQUIRE(r.lo < r.hi);
+      // Covers every positive value as clamped to [1e-300, kAxisLimit] (the documented rule)
+      // up to the rounding of 10^k (1e-12 relative), except those more than the 8 kept decades
+      // below the top, which lie under the range (drawn on the lower edge).
+      for (double x : {v[i], v[j]})
+        if (x > 0.0) {
+          const double c = std::clamp(x, 1e-300, kAxisLimit);
+          REQUIRE(r.hi >= c * (1 - 1e-12));
+          if (c >= r.hi * 1e-8) REQUIRE(r.lo <= c * (1 + 1e-12));
+          else REQUIRE(r.lo >= c * (1 - 1e-12));
+        }
+      const LogTicks t = log_ticks(r, 8);
+      REQUIRE(!t.major.empty());
+      REQUIRE(t.major.size() <= 8);
+      for (std::size_t k = 0; k < t.major.size(); ++k) {
+        REQUIRE(t.major[k] > 0.0);
+        REQUIRE(std::isfinite(t.major[k]));
+        if (k > 0) REQUIRE(t.major[k] > t.major[k - 1]);
+      }
+    }
+}
+
+TEST_CASE("extreme constants: known axes", "[plot]") {
+  // A constant below kAxisMinSpan is centred in a range of exactly that span: ticks at
+  // multiples of 2e-301 around 0 (1e-300 / 6 = 1.7e-301 -> nice 2e-301), labels x10^-301.
+  const AxisRange r = linear_range(1e-310, 1e-310);
+  CHECK(r.hi - r.lo == Approx(kAxisMinSpan).epsilon(1e-12));
+  CHECK((r.lo < 1e-310 && r.hi > 1e-310));
+  const TickLabels l = linear_tick_labels(linear_ticks(r, 6));
+  CHECK(l.exponent == -301);
+  // Near the top: a constant 1e300 gets +-10 %, ticks every 2e298 from 9e299 to 1e300 (the
+  // range's 1.1e300 is beyond kAxisLimit, where ticks stop).
+  const LinearTicks t = linear_ticks(linear_range(1e300, 1e300), 6);
+  CHECK(t.step == Approx(2e298));
+  CHECK(t.values.front() == Approx(9e299));
+  CHECK(t.values.back() == Approx(1e300));
+  // A step below the normal range is still a nice 1, 2 or 5 (scaled by 10^300 and back).
+  CHECK(nice_step(3e-310) == Approx(5e-310));
 }
