@@ -127,13 +127,24 @@ void validate_render_options(const RenderOptions& opt) {
 std::vector<std::size_t> frame_sample_indices(const std::vector<Sample>& samples, double every) {
   std::vector<std::size_t> out;
   if (samples.empty()) return out;
-  const double t0 = samples.front().t, t1 = samples.back().t;
-  // Small slack so t1 itself is included despite rounding of k * every.
-  for (long k = 0;; ++k) {
-    const double t = t0 + double(k) * every;
-    if (t > t1 + 1e-9 * std::max(1.0, std::abs(t1))) break;
-    out.push_back(nearest_index(samples, t));
+  const double t0 = samples.front().t, t1 = samples.back().t, span = t1 - t0;
+  if (!std::isfinite(every) || !(every > 0.0)) throw InputError("--every must be a finite time > 0 s");
+  // Frame k at t0 + k every for k = 0 .. k_last, counted before anything is allocated. The
+  // slack (1e-9 of a frame interval) keeps t1 itself when span / every rounds just below an
+  // integer; it is relative to the interval, not to t1, so a late start (t0 = 1e9 s) adds no
+  // frame past the end.
+  const double k_last = std::floor(span / every + 1e-9);
+  if (!(k_last + 1 <= static_cast<double>(kMaxFrames))) {
+    char msg[320];
+    std::snprintf(msg, sizeof msg,
+                  "--every %g s gives %.0f frames over the trajectory's %g s; at most %zu frames "
+                  "are allowed (frame_00000 .. frame_99999): use --every %.3g s or more",
+                  every, k_last + 1, span, kMaxFrames, span / static_cast<double>(kMaxFrames - 1));
+    throw InputError(msg);
   }
+  out.reserve(static_cast<std::size_t>(k_last) + 1);
+  for (std::size_t k = 0; k <= static_cast<std::size_t>(k_last); ++k)
+    out.push_back(nearest_index(samples, t0 + static_cast<double>(k) * every));
   return out;
 }
 
@@ -144,8 +155,8 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
   check_samples(samples);
   if (opt.frames_dir.empty() && opt.video_path.empty())
     throw InputError("nothing to render: give a frames folder and/or a video file");
-  const MarsMap map = choose_mars_map(opt.mars_texture, opt.procedural_mars);
   const std::vector<std::size_t> indices = frame_sample_indices(samples, opt.every);
+  const MarsMap map = choose_mars_map(opt.mars_texture, opt.procedural_mars);
 
   // Outputs: a temporary frames folder beside the target, the video through a temporary file.
   TempDir tmp;

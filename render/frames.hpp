@@ -36,8 +36,14 @@ struct RenderStats {
 /// Checks sizes, times and options; InputError with a one-line reason.
 void validate_render_options(const RenderOptions& opt);
 
+/// Most frames one render writes: the five-digit names frame_00000 .. frame_99999. At the
+/// measured 28 frames/s (1280x720) that is about an hour of rendering and some 50 GB of PNGs.
+inline constexpr std::size_t kMaxFrames = 100000;
+
 /// Indices of the samples drawn: the sample nearest t0 + k * every for k = 0, 1, ... while
-/// t0 + k * every <= t_last (t0, t_last: first and last sample times).
+/// k * every <= t_last - t0 (t0, t_last: first and last sample times). InputError naming the
+/// count and the limit when that is more than kMaxFrames frames (checked before allocating),
+/// or when every is not a finite time > 0.
 std::vector<std::size_t> frame_sample_indices(const std::vector<Sample>& samples, double every);
 
 /// Renders frames (and a video). ffmpeg missing: a message on stderr, frames still written,
