@@ -1,6 +1,7 @@
 #include "render/plots.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,15 +18,25 @@ namespace {
 
 Rgba rgba(Rgb c, std::uint8_t a = 255) { return {c.r, c.g, c.b, a}; }
 
-// Seconds or minutes, by the run's length.
+// Seconds or minutes, by the run's length, from t0 (offset) when the run starts late.
 struct TimeAxis {
   double per_second = 1.0;  // axis units per second
+  double offset = 0.0;      // [s] subtracted from every time
   std::string label = "t [s]", unit = "s";
+  double at(double t) const { return (t - offset) * per_second; }
 };
 
 TimeAxis time_axis(const std::vector<Sample>& samples) {
-  if (samples.back().t - samples.front().t > kMinutesAbove) return {1.0 / 60.0, "t [min]", "min"};
-  return {};
+  const double t0 = samples.front().t, span = samples.back().t - t0;
+  TimeAxis ta;
+  if (span > kMinutesAbove) ta = {1.0 / 60.0, 0.0, "t [min]", "min"};
+  if (std::fabs(t0) > kOffsetAbove * span) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, t0);
+    ta.offset = t0;
+    ta.label = "t \u2212 t_{0} [" + ta.unit + "],  t_{0} = " + with_minus_sign(std::string(buf, r.ptr)) + " s";
+  }
+  return ta;
 }
 
 // A contiguous run of one mode, [t0, t1] in axis units.
@@ -37,13 +48,13 @@ struct ModeSpan {
 std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples, const TimeAxis& ta) {
   std::vector<ModeSpan> spans;
   for (const Sample& s : samples) {
-    const double t = s.t * ta.per_second;
+    const double t = ta.at(s.t);
     if (spans.empty() || spans.back().mode != s.mode) {
       if (!spans.empty()) spans.back().t1 = t;
       spans.push_back({t, t, s.mode});
     }
   }
-  spans.back().t1 = samples.back().t * ta.per_second;
+  spans.back().t1 = ta.at(samples.back().t);
   return spans;
 }
 
@@ -65,7 +76,7 @@ Panel time_panel(const CaseContext& c, std::string title, std::string y_label) {
   p.y.label = std::move(y_label);
   if (c.modes_vary) {
     for (const auto& s : c.spans) p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), mode_name(s.mode)});
-    for (const auto& e : c.events) p.markers.push_back({e.t_located * c.ta.per_second, "", {70, 70, 70, 200}});
+    for (const auto& e : c.events) p.markers.push_back({c.ta.at(e.t_located), "", {70, 70, 70, 200}});
     if (!c.events.empty()) p.marker_legend = "mode switch";
   }
   return p;
@@ -168,7 +179,7 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   if (samples.empty()) throw InputError("empty trajectory: nothing to plot");
   CaseContext c;
   c.ta = time_axis(samples);
-  for (const Sample& s : samples) c.t.push_back(s.t * c.ta.per_second);
+  for (const Sample& s : samples) c.t.push_back(c.ta.at(s.t));
   c.spans = mode_spans(samples, c.ta);
   c.events = events;
   c.modes_vary = c.spans.size() > 1 || !events.empty();

@@ -4,7 +4,10 @@
 /// Phi = 4 atan(|sigma_B/R|) [deg] on a log axis, a mode timeline when the mode varies, and a
 /// summary grid of the six panels. When the mode varies the time axis is shaded by mode (the
 /// palette's mode colours, as in the HUD) and every switch is marked at its located time.
-/// Time axis in seconds, or minutes for runs longer than kMinutesAbove (said on the axis).
+/// Time axis in seconds, or minutes for runs longer than kMinutesAbove (said on the axis). A run
+/// that starts late (|t0| > kOffsetAbove x its duration, e.g. t = 1e9 .. 1e9 + 600 s) is
+/// plotted against t - t0, with t0 in the axis label: absolute tick labels would need more
+/// digits than fit (or than a double holds).
 #include <string>
 #include <vector>
 
@@ -28,6 +31,9 @@ std::vector<std::string> write_plots(const std::vector<Sample>& samples,
 
 /// Runs longer than this [s] get a time axis in minutes.
 inline constexpr double kMinutesAbove = 3.0 * 3600.0;
+
+/// Start time / duration ratio above which the time axis shows t - t0.
+inline constexpr double kOffsetAbove = 1000.0;
 
 /// One figure and the file name it is written to.
 struct NamedFigure {
