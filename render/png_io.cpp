@@ -91,8 +91,8 @@ bool read_header(ReadState& st, MemoryReader* in, PngError* err) {
   if (setjmp(err->jump)) return false;
   if (!st.info) png_error(st.png, "out of memory");
   png_set_read_fn(st.png, in, read_from_memory);
-  // Refuse absurd sizes before allocating: 16384 x 16384 RGBA is 1 GiB.
-  png_set_user_limits(st.png, 16384, 16384);
+  // Refuse absurd sizes before allocating (kMaxPngSide: frames and textures stay within it).
+  png_set_user_limits(st.png, kMaxPngSide, kMaxPngSide);
   png_read_info(st.png, st.info);
   // Any colour type and depth to 8-bit RGBA.
   png_set_expand(st.png);
@@ -134,10 +134,24 @@ void write_png(const std::string& path, const Image& img) {
 }
 
 Image read_png(const std::string& path) {
-  const std::string bytes = read_file(path, "PNG");
+  const std::string bytes = read_file(path, "PNG", kMaxPngBytes);
   // The 8-byte signature tells a PNG from anything else.
   if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
     throw InputError(path + ": not a PNG file");
+  // The IHDR chunk follows the signature: width and height big-endian at bytes 16 and 20. Said
+  // here in words; libpng's own limit (set in read_header) only backs this up.
+  if (bytes.size() >= 24 && bytes.compare(12, 4, "IHDR") == 0) {
+    auto be32 = [&](std::size_t at) {
+      std::uint32_t v = 0;
+      for (std::size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(bytes[at + i]);
+      return v;
+    };
+    const std::uint32_t w = be32(16), h = be32(20);
+    if (w > kMaxPngSide || h > kMaxPngSide)
+      throw InputError(path + ": the image is " + std::to_string(w) + "x" + std::to_string(h) +
+                       " pixels, more than the " + std::to_string(kMaxPngSide) + "x" +
+                       std::to_string(kMaxPngSide) + " allowed; scale it down");
+  }
   MemoryReader in{&bytes, 0};
   ReadState st;
   PngError err;

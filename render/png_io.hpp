@@ -4,6 +4,7 @@
 /// into RGBA8, and a queue that encodes on a background thread while the caller renders.
 #include <condition_variable>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -19,8 +20,16 @@ namespace marsadcs {
 /// InputError naming the path when the folder is not writable or the image is malformed.
 void write_png(const std::string& path, const Image& img);
 
+/// Largest width or height read_png accepts: the largest frame this tool renders (8192 px).
+inline constexpr int kMaxPngSide = 8192;
+/// Largest PNG file read_png accepts: the biggest image of kMaxPngSide^2 pixels stored without
+/// compression (16-bit RGBA, 8 bytes a pixel: 512 MiB) plus 64 MiB for filter bytes and chunks.
+inline constexpr std::uint64_t kMaxPngBytes = (512ull + 64ull) << 20;
+
 /// Reads any PNG (grey, palette, RGB, 16-bit, interlaced...) as RGBA8, row 0 = top. InputError
-/// "PATH: cannot open ...", "PATH: not a PNG file" or "PATH: truncated or corrupt PNG (...)".
+/// "PATH: cannot open ...", "PATH: not a PNG file" or "PATH: truncated or corrupt PNG (...)";
+/// also for a folder, FIFO, device or socket (refused before it is opened for reading), a file
+/// over kMaxPngBytes, or an image wider or taller than kMaxPngSide.
 Image read_png(const std::string& path);
 
 /// Encodes PNGs on one background thread. push() blocks while max_pending images wait, so memory
