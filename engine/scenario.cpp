@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "simulate.hpp"
+
 namespace marsadcs {
 
 Scenario paper_scenario() {
@@ -122,11 +124,18 @@ void validate(const Scenario& s) {
        << " s, mode_duration = " << s.mode_duration << " s";
     fail("simulation.dt", os.str());
   }
+  // The integrator's accuracy guard, up front from the initial rate (the run checks every step).
+  try {
+    check_step_for_rate(s.omega0_BN_B.norm(), s.dt);
+  } catch (const InputError& e) {
+    fail("simulation.dt", e.what());
+  }
   // Bound the work so a typo cannot ask for billions of steps.
   const double steps = std::max(s.mission_duration, s.mode_duration) / s.dt;
-  if (steps > 5e7) {
+  if (steps > static_cast<double>(kMaxSteps)) {
     std::ostringstream os;
-    os << "gives " << steps << " steps; at most 5e7 are allowed (raise dt or shorten the run)";
+    os << "gives " << steps << " steps; at most " << static_cast<double>(kMaxSteps)
+       << " are allowed (raise dt or shorten the run)";
     fail("simulation.dt", os.str());
   }
 }

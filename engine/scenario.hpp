@@ -1,6 +1,7 @@
 #pragma once
 /// The constant description of one run (INTERFACE.md "Scenario file"); the built-in one is the
 /// paper's (Table 1, Eq. 2-3, gains by Eq. 32-33). Units are the engine's (km, s, rad, rad/s).
+#include <cstdint>
 #include <string>
 
 #include "control.hpp"
@@ -32,6 +33,10 @@ PdGains scenario_gains(const Scenario& s);
 /// Checks every physical constraint (positive and finite values, LMO above the surface, the two
 /// orbits distinct, angles in range). Throws InputError naming the key, e.g.
 /// "lmo.altitude: the LMO orbit radius 3000 km is inside Mars (radius 3396.19 km)".
+/// Most RK4 steps a scenario may ask for (simulation.dt against the longer duration): what
+/// every stage (simulate, plot, render, report) can hold in memory on the 24 GiB, 2-core target.
+inline constexpr std::uint64_t kMaxSteps = 5000000;
+
 void validate(const Scenario& s);
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;  // [rad/deg]

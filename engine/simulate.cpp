@@ -138,6 +138,12 @@ class StepModel {
   double cos_comm_angle_;
 };
 
+std::string format_time(double t) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", t);
+  return buf;
+}
+
 [[noreturn]] void non_finite(double t, const char* quantity, double dt) {
   char msg[256];
   std::snprintf(msg, sizeof msg,
@@ -148,6 +154,20 @@ class StepModel {
 }
 
 }  // namespace
+
+std::string coarse_step_text(const char* rate, double omega, double dt, const char* dt_name) {
+  char msg[320];
+  std::snprintf(msg, sizeof msg,
+                "|%s| dt = %.3g rad (|%s| = %.3g deg/s, dt = %g s) exceeds %g rad per step, where "
+                "RK4 no longer follows the attitude; use %s <= %.3g s",
+                rate, omega * dt, rate, omega / kDeg, dt, kMaxRotationPerStep, dt_name,
+                kMaxRotationPerStep / omega);
+  return msg;
+}
+
+void check_step_for_rate(double omega, double dt) {
+  if (omega * dt > kMaxRotationPerStep) throw InputError(coarse_step_text("omega0", omega, dt, "dt"));
+}
 
 void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
                    const std::function<void(const Sample&)>& sink,
@@ -177,6 +197,10 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
     sink(sample);
     if (k >= n) break;
     const double t_next = std::min((k + 1) * s.dt, T);
+    const double omega = x.omega_BN_B.norm();
+    if (omega * (t_next - t) > kMaxRotationPerStep)
+      throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
+                            coarse_step_text("omega_BN_B", omega, t_next - t, "simulation.dt"));
     x = rk4_step(x, s.inertia, sample.u_B, t_next - t);
     t_prev = t;
     if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);

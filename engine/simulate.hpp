@@ -52,9 +52,22 @@ Mode mission_mode_at(const Scenario& s, double t);
 /// Locates mode changes of Table 2 over [t0, t1] by sampling every dt and bisecting each change.
 std::vector<SwitchEvent> locate_switches(const Scenario& s, double t0, double t1, double dt);
 
+/// Accuracy guard of the integrator: no step may turn the body by more than this angle,
+/// |omega_BN_B| h <= 0.5 rad at the start of every step h. (See the test of the torque-free
+/// spin: at 0.5 rad per step RK4's attitude error is ~1e-4 rad per revolution; past one radian
+/// it grows as the fourth power of the step and the attitude soon means nothing.)
+inline constexpr double kMaxRotationPerStep = 0.5;  // [rad]
+
+/// "|RATE| dt = ... rad (...) exceeds 0.5 rad per step, ...; use DT_NAME <= ... s".
+std::string coarse_step_text(const char* rate, double omega, double dt, const char* dt_name);
+
+/// InputError (without a key: the caller adds it) when |omega| dt > kMaxRotationPerStep.
+void check_step_for_rate(double omega, double dt);
+
 /// Runs one case and calls sink for every sample, t = 0 first (no allocation per step).
 /// duration defaults to mission_duration (mission) or mode_duration (other cases).
-/// Throws SimulationError on a non-finite state and InputError on a degenerate GMO frame.
+/// Throws SimulationError on a non-finite state or a step too coarse for the rate it meets
+/// (|omega_BN_B| dt > kMaxRotationPerStep) and InputError on a degenerate GMO frame.
 void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
                    const std::function<void(const Sample&)>& sink,
                    std::vector<SwitchEvent>* events = nullptr);

@@ -251,6 +251,8 @@ TEST_CASE("a step so large that integration diverges is a SimulationError", "[en
     simulate(s, Case::sun, 1e6);
     FAIL("expected SimulationError");
   } catch (const SimulationError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("non-finite") && Catch::Contains("t = "));
+    // The accuracy guard stops it at the first step, before anything diverges: |omega0| =
+    // 0.0520 rad/s (|(1, 1.75, -2.2)| deg/s) times 400 s is 20.8 rad.
+    CHECK_THAT(e.what(), Catch::Contains("step too coarse at t = 0 s") && Catch::Contains("dt = 20.8 rad"));
   }
 }

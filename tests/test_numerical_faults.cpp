@@ -40,11 +40,12 @@ fs::path write_scenario(const fs::path& dir, const std::string& name, const std:
 
 }  // namespace
 
-TEST_CASE("a step too large for the PD loop stops with the time and the quantity", "[cli]") {
+TEST_CASE("a step too large for the PD loop stops with the time and the rule", "[cli]") {
   // The torque is held over each step, so omega_i obeys omega_{k+1} ~ (1 - P dt / I_i) omega_k
   // near the target. With the paper's P = 2 * 10 / 120 N m s and I_min = 5 kg m^2 the factor is
-  // 1 - dt / 30: dt = 100 s gives |-2.33| > 1 (grows 2.33x a step: must diverge); dt = 20 s
-  // gives 0.33 (must stay bounded).
+  // 1 - dt / 30: dt = 100 s gives |-2.33| > 1 (grows 2.33x a step). The paper's |omega0| =
+  // 0.0521 rad/s (|(1, 1.75, -2.2)| deg/s) makes |omega0| dt = 5.2 rad, over the 0.5 rad accuracy guard: refused up front
+  // (exit 2). dt = 9 s (0.47 rad, factor 0.7) must stay bounded and finite.
   const fs::path log = fresh_dir("numerics_dt/log");
   for (const char* kase : {"mission", "sun", "gmo"}) {
     INFO("case " << kase);
@@ -53,18 +54,16 @@ TEST_CASE("a step too large for the PD loop stops with the time and the quantity
                            (out / "x.csv").string()},
                           log);
     INFO("stderr: " << r.err);
-    CHECK(r.exit_code == 1);
+    CHECK(r.exit_code == 2);
     std::smatch m;
-    const std::regex re(
-        "(sigma_BN|omega_BN_B|u_B) became non-finite in the step ending at t = ([0-9.e+]+) s");
+    const std::regex re("simulation.dt: \\|omega0\\| dt = ([0-9.]+) rad .* use dt <= ([0-9.]+) s");
     REQUIRE(std::regex_search(r.err, m, re));
-    const double t = std::stod(m[2].str());
-    CHECK(t > 0.0);
-    CHECK(std::fmod(t, 100.0) == 0.0);  // steps end at multiples of dt
+    CHECK(std::stod(m[1].str()) == Approx(100 * 0.05208).epsilon(1e-2));  // 3 digits printed
+    CHECK(std::stod(m[2].str()) == Approx(0.5 / 0.05208).epsilon(1e-2));
     CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
     CHECK(entries_in(out).empty());
 
-    r = run_marsadcs({"simulate", "--case", kase, "--dt", "20", "--out", (out / "y.csv").string()},
+    r = run_marsadcs({"simulate", "--case", kase, "--dt", "9", "--out", (out / "y.csv").string()},
                      log);
     CHECK(r.exit_code == 0);
     check_all_finite_csv(out / "y.csv");
