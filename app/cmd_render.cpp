@@ -21,6 +21,7 @@ int run_render() {
   const auto [w, h] = parse_size(opt.size);
   const Scenario s = scenario_or_paper(opt.scenario);
   const LoadedTrajectory tr = opt.in.load();
+  check_trajectory_orbits(s, tr.samples, opt.in.trajectory, opt.scenario.empty() ? "the paper's scenario" : opt.scenario);
   RenderOptions r;
   r.width = w;
   r.height = h;

@@ -4,7 +4,9 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <tuple>
 
+#include "engine/orbit.hpp"
 #include "engine/types.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
@@ -43,8 +45,30 @@ LoadedTrajectory TrajectoryInput::load() const {
   out.events_path = events;
   if (out.events_path.empty() && std::filesystem::exists(events_path_for(trajectory)))
     out.events_path = events_path_for(trajectory);
-  if (!out.events_path.empty()) out.events = read_events_csv(out.events_path);
+  if (!out.events_path.empty()) out.events = read_events_csv(out.events_path, &out.samples);
   return out;
+}
+
+void check_trajectory_orbits(const Scenario& s, const std::vector<Sample>& samples,
+                             const std::string& csv, const std::string& scenario_name) {
+  if (samples.empty()) return;
+  const Orbit lmo(s.lmo, s.mu), gmo(s.gmo, s.mu);
+  // The CSV holds the simulator's positions in shortest round-trip form (exact doubles); the
+  // same orbit recomputed differs by libm rounding, ~1e-15 of the radius even at t = 1e9 s
+  // (phase error ~1e-16 x theta_dot t). 1e-6 of the radius (4 mm on the paper's LMO) also
+  // accepts a CSV rounded to 7 significant digits, and is far below any real scenario change.
+  const std::size_t n = samples.size();
+  for (std::size_t i : {std::size_t{0}, n / 4, n / 2, 3 * n / 4, n - 1}) {
+    const Sample& smp = samples[i];
+    for (const auto& [name, orbit, r] : {std::tuple{"r_LMO_N", &lmo, smp.r_LMO_N}, std::tuple{"r_GMO_N", &gmo, smp.r_GMO_N}}) {
+      const double off = (orbit->r_N(smp.t) - r).norm();
+      if (off <= 1e-6 * orbit->radius()) continue;
+      char msg[160];
+      std::snprintf(msg, sizeof msg, ": %s at t = %s s is %.6g km from the orbit of %s", name,
+                    format_double(smp.t).c_str(), off, scenario_name.c_str());
+      throw InputError(csv + msg + "; pass the scenario the trajectory was simulated with (--scenario FILE)");
+    }
+  }
 }
 
 std::pair<int, int> print_failed_checks(const std::vector<Check>& checks) {

@@ -48,6 +48,13 @@ struct TrajectoryInput {
   LoadedTrajectory load() const;
 };
 
+/// Refuses (InputError) a trajectory whose r_LMO_N / r_GMO_N columns do not follow the orbits
+/// of scenario s (render draws the orbits from s and the craft from the CSV): compared at five
+/// sample times, with a tolerance of 1e-6 of each orbit radius. scenario_name says which
+/// scenario was used ("FILE" or the paper's) in the message.
+void check_trajectory_orbits(const Scenario& s, const std::vector<Sample>& samples,
+                             const std::string& csv, const std::string& scenario_name);
+
 /// Prints each failed check to stderr; returns (passed, failed).
 std::pair<int, int> print_failed_checks(const std::vector<Check>& checks);
 

@@ -169,11 +169,40 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
 }
 
 std::vector<Sample> read_trajectory_csv(const std::string& path) {
-  return parse_trajectory_csv(read_file(path, "trajectory CSV"), path);
+  return parse_trajectory_csv(read_file(path, "trajectory CSV", kMaxTrajectoryCsvBytes), path);
 }
 
-std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source) {
+namespace {
+
+// The trajectory's mode column must be what the events say: before the first switch the first
+// event's `from`, from each switch's t_step on its `to`. Names the event line that disagrees.
+void check_events_match_modes(const std::vector<SwitchEvent>& events, const std::vector<size_t>& lines,
+                              const std::vector<Sample>& samples, const std::string& source) {
+  const double t0 = samples.front().t, t1 = samples.back().t;
+  for (size_t i = 0; i < events.size(); ++i)
+    for (double t : {events[i].t_located, events[i].t_step})
+      if (t < t0 || t > t1)
+        fail(source, lines[i], "switch time " + format_double(t) + " s lies outside the trajectory's " +
+                                   format_double(t0) + " .. " + format_double(t1) +
+                                   " s: is this the events file of that trajectory?");
+  size_t next = 0;  // events[next] is the first not yet in force
+  for (const Sample& smp : samples) {
+    while (next < events.size() && events[next].t_step <= smp.t) ++next;
+    const Mode expected = next > 0 ? events[next - 1].to : events.empty() ? samples.front().mode : events[0].from;
+    if (smp.mode == expected) continue;
+    const size_t line = next > 0 ? lines[next - 1] : events.empty() ? 1 : lines[0];
+    fail(source, line, std::string("the trajectory's mode at t = ") + format_double(smp.t) + " s is '" +
+                           mode_name(smp.mode) + "', but the switch events say '" + mode_name(expected) +
+                           "': is this the events file of that trajectory?");
+  }
+}
+
+}  // namespace
+
+std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source,
+                                          const std::vector<Sample>* trajectory) {
   std::vector<SwitchEvent> events;
+  std::vector<size_t> lines;
   bool header_seen = false;
   for_each_line(text, source, [&](const std::string& line, size_t number) {
     const auto cells = split(line);
@@ -193,14 +222,31 @@ std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::st
     } catch (const InputError& err) {
       fail(source, number, err.what());
     }
+    // The switch rules of the simulator: a real change, used at or after its crossing, in time
+    // order, each leaving the mode the previous one entered.
+    if (e.from == e.to) fail(source, number, std::string("switches from '") + mode_name(e.from) + "' to itself");
+    if (e.t_step < e.t_located)
+      fail(source, number, "t_step_s " + format_double(e.t_step) + " is before t_located_s " +
+                               format_double(e.t_located) + ": the controller cannot switch before the crossing");
+    if (!events.empty()) {
+      const SwitchEvent& p = events.back();
+      if (!(e.t_located > p.t_located) || e.t_step < p.t_step)
+        fail(source, number, "switches must be in time order: t_located_s " + format_double(e.t_located) +
+                                 " after " + format_double(p.t_located));
+      if (e.from != p.to)
+        fail(source, number, std::string("switches from '") + mode_name(e.from) +
+                                 "', but the switch before it went to '" + mode_name(p.to) + "'");
+    }
     events.push_back(e);
+    lines.push_back(number);
   });
   if (!header_seen) throw InputError(source + ": empty events file");
+  if (trajectory && !trajectory->empty()) check_events_match_modes(events, lines, *trajectory, source);
   return events;
 }
 
-std::vector<SwitchEvent> read_events_csv(const std::string& path) {
-  return parse_events_csv(read_file(path, "switch events CSV"), path);
+std::vector<SwitchEvent> read_events_csv(const std::string& path, const std::vector<Sample>* trajectory) {
+  return parse_events_csv(read_file(path, "switch events CSV", kMaxEventsCsvBytes), path, trajectory);
 }
 
 std::string events_path_for(const std::string& csv_path) {

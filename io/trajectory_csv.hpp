@@ -3,6 +3,7 @@
 ///   t,mode,sigma_BN_1..3,omega_BN_B_1..3,sigma_BR_1..3,omega_BR_B_1..3,u_B_1..3,r_LMO_N_1..3,r_GMO_N_1..3
 /// units t [s], omega [rad/s], u [N m], r [km]; numbers in shortest round-trip form.
 /// Switch events file (mission): header t_located_s,t_step_s,from,to.
+#include <cstdint>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -22,8 +23,22 @@ void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events)
 std::vector<Sample> read_trajectory_csv(const std::string& path);
 std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::string& source);
 
-std::vector<SwitchEvent> read_events_csv(const std::string& path);
-std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source);
+/// Largest trajectory CSV read: one row per step of the longest run a scenario may ask for
+/// (kMaxSteps + 1 rows) at 600 bytes a row (the writer's longest: 23 numbers of at most 24
+/// characters, a mode name and the commas).
+inline constexpr std::uint64_t kMaxTrajectoryCsvBytes = (kMaxSteps + 2) * 600;
+/// Largest events CSV read: at most one switch per step, 64 bytes a row.
+inline constexpr std::uint64_t kMaxEventsCsvBytes = (kMaxSteps + 2) * 64;
+
+/// Parses a switch events CSV. InputError "FILE:LINE: ..." besides the trajectory's cases: a
+/// switch from a mode to itself, t_step before t_located, switches out of time order or not
+/// leaving the mode the previous switch entered. With the trajectory: a switch time outside its
+/// span, or a mode column that disagrees with the switches (before the first switch its `from`,
+/// from each t_step on its `to`).
+std::vector<SwitchEvent> read_events_csv(const std::string& path,
+                                         const std::vector<Sample>* trajectory = nullptr);
+std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source,
+                                          const std::vector<Sample>* trajectory = nullptr);
 
 /// "dir/mission.csv" -> "dir/mission_events.csv".
 std::string events_path_for(const std::string& csv_path);
