@@ -312,14 +312,15 @@ TEST_CASE("log axes finish and make sense over the whole double range", "[plot]"
       REQUIRE(std::isfinite(r.hi));
       REQUIRE(r.lo < r.hi);
       // Covers every positive value as clamped to [1e-300, kAxisLimit] (the documented rule)
-      // up to the rounding of 10^k (1e-12 relative), except those more than the 8 kept decades
-      // below the top, which lie under the range (drawn on the lower edge).
+      // up to log_range's slack of 1e-12 in log10 (2.3e-12 relative: a value that close above
+      // a power of ten stays on its decade), except those more than the 8 kept decades below
+      // the top, which lie under the range (drawn on the lower edge).
       for (double x : {v[i], v[j]})
         if (x > 0.0) {
           const double c = std::clamp(x, 1e-300, kAxisLimit);
-          REQUIRE(r.hi >= c * (1 - 1e-12));
-          if (c >= r.hi * 1e-8) REQUIRE(r.lo <= c * (1 + 1e-12));
-          else REQUIRE(r.lo >= c * (1 - 1e-12));
+          REQUIRE(r.hi >= c * (1 - 1e-11));
+          if (c >= r.hi * 1e-8) REQUIRE(r.lo <= c * (1 + 1e-11));
+          else REQUIRE(r.lo >= c * (1 - 1e-11));
         }
       const LogTicks t = log_ticks(r, 8);
       REQUIRE(!t.major.empty());
