@@ -142,7 +142,7 @@ std::string key_frame_alt(Case c, const KeyFrame& f) {
 
 class Page {
  public:
-  Page(const RunAnalysis& a, const Provenance& p) : a_(a), p_(p) {}
+  explicit Page(const ReportModel& m) : m_(m), a_(m.analysis), p_(m.provenance) {}
 
   std::string build() {
     head();
@@ -162,23 +162,20 @@ class Page {
   }
 
  private:
+  const ReportModel& m_;
   const RunAnalysis& a_;
   const Provenance& p_;
   std::ostringstream o_;
 
-  bool exists(const std::string& rel) const {
-    std::error_code ec;
-    return fs::exists(fs::path(a_.dir) / rel, ec);
-  }
+  bool exists(const std::string& rel) const { return m_.has(rel); }
   const CaseAnalysis* kase(Case c) const {
     auto it = a_.cases.find(c);
     return it == a_.cases.end() ? nullptr : &it->second;
   }
   // The first render info of the run (renderer string, Mars map), if anything was rendered.
   std::optional<RenderInfo> render_info() const {
-    for (Case c : all_cases())
-      if (auto r = read_render_info(RunLayout{a_.dir}.path(RunLayout::render_info(c))))
-        if (!r->renderer.empty()) return r;
+    for (const auto& [c, r] : m_.render)
+      if (!r.renderer.empty()) return r;
     return std::nullopt;
   }
   std::string renderer() const {
@@ -361,7 +358,8 @@ class Page {
     if (k && !k->key_frames.empty() && exists(stills + "/" + k->key_frames.front().file))
       poster = stills + "/" + k->key_frames.front().file;
     if (exists(video)) {
-      auto info = read_render_info(RunLayout{a_.dir}.path(RunLayout::render_info(c)));
+      const auto it = m_.render.find(c);
+      const RenderInfo* info = it == m_.render.end() ? nullptr : &it->second;
       o_ << "<figure class=\"video\"><video controls muted playsinline preload=\"metadata\""
          << (poster.empty() ? "" : " poster=\"" + poster + "\"") << "><source src=\"" << video
          << "\" type=\"video/mp4\">Your browser cannot play H.264 video; <a href=\"" << video
@@ -395,14 +393,9 @@ class Page {
 
   // Plot images of a case in the plotter's display order (skip: shown elsewhere).
   void plots(Case c, const std::string& skip) {
-    const RunLayout L{a_.dir};
-    std::vector<std::string> files = read_lines(L.path(RunLayout::plots_list(c)));
-    if (files.empty()) {
-      std::error_code ec;
-      for (const auto& e : fs::directory_iterator(L.path(RunLayout::plots_dir(c)), ec))
-        if (e.path().extension() == ".png") files.push_back(e.path().filename().string());
-      std::sort(files.begin(), files.end());
-    }
+    const auto listed = m_.plots.find(c);
+    if (listed == m_.plots.end()) return;
+    const std::vector<std::string>& files = listed->second;
     // The summary grid full width first, then the single plots two by two.
     std::string summary, figs;
     for (const auto& f : files) {
@@ -504,11 +497,7 @@ class Page {
   }
 
   void provenance_section() {
-    const RunLayout L{a_.dir};
-    std::string scen_hash;
-    std::error_code ec;
-    if (fs::exists(L.path(RunLayout::scenario()), ec))
-      scen_hash = sha256_hex(read_file(L.path(RunLayout::scenario()), "scenario"));
+    const std::string& scen_hash = m_.scenario_sha256;
     Table t{{"Item", "Value"}};
     t.rows = {{"Program", html_escape("marsadcs " + p_.version)},
               {"Git commit", "<code>" + html_escape(p_.git_commit) + "</code>"},
@@ -556,16 +545,19 @@ class Page {
 
 }  // namespace
 
-std::string report_html(const RunAnalysis& a, const Provenance& p) { return Page(a, p).build(); }
+std::string report_html(const ReportModel& m) { return Page(m).build(); }
+
+void write_report(const std::string& run_dir, const ReportModel& m) {
+  const RunLayout L{run_dir};
+  const std::string page = report_html(m);
+  write_atomically(L.path(RunLayout::css()), [&](std::ostream& o) { o << kReportCss; });
+  write_atomically(L.path(RunLayout::index()), [&](std::ostream& o) { o << page; });
+}
 
 RunAnalysis write_report(const std::string& run_dir) {
-  const RunLayout L{run_dir};
-  RunAnalysis a = analyse_run(run_dir);
-  const Provenance p = read_provenance(L.path(RunLayout::provenance()));
-  write_atomically(L.path(RunLayout::css()), [&](std::ostream& o) { o << kReportCss; });
-  const std::string page = report_html(a, p);
-  write_atomically(L.path(RunLayout::index()), [&](std::ostream& o) { o << page; });
-  return a;
+  const ReportModel m = load_report_model(run_dir);
+  write_report(run_dir, m);
+  return m.analysis;
 }
 
 }  // namespace marsadcs

@@ -203,6 +203,27 @@ TEST_CASE("report from a fixture run folder: sections, values, links", "[report]
   }
 }
 
+TEST_CASE("report page is a pure function of the report model", "[report]") {
+  const fs::path dir = make_fixture("report-model", paper_scenario(), true);
+  const ReportModel m = load_report_model(dir.string());
+  // The loader saw the fixture's files and render info.
+  CHECK(m.has(RunLayout::csv(Case::full_mission())));
+  CHECK(m.has(RunLayout::video(Case::single(Mode::sun))));
+  CHECK_FALSE(m.has("no/such/file.png"));
+  CHECK(m.render.count(Case::single(Mode::sun)) == 1);
+  CHECK(m.scenario_sha256.size() == 64);
+  const std::string before = report_html(m);
+  // With the folder gone the same model gives the same page: nothing is read while formatting.
+  fs::remove_all(dir);
+  CHECK(report_html(m) == before);
+  // And the page follows the model, not the disk: a file dropped from the model is not linked.
+  ReportModel without_video = m;
+  without_video.files.erase(RunLayout::video(Case::single(Mode::sun)));
+  const std::string page = report_html(without_video);
+  CHECK(before.find(RunLayout::video(Case::single(Mode::sun))) != std::string::npos);
+  CHECK(page.find(RunLayout::video(Case::single(Mode::sun))) == std::string::npos);
+}
+
 TEST_CASE("report of a user scenario drops the paper's comparisons", "[report]") {
   Scenario s = paper_scenario();
   s.lmo.radius = s.mars_radius + 500.0;
