@@ -2,10 +2,16 @@
 // tolerance, 1 different, 2 error.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 
 #include "app/command.hpp"
 #include "engine/types.hpp"
+#include "io/files.hpp"
 #include "render/imgdiff.hpp"
+#include "report/run_folder.hpp"
+
+namespace fs = std::filesystem;
 
 namespace marsadcs::app {
 namespace {
@@ -15,6 +21,7 @@ struct ImgdiffOptions {
   DiffTolerance tol;
   int amplify = 8;
   bool quiet = false;
+  CLI::Option* diff_option = nullptr;
 } opt;
 
 void check_options() {
@@ -31,7 +38,22 @@ int run_imgdiff() {
   check_options();
   std::vector<PairResult> results;
   try {
-    results = compare_paths(opt.expected, opt.actual, opt.tol, opt.diff, opt.amplify);
+    // The diff output may never be, hold or lie inside an input; a diff folder follows the
+    // output-folder rule of every command and is swapped into place when all pairs were read.
+    std::optional<OutputFolder> folder;
+    std::string diff = opt.diff;
+    std::error_code ec;
+    if (opt.diff_option->count() > 0) {
+      if (fs::is_directory(opt.expected, ec) && fs::is_directory(opt.actual, ec)) {
+        check_output_folder(opt.diff, OutputKind::imgdiff, {opt.expected, opt.actual}, "--diff");
+        folder.emplace(opt.diff, OutputKind::imgdiff);
+        diff = folder->path();
+      } else {
+        check_output_file(opt.diff, {opt.expected, opt.actual}, "--diff");
+      }
+    }
+    results = compare_paths(opt.expected, opt.actual, opt.tol, diff, opt.amplify);
+    if (folder && exit_code(results) != 2) folder->commit();
   } catch (const std::exception& e) {
     // Any failure here is an error (2), never "different" (1).
     std::fprintf(stderr, "marsadcs imgdiff: error: %s\n", e.what());
@@ -69,7 +91,7 @@ const RegisterCommand reg{
            "--diff /tmp/diffs");
        sub->add_option("EXPECTED", opt.expected, "Expected PNG file or folder")->required();
        sub->add_option("ACTUAL", opt.actual, "Actual PNG file or folder")->required();
-       sub->add_option("--diff", opt.diff,
+       opt.diff_option = sub->add_option("--diff", opt.diff,
                        "Write the amplified difference image here (a PNG path for two files, a "
                        "folder for two folders): red = over tolerance, blue = within, magenta = "
                        "outside the other image");

@@ -4,8 +4,10 @@
 #include <filesystem>
 
 #include "app/command.hpp"
+#include "io/files.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/plots.hpp"
+#include "report/run_folder.hpp"
 
 namespace marsadcs::app {
 namespace {
@@ -36,12 +38,16 @@ int run_plot() {
   const std::vector<Sample>& samples = tr.samples;
   const std::vector<SwitchEvent>& events = tr.events;
   const std::string& events_path = tr.events_path;
+  check_output_folder(opt.out, OutputKind::plot, {opt.in.trajectory, events_path}, "--out");
 
   PlotOptions po;
   po.width = w;
   po.height = h;
   po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.in.trajectory).stem().string()) : opt.title;
-  const auto names = write_plots(samples, events, opt.out, po);
+  install_stop_handlers();
+  OutputFolder folder(opt.out, OutputKind::plot);
+  const auto names = write_plots(samples, events, folder.path(), po);
+  folder.commit();
 
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "%s: %zu plots (%dx%d) from %zu samples%s in %.2f s:", opt.out.c_str(),
@@ -60,7 +66,7 @@ const RegisterCommand reg{{40,
                                  "sigma_BR, omega_BR, u, pointing_error, mode_timeline, summary. "
                                  "Example: marsadcs plot --trajectory mission.csv --out plots");
                              opt.in.add_options(sub);
-                             sub->add_option("--out", opt.out, "Folder for the PNGs (created when missing)")
+                             sub->add_option("--out", opt.out, "Folder for the PNGs: new, empty or an earlier plot folder (replaced)")
                                  ->required();
                              sub->add_option("--size", opt.size, "WIDTHxHEIGHT of each plot [px]; the "
                                                                  "summary grid is 1.5 W x 2 H")

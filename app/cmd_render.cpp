@@ -3,8 +3,11 @@
 #include <filesystem>
 
 #include "app/command.hpp"
+#include "io/files.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/frames.hpp"
+#include "render/video.hpp"
+#include "report/run_folder.hpp"
 
 namespace marsadcs::app {
 namespace {
@@ -21,24 +24,31 @@ int run_render() {
   const auto [w, h] = parse_size(opt.size);
   const Scenario s = scenario_or_paper(opt.scenario);
   const LoadedTrajectory tr = opt.in.load();
+  const std::vector<std::string> inputs{opt.in.trajectory, tr.events_path, opt.scenario, opt.texture};
+  check_output_folder(opt.out, OutputKind::render, inputs, "--out");
+  if (!opt.video.empty() && !ffmpeg_available())
+    throw std::runtime_error("--video " + opt.video + ": ffmpeg not found on PATH: install it "
+                             "(apt-get install ffmpeg), or leave out --video for frames only");
+  install_stop_handlers();
+  OutputFolder folder(opt.out, OutputKind::render);
+  const std::string video = folder.redirect(opt.video);  // a video inside --out is written with the frames
+  if (!video.empty()) check_output_file(video, inputs, "--video");
   RenderOptions r;
   r.width = w;
   r.height = h;
   r.every = opt.every;
   r.fps = opt.fps;
-  r.frames_dir = opt.out;
-  r.video_path = opt.video;
+  r.frames_dir = folder.path();
+  r.video_path = video;
   r.mars_texture = opt.texture;
   r.procedural_mars = opt.procedural;
   r.progress = !opt.quiet;
   const RenderStats st = render_frames(s, tr.samples, tr.events, r);
+  folder.commit();
   std::fprintf(stderr, "%s: %d frames %dx%d in %.1f s (%.1f frames/s), Mars map: %s, renderer: %s\n",
                opt.out.c_str(), st.frames, w, h, st.seconds, st.frames / std::max(st.seconds, 1e-9),
                st.mars_map.c_str(), st.renderer.c_str());
-  if (!opt.video.empty()) {
-    if (!st.video_written) return 1;  // asked for a video and got none (message printed above)
-    std::fprintf(stderr, "video: %s\n", opt.video.c_str());
-  }
+  if (!opt.video.empty()) std::fprintf(stderr, "video: %s\n", opt.video.c_str());
   return 0;
 }
 
@@ -51,7 +61,7 @@ const RegisterCommand reg{{40,
                              opt.in.add_options(sub);
                              sub->add_option("--scenario", opt.scenario,
                                              "Scenario TOML the trajectory came from (default: the paper's)");
-                             sub->add_option("--out", opt.out, "Folder for frame_00000.png ...")->required();
+                             sub->add_option("--out", opt.out, "Folder for frame_00000.png ...: new, empty or an earlier render folder (replaced)")->required();
                              sub->add_option("--every", opt.every, "Simulated time between frames [s]")
                                  ->capture_default_str();
                              sub->add_option("--size", opt.size, "Frame size WxH [px]")->capture_default_str();

@@ -22,6 +22,7 @@
 #include "report/sha256.hpp"
 #include "render/frames.hpp"
 #include "render/plots.hpp"
+#include "render/video.hpp"
 
 namespace fs = std::filesystem;
 
@@ -48,24 +49,21 @@ struct VideoPlan {
 struct RunOptions {
   std::string scenario, out = "out", size = "1280x720";
   int jobs = 0;
-  bool frames = true;
+  bool frames = true, video = true;
 } opt;
 
 struct TaskOptions {
   std::string dir, kind, kase, size = "1280x720";
   double every = 10.0, fps = 30.0;
-  bool frames = true;
+  bool frames = true, video = true;
 } task;
 
-// Removes the temporary folder unless released.
-struct TempDir {
-  std::string path;
-  bool keep = false;
-  ~TempDir() {
-    std::error_code ec;
-    if (!keep && !path.empty()) fs::remove_all(path, ec);
-  }
-};
+// Every occurrence of from in text replaced by to.
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = 0; !from.empty() && (at = text.find(from, at)) != std::string::npos; at += to.size())
+    text.replace(at, from.size(), to);
+  return text;
+}
 
 // One progress line on stderr: rewritten in place on a terminal, one line per change otherwise.
 class Progress {
@@ -92,6 +90,7 @@ std::string command_line() {
   if (!opt.scenario.empty()) cmd += " --scenario " + opt.scenario;
   cmd += " --out " + opt.out;
   if (opt.size != "1280x720") cmd += " --size " + opt.size;
+  if (!opt.video) cmd += " --no-video";
   return cmd;
 }
 
@@ -102,17 +101,19 @@ int run_run() {
   Scenario s = scenario_or_paper(opt.scenario);
   validate(s);
   parse_size(opt.size);
+  check_output_folder(opt.out, OutputKind::run, {}, "--out");
   const std::string out = fs::path(opt.out).lexically_normal().string();
-  std::error_code ec;
-  if (fs::exists(out, ec) && !replaceable_run_dir(out))
-    throw InputError(out + ": exists and is not a marsadcs run folder (no " + RunLayout::provenance() +
-                     "); choose another --out or remove it");
+  // Without ffmpeg there would be no videos: refuse now rather than after the whole run.
+  if (opt.video && !ffmpeg_available())
+    throw std::runtime_error("ffmpeg not found on PATH: install it (apt-get install ffmpeg), or add "
+                             "--no-video for a report without videos");
   const int jobs = opt.jobs > 0 ? opt.jobs : std::max(1, std::min(2, int(std::thread::hardware_concurrency())));
 
   install_stop_handlers();
-  TempDir tmp{make_temp_dir_beside(out)};
+  OutputFolder folder(out, OutputKind::run);
+  const std::string& tmp = folder.path();
   Progress progress(t0);
-  const RunLayout L{tmp.path};
+  const RunLayout L{tmp};
   try {
     // Stage 1: simulate every case and write its CSV (+ events, scenario as run).
     auto ts = Clock::now();
@@ -141,14 +142,14 @@ int run_run() {
     for (Case c : run_cases()) {
       const double duration = traj[c].samples.back().t;
       work.push_back({std::string("plots ") + case_name(c),
-                      {exe, "run-task", "--dir", tmp.path, "--kind", "plots", "--case", case_name(c)},
+                      {exe, "run-task", "--dir", tmp, "--kind", "plots", "--case", case_name(c)},
                       1.0 + duration / 6500.0});
       if (c != Case::free) {
         const double every = plan.every(c);
         work.push_back({std::string("render ") + case_name(c),
-                        {exe, "run-task", "--dir", tmp.path, "--kind", "render", "--case", case_name(c),
+                        {exe, "run-task", "--dir", tmp, "--kind", "render", "--case", case_name(c),
                          "--size", opt.size, "--every", format_double(every), "--fps", format_double(plan.fps(c)),
-                         opt.frames ? "--frames" : "--no-frames"},
+                         opt.frames ? "--frames" : "--no-frames", opt.video ? "--video" : "--no-video"},
                         3.0 + duration / every});
       }
     }
@@ -181,13 +182,12 @@ int run_run() {
     p.stages = stages;
     p.run_seconds = since(t0);
     write_provenance(L.path(RunLayout::provenance()), p);
-    const RunAnalysis a = write_report(tmp.path);
+    const RunAnalysis a = write_report(tmp);
     stages.push_back({"report (index.html)", since(ts)});
     throw_if_stopped();
 
     // Stage 4: move the finished folder into place.
-    replace_dir(tmp.path, out);
-    tmp.keep = true;
+    folder.commit();
     progress.done();
 
     // Summary: checks, then where the time went.
@@ -206,9 +206,12 @@ int run_run() {
     progress.done();
     std::fprintf(stderr, "marsadcs run: %s; %s left as it was\n", e.what(), out.c_str());
     return 128 + e.signal;
-  } catch (...) {
+  } catch (const std::exception& e) {
+    // One line, naming the output folder rather than the temporary one that is removed now.
     progress.done();
-    throw;
+    const std::string why = replace_all(e.what(), tmp, out) + "; " + out + " left as it was";
+    if (dynamic_cast<const InputError*>(&e)) throw InputError(why);
+    throw std::runtime_error(why);
   }
 }
 
@@ -254,7 +257,11 @@ int run_task() {
   for (const KeyFrame& k : key_frames(c, samples, events))
     shots.emplace_back(k.t, L.path(RunLayout::stills_dir(c) + "/" + k.file));
   render_stills(s, samples, events, shots, ro);
-  ro.video_path = L.path(RunLayout::video(c));
+  if (task.video) ro.video_path = L.path(RunLayout::video(c));
+  if (!task.frames && !task.video) {
+    write_render_info(L.path(RunLayout::render_info(c)), {0, 0.0, "", false, task.every, w, h, ""});
+    return 0;
+  }
   if (task.frames) {
     ro.frames_dir = L.path(RunLayout::frames_dir(c));
     fs::create_directories(ro.frames_dir);
@@ -280,6 +287,9 @@ const RegisterCommand reg{
            ->check(CLI::Range(1, 64));
        sub->add_flag("--frames,!--no-frames", opt.frames,
                      "Also keep the animation frames as PNG files (default: on)");
+       sub->add_flag("--video,!--no-video", opt.video,
+                     "Encode one MP4 per pointing case (default: on; needs ffmpeg, else the run "
+                     "stops before any work: --no-video for a report without videos)");
        return sub;
      },
      run_run}};
@@ -296,6 +306,7 @@ const RegisterCommand reg_task{
        sub->add_option("--every", task.every);
        sub->add_option("--fps", task.fps);
        sub->add_flag("--frames,!--no-frames", task.frames);
+       sub->add_flag("--video,!--no-video", task.video);
        return sub;
      },
      run_task}};

@@ -16,7 +16,19 @@ namespace {
 struct SimulateOptions {
   std::string scenario, kase = "mission", out, events;
   std::optional<double> dt, duration;
+  CLI::Option *out_option = nullptr, *events_option = nullptr;
 } opt;
+
+// The trajectory (or stdout) and, for the mission, the events file; every path is checked
+// before the simulation starts. Returns the events path ("" when none is written).
+std::string check_outputs(Case c) {
+  if (opt.out_option->count() > 0) check_output_file(opt.out, {opt.scenario}, "--out");
+  if (c != Case::mission) return "";
+  const bool given = opt.events_option->count() > 0;
+  const std::string events = given ? opt.events : opt.out.empty() ? "" : events_path_for(opt.out);
+  if (given || !events.empty()) check_output_file(events, {opt.scenario, opt.out}, "--events");
+  return events;
+}
 
 int run_simulate() {
   Scenario s = scenario_or_paper(opt.scenario);
@@ -32,19 +44,20 @@ int run_simulate() {
     (c == Case::mission ? s.mission_duration : s.mode_duration) = *opt.duration;
   }
   validate(s);
+  const std::string events = check_outputs(c);
   const Trajectory tr = simulate(s, c);
+  install_stop_handlers();  // from here on outputs exist: Ctrl-C removes them (exit 128 + signal)
+  std::vector<std::pair<std::string, FileWriter>> files;
+  const FileWriter trajectory = [&](std::ostream& o) { write_trajectory_csv(o, tr.samples); };
+  if (!opt.out.empty()) files.emplace_back(opt.out, trajectory);
+  if (!events.empty()) files.emplace_back(events, [&](std::ostream& o) { write_events_csv(o, tr.events); });
+  write_all_atomically(files);  // both files or neither
   if (opt.out.empty()) {
-    write_trajectory_csv(std::cout, tr.samples);
+    trajectory(std::cout);
     std::cout.flush();
-  } else {
-    write_atomically(opt.out, [&](std::ostream& o) { write_trajectory_csv(o, tr.samples); });
+    if (!std::cout) throw std::runtime_error("stdout: write failed (disk full or closed pipe?)");
   }
   if (c == Case::mission) {
-    const std::string events = !opt.events.empty() ? opt.events
-                               : opt.out.empty()   ? ""
-                                                   : events_path_for(opt.out);
-    if (!events.empty())
-      write_atomically(events, [&](std::ostream& o) { write_events_csv(o, tr.events); });
     for (const auto& e : tr.events)
       std::fprintf(stderr, "switch %-5s -> %-5s located at t = %.3f s, controller switched at step t = %g s\n",
                    mode_name(e.from), mode_name(e.to), e.t_located, e.t_step);
@@ -73,8 +86,8 @@ const RegisterCommand reg{{20,
                              sub->add_option("--duration", opt.duration,
                                              "Simulated time [s] (default: mission_duration or "
                                              "mode_duration of the scenario)");
-                             sub->add_option("--out", opt.out, "Trajectory CSV to write");
-                             sub->add_option("--events", opt.events,
+                             opt.out_option = sub->add_option("--out", opt.out, "Trajectory CSV to write");
+                             opt.events_option = sub->add_option("--events", opt.events,
                                              "Switch events CSV for the mission (default: "
                                              "OUT with _events.csv)");
                              return sub;

@@ -5,6 +5,7 @@
 
 #include "app/command.hpp"
 #include "engine/types.hpp"
+#include "io/files.hpp"
 
 int main(int argc, char** argv) {
   using namespace marsadcs;
@@ -29,6 +30,10 @@ int main(int argc, char** argv) {
     if (!subs[i]->parsed()) continue;
     try {
       return cmds[i].run();
+    } catch (const Interrupted& e) {
+      // Temporary outputs are gone by now (their guards ran while the exception unwound).
+      std::fprintf(stderr, "marsadcs %s: %s; nothing written\n", subs[i]->get_name().c_str(), e.what());
+      return 128 + e.signal;
     } catch (const InputError& e) {
       std::fprintf(stderr, "marsadcs %s: error: %s\n", subs[i]->get_name().c_str(), e.what());
       return 2;

@@ -1,44 +1,192 @@
 #include "files.hpp"
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <streambuf>
 #include <unistd.h>
 
 #include "engine/types.hpp"
 
+namespace fs = std::filesystem;
+
 namespace marsadcs {
 
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+
+extern "C" void on_stop_signal(int sig) { g_stop = sig; }
+
+// Forwards to a file buffer in 64 KiB blocks, checking the stop flag before each block and
+// keeping the errno of a failed write (disk full, file too large).
+class StoppableBuf : public std::streambuf {
+ public:
+  explicit StoppableBuf(std::filebuf& file) : file_(file) { setp(buf_, buf_ + sizeof buf_); }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override {
+    if (!drain()) return -1;
+    errno = 0;
+    if (file_.pubsync() == 0) return 0;
+    error_ = errno ? errno : EIO;
+    return -1;
+  }
+
+ private:
+  bool drain() {
+    throw_if_stopped();
+    const std::streamsize n = pptr() - pbase();
+    errno = 0;
+    if (n > 0 && file_.sputn(pbase(), n) != n) {
+      error_ = errno ? errno : EIO;
+      return false;
+    }
+    setp(buf_, buf_ + sizeof buf_);
+    return true;
+  }
+  std::filebuf& file_;
+  int error_ = 0;
+  char buf_[1 << 16];
+};
+
+// The reason of a failed write, for the one-line message.
+std::runtime_error write_failed(const std::string& path, int err) {
+  return std::runtime_error(path + ": write failed (" + std::strerror(err ? err : EIO) +
+                            "); free some disk space or choose another output folder");
+}
+
+// Writes one file to PATH.tmpPID; returns the temporary name. Removes it on any failure.
+std::string write_temp(const std::string& path, const FileWriter& write) {
   const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw InputError(path + ": cannot write (" + std::strerror(errno) +
-                       "); check that the folder exists and is writable");
-    try {
-      write(out);
-    } catch (...) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw;
-    }
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw InputError(path + ": write failed (disk full?)");
-    }
+  std::filebuf file;
+  errno = 0;
+  if (!file.open(tmp, std::ios::out | std::ios::binary | std::ios::trunc)) {
+    const int err = errno;
+    // No space for a new file is a runtime failure; a folder that is missing or not ours to
+    // write is the user's path.
+    if (err == ENOSPC || err == EDQUOT || err == EIO || err == EMFILE || err == ENFILE)
+      throw write_failed(path, err);
+    throw InputError(path + ": cannot write (" + std::strerror(err) +
+                     "); check that the folder exists and is writable");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
+  StoppableBuf buf(file);
+  std::ostream out(&buf);
+  out.exceptions(std::ios::badbit);  // a failed block throws at once instead of going on
+  const auto discard = [&] {
+    file.close();
     std::remove(tmp.c_str());
-    throw InputError(path + ": cannot move the finished file into place: " + ec.message());
+  };
+  try {
+    write(out);
+    out.flush();
+  } catch (const std::ios_base::failure&) {
+    discard();
+    throw_if_stopped();
+    throw write_failed(path, buf.error());
+  } catch (...) {
+    discard();
+    throw;
   }
+  errno = 0;
+  if (!file.close()) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw write_failed(path, err);
+  }
+  return tmp;
+}
+
+}  // namespace
+
+Interrupted::Interrupted(int sig)
+    : std::runtime_error(std::string("interrupted by ") + ::strsignal(sig)), signal(sig) {}
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
+}
+
+int stop_signal() { return g_stop; }
+
+void throw_if_stopped() {
+  if (g_stop) throw Interrupted(g_stop);
+}
+
+void write_all_atomically(const std::vector<std::pair<std::string, FileWriter>>& files) {
+  std::vector<std::string> temps;
+  try {
+    for (const auto& [path, write] : files) temps.push_back(write_temp(path, write));
+  } catch (...) {
+    for (const auto& t : temps) std::remove(t.c_str());
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    std::error_code ec;
+    fs::rename(temps[i], files[i].first, ec);
+    if (ec) {
+      for (std::size_t j = i; j < temps.size(); ++j) std::remove(temps[j].c_str());
+      throw std::runtime_error(files[i].first + ": cannot move the finished file into place: " + ec.message());
+    }
+  }
+}
+
+void write_atomically(const std::string& path, const FileWriter& write) {
+  write_all_atomically({{path, write}});
+}
+
+bool same_or_inside(const std::string& path, const std::string& other) {
+  if (path.empty() || other.empty()) return false;
+  std::error_code ec;
+  if (fs::exists(path, ec) && fs::exists(other, ec) && fs::equivalent(path, other, ec)) return true;  // hard links
+  const fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
+  if (ec) return false;
+  const fs::path o = fs::weakly_canonical(fs::absolute(other), ec);
+  if (ec) return false;
+  // Component-wise prefix: /a/bc does not lie inside /a/b.
+  auto pi = p.begin();
+  for (auto oi = o.begin(); oi != o.end(); ++oi, ++pi) {
+    if (oi->empty()) continue;  // trailing separator
+    if (pi == p.end() || *pi != *oi) return false;
+  }
+  return true;
+}
+
+void check_output_file(const std::string& path, const std::vector<std::string>& inputs,
+                       const std::string& option) {
+  if (path.empty()) throw InputError(option + " is empty: give a file name");
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (fs::is_directory(st))
+    throw InputError(option + " " + path + ": is a folder; give a file name");
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw InputError(option + " " + path + ": is not a regular file (a device, FIFO or socket); give a file name");
+  fs::path parent = fs::absolute(path, ec).parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw InputError(option + " " + path + ": the folder " + parent.string() + " does not exist; create it first");
+  if (::access(parent.c_str(), W_OK) != 0)
+    throw InputError(option + " " + path + ": the folder " + parent.string() + " is not writable");
+  for (const std::string& in : inputs)
+    if (same_or_inside(path, in))
+      throw InputError(option + " " + path + ": is the input " + in +
+                       (fs::is_directory(in, ec) ? " or lies inside it" : "") + "; choose another output name");
 }
 
 std::string read_file(const std::string& path, const char* what) {

@@ -1,15 +1,50 @@
 #pragma once
-/// Small file helpers shared by every stage: atomic writes, whole-file reads.
+/// Small file helpers shared by every stage: atomic writes, output-path checks, whole-file reads,
+/// and the stop flag raised by SIGINT / SIGTERM that long writes and loops check.
 #include <functional>
 #include <ostream>
+#include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace marsadcs {
 
-/// Writes path through a temporary file beside it, renamed into place only when write returns
-/// and the stream is good: a failure never leaves a half-written file. Throws InputError with
-/// the path when the folder is not writable.
-void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+/// Thrown when SIGINT or SIGTERM arrived; signal is the signal number (exit 128 + signal).
+struct Interrupted : std::runtime_error {
+  explicit Interrupted(int sig);
+  int signal;
+};
+
+/// Installs SIGINT / SIGTERM handlers that only raise the stop flag (no SA_RESTART).
+void install_stop_handlers();
+/// The signal that raised the stop flag, or 0.
+int stop_signal();
+/// Throws Interrupted when the stop flag is up.
+void throw_if_stopped();
+
+using FileWriter = std::function<void(std::ostream&)>;
+
+/// Writes path through a temporary file beside it (PATH.tmpPID), renamed into place only when
+/// write returns and every byte reached the file: a failure never leaves a half-written file.
+/// A file that cannot be created (missing or read-only folder) is an InputError naming the path;
+/// a failed write (disk full, I/O error) or rename is a std::runtime_error (exit 1). The stop
+/// flag is checked every 64 KiB: Interrupted, temporary file removed.
+void write_atomically(const std::string& path, const FileWriter& write);
+
+/// Several files as one: all are written to temporary files first and renamed into place only
+/// when every one was written, so a failure leaves none of them.
+void write_all_atomically(const std::vector<std::pair<std::string, FileWriter>>& files);
+
+/// Checks, before any work, that path can be written as an output file: not empty, not an
+/// existing folder or device, its folder exists, and it is not (and, for an input folder, not
+/// inside) any of inputs. InputError naming option (e.g. "--out") and what to do otherwise.
+void check_output_file(const std::string& path, const std::vector<std::string>& inputs,
+                       const std::string& option);
+
+/// True when path is other or lies inside the folder other (both resolved through symlinks;
+/// false when either is empty).
+bool same_or_inside(const std::string& path, const std::string& other);
 
 /// The whole file as bytes; InputError naming the path when it cannot be read.
 std::string read_file(const std::string& path, const char* what);

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "io/files.hpp"
 #include "render/gl_context.hpp"
 #include "render/gl_draw.hpp"
 #include "render/hud.hpp"
@@ -189,6 +190,7 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
       ++delivered;
     };
     for (std::size_t n = 0; n < indices.size(); ++n) {
+      throw_if_stopped();  // SIGINT / SIGTERM: the guards below remove the temporary outputs
       renderer.draw(indices[n]);
       renderer.gl().read_begin();
       if (renderer.gl().pending_reads() == GlContext::kMaxPendingReads) deliver_oldest();

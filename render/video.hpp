@@ -12,6 +12,10 @@ namespace marsadcs {
 /// True when an executable `ffmpeg` is on PATH.
 bool ffmpeg_available();
 
+/// Why the file at path is not a complete MP4, or "" when it is: its top-level boxes must tile
+/// the file exactly (nothing cut short), start with 'ftyp' and include 'moov' and 'mdat'.
+std::string mp4_problem(const std::string& path);
+
 class VideoEncoder {
  public:
   /// Starts ffmpeg for width x height frames at fps frames per second. Throws InputError when the
@@ -22,7 +26,9 @@ class VideoEncoder {
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 
   void add(const Image& frame);
-  /// Closes the pipe, checks ffmpeg's exit status and moves the video into place.
+  /// Closes the pipe, checks ffmpeg's exit status, its log for error lines (it exits 0 after
+  /// "Error writing trailer ... No space left on device") and that the file is a complete MP4,
+  /// then moves the video into place; std::runtime_error (temporary file removed) otherwise.
   void finish();
   int frames() const { return frames_; }
 

@@ -5,7 +5,9 @@
 #include <chrono>
 #include <csignal>
 #include <cstring>
+#include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -18,17 +20,38 @@ namespace marsadcs {
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-
-extern "C" void on_stop_signal(int sig) { g_stop = sig; }
-
 using Clock = std::chrono::steady_clock;
 
 struct Running {
   pid_t pid;
   Job job;
   Clock::time_point start;
+  std::shared_ptr<FILE> log;  // the child's stderr (an unlinked temporary file)
 };
+
+// What the child wrote on stderr.
+std::string read_log(FILE* log) {
+  std::string text;
+  std::rewind(log);
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, log)) > 0;) text.append(buf, n);
+  return text;
+}
+
+// The child's error line without its "marsadcs run-task: error: " prefix, or "".
+std::string error_line(const std::string& log) {
+  std::string last;
+  std::size_t begin = 0;
+  while (begin < log.size()) {
+    std::size_t end = log.find('\n', begin);
+    if (end == std::string::npos) end = log.size();
+    if (end > begin) last = log.substr(begin, end - begin);
+    begin = end + 1;
+  }
+  const std::string prefix = "error: ";
+  const std::size_t at = last.find(prefix);
+  return at == std::string::npos ? last : last.substr(at + prefix.size());
+}
 
 // SIGTERM to each child's group, then SIGKILL to those still there after 0.5 s; reaps all.
 void stop_all(std::vector<Running>& running) {
@@ -45,7 +68,7 @@ void stop_all(std::vector<Running>& running) {
   running.clear();
 }
 
-pid_t spawn(const Job& job) {
+pid_t spawn(const Job& job, FILE* log) {
   std::vector<char*> argv;
   for (const auto& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -59,8 +82,12 @@ pid_t spawn(const Job& job) {
   sigaddset(&def, SIGTERM);
   posix_spawnattr_setsigdefault(&attr, &def);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, ::fileno(log), 2);
   pid_t pid = 0;
-  const int rc = ::posix_spawn(&pid, argv[0], nullptr, &attr, argv.data(), environ);
+  const int rc = ::posix_spawn(&pid, argv[0], &fa, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
   posix_spawnattr_destroy(&attr);
   if (rc != 0) throw std::runtime_error(job.name + ": cannot start " + job.argv[0] + ": " + std::strerror(rc));
   return pid;
@@ -73,24 +100,6 @@ std::string describe(int status) {
 }
 
 }  // namespace
-
-Interrupted::Interrupted(int sig)
-    : std::runtime_error(std::string("interrupted by ") + ::strsignal(sig)), signal(sig) {}
-
-void install_stop_handlers() {
-  struct sigaction sa {};
-  sa.sa_handler = on_stop_signal;
-  sigemptyset(&sa.sa_mask);
-  sa.sa_flags = 0;
-  ::sigaction(SIGINT, &sa, nullptr);
-  ::sigaction(SIGTERM, &sa, nullptr);
-}
-
-int stop_signal() { return g_stop; }
-
-void throw_if_stopped() {
-  if (g_stop) throw Interrupted(g_stop);
-}
 
 std::vector<JobResult> run_jobs(std::vector<Job> jobs, int parallel, const JobProgress& progress) {
   std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) { return a.weight > b.weight; });
@@ -109,7 +118,9 @@ std::vector<JobResult> run_jobs(std::vector<Job> jobs, int parallel, const JobPr
       // Fill the free slots, heaviest job first.
       bool started = false;
       while (static_cast<int>(running.size()) < std::max(1, parallel) && next < jobs.size()) {
-        running.push_back({spawn(jobs[next]), jobs[next], Clock::now()});
+        std::shared_ptr<FILE> log(std::tmpfile(), [](FILE* f) { if (f) std::fclose(f); });
+        if (!log) throw std::runtime_error(std::string("cannot create a temporary file for a job's messages: ") + std::strerror(errno));
+        running.push_back({spawn(jobs[next], log.get()), jobs[next], Clock::now(), log});
         ++next;
         started = true;
       }
@@ -126,11 +137,16 @@ std::vector<JobResult> run_jobs(std::vector<Job> jobs, int parallel, const JobPr
         }
         const Running done = running[i];
         running.erase(running.begin() + static_cast<long>(i));
+        const std::string log = read_log(done.log.get());
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
           stop_all(running);
           throw_if_stopped();  // a child killed by the same Ctrl-C
-          throw std::runtime_error(done.job.name + " failed (" + describe(status) + ")");
+          // One line: the child's own reason when it gave one.
+          const std::string why = error_line(log);
+          throw std::runtime_error(done.job.name + " failed (" + describe(status) + ")" +
+                                   (why.empty() ? "" : ": " + why));
         }
+        std::fwrite(log.data(), 1, log.size(), stderr);  // warnings of a child that succeeded
         results.push_back({done.job.name,
                            std::chrono::duration<double>(Clock::now() - done.start).count(),
                            ru.ru_maxrss});

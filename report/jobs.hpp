@@ -7,20 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "io/files.hpp"  // Interrupted, install_stop_handlers, throw_if_stopped
+
 namespace marsadcs {
-
-/// Thrown when SIGINT or SIGTERM arrived; signal is the signal number.
-struct Interrupted : std::runtime_error {
-  explicit Interrupted(int sig);
-  int signal;
-};
-
-/// Installs SIGINT / SIGTERM handlers that only raise the stop flag (no SA_RESTART).
-void install_stop_handlers();
-/// The signal that raised the stop flag, or 0.
-int stop_signal();
-/// Throws Interrupted when the stop flag is up.
-void throw_if_stopped();
 
 struct Job {
   std::string name;                // for progress and timings, e.g. "render mission"

@@ -1,6 +1,8 @@
 #include "run_folder.hpp"
 
 #include <atomic>
+#include <cctype>
+#include <csignal>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -167,39 +169,177 @@ std::string make_temp_dir_beside(const std::string& target) {
   throw InputError(target + ": cannot find a free temporary folder name beside it");
 }
 
-bool replaceable_run_dir(const std::string& dir) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return false;
-  if (fs::exists(fs::path(dir) / RunLayout::provenance(), ec)) return true;
-  return fs::is_empty(dir, ec) && !ec;
+namespace {
+
+const char* kind_name(OutputKind kind) {
+  switch (kind) {
+    case OutputKind::run: return "run";
+    case OutputKind::plot: return "plot";
+    case OutputKind::render: return "render";
+    case OutputKind::imgdiff: return "imgdiff";
+  }
+  return "";
 }
 
-void replace_dir(const std::string& tmp, const std::string& target) {
+std::string marker_name(OutputKind kind) { return std::string(".marsadcs-") + kind_name(kind); }
+
+std::string marker_text(OutputKind kind) {
+  return std::string("written by marsadcs ") + kind_name(kind) +
+         "; the next `marsadcs " + kind_name(kind) + "` into this folder replaces it\n";
+}
+
+bool regular_file(const fs::path& p) {
   std::error_code ec;
-  const bool exists = fs::exists(target, ec);
-  if (exists && !replaceable_run_dir(target))
-    throw InputError(target + ": exists and is not a marsadcs run folder (no " +
-                     RunLayout::provenance() + "); choose another --out or remove it");
+  return fs::is_regular_file(fs::symlink_status(p, ec));
+}
+
+bool provable_run(const fs::path& dir) {
+  if (!regular_file(dir / RunLayout::provenance()) || !regular_file(dir / RunLayout::index()) ||
+      !regular_file(dir / RunLayout::scenario()))
+    return false;
+  try {
+    return read_provenance((dir / RunLayout::provenance()).string()).command.rfind("marsadcs run", 0) == 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// PID of a temporary folder TARGET.tmp-PID-N... (0 when name is not one).
+pid_t temp_pid(const std::string& name, const std::string& prefix) {
+  if (name.rfind(prefix, 0) != 0) return 0;
+  std::size_t i = prefix.size(), digits = 0;
+  long pid = 0;
+  for (; i < name.size() && std::isdigit(static_cast<unsigned char>(name[i])) && digits < 9; ++i, ++digits)
+    pid = pid * 10 + (name[i] - '0');
+  if (digits == 0 || i + 1 >= name.size() || name[i] != '-' || !std::isdigit(static_cast<unsigned char>(name[i + 1])))
+    return 0;
+  return static_cast<pid_t>(pid);
+}
+
+}  // namespace
+
+std::vector<std::string> remove_stale_temp_dirs(const std::string& target) {
+  fs::path t = fs::path(target).lexically_normal();
+  if (t.filename().empty()) t = t.parent_path();
+  const fs::path parent = t.parent_path().empty() ? fs::path(".") : t.parent_path();
+  const std::string prefix = t.filename().string() + ".tmp-";
+  std::vector<std::string> removed;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    const pid_t pid = temp_pid(e.path().filename().string(), prefix);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to ask): keep
+    std::error_code rm;
+    fs::remove_all(e.path(), rm);
+    if (rm) continue;
+    removed.push_back(e.path().string());
+    std::fprintf(stderr, "marsadcs: removed %s, left by process %d, which no longer exists\n",
+                 e.path().c_str(), int(pid));
+  }
+  return removed;
+}
+
+bool replaceable_output_dir(const std::string& dir, OutputKind kind) {
+  std::error_code ec;
+  if (!fs::is_directory(fs::symlink_status(dir, ec))) return false;
+  if (fs::is_empty(dir, ec) && !ec) return true;
+  if (kind == OutputKind::run) return provable_run(dir);
+  const fs::path marker = fs::path(dir) / marker_name(kind);
+  if (!regular_file(marker)) return false;
+  std::ifstream in(marker);
+  std::string first;
+  std::getline(in, first);
+  return first + "\n" == marker_text(kind);
+}
+
+void check_output_folder(const std::string& dir, OutputKind kind, const std::vector<std::string>& inputs,
+                         const std::string& option) {
+  const std::string what = option + " " + dir;
+  if (dir.empty()) throw InputError(option + " is empty: give a folder name");
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(dir, ec);
+  if (fs::is_symlink(st))
+    throw InputError(what + ": is a symbolic link; give the folder itself (" +
+                     fs::read_symlink(dir, ec).string() + ") or a new name");
+  if (same_or_inside(fs::current_path(ec).string(), dir))
+    throw InputError(what + ": is the current folder or holds it; give a new or empty folder name");
+  if (fs::exists(st) && !fs::is_directory(st)) throw InputError(what + ": is a file, not a folder");
+  for (const std::string& in : inputs)
+    if (same_or_inside(dir, in) || same_or_inside(in, dir))
+      throw InputError(what + ": is, holds or lies inside the input " + in + "; choose another folder");
+  if (fs::exists(st) && !replaceable_output_dir(dir, kind))
+    throw InputError(what + ": exists, is not empty and is not a folder marsadcs " + kind_name(kind) +
+                     " wrote (" +
+                     (kind == OutputKind::run ? "no valid provenance.toml, index.html and scenario.toml"
+                                              : "no " + marker_name(kind) + " file") +
+                     "); choose another folder or empty it");
+  // The nearest existing parent must take the temporary folder beside dir.
+  fs::path parent = fs::absolute(dir, ec).lexically_normal();
+  if (parent.filename().empty()) parent = parent.parent_path();
+  parent = parent.parent_path();
+  while (!fs::exists(parent, ec) && parent.has_relative_path()) parent = parent.parent_path();
+  if (!fs::is_directory(parent, ec)) throw InputError(what + ": " + parent.string() + " is not a folder");
+  if (::access(parent.c_str(), W_OK) != 0)
+    throw InputError(what + ": the folder " + parent.string() + " is not writable");
+}
+
+void replace_dir(const std::string& tmp, const std::string& target, OutputKind kind) {
+  std::error_code ec;
+  const bool exists = fs::exists(fs::symlink_status(target, ec));
+  if (exists && !replaceable_output_dir(target, kind))
+    throw InputError(target + ": exists and is not a folder marsadcs " + std::string(kind_name(kind)) +
+                     " wrote; choose another --out or remove it");
   if (!exists) {
     fs::rename(tmp, target, ec);
-    if (ec) throw InputError(target + ": cannot move the finished run into place: " + ec.message());
+    if (ec) throw std::runtime_error(target + ": cannot move the finished output into place: " + ec.message());
     return;
   }
-  // Swap the two folders in one step, then delete the old run now sitting at tmp.
+  // Swap the two folders in one step, then delete the old output now sitting at tmp.
   if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
-    // File systems without RENAME_EXCHANGE: move the old run aside first.
+    // File systems without RENAME_EXCHANGE: move the old output aside first.
     const std::string old = tmp + ".old";
     fs::rename(target, old, ec);
-    if (ec) throw InputError(target + ": cannot move the previous run aside: " + ec.message());
+    if (ec) throw std::runtime_error(target + ": cannot move the previous output aside: " + ec.message());
     fs::rename(tmp, target, ec);
     if (ec) {
       fs::rename(old, target);
-      throw InputError(target + ": cannot move the finished run into place: " + ec.message());
+      throw std::runtime_error(target + ": cannot move the finished output into place: " + ec.message());
     }
     fs::remove_all(old, ec);
     return;
   }
   fs::remove_all(tmp, ec);
+}
+
+OutputFolder::OutputFolder(std::string target, OutputKind kind) : kind_(kind) {
+  fs::path t = fs::path(target).lexically_normal();
+  if (t.filename().empty()) t = t.parent_path();
+  target_ = t.string();
+  remove_stale_temp_dirs(target_);
+  std::error_code ec;
+  if (t.has_parent_path()) fs::create_directories(t.parent_path(), ec);
+  if (ec) throw InputError(target_ + ": cannot create its parent folder (" + ec.message() + ")");
+  tmp_ = make_temp_dir_beside(target_);
+}
+
+OutputFolder::~OutputFolder() {
+  std::error_code ec;
+  if (!committed_) fs::remove_all(tmp_, ec);
+}
+
+std::string OutputFolder::redirect(const std::string& p) const {
+  if (p.empty() || !same_or_inside(p, target_)) return p;
+  std::error_code ec;
+  const fs::path rel = fs::weakly_canonical(fs::absolute(p), ec)
+                           .lexically_relative(fs::weakly_canonical(fs::absolute(target_), ec));
+  return (fs::path(tmp_) / rel).string();
+}
+
+void OutputFolder::commit() {
+  if (kind_ != OutputKind::run)
+    write_atomically((fs::path(tmp_) / marker_name(kind_)).string(), [&](std::ostream& o) { o << marker_text(kind_); });
+  replace_dir(tmp_, target_, kind_);
+  committed_ = true;
 }
 
 }  // namespace marsadcs

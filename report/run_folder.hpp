@@ -92,11 +92,52 @@ std::string utc_now_iso();
 /// A fresh temporary folder beside target (same file system): TARGET.tmp-PID-N.
 std::string make_temp_dir_beside(const std::string& target);
 
-/// True when dir holds a previous run (provenance.toml present) or is empty: safe to replace.
-bool replaceable_run_dir(const std::string& dir);
+/// Removes the temporary folders TARGET.tmp-PID-N* beside target whose process PID no longer
+/// exists (left by a run killed with SIGKILL), saying so on stderr; returns their paths. One whose
+/// process still runs is never touched.
+std::vector<std::string> remove_stale_temp_dirs(const std::string& target);
 
-/// Moves the finished folder tmp to target: an atomic exchange when target exists (the old run
-/// is then removed), else a rename. InputError when target exists and is not replaceable.
-void replace_dir(const std::string& tmp, const std::string& target);
+/// The commands that write a folder. Each recognises only its own earlier output.
+enum class OutputKind { run, plot, render, imgdiff };
+
+/// The one rule for every command that writes a folder: dir may be written when it does not
+/// exist, is empty, or is provably an earlier output of the same kind. A run folder proves it
+/// with its files: provenance.toml parses and its command is `marsadcs run ...`, and index.html
+/// and scenario.toml are there. A plot, render or imgdiff folder holds the marker file
+/// `.marsadcs-KIND` that the command wrote into it.
+bool replaceable_output_dir(const std::string& dir, OutputKind kind);
+
+/// Applies that rule before any work, with the other refusals (InputError naming option, e.g.
+/// "--out"): an empty path, a symbolic link, a file, the current folder or one that holds it, a
+/// folder whose nearest existing parent is not writable, and a folder that is, lies inside or
+/// holds one of inputs.
+void check_output_folder(const std::string& dir, OutputKind kind, const std::vector<std::string>& inputs,
+                         const std::string& option);
+
+/// Moves the finished folder tmp to target: an atomic exchange when target exists (the old
+/// output is then removed), else a rename. InputError when target exists and is not replaceable
+/// by the rule above.
+void replace_dir(const std::string& tmp, const std::string& target, OutputKind kind = OutputKind::run);
+
+/// An output folder under construction: a temporary folder beside target (stale ones of dead
+/// processes removed first, missing parents created), removed again unless commit() moves it
+/// into place (with the kind's marker file).
+class OutputFolder {
+ public:
+  OutputFolder(std::string target, OutputKind kind);
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+  const std::string& path() const { return tmp_; }      // write here
+  const std::string& target() const { return target_; }
+  /// The path inside the temporary folder for a path inside target, or p itself when outside.
+  std::string redirect(const std::string& p) const;
+  void commit();
+
+ private:
+  std::string target_, tmp_;
+  OutputKind kind_;
+  bool committed_ = false;
+};
 
 }  // namespace marsadcs
