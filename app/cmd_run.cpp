@@ -58,12 +58,6 @@ struct TaskOptions {
   bool frames = true, video = true;
 } task;
 
-// Every occurrence of from in text replaced by to.
-std::string replace_all(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = 0; !from.empty() && (at = text.find(from, at)) != std::string::npos; at += to.size())
-    text.replace(at, from.size(), to);
-  return text;
-}
 
 // One progress line on stderr: rewritten in place on a terminal, one line per change otherwise.
 class Progress {

@@ -185,8 +185,14 @@ void check_output_file(const std::string& path, const std::vector<std::string>& 
     throw InputError(option + " " + path + ": the folder " + parent.string() + " is not writable");
   for (const std::string& in : inputs)
     if (same_or_inside(path, in))
-      throw InputError(option + " " + path + ": is the input " + in +
-                       (fs::is_directory(in, ec) ? " or lies inside it" : "") + "; choose another output name");
+      throw InputError(option + " " + path + (fs::is_directory(in, ec) ? ": lies inside " : ": is the same file as ") +
+                       in + ", which this command reads or also writes; choose another name");
+}
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = 0; !from.empty() && (at = text.find(from, at)) != std::string::npos; at += to.size())
+    text.replace(at, from.size(), to);
+  return text;
 }
 
 std::string read_file(const std::string& path, const char* what) {

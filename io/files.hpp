@@ -46,6 +46,10 @@ void check_output_file(const std::string& path, const std::vector<std::string>& 
 /// false when either is empty).
 bool same_or_inside(const std::string& path, const std::string& other);
 
+/// Every occurrence of from in text replaced by to (e.g. a temporary path in a message by the
+/// path the user gave).
+std::string replace_all(std::string text, const std::string& from, const std::string& to);
+
 /// The whole file as bytes; InputError naming the path when it cannot be read.
 std::string read_file(const std::string& path, const char* what);
 

@@ -149,9 +149,9 @@ void VideoEncoder::finish() {
   // ffmpeg's exit status is not enough: it exits 0 after failing to write the trailer.
   std::string why;
   if (status != 0)
-    why = "ffmpeg failed (status " + std::to_string(status) + "): " + last_line_of(log_);
+    why = "ffmpeg failed (status " + std::to_string(status) + "): " + replace_all(last_line_of(log_), tmp_, path_);
   else if (const std::string line = error_line_of(log_); !line.empty())
-    why = "ffmpeg reported an error: " + line;
+    why = "ffmpeg reported an error: " + replace_all(line, tmp_, path_);
   else if (const std::string problem = mp4_problem(tmp_); !problem.empty())
     why = "the video ffmpeg wrote " + problem;
   std::remove(log_.c_str());
