@@ -178,11 +178,13 @@ void check_output_file(const std::string& path, const std::vector<std::string>& 
     throw InputError(option + " " + path + ": is a folder; give a file name");
   if (fs::exists(st) && !fs::is_regular_file(st))
     throw InputError(option + " " + path + ": is not a regular file (a device, FIFO or socket); give a file name");
-  fs::path parent = fs::absolute(path, ec).parent_path();
+  const fs::path parent = fs::absolute(path, ec).parent_path();
+  if (fs::exists(parent, ec) && !fs::is_directory(parent, ec))
+    throw InputError(option + " " + path + ": cannot write: " + parent.string() + " is a file, not a folder");
   if (!fs::is_directory(parent, ec))
-    throw InputError(option + " " + path + ": the folder " + parent.string() + " does not exist; create it first");
+    throw InputError(option + " " + path + ": cannot write: the folder " + parent.string() + " does not exist; create it first");
   if (::access(parent.c_str(), W_OK) != 0)
-    throw InputError(option + " " + path + ": the folder " + parent.string() + " is not writable");
+    throw InputError(option + " " + path + ": cannot write: the folder " + parent.string() + " is not writable");
   for (const std::string& in : inputs)
     if (same_or_inside(path, in))
       throw InputError(option + " " + path + (fs::is_directory(in, ec) ? ": lies inside " : ": is the same file as ") +

@@ -268,8 +268,7 @@ void check_output_folder(const std::string& dir, OutputKind kind, const std::vec
     if (same_or_inside(dir, in) || same_or_inside(in, dir))
       throw InputError(what + ": is, holds or lies inside the input " + in + "; choose another folder");
   if (fs::exists(st) && !replaceable_output_dir(dir, kind))
-    throw InputError(what + ": exists, is not empty and is not a folder marsadcs " + kind_name(kind) +
-                     " wrote (" +
+    throw InputError(what + ": exists, is not empty and is not a marsadcs " + kind_name(kind) + " folder (" +
                      (kind == OutputKind::run ? "no valid provenance.toml, index.html and scenario.toml"
                                               : "no " + marker_name(kind) + " file") +
                      "); choose another folder or empty it");
@@ -287,8 +286,8 @@ void replace_dir(const std::string& tmp, const std::string& target, OutputKind k
   std::error_code ec;
   const bool exists = fs::exists(fs::symlink_status(target, ec));
   if (exists && !replaceable_output_dir(target, kind))
-    throw InputError(target + ": exists and is not a folder marsadcs " + std::string(kind_name(kind)) +
-                     " wrote; choose another --out or remove it");
+    throw InputError(target + ": exists and is not a marsadcs " + std::string(kind_name(kind)) +
+                     " folder; choose another --out or remove it");
   if (!exists) {
     fs::rename(tmp, target, ec);
     if (ec) throw std::runtime_error(target + ": cannot move the finished output into place: " + ec.message());

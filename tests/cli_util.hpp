@@ -30,10 +30,11 @@ inline std::string scratch_dir(const std::string& name) {
   return dir;
 }
 
-/// Runs `marsadcs ARGS` (ARGS already shell-quoted by the caller), capturing both streams.
-inline CmdResult run_marsadcs(const std::string& args, const std::string& scratch) {
+/// Runs `PREFIX marsadcs ARGS` in /bin/sh (PREFIX e.g. "PATH=/x" or "ulimit -f 20; exec";
+/// ARGS already shell-quoted by the caller), capturing both streams.
+inline CmdResult run_marsadcs_with(const std::string& prefix, const std::string& args, const std::string& scratch) {
   const std::string out = scratch + "/.stdout", err = scratch + "/.stderr";
-  const std::string cmd = std::string("'") + MARSADCS_BIN + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+  const std::string cmd = prefix + " '" + MARSADCS_BIN + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CmdResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -42,6 +43,11 @@ inline CmdResult run_marsadcs(const std::string& args, const std::string& scratc
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// Runs `marsadcs ARGS` (ARGS already shell-quoted by the caller), capturing both streams.
+inline CmdResult run_marsadcs(const std::string& args, const std::string& scratch) {
+  return run_marsadcs_with("", args, scratch);
 }
 
 inline int count_lines(const std::string& s) {

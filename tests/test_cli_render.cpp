@@ -54,7 +54,7 @@ TEST_CASE("render: PNG frames every S seconds and an H.264 MP4", "[cli]") {
   CHECK(temp_leftovers(dir) == 0);
 }
 
-TEST_CASE("render: without ffmpeg the frames are still written and the message is clear", "[cli]") {
+TEST_CASE("render: without ffmpeg --video stops before any work with a clear message", "[cli]") {
   const std::string dir = scratch_dir("cli_render_no_ffmpeg");
   const std::string csv = short_trajectory(dir);
   // PATH without ffmpeg (the binary is called by its absolute path).
@@ -64,9 +64,9 @@ TEST_CASE("render: without ffmpeg the frames are still written and the message i
   const int status = std::system(cmd.c_str());
   const std::string err = slurp(dir + "/err.txt");
   CAPTURE(err);
-  CHECK(WEXITSTATUS(status) == 1);  // the video asked for is missing
+  CHECK(WEXITSTATUS(status) == 1);  // the video asked for cannot be made
   CHECK(err.find("ffmpeg not found") != std::string::npos);
-  CHECK(fs::exists(dir + "/frames/frame_00003.png"));
+  CHECK_FALSE(fs::exists(dir + "/frames"));
   CHECK_FALSE(fs::exists(dir + "/v.mp4"));
 }
 

@@ -76,10 +76,12 @@ TEST_CASE("Ctrl-C during run removes its temporary folder and keeps the previous
     const fs::path out = base / "out", log = base / "log";
     fs::create_directories(out);
     fs::create_directories(log);
-    // A previous run: the provenance file marks the folder as a run folder.
+    // A previous run: provenance.toml saying `marsadcs run`, index.html and scenario.toml.
     const std::string previous = "<html><body>previous report</body></html>\n";
+    const std::string provenance = "command = \"marsadcs run --out out\"\n";
     std::ofstream(out / "index.html") << previous;
-    std::ofstream(out / "provenance.toml") << "# previous run\n";
+    std::ofstream(out / "provenance.toml") << provenance;
+    std::ofstream(out / "scenario.toml") << "";
 
     const pid_t pid = spawn_marsadcs({"run", "--out", out.string()}, log);
     // Wait until the run is writing into its temporary folder (or has died early).
@@ -112,10 +114,10 @@ TEST_CASE("Ctrl-C during run removes its temporary folder and keeps the previous
     CHECK(err.find("interrupted") != std::string::npos);
     CHECK(temp_folders_beside(out).empty());
     CHECK(marsadcs::test::slurp((out / "index.html").string()) == previous);
-    CHECK(marsadcs::test::slurp((out / "provenance.toml").string()) == "# previous run\n");
+    CHECK(marsadcs::test::slurp((out / "provenance.toml").string()) == provenance);
     std::vector<std::string> left;
     for (auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
     std::sort(left.begin(), left.end());
-    CHECK(left == std::vector<std::string>{"index.html", "provenance.toml"});
+    CHECK(left == std::vector<std::string>{"index.html", "provenance.toml", "scenario.toml"});
   }
 }

@@ -234,9 +234,13 @@ TEST_CASE("replace_dir swaps in a finished run and refuses foreign folders", "[r
   // No target yet: a plain rename.
   std::string tmp = make_temp_dir_beside(target);
   CHECK(fs::path(tmp).parent_path() == base);
-  write_bytes(fs::path(tmp) / RunLayout::provenance(), "version = \"1\"\n");
+  // What proves a run folder: provenance.toml saying `marsadcs run`, index.html, scenario.toml.
+  const std::string run1 = "version = \"1\"\ncommand = \"marsadcs run\"\n";
+  write_bytes(fs::path(tmp) / RunLayout::provenance(), run1);
+  write_bytes(fs::path(tmp) / RunLayout::index(), "");
+  write_bytes(fs::path(tmp) / RunLayout::scenario(), "");
   replace_dir(tmp, target);
-  CHECK(slurp(fs::path(target) / RunLayout::provenance()) == "version = \"1\"\n");
+  CHECK(slurp(fs::path(target) / RunLayout::provenance()) == run1);
   CHECK_FALSE(fs::exists(tmp));
   // A previous run: exchanged, the old one removed.
   tmp = make_temp_dir_beside(target);

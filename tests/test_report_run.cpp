@@ -26,10 +26,13 @@ int temp_folders_beside(const fs::path& out) {
   return n;
 }
 
-// A previous run: a marker provenance.toml and a sentinel file.
+// A previous run: provenance.toml saying `marsadcs run`, index.html and scenario.toml (what
+// proves a run folder), and a sentinel file.
 void fake_previous_run(const fs::path& dir) {
   fs::create_directories(dir);
-  std::ofstream(dir / "provenance.toml") << "version = \"previous\"\n";
+  std::ofstream(dir / "provenance.toml") << "version = \"previous\"\ncommand = \"marsadcs run\"\n";
+  std::ofstream(dir / "index.html") << "previous";
+  std::ofstream(dir / "scenario.toml") << "";
   std::ofstream(dir / "sentinel.txt") << "from the previous run";
 }
 
@@ -108,8 +111,8 @@ TEST_CASE("run interrupted midway by SIGTERM leaves the previous run folder as i
   CHECK(has(slurp(dir + "/stderr.txt"), "left as it was"));
   // The previous run untouched, nothing half-written, no temporary folder.
   CHECK(slurp((out / "sentinel.txt").string()) == "from the previous run");
-  CHECK(slurp((out / "provenance.toml").string()) == "version = \"previous\"\n");
-  CHECK_FALSE(fs::exists(out / "index.html"));
+  CHECK(slurp((out / "provenance.toml").string()) == "version = \"previous\"\ncommand = \"marsadcs run\"\n");
+  CHECK(slurp((out / "index.html").string()) == "previous");
   CHECK(temp_folders_beside(out) == 0);
 }
 
