@@ -121,3 +121,92 @@ TEST_CASE("Ctrl-C during run removes its temporary folder and keeps the previous
     CHECK(left == std::vector<std::string>{"index.html", "provenance.toml", "scenario.toml"});
   }
 }
+
+namespace {
+
+// Entries of dir whose name starts with prefix.
+std::vector<std::string> entries_named(const fs::path& dir, const std::string& prefix) {
+  std::vector<std::string> found;
+  for (auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) found.push_back(e.path().filename().string());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+// Starts marsadcs args, waits until an entry named prefix* appears in dir (the command's
+// temporary output), then sends sig and returns the exit status (-1: hung).
+int signal_once_writing(std::vector<std::string> args, const fs::path& dir, const std::string& prefix, int sig,
+                        const fs::path& log) {
+  const pid_t pid = spawn_marsadcs(std::move(args), log);
+  const auto t0 = Clock::now();
+  int status = 0;
+  while (entries_named(dir, prefix).empty() && Clock::now() - t0 < std::chrono::seconds(120)) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return status;  // finished first: the caller sees it
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  REQUIRE(kill(pid, sig) == 0);
+  return wait_for(pid, std::chrono::seconds(60));
+}
+
+}  // namespace
+
+TEST_CASE("SIGTERM / SIGINT during render or simulate removes every temporary output", "[cli][gl]") {
+  const fs::path base = marsadcs::test::scratch_dir("interrupt_commands");
+  const fs::path log = base / "log";
+  fs::create_directories(log);
+  const fs::path work = base / "work";
+  fs::create_directories(work);
+  const std::string csv = (base / "mission.csv").string();
+  REQUIRE(marsadcs::test::run_marsadcs("simulate --case mission --out '" + csv + "'", base.string()).exit_code == 0);
+
+  SECTION("render: frames and video in progress") {
+    // 6501 frames at 1 s: minutes of work, so the signal lands midway.
+    const int status = signal_once_writing({"render", "--trajectory", csv, "--out", (work / "frames").string(),
+                                            "--video", (work / "v.mp4").string(), "--every", "1", "--size",
+                                            "160x90", "--procedural-mars", "--quiet"},
+                                           work, "frames.tmp", SIGTERM, log);
+    INFO("stderr: " << marsadcs::test::slurp((log / "stderr").string()));
+    REQUIRE(status != -1);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
+    CHECK(marsadcs::test::slurp((log / "stderr").string()).find("interrupted") != std::string::npos);
+    CHECK(entries_named(work, "").empty());  // no frames folder, temporary folder or video
+  }
+  SECTION("simulate: a large CSV being written") {
+    // dt = 0.005 s over 3000 s: 600001 rows (about 240 MB), written in about a second.
+    const std::string out = (work / "big.csv").string();
+    const int status = signal_once_writing({"simulate", "--case", "sun", "--dt", "0.005", "--duration", "3000",
+                                            "--out", out},
+                                           work, "big.csv.tmp", SIGINT, log);
+    INFO("stderr: " << marsadcs::test::slurp((log / "stderr").string()));
+    REQUIRE(status != -1);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 128 + SIGINT);
+    CHECK(entries_named(work, "").empty());
+  }
+}
+
+TEST_CASE("a run killed with SIGKILL leaves a temporary folder that the next run removes", "[cli][gl]") {
+  const fs::path base = marsadcs::test::scratch_dir("interrupt_sigkill");
+  const fs::path log = base / "log";
+  fs::create_directories(log);
+  const fs::path scen = base / "short.toml";
+  std::ofstream(scen) << "[simulation]\nmission_duration = 120.0\nmode_duration = 60.0\n";
+  const fs::path out = base / "out";
+  const std::vector<std::string> args{"run", "--scenario", scen.string(), "--out", out.string(), "--size", "160x90",
+                                      "--no-frames", "--no-video"};
+  const int status = signal_once_writing(args, base, "out.tmp-", SIGKILL, log);
+  REQUIRE(status != -1);
+  CHECK(WIFSIGNALED(status));
+  // SIGKILL cannot be handled: the folder stays (its tasks die with it, PR_SET_PDEATHSIG).
+  const auto left = temp_folders_beside(out);
+  REQUIRE(left.size() == 1);
+  const marsadcs::test::CmdResult r = marsadcs::test::run_marsadcs(
+      "run --scenario '" + scen.string() + "' --out '" + out.string() + "' --size 160x90 --no-frames --no-video",
+      base.string());
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("removed " + left[0].string()) != std::string::npos);
+  CHECK(temp_folders_beside(out).empty());
+  CHECK(fs::exists(out / "index.html"));
+}
