@@ -43,6 +43,7 @@ int run_imgdiff() {
     std::optional<OutputFolder> folder;
     std::string diff = opt.diff;
     std::error_code ec;
+    install_stop_handlers();
     if (opt.diff_option->count() > 0) {
       if (fs::is_directory(opt.expected, ec) && fs::is_directory(opt.actual, ec)) {
         check_output_folder(opt.diff, OutputKind::imgdiff, {opt.expected, opt.actual}, "--diff");
@@ -53,7 +54,10 @@ int run_imgdiff() {
       }
     }
     results = compare_paths(opt.expected, opt.actual, opt.tol, diff, opt.amplify);
+    throw_if_stopped();  // Ctrl-C: the temporary diff folder goes, exit 128 + signal
     if (folder && exit_code(results) != 2) folder->commit();
+  } catch (const Interrupted&) {
+    throw;
   } catch (const std::exception& e) {
     // Any failure here is an error (2), never "different" (1).
     std::fprintf(stderr, "marsadcs imgdiff: error: %s\n", e.what());

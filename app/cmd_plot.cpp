@@ -47,6 +47,7 @@ int run_plot() {
   install_stop_handlers();
   OutputFolder folder(opt.out, OutputKind::plot);
   const auto names = write_plots(samples, events, folder.path(), po);
+  throw_if_stopped();  // Ctrl-C while drawing: the temporary folder goes, exit 128 + signal
   folder.commit();
 
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -60,6 +60,14 @@ fs::path short_scenario(const fs::path& dir) {
   return p;
 }
 
+// `PREFIX marsadcs run FLAGS` of the short scenario into out at 160x90.
+CmdResult short_run(const std::string& prefix, const std::string& flags, const fs::path& scen, const fs::path& out,
+                    const fs::path& base) {
+  return run_marsadcs_with(prefix, "run " + flags + " --scenario " + shell_quote(scen.string()) + " --out " +
+                                       shell_quote(out.string()) + " --size 160x90",
+                           base.string());
+}
+
 // A sun-pointing trajectory of 60 s (61 samples) in dir.
 fs::path short_trajectory(const fs::path& dir) {
   const fs::path csv = dir / "sun.csv";
@@ -369,9 +377,7 @@ TEST_CASE("run without ffmpeg stops before any work unless --no-video asks for a
   const std::string out = (base / "out").string();
   // /bin/sh and the program by absolute path need nothing from PATH.
   const std::string no_ffmpeg = "PATH=/nonexistent";
-  CmdResult r = run_marsadcs_with(no_ffmpeg, "run --scenario " + shell_quote(scen.string()) + " --out " + shell_quote(out) +
-                                                 " --size 160x90",
-                                  base.string());
+  CmdResult r = short_run(no_ffmpeg, "", scen, out, base);
   INFO(r.err);
   CHECK(r.exit_code == 1);
   CHECK(count_lines(r.err) == 1);
@@ -384,9 +390,7 @@ TEST_CASE("run without ffmpeg stops before any work unless --no-video asks for a
   const std::string live = "out.tmp-" + std::to_string(::getpid()) + "-7";
   write_text(base / stale / "sun" / "sun.csv", "partial");
   write_text(base / live / "x", "in use");
-  r = run_marsadcs_with(no_ffmpeg, "run --no-video --no-frames --scenario " + shell_quote(scen.string()) + " --out " +
-                                       shell_quote(out) + " --size 160x90",
-                        base.string());
+  r = short_run(no_ffmpeg, "--no-video --no-frames", scen, out, base);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(has(r.err, "removed " + (base / stale).string()));
@@ -397,9 +401,7 @@ TEST_CASE("run without ffmpeg stops before any work unless --no-video asks for a
   CHECK_FALSE(fs::exists(fs::path(out) / "sun" / "sun.mp4"));
   CHECK(has(slurp(out + "/index.html"), "No video"));
   // What run wrote is provably a run: the next run replaces it.
-  r = run_marsadcs_with(no_ffmpeg, "run --no-video --no-frames --scenario " + shell_quote(scen.string()) + " --out " +
-                                       shell_quote(out) + " --size 160x90",
-                        base.string());
+  r = short_run(no_ffmpeg, "--no-video --no-frames", scen, out, base);
   INFO(r.err);
   CHECK(r.exit_code == 0);
 }
@@ -409,9 +411,7 @@ TEST_CASE("a failed render inside run is one error line naming the cause and the
   const fs::path scen = short_scenario(base);
   const std::string path = fake_ffmpeg(
       base / "fake", "printf 'xxxx' > \"$last\"\necho \"Error writing trailer of $last: No space left on device\" >&2\n");
-  const CmdResult r = run_marsadcs_with(path, "run --no-frames --scenario " + shell_quote(scen.string()) + " --out " +
-                                                  shell_quote((base / "out").string()) + " --size 160x90",
-                                        base.string());
+  const CmdResult r = short_run(path, "--no-frames", scen, base / "out", base);
   INFO(r.err);
   CHECK(r.exit_code == 1);
   CHECK(error_lines(r.err) == 1);
