@@ -28,7 +28,9 @@ using JobProgress = std::function<void(int done, int total, const std::vector<st
 
 /// Runs every job, at most parallel at a time. On a failed job, or when the stop flag rises,
 /// stops the running children (SIGTERM to their group, SIGKILL after 0.5 s) and throws
-/// (std::runtime_error naming the job and its exit status, or Interrupted).
+/// (std::runtime_error naming the job, its exit status and the error line it printed, or
+/// Interrupted). Each child's stderr goes to a temporary file: passed on to stderr when the
+/// child succeeds, condensed into that one line when it fails.
 std::vector<JobResult> run_jobs(std::vector<Job> jobs, int parallel, const JobProgress& progress);
 
 /// Path of the running executable (/proc/self/exe resolved).

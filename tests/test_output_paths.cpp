@@ -5,6 +5,7 @@
 
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -275,6 +276,10 @@ TEST_CASE("imgdiff never writes its diff onto or into an input", "[cli]") {
 TEST_CASE("simulate checks every output path before simulating and writes both files or neither", "[cli]") {
   const fs::path base = scratch_dir("simulate_paths");
   const std::string out = (base / "m.csv").string();
+  // A FIFO stands for devices (never /dev/null itself: a broken build running as root would
+  // rename its CSV over the machine's /dev/null).
+  const fs::path fifo = fs::path(scratch_dir("simulate_paths_fifo")) / "pipe";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
   const std::vector<std::vector<std::string>> refused{
       {"--out", out, "--events", out},
       {"--out", out, "--events", (base / "." / "m.csv").string()},   // the same file, spelt otherwise
@@ -282,7 +287,7 @@ TEST_CASE("simulate checks every output path before simulating and writes both f
       {"--out", (base / "missing" / "m.csv").string()},
       {"--out", ""},
       {"--out", base.string()},
-      {"--out", "/dev/null"},
+      {"--out", fifo.string()},
       {"--out", out, "--events", ""}};
   for (auto args : refused) {
     INFO(args[1] << " " << (args.size() > 2 ? args[3] : ""));
