@@ -7,20 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "io/files.hpp"  // Interrupted, install_stop_handlers, throw_if_stopped
+
 namespace marsadcs {
-
-/// Thrown when SIGINT or SIGTERM arrived; signal is the signal number.
-struct Interrupted : std::runtime_error {
-  explicit Interrupted(int sig);
-  int signal;
-};
-
-/// Installs SIGINT / SIGTERM handlers that only raise the stop flag (no SA_RESTART).
-void install_stop_handlers();
-/// The signal that raised the stop flag, or 0.
-int stop_signal();
-/// Throws Interrupted when the stop flag is up.
-void throw_if_stopped();
 
 struct Job {
   std::string name;                // for progress and timings, e.g. "render mission"
@@ -39,7 +28,9 @@ using JobProgress = std::function<void(int done, int total, const std::vector<st
 
 /// Runs every job, at most parallel at a time. On a failed job, or when the stop flag rises,
 /// stops the running children (SIGTERM to their group, SIGKILL after 0.5 s) and throws
-/// (std::runtime_error naming the job and its exit status, or Interrupted).
+/// (std::runtime_error naming the job, its exit status and the error line it printed, or
+/// Interrupted). Each child's stderr goes to a temporary file: passed on to stderr when the
+/// child succeeds, condensed into that one line when it fails.
 std::vector<JobResult> run_jobs(std::vector<Job> jobs, int parallel, const JobProgress& progress);
 
 /// Path of the running executable (/proc/self/exe resolved).

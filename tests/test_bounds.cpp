@@ -289,7 +289,9 @@ TEST_CASE("render refuses a scenario whose orbits do not match the trajectory", 
                                dir / "log");
   INFO("stderr: " << ok.err);
   CHECK(ok.exit_code == 0);
-  CHECK(entries_in(dir / "frames").size() == 3);  // t = 0, 30, 60 s
+  std::size_t frames = 0;  // beside them the folder's marker file (.marsadcs-render)
+  for (const auto& name : entries_in(dir / "frames")) frames += name.rfind("frame_", 0) == 0;
+  CHECK(frames == 3);  // t = 0, 30, 60 s
 }
 
 // ---- The integrator's accuracy guard ----
