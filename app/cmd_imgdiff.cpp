@@ -9,7 +9,7 @@
 #include "engine/types.hpp"
 #include "io/files.hpp"
 #include "render/imgdiff.hpp"
-#include "report/run_folder.hpp"
+#include "io/run_folder.hpp"
 
 namespace fs = std::filesystem;
 

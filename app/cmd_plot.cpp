@@ -7,7 +7,7 @@
 #include "io/files.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/plots.hpp"
-#include "report/run_folder.hpp"
+#include "io/run_folder.hpp"
 
 namespace marsadcs::app {
 namespace {

@@ -8,7 +8,7 @@
 #include "io/trajectory_csv.hpp"
 #include "render/frames.hpp"
 #include "render/video.hpp"
-#include "report/run_folder.hpp"
+#include "io/run_folder.hpp"
 
 namespace marsadcs::app {
 namespace {

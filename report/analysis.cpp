@@ -38,6 +38,32 @@ std::vector<std::pair<std::string, double>> derived_values(const RunAnalysis& a)
 
 }  // namespace
 
+std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
+                                 const std::vector<SwitchEvent>& events) {
+  if (samples.empty()) return {};
+  // The slew shown: the initial acquisition, or the mission's first switch.
+  // The mission's window ends before the second switch's step (as in the report's slew table):
+  // that step already has the next slew's large error.
+  double t0 = samples.front().t;
+  double t1 = samples.back().t;
+  CaseMetrics m;
+  const std::vector<SlewMetrics> slews =
+      c.mission ? slew_metrics(samples, events) : std::vector<SlewMetrics>{};
+  if (!slews.empty()) {
+    t0 = slews[0].event.t_step;
+    t1 = slews[0].metrics.t_end;
+    m = slews[0].metrics;
+  } else {
+    m = window_metrics(samples, t0, t1);
+  }
+  const double settled = t0 + m.settling_time.value_or(t1 - t0);
+  const double mid = 0.5 * (t0 + settled);
+  const bool first = !c.mission || events.empty();
+  return {{"start.png", "Start", samples.front().t},
+          {"mid_slew.png", first ? "Mid-slew" : "Mid-slew after the first switch", mid},
+          {"settled.png", first ? "Settled (95 %)" : "Settled after the first switch", settled}};
+}
+
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
                     std::vector<SwitchEvent> events) {
   RunAnalysis a;

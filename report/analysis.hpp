@@ -11,13 +11,24 @@
 #include "engine/scenario.hpp"
 #include "report/checks.hpp"
 #include "report/metrics.hpp"
-#include "report/run_folder.hpp"
+#include "io/run_folder.hpp"
 
 namespace marsadcs {
 
 /// Conservation tolerance of the torque-free case [-]: RK4 at dt = 1 s drifts ~4e-8 over
 /// 600 s (16x less per halving of dt); a wrong dynamics term drifts O(1).
 constexpr double kConservationTolerance = 1e-6;
+
+/// One key frame: file name (in CASE/stills/), caption and simulation time [s].
+struct KeyFrame {
+  std::string file, label;
+  double t = 0.0;
+};
+/// Key frames of a case: start (t = 0), mid-slew and settled. Single-mode cases: the initial
+/// acquisition; mission: the slew after the first switch. Settled = the 95 % settling time,
+/// mid-slew = half of it (the end of the window when the case never settles).
+std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
+                                 const std::vector<SwitchEvent>& events);
 
 struct CaseAnalysis {
   Case kase = Case::single(Mode::sun);

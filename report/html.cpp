@@ -12,7 +12,7 @@
 #include "report/css_embedded.hpp"
 #include "report/number_format.hpp"
 #include "io/trajectory_csv.hpp"
-#include "report/sha256.hpp"
+#include "io/sha256.hpp"
 
 namespace fs = std::filesystem;
 

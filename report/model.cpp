@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "io/files.hpp"
-#include "report/sha256.hpp"
+#include "io/sha256.hpp"
 
 namespace fs = std::filesystem;
 

@@ -17,7 +17,7 @@
 #include "engine/types.hpp"
 #include "io/files.hpp"
 #include "render/video.hpp"
-#include "report/run_folder.hpp"
+#include "io/run_folder.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::test;

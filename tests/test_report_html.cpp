@@ -1,4 +1,4 @@
-// The HTML report from a fixture run folder (report/html.hpp, run_folder.hpp, sha256.hpp).
+// The HTML report from a fixture run folder (report/html.hpp, io/run_folder.hpp, io/sha256.hpp).
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -16,7 +16,7 @@
 #include "io/trajectory_csv.hpp"
 #include "report/html.hpp"
 #include "report/number_format.hpp"
-#include "report/sha256.hpp"
+#include "io/sha256.hpp"
 
 using namespace marsadcs;
 namespace fs = std::filesystem;

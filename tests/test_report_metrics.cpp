@@ -7,7 +7,7 @@
 #include "engine/mrp.hpp"
 #include "report/checks.hpp"
 #include "report/metrics.hpp"
-#include "report/run_folder.hpp"
+#include "report/analysis.hpp"
 
 using namespace marsadcs;
 

@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "cli_util.hpp"
-#include "report/sha256.hpp"
+#include "io/sha256.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::test;

@@ -35,17 +35,6 @@ struct RunLayout {
   static std::string index() { return "index.html"; }
 };
 
-/// One key frame: file name (in CASE/stills/), caption and simulation time [s].
-struct KeyFrame {
-  std::string file, label;
-  double t = 0.0;
-};
-/// Key frames of a case: start (t = 0), mid-slew and settled. Single-mode cases: the initial
-/// acquisition; mission: the slew after the first switch. Settled = the 95 % settling time,
-/// mid-slew = half of it (the end of the window when the case never settles).
-std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
-                                 const std::vector<SwitchEvent>& events);
-
 /// Where the time of one stage went.
 struct StageTime {
   std::string name;

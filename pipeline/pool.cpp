@@ -1,0 +1,170 @@
+#include "pipeline/pool.hpp"
+
+#include <fcntl.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <thread>
+
+#include "engine/types.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Running {
+  pid_t pid;
+  int error_fd;  // read end of the child's error pipe
+  std::size_t task;
+  Clock::time_point start;
+};
+
+// SIGTERM to each child's group, then SIGKILL to those still there after 0.5 s; reaps all.
+void stop_all(std::vector<Running>& running) {
+  for (const Running& r : running) ::kill(-r.pid, SIGTERM);
+  const auto deadline = Clock::now() + std::chrono::milliseconds(500);
+  while (!running.empty() && Clock::now() < deadline) {
+    std::erase_if(running, [](const Running& r) {
+      if (::waitpid(r.pid, nullptr, WNOHANG) != r.pid) return false;
+      ::close(r.error_fd);
+      return true;
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  for (const Running& r : running) {
+    ::kill(-r.pid, SIGKILL);
+    ::waitpid(r.pid, nullptr, 0);
+    ::close(r.error_fd);
+  }
+  running.clear();
+}
+
+// The child: own process group, default SIGINT/SIGTERM, dies with the parent; runs the task and
+// reports an error as one line on the pipe: 'I' (bad input) or 'R' (runtime failure) + message.
+[[noreturn]] void child_main(const Task& task, int error_fd) {
+  ::setpgid(0, 0);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+  int code = 0;
+  std::string message;
+  try {
+    task.run();
+  } catch (const InputError& e) {
+    message = std::string("I") + e.what();
+    code = 2;
+  } catch (const std::exception& e) {
+    message = std::string("R") + e.what();
+    code = 1;
+  }
+  if (!message.empty()) {
+    for (std::size_t off = 0; off < message.size();) {
+      const ssize_t n = ::write(error_fd, message.data() + off, message.size() - off);
+      if (n <= 0) break;
+      off += static_cast<std::size_t>(n);
+    }
+  }
+  std::fflush(nullptr);
+  ::_exit(code);  // no atexit handlers or destructors of the parent's state
+}
+
+Running start(const std::vector<Task>& tasks, std::size_t i) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(tasks[i].name + ": cannot create a pipe: " + std::strerror(errno));
+  std::fflush(nullptr);  // nothing buffered is written twice
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw std::runtime_error(tasks[i].name + ": cannot start a process: " + std::strerror(errno));
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    child_main(tasks[i], fds[1]);
+  }
+  ::setpgid(pid, pid);  // also from the parent: no race with a stop before the child ran
+  ::close(fds[1]);
+  ::fcntl(fds[0], F_SETFL, O_NONBLOCK);
+  return {pid, fds[0], i, Clock::now()};
+}
+
+// Whatever the child wrote on its error pipe (it has exited: the write end is closed).
+std::string drain(int fd) {
+  std::string out;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
+  ::close(fd);
+  return out;
+}
+
+std::string describe(int status) {
+  if (WIFEXITED(status)) return "exit status " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("killed by signal ") + ::strsignal(WTERMSIG(status));
+  return "status " + std::to_string(status);
+}
+
+}  // namespace
+
+std::vector<TaskResult> run_tasks(std::vector<Task> tasks, int parallel, const TaskProgress& progress) {
+  std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) { return a.weight > b.weight; });
+  const int total = static_cast<int>(tasks.size());
+  std::vector<TaskResult> results;
+  std::vector<Running> running;
+  std::size_t next = 0;
+  auto report = [&] {
+    std::vector<std::string> names;
+    for (const Running& r : running) names.push_back(tasks[r.task].name);
+    if (progress) progress(static_cast<int>(results.size()), total, names);
+  };
+  try {
+    while (next < tasks.size() || !running.empty()) {
+      throw_if_stopped();
+      // Fill the free slots, heaviest task first.
+      bool started = false;
+      while (static_cast<int>(running.size()) < std::max(1, parallel) && next < tasks.size()) {
+        running.push_back(start(tasks, next++));
+        started = true;
+      }
+      if (started) report();
+      // Reap whichever children finished.
+      bool reaped = false;
+      for (std::size_t i = 0; i < running.size();) {
+        int status = 0;
+        rusage ru{};
+        if (::wait4(running[i].pid, &status, WNOHANG, &ru) != running[i].pid) {
+          ++i;
+          continue;
+        }
+        const Running done = running[i];
+        running.erase(running.begin() + static_cast<long>(i));
+        const std::string error = drain(done.error_fd);
+        const std::string& name = tasks[done.task].name;
+        if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+          stop_all(running);
+          throw_if_stopped();  // a child killed by the same Ctrl-C
+          if (error.size() > 1 && error[0] == 'I') throw InputError(name + ": " + error.substr(1));
+          throw std::runtime_error(name + ": " + (error.size() > 1 ? error.substr(1) : "failed (" + describe(status) + ")"));
+        }
+        results.push_back({name, std::chrono::duration<double>(Clock::now() - done.start).count(), ru.ru_maxrss});
+        reaped = true;
+      }
+      if (reaped) report();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } catch (...) {
+    stop_all(running);
+    throw;
+  }
+  return results;
+}
+
+}  // namespace marsadcs

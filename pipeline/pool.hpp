@@ -1,0 +1,36 @@
+#pragma once
+/// Parallel stages as forked child processes: each child owns its GL context, ImGui state and
+/// ffmpeg, so nothing is shared between threads, and it inherits the parent's plan and data in
+/// memory (no re-parsing, no argv). Each child runs in its own process group and dies with the
+/// parent; stopping kills the child and whatever it started. The parent must not have started a
+/// GL context or threads before run_tasks (the run pipeline simulates, then forks).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "io/files.hpp"  // Interrupted, install_stop_handlers, throw_if_stopped
+
+namespace marsadcs {
+
+struct Task {
+  std::string name;           // for progress, timings and errors, e.g. "render mission"
+  std::function<void()> run;  // runs in the child; an exception fails the task (its message on stderr)
+  double weight = 1.0;        // expected cost: heavier tasks start first
+};
+
+struct TaskResult {
+  std::string name;
+  double seconds = 0.0;       // wall time [s]
+  long max_rss_kb = 0;        // peak resident memory of the child [kB]
+};
+
+/// Progress: tasks done, tasks total, names of the running tasks.
+using TaskProgress = std::function<void(int done, int total, const std::vector<std::string>& running)>;
+
+/// Runs every task in a child process, at most parallel at a time; results in completion order.
+/// On a failed task, or when the stop flag rises, stops the running children (SIGTERM to their
+/// group, SIGKILL after 0.5 s) and throws: std::runtime_error "NAME: MESSAGE" with the child's
+/// own error message (InputError when the child's error was one), or Interrupted.
+std::vector<TaskResult> run_tasks(std::vector<Task> tasks, int parallel, const TaskProgress& progress);
+
+}  // namespace marsadcs

@@ -1,0 +1,78 @@
+#pragma once
+/// The main job as one pipeline in memory: a plain-data RunPlan goes in, a plain-data RunResult
+/// comes out. Stages are functions of plain values (Scenario, Trajectory); plots and renders run
+/// in forked child processes (llvmpipe's parallelism across cores) that inherit the plan and the
+/// trajectories in memory, so a child never re-reads the scenario, a CSV or its own argv. All of it
+/// is written into a temporary folder beside the output folder and moved into place only when
+/// every stage succeeded (OutputFolder, io/run_folder.hpp).
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "engine/simulate.hpp"
+#include "io/run_folder.hpp"
+#include "report/checks.hpp"
+
+namespace marsadcs {
+
+/// Frames and videos per case, sized for the 60 s budget on 2 cores (llvmpipe, 4x MSAA at
+/// 1280x720: the whole run takes about 29 s here): simulated seconds per frame and frame rate.
+struct VideoPlan {
+  double every_single = 6.0;    // single-mode cases, 600 s -> 101 frames
+  double every_mission = 20.0;  // mission, 6500 s -> 326 frames
+  double fps_single = 15.0;     // -> a 6.7 s video
+  double fps_mission = 24.0;    // -> a 13.6 s video
+  double every(Case c) const { return c.mission ? every_mission : every_single; }
+  double fps(Case c) const { return c.mission ? fps_mission : fps_single; }
+};
+
+/// Everything the main job needs, decided before any work.
+struct RunPlan {
+  Scenario scenario;                      // validated
+  std::string scenario_source;            // the file given, or "" for the built-in scenario
+  std::string scenario_source_text;       // its bytes (for the provenance hash), "" when built-in
+  std::vector<Case> cases = all_cases();  // report order
+  int width = 1280, height = 720;         // frames and key frames [px]
+  VideoPlan video;
+  bool frames = true;                     // keep the animation frames as PNG files
+  bool videos = true;                     // encode one MP4 per pointing case (needs ffmpeg)
+  std::string out = "out";                // the run folder
+  int jobs = 2;                           // plot/render processes at a time
+  std::string command;                    // the command line, for provenance
+};
+
+/// What the main job did.
+struct RunResult {
+  std::string out;                   // the run folder written
+  std::vector<StageTime> stages;     // per stage and per child task
+  double parallel_wall = 0.0;        // wall time of the plots + renders stage [s]
+  double total_seconds = 0.0;
+  long max_task_rss_kb = 0;          // largest child's peak resident memory [kB]
+  std::vector<Check> checks;         // the report's verification checks
+  std::size_t switches = 0;          // mission mode switches
+};
+
+/// One line of progress text ("simulating 5 cases", ...).
+using RunProgress = std::function<void(const std::string& text)>;
+
+/// Runs the plan: simulate, write the CSVs, plots and renders in child processes, report, move
+/// into place. Throws InputError / std::runtime_error naming plan.out (never the temporary
+/// folder) or Interrupted; the previous plan.out is then as it was.
+RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress);
+
+// The stages, each usable alone.
+
+/// Simulates every case of the plan.
+std::map<Case, Trajectory> simulate_cases(const Scenario& s, const std::vector<Case>& cases);
+
+/// scenario.toml, every CASE/CASE.csv and mission/mission_events.csv.
+void write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Case, Trajectory>& traj);
+
+/// CASE/plots/*.png and CASE/plots/plots.txt.
+void plot_case(const RunLayout& L, Case c, const Trajectory& tr);
+
+/// CASE/stills/*.png, CASE/frames/*.png, CASE/CASE.mp4 (as the plan says) and CASE/render.toml.
+void render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajectory& tr);
+
+}  // namespace marsadcs
