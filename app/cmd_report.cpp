@@ -10,27 +10,25 @@ namespace {
 struct ReportOptions {
   std::string run;
   bool strict = false;
-} opt;
+};
 
-int run_report() {
-  const RunAnalysis a = write_report(opt.run);
-  const std::string index = opt.run + "/" + RunLayout::index();
-  std::printf("report: %s  (%s)\n", index.c_str(), tally_text(print_failed_checks(a.checks, opt.strict)).c_str());
-  strict_verdict(a.checks, opt.strict, index);
+void bind(CLI::App* sub, ReportOptions& o) {
+  sub->add_option("--run", o.run, "Run folder written by `marsadcs run`")->required();
+  add_strict_flag(sub, o.strict);
+}
+
+int run_report(const ReportOptions& o) {
+  const RunAnalysis a = write_report(o.run);
+  const std::string index = o.run + "/" + RunLayout::index();
+  std::printf("report: %s  (%s)\n", index.c_str(), tally_text(print_failed_checks(a.checks, o.strict)).c_str());
+  strict_verdict(a.checks, o.strict, index);
   return 0;
 }
 
-const RegisterCommand reg{{50,
-                           [](CLI::App& root) {
-                             auto* sub = root.add_subcommand(
-                                 "report",
-                                 "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a "
-                                 "run folder. Example: marsadcs report --run out");
-                             sub->add_option("--run", opt.run, "Run folder written by `marsadcs run`")->required();
-                             add_strict_flag(sub, opt.strict);
-                             return sub;
-                           },
-                           run_report}};
+const RegisterCommand reg{{50, "report",
+                           "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a run "
+                           "folder. Example: marsadcs report --run out",
+                           false, with_options(bind, run_report)}};
 
 }  // namespace
 }  // namespace marsadcs::app

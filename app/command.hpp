@@ -1,6 +1,8 @@
 #pragma once
-/// Subcommand registry: each app/cmd_*.cpp registers one subcommand with a static Command
-/// object, so the front end (main.cpp) never changes when a stage is added.
+/// Subcommand registry: each app/cmd_*.cpp registers one subcommand with a static
+/// RegisterCommand, so the front end (main.cpp) never changes when a stage is added. A command's
+/// options live in a plain struct that its setup function creates and binds to the parser; the
+/// run function it returns owns them (no file-static option state).
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
@@ -12,13 +14,26 @@
 
 namespace marsadcs::app {
 
+/// Runs a parsed subcommand; returns the exit code (0 ok, 1 runtime failure, 2 bad input).
+using CommandRun = std::function<int()>;
+
 struct Command {
-  int order;  // position in --help
-  // Adds the subcommand and its options to the root app; returns the subcommand.
-  std::function<CLI::App*(CLI::App& root)> setup;
-  // Runs it after parsing; returns the exit code (0 ok, 1 runtime failure, 2 bad input).
-  std::function<int()> run;
+  int order;                // position in --help
+  std::string name, help;   // subcommand name; one-line help with an example
+  bool hidden = false;      // internal subcommand, not listed in --help
+  /// Binds the command's options to sub; returns the function that runs it with those options.
+  std::function<CommandRun(CLI::App* sub)> setup;
 };
+
+/// setup for an options struct O: make_shared<O>(), bind(sub, O&), then run(const O&).
+template <class O>
+std::function<CommandRun(CLI::App*)> with_options(void (*bind)(CLI::App*, O&), int (*run)(const O&)) {
+  return [bind, run](CLI::App* sub) -> CommandRun {
+    auto o = std::make_shared<O>();
+    bind(sub, *o);
+    return [o, run] { return run(*o); };
+  };
+}
 
 std::vector<Command>& commands();
 

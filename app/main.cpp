@@ -24,9 +24,12 @@ int main(int argc, char** argv) {
   auto& cmds = app::commands();
   std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.order < b.order; });
   std::vector<CLI::App*> subs;
+  std::vector<app::CommandRun> runs;
   std::string names;  // the public subcommands, for messages
   for (auto& c : cmds) {
-    subs.push_back(c.setup(root));
+    subs.push_back(root.add_subcommand(c.name, c.help));
+    if (c.hidden) subs.back()->group("");
+    runs.push_back(c.setup(subs.back()));
     app::refuse_empty_values(subs.back());
     if (!subs.back()->get_group().empty()) names += (names.empty() ? "" : ", ") + subs.back()->get_name();
   }
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < cmds.size(); ++i) {
     if (!subs[i]->parsed()) continue;
     try {
-      return cmds[i].run();
+      return runs[i]();
     } catch (const Interrupted& e) {
       // Temporary outputs are gone by now (their guards ran while the exception unwound).
       std::fprintf(stderr, "marsadcs %s: %s; nothing written\n", subs[i]->get_name().c_str(), e.what());
