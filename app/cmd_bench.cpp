@@ -11,9 +11,9 @@ namespace {
 struct BenchOptions {
   double dt = 0.01;
   int repeats = 3;
-} opt;
+};
 
-int run_bench() {
+int run_bench(const BenchOptions& opt) {
   using clock = std::chrono::steady_clock;
   Scenario s = paper_scenario();
   s.dt = opt.dt;
@@ -50,18 +50,14 @@ int run_bench() {
   return 0;
 }
 
-const RegisterCommand reg{{90,
-                           [](CLI::App& root) {
-                             auto* sub = root.add_subcommand(
-                                 "bench", "Print engine speed figures. Example: marsadcs bench");
-                             sub->add_option("--dt", opt.dt, "Step for the per-step figure [s]")
-                                 ->capture_default_str();
-                             sub->add_option("--repeats", opt.repeats, "Repetitions (best is shown)")
-                                 ->capture_default_str()
-                                 ->check(CLI::Range(1, 100));
-                             return sub;
-                           },
-                           run_bench}};
+void bind(CLI::App* sub, BenchOptions& o) {
+  add_defaulted(sub, "--dt", o.dt, "Step for the per-step figure [s]");
+  add_defaulted(sub, "--repeats", o.repeats, "Repetitions (best is shown)")->check(CLI::Range(1, 100));
+}
+
+const RegisterCommand reg{90, "bench", bind, run_bench,
+                          "Print engine speed figures. "
+                          "Example: marsadcs bench"};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -12,9 +12,9 @@ namespace marsadcs::app {
 namespace {
 
 struct BenchPlotOptions {
-  std::string out, size = "1200x700";
+  std::string out, size = default_plot_size();
   int repeats = 3;
-} opt;
+};
 
 // CPU time of the whole process (all threads, llvmpipe's and the PNG encoder's) [ms].
 double cpu_ms() {
@@ -23,7 +23,7 @@ double cpu_ms() {
   return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
 }
 
-int run_bench_plot() {
+int run_bench_plot(const BenchPlotOptions& opt) {
   namespace fs = std::filesystem;
   using clock = std::chrono::steady_clock;
   auto ms_since = [](clock::time_point t) {
@@ -84,18 +84,15 @@ int run_bench_plot() {
   return 0;
 }
 
-const RegisterCommand reg{{92,
-                           [](CLI::App& root) {
-                             auto* sub = root.add_subcommand(
-                                 "bench-plot",
-                                 "Print the time to write all plots of the mission case. Example: "
-                                 "marsadcs bench-plot");
-                             sub->add_option("--out", opt.out, "Folder for the PNGs (default: a temp folder)");
-                             sub->add_option("--size", opt.size, "WIDTHxHEIGHT of each plot [px]")->capture_default_str();
-                             sub->add_option("--repeats", opt.repeats, "Repetitions")->capture_default_str();
-                             return sub;
-                           },
-                           run_bench_plot}};
+void bind(CLI::App* sub, BenchPlotOptions& o) {
+  sub->add_option("--out", o.out, "Folder for the PNGs (default: a temp folder)");
+  add_size_option(sub, o.size, "WIDTHxHEIGHT of each plot [px]");
+  add_defaulted(sub, "--repeats", o.repeats, "Repetitions");
+}
+
+const RegisterCommand reg{92, "bench-plot", bind, run_bench_plot,
+                          "Print the time to write all plots of the mission case. "
+                          "Example: marsadcs bench-plot"};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -13,10 +13,10 @@ namespace {
 
 struct BenchRenderOptions {
   int frames = 300;
-  std::string size = "1280x720", video;
-  int msaa = 4;
+  std::string size = default_frame_size(), video;
+  int msaa = RenderOptions{}.msaa;
   bool keep = false;
-} opt;
+};
 
 double peak_rss_mb() {
   rusage u{};
@@ -24,7 +24,7 @@ double peak_rss_mb() {
   return u.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
-int run_bench_render() {
+int run_bench_render(const BenchRenderOptions& opt) {
   const auto [w, h] = parse_size(opt.size);
   // The paper's mission, sampled so that exactly opt.frames frames span it.
   const Scenario s = paper_scenario();
@@ -52,24 +52,17 @@ int run_bench_render() {
   return 0;
 }
 
-const RegisterCommand reg{{91,
-                           [](CLI::App& root) {
-                             auto* sub = root.add_subcommand(
-                                 "bench-render",
-                                 "Print frames/s and peak memory of mission frame rendering (PNG writing "
-                                 "included). Example: marsadcs bench-render --frames 1000");
-                             sub->add_option("--frames", opt.frames, "Number of frames")
-                                 ->capture_default_str()
-                                 ->check(CLI::Range(1, 100000));
-                             sub->add_option("--size", opt.size, "Frame size WxH [px]")->capture_default_str();
-                             sub->add_option("--msaa", opt.msaa, "Samples per pixel")
-                                 ->capture_default_str()
-                                 ->check(CLI::Range(0, 16));
-                             sub->add_option("--video", opt.video, "Also encode an MP4 to this file");
-                             sub->add_flag("--keep", opt.keep, "Keep the frames (printed folder)");
-                             return sub;
-                           },
-                           run_bench_render}};
+void bind(CLI::App* sub, BenchRenderOptions& o) {
+  add_defaulted(sub, "--frames", o.frames, "Number of frames")->check(CLI::Range(1, 100000));
+  add_size_option(sub, o.size);
+  add_defaulted(sub, "--msaa", o.msaa, "Samples per pixel")->check(CLI::Range(0, 16));
+  sub->add_option("--video", o.video, "Also encode an MP4 to this file");
+  sub->add_flag("--keep", o.keep, "Keep the frames (printed folder)");
+}
+
+const RegisterCommand reg{91, "bench-render", bind, run_bench_render,
+                          "Print frames/s and peak memory of mission frame rendering (PNG writing included). "
+                          "Example: marsadcs bench-render --frames 1000"};
 
 }  // namespace
 }  // namespace marsadcs::app

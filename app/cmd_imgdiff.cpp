@@ -21,10 +21,9 @@ struct ImgdiffOptions {
   DiffTolerance tol;
   int amplify = 8;
   bool quiet = false;
-  CLI::Option* diff_option = nullptr;
-} opt;
+};
 
-void check_options() {
+void check_options(const ImgdiffOptions& opt) {
   if (opt.tol.channel_tolerance < 0 || opt.tol.channel_tolerance > 255)
     throw InputError("--channel-tolerance must lie in 0..255 levels");
   if (!std::isfinite(opt.tol.max_fraction) || opt.tol.max_fraction < 0.0 || opt.tol.max_fraction > 1.0)
@@ -34,8 +33,8 @@ void check_options() {
   if (opt.amplify < 1 || opt.amplify > 255) throw InputError("--amplify must lie in 1..255");
 }
 
-int run_imgdiff() {
-  check_options();
+int run_imgdiff(const ImgdiffOptions& opt) {
+  check_options(opt);
   std::vector<PairResult> results;
   try {
     // The diff output may never be, hold or lie inside an input; a diff folder follows the
@@ -44,7 +43,7 @@ int run_imgdiff() {
     std::string diff = opt.diff;
     std::error_code ec;
     install_stop_handlers();
-    if (opt.diff_option->count() > 0) {
+    if (!opt.diff.empty()) {  // given (main refuses an empty value)
       if (fs::is_directory(opt.expected, ec) && fs::is_directory(opt.actual, ec)) {
         check_output_folder(opt.diff, OutputKind::imgdiff, {opt.expected, opt.actual}, "--diff");
         folder.emplace(opt.diff, OutputKind::imgdiff);
@@ -85,36 +84,23 @@ int run_imgdiff() {
   return exit_code(results);
 }
 
-const RegisterCommand reg{
-    {80,
-     [](CLI::App& root) {
-       auto* sub = root.add_subcommand(
-           "imgdiff",
-           "Compare two PNG files, or two folders of PNGs paired by relative path; exit 0 within "
-           "tolerance, 1 different, 2 error. Example: marsadcs imgdiff tests/golden out/plots "
-           "--diff /tmp/diffs");
-       sub->add_option("EXPECTED", opt.expected, "Expected PNG file or folder")->required();
-       sub->add_option("ACTUAL", opt.actual, "Actual PNG file or folder")->required();
-       opt.diff_option = sub->add_option("--diff", opt.diff,
-                       "Write the amplified difference image here (a PNG path for two files, a "
-                       "folder for two folders): red = over tolerance, blue = within, magenta = "
-                       "outside the other image");
-       sub->add_option("--channel-tolerance", opt.tol.channel_tolerance,
-                       "Levels (0..255) a channel may differ and still agree")
-           ->capture_default_str();
-       sub->add_option("--max-fraction", opt.tol.max_fraction,
-                       "Fraction (0..1) of pixels allowed over the channel tolerance")
-           ->capture_default_str();
-       sub->add_option("--max-mean", opt.tol.max_mean,
-                       "Largest mean |difference| over R, G, B [levels]")
-           ->capture_default_str();
-       sub->add_option("--amplify", opt.amplify,
-                       "Diff image brightness per level of difference")
-           ->capture_default_str();
-       sub->add_flag("--quiet", opt.quiet, "Print only the pairs that differ (and the summary)");
-       return sub;
-     },
-     run_imgdiff}};
+void bind(CLI::App* sub, ImgdiffOptions& o) {
+  sub->add_option("EXPECTED", o.expected, "Expected PNG file or folder")->required();
+  sub->add_option("ACTUAL", o.actual, "Actual PNG file or folder")->required();
+  sub->add_option("--diff", o.diff,
+                  "Write the amplified difference image here (a PNG path for two files, a folder for "
+                  "two folders): red = over tolerance, blue = within, magenta = outside the other image");
+  add_defaulted(sub, "--channel-tolerance", o.tol.channel_tolerance, "Levels (0..255) a channel may differ and still agree");
+  add_defaulted(sub, "--max-fraction", o.tol.max_fraction, "Fraction (0..1) of pixels allowed over the channel tolerance");
+  add_defaulted(sub, "--max-mean", o.tol.max_mean, "Largest mean |difference| over R, G, B [levels]");
+  add_defaulted(sub, "--amplify", o.amplify, "Diff image brightness per level of difference");
+  sub->add_flag("--quiet", o.quiet, "Print only the pairs that differ (and the summary)");
+}
+
+const RegisterCommand reg{80, "imgdiff", bind, run_imgdiff,
+                          "Compare two PNG files, or two folders of PNGs paired by relative path; "
+                          "exit 0 within tolerance, 1 different, 2 error. "
+                          "Example: marsadcs imgdiff tests/golden out/plots --diff /tmp/diffs"};
 
 }  // namespace
 }  // namespace marsadcs::app

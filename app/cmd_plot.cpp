@@ -14,8 +14,8 @@ namespace {
 
 struct PlotCmdOptions {
   TrajectoryInput in;
-  std::string out, size = "1200x700", title;
-} opt;
+  std::string out, size = default_plot_size(), title;
+};
 
 // Title prefix from the CSV name: a case name (sun.csv, mission.csv, ...) gives the case's title.
 std::string title_for(const std::string& stem) {
@@ -24,7 +24,7 @@ std::string title_for(const std::string& stem) {
   return stem;
 }
 
-int run_plot() {
+int run_plot(const PlotCmdOptions& opt) {
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
   // Read and check every input before anything is written.
@@ -54,24 +54,17 @@ int run_plot() {
   return 0;
 }
 
-const RegisterCommand reg{{40,
-                           [](CLI::App& root) {
-                             auto* sub = root.add_subcommand(
-                                 "plot",
-                                 "Time-history plots (PNG) of a trajectory CSV: sigma_BN, omega_BN, "
-                                 "sigma_BR, omega_BR, u, pointing_error, mode_timeline, summary. "
-                                 "Example: marsadcs plot --trajectory mission.csv --out plots");
-                             opt.in.add_options(sub);
-                             sub->add_option("--out", opt.out, "Folder for the PNGs: new, empty or an earlier plot folder (replaced)")
-                                 ->required();
-                             sub->add_option("--size", opt.size, "WIDTHxHEIGHT of each plot [px]; the "
-                                                                 "summary grid is 1.5 W x 2 H")
-                                 ->capture_default_str();
-                             sub->add_option("--title", opt.title,
-                                             "Title prefix (default: from the CSV name; mission.csv -> 'Full mission')");
-                             return sub;
-                           },
-                           run_plot}};
+void bind(CLI::App* sub, PlotCmdOptions& o) {
+  o.in.add_options(sub);
+  add_output_folder_option(sub, o.out, "the PNGs", "plot");
+  add_size_option(sub, o.size, "WIDTHxHEIGHT of each plot [px]; the summary grid is 1.5 W x 2 H");
+  sub->add_option("--title", o.title, "Title prefix (default: from the CSV name; mission.csv -> 'Full mission')");
+}
+
+const RegisterCommand reg{40, "plot", bind, run_plot,
+                          "Time-history plots (PNG) of a trajectory CSV: sigma_BN, omega_BN, sigma_BR, "
+                          "omega_BR, u, pointing_error, mode_timeline, summary. "
+                          "Example: marsadcs plot --trajectory mission.csv --out plots"};
 
 }  // namespace
 }  // namespace marsadcs::app

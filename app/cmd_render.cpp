@@ -15,10 +15,10 @@ namespace {
 
 struct RenderCliOptions {
   TrajectoryInput in;
-  std::string scenario, out, video, texture, size = "1280x720";
-  double every = 10.0, fps = 30.0;
+  std::string scenario, out, video, texture, size = default_frame_size();
+  double every = RenderOptions{}.every, fps = RenderOptions{}.fps;
   bool procedural = false, quiet = false;
-} opt;
+};
 
 // --fps in 1..240, checked before any frame is drawn. Below 1 frame/s each frame stands for
 // seconds (ffmpeg itself fails only at the very end below ~1e-5 frames/s, "Application provided
@@ -37,7 +37,7 @@ CLI::Validator fps_range() {
       "", "fps_range");
 }
 
-int run_render() {
+int run_render(const RenderCliOptions& opt) {
   // Everything the user gives is checked before anything is written.
   const auto [w, h] = parse_size(opt.size);
   const Scenario s = scenario_or_paper(opt.scenario);
@@ -71,33 +71,24 @@ int run_render() {
   return 0;
 }
 
-const RegisterCommand reg{{40,
-                           [](CLI::App& root) {
-                             auto* sub = root.add_subcommand(
-                                 "render",
-                                 "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV. "
-                                 "Example: marsadcs render --trajectory m.csv --out frames --video m.mp4");
-                             opt.in.add_options(sub);
-                             sub->add_option("--scenario", opt.scenario,
-                                             "Scenario TOML the trajectory came from (default: the paper's)");
-                             sub->add_option("--out", opt.out, "Folder for frame_00000.png ...: new, empty or an earlier render folder (replaced)")->required();
-                             sub->add_option("--every", opt.every, "Simulated time between frames [s]")
-                                 ->capture_default_str();
-                             sub->add_option("--size", opt.size, "Frame size WxH [px]")->capture_default_str();
-                             sub->add_option("--video", opt.video, "Also write an H.264 MP4 (needs ffmpeg)");
-                             sub->add_option("--fps", opt.fps, "Video frame rate [frames/s], 1..240")
-                                 ->capture_default_str()
-                                 ->check(fps_range());
-                             auto* texture = sub->add_option(
-                                 "--mars-texture", opt.texture,
-                                 "Equirectangular Mars map (JPEG/PNG); default: openuniverse's "
-                                 "mars.jpg when installed, else the procedural map");
-                             sub->add_flag("--procedural-mars", opt.procedural, "Use the built-in procedural Mars map")
-                                 ->excludes(texture);
-                             sub->add_flag("--quiet", opt.quiet, "No progress line");
-                             return sub;
-                           },
-                           run_render}};
+void bind(CLI::App* sub, RenderCliOptions& o) {
+  o.in.add_options(sub);
+  add_scenario_option(sub, o.scenario, "Scenario TOML the trajectory came from (default: the paper's)");
+  add_output_folder_option(sub, o.out, "frame_00000.png ...", "render");
+  add_defaulted(sub, "--every", o.every, "Simulated time between frames [s]");
+  add_size_option(sub, o.size);
+  sub->add_option("--video", o.video, "Also write an H.264 MP4 (needs ffmpeg)");
+  add_defaulted(sub, "--fps", o.fps, "Video frame rate [frames/s], 1..240")->check(fps_range());
+  auto* texture = sub->add_option("--mars-texture", o.texture,
+                                  "Equirectangular Mars map (JPEG/PNG); default: openuniverse's mars.jpg "
+                                  "when installed, else the procedural map");
+  sub->add_flag("--procedural-mars", o.procedural, "Use the built-in procedural Mars map")->excludes(texture);
+  sub->add_flag("--quiet", o.quiet, "No progress line");
+}
+
+const RegisterCommand reg{41, "render", bind, run_render,
+                          "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV. "
+                          "Example: marsadcs render --trajectory m.csv --out frames --video m.mp4"};
 
 }  // namespace
 }  // namespace marsadcs::app

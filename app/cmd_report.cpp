@@ -12,11 +12,6 @@ struct ReportOptions {
   bool strict = false;
 };
 
-void bind(CLI::App* sub, ReportOptions& o) {
-  sub->add_option("--run", o.run, "Run folder written by `marsadcs run`")->required();
-  add_strict_flag(sub, o.strict);
-}
-
 int run_report(const ReportOptions& o) {
   const RunAnalysis a = write_report(o.run);
   const std::string index = o.run + "/" + RunLayout::index();
@@ -25,10 +20,14 @@ int run_report(const ReportOptions& o) {
   return 0;
 }
 
-const RegisterCommand reg{{50, "report",
-                           "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a run "
-                           "folder. Example: marsadcs report --run out",
-                           false, with_options(bind, run_report)}};
+void bind(CLI::App* sub, ReportOptions& o) {
+  sub->add_option("--run", o.run, "Run folder written by `marsadcs run`")->required();
+  add_strict_flag(sub, o.strict);
+}
+
+const RegisterCommand reg{50, "report", bind, run_report,
+                          "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a run folder. "
+                          "Example: marsadcs report --run out"};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -259,12 +259,11 @@ int run_task() {
 }
 
 const RegisterCommand reg{
-    {10,
-     [](CLI::App& root) {
-       auto* sub = root.add_subcommand(
-           "run",
-           "The main job: simulate sun, nadir, gmo, mission and torque-free cases, write CSVs, plots, "
-           "key frames, videos and DIR/index.html. Example: marsadcs run --out out");
+    {10, "run",
+     "The main job: simulate sun, nadir, gmo, mission and torque-free cases, write CSVs, plots, "
+     "key frames, videos and DIR/index.html. Example: marsadcs run --out out",
+     false,
+     [](CLI::App* sub) -> CommandRun {
        sub->add_option("--scenario", opt.scenario, "Scenario TOML file (default: the paper's scenario)");
        sub->add_option("--out", opt.out, "Run folder to write (replaced only when the run succeeds)")
            ->capture_default_str();
@@ -277,15 +276,12 @@ const RegisterCommand reg{
        sub->add_flag("--video,!--no-video", opt.video,
                      "Encode one MP4 per pointing case (default: on; needs ffmpeg, else the run "
                      "stops before any work: --no-video for a report without videos)");
-       return sub;
-     },
-     run_run}};
+       return run_run;
+     }}};
 
 const RegisterCommand reg_task{
-    {11,
-     [](CLI::App& root) {
-       auto* sub = root.add_subcommand("run-task", "Internal: one plots or render task of `run`");
-       sub->group("");  // hidden from --help
+    {11, "run-task", "Internal: one plots or render task of `run`", true,
+     [](CLI::App* sub) -> CommandRun {
        sub->add_option("--dir", task.dir)->required();
        sub->add_option("--kind", task.kind)->required()->check(CLI::IsMember({"plots", "render"}));
        sub->add_option("--case", task.kase)->required();
@@ -294,9 +290,8 @@ const RegisterCommand reg_task{
        sub->add_option("--fps", task.fps);
        sub->add_flag("--frames,!--no-frames", task.frames);
        sub->add_flag("--video,!--no-video", task.video);
-       return sub;
-     },
-     run_task}};
+       return run_task;
+     }}};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -16,21 +16,20 @@ namespace {
 struct SimulateOptions {
   std::string scenario, kase = "mission", out, events;
   std::optional<double> dt, duration;
-  CLI::Option *out_option = nullptr, *events_option = nullptr;
-} opt;
+};
 
 // The trajectory (or stdout) and, for the mission, the events file; every path is checked
-// before the simulation starts. Returns the events path ("" when none is written).
-std::string check_outputs(Case c) {
-  if (opt.out_option->count() > 0) check_output_file(opt.out, {opt.scenario}, "--out");
+// before the simulation starts (an option given is never empty: main refuses empty values).
+// Returns the events path ("" when none is written).
+std::string check_outputs(const SimulateOptions& o, Case c) {
+  if (!o.out.empty()) check_output_file(o.out, {o.scenario}, "--out");
   if (!c.mission) return "";
-  const bool given = opt.events_option->count() > 0;
-  const std::string events = given ? opt.events : opt.out.empty() ? "" : events_path_for(opt.out);
-  if (given || !events.empty()) check_output_file(events, {opt.scenario, opt.out}, "--events");
+  const std::string events = !o.events.empty() ? o.events : o.out.empty() ? "" : events_path_for(o.out);
+  if (!events.empty()) check_output_file(events, {o.scenario, o.out}, "--events");
   return events;
 }
 
-int run_simulate() {
+int run_simulate(const SimulateOptions& opt) {
   Scenario s = scenario_or_paper(opt.scenario);
   const Case c = case_from_name(opt.kase);
   if (opt.dt) {
@@ -44,7 +43,7 @@ int run_simulate() {
     (c.mission ? s.mission_duration : s.mode_duration) = *opt.duration;
   }
   validate(s);
-  const std::string events = check_outputs(c);
+  const std::string events = check_outputs(opt, c);
   const Trajectory tr = simulate(s, c);
   install_stop_handlers();  // from here on outputs exist: Ctrl-C removes them (exit 128 + signal)
   std::vector<std::pair<std::string, FileWriter>> files;
@@ -70,26 +69,19 @@ int run_simulate() {
   return 0;
 }
 
-const RegisterCommand reg{{20,
-                           [](CLI::App& root) {
-                             auto* sub = root.add_subcommand(
-                                 "simulate",
-                                 "Simulate one case and write its trajectory CSV (stdout when no "
-                                 "--out). Example: marsadcs simulate --case mission --out mission.csv");
-                             sub->add_option("--scenario", opt.scenario,
-                                             "Scenario TOML file (default: the paper's scenario)");
-                             add_case_option(sub, opt.kase);
-                             sub->add_option("--dt", opt.dt, "RK4 step [s] (overrides the scenario)");
-                             sub->add_option("--duration", opt.duration,
-                                             "Simulated time [s] (default: mission_duration or "
-                                             "mode_duration of the scenario)");
-                             opt.out_option = sub->add_option("--out", opt.out, "Trajectory CSV to write");
-                             opt.events_option = sub->add_option("--events", opt.events,
-                                             "Switch events CSV for the mission (default: "
-                                             "OUT with _events.csv)");
-                             return sub;
-                           },
-                           run_simulate}};
+void bind(CLI::App* sub, SimulateOptions& o) {
+  add_scenario_option(sub, o.scenario);
+  add_case_option(sub, o.kase);
+  sub->add_option("--dt", o.dt, "RK4 step [s] (overrides the scenario)");
+  sub->add_option("--duration", o.duration,
+                  "Simulated time [s] (default: mission_duration or mode_duration of the scenario)");
+  sub->add_option("--out", o.out, "Trajectory CSV to write");
+  sub->add_option("--events", o.events, "Switch events CSV for the mission (default: OUT with _events.csv)");
+}
+
+const RegisterCommand reg{20, "simulate", bind, run_simulate,
+                          "Simulate one case and write its trajectory CSV (stdout when no --out). "
+                          "Example: marsadcs simulate --case mission --out mission.csv"};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -1,5 +1,5 @@
-// Pieces several subcommands share: the command registry, --size parsing, scenario and
-// trajectory inputs, the summary of failed checks.
+// Pieces several subcommands share: the command registry, common options, --size parsing,
+// scenario and trajectory inputs, the summary of failed checks.
 #include "app/command.hpp"
 
 #include <cstdio>
@@ -11,6 +11,8 @@
 #include "engine/types.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
+#include "render/frames.hpp"
+#include "render/plots.hpp"
 #include "report/checks.hpp"
 
 namespace marsadcs::app {
@@ -24,6 +26,28 @@ void add_strict_flag(CLI::App* sub, bool& strict) {
   sub->add_flag("--strict", strict,
                 "Exit 1 when a verification check fails (the report is still written); for CI");
 }
+
+CLI::Option* add_scenario_option(CLI::App* sub, std::string& path, const std::string& help) {
+  return sub->add_option("--scenario", path, help);
+}
+
+CLI::Option* add_size_option(CLI::App* sub, std::string& size, const std::string& help) {
+  return add_defaulted(sub, "--size", size, help);
+}
+
+CLI::Option* add_output_folder_option(CLI::App* sub, std::string& out, const std::string& what,
+                                      const std::string& kind) {
+  return sub->add_option("--out", out, "Folder for " + what + ": new, empty or an earlier " + kind + " folder (replaced)")
+      ->required();
+}
+
+namespace {
+std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+}  // namespace
+
+std::string default_frame_size() { return size_text(RenderOptions{}.width, RenderOptions{}.height); }
+
+std::string default_plot_size() { return size_text(PlotOptions{}.width, PlotOptions{}.height); }
 
 void refuse_empty_values(CLI::App* sub) {
   static const CLI::Validator non_empty(
@@ -51,7 +75,7 @@ std::pair<int, int> parse_size(const std::string& text) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720");
+    throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. " + default_frame_size());
   if (w < 16 || h < 16 || w > 8192 || h > 8192)
     throw InputError("--size '" + text + "': width and height must lie in 16..8192 pixels");
   return {w, h};

@@ -39,10 +39,35 @@ std::vector<Command>& commands();
 
 struct RegisterCommand {
   RegisterCommand(Command c) { commands().push_back(std::move(c)); }
+  /// A listed command whose options struct O is bound by bind and run by run (with_options).
+  template <class O>
+  RegisterCommand(int order, std::string name, void (*bind)(CLI::App*, O&), int (*run)(const O&), std::string help)
+      : RegisterCommand(Command{order, std::move(name), std::move(help), false, with_options(bind, run)}) {}
 };
 
 /// --strict of run and report: failed verification checks make the command exit 1 (for CI).
 void add_strict_flag(CLI::App* sub, bool& strict);
+
+/// An option whose default value --help shows.
+template <class T>
+CLI::Option* add_defaulted(CLI::App* sub, const std::string& name, T& value, const std::string& help) {
+  return sub->add_option(name, value, help)->capture_default_str();
+}
+
+/// --scenario FILE, read with scenario_or_paper (empty: the paper's scenario).
+CLI::Option* add_scenario_option(CLI::App* sub, std::string& path,
+                                 const std::string& help = "Scenario TOML file (default: the paper's scenario)");
+/// --size WxH with its default shown; read with parse_size.
+CLI::Option* add_size_option(CLI::App* sub, std::string& size, const std::string& help = "Frame size WxH [px]");
+/// --out DIR (required) for a command that writes one output folder of the given kind ("plot",
+/// "render"): new, empty or an earlier folder of that kind, which is replaced.
+CLI::Option* add_output_folder_option(CLI::App* sub, std::string& out, const std::string& what,
+                                      const std::string& kind);
+
+/// "WxH" of a default RenderOptions (render/frames.hpp): the frame size of render, bench-render and run.
+std::string default_frame_size();
+/// "WxH" of a default PlotOptions (render/plots.hpp): the size of one plot.
+std::string default_plot_size();
 
 /// Refuses an empty value ("--dt ''") for every option of sub that takes one, with a message
 /// naming the option; main applies it to every subcommand.
