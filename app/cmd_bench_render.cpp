@@ -60,9 +60,8 @@ void bind(CLI::App* sub, BenchRenderOptions& o) {
   sub->add_flag("--keep", o.keep, "Keep the frames (printed folder)");
 }
 
-const RegisterCommand reg{91, "bench-render", bind, run_bench_render,
-                          "Print frames/s and peak memory of mission frame rendering (PNG writing included). "
-                          "Example: marsadcs bench-render --frames 1000"};
+const RegisterCommand reg{91, "bench-render", "Print frames/s and peak memory of mission frame rendering (PNG writing included).",
+                          "--frames 1000", bind, run_bench_render};
 
 }  // namespace
 }  // namespace marsadcs::app

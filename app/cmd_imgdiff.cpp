@@ -97,10 +97,10 @@ void bind(CLI::App* sub, ImgdiffOptions& o) {
   sub->add_flag("--quiet", o.quiet, "Print only the pairs that differ (and the summary)");
 }
 
-const RegisterCommand reg{80, "imgdiff", bind, run_imgdiff,
+const RegisterCommand reg{80, "imgdiff",
                           "Compare two PNG files, or two folders of PNGs paired by relative path; "
-                          "exit 0 within tolerance, 1 different, 2 error. "
-                          "Example: marsadcs imgdiff tests/golden out/plots --diff /tmp/diffs"};
+                          "exit 0 within tolerance, 1 different, 2 error.",
+                          "tests/golden out/plots --diff /tmp/diffs", bind, run_imgdiff};
 
 }  // namespace
 }  // namespace marsadcs::app

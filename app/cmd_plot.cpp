@@ -61,10 +61,10 @@ void bind(CLI::App* sub, PlotCmdOptions& o) {
   sub->add_option("--title", o.title, "Title prefix (default: from the CSV name; mission.csv -> 'Full mission')");
 }
 
-const RegisterCommand reg{40, "plot", bind, run_plot,
+const RegisterCommand reg{40, "plot",
                           "Time-history plots (PNG) of a trajectory CSV: sigma_BN, omega_BN, sigma_BR, "
-                          "omega_BR, u, pointing_error, mode_timeline, summary. "
-                          "Example: marsadcs plot --trajectory mission.csv --out plots"};
+                          "omega_BR, u, pointing_error, mode_timeline, summary.",
+                          "--trajectory mission.csv --out plots", bind, run_plot};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -86,9 +86,8 @@ void bind(CLI::App* sub, RenderCliOptions& o) {
   sub->add_flag("--quiet", o.quiet, "No progress line");
 }
 
-const RegisterCommand reg{41, "render", bind, run_render,
-                          "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV. "
-                          "Example: marsadcs render --trajectory m.csv --out frames --video m.mp4"};
+const RegisterCommand reg{41, "render", "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV.",
+                          "--trajectory m.csv --out frames --video m.mp4", bind, run_render};
 
 }  // namespace
 }  // namespace marsadcs::app

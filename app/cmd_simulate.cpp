@@ -79,9 +79,8 @@ void bind(CLI::App* sub, SimulateOptions& o) {
   sub->add_option("--events", o.events, "Switch events CSV for the mission (default: OUT with _events.csv)");
 }
 
-const RegisterCommand reg{20, "simulate", bind, run_simulate,
-                          "Simulate one case and write its trajectory CSV (stdout when no --out). "
-                          "Example: marsadcs simulate --case mission --out mission.csv"};
+const RegisterCommand reg{20, "simulate", "Simulate one case and write its trajectory CSV (stdout when no --out).",
+                          "--case mission --out mission.csv", bind, run_simulate};
 
 }  // namespace
 }  // namespace marsadcs::app

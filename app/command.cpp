@@ -22,6 +22,10 @@ std::vector<Command>& commands() {
   return all;
 }
 
+std::string example_help(const std::string& name, const std::string& summary, const std::string& example) {
+  return summary + " Example: marsadcs " + name + (example.empty() ? "" : " " + example);
+}
+
 void add_strict_flag(CLI::App* sub, bool& strict) {
   sub->add_flag("--strict", strict,
                 "Exit 1 when a verification check fails (the report is still written); for CI");

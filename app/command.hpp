@@ -37,12 +37,17 @@ std::function<CommandRun(CLI::App*)> with_options(void (*bind)(CLI::App*, O&), i
 
 std::vector<Command>& commands();
 
+/// "SUMMARY Example: marsadcs NAME EXAMPLE" (no EXAMPLE part when it is empty).
+std::string example_help(const std::string& name, const std::string& summary, const std::string& example);
+
 struct RegisterCommand {
   RegisterCommand(Command c) { commands().push_back(std::move(c)); }
-  /// A listed command whose options struct O is bound by bind and run by run (with_options).
+  /// A listed command whose options struct O is bound by bind and run by run (with_options);
+  /// its help reads "SUMMARY Example: marsadcs NAME EXAMPLE".
   template <class O>
-  RegisterCommand(int order, std::string name, void (*bind)(CLI::App*, O&), int (*run)(const O&), std::string help)
-      : RegisterCommand(Command{order, std::move(name), std::move(help), false, with_options(bind, run)}) {}
+  RegisterCommand(int order, const std::string& name, const std::string& summary, const std::string& example,
+                  void (*bind)(CLI::App*, O&), int (*run)(const O&))
+      : RegisterCommand(Command{order, name, example_help(name, summary, example), false, with_options(bind, run)}) {}
 };
 
 /// --strict of run and report: failed verification checks make the command exit 1 (for CI).
