@@ -17,10 +17,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct RunOptions {
-  std::string scenario, out = "out", size = "1280x720";
+  std::string scenario, out = "out", size = default_frame_size();
   int jobs = 0;
   bool frames = true, video = true, strict = false;
-} opt;
+};
 
 // One progress line on stderr: rewritten in place on a terminal, one line per change otherwise.
 class Progress {
@@ -58,17 +58,17 @@ RunPlan plan_from(const RunOptions& o) {
   plan.command = "marsadcs run";
   if (!o.scenario.empty()) plan.command += " --scenario " + o.scenario;
   plan.command += " --out " + o.out;
-  if (o.size != "1280x720") plan.command += " --size " + o.size;
+  if (o.size != default_frame_size()) plan.command += " --size " + o.size;
   if (o.strict) plan.command += " --strict";
   if (!o.video) plan.command += " --no-video";
   return plan;
 }
 
-void print_result(const RunResult& r, int jobs) {
+void print_result(const RunResult& r, int jobs, bool strict) {
   rusage self{};
   ::getrusage(RUSAGE_SELF, &self);
   std::printf("report: %s/index.html  (%s, %zu switches)\n", r.out.c_str(),
-              tally_text(print_failed_checks(r.checks, opt.strict)).c_str(), r.switches);
+              tally_text(print_failed_checks(r.checks, strict)).c_str(), r.switches);
   std::printf("%-34s %9s\n", "stage", "wall [s]");
   for (const auto& st : r.stages) std::printf("%-34s %9.2f\n", st.name.c_str(), st.seconds);
   std::printf("%-34s %9.2f  (%d parallel jobs)\n", "plots + renders, wall", r.parallel_wall, jobs);
@@ -77,15 +77,15 @@ void print_result(const RunResult& r, int jobs) {
   std::fflush(stdout);
 }
 
-int run_run() {
-  const RunPlan plan = plan_from(opt);
+int run_run(const RunOptions& o) {
+  const RunPlan plan = plan_from(o);
   install_stop_handlers();
   Progress progress;
   try {
     const RunResult r = run_pipeline(plan, [&](const std::string& text) { progress.line(text); });
     progress.done();
-    print_result(r, plan.jobs);
-    strict_verdict(r.checks, opt.strict, r.out + "/index.html");
+    print_result(r, plan.jobs, o.strict);
+    strict_verdict(r.checks, o.strict, r.out + "/index.html");
     return 0;
   } catch (const Interrupted& e) {
     progress.done();
@@ -97,28 +97,22 @@ int run_run() {
   }
 }
 
-const RegisterCommand reg{
-    {10,
-     [](CLI::App& root) {
-       auto* sub = root.add_subcommand(
-           "run",
-           "The main job: simulate sun, nadir, gmo, mission and torque-free cases, write CSVs, plots, "
-           "key frames, videos and DIR/index.html. Example: marsadcs run --out out");
-       sub->add_option("--scenario", opt.scenario, "Scenario TOML file (default: the paper's scenario)");
-       sub->add_option("--out", opt.out, "Run folder to write (replaced only when the run succeeds)")
-           ->capture_default_str();
-       sub->add_option("--size", opt.size, "Video and key-frame size WIDTHxHEIGHT [px]")->capture_default_str();
-       sub->add_option("--jobs", opt.jobs, "Parallel plot/render processes (default: min(2, cores))")
-           ->check(CLI::Range(1, 64));
-       sub->add_flag("--frames,!--no-frames", opt.frames,
-                     "Also keep the animation frames as PNG files (default: on)");
-       sub->add_flag("--video,!--no-video", opt.video,
-                     "Encode one MP4 per pointing case (default: on; needs ffmpeg, else the run "
-                     "stops before any work: --no-video for a report without videos)");
-       add_strict_flag(sub, opt.strict);
-       return sub;
-     },
-     run_run}};
+void bind(CLI::App* sub, RunOptions& o) {
+  add_scenario_option(sub, o.scenario);
+  add_defaulted(sub, "--out", o.out, "Run folder to write (replaced only when the run succeeds)");
+  add_size_option(sub, o.size, "Video and key-frame size WIDTHxHEIGHT [px]");
+  sub->add_option("--jobs", o.jobs, "Parallel plot/render processes (default: min(2, cores))")->check(CLI::Range(1, 64));
+  sub->add_flag("--frames,!--no-frames", o.frames, "Also keep the animation frames as PNG files (default: on)");
+  sub->add_flag("--video,!--no-video", o.video,
+                "Encode one MP4 per pointing case (default: on; needs ffmpeg, else the run stops before "
+                "any work: --no-video for a report without videos)");
+  add_strict_flag(sub, o.strict);
+}
+
+const RegisterCommand reg{10, "run",
+                          "The main job: simulate sun, nadir, gmo, mission and torque-free cases, write CSVs, "
+                          "plots, key frames, videos and DIR/index.html.",
+                          "--out out", bind, run_run};
 
 }  // namespace
 }  // namespace marsadcs::app

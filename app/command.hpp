@@ -1,6 +1,8 @@
 #pragma once
-/// Subcommand registry: each app/cmd_*.cpp registers one subcommand with a static Command
-/// object, so the front end (main.cpp) never changes when a stage is added.
+/// Subcommand registry: each app/cmd_*.cpp registers one subcommand with a static
+/// RegisterCommand, so the front end (main.cpp) never changes when a stage is added. A command's
+/// options live in a plain struct that its setup function creates and binds to the parser; the
+/// run function it returns owns them (no file-static option state).
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
@@ -12,22 +14,65 @@
 
 namespace marsadcs::app {
 
+/// Runs a parsed subcommand; returns the exit code (0 ok, 1 runtime failure, 2 bad input).
+using CommandRun = std::function<int()>;
+
 struct Command {
-  int order;  // position in --help
-  // Adds the subcommand and its options to the root app; returns the subcommand.
-  std::function<CLI::App*(CLI::App& root)> setup;
-  // Runs it after parsing; returns the exit code (0 ok, 1 runtime failure, 2 bad input).
-  std::function<int()> run;
+  int order;                // position in --help
+  std::string name, help;   // subcommand name; one-line help with an example
+  bool hidden = false;      // internal subcommand, not listed in --help
+  /// Binds the command's options to sub; returns the function that runs it with those options.
+  std::function<CommandRun(CLI::App* sub)> setup;
 };
+
+/// setup for an options struct O: make_shared<O>(), bind(sub, O&), then run(const O&).
+template <class O>
+std::function<CommandRun(CLI::App*)> with_options(void (*bind)(CLI::App*, O&), int (*run)(const O&)) {
+  return [bind, run](CLI::App* sub) -> CommandRun {
+    auto o = std::make_shared<O>();
+    bind(sub, *o);
+    return [o, run] { return run(*o); };
+  };
+}
 
 std::vector<Command>& commands();
 
+/// "SUMMARY Example: marsadcs NAME EXAMPLE" (no EXAMPLE part when it is empty).
+std::string example_help(const std::string& name, const std::string& summary, const std::string& example);
+
 struct RegisterCommand {
   RegisterCommand(Command c) { commands().push_back(std::move(c)); }
+  /// A listed command whose options struct O is bound by bind and run by run (with_options);
+  /// its help reads "SUMMARY Example: marsadcs NAME EXAMPLE".
+  template <class O>
+  RegisterCommand(int order, const std::string& name, const std::string& summary, const std::string& example,
+                  void (*bind)(CLI::App*, O&), int (*run)(const O&))
+      : RegisterCommand(Command{order, name, example_help(name, summary, example), false, with_options(bind, run)}) {}
 };
 
 /// --strict of run and report: failed verification checks make the command exit 1 (for CI).
 void add_strict_flag(CLI::App* sub, bool& strict);
+
+/// An option whose default value --help shows.
+template <class T>
+CLI::Option* add_defaulted(CLI::App* sub, const std::string& name, T& value, const std::string& help) {
+  return sub->add_option(name, value, help)->capture_default_str();
+}
+
+/// --scenario FILE, read with scenario_or_paper (empty: the paper's scenario).
+CLI::Option* add_scenario_option(CLI::App* sub, std::string& path,
+                                 const std::string& help = "Scenario TOML file (default: the paper's scenario)");
+/// --size WxH with its default shown; read with parse_size.
+CLI::Option* add_size_option(CLI::App* sub, std::string& size, const std::string& help = "Frame size WxH [px]");
+/// --out DIR (required) for a command that writes one output folder of the given kind ("plot",
+/// "render"): new, empty or an earlier folder of that kind, which is replaced.
+CLI::Option* add_output_folder_option(CLI::App* sub, std::string& out, const std::string& what,
+                                      const std::string& kind);
+
+/// "WxH" of a default RenderOptions (render/frames.hpp): the frame size of render, bench-render and run.
+std::string default_frame_size();
+/// "WxH" of a default PlotOptions (render/plots.hpp): the size of one plot.
+std::string default_plot_size();
 
 /// Refuses an empty value ("--dt ''") for every option of sub that takes one, with a message
 /// naming the option; main applies it to every subcommand.

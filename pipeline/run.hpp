@@ -12,6 +12,7 @@
 
 #include "engine/simulate.hpp"
 #include "io/run_folder.hpp"
+#include "render/frames.hpp"
 #include "report/checks.hpp"
 
 namespace marsadcs {
@@ -33,7 +34,8 @@ struct RunPlan {
   std::string scenario_source;            // the file given, or "" for the built-in scenario
   std::string scenario_source_text;       // its bytes (for the provenance hash), "" when built-in
   std::vector<Case> cases = all_cases();  // report order
-  int width = 1280, height = 720;         // frames and key frames [px]
+  int width = RenderOptions{}.width;      // frames and key frames [px]
+  int height = RenderOptions{}.height;
   VideoPlan video;
   bool frames = true;                     // keep the animation frames as PNG files
   bool videos = true;                     // encode one MP4 per pointing case (needs ffmpeg)
