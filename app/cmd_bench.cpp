@@ -55,8 +55,7 @@ void bind(CLI::App* sub, BenchOptions& o) {
   add_defaulted(sub, "--repeats", o.repeats, "Repetitions (best is shown)")->check(CLI::Range(1, 100));
 }
 
-const RegisterCommand reg{90, "bench", "Print engine speed figures.",
-                          "", bind, run_bench};
+const RegisterCommand reg{90, "bench", "Print engine speed figures.", "", bind, run_bench};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -90,8 +90,7 @@ void bind(CLI::App* sub, BenchPlotOptions& o) {
   add_defaulted(sub, "--repeats", o.repeats, "Repetitions");
 }
 
-const RegisterCommand reg{92, "bench-plot", "Print the time to write all plots of the mission case.",
-                          "", bind, run_bench_plot};
+const RegisterCommand reg{92, "bench-plot", "Print the time to write all plots of the mission case.", "", bind, run_bench_plot};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -18,6 +18,14 @@ struct BenchRenderOptions {
   bool keep = false;
 };
 
+void bind(CLI::App* sub, BenchRenderOptions& o) {
+  add_defaulted(sub, "--frames", o.frames, "Number of frames")->check(CLI::Range(1, 100000));
+  add_size_option(sub, o.size);
+  add_defaulted(sub, "--msaa", o.msaa, "Samples per pixel")->check(CLI::Range(0, 16));
+  sub->add_option("--video", o.video, "Also encode an MP4 to this file");
+  sub->add_flag("--keep", o.keep, "Keep the frames (printed folder)");
+}
+
 double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -52,16 +60,7 @@ int run_bench_render(const BenchRenderOptions& opt) {
   return 0;
 }
 
-void bind(CLI::App* sub, BenchRenderOptions& o) {
-  add_defaulted(sub, "--frames", o.frames, "Number of frames")->check(CLI::Range(1, 100000));
-  add_size_option(sub, o.size);
-  add_defaulted(sub, "--msaa", o.msaa, "Samples per pixel")->check(CLI::Range(0, 16));
-  sub->add_option("--video", o.video, "Also encode an MP4 to this file");
-  sub->add_flag("--keep", o.keep, "Keep the frames (printed folder)");
-}
-
-const RegisterCommand reg{91, "bench-render", "Print frames/s and peak memory of mission frame rendering (PNG writing included).",
-                          "--frames 1000", bind, run_bench_render};
+const RegisterCommand reg{91, "bench-render", "Print frames/s and peak memory of mission frame rendering (PNG writing included).", "--frames 1000", bind, run_bench_render};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -23,6 +23,19 @@ struct ImgdiffOptions {
   bool quiet = false;
 };
 
+void bind(CLI::App* sub, ImgdiffOptions& o) {
+  sub->add_option("EXPECTED", o.expected, "Expected PNG file or folder")->required();
+  sub->add_option("ACTUAL", o.actual, "Actual PNG file or folder")->required();
+  sub->add_option("--diff", o.diff,
+                  "Write the amplified difference image here (a PNG path for two files, a folder for "
+                  "two folders): red = over tolerance, blue = within, magenta = outside the other image");
+  add_defaulted(sub, "--channel-tolerance", o.tol.channel_tolerance, "Levels (0..255) a channel may differ and still agree");
+  add_defaulted(sub, "--max-fraction", o.tol.max_fraction, "Fraction (0..1) of pixels allowed over the channel tolerance");
+  add_defaulted(sub, "--max-mean", o.tol.max_mean, "Largest mean |difference| over R, G, B [levels]");
+  add_defaulted(sub, "--amplify", o.amplify, "Diff image brightness per level of difference");
+  sub->add_flag("--quiet", o.quiet, "Print only the pairs that differ (and the summary)");
+}
+
 void check_options(const ImgdiffOptions& opt) {
   if (opt.tol.channel_tolerance < 0 || opt.tol.channel_tolerance > 255)
     throw InputError("--channel-tolerance must lie in 0..255 levels");
@@ -84,23 +97,7 @@ int run_imgdiff(const ImgdiffOptions& opt) {
   return exit_code(results);
 }
 
-void bind(CLI::App* sub, ImgdiffOptions& o) {
-  sub->add_option("EXPECTED", o.expected, "Expected PNG file or folder")->required();
-  sub->add_option("ACTUAL", o.actual, "Actual PNG file or folder")->required();
-  sub->add_option("--diff", o.diff,
-                  "Write the amplified difference image here (a PNG path for two files, a folder for "
-                  "two folders): red = over tolerance, blue = within, magenta = outside the other image");
-  add_defaulted(sub, "--channel-tolerance", o.tol.channel_tolerance, "Levels (0..255) a channel may differ and still agree");
-  add_defaulted(sub, "--max-fraction", o.tol.max_fraction, "Fraction (0..1) of pixels allowed over the channel tolerance");
-  add_defaulted(sub, "--max-mean", o.tol.max_mean, "Largest mean |difference| over R, G, B [levels]");
-  add_defaulted(sub, "--amplify", o.amplify, "Diff image brightness per level of difference");
-  sub->add_flag("--quiet", o.quiet, "Print only the pairs that differ (and the summary)");
-}
-
-const RegisterCommand reg{80, "imgdiff",
-                          "Compare two PNG files, or two folders of PNGs paired by relative path; "
-                          "exit 0 within tolerance, 1 different, 2 error.",
-                          "tests/golden out/plots --diff /tmp/diffs", bind, run_imgdiff};
+const RegisterCommand reg{80, "imgdiff", "Compare two PNG files, or two folders of PNGs paired by relative path; exit 0 within tolerance, 1 different, 2 error.", "tests/golden out/plots --diff /tmp/diffs", bind, run_imgdiff};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -17,6 +17,13 @@ struct PlotCmdOptions {
   std::string out, size = default_plot_size(), title;
 };
 
+void bind(CLI::App* sub, PlotCmdOptions& o) {
+  o.in.add_options(sub);
+  add_output_folder_option(sub, o.out, "the PNGs", "plot");
+  add_size_option(sub, o.size, "WIDTHxHEIGHT of each plot [px]; the summary grid is 1.5 W x 2 H");
+  sub->add_option("--title", o.title, "Title prefix (default: from the CSV name; mission.csv -> 'Full mission')");
+}
+
 // Title prefix from the CSV name: a case name (sun.csv, mission.csv, ...) gives the case's title.
 std::string title_for(const std::string& stem) {
   for (Case c : all_cases())
@@ -54,17 +61,7 @@ int run_plot(const PlotCmdOptions& opt) {
   return 0;
 }
 
-void bind(CLI::App* sub, PlotCmdOptions& o) {
-  o.in.add_options(sub);
-  add_output_folder_option(sub, o.out, "the PNGs", "plot");
-  add_size_option(sub, o.size, "WIDTHxHEIGHT of each plot [px]; the summary grid is 1.5 W x 2 H");
-  sub->add_option("--title", o.title, "Title prefix (default: from the CSV name; mission.csv -> 'Full mission')");
-}
-
-const RegisterCommand reg{40, "plot",
-                          "Time-history plots (PNG) of a trajectory CSV: sigma_BN, omega_BN, sigma_BR, "
-                          "omega_BR, u, pointing_error, mode_timeline, summary.",
-                          "--trajectory mission.csv --out plots", bind, run_plot};
+const RegisterCommand reg{40, "plot", "Time-history plots (PNG) of a trajectory CSV: sigma_BN, omega_BN, sigma_BR, omega_BR, u, pointing_error, mode_timeline, summary.", "--trajectory mission.csv --out plots", bind, run_plot};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -86,8 +86,7 @@ void bind(CLI::App* sub, RenderCliOptions& o) {
   sub->add_flag("--quiet", o.quiet, "No progress line");
 }
 
-const RegisterCommand reg{41, "render", "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV.",
-                          "--trajectory m.csv --out frames --video m.mp4", bind, run_render};
+const RegisterCommand reg{41, "render", "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV.", "--trajectory m.csv --out frames --video m.mp4", bind, run_render};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -25,8 +25,7 @@ void bind(CLI::App* sub, ReportOptions& o) {
   add_strict_flag(sub, o.strict);
 }
 
-const RegisterCommand reg{50, "report", "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a run folder.",
-                          "--run out", bind, run_report};
+const RegisterCommand reg{50, "report", "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a run folder.", "--run out", bind, run_report};
 
 }  // namespace
 }  // namespace marsadcs::app

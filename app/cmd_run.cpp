@@ -22,6 +22,18 @@ struct RunOptions {
   bool frames = true, video = true, strict = false;
 };
 
+void bind(CLI::App* sub, RunOptions& o) {
+  add_scenario_option(sub, o.scenario);
+  add_defaulted(sub, "--out", o.out, "Run folder to write (replaced only when the run succeeds)");
+  add_size_option(sub, o.size, "Video and key-frame size WIDTHxHEIGHT [px]");
+  sub->add_option("--jobs", o.jobs, "Parallel plot/render processes (default: min(2, cores))")->check(CLI::Range(1, 64));
+  sub->add_flag("--frames,!--no-frames", o.frames, "Also keep the animation frames as PNG files (default: on)");
+  sub->add_flag("--video,!--no-video", o.video,
+                "Encode one MP4 per pointing case (default: on; needs ffmpeg, else the run stops before "
+                "any work: --no-video for a report without videos)");
+  add_strict_flag(sub, o.strict);
+}
+
 // One progress line on stderr: rewritten in place on a terminal, one line per change otherwise.
 class Progress {
  public:
@@ -97,22 +109,7 @@ int run_run(const RunOptions& o) {
   }
 }
 
-void bind(CLI::App* sub, RunOptions& o) {
-  add_scenario_option(sub, o.scenario);
-  add_defaulted(sub, "--out", o.out, "Run folder to write (replaced only when the run succeeds)");
-  add_size_option(sub, o.size, "Video and key-frame size WIDTHxHEIGHT [px]");
-  sub->add_option("--jobs", o.jobs, "Parallel plot/render processes (default: min(2, cores))")->check(CLI::Range(1, 64));
-  sub->add_flag("--frames,!--no-frames", o.frames, "Also keep the animation frames as PNG files (default: on)");
-  sub->add_flag("--video,!--no-video", o.video,
-                "Encode one MP4 per pointing case (default: on; needs ffmpeg, else the run stops before "
-                "any work: --no-video for a report without videos)");
-  add_strict_flag(sub, o.strict);
-}
-
-const RegisterCommand reg{10, "run",
-                          "The main job: simulate sun, nadir, gmo, mission and torque-free cases, write CSVs, "
-                          "plots, key frames, videos and DIR/index.html.",
-                          "--out out", bind, run_run};
+const RegisterCommand reg{10, "run", "The main job: simulate sun, nadir, gmo, mission and torque-free cases, write CSVs, plots, key frames, videos and DIR/index.html.", "--out out", bind, run_run};
 
 }  // namespace
 }  // namespace marsadcs::app

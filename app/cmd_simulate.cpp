@@ -18,6 +18,16 @@ struct SimulateOptions {
   std::optional<double> dt, duration;
 };
 
+void bind(CLI::App* sub, SimulateOptions& o) {
+  add_scenario_option(sub, o.scenario);
+  add_case_option(sub, o.kase);
+  sub->add_option("--dt", o.dt, "RK4 step [s] (overrides the scenario)");
+  sub->add_option("--duration", o.duration,
+                  "Simulated time [s] (default: mission_duration or mode_duration of the scenario)");
+  sub->add_option("--out", o.out, "Trajectory CSV to write");
+  sub->add_option("--events", o.events, "Switch events CSV for the mission (default: OUT with _events.csv)");
+}
+
 // The trajectory (or stdout) and, for the mission, the events file; every path is checked
 // before the simulation starts (an option given is never empty: main refuses empty values).
 // Returns the events path ("" when none is written).
@@ -69,18 +79,7 @@ int run_simulate(const SimulateOptions& opt) {
   return 0;
 }
 
-void bind(CLI::App* sub, SimulateOptions& o) {
-  add_scenario_option(sub, o.scenario);
-  add_case_option(sub, o.kase);
-  sub->add_option("--dt", o.dt, "RK4 step [s] (overrides the scenario)");
-  sub->add_option("--duration", o.duration,
-                  "Simulated time [s] (default: mission_duration or mode_duration of the scenario)");
-  sub->add_option("--out", o.out, "Trajectory CSV to write");
-  sub->add_option("--events", o.events, "Switch events CSV for the mission (default: OUT with _events.csv)");
-}
-
-const RegisterCommand reg{20, "simulate", "Simulate one case and write its trajectory CSV (stdout when no --out).",
-                          "--case mission --out mission.csv", bind, run_simulate};
+const RegisterCommand reg{20, "simulate", "Simulate one case and write its trajectory CSV (stdout when no --out).", "--case mission --out mission.csv", bind, run_simulate};
 
 }  // namespace
 }  // namespace marsadcs::app
