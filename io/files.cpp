@@ -129,8 +129,6 @@ void install_stop_handlers() {
   ::sigaction(SIGTERM, &sa, nullptr);
 }
 
-int stop_signal() { return g_stop; }
-
 void throw_if_stopped() {
   if (g_stop) throw Interrupted(g_stop);
 }

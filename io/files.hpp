@@ -19,8 +19,6 @@ struct Interrupted : std::runtime_error {
 
 /// Installs SIGINT / SIGTERM handlers that only raise the stop flag (no SA_RESTART).
 void install_stop_handlers();
-/// The signal that raised the stop flag, or 0.
-int stop_signal();
 /// Throws Interrupted when the stop flag is up.
 void throw_if_stopped();
 
