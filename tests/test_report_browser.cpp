@@ -34,9 +34,11 @@ TEST_CASE("report opens in headless Chromium: images load, videos play, no error
   REQUIRE(run.exit_code == 0);
   // Screenshot beside the other test outputs, for a person to look at.
   const std::string shot = std::string(MARSADCS_TEST_OUT) + "/report-browser-screenshot.png";
-  const std::string cmd = "node '" + std::string(MARSADCS_SOURCE_DIR) + "/tests/browser/check_page.mjs' '" +
-                          (out / "index.html").string() + "' '" + shot + "' >'" + dir + "/check.json' 2>'" + dir +
-                          "/check.err'";
+  // Appended piece by piece: one long + chain trips GCC 12's -Warray-bounds false positive.
+  std::string cmd = "node '";
+  cmd += MARSADCS_SOURCE_DIR;
+  cmd += "/tests/browser/check_page.mjs' '" + (out / "index.html").string() + "' '" + shot + "'";
+  cmd += " >'" + dir + "/check.json' 2>'" + dir + "/check.err'";
   const int status = std::system(cmd.c_str());
   const std::string json = slurp(dir + "/check.json");
   INFO(json.substr(0, 4000));
