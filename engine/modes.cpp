@@ -35,10 +35,15 @@ const std::vector<ModeInfo>& mode_table() {
 }
 
 const ModeInfo& mode_info(Mode m) {
-  for (const ModeInfo& row : mode_table())
-    if (row.mode == m) return row;
-  assert(false && "every Mode has a row in mode_table()");
-  return mode_table().back();
+  // Indexed by the enum value (the per-step loop asks for the active mode's reference each step).
+  static const std::array<const ModeInfo*, 4> by_mode = [] {
+    std::array<const ModeInfo*, 4> index{};
+    for (const ModeInfo& row : mode_table()) index.at(static_cast<std::size_t>(row.mode)) = &row;
+    return index;
+  }();
+  const ModeInfo* row = by_mode.at(static_cast<std::size_t>(m));
+  assert(row && "every Mode has a row in mode_table()");
+  return *row;
 }
 
 const std::vector<Mode>& pointing_modes() {

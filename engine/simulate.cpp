@@ -185,10 +185,11 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
     sink(sample);
     if (k >= n) break;
     const double t_next = std::min((k + 1) * s.dt, T);
-    const double omega = x.omega_BN_B.norm();
-    if (omega * (t_next - t) > kMaxRotationPerStep)
+    // |omega| h > limit, compared squared: no sqrt per step.
+    const double h = t_next - t;
+    if (x.omega_BN_B.squaredNorm() * h * h > kMaxRotationPerStep * kMaxRotationPerStep)
       throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
-                            coarse_step_text("omega_BN_B", omega, t_next - t, "simulation.dt"));
+                            coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt"));
     x = rk4_step(x, s.inertia, sample.u_B, t_next - t);
     t_prev = t;
     if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);
