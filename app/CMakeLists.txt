@@ -1,7 +1,7 @@
 # The thin front end: one cmd_*.cpp per subcommand, each registering itself (app/command.hpp).
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(marsadcs ${APP_SOURCES})
-target_link_libraries(marsadcs PRIVATE marsadcs_pipeline marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
+target_link_libraries(marsadcs PRIVATE marsadcs_mc marsadcs_pipeline marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
 target_compile_definitions(marsadcs PRIVATE MARSADCS_VERSION="${PROJECT_VERSION}"
                                             MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}")
 # The binary lives at build/marsadcs (the README's commands use that path).

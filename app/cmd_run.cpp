@@ -1,9 +1,6 @@
 // marsadcs run: the main job. Options become a RunPlan; the pipeline (pipeline/run.hpp) does
 // the work; this file prints its progress and its result.
 #include <sys/resource.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <thread>
 
@@ -13,8 +10,6 @@
 
 namespace marsadcs::app {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct RunOptions {
   std::string scenario, out = "out", size = default_frame_size();
@@ -33,27 +28,6 @@ void bind(CLI::App* sub, RunOptions& o) {
                 "any work: --no-video for a report without videos)");
   add_strict_flag(sub, o.strict);
 }
-
-// One progress line on stderr: rewritten in place on a terminal, one line per change otherwise.
-class Progress {
- public:
-  Progress() : t0_(Clock::now()), tty_(::isatty(2)) {}
-  void line(const std::string& text) {
-    const double s = std::chrono::duration<double>(Clock::now() - t0_).count();
-    if (tty_)
-      std::fprintf(stderr, "\r\033[K[%6.1f s] %s", s, text.c_str());
-    else
-      std::fprintf(stderr, "[%6.1f s] %s\n", s, text.c_str());
-    std::fflush(stderr);
-  }
-  void done() {
-    if (tty_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  Clock::time_point t0_;
-  bool tty_;
-};
 
 // The options as a plan: everything decided here, nothing re-derived later.
 RunPlan plan_from(const RunOptions& o) {

@@ -2,6 +2,9 @@
 // scenario and trajectory inputs, the summary of failed checks.
 #include "app/command.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -143,6 +146,27 @@ void strict_verdict(const std::vector<Check>& checks, bool strict, const std::st
     if (c.status == CheckStatus::fail) failed += (failed.empty() ? "" : "; ") + c.name + ": " + c.measured;
   throw std::runtime_error("--strict: " + std::to_string(t.fail) + " of " + std::to_string(t.pass + t.fail) +
                            " applicable checks failed (" + failed + "); see the verification table of " + report);
+}
+
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+Progress::Progress() : t0_(now_s()), tty_(::isatty(2)) {}
+
+void Progress::line(const std::string& text) {
+  const double s = now_s() - t0_;
+  if (tty_)
+    std::fprintf(stderr, "\r\033[K[%6.1f s] %s", s, text.c_str());
+  else
+    std::fprintf(stderr, "[%6.1f s] %s\n", s, text.c_str());
+  std::fflush(stderr);
+}
+
+void Progress::done() {
+  if (tty_) std::fprintf(stderr, "\n");
 }
 
 }  // namespace marsadcs::app

@@ -107,6 +107,19 @@ struct TrajectoryInput {
 void check_trajectory_orbits(const Scenario& s, const std::vector<Sample>& samples,
                              const std::string& csv, const std::string& scenario_name);
 
+/// One progress line on stderr, with the elapsed time: rewritten in place on a terminal, one
+/// line per change otherwise. done() ends the line.
+class Progress {
+ public:
+  Progress();
+  void line(const std::string& text);
+  void done();
+
+ private:
+  double t0_;
+  bool tty_;
+};
+
 /// Prints each failed check to stderr, one line each (none with strict: strict_verdict says it
 /// in one line); returns how many pass, fail and do not apply.
 CheckTally print_failed_checks(const std::vector<Check>& checks, bool strict);

@@ -84,13 +84,13 @@ std::string make_temp_dir_beside(const std::string& target);
 std::vector<std::string> remove_stale_temp_dirs(const std::string& target);
 
 /// The commands that write a folder. Each recognises only its own earlier output.
-enum class OutputKind { run, plot, render, imgdiff };
+enum class OutputKind { run, plot, render, imgdiff, mc };
 
 /// The one rule for every command that writes a folder: dir may be written when it does not
 /// exist, is empty, or is provably an earlier output of the same kind. A run folder proves it
 /// with its files: provenance.toml parses and its command is `marsadcs run ...`, and index.html
 /// and scenario.toml are there. A plot, render or imgdiff folder holds the marker file
-/// `.marsadcs-KIND` that the command wrote into it.
+/// `.marsadcs-KIND` that the command wrote into it (so does a campaign folder of `mc`).
 bool replaceable_output_dir(const std::string& dir, OutputKind kind);
 
 /// Applies that rule before any work, with the other refusals (InputError naming option, e.g.

@@ -1,5 +1,7 @@
 #include "scenario_toml.hpp"
 
+#include "scenario_table.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -122,16 +124,8 @@ class Reader {
 
 namespace {
 
-Scenario parse(std::string_view text, const std::string& source, bool require_keys) {
+Scenario parse(const toml::table& root, const std::string& source, bool require_keys) {
   Reader rd(source);
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << source << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
-    throw InputError(os.str());
-  }
   Scenario s = paper_scenario();
   double lmo_altitude = 0.0, gmo_altitude = 0.0;
   bool lmo_alt = false, gmo_alt = false;
@@ -145,6 +139,7 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
 
   for (auto&& [section_key, section_node] : root) {
     const std::string section(section_key.str());
+    if (is_campaign_section(section)) continue;  // read by `marsadcs mc` (io/scenario_table.hpp)
     auto it = kKeys.find(section);
     const toml::table* tbl = section_node.as_table();
     // A bare key above every [section] header.
@@ -253,11 +248,41 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
 
 }  // namespace
 
-Scenario parse_scenario(std::string_view text, const std::string& source) {
-  return parse(text, source, false);
+toml::table parse_scenario_toml(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << source << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
+    throw InputError(os.str());
+  }
 }
 
-Scenario load_scenario(const std::string& path) {
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& allowed) {
+  return suggestion(key, allowed);
+}
+
+std::vector<std::string> scenario_key_paths() {
+  std::vector<std::string> paths;
+  for (const auto& [section, keys] : kKeys)
+    for (const auto& k : keys) paths.push_back(section + "." + k);
+  return paths;
+}
+
+Scenario scenario_from_table(const toml::table& root, const std::string& source) {
+  return parse(root, source, false);
+}
+
+bool is_campaign_section(const std::string& section) {
+  return section == "dispersions" || section == "requirements";
+}
+
+bool is_scenario_key(const std::string& section, const std::string& key) {
+  const auto it = kKeys.find(section);
+  return it != kKeys.end() && std::find(it->second.begin(), it->second.end(), key) != it->second.end();
+}
+
+std::string read_scenario_text(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(path + ": is a folder, expected a scenario TOML file");
@@ -272,7 +297,15 @@ Scenario load_scenario(const std::string& path) {
   in.read(text.data(), size);
   if (text.find('\0') != std::string::npos)
     throw InputError(path + ": scenario file contains NUL bytes; it is not a TOML text file");
-  return parse(text, path, true);
+  return text;
+}
+
+Scenario parse_scenario(std::string_view text, const std::string& source) {
+  return parse(parse_scenario_toml(text, source), source, false);
+}
+
+Scenario load_scenario(const std::string& path) {
+  return parse(parse_scenario_toml(read_scenario_text(path), path), path, true);
 }
 
 std::string scenario_to_toml(const Scenario& s) {

@@ -27,6 +27,7 @@ struct Series {
   std::vector<double> x, y;
   Rgba color;
   float width = 2.0f;  // [px] at the figure's base size
+  bool markers = false;  // a dot of `width` x 2 px per point instead of a line (scatter plots)
 };
 
 /// A shaded interval x0..x1 over the whole height of the plot (e.g. a pointing mode).

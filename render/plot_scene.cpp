@@ -269,6 +269,14 @@ void layout_panel(Writer& w, const Panel& p, RectF cell, const PlotStyle& st, fl
       px[i] = mx.to_px(s.x[i]);
       py[i] = my.to_px(s.y[i]);
     }
+    if (s.markers) {
+      const float r = s.width;
+      for (std::size_t i = 0; i < n; ++i) {
+        const float x = static_cast<float>(px[i]), y = static_cast<float>(py[i]);
+        w.fill({x - r, y - r, x + r, y + r}, s.color, plot);
+      }
+      continue;
+    }
     ScenePath path{{}, s.color, s.width, plot};
     for (std::size_t i : decimate_minmax(px, py))
       path.points.push_back({static_cast<float>(px[i]), static_cast<float>(py[i])});

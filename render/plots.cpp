@@ -223,7 +223,10 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
 std::vector<std::string> write_plots(const std::vector<Sample>& samples,
                                      const std::vector<SwitchEvent>& events,
                                      const std::string& out_dir, const PlotOptions& opt) {
-  const std::vector<NamedFigure> figs = case_figures(samples, events, opt);
+  return write_figures(case_figures(samples, events, opt), out_dir);
+}
+
+std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, const std::string& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir + ": cannot create the plot folder (" + ec.message() + ")");

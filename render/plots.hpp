@@ -47,4 +47,8 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const std::vector<SwitchEvent>& events,
                                       const PlotOptions& opt);
 
+/// Draws figures into out_dir (created when missing) as PNGs named by NamedFigure::file; returns
+/// the file names in order. Needs no GL context (it makes its own): call it in a child process.
+std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, const std::string& out_dir);
+
 }  // namespace marsadcs

@@ -84,10 +84,7 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
     ca.samples = std::move(samples);
     if (ca.samples.empty()) throw InputError(std::string(case_name(c)) + ": empty trajectory");
     // Mission: the initial acquisition, up to the first switch.
-    const double end = c.mission && !a.events.empty()
-                           ? std::nextafter(a.events.front().t_step, -1e300)
-                           : ca.samples.back().t;
-    ca.metrics = window_metrics(ca.samples, ca.samples.front().t, end);
+    ca.metrics = window_metrics(ca.samples, ca.samples.front().t, acquisition_end(c, ca.samples, a.events));
     ca.key_frames = key_frames(c, ca.samples, c.mission ? a.events
                                                                  : std::vector<SwitchEvent>{});
     a.cases.emplace(c, std::move(ca));
@@ -110,6 +107,10 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
   for (auto& [c, ca] : a.cases) all.emplace_back(case_name(c), &ca.samples);
   a.checks.push_back(check_finite(all, derived_values(a)));
   return a;
+}
+
+double acquisition_end(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events) {
+  return c.mission && !events.empty() ? std::nextafter(events.front().t_step, -1e300) : samples.back().t;
 }
 
 RunAnalysis analyse_run(const std::string& dir) {

@@ -30,6 +30,10 @@ struct KeyFrame {
 std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
                                  const std::vector<SwitchEvent>& events);
 
+/// End of the first acquisition: the last sample (single-mode cases) or just before the step of
+/// the mission's first switch.
+double acquisition_end(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events);
+
 struct CaseAnalysis {
   Case kase = Case::single(Mode::sun);
   std::vector<Sample> samples;

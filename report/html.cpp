@@ -550,8 +550,12 @@ std::string report_html(const ReportModel& m) { return Page(m).build(); }
 void write_report(const std::string& run_dir, const ReportModel& m) {
   const RunLayout L{run_dir};
   const std::string page = report_html(m);
-  write_atomically(L.path(RunLayout::css()), [&](std::ostream& o) { o << kReportCss; });
+  write_report_css(run_dir);
   write_atomically(L.path(RunLayout::index()), [&](std::ostream& o) { o << page; });
+}
+
+void write_report_css(const std::string& dir) {
+  write_atomically(dir + "/" + RunLayout::css(), [&](std::ostream& o) { o << kReportCss; });
 }
 
 RunAnalysis write_report(const std::string& run_dir) {

@@ -20,6 +20,9 @@ std::string report_html(const ReportModel& m);
 /// atomically from the model.
 void write_report(const std::string& run_dir, const ReportModel& m);
 
+/// DIR/report.css (assets/report.css, embedded at build time), for every page that uses it.
+void write_report_css(const std::string& dir);
+
 /// load_report_model, then the above. Returns the analysis (for the caller's summary of the checks).
 RunAnalysis write_report(const std::string& run_dir);
 

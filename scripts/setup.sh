@@ -5,7 +5,7 @@ set -euo pipefail
 PKGS=(
   build-essential cmake pkg-config git
   libeigen3-dev libosmesa6-dev libglm-dev libstb-dev libimgui-dev libpng-dev zlib1g-dev
-  catch2 libcli11-dev libtomlplusplus-dev
+  catch2 libcli11-dev libtomlplusplus-dev libboost-dev
   fonts-dejavu-core ffmpeg
 )
 # Optional extras: a real Mars map and a browser for the report test.

@@ -1,0 +1,99 @@
+// marsadcs mc: a Monte Carlo campaign. Options become an McPlan; mc/campaign_run.hpp does the
+// work; this file prints its progress and its result. --draw I prints run I's scenario.
+#include <cstdio>
+#include <optional>
+#include <thread>
+
+#include "app/command.hpp"
+#include "io/files.hpp"
+#include "io/scenario_toml.hpp"
+#include "mc/campaign_run.hpp"
+
+namespace marsadcs::app {
+namespace {
+
+struct McOptions {
+  std::string scenario, kase = "mission", out = "mc", size = default_frame_size();
+  std::optional<long> runs, draw;
+  std::optional<std::uint64_t> seed;
+  int jobs = 0, worst = 3;
+  bool frames = true;
+};
+
+void bind(CLI::App* sub, McOptions& o) {
+  add_scenario_option(sub, o.scenario, "Campaign file: a scenario with [dispersions] and [requirements] "
+                                       "(default: the paper's scenario, nothing dispersed)");
+  sub->add_option("--runs", o.runs, "Dispersed runs (default: [dispersions] runs, else 100)")->check(CLI::Range(1L, kMaxRuns));
+  sub->add_option("--seed", o.seed, "Campaign seed (default: [dispersions] seed, else 1)");
+  add_defaulted(sub, "--case", o.kase, "mission | sun | nadir | gmo")
+      ->check(CLI::IsMember({"mission", "sun", "nadir", "gmo"}));
+  add_defaulted(sub, "--out", o.out, "Campaign folder to write (replaced only when the campaign succeeds)");
+  sub->add_option("--jobs", o.jobs, "Threads for the runs, processes for plots and renders (default: min(2, cores))")
+      ->check(CLI::Range(1, 256));
+  add_defaulted(sub, "--worst", o.worst, "Worst runs to render into DIR/worst/ (0: none)")->check(CLI::Range(0, 100));
+  sub->add_flag("--frames,!--no-frames", o.frames, "Worst runs: animation frames and video (default: on; off: key frames only)");
+  add_size_option(sub, o.size, "Worst runs' frame size WIDTHxHEIGHT [px]");
+  sub->add_option("--draw", o.draw, "Print the scenario of run I (0: nominal) as TOML on stdout and exit")
+      ->check(CLI::Range(0L, kMaxRuns));
+}
+
+McPlan plan_from(const McOptions& o) {
+  McPlan plan;
+  plan.kase = case_from_name(o.kase);
+  plan.campaign = o.scenario.empty() ? parse_campaign("", "built-in (paper)", plan.kase.mission)
+                                     : load_campaign(o.scenario, plan.kase.mission);
+  const Campaign& c = plan.campaign;
+  plan.runs = o.runs ? *o.runs : c.has_runs ? c.runs : 100;
+  plan.seed = o.seed ? *o.seed : c.has_seed ? c.seed : 1;
+  plan.out = o.out;
+  plan.jobs = o.jobs > 0 ? o.jobs : std::max(1, std::min(2, int(std::thread::hardware_concurrency())));
+  plan.worst = o.worst;
+  plan.frames = o.frames;
+  std::tie(plan.width, plan.height) = parse_size(o.size);
+  plan.command = "marsadcs mc";
+  if (!o.scenario.empty()) plan.command += " --scenario " + o.scenario;
+  plan.command += " --runs " + std::to_string(plan.runs) + " --seed " + std::to_string(plan.seed) + " --case " + o.kase +
+                  " --out " + o.out;
+  if (!o.frames) plan.command += " --no-frames";
+  return plan;
+}
+
+int run_mc_command(const McOptions& o) {
+  const McPlan plan = plan_from(o);
+  if (o.draw) {
+    const Draw d = draw_run(plan.campaign, plan.seed, std::uint64_t(*o.draw));
+    std::printf("# run %ld of campaign %s, seed %llu (marsadcs mc --draw)\n%s", *o.draw, plan.campaign.source.c_str(),
+                static_cast<unsigned long long>(plan.seed), scenario_to_toml(d.scenario).c_str());
+    return 0;
+  }
+  if (plan.campaign.dispersions.empty())
+    std::fprintf(stderr, "marsadcs mc: note: nothing is dispersed (no [dispersions.SECTION.KEY] table): every run is the nominal scenario\n");
+  install_stop_handlers();
+  Progress progress;
+  try {
+    const McResult r = run_mc(plan, [&](const std::string& text) { progress.line(text); });
+    progress.done();
+    const PassStat& all = r.summary.requirements.back();
+    std::printf("campaign: %s/index.html  (%zu runs, %zu ok", r.out.c_str(), r.summary.runs, r.summary.ok);
+    if (!plan.campaign.requirements.empty())
+      std::printf("; all requirements met by %zu = %.2f %%, at least %.2f %% with 95 %% confidence", all.passed,
+                  100 * all.fraction, 100 * all.lower95);
+    std::printf(")\nstatistics: %.2f s (%.0f runs/s on %d jobs); total %.2f s\n", r.stats_seconds,
+                r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, plan.jobs, r.total_seconds);
+    std::fflush(stdout);
+    return 0;
+  } catch (const Interrupted& e) {
+    progress.done();
+    std::fprintf(stderr, "marsadcs mc: %s; %s left as it was\n", e.what(), plan.out.c_str());
+    return 128 + e.signal;
+  } catch (...) {
+    progress.done();
+    throw;
+  }
+}
+
+const RegisterCommand reg{15, "mc", "Monte Carlo campaign: draw dispersed scenarios, run them, write runs.csv, summary.csv, plots, worst runs and DIR/index.html.",
+                          "--scenario assets/scenarios/paper_mc.toml --runs 200 --out mc", bind, run_mc_command};
+
+}  // namespace
+}  // namespace marsadcs::app

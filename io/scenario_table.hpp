@@ -1,0 +1,36 @@
+#pragma once
+/// Scenario files as TOML tables, for readers that change a scenario before it is read (a
+/// campaign disperses any numeric key, io/campaign_toml.hpp). The text -> table -> Scenario path
+/// is the one load_scenario takes, so a changed table gets the same checks and messages.
+#include <string>
+#include <string_view>
+#include <vector>
+#include <toml++/toml.h>
+
+#include "engine/scenario.hpp"
+
+namespace marsadcs {
+
+/// TOML text to a table; InputError "SOURCE:LINE: TOML syntax error: ..." when it is not TOML.
+toml::table parse_scenario_toml(std::string_view text, const std::string& source);
+
+/// The scenario a table gives: every check of parse_scenario, messages at the table's lines.
+/// The campaign sections ([dispersions], [requirements]) are skipped.
+Scenario scenario_from_table(const toml::table& root, const std::string& source);
+
+/// True for the sections only `marsadcs mc` reads.
+bool is_campaign_section(const std::string& section);
+
+/// True when [section] key is a scenario key.
+bool is_scenario_key(const std::string& section, const std::string& key);
+
+/// " (did you mean 'K'?)" for the allowed key nearest to key (edit distance < 3), else "".
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& allowed);
+
+/// Every scenario key as "section.key".
+std::vector<std::string> scenario_key_paths();
+
+/// A scenario file's bytes (InputError when missing, a folder, over 1 MiB or binary).
+std::string read_scenario_text(const std::string& path);
+
+}  // namespace marsadcs

@@ -1,0 +1,376 @@
+#include "mc/campaign.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "engine/mrp.hpp"
+#include "io/scenario_table.hpp"
+#include "io/scenario_toml.hpp"
+#include "mc/metrics.hpp"
+#include "mc/random.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kMaxRedraws = 100;
+
+std::string number_text(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << v;
+  return os.str();
+}
+
+std::string values_text(const std::array<double, 3>& v, int n) {
+  if (n == 1) return number_text(v[0]);
+  return "[" + number_text(v[0]) + ", " + number_text(v[1]) + ", " + number_text(v[2]) + "]";
+}
+
+class CampaignReader {
+ public:
+  explicit CampaignReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const toml::node& n, const std::string& msg) const {
+    std::ostringstream os;
+    os << source_;
+    if (n.source().begin.line > 0) os << ":" << n.source().begin.line;
+    os << ": " << msg;
+    throw InputError(os.str());
+  }
+
+  double number(const toml::node& n, const std::string& key) const {
+    if (n.is_integer()) return static_cast<double>(*n.value<std::int64_t>());
+    if (n.is_floating_point() && std::isfinite(*n.value<double>())) return *n.value<double>();
+    fail(n, key + ": must be a finite number");
+  }
+
+  /// A number for every component: one number (all components) or an array of n.
+  std::array<double, 3> per_component(const toml::node& n, const std::string& key, int comps) const {
+    std::array<double, 3> v{};
+    if (const toml::array* a = n.as_array()) {
+      if (int(a->size()) != comps)
+        fail(n, key + ": must be one number or an array of " + std::to_string(comps) + " numbers");
+      for (int i = 0; i < comps; ++i) v[i] = number(*a->get(i), key + "[" + std::to_string(i) + "]");
+    } else {
+      v.fill(number(n, key));
+    }
+    return v;
+  }
+
+  std::int64_t integer(const toml::node& n, const std::string& key, std::int64_t lo, std::int64_t hi) const {
+    if (!n.is_integer()) fail(n, key + ": must be an integer");
+    const std::int64_t v = *n.value<std::int64_t>();
+    if (v < lo || v > hi) fail(n, key + ": must be in " + std::to_string(lo) + " .. " + std::to_string(hi));
+    return v;
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+};
+
+// The nominal value of a scenario key in file units: the file's, else the value the scenario
+// writer gives for the nominal scenario, else (altitude, K, P) derived from the nominal.
+std::vector<double> nominal_value(const Campaign& c, const toml::table& full, const Dispersion& d,
+                                  const CampaignReader& rd, const toml::node& where) {
+  const toml::node* n = c.base.at_path(d.path).node();
+  if (!n) n = full.at_path(d.path).node();
+  std::vector<double> v;
+  if (n) {
+    if (const toml::array* a = n->as_array()) {
+      for (const auto& e : *a) {
+        if (!e.is_number()) rd.fail(where, "dispersions." + d.path + ": " + d.path + " is not numeric; only numbers and arrays of numbers can be dispersed");
+        v.push_back(*e.value<double>());
+      }
+    } else if (n->is_number()) {
+      v.push_back(*n->value<double>());
+    } else {
+      rd.fail(where, "dispersions." + d.path + ": " + d.path + " is not numeric; only numbers and arrays of numbers can be dispersed");
+    }
+    return v;
+  }
+  const Scenario& s = c.nominal;
+  if (d.key == "altitude") return {(d.section == "lmo" ? s.lmo.radius : s.gmo.radius) - s.mars_radius};
+  if (d.path == "control.K") return {scenario_gains(s).K};
+  if (d.path == "control.P") return {scenario_gains(s).P};
+  rd.fail(where, "dispersions." + d.path + ": " + d.path + " has no nominal value; set it in the scenario to disperse it");
+}
+
+void read_dispersion(Campaign& c, const toml::table& full, const CampaignReader& rd, const toml::table& tbl,
+                     Dispersion& d, bool mission) {
+  (void)mission;
+  const std::string name = "dispersions." + d.path;
+  const toml::node* dist = tbl.get("distribution");
+  if (!dist || !dist->is_string())
+    rd.fail(tbl, name + ": needs distribution = \"normal\", \"uniform\" or \"uniform_attitude\"");
+  const std::string kind = *dist->value<std::string>();
+  std::vector<std::string> allowed;
+  if (kind == "normal") {
+    d.distribution = Distribution::normal;
+    allowed = {"distribution", "sigma", "relative_sigma", "mean", "min", "max"};
+  } else if (kind == "uniform") {
+    d.distribution = Distribution::uniform;
+    allowed = {"distribution", "min", "max", "relative_half_width"};
+  } else if (kind == "uniform_attitude") {
+    d.distribution = Distribution::uniform_attitude;
+    allowed = {"distribution", "max_angle"};
+    if (d.path != "spacecraft.sigma0")
+      rd.fail(*dist, name + ": uniform_attitude is for spacecraft.sigma0 only; use normal or uniform");
+  } else {
+    rd.fail(*dist, name + ".distribution: unknown distribution '" + kind +
+                       "'" + did_you_mean(kind, {"normal", "uniform", "uniform_attitude"}) +
+                       "; allowed: normal, uniform, uniform_attitude");
+  }
+  for (auto&& [k, node] : tbl) {
+    const std::string key(k.str());
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      rd.fail(node, name + ": unknown key '" + key + "' for a " + kind + " distribution" +
+                        did_you_mean(key, allowed) + "; allowed: " + list);
+    }
+  }
+  const std::vector<double> nominal = nominal_value(c, full, d, rd, tbl);
+  d.components = int(nominal.size());
+  for (int i = 0; i < d.components; ++i) d.nominal[i] = nominal[i];
+  auto get = [&](const char* key) -> std::optional<std::array<double, 3>> {
+    if (const toml::node* n = tbl.get(key)) return rd.per_component(*n, name + "." + key, d.components);
+    return std::nullopt;
+  };
+  auto at = [&](const char* key) -> const toml::node& { return *tbl.get(key); };
+  const std::string nom = values_text(d.nominal, d.components);
+  if (d.distribution == Distribution::uniform_attitude) {
+    if (const toml::node* n = tbl.get("max_angle")) {
+      d.max_angle_deg = rd.number(*n, name + ".max_angle");
+      if (!(d.max_angle_deg > 0.0 && d.max_angle_deg <= 180.0))
+        rd.fail(*n, name + ".max_angle: must be in (0, 180] deg");
+      d.requested = "uniform rotation within " + number_text(d.max_angle_deg) + " deg of " + nom;
+    } else {
+      d.requested = "uniform over all rotations (Shoemake)";
+    }
+    return;
+  }
+  d.lo.fill(-kInf);
+  d.hi.fill(kInf);
+  const auto min = get("min"), max = get("max");
+  if (min) d.lo = *min;
+  if (max) d.hi = *max;
+  if (d.distribution == Distribution::uniform) {
+    const auto rel = get("relative_half_width");
+    if (rel && (min || max)) rd.fail(at("relative_half_width"), name + ": give min and max, or relative_half_width, not both");
+    if (rel) {
+      for (int i = 0; i < d.components; ++i) {
+        if ((*rel)[i] < 0) rd.fail(at("relative_half_width"), name + ".relative_half_width: must be >= 0");
+        d.lo[i] = d.nominal[i] - (*rel)[i] * std::abs(d.nominal[i]);
+        d.hi[i] = d.nominal[i] + (*rel)[i] * std::abs(d.nominal[i]);
+      }
+      d.requested = "uniform, relative half-width " + values_text(*rel, d.components) + " about " + nom;
+    } else {
+      if (!min || !max) rd.fail(tbl, name + ": a uniform distribution needs min and max (or relative_half_width)");
+      for (int i = 0; i < d.components; ++i)
+        if (!(d.lo[i] <= d.hi[i])) rd.fail(at("min"), name + ": min must not exceed max");
+      d.requested = "uniform in [" + values_text(d.lo, d.components) + ", " + values_text(d.hi, d.components) + "]";
+    }
+    return;
+  }
+  // normal
+  const auto sigma = get("sigma"), rel = get("relative_sigma"), mean = get("mean");
+  if (sigma && rel) rd.fail(at("sigma"), name + ": give sigma or relative_sigma, not both");
+  if (!sigma && !rel) rd.fail(tbl, name + ": a normal distribution needs sigma or relative_sigma");
+  d.mean = mean ? *mean : d.nominal;
+  for (int i = 0; i < d.components; ++i) {
+    d.sigma[i] = sigma ? (*sigma)[i] : (*rel)[i] * std::abs(d.mean[i]);
+    if (d.sigma[i] < 0) rd.fail(at(sigma ? "sigma" : "relative_sigma"), name + ": sigma must be >= 0");
+    if (!(d.lo[i] < d.hi[i]) && !(d.lo[i] == d.hi[i] && d.sigma[i] == 0))
+      rd.fail(at(min ? "min" : "max"), name + ": min must be below max");
+    if (d.mean[i] < d.lo[i] - 10 * d.sigma[i] || d.mean[i] > d.hi[i] + 10 * d.sigma[i])
+      rd.fail(at(min ? "min" : "max"), name + ": [min, max] lies more than 10 sigma from the mean; no draw would meet it");
+  }
+  d.requested = "normal, " + (sigma ? "sigma " + values_text(*sigma, d.components)
+                                    : "relative sigma " + values_text(*rel, d.components)) +
+                " about " + values_text(d.mean, d.components) +
+                (min || max ? ", within [" + values_text(d.lo, d.components) + ", " + values_text(d.hi, d.components) + "]" : "");
+}
+
+// A uniformly distributed rotation (Shoemake, "Uniform random rotations", Graphics Gems III).
+Vec3 shoemake_mrp(RunStream& r) {
+  const double u1 = r.uniform(), u2 = r.uniform(), u3 = r.uniform();
+  const double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
+  double q0 = b * std::cos(2 * kPi * u3);
+  Vec3 qv(a * std::sin(2 * kPi * u2), a * std::cos(2 * kPi * u2), b * std::sin(2 * kPi * u3));
+  if (q0 < 0) q0 = -q0, qv = -qv;  // the short rotation: |sigma| <= 1
+  return qv / (1.0 + q0);
+}
+
+// A rotation uniform on SO(3) restricted to principal angles <= max: the angle by inverting
+// its CDF (theta - sin theta) / (max - sin max) (bisection), the axis uniform on the sphere.
+Vec3 cone_mrp(RunStream& r, double max_rad) {
+  const double target = r.uniform() * (max_rad - std::sin(max_rad));
+  double lo = 0.0, hi = max_rad;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (mid - std::sin(mid) < target ? lo : hi) = mid;
+  }
+  const double theta = 0.5 * (lo + hi);
+  const double z = 2.0 * r.uniform() - 1.0, phi = 2.0 * kPi * r.uniform();
+  const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+  return std::tan(theta / 4.0) * Vec3(rho * std::cos(phi), rho * std::sin(phi), z);
+}
+
+}  // namespace
+
+std::string Dispersion::column(int i) const {
+  return components == 1 ? path : path + "_" + std::to_string(i + 1);
+}
+
+std::vector<std::string> Campaign::columns() const {
+  std::vector<std::string> out;
+  for (const Dispersion& d : dispersions)
+    for (int i = 0; i < d.components; ++i) out.push_back(d.column(i));
+  return out;
+}
+
+Campaign parse_campaign(const std::string& text, const std::string& source, bool mission) {
+  Campaign c;
+  c.source = source;
+  c.text = text;
+  const CampaignReader rd(source);
+  toml::table root = parse_scenario_toml(text, source);
+  c.nominal = scenario_from_table(root, source);  // every scenario check first
+  for (auto&& [k, node] : root)
+    if (!is_campaign_section(std::string(k.str()))) c.base.insert(k, node);
+  const toml::table full = parse_scenario_toml(scenario_to_toml(c.nominal), "nominal");
+  const std::vector<std::string> paths = scenario_key_paths();
+
+  if (const toml::node* disp = root.get("dispersions")) {
+    const toml::table* t = disp->as_table();
+    if (!t) rd.fail(*disp, "dispersions: must be a table [dispersions]");
+    for (auto&& [k, node] : *t) {
+      const std::string key(k.str());
+      if (key == "runs") {
+        c.runs = rd.integer(node, "dispersions.runs", 1, kMaxRuns);
+        c.has_runs = true;
+      } else if (key == "seed") {
+        c.seed = std::uint64_t(rd.integer(node, "dispersions.seed", 0, std::numeric_limits<std::int64_t>::max()));
+        c.has_seed = true;
+      } else if (const toml::table* section = node.as_table()) {
+        for (auto&& [kk, sub] : *section) {
+          const std::string path = key + "." + std::string(kk.str());
+          const toml::table* params = sub.as_table();
+          if (!is_scenario_key(key, std::string(kk.str())))
+            rd.fail(sub, "dispersions." + path + ": no scenario key " + path + did_you_mean(path, paths));
+          if (!params) rd.fail(sub, "dispersions." + path + ": must be a table [dispersions." + path + "]");
+          Dispersion d;
+          d.path = path;
+          d.section = key;
+          d.key = std::string(kk.str());
+          d.line = int(sub.source().begin.line);
+          if (d.key == "altitude" && c.base.at_path(key + ".radius").node())
+            rd.fail(sub, "dispersions." + path + ": the scenario gives " + key + ".radius; disperse " + key + ".radius instead");
+          if (d.key == "radius" && (d.section == "lmo" || d.section == "gmo") && c.base.at_path(key + ".altitude").node())
+            rd.fail(sub, "dispersions." + path + ": the scenario gives " + key + ".altitude; disperse " + key + ".altitude instead");
+          read_dispersion(c, full, rd, *params, d, mission);
+          c.dispersions.push_back(std::move(d));
+        }
+      } else {
+        rd.fail(node, "dispersions." + key + ": unknown key; [dispersions] takes runs, seed and one table per "
+                      "dispersed key, e.g. [dispersions.spacecraft.inertia]");
+      }
+    }
+  }
+  if (const toml::node* req = root.get("requirements")) {
+    const toml::table* t = req->as_table();
+    if (!t) rd.fail(*req, "requirements: must be a table [requirements]");
+    std::vector<std::string> names;
+    for (const MetricInfo& m : metric_table())
+      if (mission || !m.mission_only) names.push_back(m.name);
+    for (auto&& [k, node] : *t) {
+      const std::string key(k.str());
+      const MetricInfo* m = find_metric(key);
+      if (!m || (m->mission_only && !mission)) {
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        rd.fail(node, "requirements." + key + ": unknown metric" +
+                          (m ? " for a single-mode case (it is a mission metric)" : did_you_mean(key, names)) +
+                          "; allowed: " + list);
+      }
+      const double v = rd.number(node, "requirements." + key);
+      if (v < 0) rd.fail(node, "requirements." + key + ": a requirement is a maximum and must be >= 0");
+      c.requirements.push_back({key, v, int(node.source().begin.line)});
+    }
+  }
+  return c;
+}
+
+Campaign load_campaign(const std::string& path, bool mission) {
+  return parse_campaign(read_scenario_text(path), path, mission);
+}
+
+Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
+  Draw out;
+  if (run == 0) {
+    out.scenario = c.nominal;
+    for (const Dispersion& d : c.dispersions)
+      for (int i = 0; i < d.components; ++i) out.values.push_back(d.nominal[i]);
+    return out;
+  }
+  std::vector<RunStream> streams;
+  for (const Dispersion& d : c.dispersions) streams.emplace_back(seed, run, d.path);
+  std::string last_error;
+  for (int attempt = 0; attempt < kMaxRedraws; ++attempt) {
+    toml::table t = c.base;
+    out.values.clear();
+    for (std::size_t k = 0; k < c.dispersions.size(); ++k) {
+      const Dispersion& d = c.dispersions[k];
+      RunStream& r = streams[k];
+      std::array<double, 3> v{};
+      if (d.distribution == Distribution::uniform_attitude) {
+        Vec3 sigma;
+        if (d.max_angle_deg >= 180.0) {
+          sigma = shoemake_mrp(r);
+        } else {
+          const Vec3 nominal(d.nominal[0], d.nominal[1], d.nominal[2]);
+          sigma = dcm_to_mrp(mrp_to_dcm(cone_mrp(r, d.max_angle_deg * kDeg)) * mrp_to_dcm(nominal));
+        }
+        v = {sigma[0], sigma[1], sigma[2]};
+      } else {
+        for (int i = 0; i < d.components; ++i) {
+          if (d.distribution == Distribution::uniform) {
+            v[i] = d.lo[i] + (d.hi[i] - d.lo[i]) * r.uniform();
+            continue;
+          }
+          int tries = 0;
+          do {
+            if (++tries > kMaxRedraws)
+              throw InputError(c.source + ":" + std::to_string(d.line) + ": dispersions." + d.path + ": run " +
+                               std::to_string(run) + ": " + std::to_string(kMaxRedraws) +
+                               " draws in a row fell outside [min, max]; widen them or reduce sigma");
+            v[i] = d.mean[i] + d.sigma[i] * r.normal();
+          } while (v[i] < d.lo[i] || v[i] > d.hi[i]);
+        }
+      }
+      toml::table* section = t[d.section].as_table();
+      if (!section) section = t.insert_or_assign(d.section, toml::table{}).first->second.as_table();
+      if (d.components == 1) {
+        section->insert_or_assign(d.key, v[0]);
+      } else {
+        section->insert_or_assign(d.key, toml::array{v[0], v[1], v[2]});
+      }
+      for (int i = 0; i < d.components; ++i) out.values.push_back(v[i]);
+    }
+    try {
+      out.scenario = scenario_from_table(t, c.source);
+      return out;
+    } catch (const InputError& e) {
+      last_error = e.what();
+    }
+  }
+  throw InputError(c.source + ": run " + std::to_string(run) + ": " + std::to_string(kMaxRedraws) +
+                   " draws in a row gave an invalid scenario; the last: " + last_error);
+}
+
+}  // namespace marsadcs

@@ -1,0 +1,74 @@
+#pragma once
+/// A Monte Carlo campaign file: a scenario plus [dispersions] (runs, seed and one sub-table per
+/// dispersed scenario key, addressed by its path, e.g. [dispersions.spacecraft.inertia]) and
+/// [requirements] (metric = maximum). Values are in the scenario file's units (deg, deg/s, km,
+/// kg m^2, ...). Run 0 is the nominal scenario; runs 1..N are drawn.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <toml++/toml.h>
+#include <vector>
+
+#include "engine/scenario.hpp"
+
+namespace marsadcs {
+
+enum class Distribution { normal, uniform, uniform_attitude };
+
+/// One dispersed key. Per component i: normal draws mean[i] + sigma[i] z, re-drawn while outside
+/// [lo[i], hi[i]]; uniform draws lo[i] + (hi[i] - lo[i]) u. uniform_attitude (sigma0 only) draws
+/// a rotation uniformly over SO(3) (Shoemake 1992), or uniformly within max_angle of the nominal.
+struct Dispersion {
+  std::string path;                 // "spacecraft.inertia"
+  std::string section, key;
+  int line = 0;                     // of its table in the file
+  Distribution distribution = Distribution::normal;
+  int components = 1;               // 1 (scalar key) or 3 (vector key)
+  std::array<double, 3> nominal{}, mean{}, sigma{}, lo{}, hi{};
+  double max_angle_deg = 180.0;     // uniform_attitude: cone half-angle about the nominal [deg]
+  /// runs.csv column of component i: "lmo.theta0", "spacecraft.inertia_1".
+  std::string column(int i) const;
+  /// As requested, for the page: "normal, relative sigma 0.05 about [10, 5, 7.5]".
+  std::string requested;
+};
+
+struct Requirement {
+  std::string metric;  // a metric of the metric table (mc/metrics.hpp)
+  double max = 0.0;    // a run passes when metric <= max
+  int line = 0;
+};
+
+struct Campaign {
+  std::string source;               // the file, for messages
+  std::string text;                 // its bytes (provenance, scenario.toml of the campaign folder)
+  toml::table base;                 // the scenario table without [dispersions] and [requirements]
+  Scenario nominal;
+  long runs = 0;                    // [dispersions] runs (0: not given)
+  std::uint64_t seed = 0;
+  bool has_runs = false, has_seed = false;
+  std::vector<Dispersion> dispersions;  // in path order
+  std::vector<Requirement> requirements;
+  /// Every dispersed column, in order.
+  std::vector<std::string> columns() const;
+};
+
+/// Reads a campaign (InputError "FILE:LINE: key: what is wrong", like the scenario reader):
+/// unknown keys, a dispersion of a key that is not a numeric scenario key, parameters that
+/// cannot be met (sigma < 0, min >= max, ...), requirements on unknown metrics (mission-only
+/// metrics allowed only when mission is true).
+Campaign load_campaign(const std::string& path, bool mission);
+Campaign parse_campaign(const std::string& text, const std::string& source, bool mission);
+
+/// The scenario of one run and the drawn value of every column. Run 0: the nominal. Depends
+/// only on (seed, run). InputError when 100 draws in a row give an invalid scenario or fall
+/// outside a normal's [min, max].
+struct Draw {
+  Scenario scenario;
+  std::vector<double> values;  // per column of Campaign::columns()
+};
+Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run);
+
+/// Most runs a campaign may ask for.
+inline constexpr long kMaxRuns = 10000000;
+
+}  // namespace marsadcs

@@ -1,0 +1,147 @@
+#include "mc/campaign_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <thread>
+
+#include "io/files.hpp"
+#include "io/scenario_toml.hpp"
+#include "io/sha256.hpp"
+#include "mc/figures.hpp"
+#include "mc/page.hpp"
+#include "pipeline/pool.hpp"
+#include "render/video.hpp"
+#include "report/html.hpp"
+
+namespace fs = std::filesystem;
+
+namespace marsadcs {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+std::vector<long> worst_runs(const std::vector<RunRow>& rows, int k) {
+  std::vector<const RunRow*> ok;
+  for (const RunRow& r : rows)
+    if (r.metrics.status == RunStatus::ok) ok.push_back(&r);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::stable_sort(ok.begin(), ok.end(), [&](const RunRow* a, const RunRow* b) {
+    if (a->pass != b->pass) return !a->pass;
+    return a->metrics.get(Metric::settle_s).value_or(inf) > b->metrics.get(Metric::settle_s).value_or(inf);
+  });
+  std::vector<long> out;
+  for (std::size_t i = 0; i < ok.size() && int(i) < k; ++i) out.push_back(ok[i]->run);
+  return out;
+}
+
+McResult run_mc(const McPlan& plan, const RunProgress& progress) {
+  const auto t0 = Clock::now();
+  auto say = [&](const std::string& text) {
+    if (progress) progress(text);
+  };
+  McResult result;
+  result.out = fs::path(plan.out).lexically_normal().string();
+  check_output_folder(plan.out, OutputKind::mc, {plan.campaign.source}, "--out");
+  if (plan.frames && plan.worst > 0 && !ffmpeg_available())
+    throw std::runtime_error("ffmpeg not found on PATH: install it (apt-get install ffmpeg), or add --no-frames "
+                             "for worst runs without frames and videos");
+
+  // The statistics part, on threads (joined before anything forks).
+  const Campaign& c = plan.campaign;
+  auto ts = Clock::now();
+  RunBatch batch{&c, plan.kase, plan.seed, 1, plan.runs, plan.jobs};
+  const BatchResult br = run_batch(batch, [&](long done, long total) {
+    const double dt = since(ts);
+    say("mc: " + std::to_string(done) + "/" + std::to_string(total) + " runs (" +
+        std::to_string(long(dt > 0 ? double(done) / dt : 0.0)) + " runs/s)");
+  });
+  result.stats_seconds = since(ts);
+  result.summary = summarize_campaign(c, plan.kase, br.rows);
+  result.worst = worst_runs(br.rows, plan.worst);
+  const Trajectory nominal = simulate(c.nominal, plan.kase);
+
+  OutputFolder folder(result.out, OutputKind::mc);
+  const std::string dir = folder.path();
+  try {
+    write_atomically(dir + "/scenario.toml", [&](std::ostream& o) { o << c.text; });
+    write_atomically(dir + "/runs.csv", [&](std::ostream& o) { write_runs_csv(o, c, plan.kase, br.rows); });
+    write_atomically(dir + "/summary.csv", [&](std::ostream& o) { write_summary_csv(o, result.summary); });
+
+    // Figures and worst runs in forked children (each its own GL context).
+    std::map<long, std::pair<Scenario, Trajectory>> worst;
+    for (long run : result.worst) {
+      Draw d = draw_run(c, plan.seed, std::uint64_t(run));
+      Trajectory tr = simulate(d.scenario, plan.kase);
+      worst.emplace(run, std::make_pair(std::move(d.scenario), std::move(tr)));
+    }
+    const CampaignFigureInput fin{&c, plan.kase, &br.rows, &br.envelope, &nominal.samples, plan.plot_width, plan.plot_height};
+    const std::vector<NamedFigure> figs = campaign_figures(fin, result.summary);
+    std::vector<std::string> plot_files;
+    for (const auto& f : figs) plot_files.push_back(f.file);
+    std::vector<Task> tasks;
+    tasks.push_back({"campaign plots", [&] { write_figures(figs, dir + "/plots"); }, 1.0});
+    std::vector<RunPlan> plans;
+    plans.reserve(worst.size());
+    for (auto& [run, st] : worst) {
+      RunPlan rp;
+      rp.scenario = st.first;
+      rp.cases = {plan.kase};
+      rp.width = plan.width;
+      rp.height = plan.height;
+      rp.video = plan.video;
+      rp.frames = plan.frames;
+      rp.videos = plan.frames;
+      plans.push_back(rp);
+      const RunLayout L{dir + "/worst/" + worst_dir_name(run, plan.runs)};
+      const RunPlan* p = &plans.back();
+      const Trajectory* tr = &st.second;
+      const Case kase = plan.kase;
+      fs::create_directories(L.dir);
+      write_trajectories(L, st.first, {{kase, *tr}});
+      tasks.push_back({"plots run " + std::to_string(run), [L, kase, tr] { plot_case(L, kase, *tr); }, 1.0});
+      tasks.push_back({"render run " + std::to_string(run), [L, p, kase, tr] { render_case(L, *p, kase, *tr); },
+                       3.0 + (plan.frames ? tr->samples.back().t / plan.video.every(kase) : 0.0)});
+    }
+    run_tasks(std::move(tasks), std::max(1, plan.jobs), [&](int n, int total, const std::vector<std::string>& running) {
+      std::string names;
+      for (const auto& r : running) names += (names.empty() ? "" : ", ") + r;
+      say("mc: plots and worst runs " + std::to_string(n) + "/" + std::to_string(total) + " done" +
+          (names.empty() ? "" : "; running: " + names));
+    });
+    throw_if_stopped();
+
+    Provenance pv;
+    pv.version = MARSADCS_VERSION;
+    pv.git_commit = MARSADCS_GIT_COMMIT;
+    pv.scenario_source = c.source;
+    pv.scenario_sha256 = sha256_hex(c.text);
+    pv.date_utc = utc_now_iso();
+    pv.command = plan.command;
+    pv.cpu_cores = int(std::thread::hardware_concurrency());
+    pv.stages = {{"statistics (" + std::to_string(plan.runs) + " runs)", result.stats_seconds}};
+    pv.run_seconds = since(t0);
+    write_provenance(dir + "/" + RunLayout::provenance(), pv);
+    McPageInput page{&plan, &br.rows, &result.summary, plot_files, result.worst, result.stats_seconds};
+    const std::string html = campaign_html(page);
+    write_atomically(dir + "/" + RunLayout::index(), [&](std::ostream& o) { o << html; });
+    write_report_css(dir);
+    folder.commit();
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const InputError& e) {
+    throw InputError(replace_all(e.what(), dir, result.out) + "; " + result.out + " left as it was");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(replace_all(e.what(), dir, result.out) + "; " + result.out + " left as it was");
+  }
+  result.total_seconds = since(t0);
+  return result;
+}
+
+}  // namespace marsadcs

@@ -1,0 +1,50 @@
+#pragma once
+/// `marsadcs mc`: a campaign from plan to folder. The statistics part (mc/runner.hpp) runs on
+/// threads; then, with every thread joined, the figures and the worst runs' renders run in
+/// forked children (pipeline/pool.hpp), and the page is assembled. Everything is written into a
+/// temporary folder moved into place at the end (OutputFolder), like `run`.
+///   DIR/index.html, report.css, scenario.toml (the campaign file), provenance.toml
+///   DIR/runs.csv, DIR/summary.csv, DIR/plots/{envelope,histograms,scatter}.png
+///   DIR/worst/run_NNN/ scenario.toml, CASE/CASE.csv (+ events), CASE/plots, CASE/stills, CASE/CASE.mp4
+#include <string>
+#include <vector>
+
+#include "io/run_folder.hpp"
+#include "mc/outputs.hpp"
+#include "pipeline/run.hpp"
+
+namespace marsadcs {
+
+struct McPlan {
+  Campaign campaign;
+  Case kase = Case::full_mission();
+  long runs = 100;
+  std::uint64_t seed = 1;
+  std::string out = "mc";
+  int jobs = 2;
+  int worst = 3;                        // worst runs rendered (0: none)
+  bool frames = true;                   // worst runs: frames and video (false: key frames only)
+  int width = 1280, height = 720;       // worst runs' frames [px]
+  int plot_width = 1200, plot_height = 700;
+  VideoPlan video;
+  std::string command;
+};
+
+struct McResult {
+  std::string out;
+  CampaignSummary summary;
+  std::vector<long> worst;              // runs rendered, worst first
+  double stats_seconds = 0.0;           // the statistics part [s]
+  double total_seconds = 0.0;
+};
+
+/// The K worst runs: failing runs first, then by settle_s, largest first (unsettled counts as
+/// infinite), ties by run; runs that diverged or failed are not rendered (they have nothing to
+/// draw: their scenario is reproduced by `mc --draw`).
+std::vector<long> worst_runs(const std::vector<RunRow>& rows, int k);
+
+/// Runs the plan (InputError / std::runtime_error naming plan.out; the previous folder is then
+/// as it was).
+McResult run_mc(const McPlan& plan, const RunProgress& progress);
+
+}  // namespace marsadcs

@@ -1,0 +1,141 @@
+#include "mc/figures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/palette.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+Rgba rgba(Rgb c, std::uint8_t a = 255) { return {c.r, c.g, c.b, a}; }
+
+std::string axis_label(const MetricInfo& m) {
+  return std::string(m.label) + (std::string(m.unit) == "-" ? "" : std::string(" [") + m.unit + "]");
+}
+
+Figure envelope_figure(const CampaignFigureInput& in) {
+  const Envelope& e = *in.envelope;
+  Panel p;
+  p.title = "Pointing error over " + std::to_string(in.rows->size()) + " runs";
+  p.x.label = "t [s]";
+  p.x.range = AxisRange{0.0, e.duration()};
+  p.y.label = "pointing error \u03a6 [deg]";
+  p.y.scale = ScaleKind::log10;
+  for (const ModeSpan& s : mode_spans(*in.nominal))
+    p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), std::string(mode_name(s.mode)) + " (nominal)"});
+  const Rgba full{40, 70, 140, 50}, b99{40, 70, 140, 90}, b90{40, 70, 140, 150};
+  const double floor = Envelope::kMinDeg;
+  Series median{"median", {}, {}, {10, 20, 60, 255}, 2.0f};
+  for (int i = 0; i < e.time_bins(); ++i) {
+    if (e.count(i) == 0) continue;
+    const double t0 = e.bin_t0(i), t1 = e.bin_t1(i);
+    auto bar = [&](double lo, double hi, Rgba c, const char* label) {
+      p.bars.push_back({t0, t1, std::max(lo, floor), std::max(hi, floor), c, label});
+    };
+    bar(e.quantile(i, 0.0), e.max(i), full, "min .. max");
+    bar(e.quantile(i, 0.005), e.quantile(i, 0.995), b99, "99 % of samples");
+    bar(e.quantile(i, 0.05), e.quantile(i, 0.95), b90, "90 % of samples");
+    median.x.push_back(0.5 * (t0 + t1));
+    median.y.push_back(std::max(e.quantile(i, 0.5), floor));
+  }
+  p.series.push_back(std::move(median));
+  Figure f;
+  f.width = in.width;
+  f.height = in.height;
+  f.panels.push_back(std::move(p));
+  return f;
+}
+
+Figure histogram_figure(const CampaignFigureInput& in) {
+  Figure f;
+  f.cols = 2;
+  const auto metrics = case_metrics_list(in.kase);
+  f.width = in.width;
+  f.height = int(in.height * 0.55 * ((metrics.size() + 1) / 2));
+  f.title = "Metric histograms (" + std::to_string(in.rows->size()) + " runs)";
+  for (Metric m : metrics) {
+    const MetricInfo& mi = metric_info(m);
+    Panel p;
+    p.title = mi.label;
+    p.x.label = axis_label(mi);
+    p.y.label = "runs";
+    std::vector<double> v;
+    for (const RunRow& r : *in.rows)
+      if (auto x = r.metrics.get(m)) v.push_back(*x);
+    const Requirement* req = nullptr;
+    for (const Requirement& r : in.campaign->requirements)
+      if (r.metric == mi.name) req = &r;
+    if (!v.empty()) {
+      double lo = *std::min_element(v.begin(), v.end()), hi = *std::max_element(v.begin(), v.end());
+      if (req) lo = std::min(lo, req->max), hi = std::max(hi, req->max);
+      if (!(hi > lo)) lo -= 0.5, hi += 0.5;
+      const double margin = 0.04 * (hi - lo);
+      p.x.range = AxisRange{lo - margin, hi + margin};  // the requirement line stays in view
+      const int bins = std::clamp(int(std::sqrt(double(v.size()))), 5, 40);
+      std::vector<int> count(std::size_t(bins), 0);
+      for (double x : v) ++count[std::size_t(std::min(bins - 1, int((x - lo) / (hi - lo) * bins)))];
+      for (int b = 0; b < bins; ++b)
+        if (count[std::size_t(b)])
+          p.bars.push_back({lo + (hi - lo) * b / bins, lo + (hi - lo) * (b + 1) / bins, 0.0,
+                            double(count[std::size_t(b)]), {70, 110, 170, 255}, ""});
+    }
+    if (req) {
+      p.markers.push_back({req->max, "", {200, 40, 40, 230}});
+      p.marker_legend = "requirement";
+    }
+    f.panels.push_back(std::move(p));
+  }
+  return f;
+}
+
+Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
+  Figure f;
+  const auto cols = in.campaign->columns();
+  f.cols = cols.size() > 1 ? 2 : 1;
+  f.width = in.width;
+  f.height = int(in.height * 0.55 * ((cols.size() + f.cols - 1) / f.cols));
+  const MetricInfo& mi = metric_info(m);
+  f.title = std::string(mi.label) + " against each dispersed parameter";
+  f.legend = {{LegendItem::patch, rgba(palette::axis2), "pass"}, {LegendItem::patch, rgba(palette::axis1), "fail"}};
+  for (std::size_t k = 0; k < cols.size(); ++k) {
+    Panel p;
+    p.title = cols[k];
+    p.x.label = cols[k];
+    p.y.label = axis_label(mi);
+    p.legend = false;
+    Series pass{"", {}, {}, rgba(palette::axis2, 200), 2.0f, true}, fail{"", {}, {}, rgba(palette::axis1, 220), 2.5f, true};
+    for (const RunRow& r : *in.rows)
+      if (auto y = r.metrics.get(m)) {
+        Series& s = r.pass ? pass : fail;
+        s.x.push_back(r.values[k]);
+        s.y.push_back(*y);
+      }
+    p.series.push_back(std::move(pass));
+    p.series.push_back(std::move(fail));
+    f.panels.push_back(std::move(p));
+  }
+  return f;
+}
+
+}  // namespace
+
+Metric deciding_metric(const Campaign& c, const CampaignSummary& s) {
+  const PassStat* worst = nullptr;
+  for (const PassStat& p : s.requirements)
+    if (!p.metric.empty() && (!worst || p.fraction < worst->fraction)) worst = &p;
+  (void)c;
+  return worst ? find_metric(worst->metric)->metric : Metric::settle_s;
+}
+
+std::vector<NamedFigure> campaign_figures(const CampaignFigureInput& in, const CampaignSummary& s) {
+  std::vector<NamedFigure> out;
+  out.push_back({"envelope.png", envelope_figure(in)});
+  out.push_back({"histograms.png", histogram_figure(in)});
+  if (!in.campaign->dispersions.empty())
+    out.push_back({"scatter.png", scatter_figure(in, deciding_metric(*in.campaign, s))});
+  return out;
+}
+
+}  // namespace marsadcs

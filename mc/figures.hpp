@@ -1,0 +1,28 @@
+#pragma once
+/// The campaign's figures as plot models (no GL): the pointing-error envelope over time
+/// (median line, 90 %, 99 % and full-range bands per time bin, log axis, the nominal run's modes
+/// shaded), one histogram per metric with its requirement line, and scatter plots of the
+/// deciding metric against every dispersed parameter (passing runs green, failing red).
+#include <vector>
+
+#include "mc/outputs.hpp"
+#include "render/plots.hpp"
+
+namespace marsadcs {
+
+struct CampaignFigureInput {
+  const Campaign* campaign = nullptr;
+  Case kase = Case::full_mission();
+  const std::vector<RunRow>* rows = nullptr;
+  const Envelope* envelope = nullptr;
+  const std::vector<Sample>* nominal = nullptr;  // run 0, for the mode shading
+  int width = 1200, height = 700;                // [px] of the envelope plot
+};
+
+/// The metric the scatter plots show: the requirement with the lowest pass fraction, else settle_s.
+Metric deciding_metric(const Campaign& c, const CampaignSummary& s);
+
+/// envelope.png, histograms.png and (when something is dispersed) scatter.png.
+std::vector<NamedFigure> campaign_figures(const CampaignFigureInput& in, const CampaignSummary& s);
+
+}  // namespace marsadcs

@@ -1,0 +1,65 @@
+#include "mc/outputs.hpp"
+
+#include "io/trajectory_csv.hpp"
+
+namespace marsadcs {
+
+CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vector<RunRow>& rows) {
+  CampaignSummary s;
+  s.runs = rows.size();
+  for (const RunRow& r : rows) s.ok += r.metrics.status == RunStatus::ok;
+  for (Metric m : case_metrics_list(kase)) {
+    std::vector<double> v;
+    for (const RunRow& r : rows)
+      if (auto x = r.metrics.get(m)) v.push_back(*x);
+    s.metrics.emplace_back(m, summarize(v));
+  }
+  auto pass_stat = [&](std::string name, std::string metric, double max, auto&& passed) {
+    PassStat p{std::move(name), std::move(metric), max, 0, rows.size(), 0.0, 0.0};
+    for (const RunRow& r : rows) p.passed += passed(r);
+    p.fraction = p.n ? double(p.passed) / double(p.n) : 0.0;
+    p.lower95 = clopper_pearson_lower(p.passed, p.n);
+    return p;
+  };
+  for (std::size_t k = 0; k < c.requirements.size(); ++k)
+    s.requirements.push_back(pass_stat("req_" + c.requirements[k].metric, c.requirements[k].metric,
+                                       c.requirements[k].max, [k](const RunRow& r) { return r.req[k]; }));
+  s.requirements.push_back(pass_stat("pass", "", 0.0, [](const RunRow& r) { return r.pass; }));
+  return s;
+}
+
+void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows) {
+  const auto metrics = case_metrics_list(kase);
+  o << "run,seed";
+  for (const auto& col : c.columns()) o << "," << col;
+  for (Metric m : metrics) o << "," << metric_info(m).name;
+  for (const Requirement& r : c.requirements) o << ",req_" << r.metric;
+  o << ",pass,status\n";
+  for (const RunRow& r : rows) {
+    o << r.run << "," << r.key;
+    for (double v : r.values) o << "," << format_double(v);
+    for (Metric m : metrics) {
+      o << ",";
+      if (auto v = r.metrics.get(m)) o << format_double(*v);
+    }
+    for (bool b : r.req) o << "," << (b ? 1 : 0);
+    o << "," << (r.pass ? 1 : 0) << "," << status_name(r.metrics.status) << "\n";
+  }
+}
+
+void write_summary_csv(std::ostream& o, const CampaignSummary& s) {
+  o << "metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95\n";
+  for (const auto& [m, st] : s.metrics) {
+    o << metric_info(m).name;
+    if (st.n == 0) {
+      o << ",,,,,,,,,,0,,\n";
+      continue;
+    }
+    for (double v : {st.mean, st.std, st.min, st.p01, st.p05, st.p50, st.p95, st.p99, st.max}) o << "," << format_double(v);
+    o << "," << st.n << ",,\n";
+  }
+  for (const PassStat& p : s.requirements)
+    o << p.name << ",,,,,,,,,," << p.n << "," << format_double(p.fraction) << "," << format_double(p.lower95) << "\n";
+}
+
+}  // namespace marsadcs

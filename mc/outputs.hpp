@@ -1,0 +1,38 @@
+#pragma once
+/// The campaign's files: runs.csv (one row per run, in run order) and summary.csv (statistics
+/// per metric, pass fractions per requirement), both functions of the rows alone.
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "mc/runner.hpp"
+
+namespace marsadcs {
+
+/// A pass fraction with its one-sided 95 % Clopper-Pearson lower bound.
+struct PassStat {
+  std::string name;        // "req_settle_s", or "pass" for all requirements together
+  std::string metric;      // the metric ("" for pass)
+  double max = 0.0;        // the requirement [metric's unit]
+  std::size_t passed = 0, n = 0;
+  double fraction = 0.0, lower95 = 0.0;
+};
+
+struct CampaignSummary {
+  std::vector<std::pair<Metric, SummaryStats>> metrics;  // the case's metrics, in table order
+  std::vector<PassStat> requirements;                   // per requirement, then "pass"
+  std::size_t runs = 0, ok = 0;                          // runs, runs that did not diverge or fail
+};
+
+/// Reduced in run order from the rows.
+CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vector<RunRow>& rows);
+
+/// runs.csv: run,seed,<dispersed columns>,<metrics>,req_<name>...,pass,status. Shortest
+/// round-trip numbers; an undefined metric (not settled, run not ok) is an empty cell.
+void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows);
+
+/// summary.csv: metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95. Metric
+/// rows leave the pass cells empty; requirement rows (req_NAME, pass) fill only n and the pass cells.
+void write_summary_csv(std::ostream& o, const CampaignSummary& s);
+
+}  // namespace marsadcs

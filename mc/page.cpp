@@ -1,0 +1,181 @@
+#include "mc/page.hpp"
+
+#include <sstream>
+
+#include "io/run_folder.hpp"
+#include "mc/figures.hpp"
+#include "report/html.hpp"
+#include "report/number_format.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+std::string num(double x, int decimals = 3) { return reader_number(x, decimals); }
+
+std::string pct(double f, int decimals = 1) { return reader_number(100.0 * f, decimals) + " %"; }
+
+// Markup of the plot labels ("\u03c3_{B/R}") as HTML.
+std::string label_html(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '_' && i + 1 < s.size() && s[i + 1] == '{') {
+      const std::size_t end = s.find('}', i);
+      out += "<sub>" + html_escape(s.substr(i + 2, end - i - 2)) + "</sub>";
+      i = end;
+    } else {
+      out += html_escape(std::string(1, s[i]));
+    }
+  }
+  return out;
+}
+
+std::string unit_of(const MetricInfo& m) { return std::string(m.unit) == "-" ? "" : std::string(" ") + m.unit; }
+
+}  // namespace
+
+std::string worst_dir_name(long run, long runs) {
+  std::string digits = std::to_string(run), width = std::to_string(runs);
+  if (digits.size() < width.size()) digits.insert(0, width.size() - digits.size(), '0');
+  return "run_" + digits;
+}
+
+std::string campaign_html(const McPageInput& in) {
+  const McPlan& plan = *in.plan;
+  const Campaign& c = plan.campaign;
+  const CampaignSummary& s = *in.summary;
+  const auto& rows = *in.rows;
+  std::ostringstream o;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       "<meta name=\"color-scheme\" content=\"light dark\">\n"
+       "<title>marsadcs campaign: " << s.runs << " runs</title>\n"
+       "<link rel=\"stylesheet\" href=\"" << RunLayout::css() << "\">\n</head>\n<body>\n";
+  const PassStat& all = s.requirements.back();
+  o << "<header class=\"hero\"><div class=\"wrap\">\n<p class=\"kicker\">marsadcs Monte Carlo campaign</p>\n"
+       "<h1>" << s.runs << " dispersed runs, case " << html_escape(case_title(plan.kase)) << "</h1>\n"
+       "<p class=\"lede\">Campaign file " << html_escape(c.source) << ", seed " << plan.seed
+    << ". Run 0 is the nominal scenario; runs 1 .. " << s.runs
+    << " draw every dispersed key from its own stream, so run I depends only on (seed, I): "
+       "<code>marsadcs mc --scenario " << html_escape(c.source) << " --seed " << plan.seed
+    << " --draw I</code> prints its scenario.</p>\n<div class=\"cards\">\n";
+  auto card = [&](const std::string& cls, const std::string& label, const std::string& value, const std::string& sub) {
+    o << "<div class=\"card " << cls << "\"><span class=\"label\">" << html_escape(label) << "</span><span class=\"value\">"
+      << html_escape(value) << "</span><span class=\"sub\">" << html_escape(sub) << "</span></div>\n";
+  };
+  if (!c.requirements.empty())
+    card(all.passed == all.n ? "pass" : "fail", "All requirements", pct(all.fraction),
+         "at least " + pct(all.lower95) + " with 95 % confidence");
+  card("", "Runs", std::to_string(s.runs), std::to_string(s.ok) + " ok, " + std::to_string(s.runs - s.ok) + " diverged or failed");
+  card("", "Statistics part", num(in.stats_seconds, 2) + " s",
+       num(in.stats_seconds > 0 ? double(s.runs) / in.stats_seconds : 0.0, 0) + " runs/s on " + std::to_string(plan.jobs) + " jobs");
+  o << "</div></div></header>\n<main>\n";
+
+  // Requirements.
+  o << "<section id=\"requirements\"><h2>Requirements</h2>\n";
+  if (c.requirements.empty()) {
+    o << "<p>The campaign file has no <code>[requirements]</code>: statistics only.</p>\n";
+  } else {
+    o << "<p>A run passes a requirement when its metric does not exceed the maximum (a run that diverged fails every "
+         "requirement). The lower bound is the one-sided 95 % Clopper-Pearson bound: with 95 % confidence the true pass "
+         "probability is at least that.</p>\n<div class=\"table-wrap\"><table class=\"checks\"><thead><tr><th>requirement</th>"
+         "<th>passed</th><th>pass fraction</th><th>95 % lower bound</th><th>statement</th></tr></thead><tbody>\n";
+    for (const PassStat& p : s.requirements) {
+      const MetricInfo* m = p.metric.empty() ? nullptr : find_metric(p.metric);
+      const std::string what = m ? std::string(m->name) + " &le; " + num(p.max) + html_escape(unit_of(*m)) : "all requirements";
+      o << "<tr><th>" << what << "</th><td>" << p.passed << " / " << p.n << "</td><td>" << pct(p.fraction)
+        << "</td><td>" << pct(p.lower95) << "</td><td>" << pct(p.fraction) << " of " << p.n << " runs "
+        << (m ? "have " + label_html(m->label) + " within " + num(p.max) + html_escape(unit_of(*m)) : std::string("meet every requirement"))
+        << "; at least " << pct(p.lower95) << " with 95 % confidence</td></tr>\n";
+    }
+    o << "</tbody></table></div>\n";
+  }
+  o << "</section>\n";
+
+  // Dispersions: requested beside drawn.
+  o << "<section id=\"dispersions\"><h2>Dispersions: requested and drawn</h2>\n";
+  if (c.dispersions.empty()) {
+    o << "<p>Nothing is dispersed: every run is the nominal scenario.</p>\n";
+  } else {
+    o << "<p>Drawn values over the " << s.runs << " runs, so it can be seen that every dispersion reached the runs "
+         "(file units: deg, deg/s, km, kg m<sup>2</sup>).</p>\n<div class=\"table-wrap\"><table><thead><tr><th>column</th>"
+         "<th>requested</th><th>drawn mean</th><th>drawn std</th><th>drawn min</th><th>drawn max</th></tr></thead><tbody>\n";
+    std::size_t col = 0;
+    for (const Dispersion& d : c.dispersions)
+      for (int i = 0; i < d.components; ++i, ++col) {
+        std::vector<double> v;
+        for (const RunRow& r : rows) v.push_back(r.values[col]);
+        const SummaryStats st = summarize(v);
+        o << "<tr><th><code>" << html_escape(d.column(i)) << "</code></th><td>" << (i == 0 ? html_escape(d.requested) : "")
+          << "</td><td>" << num(st.mean, 4) << "</td><td>" << num(st.std, 4) << "</td><td>" << num(st.min, 4) << "</td><td>"
+          << num(st.max, 4) << "</td></tr>\n";
+      }
+    o << "</tbody></table></div>\n";
+  }
+  o << "</section>\n";
+
+  // Statistics.
+  o << "<section id=\"statistics\"><h2>Statistics</h2>\n<p>Over the runs where the metric is defined (n); percentiles "
+       "interpolate linearly between order statistics (type 7). Also in <a href=\"summary.csv\">summary.csv</a>; every "
+       "run in <a href=\"runs.csv\">runs.csv</a>.</p>\n<div class=\"table-wrap\"><table><thead><tr><th>metric</th><th>n</th>"
+       "<th>mean</th><th>std</th><th>min</th><th>p05</th><th>p50</th><th>p95</th><th>p99</th><th>max</th></tr></thead><tbody>\n";
+  for (const auto& [m, st] : s.metrics) {
+    const MetricInfo& mi = metric_info(m);
+    o << "<tr><th title=\"" << html_escape(mi.description) << "\">" << label_html(mi.label) << html_escape(unit_of(mi).empty() ? "" : " [" + std::string(mi.unit) + "]")
+      << "</th><td>" << st.n << "</td>";
+    for (double v : {st.mean, st.std, st.min, st.p05, st.p50, st.p95, st.p99, st.max})
+      o << "<td>" << (st.n ? num(v) : "-") << "</td>";
+    o << "</tr>\n";
+  }
+  o << "</tbody></table></div>\n</section>\n";
+
+  // Plots.
+  o << "<section id=\"plots\"><h2>Plots</h2>\n";
+  for (const std::string& f : in.plots) {
+    std::string alt = f == "envelope.png" ? "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, nominal modes shaded"
+                      : f == "histograms.png" ? "Histogram of every metric over the runs, with the requirement as a red dashed line"
+                                              : "Scatter plots of the deciding metric against each dispersed parameter, passing runs green, failing red";
+    o << "<figure class=\"wide\"><a href=\"plots/" << f << "\"><img src=\"plots/" << f << "\" alt=\"" << html_escape(alt)
+      << "\" loading=\"lazy\"></a><figcaption>" << html_escape(alt) << "</figcaption></figure>\n";
+  }
+  o << "</section>\n";
+
+  // Worst runs.
+  o << "<section id=\"worst\"><h2>Worst runs</h2>\n";
+  if (in.worst.empty()) {
+    o << "<p>No worst runs rendered (<code>--worst 0</code>, or no run completed).</p>\n";
+  } else {
+    o << "<p>Failing runs first, then the longest settling time. Each folder holds the drawn scenario, its trajectory, "
+         "plots, key frames" << (plan.frames ? " and video" : "") << ".</p>\n<div class=\"grid frames\">\n";
+    const std::string cname = case_name(plan.kase);
+    for (long run : in.worst) {
+      const RunRow& r = rows[std::size_t(run - 1)];
+      const std::string dir = "worst/" + worst_dir_name(run, s.runs) + "/";
+      const auto settle = r.metrics.get(Metric::settle_s);
+      o << "<figure><a href=\"" << dir << cname << "/plots/summary.png\"><img src=\"" << dir << cname
+        << "/stills/settled.png\" alt=\"Run " << run << " at its settling time\" loading=\"lazy\"></a><figcaption>Run " << run
+        << (r.pass ? " (pass)" : " (fail)") << ": settling " << (settle ? num(*settle, 1) + " s" : std::string("not settled"))
+        << ". <a href=\"" << dir << "scenario.toml\">scenario</a> &middot; <a href=\"" << dir << cname << "/" << cname
+        << ".csv\">trajectory</a>";
+      if (plan.frames) o << " &middot; <a href=\"" << dir << cname << "/" << cname << ".mp4\">video</a>";
+      o << "</figcaption></figure>\n";
+    }
+    o << "</div>\n";
+  }
+  std::size_t bad = 0;
+  for (const RunRow& r : rows) bad += r.metrics.status != RunStatus::ok;
+  if (bad) {
+    o << "<h3>Runs that diverged or failed</h3>\n<ul>\n";
+    std::size_t shown = 0;
+    for (const RunRow& r : rows)
+      if (r.metrics.status != RunStatus::ok && shown++ < 20)
+        o << "<li>Run " << r.run << " (" << status_name(r.metrics.status) << "): " << html_escape(r.metrics.error) << "</li>\n";
+    if (bad > 20) o << "<li>... and " << bad - 20 << " more (status column of runs.csv)</li>\n";
+    o << "</ul>\n";
+  }
+  o << "</section>\n</main>\n<footer><div class=\"wrap\">marsadcs " << html_escape(MARSADCS_VERSION)
+    << " &middot; <code>" << html_escape(plan.command) << "</code></div></footer>\n</body>\n</html>\n";
+  return o.str();
+}
+
+}  // namespace marsadcs

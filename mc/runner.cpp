@@ -1,0 +1,100 @@
+#include "mc/runner.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "io/files.hpp"
+#include "mc/random.hpp"
+#include "report/metrics.hpp"
+
+namespace marsadcs {
+
+double campaign_duration(const Campaign& c, Case kase) { return case_duration(c.nominal, kase); }
+
+RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::vector<Sample>& buffer,
+               Envelope* env) {
+  RunRow row;
+  row.run = run;
+  row.key = run_key(seed, std::uint64_t(run));
+  Draw d = draw_run(c, seed, std::uint64_t(run));
+  row.values = std::move(d.values);
+  std::vector<SwitchEvent> events;
+  buffer.clear();
+  try {
+    simulate_each(d.scenario, kase, std::nullopt, [&](const Sample& x) { buffer.push_back(x); },
+                  kase.mission ? &events : nullptr);
+  } catch (const SimulationError& e) {
+    row.metrics.status = RunStatus::diverged;
+    row.metrics.error = e.what();
+  } catch (const InputError& e) {
+    row.metrics.status = RunStatus::failed;
+    row.metrics.error = e.what();
+  }
+  if (row.metrics.status == RunStatus::ok) {
+    row.metrics = measure_run(kase, buffer, events);
+    if (env)
+      for (const Sample& x : buffer) env->add(x.t, pointing_error_deg(x));
+  }
+  row.pass = row.metrics.status == RunStatus::ok;
+  for (const Requirement& r : c.requirements) {
+    const auto v = row.metrics.get(find_metric(r.metric)->metric);
+    const bool ok = row.metrics.status == RunStatus::ok && v && *v <= r.max;
+    row.req.push_back(ok);
+    row.pass = row.pass && ok;
+  }
+  return row;
+}
+
+BatchResult run_batch(const RunBatch& b, const RunsProgress& progress) {
+  const long n = b.last - b.first + 1;
+  BatchResult out;
+  out.rows.resize(std::size_t(std::max(0L, n)));
+  const int jobs = int(std::max(1L, std::min<long>(b.jobs, n)));
+  const double duration = campaign_duration(*b.campaign, b.kase);
+  std::vector<Envelope> envs(std::size_t(jobs), Envelope(duration, b.time_bins));
+  std::atomic<long> next{0}, done{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  constexpr long kChunk = 4;  // runs taken at a time
+  auto worker = [&](int w) {
+    std::vector<Sample> buffer;
+    try {
+      for (;;) {
+        const long i0 = next.fetch_add(kChunk);
+        if (i0 >= n || failed) break;
+        for (long i = i0; i < std::min(n, i0 + kChunk); ++i) {
+          throw_if_stopped();
+          out.rows[std::size_t(i)] = run_one(*b.campaign, b.kase, b.seed, b.first + i, buffer, &envs[std::size_t(w)]);
+          ++done;
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(error_mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 0; w < jobs; ++w) threads.emplace_back(worker, w);
+  auto last = std::chrono::steady_clock::now();
+  while (done < n && !failed) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (progress && std::chrono::steady_clock::now() - last > std::chrono::milliseconds(500)) {
+      last = std::chrono::steady_clock::now();
+      progress(done, n);
+    }
+  }
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+  throw_if_stopped();
+  if (progress) progress(n, n);
+  out.envelope = Envelope(duration, b.time_bins);
+  for (const Envelope& e : envs) out.envelope.merge(e);
+  return out;
+}
+
+}  // namespace marsadcs

@@ -1,0 +1,88 @@
+#include "mc/stats.hpp"
+
+#include <algorithm>
+#include <boost/math/special_functions/beta.hpp>
+#include <cmath>
+
+namespace marsadcs {
+
+double percentile_sorted(std::span<const double> sorted, double p) {
+  if (sorted.empty()) return 0.0;
+  const double h = (double(sorted.size()) - 1.0) * p;
+  const std::size_t lo = std::size_t(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - double(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+SummaryStats summarize(std::span<const double> values) {
+  SummaryStats s;
+  s.n = values.size();
+  if (s.n == 0) return s;
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  s.mean = sum / double(s.n);
+  double ss = 0.0;
+  for (double v : values) ss += (v - s.mean) * (v - s.mean);
+  s.std = s.n > 1 ? std::sqrt(ss / double(s.n - 1)) : 0.0;
+  std::vector<double> sorted(values.begin(), values.end());
+  std::sort(sorted.begin(), sorted.end());
+  s.min = sorted.front();
+  s.max = sorted.back();
+  s.p01 = percentile_sorted(sorted, 0.01);
+  s.p05 = percentile_sorted(sorted, 0.05);
+  s.p50 = percentile_sorted(sorted, 0.50);
+  s.p95 = percentile_sorted(sorted, 0.95);
+  s.p99 = percentile_sorted(sorted, 0.99);
+  return s;
+}
+
+double clopper_pearson_lower(std::size_t k, std::size_t n, double confidence) {
+  if (k == 0 || n == 0) return 0.0;
+  return boost::math::ibeta_inv(double(k), double(n - k + 1), 1.0 - confidence);
+}
+
+Envelope::Envelope(double duration, int time_bins)
+    : duration_(duration),
+      time_bins_(time_bins),
+      counts_(std::size_t(time_bins) * kErrorBins, 0),
+      max_(std::size_t(time_bins), 0.0) {}
+
+double Envelope::upper_edge(int j) { return kMinDeg * std::pow(10.0, double(j) / kPerDecade); }
+
+void Envelope::add(double t, double e) {
+  int i = duration_ > 0 ? int(t / duration_ * time_bins_) : 0;
+  i = std::clamp(i, 0, time_bins_ - 1);
+  int j = 0;
+  if (e > kMinDeg) j = std::min(kErrorBins - 1, 1 + int(std::floor(std::log10(e / kMinDeg) * kPerDecade)));
+  ++counts_[std::size_t(i) * kErrorBins + j];
+  max_[i] = std::max(max_[i], e);
+}
+
+void Envelope::merge(const Envelope& o) {
+  if (time_bins_ == 0) {
+    *this = o;
+    return;
+  }
+  for (std::size_t k = 0; k < counts_.size(); ++k) counts_[k] += o.counts_[k];
+  for (std::size_t i = 0; i < max_.size(); ++i) max_[i] = std::max(max_[i], o.max_[i]);
+}
+
+std::uint64_t Envelope::count(int i) const {
+  std::uint64_t n = 0;
+  for (int j = 0; j < kErrorBins; ++j) n += counts_[std::size_t(i) * kErrorBins + j];
+  return n;
+}
+
+double Envelope::quantile(int i, double q) const {
+  const std::uint64_t n = count(i);
+  if (n == 0) return 0.0;
+  const double need = q * double(n);
+  std::uint64_t cum = 0;
+  for (int j = 0; j < kErrorBins; ++j) {
+    cum += counts_[std::size_t(i) * kErrorBins + j];
+    if (double(cum) >= need) return std::min(upper_edge(j), max_[i]);
+  }
+  return max_[i];
+}
+
+}  // namespace marsadcs

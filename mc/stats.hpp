@@ -1,0 +1,64 @@
+#pragma once
+/// Campaign statistics, reduced in run order so the result does not depend on how the runs
+/// were spread over jobs: summary statistics with percentiles (linear interpolation between
+/// order statistics, Hyndman & Fan type 7, the default of R and NumPy), the one-sided 95 %
+/// Clopper-Pearson lower bound of a pass fraction, and the pointing-error envelope as mergeable
+/// per-time-bin histograms (integer counts: any merge order gives the same counts).
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace marsadcs {
+
+/// Statistics of the defined values of a metric (in run order).
+struct SummaryStats {
+  std::size_t n = 0;  // values (runs where the metric is defined)
+  double mean = 0, std = 0, min = 0, max = 0;
+  double p01 = 0, p05 = 0, p50 = 0, p95 = 0, p99 = 0;
+};
+/// n = 0 gives all zeros; std is the sample standard deviation (n - 1), 0 for n = 1.
+SummaryStats summarize(std::span<const double> values);
+
+/// Percentile p in [0, 1] of sorted values (type 7: h = (n - 1) p, interpolated).
+double percentile_sorted(std::span<const double> sorted, double p);
+
+/// Lower bound L of the pass probability with confidence 95 %: P(X >= k | n, L) = 0.05 (one-sided
+/// Clopper-Pearson, the 5 % quantile of Beta(k, n - k + 1)); 0 when k = 0.
+double clopper_pearson_lower(std::size_t k, std::size_t n, double confidence = 0.95);
+
+/// Pointing-error histograms per time bin: time bins of equal width over [0, duration], error
+/// bins logarithmic from kEnvelopeMinDeg (20 per decade; bin 0 holds everything below, zero
+/// included), plus the exact largest error per time bin.
+class Envelope {
+ public:
+  static constexpr double kMinDeg = 1e-6, kMaxDeg = 1e3;
+  static constexpr int kPerDecade = 20, kErrorBins = 1 + 9 * kPerDecade;
+  Envelope() = default;
+  Envelope(double duration, int time_bins);
+  void add(double t, double error_deg);
+  void merge(const Envelope& other);
+  int time_bins() const { return time_bins_; }
+  double duration() const { return duration_; }
+  /// Centre time of bin i [s] and its edges.
+  double bin_t0(int i) const { return duration_ * i / time_bins_; }
+  double bin_t1(int i) const { return duration_ * (i + 1) / time_bins_; }
+  std::uint64_t count(int time_bin) const;
+  /// The error below which a fraction q of bin i's samples lie (the upper edge of the error bin
+  /// where the cumulative count reaches q; conservative by at most one bin, 12 %).
+  double quantile(int time_bin, double q) const;
+  double max(int time_bin) const { return max_[time_bin]; }
+  /// Upper edge of error bin j [deg].
+  static double upper_edge(int j);
+  /// Bytes of the counts and maxima (what a merge moves).
+  std::size_t bytes() const { return counts_.size() * sizeof(std::uint64_t) + max_.size() * sizeof(double); }
+  friend bool operator==(const Envelope&, const Envelope&) = default;
+
+ private:
+  double duration_ = 0;
+  int time_bins_ = 0;
+  std::vector<std::uint64_t> counts_;  // time_bins x kErrorBins
+  std::vector<double> max_;
+};
+
+}  // namespace marsadcs
