@@ -6,3 +6,10 @@ target_compile_definitions(marsadcs PRIVATE MARSADCS_VERSION="${PROJECT_VERSION}
                                             MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}")
 # The binary lives at build/marsadcs (the README's commands use that path).
 set_target_properties(marsadcs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The example campaign, built in for bench-mc (runs from any folder).
+set(PAPER_MC_FILE ${MARSADCS_ROOT}/assets/scenarios/paper_mc.toml)
+file(READ ${PAPER_MC_FILE} PAPER_MC_BODY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PAPER_MC_FILE})
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_mc_embedded.hpp
+     CONTENT "// Generated from assets/scenarios/paper_mc.toml by app/CMakeLists.txt: do not edit.\n#pragma once\ninline constexpr const char* kPaperMcToml = R\"toml(${PAPER_MC_BODY})toml\";\n" @ONLY)
+target_include_directories(marsadcs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -36,7 +36,7 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::
   if (row.metrics.status == RunStatus::ok) {
     row.metrics = measure_run(kase, buffer, events);
     if (env)
-      for (const Sample& x : buffer) env->add(x.t, pointing_error_deg(x));
+      for (const Sample& x : buffer) env->add_sigma2(x.t, x.sigma_BR.squaredNorm());
   }
   row.pass = row.metrics.status == RunStatus::ok;
   for (const Requirement& r : c.requirements) {

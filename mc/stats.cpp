@@ -49,14 +49,35 @@ Envelope::Envelope(double duration, int time_bins)
 
 double Envelope::upper_edge(int j) { return kMinDeg * std::pow(10.0, double(j) / kPerDecade); }
 
-void Envelope::add(double t, double e) {
+namespace {
+
+// Upper edges of the error bins as |sigma|^2 = tan^2(e / 4): bin j holds edge[j-1] < s2 <= edge[j].
+const std::vector<double>& sigma2_edges() {
+  static const std::vector<double> edges = [] {
+    std::vector<double> e;
+    for (int j = 0; j < Envelope::kErrorBins; ++j) {
+      const double t = std::tan(Envelope::upper_edge(j) * M_PI / 180.0 / 4.0);
+      e.push_back(t * t);
+    }
+    return e;
+  }();
+  return edges;
+}
+
+double error_deg(double sigma2) { return 4.0 * std::atan(std::sqrt(sigma2)) * 180.0 / M_PI; }
+
+}  // namespace
+
+void Envelope::add_sigma2(double t, double s2) {
   int i = duration_ > 0 ? int(t / duration_ * time_bins_) : 0;
   i = std::clamp(i, 0, time_bins_ - 1);
-  int j = 0;
-  if (e > kMinDeg) j = std::min(kErrorBins - 1, 1 + int(std::floor(std::log10(e / kMinDeg) * kPerDecade)));
+  const auto& edges = sigma2_edges();
+  const int j = std::min(kErrorBins - 1, int(std::lower_bound(edges.begin(), edges.end(), s2) - edges.begin()));
   ++counts_[std::size_t(i) * kErrorBins + j];
-  max_[i] = std::max(max_[i], e);
+  max_[i] = std::max(max_[i], s2);
 }
+
+double Envelope::max(int i) const { return error_deg(max_[i]); }
 
 void Envelope::merge(const Envelope& o) {
   if (time_bins_ == 0) {
@@ -80,9 +101,9 @@ double Envelope::quantile(int i, double q) const {
   std::uint64_t cum = 0;
   for (int j = 0; j < kErrorBins; ++j) {
     cum += counts_[std::size_t(i) * kErrorBins + j];
-    if (double(cum) >= need) return std::min(upper_edge(j), max_[i]);
+    if (double(cum) >= need) return std::min(upper_edge(j), max(i));
   }
-  return max_[i];
+  return max(i);
 }
 
 }  // namespace marsadcs

@@ -36,7 +36,9 @@ class Envelope {
   static constexpr int kPerDecade = 20, kErrorBins = 1 + 9 * kPerDecade;
   Envelope() = default;
   Envelope(double duration, int time_bins);
-  void add(double t, double error_deg);
+  /// Adds a sample at time t of |sigma_BR|^2 (the pointing error is 4 atan |sigma_BR|): binned
+  /// by comparing with the bin edges in that space, so no atan or log per sample.
+  void add_sigma2(double t, double sigma2);
   void merge(const Envelope& other);
   int time_bins() const { return time_bins_; }
   double duration() const { return duration_; }
@@ -47,7 +49,7 @@ class Envelope {
   /// The error below which a fraction q of bin i's samples lie (the upper edge of the error bin
   /// where the cumulative count reaches q; conservative by at most one bin, 12 %).
   double quantile(int time_bin, double q) const;
-  double max(int time_bin) const { return max_[time_bin]; }
+  double max(int time_bin) const;
   /// Upper edge of error bin j [deg].
   static double upper_edge(int j);
   /// Bytes of the counts and maxima (what a merge moves).
@@ -58,7 +60,7 @@ class Envelope {
   double duration_ = 0;
   int time_bins_ = 0;
   std::vector<std::uint64_t> counts_;  // time_bins x kErrorBins
-  std::vector<double> max_;
+  std::vector<double> max_;    // largest |sigma_BR|^2 per time bin
 };
 
 }  // namespace marsadcs

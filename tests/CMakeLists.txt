@@ -2,7 +2,7 @@ find_package(Catch2 REQUIRED)
 include(Catch)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(marsadcs_tests ${TEST_SOURCES})
-target_link_libraries(marsadcs_tests PRIVATE marsadcs_render marsadcs_report marsadcs_io Catch2::Catch2WithMain)
+target_link_libraries(marsadcs_tests PRIVATE marsadcs_mc marsadcs_render marsadcs_report marsadcs_io Catch2::Catch2WithMain)
 add_dependencies(marsadcs_tests marsadcs)
 # Catch2's single header, Eigen and the standard headers most test files use, parsed once: the
 # test build is most of the build (and is done twice in CI, plain and sanitized).

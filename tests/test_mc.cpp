@@ -1,0 +1,364 @@
+// Monte Carlo campaigns: the generator, the dispersions against the distributions they name,
+// the statistics against analytic or independently computed values, and the mc command
+// (byte-identical files for any --jobs, --draw reproducing a run, refusals).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include "cli_util.hpp"
+#include "engine/mrp.hpp"
+#include "io/trajectory_csv.hpp"
+#include "mc/campaign.hpp"
+#include "mc/outputs.hpp"
+#include "mc/random.hpp"
+#include "mc/stats.hpp"
+
+using namespace marsadcs;
+using namespace marsadcs::test;
+
+namespace {
+
+// Kolmogorov-Smirnov statistic of sorted samples against a CDF.
+template <class F>
+double ks_statistic(std::vector<double> x, F cdf) {
+  std::sort(x.begin(), x.end());
+  double d = 0.0;
+  const double n = double(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double f = cdf(x[i]);
+    d = std::max({d, std::abs(f - double(i) / n), std::abs(double(i + 1) / n - f)});
+  }
+  return d;
+}
+// KS critical value at the 0.1 % level: the test fails by chance once in a thousand seeds (the
+// seed is fixed, so it is deterministic); a wrong distribution exceeds it by far at these N.
+double ks_limit(std::size_t n) { return 1.95 / std::sqrt(double(n)); }
+
+std::vector<std::vector<double>> draw_columns(const Campaign& c, std::uint64_t seed, long runs) {
+  std::vector<std::vector<double>> cols(c.columns().size());
+  for (long r = 1; r <= runs; ++r) {
+    const Draw d = draw_run(c, seed, std::uint64_t(r));
+    for (std::size_t k = 0; k < cols.size(); ++k) cols[k].push_back(d.values[k]);
+  }
+  return cols;
+}
+
+double mean_of(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()); }
+double std_of(const std::vector<double>& v) {
+  const double m = mean_of(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / double(v.size() - 1));
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_campaign(text, "c.toml", true);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("campaign generator: uniform and normal variates have their moments; streams are keyed", "[mc]") {
+  // N = 200000: the standard error of a uniform mean is sqrt(1/12 / N) = 6.5e-4, of a normal
+  // mean 2.2e-3, of a normal variance sqrt(2 / N) = 3.2e-3; tolerances are 5 standard errors.
+  RunStream u(7, 3, "x"), z(7, 3, "y");
+  const int n = 200000;
+  double su = 0, su2 = 0, sz = 0, sz2 = 0, umin = 1, umax = 0;
+  for (int i = 0; i < n; ++i) {
+    const double a = u.uniform(), b = z.normal();
+    su += a, su2 += a * a, sz += b, sz2 += b * b;
+    umin = std::min(umin, a), umax = std::max(umax, a);
+  }
+  CHECK(std::abs(su / n - 0.5) < 5 * 6.5e-4);
+  CHECK(std::abs(su2 / n - su / n * (su / n) - 1.0 / 12) < 5 * 1.9e-4);  // var of u^2-based estimate ~ 1/180/N
+  CHECK(std::abs(sz / n) < 5 * 2.2e-3);
+  CHECK(std::abs(sz2 / n - 1.0) < 5 * 3.2e-3);
+  CHECK(umin >= 0.0);
+  CHECK(umax < 1.0);
+  // The same key gives the same stream; another run, seed or key another one.
+  RunStream a(7, 3, "x"), b(7, 3, "x"), c(7, 4, "x"), d(8, 3, "x"), e(7, 3, "y");
+  const auto first = a.bits();
+  CHECK(first == b.bits());
+  CHECK(first != c.bits());
+  CHECK(first != d.bits());
+  CHECK(first != e.bits());
+}
+
+TEST_CASE("campaign dispersions: drawn inertia, orbit phase and attitudes follow the requested distributions", "[mc]") {
+  const Campaign c = parse_campaign(R"(
+[dispersions]
+runs = 3000
+seed = 11
+[dispersions.spacecraft.inertia]
+distribution = "normal"
+relative_sigma = 0.05
+[dispersions.spacecraft.sigma0]
+distribution = "uniform_attitude"
+[dispersions.lmo.theta0]
+distribution = "uniform"
+min = 10.0
+max = 70.0
+)", "c.toml", true);
+  const long n = 3000;
+  REQUIRE(c.columns() == std::vector<std::string>{"lmo.theta0", "spacecraft.inertia_1", "spacecraft.inertia_2",
+                                                  "spacecraft.inertia_3", "spacecraft.sigma0_1", "spacecraft.sigma0_2",
+                                                  "spacecraft.sigma0_3"});
+  const auto cols = draw_columns(c, 11, n);
+  // Inertia: mean I_i, sigma 0.05 I_i (paper [10, 5, 7.5]); the mean within 4 standard errors
+  // (sigma / sqrt(N)), the sample std within 4 of its standard error sigma / sqrt(2 N).
+  const double nominal[3] = {10.0, 5.0, 7.5};
+  for (int i = 0; i < 3; ++i) {
+    const double sigma = 0.05 * nominal[i];
+    CHECK(std::abs(mean_of(cols[1 + i]) - nominal[i]) < 4 * sigma / std::sqrt(double(n)));
+    CHECK(std::abs(std_of(cols[1 + i]) - sigma) < 4 * sigma / std::sqrt(2.0 * n));
+  }
+  // theta0 uniform on [10, 70] deg: every draw inside, and the KS distance to the uniform CDF small.
+  CHECK(*std::min_element(cols[0].begin(), cols[0].end()) >= 10.0);
+  CHECK(*std::max_element(cols[0].begin(), cols[0].end()) <= 70.0);
+  CHECK(ks_statistic(cols[0], [](double x) { return (x - 10.0) / 60.0; }) < ks_limit(std::size_t(n)));
+  // Attitudes: the principal angle of a uniform rotation has density (1 - cos t) / pi on
+  // [0, pi], CDF (t - sin t) / pi (uniform Euler angles would fail this).
+  std::vector<double> angle;
+  for (long r = 0; r < n; ++r) angle.push_back(mrp_angle(Vec3(cols[4][r], cols[5][r], cols[6][r])));
+  CHECK(ks_statistic(angle, [](double t) { return (t - std::sin(t)) / kPi; }) < ks_limit(std::size_t(n)));
+  // The drawn values are what the runs got: the scenario of a draw holds them.
+  const Draw d = draw_run(c, 11, 17);
+  CHECK(d.scenario.inertia[1] == d.values[2]);
+  CHECK(d.scenario.lmo.theta0 == d.values[0] * kDeg);
+  CHECK(d.scenario.sigma0_BN[2] == d.values[6]);
+  // Run 0 is the nominal scenario.
+  CHECK(draw_run(c, 11, 0).scenario.inertia == Vec3(10, 5, 7.5));
+}
+
+TEST_CASE("campaign dispersions: a cone of attitudes, a normal re-drawn into [min, max], per-component sigma", "[mc]") {
+  const Campaign c = parse_campaign(R"(
+[dispersions.spacecraft.sigma0]
+distribution = "uniform_attitude"
+max_angle = 20.0
+[dispersions.spacecraft.omega0]
+distribution = "normal"
+sigma = [0.5, 0.0, 2.0]
+min = [0.0, -10.0, -10.0]
+)", "c.toml", true);
+  const long n = 2000;
+  const auto cols = draw_columns(c, 5, n);
+  const Mat3 nominal = mrp_to_dcm(Vec3(0.3, -0.4, 0.5));
+  // Angle from the nominal attitude: within 20 deg, with the CDF of a uniform rotation truncated
+  // to the cone, (t - sin t) / (m - sin m).
+  const double m = 20.0 * kDeg;
+  std::vector<double> angle;
+  for (long r = 0; r < n; ++r) {
+    const Mat3 dcm = mrp_to_dcm(Vec3(cols[3][r], cols[4][r], cols[5][r]));
+    angle.push_back(mrp_angle(dcm_to_mrp(dcm * nominal.transpose())));
+  }
+  CHECK(*std::max_element(angle.begin(), angle.end()) <= m + 1e-9);
+  CHECK(ks_statistic(angle, [&](double t) { return (t - std::sin(t)) / (m - std::sin(m)); }) < ks_limit(std::size_t(n)));
+  // omega0_1 ~ N(1, 0.5) deg/s re-drawn below 0: a truncated normal, never clamped (no draw at 0
+  // exactly), its mean that of the truncation: mu + sigma phi(a) / (1 - Phi(a)), a = -2.
+  const auto& w1 = cols[0];
+  CHECK(*std::min_element(w1.begin(), w1.end()) > 0.0);
+  const double a = -2.0, phi = std::exp(-a * a / 2) / std::sqrt(2 * kPi), Phi = 0.5 * std::erfc(-a / std::sqrt(2.0));
+  const double truncated_mean = 1.0 + 0.5 * phi / (1 - Phi);
+  CHECK(std::abs(mean_of(w1) - truncated_mean) < 4 * 0.5 / std::sqrt(double(n)));
+  // sigma 0 keeps the nominal exactly; sigma 2 has that spread.
+  for (double v : cols[1]) CHECK(v == 1.75);
+  CHECK(std::abs(std_of(cols[2]) - 2.0) < 4 * 2.0 / std::sqrt(2.0 * n));
+}
+
+TEST_CASE("campaign files: bad dispersions and requirements are refused with file:line", "[mc]") {
+  auto err = [](const std::string& t) { return error_of(t); };
+  CHECK_THAT(err("[dispersions.spacecraft.inertai]\ndistribution = \"normal\"\nsigma = 1.0\n"),
+             Catch::Contains("c.toml:1") && Catch::Contains("no scenario key spacecraft.inertai") &&
+                 Catch::Contains("did you mean 'spacecraft.inertia'"));
+  CHECK_THAT(err("[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nsigma = 1.0\nsigam = 2\n"),
+             Catch::Contains("c.toml:4") && Catch::Contains("unknown key 'sigam'"));
+  CHECK_THAT(err("[dispersions.spacecraft.inertia]\ndistribution = \"gauss\"\n"), Catch::Contains("unknown distribution 'gauss'"));
+  CHECK_THAT(err("[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nsigma = -1.0\n"),
+             Catch::Contains("sigma must be >= 0"));
+  CHECK_THAT(err("[dispersions.spacecraft.omega0]\ndistribution = \"uniform_attitude\"\n"),
+             Catch::Contains("for spacecraft.sigma0 only"));
+  CHECK_THAT(err("[dispersions.lmo.theta0]\ndistribution = \"uniform\"\nmin = 5.0\n"), Catch::Contains("needs min and max"));
+  CHECK_THAT(err("[dispersions.lmo.theta0]\ndistribution = \"uniform\"\nmin = 5.0\nmax = 1.0\n"),
+             Catch::Contains("min must not exceed max"));
+  CHECK_THAT(err("[dispersions.modes.gmo_secondary_axis]\ndistribution = \"uniform\"\nmin = 0\nmax = 1\n"),
+             Catch::Contains("is not numeric"));
+  CHECK_THAT(err("[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nsigma = [1.0, 2.0]\n"),
+             Catch::Contains("array of 3 numbers"));
+  CHECK_THAT(err("[dispersions]\nruns = 0\n"), Catch::Contains("dispersions.runs: must be in 1 .."));
+  CHECK_THAT(err("[requirements]\nsettle = 400.0\n"),
+             Catch::Contains("c.toml:2") && Catch::Contains("unknown metric") && Catch::Contains("did you mean 'settle_s'"));
+  CHECK_THAT(err("[spacecraft]\ninertia = [1, 2]\n[dispersions]\nruns = 3\n"), Catch::Contains("c.toml:2"));
+  // A mission metric for a single-mode case.
+  try {
+    parse_campaign("[requirements]\nn_switches = 3\n", "c.toml", false);
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("mission metric"));
+  }
+  // Draws that never give a valid scenario (inertia about -5): an error after 100 re-draws.
+  const Campaign c = parse_campaign("[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nmean = -5.0\nsigma = 0.1\n",
+                                    "c.toml", true);
+  try {
+    draw_run(c, 1, 1);
+    FAIL("accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("run 1") && Catch::Contains("100 draws") && Catch::Contains("inertia"));
+  }
+}
+
+TEST_CASE("campaign statistics: percentiles, Clopper-Pearson bound and mergeable envelopes", "[mc]") {
+  // Type 7 percentiles (NumPy's default): [1, 2, 3, 4] -> p50 = 2.5, p05 = 1.15, p99 = 3.97.
+  const std::vector<double> v = {4, 1, 3, 2};
+  const SummaryStats s = summarize(v);
+  CHECK(s.p50 == Approx(2.5).epsilon(1e-15));
+  CHECK(s.p05 == Approx(1.15).epsilon(1e-15));
+  CHECK(s.p99 == Approx(3.97).epsilon(1e-15));
+  CHECK(s.mean == 2.5);
+  CHECK(s.std == Approx(std::sqrt(5.0 / 3.0)).epsilon(1e-15));
+  // Clopper-Pearson: all n pass -> 0.05^(1/n) exactly (P(X = n | L) = L^n = 0.05); none -> 0.
+  CHECK(clopper_pearson_lower(1000, 1000) == Approx(std::pow(0.05, 1e-3)).epsilon(1e-12));
+  CHECK(clopper_pearson_lower(0, 1000) == 0.0);
+  // k = 992 of 1000: P(X >= 992 | n, L) = 0.05, the tail summed here from the binomial terms.
+  const double L = clopper_pearson_lower(992, 1000);
+  double tail = 0.0;
+  for (int j = 992; j <= 1000; ++j)
+    tail += std::exp(std::lgamma(1001.0) - std::lgamma(j + 1.0) - std::lgamma(1001.0 - j) + j * std::log(L) +
+                     (1000 - j) * std::log1p(-L));
+  CHECK(tail == Approx(0.05).epsilon(1e-9));
+  CHECK(L < 0.992);
+  // Envelopes: split over two and merged equals one with every sample (integer counts).
+  Envelope all(100.0, 10), a(100.0, 10), b(100.0, 10);
+  for (int i = 0; i < 1000; ++i) {
+    const double t = i * 0.1, s2 = std::pow(10.0, -8.0 + 0.01 * i);
+    all.add_sigma2(t, s2);
+    (i % 3 ? a : b).add_sigma2(t, s2);
+  }
+  b.merge(a);
+  CHECK(b == all);
+  CHECK(all.count(3) == 100);
+  // Bin 9 (t in [90, 100)) holds |sigma|^2 from 10^1 down to ~10^0.01: its maximum is that
+  // sample's angle and every quantile lies within one error bin (10^(1/20)) above the true one.
+  const double max_deg = 4 * std::atan(std::sqrt(std::pow(10.0, -8.0 + 9.99))) / kDeg;
+  CHECK(all.max(9) == Approx(max_deg).epsilon(1e-12));
+  const double median_true = 4 * std::atan(std::sqrt(std::pow(10.0, -8.0 + 0.01 * 949.5))) / kDeg;
+  CHECK(all.quantile(9, 0.5) >= median_true * 0.999);
+  CHECK(all.quantile(9, 0.5) <= median_true * std::pow(10.0, 1.0 / 20) * 1.001);
+}
+
+namespace {
+
+const char* kSmallCampaign = R"([simulation]
+mission_duration = 2500.0
+[dispersions]
+runs = 24
+seed = 3
+[dispersions.spacecraft.inertia]
+distribution = "normal"
+relative_sigma = 0.1
+[dispersions.spacecraft.omega0]
+distribution = "normal"
+sigma = 0.5
+[dispersions.lmo.theta0]
+distribution = "uniform"
+relative_half_width = 0.2
+[requirements]
+settle_s = 330.0
+peak_u_Nm = 0.012
+)";
+
+std::string write_campaign(const std::string& dir) {
+  const std::string path = dir + "/c.toml";
+  std::ofstream(path) << kSmallCampaign;
+  return path;
+}
+
+// Column index by name in a CSV header.
+std::map<std::string, std::size_t> header_index(const std::string& header) {
+  std::map<std::string, std::size_t> idx;
+  std::stringstream ss(header);
+  std::string col;
+  for (std::size_t i = 0; std::getline(ss, col, ','); ++i) idx[col] = i;
+  return idx;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(f);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("mc: --jobs 1 and --jobs 2 write byte-identical runs.csv and summary.csv; --draw reproduces a run", "[mc][cli]") {
+  const std::string dir = scratch_dir("mc_jobs");
+  const std::string c = write_campaign(dir);
+  const auto r1 = run_marsadcs("mc --scenario '" + c + "' --jobs 1 --worst 0 --out '" + dir + "/a'", dir);
+  REQUIRE(r1.exit_code == 0);
+  const auto r2 = run_marsadcs("mc --scenario '" + c + "' --jobs 2 --worst 0 --out '" + dir + "/b'", dir);
+  REQUIRE(r2.exit_code == 0);
+  const std::string runs = slurp(dir + "/a/runs.csv");
+  CHECK(count_lines(runs) == 25);
+  CHECK(runs == slurp(dir + "/b/runs.csv"));
+  CHECK(slurp(dir + "/a/summary.csv") == slurp(dir + "/b/summary.csv"));
+  for (const char* f : {"index.html", "report.css", "scenario.toml", "provenance.toml", "plots/envelope.png",
+                        "plots/histograms.png", "plots/scatter.png"})
+    CHECK(std::filesystem::exists(dir + "/a/" + f));
+  // The same campaign again replaces its own folder; a folder that is not a campaign is refused.
+  CHECK(run_marsadcs("mc --scenario '" + c + "' --jobs 2 --worst 0 --runs 4 --out '" + dir + "/a'", dir).exit_code == 0);
+  std::filesystem::create_directories(dir + "/mine");
+  std::ofstream(dir + "/mine/notes.txt") << "keep";
+  const auto refused = run_marsadcs("mc --scenario '" + c + "' --worst 0 --out '" + dir + "/mine'", dir);
+  CHECK(refused.exit_code == 2);
+  CHECK(slurp(dir + "/mine/notes.txt") == "keep");
+
+  // Run 7: print its scenario, simulate it, and compute its peak torque and final error from
+  // the CSV here; they equal the campaign's numbers exactly (shortest round-trip text).
+  std::istringstream lines(runs);
+  std::string header, line;
+  std::getline(lines, header);
+  const auto idx = header_index(header);
+  for (int i = 0; i < 7; ++i) std::getline(lines, line);
+  const auto row = split(line);
+  REQUIRE(row[0] == "7");
+  const auto drawn = run_marsadcs("mc --scenario '" + c + "' --draw 7", dir);
+  REQUIRE(drawn.exit_code == 0);
+  std::ofstream(dir + "/run7.toml") << drawn.out;
+  REQUIRE(run_marsadcs("simulate --scenario '" + dir + "/run7.toml' --case mission --out '" + dir + "/run7.csv'", dir).exit_code == 0);
+  const auto samples = read_trajectory_csv(dir + "/run7.csv");
+  double peak = 0.0;
+  for (const Sample& x : samples)
+    for (int i = 0; i < 3; ++i) peak = std::max(peak, std::abs(x.u_B[i]));
+  const double final_error = 4.0 * std::atan(samples.back().sigma_BR.norm()) / kDeg;
+  CHECK(std::stod(row[idx.at("peak_u_Nm")]) == peak);
+  CHECK(std::stod(row[idx.at("final_error_deg")]) == final_error);
+  // The requirement columns agree with the metrics and the limits of the file.
+  const bool settle_ok = !row[idx.at("settle_s")].empty() && std::stod(row[idx.at("settle_s")]) <= 330.0;
+  CHECK(row[idx.at("req_settle_s")] == (settle_ok ? "1" : "0"));
+  CHECK(row[idx.at("req_peak_u_Nm")] == (peak <= 0.012 ? "1" : "0"));
+}
+
+TEST_CASE("mc: the worst run's folder holds its scenario, trajectory, plots and key frames", "[mc][cli][gl]") {
+  const std::string dir = scratch_dir("mc_worst");
+  const std::string c = write_campaign(dir);
+  const auto r = run_marsadcs("mc --scenario '" + c + "' --runs 6 --worst 1 --no-frames --size 160x90 --out '" + dir + "/m'", dir);
+  REQUIRE(r.exit_code == 0);
+  std::vector<std::string> worst;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/m/worst")) worst.push_back(e.path().string());
+  REQUIRE(worst.size() == 1);
+  for (const char* f : {"scenario.toml", "mission/mission.csv", "mission/mission_events.csv", "mission/plots/summary.png",
+                        "mission/stills/settled.png"})
+    CHECK(std::filesystem::exists(worst[0] + "/" + f));
+  CHECK_FALSE(std::filesystem::exists(worst[0] + "/mission/mission.mp4"));
+  CHECK_THAT(slurp(dir + "/m/index.html"), Catch::Contains(std::filesystem::path(worst[0]).filename().string()));
+}
