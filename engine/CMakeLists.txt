@@ -1,8 +1,10 @@
-# marsadcs_engine: the physics. Depends on Eigen only (no GL, GLM, ImGui, no file formats).
+# marsadcs_engine: the physics. Depends on Eigen only (no GL, GLM, ImGui, no file formats), and on
+# libdl to load control-law plug-ins (engine/control.cpp).
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(marsadcs_engine STATIC ${ENGINE_SOURCES})
-target_include_directories(marsadcs_engine PUBLIC ${MARSADCS_ROOT})
-target_link_libraries(marsadcs_engine PUBLIC Eigen3::Eigen)
+# include/: the public C header of control-law plug-ins (marsadcs/controller.h).
+target_include_directories(marsadcs_engine PUBLIC ${MARSADCS_ROOT} ${MARSADCS_ROOT}/include)
+target_link_libraries(marsadcs_engine PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS})
 # The per-step loop crosses several small functions (mrp_rate, state_rate, ...): let the
 # optimiser inline across files in optimised builds.
 include(CheckIPOSupported)

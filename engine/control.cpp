@@ -1,6 +1,9 @@
 #include "control.hpp"
 
+#include <dlfcn.h>
+
 #include <cmath>
+#include <cstdio>
 
 namespace marsadcs {
 
@@ -21,6 +24,87 @@ AxisResponse axis_response(const Vec3& inertia, const PdGains& g) {
     r.natural_frequency[i] = std::sqrt(g.K * I) / (2.0 * I);
   }
   return r;
+}
+
+namespace {
+
+[[noreturn]] void plugin_error(const std::string& path, const std::string& what) {
+  throw InputError("control.plugin: " + path + ": " + what);
+}
+
+}  // namespace
+
+ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin) : gains_(gains), path_(plugin.path) {
+  if (path_.empty()) return;
+  // dlopen searches the library path for a bare name: a name without '/' is a file here.
+  const std::string file = path_.find('/') == std::string::npos ? "./" + path_ : path_;
+  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* why = dlerror();
+    plugin_error(path_, std::string("cannot load the plug-in (") + (why ? why : "unknown reason") +
+                            "); give a shared library built from include/marsadcs/controller.h");
+  }
+  // Releases the library when a check below fails; the destructor takes over at the end.
+  struct Guard {
+    void* h;
+    ~Guard() { if (h) dlclose(h); }
+  } guard{handle};
+  auto symbol = [&](const char* name, bool required) {
+    void* p = dlsym(handle, name);
+    if (!p && required)
+      plugin_error(path_, std::string("does not export ") + name +
+                              " (define it with C linkage, as include/marsadcs/controller.h declares)");
+    return p;
+  };
+  auto* abi = reinterpret_cast<int (*)()>(symbol("marsadcs_control_abi", true));
+  auto* control = reinterpret_cast<ControlFn>(symbol("marsadcs_control", true));
+  auto* init = reinterpret_cast<void* (*)(const char*)>(symbol("marsadcs_control_init", false));
+  auto* free_fn = reinterpret_cast<FreeFn>(symbol("marsadcs_control_free", false));
+  if (const int v = abi(); v != MARSADCS_CONTROLLER_ABI)
+    plugin_error(path_, "marsadcs_control_abi() returned " + std::to_string(v) + ", this marsadcs needs " +
+                            std::to_string(MARSADCS_CONTROLLER_ABI) +
+                            "; rebuild the plug-in against its include/marsadcs/controller.h");
+  void* state = nullptr;
+  if (init) {
+    state = init(plugin.params.c_str());
+    if (!state)
+      plugin_error(path_, "marsadcs_control_init returned NULL (the plug-in refused its [control.params]"
+                          "; see its documentation for the parameters it takes)");
+  }
+  guard.h = nullptr;
+  handle_ = handle;
+  state_ = state;
+  control_ = control;
+  free_ = free_fn;
+}
+
+ControlLaw::~ControlLaw() {
+  if (!handle_) return;
+  if (free_) free_(state_);
+  dlclose(handle_);
+}
+
+Vec3 ControlLaw::plugin_torque(const marsadcs_control_in& in) {
+  double u[3] = {0.0, 0.0, 0.0};
+  const int rc = control_(&in, u, state_);
+  char msg[512];
+  if (rc != 0) {
+    std::snprintf(msg, sizeof msg, "control plug-in %s: marsadcs_control returned %d at t = %.6g s; the run stops",
+                  path_.c_str(), rc, in.t);
+    throw SimulationError(msg);
+  }
+  const Vec3 u_B(u[0], u[1], u[2]);
+  if (!u_B.allFinite()) {
+    std::snprintf(msg, sizeof msg,
+                  "control plug-in %s: non-finite torque u_B = [%g, %g, %g] N m at t = %.6g s; the run stops",
+                  path_.c_str(), u[0], u[1], u[2], in.t);
+    throw SimulationError(msg);
+  }
+  return u_B;
+}
+
+void check_control_plugin(const ControlPlugin& plugin) {
+  if (!plugin.path.empty()) ControlLaw law(PdGains{}, plugin);
 }
 
 }  // namespace marsadcs

@@ -1,6 +1,9 @@
 #pragma once
 /// PD attitude control (paper section X, Eq. 29-33, docs/paper-errata.md erratum 5).
 #include <optional>
+#include <string>
+
+#include <marsadcs/controller.h>
 
 #include "types.hpp"
 
@@ -37,5 +40,50 @@ AxisResponse axis_response(const Vec3& inertia, const PdGains& gains);
 inline Vec3 pd_control(const PdGains& g, const Vec3& sigma_BR, const Vec3& omega_BR_B) {
   return -g.K * sigma_BR - g.P * omega_BR_B;
 }
+
+/// A control law of the user's own in a shared library (include/marsadcs/controller.h, ABI 1),
+/// named by `[control] plugin`. An empty path means the built-in PD law.
+struct ControlPlugin {
+  std::string path;    // the shared library; a path with a '/' (io resolves it beside the scenario)
+  std::string params;  // the [control.params] table as TOML text, handed to marsadcs_control_init
+  std::string sha256;  // of the file as loaded (for the report; "" when not computed)
+};
+
+/// The control law of one simulation: the built-in PD (Eq. 29, bit for bit pd_control) or a
+/// loaded plug-in with its own init state. One object per simulated case, never shared between
+/// threads: the loader keeps no state of its own beyond dlopen's reference count, so campaign
+/// workers each get their own init. The destructor calls marsadcs_control_free and dlclose on
+/// every exit path, exceptions included.
+class ControlLaw {
+ public:
+  /// Loads the plug-in when plugin.path is set: InputError "control.plugin: PATH: ..." when the
+  /// file cannot be loaded, a required symbol is missing, the ABI version differs or a defined
+  /// marsadcs_control_init returns NULL.
+  ControlLaw(const PdGains& gains, const ControlPlugin& plugin);
+  ~ControlLaw();
+  ControlLaw(const ControlLaw&) = delete;
+  ControlLaw& operator=(const ControlLaw&) = delete;
+
+  bool is_plugin() const { return handle_ != nullptr; }
+  const PdGains& gains() const { return gains_; }
+
+  /// The plug-in's torque for one step [N m]; SimulationError naming the plug-in, the time and
+  /// the value when it returns non-zero or a non-finite torque.
+  Vec3 plugin_torque(const marsadcs_control_in& in);
+
+ private:
+  using ControlFn = int (*)(const marsadcs_control_in*, double*, void*);
+  using FreeFn = void (*)(void*);
+  PdGains gains_;
+  std::string path_;
+  void* handle_ = nullptr;
+  void* state_ = nullptr;
+  ControlFn control_ = nullptr;
+  FreeFn free_ = nullptr;
+};
+
+/// Loads, checks and releases the plug-in (init and free included) so that a bad one is an
+/// InputError before any work; nothing when plugin.path is empty.
+void check_control_plugin(const ControlPlugin& plugin);
 
 }  // namespace marsadcs

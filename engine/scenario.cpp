@@ -114,6 +114,8 @@ void validate(const Scenario& s) {
        << " N m s; they must be finite and > 0 (change decay_time, damping or give K and P)";
     fail("control", os.str());
   }
+  if (s.plugin.path.empty() && !s.plugin.params.empty())
+    fail("control.params", "is handed to a plug-in only; give control.plugin too, or remove [control.params]");
   positive("simulation.dt", s.dt, "s");
   positive("simulation.mission_duration", s.mission_duration, "s");
   positive("simulation.mode_duration", s.mode_duration, "s");
@@ -138,6 +140,8 @@ void validate(const Scenario& s) {
        << " are allowed (raise dt or shorten the run)";
     fail("simulation.dt", os.str());
   }
+  // Last: loading runs the user's code (init and free), only for an otherwise valid scenario.
+  check_control_plugin(s.plugin);
 }
 
 }  // namespace marsadcs

@@ -18,6 +18,10 @@ struct Scenario {
   Vec3 sigma0_BN;                 // MRP at t = 0 [-]
   Vec3 omega0_BN_B;               // [rad/s] at t = 0
   ControlDesign control;          // gains: design rule or explicit
+  ControlPlugin plugin;           // [control] plugin: the user's law instead of the PD (empty: PD)
+  /// Test hook, no TOML key: a constant body torque [N m] added to the commanded one in the
+  /// dynamics (not logged in u_B), until the environment's disturbance torque is a scenario key.
+  Vec3 test_disturbance_B = Vec3::Zero();
   ModeRules modes;                // comm_angle [rad], GMO secondary axis
   double dt = 1.0;                // RK4 step [s]
   double mission_duration = 6500.0;  // [s]

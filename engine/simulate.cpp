@@ -74,6 +74,9 @@ std::vector<SwitchEvent> locate_switches(const Scenario& s, double t0, double t1
 
 namespace {
 
+// The plug-in ABI's mode numbers are the enum's.
+static_assert(int(Mode::none) == 0 && int(Mode::sun) == 1 && int(Mode::nadir) == 2 && int(Mode::gmo) == 3);
+
 // Everything evaluated at the start of a step.
 class StepModel {
  public:
@@ -82,10 +85,11 @@ class StepModel {
         c_(c),
         lmo_(s.lmo, s.mu),
         gmo_(s.gmo, s.mu),
-        gains_(scenario_gains(s)),
+        law_(scenario_gains(s), s.plugin),
         cos_comm_angle_(std::cos(s.modes.comm_angle)) {}
 
-  void evaluate(double t, const AttitudeState& x, Sample& out) const {
+  /// h: the length of the step that follows (the plug-in's dt).
+  void evaluate(double t, double h, const AttitudeState& x, Sample& out) {
     // The GMO's frame and velocity are needed in comm mode only; its position always (mode rule).
     const OrbitPoint p_lmo = lmo_.at(t);
     out.t = t;
@@ -105,10 +109,9 @@ class StepModel {
     const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
     out.sigma_BR = dcm_to_mrp(dcm_BN * ref.dcm_RN.transpose());
     out.omega_BR_B = x.omega_BN_B - dcm_BN * ref.omega_RN_N;
-    out.u_B = pd_control(gains_, out.sigma_BR, out.omega_BR_B);
+    out.u_B = law_.is_plugin() ? plugin_torque(t, h, out, dcm_BN * ref.omega_RN_N)
+                               : pd_control(law_.gains(), out.sigma_BR, out.omega_BR_B);
   }
-
-  const PdGains& gains() const { return gains_; }
 
  private:
   Mode mode_for(const Vec3& r_LMO_N, const Vec3& r_GMO_N) const {
@@ -119,10 +122,25 @@ class StepModel {
     return mode_info(m).reference(ReferenceContext{s_, lmo_, gmo_}, p_lmo, t);
   }
 
+  Vec3 plugin_torque(double t, double h, const Sample& now, const Vec3& omega_RN_B) {
+    marsadcs_control_in in{};
+    in.t = t;
+    in.dt = h;
+    in.mode = static_cast<int>(now.mode);
+    auto put = [](double* dst, const Vec3& v) { for (int i = 0; i < 3; ++i) dst[i] = v[i]; };
+    put(in.sigma_BN, now.sigma_BN);
+    put(in.omega_BN_B, now.omega_BN_B);
+    put(in.sigma_BR, now.sigma_BR);
+    put(in.omega_BR_B, now.omega_BR_B);
+    put(in.omega_RN_B, omega_RN_B);
+    put(in.inertia, s_.inertia);
+    return law_.plugin_torque(in);
+  }
+
   const Scenario& s_;
   Case c_;
   Orbit lmo_, gmo_;
-  PdGains gains_;
+  ControlLaw law_;
   double cos_comm_angle_;
 };
 
@@ -163,7 +181,7 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
   const double T = duration ? *duration : case_duration(s, c);
   if (!std::isfinite(T) || T < 0.0) throw InputError("duration must be a finite number >= 0 s");
   if (!std::isfinite(s.dt) || !(s.dt > 0.0)) throw InputError("dt must be a finite number > 0 s");
-  const StepModel model(s, c);
+  StepModel model(s, c);  // loads the plug-in (its own init state) for this run only
   AttitudeState x{s.sigma0_BN, s.omega0_BN_B};
   Sample sample;
   // Steps at t_k = k dt; the last one is shortened to end exactly at T.
@@ -171,7 +189,8 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
   double t = 0.0, t_prev = 0.0;
   Mode prev_mode = Mode::none;
   for (long k = 0;; ++k) {
-    model.evaluate(t, x, sample);
+    // The step that follows; the last row (no step follows) tells the plug-in dt.
+    model.evaluate(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample);
     if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt);
     if (events && k > 0 && sample.mode != prev_mode) {
       // Locate the crossing inside the step just taken.
@@ -190,7 +209,7 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
     if (x.omega_BN_B.squaredNorm() * h * h > kMaxRotationPerStep * kMaxRotationPerStep)
       throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
                             coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt"));
-    x = rk4_step(x, s.inertia, sample.u_B, t_next - t);
+    x = rk4_step(x, s.inertia, sample.u_B + s.test_disturbance_B, t_next - t);
     t_prev = t;
     if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);
     if (!x.omega_BN_B.allFinite() || x.omega_BN_B.squaredNorm() > 1e12)  // |omega| > 1e6 rad/s

@@ -11,9 +11,23 @@
 #include <toml++/toml.h>
 #include <vector>
 
+#include "io/sha256.hpp"
+
 namespace marsadcs {
 
 namespace {
+
+namespace fs = std::filesystem;
+
+// A plug-in larger than this is not a control law (and is not hashed into memory).
+constexpr std::uintmax_t kMaxPluginBytes = 256u << 20;
+
+// TOML text of a table, without indentation (sub-tables as [a.b] headers).
+std::string toml_text(const toml::table& t) {
+  std::ostringstream os;
+  os << toml::toml_formatter(t, toml::toml_formatter::default_flags & ~toml::format_flags::indentation);
+  return os.str();
+}
 
 // Allowed keys per table, in file order, for "unknown key" messages and suggestions.
 const std::map<std::string, std::vector<std::string>> kKeys = {
@@ -21,7 +35,7 @@ const std::map<std::string, std::vector<std::string>> kKeys = {
     {"lmo", {"radius", "altitude", "inclination", "raan", "theta0"}},
     {"gmo", {"radius", "altitude", "inclination", "raan", "theta0"}},
     {"spacecraft", {"inertia", "sigma0", "omega0"}},
-    {"control", {"decay_time", "damping", "K", "P"}},
+    {"control", {"decay_time", "damping", "K", "P", "plugin", "plugin_sha256", "params"}},
     {"modes", {"comm_angle", "gmo_secondary_axis"}},
     {"simulation", {"dt", "mission_duration", "mode_duration"}},
 };
@@ -133,6 +147,7 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
     throw InputError(os.str());
   }
   Scenario s = paper_scenario();
+  std::string plugin_sha256;  // [control] plugin_sha256, when given
   double lmo_altitude = 0.0, gmo_altitude = 0.0;
   bool lmo_alt = false, gmo_alt = false;
 
@@ -195,6 +210,18 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
         if (key == "inertia") s.inertia = v;
         else if (key == "sigma0") s.sigma0_BN = v;
         else s.omega0_BN_B = v * kDeg;
+      } else if (section == "control" && key == "plugin") {
+        // Relative to the scenario file's folder, stored resolved.
+        const std::string given = rd.string(node, full);
+        if (given.empty()) rd.fail(node.source(), full + ": must name a shared library, got \"\"");
+        s.plugin.path = fs::absolute(fs::path(source).parent_path() / given).lexically_normal().string();
+      } else if (section == "control" && key == "plugin_sha256") {
+        plugin_sha256 = rd.string(node, full);
+      } else if (section == "control" && key == "params") {
+        const toml::table* params = node.as_table();
+        if (!params)
+          rd.fail(node.source(), full + ": must be a table written [control.params], got " + rd.type_name(node));
+        s.plugin.params = toml_text(*params);
       } else if (section == "control") {
         const double v = rd.number(node, full);
         if (key == "decay_time") s.control.decay_time = v;
@@ -220,6 +247,27 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
   // Altitudes are above [mars].radius, whichever order the keys came in.
   if (lmo_alt) s.lmo.radius = s.mars_radius + lmo_altitude;
   if (gmo_alt) s.gmo.radius = s.mars_radius + gmo_altitude;
+  if (!s.plugin.path.empty()) {
+    const toml::source_region where = root.at_path("control.plugin").node()->source();
+    std::error_code ec;
+    const std::string& path = s.plugin.path;
+    if (!fs::is_regular_file(path, ec))
+      rd.fail(where, "control.plugin: " + path + ": no such file (the path is relative to the scenario file's folder)");
+    if (fs::file_size(path, ec) > kMaxPluginBytes)
+      rd.fail(where, "control.plugin: " + path + ": larger than 256 MiB; not a control-law plug-in");
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    bytes << in.rdbuf();
+    if (!in) rd.fail(where, "control.plugin: " + path + ": cannot read the file (is it readable?)");
+    s.plugin.sha256 = sha256_hex(bytes.str());
+    if (!plugin_sha256.empty() && plugin_sha256 != s.plugin.sha256)
+      rd.fail(root.at_path("control.plugin_sha256").node()->source(),
+              "control.plugin_sha256: " + path + " has SHA-256 " + s.plugin.sha256 + ", not " + plugin_sha256 +
+                  " (the plug-in changed; rebuild the old one or remove plugin_sha256)");
+  } else if (!plugin_sha256.empty()) {
+    rd.fail(root.at_path("control.plugin_sha256").node()->source(),
+            "control.plugin_sha256: pins the file of control.plugin; give control.plugin too");
+  }
 
   // Physical checks, reported at the line of the offending key when it is in the file.
   try {
@@ -329,6 +377,14 @@ std::string scenario_to_toml(const Scenario& s) {
      << "\n";
   if (s.control.K) os << "K = " << zero_sign(*s.control.K) << "\n";
   if (s.control.P) os << "P = " << zero_sign(*s.control.P) << "\n";
+  if (!s.plugin.path.empty()) {
+    os << "plugin = " << toml::value<std::string>(s.plugin.path) << "\n";
+    if (!s.plugin.sha256.empty()) os << "plugin_sha256 = \"" << s.plugin.sha256 << "\"\n";
+  }
+  if (!s.plugin.params.empty()) {
+    toml::table wrapped{{"control", toml::table{{"params", toml::parse(s.plugin.params)}}}};
+    os << "\n" << toml_text(wrapped) << "\n";
+  }
   os << "\n[modes]\ncomm_angle = " << degrees(s.modes.comm_angle) << "\ngmo_secondary_axis = \""
      << axis_name(s.modes.gmo_secondary_axis) << "\"\n";
   os << "\n[simulation]\ndt = " << zero_sign(s.dt) << "\nmission_duration = " << zero_sign(s.mission_duration)

@@ -15,3 +15,17 @@ target_compile_definitions(marsadcs_tests PRIVATE
 # Each TEST_CASE is one ctest test; Catch tags ([engine], [io], [cli], [gl], [plot], [golden],
 # [report], [browser]) select a slice: build/tests/marsadcs_tests "[golden]".
 catch_discover_tests(marsadcs_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT 600)
+# Plug-ins for the tests: the examples, and one faulty library per failure (tests/plugins/faulty.c).
+set(MARSADCS_FAULTY_PLUGINS none no_control abi init_null return nan)
+foreach(fault ${MARSADCS_FAULTY_PLUGINS})
+  add_library(faulty_${fault} MODULE plugins/faulty.c)
+  string(TOUPPER ${fault} FAULT)
+  target_compile_definitions(faulty_${fault} PRIVATE FAULT=FAULT_${FAULT})
+  target_include_directories(faulty_${fault} PRIVATE ${MARSADCS_ROOT}/include)
+  set_target_properties(faulty_${fault} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  add_dependencies(marsadcs_tests faulty_${fault})
+endforeach()
+add_dependencies(marsadcs_tests marsadcs_example_pd marsadcs_example_pid)
+target_compile_definitions(marsadcs_tests PRIVATE
+  MARSADCS_EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples/controllers"
+  MARSADCS_TEST_PLUGINS_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
