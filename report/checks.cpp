@@ -37,7 +37,7 @@ bool has_paper_control(const Scenario& s) {
   return same(s.inertia[0], p.inertia[0]) && same(s.inertia[1], p.inertia[1]) &&
          same(s.inertia[2], p.inertia[2]) && !s.control.K && !s.control.P &&
          same(s.control.decay_time, p.control.decay_time) &&
-         same(s.control.damping, p.control.damping);
+         same(s.control.damping, p.control.damping) && s.plugin.path.empty();
 }
 
 const char* check_status_name(CheckStatus s) {
@@ -55,8 +55,9 @@ Check check_gain_design(const Scenario& s, const PdGains& gains) {
   Check c;
   c.name = "Gains satisfy the design rule (Eq. 32-33)";
   c.measured = "max T_i = " + num(T_max, 4) + " s, max xi_i = " + num(xi_max, 4);
-  if (s.control.K || s.control.P) {
-    c.requirement = "explicit gains in the scenario: design rule not used";
+  if (!s.plugin.path.empty() || s.control.K || s.control.P) {
+    c.requirement = s.plugin.path.empty() ? "explicit gains in the scenario: design rule not used"
+                                          : "plug-in control law: the PD design rule not used";
     c.status = CheckStatus::not_applicable;
     return c;
   }

@@ -218,7 +218,11 @@ class Page {
     card("", "95 % settling, " + names, settle + " s", "3 T<sub>max</sub> = " + num(3 * a_.T_max, 0) + " s", true);
     card("", "Mode switches", std::to_string(a_.events.size()),
          a_.events.empty() ? std::string("none") : switch_list(), true);
-    card("", "PD gains (Eq. 29)", "P = " + num(a_.gains.P, 4) + " N m s", "K = " + num(a_.gains.K, 4) + " N m");
+    if (const ControlPlugin& law = a_.scenario.plugin; !law.path.empty())
+      card("", "Control law (plug-in)", std::filesystem::path(law.path).filename().string(),
+           "SHA-256 " + law.sha256.substr(0, 12) + "...");
+    else
+      card("", "PD gains (Eq. 29)", "P = " + num(a_.gains.P, 4) + " N m s", "K = " + num(a_.gains.K, 4) + " N m");
     o_ << "</div></div></header>\n";
   }
 
@@ -282,8 +286,13 @@ class Page {
   void gains_section() {
     const Scenario& s = a_.scenario;
     const bool rule = !s.control.K && !s.control.P;
-    o_ << "<section id=\"gains\"><h2>Gains and linear response</h2>\n<p>Control law "
-          "u<sub>B</sub> = &minus;K &sigma;<sub>B/R</sub> &minus; P &omega;<sub>B/R</sub> (Eq. 29). ";
+    o_ << "<section id=\"gains\"><h2>Gains and linear response</h2>\n";
+    if (!s.plugin.path.empty())
+      o_ << "<p>Control law: the plug-in <code>" << html_escape(std::filesystem::path(s.plugin.path).filename().string())
+         << "</code> (SHA-256 <code>" << s.plugin.sha256 << "</code>, loaded from <code>" << html_escape(s.plugin.path)
+         << "</code>). The built-in PD law below, with the scenario's gains, was not used in this run.</p>\n";
+    o_ << "<p>" << (s.plugin.path.empty() ? "Control law: the built-in PD, " : "Built-in PD law: ")
+       << "u<sub>B</sub> = &minus;K &sigma;<sub>B/R</sub> &minus; P &omega;<sub>B/R</sub> (Eq. 29). ";
     if (rule)
       o_ << "Design rule (Eq. 32-33): the largest decay time is T<sub>max</sub> = " << num(s.control.decay_time, 0)
          << " s, so P = 2 I<sub>max</sub> / T<sub>max</sub>; the largest damping ratio is &xi;<sub>max</sub> = "

@@ -1,0 +1,203 @@
+// Control-law plug-ins (include/marsadcs/controller.h): the example PD reproduces the built-in
+// law, the example PID removes the PD's steady-state error, and every failure of a plug-in is
+// one line naming it (exit 2 before any work, exit 1 during the run, nothing written).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cli_run.hpp"
+#include "engine/simulate.hpp"
+#include "io/scenario_toml.hpp"
+#include "io/sha256.hpp"
+
+using namespace marsadcs;
+using namespace marsadcs::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string example(const std::string& name) { return std::string(MARSADCS_EXAMPLES_DIR) + "/" + name; }
+std::string faulty(const std::string& fault) {
+  return std::string(MARSADCS_TEST_PLUGINS_DIR) + "/faulty_" + fault + ".so";
+}
+
+Scenario with_plugin(const std::string& path, const std::string& params = "") {
+  Scenario s = paper_scenario();
+  s.plugin.path = path;
+  s.plugin.params = params;
+  return s;
+}
+
+// Writes DIR/NAME with text and returns its path.
+std::string write_file(const fs::path& dir, const std::string& name, const std::string& text) {
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+// A scenario file naming a plug-in, short enough for CLI tests.
+std::string plugin_scenario(const fs::path& dir, const std::string& plugin, const std::string& extra = "") {
+  return write_file(dir, "law.toml",
+                    "[control]\nplugin = '" + plugin + "'\n" + extra +
+                        "\n[simulation]\nmission_duration = 20.0\nmode_duration = 20.0\n");
+}
+
+int count(const std::string& text, const std::string& word) {
+  int n = 0;
+  for (size_t p = text.find(word); p != std::string::npos; p = text.find(word, p + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("examples/controllers/pd.c gives the built-in mission to the last bit", "[engine]") {
+  // Same expression, same order of operations, ISO C without contraction (-ffp-contract=off):
+  // nothing should differ, so the comparison is exact.
+  const Trajectory builtin = simulate(paper_scenario(), Case::full_mission());
+  const Trajectory plugin = simulate(with_plugin(example("pd.so"), "decay_time = 120.0\ndamping = 1.0\n"),
+                                     Case::full_mission());
+  REQUIRE(plugin.samples.size() == builtin.samples.size());
+  for (size_t k = 0; k < builtin.samples.size(); ++k) {
+    const Sample &a = builtin.samples[k], &b = plugin.samples[k];
+    INFO("t = " << a.t);
+    REQUIRE(a.mode == b.mode);
+    REQUIRE(a.u_B == b.u_B);
+    REQUIRE(a.sigma_BN == b.sigma_BN);
+    REQUIRE(a.omega_BN_B == b.omega_BN_B);
+    REQUIRE(a.sigma_BR == b.sigma_BR);
+  }
+  REQUIRE(plugin.events.size() == builtin.events.size());
+  // The torque really came from the plug-in: its own gains change it.
+  const Trajectory other = simulate(with_plugin(example("pd.so"), "P = 0.3\nK = 0.01\n"), Case::single(Mode::sun), 10.0);
+  const Trajectory pd = simulate(paper_scenario(), Case::single(Mode::sun), 10.0);
+  CHECK(other.samples[0].u_B != pd.samples[0].u_B);
+}
+
+TEST_CASE("examples/controllers/pid.c removes the PD's steady-state error under a constant disturbance",
+          "[engine]") {
+  // Test-only disturbance (Scenario::test_disturbance_B) until [environment] torque lands.
+  // Sun pointing: the reference is fixed in N, so at rest -K sigma_BR + d = 0 exactly: the PD
+  // settles at sigma_BR = d / K.
+  const Vec3 d(1e-4, -5e-5, 5e-5);  // [N m]
+  const double T = 4000.0;          // [s], 33 PD decay times, ~8 of the PID's slowest pole
+  Scenario pd = paper_scenario();
+  pd.test_disturbance_B = d;
+  Scenario pid = with_plugin(example("pid.so"), "Ki = 2e-5\nintegral_limit = 1e-3\n");
+  pid.test_disturbance_B = d;
+  const double K = scenario_gains(pd).K;
+  const Vec3 sigma_pd = simulate(pd, Case::single(Mode::sun), T).samples.back().sigma_BR;
+  const Vec3 sigma_pid = simulate(pid, Case::single(Mode::sun), T).samples.back().sigma_BR;
+  // The PD's transient is gone to e^-33 by T: its error is d / K to well within 1e-6 relative.
+  CHECK((sigma_pd - d / K).norm() < 1e-6 * (d / K).norm());
+  // The PID's integral takes the disturbance: what remains is the tail of the slowest closed-loop
+  // pole (about 1e-9 by T, from the initial acquisition); 1e-4 of the PD's error is far above
+  // that tail and far below what a law without integral action leaves (the PD's error itself).
+  CHECK(sigma_pid.norm() < 1e-4 * sigma_pd.norm());
+}
+
+TEST_CASE("A plug-in is initialised once per simulation and freed on every exit path", "[engine]") {
+  const fs::path dir = fresh_dir("plugin_init_free");
+  const std::string log = (dir / "log.txt").string();
+  // A run that completes, then one the plug-in stops half-way (returns 7 from t = 5 s).
+  simulate(with_plugin(faulty("none"), "log = '" + log + "'\n"), Case::single(Mode::sun), 10.0);
+  CHECK_THROWS_AS(simulate(with_plugin(faulty("return"), "log = '" + log + "'\n"), Case::single(Mode::sun), 10.0),
+                  SimulationError);
+  const std::string text = slurp(log);
+  CHECK(count(text, "init") == 2);
+  CHECK(count(text, "free") == 2);
+}
+
+TEST_CASE("[control] plugin and [control.params] read back from scenario_to_toml", "[io]") {
+  const fs::path dir = fresh_dir("plugin_toml");
+  fs::copy_file(example("pd.so"), dir / "mylaw.so");
+  // The path is relative to the scenario file's folder, whatever the current folder.
+  const std::string file = write_file(dir, "s.toml",
+                                      "[control]\nplugin = 'mylaw.so'\n\n[control.params]\ndecay_time = 120.0\n"
+                                      "third = 0.3333333333333333\n");
+  const Scenario s = load_scenario(file);
+  CHECK(s.plugin.path == fs::absolute(dir / "mylaw.so").lexically_normal().string());
+  CHECK(s.plugin.sha256 == sha256_hex(slurp((dir / "mylaw.so").string())));
+  const std::string text = scenario_to_toml(s);
+  const Scenario back = parse_scenario(text, (dir / "elsewhere.toml").string());
+  CHECK(back.plugin.path == s.plugin.path);
+  CHECK(back.plugin.sha256 == s.plugin.sha256);
+  CHECK(back.plugin.params == s.plugin.params);
+  // The params reach init as TOML that reads back to the same doubles.
+  CHECK(s.plugin.params.find("third = 0.33333333333333331") != std::string::npos);
+  // Without a plug-in nothing new is written (the paper's run folder stays byte-identical).
+  const std::string paper = scenario_to_toml(paper_scenario());
+  CHECK(paper.find("plugin") == std::string::npos);
+  CHECK(paper.find("params") == std::string::npos);
+}
+
+TEST_CASE("A bad plug-in is refused with exit 2 before any work, naming it", "[cli]") {
+  const fs::path dir = fresh_dir("plugin_bad");
+  struct Bad {
+    std::string plugin, extra, says;
+  };
+  const std::string sha_zero(64, '0');
+  const Bad cases[] = {
+      {(dir / "missing.so").string(), "", "no such file"},
+      {faulty("no_control"), "", "does not export marsadcs_control"},
+      {faulty("abi"), "", "marsadcs_control_abi() returned 2, this marsadcs needs 1"},
+      {faulty("init_null"), "", "marsadcs_control_init returned NULL"},
+      {(dir / "law.toml").string(), "", "cannot load the plug-in"},  // a text file, not a library
+      {faulty("none"), "plugin_sha256 = '" + sha_zero + "'\n", "not " + sha_zero},
+  };
+  for (const Bad& b : cases) {
+    INFO(b.plugin << " " << b.says);
+    const std::string scenario = plugin_scenario(dir, b.plugin, b.extra);
+    const std::string out = (dir / "out.csv").string();
+    const auto r = run_marsadcs({"simulate", "--scenario", scenario, "--case", "sun", "--out", out}, dir);
+    CHECK(r.exit_code == 2);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(b.says) != std::string::npos);
+    CHECK((r.err.find(scenario + ":2: control.plugin") != std::string::npos || !b.extra.empty()));
+    CHECK(!fs::exists(out));
+  }
+  // [control.params] alone is a mistake, not ignored.
+  const std::string scenario = write_file(dir, "params.toml", "[control.params]\nKi = 1.0\n");
+  const auto r = run_marsadcs({"simulate", "--scenario", scenario, "--case", "sun"}, dir);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("control.params") != std::string::npos);
+}
+
+TEST_CASE("A plug-in failing during the run stops it with exit 1 naming it, the time and the value",
+          "[cli]") {
+  const fs::path dir = fresh_dir("plugin_fails");
+  for (const auto& [fault, says] : {std::pair<std::string, std::string>{"return", "returned 7 at t = 5 s"},
+                                    {"nan", "non-finite torque u_B = [0, nan, 0] N m at t = 5 s"}}) {
+    INFO(fault);
+    const std::string scenario = plugin_scenario(dir, faulty(fault));
+    const std::string out = (dir / "out.csv").string();
+    auto r = run_marsadcs({"simulate", "--scenario", scenario, "--case", "mission", "--out", out}, dir);
+    CHECK(r.exit_code == 1);
+    CHECK(count_lines(r.err) == 1);
+    CHECK(r.err.find(faulty(fault)) != std::string::npos);
+    CHECK(r.err.find(says) != std::string::npos);
+    CHECK(!fs::exists(out));
+    CHECK(!fs::exists(dir / "out_events.csv"));
+    // run: the output folder is not created.
+    const std::string run_out = (dir / "run").string();
+    r = run_marsadcs({"run", "--scenario", scenario, "--out", run_out, "--size", "160x90", "--no-video", "--no-frames"}, dir);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find(says) != std::string::npos);
+    CHECK(!fs::exists(run_out));
+  }
+}
+
+TEST_CASE("run with a plug-in: the report names its file and SHA-256", "[cli][report]") {
+  const fs::path dir = fresh_dir("plugin_run");
+  const std::string scenario = plugin_scenario(dir, example("pd.so"));
+  const std::string out = (dir / "run").string();
+  const auto r = run_marsadcs({"run", "--scenario", scenario, "--out", out, "--size", "160x90", "--no-video", "--no-frames"}, dir);
+  REQUIRE(r.exit_code == 0);
+  const std::string html = slurp(out + "/index.html");
+  const std::string sha = sha256_hex(slurp(example("pd.so")));
+  CHECK(html.find("the plug-in <code>pd.so</code>") != std::string::npos);
+  CHECK(html.find(sha) != std::string::npos);
+  // The run folder's scenario.toml pins the plug-in it ran with.
+  CHECK(slurp(out + "/scenario.toml").find("plugin_sha256 = \"" + sha + "\"") != std::string::npos);
+}
