@@ -48,4 +48,11 @@ static int pd_gains(const char* toml, const double inertia[3], double* K, double
   return *K > 0.0 && *P > 0.0;
 }
 
+/* A malloc'd copy of text (NULL when out of memory): the state keeps the params it reads. */
+static char* copy_text(const char* text) {
+  char* copy = malloc(strlen(text) + 1);
+  if (copy) strcpy(copy, text);
+  return copy;
+}
+
 #endif

@@ -7,38 +7,20 @@
 
 #include "params.h"
 
-typedef struct {
-  const char* params; /* owned copy of the [control.params] text */
-} pd_state;
-
 int marsadcs_control_abi(void) { return MARSADCS_CONTROLLER_ABI; }
 
 void* marsadcs_control_init(const char* params_toml) {
   const double unit[3] = {1.0, 1.0, 1.0}; /* the inertia comes with each step: check the params only */
   double K, P;
   if (!pd_gains(params_toml, unit, &K, &P)) return NULL;
-  pd_state* s = malloc(sizeof *s);
-  char* copy = malloc(strlen(params_toml) + 1);
-  if (!s || !copy) {
-    free(s);
-    free(copy);
-    return NULL;
-  }
-  strcpy(copy, params_toml);
-  s->params = copy;
-  return s;
+  return copy_text(params_toml); /* the state: the params, read again with each step's inertia */
 }
 
 int marsadcs_control(const marsadcs_control_in* in, double u_B[3], void* state) {
-  const pd_state* s = state;
   double K, P;
-  if (!pd_gains(s->params, in->inertia, &K, &P)) return 1;
+  if (!pd_gains(state, in->inertia, &K, &P)) return 1;
   for (int i = 0; i < 3; ++i) u_B[i] = -K * in->sigma_BR[i] - P * in->omega_BR_B[i];
   return 0;
 }
 
-void marsadcs_control_free(void* state) {
-  pd_state* s = state;
-  free((char*)s->params);
-  free(s);
-}
+void marsadcs_control_free(void* state) { free(state); }

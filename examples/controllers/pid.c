@@ -26,14 +26,11 @@ void* marsadcs_control_init(const char* params_toml) {
       param_number(params_toml, "integral_limit", &limit) != 1 || !(Ki > 0.0) || !(limit > 0.0))
     return NULL;
   pid_state* s = calloc(1, sizeof *s);
-  char* copy = malloc(strlen(params_toml) + 1);
-  if (!s || !copy) {
+  if (s) s->params = copy_text(params_toml);
+  if (!s || !s->params) {
     free(s);
-    free(copy);
     return NULL;
   }
-  strcpy(copy, params_toml);
-  s->params = copy;
   s->Ki = Ki;
   s->integral_limit = limit;
   return s;
