@@ -114,6 +114,10 @@ void validate(const Scenario& s) {
        << " N m s; they must be finite and > 0 (change decay_time, damping or give K and P)";
     fail("control", os.str());
   }
+  if (s.max_torque)
+    for (int i = 0; i < 3; ++i) positive("actuators.max_torque", (*s.max_torque)[i], "N m");
+  if (s.disturbance_torque)
+    for (int i = 0; i < 3; ++i) finite("environment.torque", (*s.disturbance_torque)[i]);
   positive("simulation.dt", s.dt, "s");
   positive("simulation.mission_duration", s.mission_duration, "s");
   positive("simulation.mode_duration", s.mode_duration, "s");

@@ -2,6 +2,7 @@
 /// The constant description of one run (the README's "Scenario files" section); the built-in one is the
 /// paper's (Table 1, Eq. 2-3, gains by Eq. 32-33). Units are the engine's (km, s, rad, rad/s).
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "control.hpp"
@@ -22,6 +23,12 @@ struct Scenario {
   double dt = 1.0;                // RK4 step [s]
   double mission_duration = 6500.0;  // [s]
   double mode_duration = 600.0;      // single-mode cases [s]
+  // Optional models beyond the paper (absent: the paper's ideal actuators in a torque-free
+  // environment, bit for bit). The torque-free case stays torque-free with them.
+  std::optional<Vec3> max_torque;    // [actuators] per body axis [N m]: u_i clipped to +-max_i
+  bool gravity_gradient = false;     // [environment] L_gg = 3 mu / |R|^5 (R_B x [I] R_B)
+  std::optional<Vec3> disturbance_torque;  // [environment] torque: constant, body-fixed [N m]
+  bool has_environment() const { return gravity_gradient || disturbance_torque.has_value(); }
 };
 
 /// The paper's scenario.

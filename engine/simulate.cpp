@@ -98,6 +98,7 @@ class StepModel {
       out.sigma_BR = x.sigma_BN;
       out.omega_BR_B = x.omega_BN_B;
       out.u_B.setZero();
+      out.saturated = false;
       return;
     }
     const Reference ref = reference(out.mode, p_lmo, t);
@@ -106,6 +107,21 @@ class StepModel {
     out.sigma_BR = dcm_to_mrp(dcm_BN * ref.dcm_RN.transpose());
     out.omega_BR_B = x.omega_BN_B - dcm_BN * ref.omega_RN_N;
     out.u_B = pd_control(gains_, out.sigma_BR, out.omega_BR_B);
+    out.saturated = s_.max_torque && clip_torque(out.u_B, *s_.max_torque);
+  }
+
+  /// Whether the step needs the environment's torques (never in the torque-free case).
+  bool has_environment() const { return s_.has_environment() && !c_.is_free(); }
+
+  /// The environment over the step [t, t + h]: the LMO position at the RK4 stage times, in m.
+  StepEnvironment environment(double t, double h) const {
+    StepEnvironment env;
+    env.gravity_gradient = s_.gravity_gradient;
+    env.mu = s_.mu * 1e9;  // km^3/s^2 -> m^3/s^2
+    if (s_.gravity_gradient)
+      for (int stage = 0; stage < 3; ++stage) env.r_N[stage] = lmo_.r_N(t + 0.5 * stage * h) * 1e3;
+    if (s_.disturbance_torque) env.torque_B = *s_.disturbance_torque;
+    return env;
   }
 
   const PdGains& gains() const { return gains_; }
@@ -190,7 +206,8 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
     if (x.omega_BN_B.squaredNorm() * h * h > kMaxRotationPerStep * kMaxRotationPerStep)
       throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
                             coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt"));
-    x = rk4_step(x, s.inertia, sample.u_B, t_next - t);
+    x = model.has_environment() ? rk4_step(x, s.inertia, sample.u_B, model.environment(t, h), h)
+                                : rk4_step(x, s.inertia, sample.u_B, t_next - t);
     t_prev = t;
     if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);
     if (!x.omega_BN_B.allFinite() || x.omega_BN_B.squaredNorm() > 1e12)  // |omega| > 1e6 rad/s

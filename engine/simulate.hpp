@@ -42,9 +42,10 @@ struct Sample {
   Vec3 omega_BN_B;   // [rad/s]
   Vec3 sigma_BR;     // [-], short rotation
   Vec3 omega_BR_B;   // [rad/s]
-  Vec3 u_B;          // control torque [N m], held over the step that follows
+  Vec3 u_B;          // control torque [N m], held over the step that follows (after the limit)
   Vec3 r_LMO_N;      // [km]
   Vec3 r_GMO_N;      // [km]
+  bool saturated = false;  // the actuator limit clipped an axis of u_B (never without a limit)
 };
 
 /// A run of one mode: [t0, t1) in mode, t1 = the time of the first sample of the next run (of

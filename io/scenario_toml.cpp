@@ -24,6 +24,8 @@ const std::map<std::string, std::vector<std::string>> kKeys = {
     {"control", {"decay_time", "damping", "K", "P"}},
     {"modes", {"comm_angle", "gmo_secondary_axis"}},
     {"simulation", {"dt", "mission_duration", "mode_duration"}},
+    {"actuators", {"max_torque"}},
+    {"environment", {"gravity_gradient", "torque"}},
 };
 
 size_t edit_distance(const std::string& a, const std::string& b) {
@@ -94,6 +96,11 @@ class Reader {
   std::string string(const toml::node& n, const std::string& key) const {
     if (auto v = n.value<std::string>(); v && n.is_string()) return *v;
     fail(n.source(), key + ": must be a string, got " + type_name(n));
+  }
+
+  bool boolean(const toml::node& n, const std::string& key) const {
+    if (auto v = n.value<bool>(); v && n.is_boolean()) return *v;
+    fail(n.source(), key + ": must be true or false, got " + type_name(n));
   }
 
   static std::string type_name(const toml::node& n) {
@@ -209,6 +216,11 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
           else if (a == "n3") s.modes.gmo_secondary_axis = SecondaryAxis::n3;
           else rd.fail(node.source(), full + ": unknown axis '" + a + "' (allowed: \"n2\", \"n3\")");
         }
+      } else if (section == "actuators") {
+        s.max_torque = rd.vec3(node, full);
+      } else if (section == "environment") {
+        if (key == "gravity_gradient") s.gravity_gradient = rd.boolean(node, full);
+        else s.disturbance_torque = rd.vec3(node, full);
       } else {
         const double v = rd.number(node, full);
         if (key == "dt") s.dt = v;
@@ -333,6 +345,19 @@ std::string scenario_to_toml(const Scenario& s) {
      << axis_name(s.modes.gmo_secondary_axis) << "\"\n";
   os << "\n[simulation]\ndt = " << zero_sign(s.dt) << "\nmission_duration = " << zero_sign(s.mission_duration)
      << "\nmode_duration = " << zero_sign(s.mode_duration) << "\n";
+  // Beyond the paper: written only when set, so the paper's scenario.toml stays as it was.
+  if (s.max_torque) {
+    os << "\n[actuators]\nmax_torque = ";
+    v3(*s.max_torque, zero_sign);
+    os << "\n";
+  }
+  if (s.has_environment()) os << "\n[environment]\n";
+  if (s.gravity_gradient) os << "gravity_gradient = true\n";
+  if (s.disturbance_torque) {
+    os << "torque = ";
+    v3(*s.disturbance_torque, zero_sign);
+    os << "\n";
+  }
   return os.str();
 }
 

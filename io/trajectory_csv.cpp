@@ -14,6 +14,8 @@ namespace {
 const char* const kVectors[] = {"sigma_BN", "omega_BN_B", "sigma_BR", "omega_BR_B",
                                 "u_B",      "r_LMO_N",    "r_GMO_N"};
 constexpr int kColumns = 2 + 7 * 3;
+// The optional last column: 1 when the actuator limit clipped u_B at that step.
+constexpr const char* kSaturated = "saturated";
 
 Vec3 Sample::*const kFields[] = {&Sample::sigma_BN, &Sample::omega_BN_B, &Sample::sigma_BR,
                                  &Sample::omega_BR_B, &Sample::u_B, &Sample::r_LMO_N,
@@ -95,11 +97,11 @@ void for_each_line(const std::string& text, const std::string& source, F&& f) {
 
 }  // namespace
 
-std::string trajectory_csv_header() {
+std::string trajectory_csv_header(bool saturated_column) {
   std::string h = "t,mode";
   for (const char* v : kVectors)
     for (int i = 1; i <= 3; ++i) h += std::string(",") + v + "_" + std::to_string(i);
-  return h;
+  return saturated_column ? h + "," + kSaturated : h;
 }
 
 std::string format_double(double v) {
@@ -108,8 +110,9 @@ std::string format_double(double v) {
   return s;
 }
 
-void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples) {
-  out << trajectory_csv_header() << "\n";
+void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
+                          bool saturated_column) {
+  out << trajectory_csv_header(saturated_column) << "\n";
   std::string line;
   for (const Sample& s : samples) {
     line.clear();
@@ -128,6 +131,7 @@ void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples)
         line += ',';
         append_double(line, v);
       }
+    if (saturated_column) line += s.saturated ? ",1" : ",0";
     line += '\n';
     out << line;
   }
@@ -144,7 +148,7 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
   if (text.find('\0') != std::string::npos)
     throw InputError(source + ": contains NUL bytes; not a trajectory CSV");
   std::vector<Sample> samples;
-  bool header_seen = false;
+  bool header_seen = false, saturated_column = false;
   std::vector<std::string> expected = split(trajectory_csv_header());
   for_each_line(text, source, [&](const std::string& line, size_t number) {
     const auto cells = split(line);
@@ -157,14 +161,16 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
           fail(source, number, "header column " + std::to_string(i + 1) + " is '" +
                                    visible(cells[i].substr(0, 40)) + "', expected '" + expected[i] + "'");
       }
-      if (cells.size() > expected.size())
-        fail(source, number, "unknown extra column '" + cells[expected.size()].substr(0, 40) + "'");
+      saturated_column = cells.size() > expected.size() && cells[expected.size()] == kSaturated;
+      if (cells.size() > expected.size() + saturated_column)
+        fail(source, number, "unknown extra column '" + cells[expected.size() + saturated_column].substr(0, 40) + "'");
       header_seen = true;
       return;
     }
-    if (cells.size() != static_cast<size_t>(kColumns))
+    const size_t columns = kColumns + saturated_column;
+    if (cells.size() != columns)
       fail(source, number, "row has " + std::to_string(cells.size()) + " cells, expected " +
-                               std::to_string(kColumns) + " (truncated file?)");
+                               std::to_string(columns) + " (truncated file?)");
     Sample s{};
     s.t = parse_number(cells[0], source, number, "t");
     try {
@@ -176,6 +182,12 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
     for (auto field : kFields)
       for (int i = 0; i < 3; ++i, ++c)
         (s.*field)[i] = parse_number(cells[c], source, number, expected[c]);
+    if (saturated_column) {
+      if (cells[kColumns] != "0" && cells[kColumns] != "1")
+        fail(source, number, std::string("column '") + kSaturated + "': '" + cells[kColumns].substr(0, 40) +
+                                 "' must be 0 or 1");
+      s.saturated = cells[kColumns] == "1";
+    }
     if (!samples.empty() && !(s.t > samples.back().t))
       fail(source, number, "column 't': times must increase (" + format_double(s.t) +
                                " after " + format_double(samples.back().t) + ")");

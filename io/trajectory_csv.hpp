@@ -12,19 +12,24 @@
 
 namespace marsadcs {
 
-/// The trajectory header line (no newline).
-std::string trajectory_csv_header();
+/// The trajectory header line (no newline); with `,saturated` at the end when asked.
+std::string trajectory_csv_header(bool saturated_column = false);
 
-void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples);
+/// saturated_column: add the `saturated` column (0/1: the actuator limit clipped u_B), written
+/// only for a scenario with a torque limit so that other CSVs stay as they were.
+void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
+                          bool saturated_column = false);
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events);
 
-/// Parses a trajectory CSV. InputError "FILE:LINE: ..." on a missing/unknown column, a short
-/// row, a non-numeric or non-finite cell, an unknown mode, times not increasing, or no rows.
+/// Parses a trajectory CSV, with or without the `saturated` column (without: saturated = false).
+/// InputError "FILE:LINE: ..." on a missing/unknown column, a short row, a non-numeric or
+/// non-finite cell, a saturated cell other than 0 or 1, an unknown mode, times not increasing,
+/// or no rows.
 std::vector<Sample> read_trajectory_csv(const std::string& path);
 std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::string& source);
 
 /// Largest trajectory CSV read: one row per step of the longest run a scenario may ask for
-/// (kMaxSteps + 1 rows) at 600 bytes a row (the writer's longest: 23 numbers of at most 24
+/// (kMaxSteps + 1 rows) at 600 bytes a row (the writer's longest, 582: 23 numbers of at most 24
 /// characters, a mode name and the commas).
 inline constexpr std::uint64_t kMaxTrajectoryCsvBytes = (kMaxSteps + 2) * 600;
 /// Largest events CSV read: at most one switch per step, 64 bytes a row.

@@ -43,7 +43,7 @@ void write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Ca
   write_atomically(L.path(RunLayout::scenario()), [&](std::ostream& o) { o << scenario_text; });
   for (const auto& [c, tr] : traj) {
     fs::create_directories(L.path(RunLayout::case_dir(c)));
-    write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, tr.samples); });
+    write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, tr.samples, s.max_torque.has_value()); });
     if (c.mission)
       write_atomically(L.path(RunLayout::events()), [&](std::ostream& o) { write_events_csv(o, tr.events); });
     throw_if_stopped();

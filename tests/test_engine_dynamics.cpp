@@ -88,3 +88,70 @@ TEST_CASE("the shadow switch keeps |sigma_BN| <= 1 without changing the attitude
   CHECK(next.sigma_BN.norm() <= 1.0);
   CHECK((mrp_to_dcm(next.sigma_BN) - mrp_to_dcm(raw_next.sigma_BN)).norm() < 1e-14);
 }
+
+// ---- Actuator limit and the environment's torques (issue 15) --------------------------------
+
+TEST_CASE("gravity-gradient torque: zero with a principal axis at Mars, 3 mu / 2 r^3 dI at 45 deg", "[engine]") {
+  const Vec3 inertia(10, 5, 7.5);
+  const double mu = 42828.3e9, r = 3796.19e3;  // Mars [m^3/s^2], LMO radius [m]
+  const double n2 = mu / (r * r * r);          // orbit rate squared [1/s^2]
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {1.0, -1.0}) {
+      // Exactly along a principal axis: R x [I] R has zero components, whatever mu and r.
+      Vec3 R_B = Vec3::Zero();
+      R_B[axis] = sign * r;
+      CHECK(gravity_gradient_torque(R_B, inertia, mu).norm() == 0.0);
+    }
+  // R_B at 45 deg between b_i and b_j: R x [I] R = r^2 / 2 (I_j - I_i) b_k (i, j, k cyclic), so
+  // L_k = 3 mu / r^5 * r^2 / 2 (I_j - I_i) = 1.5 n^2 (I_j - I_i); the other axes are zero.
+  const double c = std::sqrt(0.5);
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;
+    Vec3 R_B = Vec3::Zero();
+    R_B[i] = c * r;
+    R_B[j] = c * r;
+    const Vec3 L = gravity_gradient_torque(R_B, inertia, mu);
+    const double expected = 1.5 * n2 * (inertia[j] - inertia[i]);
+    INFO("axes " << i + 1 << "," << j + 1 << ": L = " << L.transpose() << ", expected " << expected);
+    // Only rounding separates the two (a few ulp of a ~6e-6 N m torque).
+    CHECK(std::abs(L[k] - expected) < 1e-12 * std::abs(expected));
+    CHECK(std::abs(L[i]) < 1e-12 * std::abs(expected));
+    CHECK(std::abs(L[j]) < 1e-12 * std::abs(expected));
+  }
+  // The paper's craft at 400 km: |L| = 1.5 n^2 (10 - 5) = 5.87 uN m at 45 deg in the b1-b2 plane.
+  CHECK(std::abs(1.5 * n2 * 5.0 - 5.87e-6) < 0.01e-6);
+}
+
+TEST_CASE("the environment's torque follows the attitude of each RK4 stage", "[engine]") {
+  const Vec3 inertia(10, 5, 7.5);
+  StepEnvironment env;
+  env.gravity_gradient = true;
+  env.mu = 42828.3e9;
+  for (Vec3& r : env.r_N) r = Vec3(3796.19e3, 0, 0);  // along n1
+  env.torque_B = Vec3(1e-6, -2e-6, 3e-6);
+  // B turned by 45 deg about n3: [BN] = R3(45 deg), so [BN] n1 = (c, -c, 0) and, with the MRP
+  // tan(45 deg / 4) b3, L_3 = 3 mu / r^3 (c)(-c)(I2 - I1) = -1.5 n^2 (I2 - I1) > 0.
+  const double n2 = env.mu / std::pow(3796.19e3, 3);
+  const Vec3 sigma(0, 0, std::tan(45.0 * kDeg / 4.0));
+  const Vec3 L = env.at(1, sigma, inertia);
+  const Vec3 expected = env.torque_B + Vec3(0, 0, -1.5 * n2 * (5.0 - 10.0));
+  CHECK((L - expected).norm() < 1e-12 * expected.norm());  // rounding only
+  // With b1 along n1 (sigma = 0) only the constant part is left.
+  CHECK((env.at(0, Vec3::Zero(), inertia) - env.torque_B).norm() < 1e-18);
+  // A step with the environment off reproduces the plain RK4 step bit for bit.
+  const AttitudeState x{Vec3(0.1, -0.2, 0.3), Vec3(0.01, 0.02, -0.03)};
+  const Vec3 u(1e-3, -2e-3, 5e-4);
+  const AttitudeState a = rk4_step(x, inertia, u, StepEnvironment{}, 1.0), b = rk4_step(x, inertia, u, 1.0);
+  CHECK(a.sigma_BN == b.sigma_BN);
+  CHECK(a.omega_BN_B == b.omega_BN_B);
+}
+
+TEST_CASE("clip_torque clamps each axis to its limit and says whether it clipped", "[engine]") {
+  const Vec3 max(1e-3, 2e-3, 3e-3);
+  Vec3 u(5e-3, -1e-3, -9e-3);
+  CHECK(clip_torque(u, max));
+  CHECK(u == Vec3(1e-3, -1e-3, -3e-3));
+  Vec3 inside(-1e-3, 2e-3, 0.0);  // on the limit is not clipping
+  CHECK_FALSE(clip_torque(inside, max));
+  CHECK(inside == Vec3(-1e-3, 2e-3, 0.0));
+}

@@ -79,10 +79,24 @@ struct Independent {
     return Vec3(C(1, 2) - C(2, 1), C(2, 0) - C(0, 2), C(0, 1) - C(1, 0)) / (z * (z + 2));
   }
 
+  // The environment's torque at time t for attitude q: L = 3 mu / |R|^5 [R~] [I] R with R the
+  // LMO position in B [m], plus the constant disturbance.
+  Vec3 environment(double t, const Vec3& q) const {
+    Vec3 L = s.disturbance_torque ? *s.disturbance_torque : Vec3::Zero();
+    if (s.gravity_gradient) {
+      const Vec3 R = mrp_dcm(q) * pos(s.lmo, t) * 1000.0;
+      const double mu = s.mu * 1e9;
+      L += 3 * mu / std::pow(R.norm(), 5) * skew(R) * Mat3(s.inertia.asDiagonal()) * R;
+    }
+    return L;
+  }
+
   using X = Eigen::Matrix<double, 6, 1>;
-  X rate(const X& x, const Vec3& L) const {
+  // env: add the environment's torque at time t (every RK4 stage).
+  X rate(const X& x, const Vec3& u, double t = 0, bool env = false) const {
     const Vec3 q = x.head<3>(), w = x.tail<3>();
     const Mat3 I = s.inertia.asDiagonal();
+    const Vec3 L = env ? Vec3(u + environment(t, q)) : u;
     X d;
     d.head<3>() = 0.25 * ((1 - q.squaredNorm()) * Mat3::Identity() + 2 * skew(q) + 2 * q * q.transpose()) * w;
     d.tail<3>() = I.inverse() * (-skew(w) * I * w + L);
@@ -109,10 +123,14 @@ struct Independent {
         if (sBR.squaredNorm() > 1) sBR = -sBR / sBR.squaredNorm();
         const Vec3 wBR = x.tail<3>() - BN * wRN;
         L = -K * sBR - P * wBR;
+        if (s.max_torque)
+          for (int i = 0; i < 3; ++i) L[i] = std::max(-(*s.max_torque)[i], std::min((*s.max_torque)[i], L[i]));
       }
       const double h = s.dt;
-      const X k1 = rate(x, L), k2 = rate(x + h / 2 * k1, L), k3 = rate(x + h / 2 * k2, L),
-              k4 = rate(x + h * k3, L);
+      // The torque-free case stays torque-free.
+      const bool env = !c.is_free() && (s.gravity_gradient || s.disturbance_torque);
+      const X k1 = rate(x, L, t, env), k2 = rate(x + h / 2 * k1, L, t + h / 2, env),
+              k3 = rate(x + h / 2 * k2, L, t + h / 2, env), k4 = rate(x + h * k3, L, t + h, env);
       x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
       if (x.head<3>().squaredNorm() > 1) x.head<3>() = -x.head<3>() / x.head<3>().squaredNorm();
     }
@@ -208,6 +226,15 @@ TEST_CASE("engine agrees with an independent implementation at every step", "[en
          s.modes.comm_angle = 45 * kDeg;
          s.dt = 2.0;
        }},
+      {"1 mN m torque limit", [](Scenario& s) { s.max_torque = Vec3(1e-3, 1e-3, 1e-3); }},
+      {"uneven limit, gravity gradient, constant torque", [](Scenario& s) {
+         s.max_torque = Vec3(2e-3, 0.5e-3, 1e-3);
+         s.gravity_gradient = true;
+         s.disturbance_torque = Vec3(2e-5, -1e-5, 3e-5);
+       }},
+      // The paper's craft feels up to ~6 uN m, K = 1/180 N m: sigma_BR moves by ~1e-3, far
+      // above the 1e-8 agreement, so a wrong sign, axis or stage time shows.
+      {"gravity gradient alone", [](Scenario& s) { s.gravity_gradient = true; }},
   };
   for (const auto& v : variants) {
     Scenario s = paper_scenario();
@@ -254,5 +281,74 @@ TEST_CASE("a step so large that integration diverges is a SimulationError", "[en
     // The accuracy guard stops it at the first step, before anything diverges: |omega0| =
     // 0.0520 rad/s (|(1, 1.75, -2.2)| deg/s) times 400 s is 20.8 rad.
     CHECK_THAT(e.what(), Catch::Contains("step too coarse at t = 0 s") && Catch::Contains("dt = 20.8 rad"));
+  }
+}
+
+// ---- Actuator limit and the environment's torques (issue 15) --------------------------------
+
+TEST_CASE("a torque limit clips the PD torque per axis and flags it; the switch times stay", "[engine]") {
+  Scenario s = paper_scenario();
+  const Vec3 max(1e-3, 0.5e-3, 2e-3);
+  s.max_torque = max;
+  const Trajectory tr = simulate(s, Case::full_mission());
+  long clipped = 0;
+  for (const Sample& x : tr.samples) {
+    // The torque the PD law asks for, from the logged errors (Eq. 29), clamped here.
+    const Vec3 asked = -tr.gains.K * x.sigma_BR - tr.gains.P * x.omega_BR_B;
+    bool over = false;
+    for (int i = 0; i < 3; ++i) {
+      REQUIRE(std::abs(x.u_B[i]) <= max[i]);
+      over = over || std::abs(asked[i]) > max[i];
+      // Inside the limit the applied torque is the PD torque (one rounding of the sum apart);
+      // outside it is the limit with the PD torque's sign.
+      const double applied = std::abs(asked[i]) > max[i] ? std::copysign(max[i], asked[i]) : asked[i];
+      REQUIRE(std::abs(x.u_B[i] - applied) <= 1e-15);
+    }
+    // Only a PD torque within rounding of the limit could make the flag and the test disagree.
+    REQUIRE(x.saturated == over);
+    clipped += x.saturated;
+  }
+  // The paper asks for 9.4 mN m at t = 0 and ~4 mN m after each switch: the limit bites.
+  CHECK(clipped > 100);
+  // Switch times come from the orbits alone: the limit changes none of them, to the bit.
+  const Trajectory paper = simulate(paper_scenario(), Case::full_mission());
+  REQUIRE(tr.events.size() == paper.events.size());
+  for (std::size_t k = 0; k < paper.events.size(); ++k) {
+    CHECK(tr.events[k].t_located == paper.events[k].t_located);
+    CHECK(tr.events[k].t_step == paper.events[k].t_step);
+  }
+}
+
+TEST_CASE("a constant disturbance torque leaves Sun pointing at sigma_BR = L / K", "[engine]") {
+  // R_s is inertially fixed (omega_R/N = 0): at rest in R, Euler's equation reduces to
+  // 0 = -K sigma_BR + L, so the equilibrium is sigma_BR = L / K exactly (MRP, no small angle).
+  Scenario s = paper_scenario();
+  const Vec3 L(2e-5, -1e-5, 3e-5);
+  s.disturbance_torque = L;
+  const Trajectory tr = simulate(s, Case::single(Mode::sun), 4000.0);
+  const Vec3 expected = L / tr.gains.K;
+  const Sample& last = tr.samples.back();
+  INFO("sigma_BR " << last.sigma_BR.transpose() << ", expected " << expected.transpose());
+  // After 4000 s = 33 T_max the transient is e^-33 ~ 5e-15 of the ~3 rad start: what is left
+  // is rounding; 1e-9 relative of |L / K| = 7e-3 is far below a wrong sign or a missing term.
+  CHECK((last.sigma_BR - expected).norm() < 1e-9 * expected.norm());
+  // Pointing error 4 atan |L / K| = 1.5 deg for the paper's K = 1/180 N m.
+  CHECK(std::abs(mrp_angle(last.sigma_BR) - 4 * std::atan(expected.norm())) < 1e-9);
+}
+
+TEST_CASE("with the new keys inactive the paper's trajectories are unchanged to the bit", "[engine]") {
+  // A limit no torque reaches and a zero disturbance take the new code paths (clip, stage
+  // torques) yet must give the paper's numbers exactly; absent keys take the old ones.
+  Scenario s = paper_scenario();
+  s.max_torque = Vec3(1.0, 1.0, 1.0);
+  s.disturbance_torque = Vec3::Zero();
+  for (Case c : all_cases()) {
+    const Trajectory a = simulate(s, c), b = simulate(paper_scenario(), c);
+    REQUIRE(a.samples.size() == b.samples.size());
+    for (std::size_t k = 0; k < a.samples.size(); ++k) {
+      const Sample &x = a.samples[k], &y = b.samples[k];
+      REQUIRE((x.sigma_BN == y.sigma_BN && x.omega_BN_B == y.omega_BN_B && x.u_B == y.u_B));
+      REQUIRE_FALSE(x.saturated);
+    }
   }
 }

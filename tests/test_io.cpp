@@ -28,6 +28,9 @@ void check_same(const Scenario& a, const Scenario& b) {
   CHECK(a.dt == b.dt);
   CHECK(a.mission_duration == b.mission_duration);
   CHECK(a.mode_duration == b.mode_duration);
+  CHECK(a.max_torque == b.max_torque);
+  CHECK(a.gravity_gradient == b.gravity_gradient);
+  CHECK(a.disturbance_torque == b.disturbance_torque);
 }
 
 std::string error_of(const std::string& toml) {
@@ -134,4 +137,73 @@ TEST_CASE("trajectory CSV errors name the line and column", "[io]") {
   CHECK_THAT(err(header + bad_mode + "\n"), Catch::Contains("unknown mode"));
   CHECK_THAT(err("t,mode,sigma_BN_1\n" + good + "\n"), Catch::StartsWith("x.csv:1: header"));
   CHECK_THAT(err(header + good + "\n" + good + "\n"), Catch::StartsWith("x.csv:3:") && Catch::Contains("increase"));
+}
+
+TEST_CASE("[actuators] and [environment] keys parse, round-trip and are written only when set", "[io]") {
+  const Scenario s = parse_scenario("[actuators]\nmax_torque = [1e-3, 2e-3, 3e-3]\n"
+                                    "[environment]\ngravity_gradient = true\ntorque = [1e-6, 0, -2e-6]\n",
+                                    "keys.toml");
+  REQUIRE(s.max_torque);
+  CHECK(*s.max_torque == Vec3(1e-3, 2e-3, 3e-3));
+  CHECK(s.gravity_gradient);
+  REQUIRE(s.disturbance_torque);
+  CHECK(*s.disturbance_torque == Vec3(1e-6, 0, -2e-6));
+  check_same(parse_scenario(scenario_to_toml(s), "roundtrip.toml"), s);
+  // Each key alone round-trips too, without the others appearing.
+  Scenario only_gg = paper_scenario();
+  only_gg.gravity_gradient = true;
+  const std::string gg_text = scenario_to_toml(only_gg);
+  CHECK(gg_text.find("[environment]\ngravity_gradient = true\n") != std::string::npos);
+  CHECK(gg_text.find("torque") == std::string::npos);
+  check_same(parse_scenario(gg_text, "gg.toml"), only_gg);
+  // The paper's scenario.toml has none of them (its run folder stays byte-identical), and
+  // gravity_gradient = false is the paper's model, written as nothing.
+  const std::string paper = scenario_to_toml(paper_scenario());
+  CHECK(paper.find("[actuators]") == std::string::npos);
+  CHECK(paper.find("[environment]") == std::string::npos);
+  CHECK(scenario_to_toml(parse_scenario("[environment]\ngravity_gradient = false\n", "off.toml")) == paper);
+  CHECK_THAT(error_of("[environment]\ngravity_gradient = \"yes\"\n"),
+             Catch::StartsWith("test.toml:2: environment.gravity_gradient: must be true or false, got a string"));
+  CHECK_THAT(error_of("[actuators]\nmax_torque = [1e-3, 1e-3]\n"),
+             Catch::StartsWith("test.toml:2: actuators.max_torque: must be an array of 3 numbers"));
+}
+
+TEST_CASE("the saturated column: written only with a torque limit, read with or without it", "[io]") {
+  Scenario s = paper_scenario();
+  s.max_torque = Vec3(1e-3, 1e-3, 1e-3);
+  const Trajectory tr = simulate(s, Case::single(Mode::sun), 30.0);
+  std::ostringstream with, without;
+  write_trajectory_csv(with, tr.samples, true);
+  write_trajectory_csv(without, tr.samples);
+  // The README's header, spelled out here, with ",saturated" only when asked for.
+  const std::string header =
+      "t,mode,sigma_BN_1,sigma_BN_2,sigma_BN_3,omega_BN_B_1,omega_BN_B_2,omega_BN_B_3,sigma_BR_1,"
+      "sigma_BR_2,sigma_BR_3,omega_BR_B_1,omega_BR_B_2,omega_BR_B_3,u_B_1,u_B_2,u_B_3,r_LMO_N_1,"
+      "r_LMO_N_2,r_LMO_N_3,r_GMO_N_1,r_GMO_N_2,r_GMO_N_3";
+  CHECK(without.str().substr(0, without.str().find('\n')) == header);
+  CHECK(with.str().substr(0, with.str().find('\n')) == header + ",saturated");
+  const auto back = parse_trajectory_csv(with.str(), "with.csv");
+  const auto plain = parse_trajectory_csv(without.str(), "without.csv");
+  REQUIRE(back.size() == tr.samples.size());
+  int saturated = 0;
+  for (std::size_t k = 0; k < back.size(); ++k) {
+    CHECK(back[k].saturated == tr.samples[k].saturated);
+    CHECK_FALSE(plain[k].saturated);
+    CHECK(back[k].u_B == plain[k].u_B);
+    saturated += back[k].saturated;
+  }
+  // The Sun slew asks for up to 9.4 mN m at the start: the 1 mN m limit clips at once.
+  CHECK(back.front().saturated);
+  CHECK(saturated > 10);
+  // A flag other than 0 or 1, or a row without it under the saturated header, is refused.
+  const std::string head = header + ",saturated\n";
+  const std::string row = with.str().substr(head.size(), with.str().find('\n', head.size()) - head.size());
+  REQUIRE(row.ends_with(",1"));
+  const std::string cells = row.substr(0, row.size() - 2);
+  CHECK_THROWS_WITH(parse_trajectory_csv(head + cells + ",2\n", "bad.csv"),
+                    Catch::StartsWith("bad.csv:2: column 'saturated': '2' must be 0 or 1"));
+  CHECK_THROWS_WITH(parse_trajectory_csv(head + cells + "\n", "short.csv"),
+                    Catch::StartsWith("short.csv:2: row has 23 cells, expected 24"));
+  CHECK_THROWS_WITH(parse_trajectory_csv(header + ",saturated,extra\n", "extra.csv"),
+                    Catch::Contains("unknown extra column 'extra'"));
 }
