@@ -29,7 +29,9 @@ std::vector<std::pair<std::string, double>> derived_values(const RunAnalysis& a)
                        {what + " overshoot", m.peak_overshoot},
                        {what + " peak torque", m.peak_torque.maxCoeff()},
                        {what + " final error", m.final_error_deg},
-                       {what + " final rate error", m.final_rate_error_deg_s}});
+                       {what + " final rate error", m.final_rate_error_deg_s},
+                       {what + " peak disturbance torque", m.peak_disturbance.maxCoeff()},
+                       {what + " steady-state error", m.steady_error_deg.value_or(0.0)}});
   };
   for (const auto& [c, ca] : a.cases) add_metrics(case_name(c), ca.metrics);
   for (std::size_t k = 0; k < a.slews.size(); ++k) add_metrics("slew " + std::to_string(k + 1), a.slews[k].metrics);
@@ -78,6 +80,7 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
   a.paper_orbits = has_paper_orbits(s);
   a.paper_control = has_paper_control(s);
   a.events = std::move(events);
+  const DisturbanceModel disturbance{&a.scenario, a.T_max};
   for (auto& [c, samples] : trajectories) {
     CaseAnalysis ca;
     ca.kase = c;
@@ -87,12 +90,14 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
     const double end = c.mission && !a.events.empty()
                            ? std::nextafter(a.events.front().t_step, -1e300)
                            : ca.samples.back().t;
-    ca.metrics = window_metrics(ca.samples, ca.samples.front().t, end);
+    // The torque-free case stays torque-free: no environment in it.
+    ca.metrics = window_metrics(ca.samples, ca.samples.front().t, end,
+                                c.is_free() ? DisturbanceModel{} : disturbance);
     ca.key_frames = key_frames(c, ca.samples, c.mission ? a.events
                                                                  : std::vector<SwitchEvent>{});
     a.cases.emplace(c, std::move(ca));
   }
-  if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events);
+  if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events, disturbance);
   a.switches = compare_switches(a.events, a.paper_orbits, a.paper);
 
   // Verification checks, in the order the report lists them.

@@ -76,7 +76,13 @@ Check check_settling(const std::string& case_label, const CaseMetrics& m, double
   // the linear first-order estimate (ln 20 = 3.0) of the slowest axis; 25 % margin because the
   // nonlinear response from a large initial error and rate differs from it by tens of percent.
   c.requirement = "95 % settling time <= 1.25 x 3 T_max = " + num(bound, 1) + " s";
-  if (m.settling_time) {
+  if (m.saturated_share > 0.0) {
+    // The bound is the linear loop's; a clipped torque slews at the limit's pace instead.
+    c.measured = (m.settling_time ? num(*m.settling_time, 1) + " s" : std::string("not settled")) +
+                 ", with the torque limit clipping " + num(100.0 * m.saturated_share, 1) +
+                 " % of the time: the linear bound does not apply";
+    c.status = CheckStatus::not_applicable;
+  } else if (m.settling_time) {
     c.measured = num(*m.settling_time, 1) + " s";
     c.status = pass_if(*m.settling_time <= bound);
   } else if (m.t_end - m.t_begin > bound) {

@@ -42,7 +42,7 @@ Check check_gain_design(const Scenario& s, const PdGains& gains);
 
 /// The 95 % settling time of one single-mode case is at most 1.25 x 3 T_max (an upper bound:
 /// faster is fine). Not settled: a failure when the run lasted longer than the bound, n/a when
-/// it ended before it.
+/// it ended before it. n/a when the torque limit clipped u_B at any time (the bound is linear).
 Check check_settling(const std::string& case_label, const CaseMetrics& m, double T_max);
 
 /// Every located switch time within 1 s of the paper's, in the paper's order and modes. n/a

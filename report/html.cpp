@@ -168,6 +168,10 @@ class Page {
   std::ostringstream o_;
 
   bool exists(const std::string& rel) const { return m_.has(rel); }
+  // The optional models beyond the paper: their rows and columns appear only when set.
+  bool limited() const { return a_.scenario.max_torque.has_value(); }
+  bool disturbed() const { return a_.scenario.has_environment(); }
+  std::string limit_text() const { return vec3(*a_.scenario.max_torque, 3, 1e3); }
   const CaseAnalysis* kase(Case c) const {
     auto it = a_.cases.find(c);
     return it == a_.cases.end() ? nullptr : &it->second;
@@ -215,7 +219,10 @@ class Page {
         settle += (settle.empty() ? "" : " / ") + opt_s(k->metrics.settling_time, 0);
         names += (names.empty() ? "" : " / ") + std::string(mode_info(m).short_label);
       }
-    card("", "95 % settling, " + names, settle + " s", "3 T<sub>max</sub> = " + num(3 * a_.T_max, 0) + " s", true);
+    card("", "95 % settling, " + names, settle + " s",
+         "3 T<sub>max</sub> = " + num(3 * a_.T_max, 0) + " s" +
+             (limited() ? "; torque limit " + limit_text() + " mN m" : std::string()),
+         true);
     card("", "Mode switches", std::to_string(a_.events.size()),
          a_.events.empty() ? std::string("none") : switch_list(), true);
     card("", "PD gains (Eq. 29)", "P = " + num(a_.gains.P, 4) + " N m s", "K = " + num(a_.gains.K, 4) + " N m");
@@ -276,6 +283,13 @@ class Page {
         {"Integrator", "RK4, fixed step " + num(s.dt, 0) + ", torque held over each step", "s"},
         {"Mission duration", num(s.mission_duration, 0), "s"},
         {"Single-mode case duration", num(s.mode_duration, 0), "s"}};
+    if (limited())
+      rules.rows.push_back({"Actuator torque limit |u<sub>i</sub>| &le; (clipped per axis)", limit_text(), "mN m"});
+    if (s.gravity_gradient)
+      rules.rows.push_back({"Gravity-gradient torque", "3 &mu; / |R|<sup>5</sup> (R<sub>B</sub> &times; [I] "
+                                                       "R<sub>B</sub>), at every RK4 stage", ""});
+    if (s.disturbance_torque)
+      rules.rows.push_back({"Constant disturbance torque L<sub>B</sub>", vec3(*s.disturbance_torque, 3, 1e6), "&micro;N m"});
     o_ << "<h3>Mode rules and simulation</h3>\n" << rules.html() << "</section>\n";
   }
 
@@ -313,9 +327,25 @@ class Page {
   }
 
   std::vector<std::string> metric_cells(const CaseMetrics& m) const {
-    return {opt_s(m.settling_time), num(m.initial_error_deg, 2),
-            num(100 * m.peak_overshoot, 1), num(1e3 * m.peak_torque.maxCoeff(), 3),
-            num(m.final_error_deg, 3), num(m.final_rate_error_deg_s, 4)};
+    std::vector<std::string> cells{opt_s(m.settling_time), num(m.initial_error_deg, 2),
+                                   num(100 * m.peak_overshoot, 1), num(1e3 * m.peak_torque.maxCoeff(), 3),
+                                   num(m.final_error_deg, 3), num(m.final_rate_error_deg_s, 4)};
+    for (auto& cell : optional_cells(m)) cells.push_back(cell);
+    return cells;
+  }
+
+  // Columns of the torque limit and the environment, when the scenario has them.
+  std::vector<std::string> optional_heads() const {
+    std::vector<std::string> h;
+    if (limited()) h.push_back("time saturated [%]");
+    if (disturbed()) h.insert(h.end(), {"peak |L<sub>i</sub>| [&micro;N m]", "steady-state error [deg]"});
+    return h;
+  }
+  std::vector<std::string> optional_cells(const CaseMetrics& m) const {
+    std::vector<std::string> c;
+    if (limited()) c.push_back(num(100 * m.saturated_share, 1));
+    if (disturbed()) c.insert(c.end(), {num(1e6 * m.peak_disturbance.maxCoeff(), 3), opt_s(m.steady_error_deg, 3)});
+    return c;
   }
 
   void glance_section() {
@@ -325,8 +355,18 @@ class Page {
           "largest value; overshoot is the largest swing of a &sigma;<sub>B/R</sub> component past "
           "zero, in % of the largest |&sigma;<sub>B/R</sub>|. Mission: the initial acquisition, up "
           "to the first switch.</p>\n";
+    if (limited())
+      o_ << "<p>The torque is clipped per axis to the actuator limit; &ldquo;time saturated&rdquo; is the "
+            "share of the time in which it clipped. Settling times are those with the limit.</p>\n";
+    if (disturbed())
+      o_ << "<p>The environment's torque (gravity gradient and/or the constant disturbance) acts "
+            "beside the control; the steady-state error is the largest pointing error over the last "
+            "T<sub>max</sub> = "
+         << num(a_.T_max, 0) << " s of the window (any transient left included).</p>\n";
     Table t{{"Case", "95 % settling [s]", "initial error [deg]", "peak overshoot [%]",
-             "peak |u<sub>i</sub>| [mN m]", "final error [deg]", "final rate error [deg/s]"}};
+             limited() ? "peak |u<sub>i</sub>| [mN m] (limit " + limit_text() + ")" : "peak |u<sub>i</sub>| [mN m]",
+             "final error [deg]", "final rate error [deg/s]"}};
+    for (auto& h : optional_heads()) t.head.push_back(h);
     for (Case c : all_cases())
       if (auto* k = c.is_free() ? nullptr : kase(c)) {
         std::vector<std::string> r{std::string("<a href=\"#") + case_name(c) + "\">" + case_title(c) + "</a>"};
@@ -344,9 +384,18 @@ class Page {
               {"Initial / peak pointing error", num(m.initial_error_deg, 2) + " / " + num(m.peak_error_deg, 2), "deg"},
               {"Overshoot past zero, &sigma;<sub>1</sub> / &sigma;<sub>2</sub> / &sigma;<sub>3</sub>",
                vec3(m.overshoot, 1, 100.0), "% of max |&sigma;<sub>B/R</sub>|"},
-              {"Peak torque |u<sub>1</sub>| / |u<sub>2</sub>| / |u<sub>3</sub>|", vec3(m.peak_torque, 3, 1e3), "mN m"},
+              {"Peak torque |u<sub>1</sub>| / |u<sub>2</sub>| / |u<sub>3</sub>|", vec3(m.peak_torque, 3, 1e3),
+               limited() ? "mN m (limit " + limit_text() + ")" : "mN m"},
               {"Final pointing error", num(m.final_error_deg, 3), "deg"},
               {"Final rate error |&omega;<sub>B/R</sub>|", num(m.final_rate_error_deg_s, 4), "deg/s"}};
+    if (limited())
+      t.rows.push_back({"Time with the torque limit clipping", num(100 * m.saturated_share, 1), "%"});
+    if (disturbed()) {
+      t.rows.push_back({"Peak disturbance torque |L<sub>1</sub>| / |L<sub>2</sub>| / |L<sub>3</sub>|",
+                        vec3(m.peak_disturbance, 3, 1e6), "&micro;N m"});
+      t.rows.push_back({"Steady-state pointing error (largest over the last T<sub>max</sub>)",
+                        opt_s(m.steady_error_deg, 3), "deg"});
+    }
     o_ << t.html();
   }
 
@@ -463,7 +512,9 @@ class Page {
                          opt_s(s.metrics.settling_time), num(100 * s.metrics.peak_overshoot, 1),
                          num(1e3 * s.metrics.peak_torque.maxCoeff(), 3),
                          a_.paper_orbits ? "~" + num(a_.paper.slew, 0) : "&mdash;"});
+      for (auto& cell : optional_cells(s.metrics)) sl.rows.back().push_back(cell);
     }
+    for (auto& h : optional_heads()) sl.head.push_back(h);
     o_ << "<h3>Slew after each switch</h3>\n<p>From the controller's switch step to the next switch "
           "(or the end); settled = 95 % of the pointing error at that step.</p>\n"
        << sl.html();

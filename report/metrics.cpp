@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/dynamics.hpp"
 #include "engine/mrp.hpp"
 
 namespace marsadcs {
@@ -46,14 +47,20 @@ double overshoot(std::span<const double> y, std::optional<double> reference) {
   return opposite / reference.value_or(std::abs(y[ia]));
 }
 
-CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, double t_end) {
+CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, double t_end,
+                           const DisturbanceModel& disturbance) {
+  const Scenario* environment =
+      disturbance.scenario && disturbance.scenario->has_environment() ? disturbance.scenario : nullptr;
   CaseMetrics m;
   m.t_begin = t_begin;
   m.t_end = t_end;
   std::vector<double> t, e, s[3];
-  double sigma_peak = 0.0;
+  double sigma_peak = 0.0, saturated_time = 0.0;
+  bool saturated = false;  // the previous sample's flag, held until this one
   for (const Sample& x : samples) {
     if (x.t < t_begin || x.t > t_end) continue;
+    if (saturated) saturated_time += x.t - t.back();
+    saturated = x.saturated;
     t.push_back(x.t);
     sigma_peak = std::max(sigma_peak, x.sigma_BR.norm());
     e.push_back(pointing_error_deg(x));
@@ -61,13 +68,22 @@ CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, d
       s[i].push_back(x.sigma_BR[i]);
       m.peak_torque[i] = std::max(m.peak_torque[i], std::abs(x.u_B[i]));
     }
+    if (environment)
+      m.peak_disturbance = m.peak_disturbance.cwiseMax(environment_torque_B(*environment, x).cwiseAbs());
   }
   if (t.empty()) throw InputError("no trajectory sample in the window t = " +
                                   std::to_string(t_begin) + " .. " + std::to_string(t_end) + " s");
   m.samples = t.size();
+  if (t.back() > t.front()) m.saturated_share = saturated_time / (t.back() - t.front());
   m.settling_time = settling_time(t, e);
   m.initial_error_deg = e.front();
   m.peak_error_deg = *std::max_element(e.begin(), e.end());
+  if (environment) {
+    double steady = 0.0;
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= t.back() - disturbance.T_max) steady = std::max(steady, e[k]);
+    m.steady_error_deg = steady;
+  }
   // Every axis against the largest attitude error, so a small axis does not look huge.
   if (sigma_peak > 0.0)
     for (int i = 0; i < 3; ++i) m.overshoot[i] = overshoot(s[i], sigma_peak);
@@ -81,13 +97,21 @@ CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, d
   return m;
 }
 
+Vec3 environment_torque_B(const Scenario& s, const Sample& x) {
+  Vec3 L = s.disturbance_torque.value_or(Vec3::Zero());
+  if (s.gravity_gradient)  // km -> m, km^3/s^2 -> m^3/s^2, as the simulation
+    L += gravity_gradient_torque(mrp_to_dcm(x.sigma_BN) * (x.r_LMO_N * 1e3), s.inertia, s.mu * 1e9);
+  return L;
+}
+
 CaseMetrics case_metrics(const std::vector<Sample>& samples) {
   if (samples.empty()) throw InputError("empty trajectory");
   return window_metrics(samples, samples.front().t, samples.back().t);
 }
 
 std::vector<SlewMetrics> slew_metrics(const std::vector<Sample>& samples,
-                                      const std::vector<SwitchEvent>& events) {
+                                      const std::vector<SwitchEvent>& events,
+                                      const DisturbanceModel& disturbance) {
   std::vector<SlewMetrics> out;
   if (samples.empty()) return out;
   for (std::size_t k = 0; k < events.size(); ++k) {
@@ -95,7 +119,7 @@ std::vector<SlewMetrics> slew_metrics(const std::vector<Sample>& samples,
     // The next switch's step belongs to the next slew.
     const double last = k + 1 < events.size() ? std::nextafter(end, -1e300) : end;
     if (events[k].t_step > samples.back().t) break;
-    out.push_back({events[k], window_metrics(samples, events[k].t_step, last)});
+    out.push_back({events[k], window_metrics(samples, events[k].t_step, last, disturbance)});
     out.back().metrics.t_end = end;
   }
   return out;

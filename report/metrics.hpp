@@ -7,7 +7,12 @@
 ///   overshoot       the largest excursion of opposite sign to the largest excursion, after it,
 ///                   as a fraction of it (exp(-pi xi / sqrt(1 - xi^2)) for a second-order step);
 ///                   per axis of sigma_B/R, all axes as a fraction of the largest |sigma_B/R|,
-///   peak torque     max |u_B,i| per body axis [N m].
+///   peak torque     max |u_B,i| per body axis [N m],
+///   saturated share the fraction of the window's time in which the actuator limit clipped u_B
+///                   (each sample's flag holds until the next sample),
+///   disturbance     max |L_i| of the environment's torque per body axis [N m], and the
+///                   steady-state pointing error: the largest error over the window's last T_max
+///                   (what is left of the transient included), with a disturbance only.
 #include <optional>
 #include <span>
 #include <vector>
@@ -45,10 +50,27 @@ struct CaseMetrics {
   double final_error_deg = 0.0;                 // pointing error at the last sample [deg]
   double final_rate_error_deg_s = 0.0;          // rate error at the last sample [deg/s]
   std::size_t samples = 0;
+  double saturated_share = 0.0;                 // of the window's time, u_B clipped [-]
+  Vec3 peak_disturbance = Vec3::Zero();         // max |L_i| of the environment [N m]
+  std::optional<double> steady_error_deg;       // with a disturbance: max error, last T_max [deg]
 };
 
-/// Metrics over [t_begin, t_end]; InputError when no sample lies in the window.
-CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, double t_end);
+/// The environment's torque on the craft at a sample: gravity gradient at its attitude and
+/// position plus the constant disturbance, as the simulation adds it [N m] (0 without them).
+Vec3 environment_torque_B(const Scenario& s, const Sample& x);
+
+/// The scenario whose environment torques the disturbance metrics evaluate, and its slowest
+/// decay time T_max [s] (the steady-state window).
+struct DisturbanceModel {
+  const Scenario* scenario = nullptr;
+  double T_max = 0.0;
+};
+
+/// Metrics over [t_begin, t_end]; InputError when no sample lies in the window. With a
+/// disturbance model whose scenario has an environment torque, also peak_disturbance and
+/// steady_error_deg.
+CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, double t_end,
+                           const DisturbanceModel& disturbance = {});
 /// Metrics over the whole trajectory.
 CaseMetrics case_metrics(const std::vector<Sample>& samples);
 
@@ -59,7 +81,8 @@ struct SlewMetrics {
   CaseMetrics metrics;  // window [event.t_step, next t_step or end]
 };
 std::vector<SlewMetrics> slew_metrics(const std::vector<Sample>& samples,
-                                      const std::vector<SwitchEvent>& events);
+                                      const std::vector<SwitchEvent>& events,
+                                      const DisturbanceModel& disturbance = {});
 
 /// True when every number of every sample is finite.
 bool all_finite(const std::vector<Sample>& samples);
