@@ -69,3 +69,20 @@ TEST_CASE("every subcommand has --help", "[cli]") {
     CHECK_THAT(r.out, Catch::Contains("Usage") || Catch::Contains("USAGE") || Catch::Contains("Options"));
   }
 }
+
+TEST_CASE("simulate with a torque limit writes the saturated column; a bad limit exits 2", "[cli]") {
+  const std::string dir = scratch_dir("cli_simulate_limit");
+  { std::ofstream(dir + "/limit.toml") << "[actuators]\nmax_torque = [1e-3, 1e-3, 1e-3]\n"; }
+  const CmdResult r = run_marsadcs("simulate --scenario '" + dir + "/limit.toml' --case sun --duration 60", dir);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.substr(0, r.out.find('\n')).ends_with(",u_B_3,r_LMO_N_1,r_LMO_N_2,r_LMO_N_3,r_GMO_N_1,r_GMO_N_2,r_GMO_N_3,saturated"));
+  const auto samples = parse_trajectory_csv(r.out, "stdout");
+  // 9.4 mN m asked for at t = 0 against a 1 mN m limit.
+  CHECK(samples.front().saturated);
+  for (const Sample& x : samples) CHECK(x.u_B.cwiseAbs().maxCoeff() <= 1e-3);
+  { std::ofstream(dir + "/bad.toml") << "[actuators]\nmax_torque = [1e-3, -1e-3, 1e-3]\n"; }
+  const CmdResult bad = run_marsadcs("simulate --scenario '" + dir + "/bad.toml' --case sun --out '" + dir + "/x.csv'", dir);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err == "marsadcs simulate: error: " + dir + "/bad.toml:2: actuators.max_torque: must be a finite number > 0 N m, got -0.001\n");
+  CHECK_FALSE(fs::exists(dir + "/x.csv"));
+}

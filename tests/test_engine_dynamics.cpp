@@ -91,7 +91,7 @@ TEST_CASE("the shadow switch keeps |sigma_BN| <= 1 without changing the attitude
 
 // ---- Actuator limit and the environment's torques (issue 15) --------------------------------
 
-TEST_CASE("gravity-gradient torque: zero with a principal axis at Mars, 3 mu / 2 r^3 dI at 45 deg", "[engine]") {
+TEST_CASE("gravity-gradient torque: zero with a principal axis at Mars; 3 mu / 2 r^3 dI at 45 deg", "[engine]") {
   const Vec3 inertia(10, 5, 7.5);
   const double mu = 42828.3e9, r = 3796.19e3;  // Mars [m^3/s^2], LMO radius [m]
   const double n2 = mu / (r * r * r);          // orbit rate squared [1/s^2]

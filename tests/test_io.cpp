@@ -139,7 +139,7 @@ TEST_CASE("trajectory CSV errors name the line and column", "[io]") {
   CHECK_THAT(err(header + good + "\n" + good + "\n"), Catch::StartsWith("x.csv:3:") && Catch::Contains("increase"));
 }
 
-TEST_CASE("[actuators] and [environment] keys parse, round-trip and are written only when set", "[io]") {
+TEST_CASE("actuators and environment keys parse and round-trip; written only when set", "[io]") {
   const Scenario s = parse_scenario("[actuators]\nmax_torque = [1e-3, 2e-3, 3e-3]\n"
                                     "[environment]\ngravity_gradient = true\ntorque = [1e-6, 0, -2e-6]\n",
                                     "keys.toml");
@@ -168,7 +168,7 @@ TEST_CASE("[actuators] and [environment] keys parse, round-trip and are written 
              Catch::StartsWith("test.toml:2: actuators.max_torque: must be an array of 3 numbers"));
 }
 
-TEST_CASE("the saturated column: written only with a torque limit, read with or without it", "[io]") {
+TEST_CASE("the saturated column: written only with a torque limit; read with or without it", "[io]") {
   Scenario s = paper_scenario();
   s.max_torque = Vec3(1e-3, 1e-3, 1e-3);
   const Trajectory tr = simulate(s, Case::single(Mode::sun), 30.0);

@@ -11,6 +11,7 @@
 #include <set>
 
 #include "cli_util.hpp"
+#include "engine/mrp.hpp"
 #include "io/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
@@ -52,7 +53,7 @@ fs::path make_fixture(const std::string& name, const Scenario& s, bool media) {
   for (Case c : all_cases()) {
     const Trajectory tr = simulate(s, c);
     fs::create_directories(L.path(RunLayout::case_dir(c)));
-    write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, tr.samples); });
+    write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, tr.samples, s.max_torque.has_value()); });
     if (c.mission)
       write_atomically(L.path(RunLayout::events()), [&](std::ostream& o) { write_events_csv(o, tr.events); });
   }
@@ -474,4 +475,49 @@ TEST_CASE("report --strict exits 1 in one line when a check fails, 0 when all pa
   CHECK(has(r.err, "marsadcs report: error: --strict: 3 of "));
   CHECK(has(r.err, "Sun case settles within 1.25 x 3 T_max"));
   CHECK(fs::exists(slow / "index.html"));  // the report is still written
+}
+
+TEST_CASE("report: torque limit and time saturated; disturbance and steady-state error when set", "[report]") {
+  Scenario s = paper_scenario();
+  s.max_torque = Vec3(1e-3, 1e-3, 1e-3);
+  s.gravity_gradient = true;
+  const fs::path dir = make_fixture("report_actuators", s, false);
+  const ReportModel m = load_report_model(dir.string());
+  const std::string html = report_html(m);
+  CHECK(html.find("limit 1.000 / 1.000 / 1.000") != std::string::npos);
+  CHECK(html.find("time saturated [%]") != std::string::npos);
+  CHECK(html.find("steady-state error [deg]") != std::string::npos);
+  CHECK(html.find("Gravity-gradient torque") != std::string::npos);
+  // Recomputed here from the Sun case's CSV: the share of 1 s steps whose saturated flag is 1,
+  // the largest 3 mu / |R|^5 |R x [I] R| over the run, and the largest pointing error in the
+  // last T_max = 120 s.
+  const std::string csv = slurp(dir / "sun" / "sun.csv");
+  const auto samples = parse_trajectory_csv(csv, "sun.csv");
+  double saturated_steps = 0, peak_L = 0, steady = 0;
+  for (std::size_t k = 0; k + 1 < samples.size(); ++k) saturated_steps += samples[k].saturated;
+  for (const Sample& x : samples) {
+    const Vec3 R = mrp_to_dcm(x.sigma_BN) * x.r_LMO_N * 1e3;
+    const Vec3 L = 3 * s.mu * 1e9 / std::pow(R.norm(), 5) * R.cross(Vec3(s.inertia.cwiseProduct(R)));
+    peak_L = std::max(peak_L, L.cwiseAbs().maxCoeff());
+    if (x.t >= 600.0 - 120.0) steady = std::max(steady, 4 * std::atan(x.sigma_BR.norm()) / kDeg);
+  }
+  const CaseMetrics& sun = m.analysis.cases.at(Case::single(Mode::sun)).metrics;
+  CHECK(saturated_steps > 0);
+  // Sums of the same 1 s steps in another order: rounding only.
+  CHECK(sun.saturated_share == Approx(saturated_steps / 600.0).epsilon(1e-12));
+  // One formula, unit vector vs |R|^5 form: a few ulp.
+  CHECK(sun.peak_disturbance.maxCoeff() == Approx(peak_L).epsilon(1e-12));
+  REQUIRE(sun.steady_error_deg);
+  CHECK(*sun.steady_error_deg == Approx(steady).epsilon(1e-12));
+  CHECK(html.find(reader_number(100 * sun.saturated_share, 1)) != std::string::npos);
+  // The linear settling bound does not apply to a clipped slew: n/a, not a failure.
+  for (const Check& c : m.analysis.checks)
+    if (c.name.find("settles within") != std::string::npos) {
+      CHECK(c.status == CheckStatus::not_applicable);
+      CHECK_THAT(c.measured, Catch::Contains("torque limit clipping"));
+    }
+  // The paper's report has none of these rows.
+  const std::string paper = report_html(load_report_model(make_fixture("report_paper_plain", paper_scenario(), false).string()));
+  for (const char* absent : {"time saturated", "steady-state", "Gravity-gradient", "limit"})
+    CHECK(paper.find(absent) == std::string::npos);
 }
