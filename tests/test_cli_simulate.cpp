@@ -77,7 +77,7 @@ TEST_CASE("simulate with a torque limit writes the saturated column; a bad limit
   REQUIRE(r.exit_code == 0);
   CHECK(r.out.substr(0, r.out.find('\n')).ends_with(",u_B_3,r_LMO_N_1,r_LMO_N_2,r_LMO_N_3,r_GMO_N_1,r_GMO_N_2,r_GMO_N_3,saturated"));
   const auto samples = parse_trajectory_csv(r.out, "stdout");
-  // 9.4 mN m asked for at t = 0 against a 1 mN m limit.
+  // 6.2 mN m asked for about b3 at t = 0 against a 1 mN m limit.
   CHECK(samples.front().saturated);
   for (const Sample& x : samples) CHECK(x.u_B.cwiseAbs().maxCoeff() <= 1e-3);
   { std::ofstream(dir + "/bad.toml") << "[actuators]\nmax_torque = [1e-3, -1e-3, 1e-3]\n"; }

@@ -308,7 +308,7 @@ TEST_CASE("a torque limit clips the PD torque per axis and flags it; the switch 
     REQUIRE(x.saturated == over);
     clipped += x.saturated;
   }
-  // The paper asks for 9.4 mN m at t = 0 and ~4 mN m after each switch: the limit bites.
+  // The paper asks for 6.2 mN m at t = 0 and 1.5-4.4 mN m after the switches: the limit bites.
   CHECK(clipped > 100);
   // Switch times come from the orbits alone: the limit changes none of them, to the bit.
   const Trajectory paper = simulate(paper_scenario(), Case::full_mission());

@@ -192,7 +192,7 @@ TEST_CASE("the saturated column: written only with a torque limit; read with or 
     CHECK(back[k].u_B == plain[k].u_B);
     saturated += back[k].saturated;
   }
-  // The Sun slew asks for up to 9.4 mN m at the start: the 1 mN m limit clips at once.
+  // The Sun slew asks for 6.2 mN m about b3 at the start: the 1 mN m limit clips at once.
   CHECK(back.front().saturated);
   CHECK(saturated > 10);
   // A flag other than 0 or 1, or a row without it under the saturated header, is refused.
