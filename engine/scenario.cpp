@@ -116,6 +116,10 @@ void validate(const Scenario& s) {
   }
   if (s.plugin.path.empty() && !s.plugin.params.empty())
     fail("control.params", "is handed to a plug-in only; give control.plugin too, or remove [control.params]");
+  if (s.max_torque)
+    for (int i = 0; i < 3; ++i) positive("actuators.max_torque", (*s.max_torque)[i], "N m");
+  if (s.disturbance_torque)
+    for (int i = 0; i < 3; ++i) finite("environment.torque", (*s.disturbance_torque)[i]);
   positive("simulation.dt", s.dt, "s");
   positive("simulation.mission_duration", s.mission_duration, "s");
   positive("simulation.mode_duration", s.mode_duration, "s");

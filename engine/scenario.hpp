@@ -2,6 +2,7 @@
 /// The constant description of one run (the README's "Scenario files" section); the built-in one is the
 /// paper's (Table 1, Eq. 2-3, gains by Eq. 32-33). Units are the engine's (km, s, rad, rad/s).
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "control.hpp"
@@ -19,13 +20,16 @@ struct Scenario {
   Vec3 omega0_BN_B;               // [rad/s] at t = 0
   ControlDesign control;          // gains: design rule or explicit
   ControlPlugin plugin;           // [control] plugin: the user's law instead of the PD (empty: PD)
-  /// Test hook, no TOML key: a constant body torque [N m] added to the commanded one in the
-  /// dynamics (not logged in u_B), until the environment's disturbance torque is a scenario key.
-  Vec3 test_disturbance_B = Vec3::Zero();
   ModeRules modes;                // comm_angle [rad], GMO secondary axis
   double dt = 1.0;                // RK4 step [s]
   double mission_duration = 6500.0;  // [s]
   double mode_duration = 600.0;      // single-mode cases [s]
+  // Optional models beyond the paper (absent: the paper's ideal actuators in a torque-free
+  // environment, bit for bit). The torque-free case stays torque-free with them.
+  std::optional<Vec3> max_torque;    // [actuators] per body axis [N m]: u_i clipped to +-max_i
+  bool gravity_gradient = false;     // [environment] L_gg = 3 mu / |R|^5 (R_B x [I] R_B)
+  std::optional<Vec3> disturbance_torque;  // [environment] torque: constant, body-fixed [N m]
+  bool has_environment() const { return gravity_gradient || disturbance_torque.has_value(); }
 };
 
 /// The paper's scenario.

@@ -77,15 +77,15 @@ TEST_CASE("examples/controllers/pd.c gives the built-in mission to the last bit"
 
 TEST_CASE("examples/controllers/pid.c removes the PD's steady-state error under a constant disturbance",
           "[engine]") {
-  // Test-only disturbance (Scenario::test_disturbance_B) until [environment] torque lands.
+  // The disturbance is [environment] torque: constant and body-fixed.
   // Sun pointing: the reference is fixed in N, so at rest -K sigma_BR + d = 0 exactly: the PD
   // settles at sigma_BR = d / K.
   const Vec3 d(1e-4, -5e-5, 5e-5);  // [N m]
   const double T = 4000.0;          // [s], 33 PD decay times, ~8 of the PID's slowest pole
   Scenario pd = paper_scenario();
-  pd.test_disturbance_B = d;
+  pd.disturbance_torque = d;
   Scenario pid = with_plugin(example("pid.so"), "Ki = 2e-5\nintegral_limit = 1e-3\n");
-  pid.test_disturbance_B = d;
+  pid.disturbance_torque = d;
   const double K = scenario_gains(pd).K;
   const Vec3 sigma_pd = simulate(pd, Case::single(Mode::sun), T).samples.back().sigma_BR;
   const Vec3 sigma_pid = simulate(pid, Case::single(Mode::sun), T).samples.back().sigma_BR;
