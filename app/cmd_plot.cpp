@@ -36,16 +36,16 @@ int run_plot(const PlotCmdOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   // Read and check every input before anything is written.
   const auto [w, h] = parse_size(opt.size);
-  const LoadedTrajectory tr = opt.in.load();
+  const LoadedTrajectory tr = opt.in.load(paper_scenario());
   const std::vector<Sample>& samples = tr.samples;
   const std::vector<SwitchEvent>& events = tr.events;
   const std::string& events_path = tr.events_path;
-  check_output_folder(opt.out, OutputKind::plot, {opt.in.trajectory, events_path}, "--out");
+  check_output_folder(opt.out, OutputKind::plot, opt.in.paths(tr), "--out");
 
   PlotOptions po;
   po.width = w;
   po.height = h;
-  po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.in.trajectory).stem().string()) : opt.title;
+  po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.in.primary()).stem().string()) : opt.title;
   install_stop_handlers();
   OutputFolder folder(opt.out, OutputKind::plot);
   const auto names = write_plots(samples, events, folder.path(), po);

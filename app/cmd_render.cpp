@@ -41,9 +41,11 @@ int run_render(const RenderCliOptions& opt) {
   // Everything the user gives is checked before anything is written.
   const auto [w, h] = parse_size(opt.size);
   const Scenario s = scenario_or_paper(opt.scenario);
-  const LoadedTrajectory tr = opt.in.load();
-  check_trajectory_orbits(s, tr.samples, opt.in.trajectory, opt.scenario.empty() ? "the paper's scenario" : opt.scenario);
-  const std::vector<std::string> inputs{opt.in.trajectory, tr.events_path, opt.scenario, opt.texture};
+  const LoadedTrajectory tr = opt.in.load(s, opt.every);
+  if (opt.in.aem.empty())  // an AEM's positions come from its OEM, not from the scenario's orbits
+    check_trajectory_orbits(s, tr.samples, opt.in.trajectory, opt.scenario.empty() ? "the paper's scenario" : opt.scenario);
+  std::vector<std::string> inputs = opt.in.paths(tr);
+  inputs.insert(inputs.end(), {opt.scenario, opt.texture});
   check_output_folder(opt.out, OutputKind::render, inputs, "--out");
   if (!opt.video.empty() && !ffmpeg_available())
     throw std::runtime_error("--video " + opt.video + ": ffmpeg not found on PATH: install it "

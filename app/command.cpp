@@ -4,11 +4,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 
 #include "engine/orbit.hpp"
 #include "engine/types.hpp"
+#include "io/ccsds.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/frames.hpp"
@@ -90,13 +92,46 @@ Scenario scenario_or_paper(const std::string& path) {
 }
 
 void TrajectoryInput::add_options(CLI::App* sub) {
-  sub->add_option("--trajectory", trajectory, "Trajectory CSV (from simulate)")->required();
-  sub->add_option("--events", events,
-                  "Switch events CSV (default: TRAJECTORY with _events.csv, when that file exists)");
+  auto* csv = sub->add_option("--trajectory", trajectory, "Trajectory CSV (from simulate)");
+  auto* ev = sub->add_option("--events", events,
+                             "Switch events CSV (default: TRAJECTORY with _events.csv, when that file exists)");
+  auto* a = sub->add_option("--aem", aem, "CCSDS AEM (attitude ephemeris, KVN 1.0/2.0) instead of --trajectory");
+  sub->add_option("--oem", oem, "CCSDS OEM (orbit ephemeris) with the craft positions for --aem")->needs(a);
+  a->excludes(csv)->excludes(ev);
+  sub->callback([this] {
+    if (trajectory.empty() && aem.empty())
+      throw CLI::RequiredError("--trajectory FILE.csv or --aem FILE.aem: one of them");
+  });
 }
 
-LoadedTrajectory TrajectoryInput::load() const {
+std::vector<std::string> TrajectoryInput::paths(const LoadedTrajectory& tr) const {
+  return {trajectory, tr.events_path, aem, oem};
+}
+
+LoadedTrajectory TrajectoryInput::load(const Scenario& s, double every) const {
   LoadedTrajectory out;
+  if (!aem.empty()) {
+    const Aem a = read_aem(aem);
+    std::optional<Oem> o;
+    if (!oem.empty()) o = read_oem(oem);
+    std::vector<double> times = aem_record_times(a);
+    if (every != 0.0) {
+      // Frame times t0 + k every over the attitude's span; frame_sample_indices checks every
+      // and the frame count on the two ends before anything is allocated.
+      std::vector<Sample> ends(2);
+      ends[0].t = times.front();
+      ends[1].t = times.back();
+      const std::size_t n = frame_sample_indices(ends, every).size();
+      times.resize(n);
+      for (std::size_t k = 0; k < n; ++k) times[k] = ends[0].t + double(k) * every;
+    }
+    try {
+      out.samples = ccsds_samples(a, o ? &*o : nullptr, s, times);
+    } catch (const InputError& e) {
+      throw InputError(oem + ": " + e.what());
+    }
+    return out;
+  }
   out.samples = read_trajectory_csv(trajectory);
   out.events_path = events;
   if (out.events_path.empty() && std::filesystem::exists(events_path_for(trajectory)))

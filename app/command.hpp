@@ -92,12 +92,20 @@ struct LoadedTrajectory {
   std::string events_path;  // empty when no events file was read
 };
 
-/// --trajectory FILE (required) and --events FILE, shared by plot and render.
+/// The input of plot and render: --trajectory FILE (and --events FILE), or --aem FILE (and
+/// --oem FILE), exactly one of --trajectory and --aem.
 struct TrajectoryInput {
-  std::string trajectory, events;
+  std::string trajectory, events, aem, oem;
   void add_options(CLI::App* sub);
-  /// Reads the CSV and the events file (given, or TRAJECTORY_events.csv when it exists).
-  LoadedTrajectory load() const;
+  /// The file named by --trajectory or --aem (titles come from its name).
+  const std::string& primary() const { return aem.empty() ? trajectory : aem; }
+  /// Every input file given (for the output-path checks), events_path included.
+  std::vector<std::string> paths(const LoadedTrajectory& tr) const;
+  /// Reads the CSV and the events file (given, or TRAJECTORY_events.csv when it exists), or the
+  /// AEM (and OEM) as samples (io/ccsds.hpp ccsds_samples) at every `every` seconds from the
+  /// first attitude (every = 0: at the AEM's data lines), placed with scenario s when no OEM
+  /// gives the positions.
+  LoadedTrajectory load(const Scenario& s, double every = 0.0) const;
 };
 
 /// Refuses (InputError) a trajectory whose r_LMO_N / r_GMO_N columns do not follow the orbits

@@ -2,6 +2,7 @@
 /// The constant description of one run (the README's "Scenario files" section); the built-in one is the
 /// paper's (Table 1, Eq. 2-3, gains by Eq. 32-33). Units are the engine's (km, s, rad, rad/s).
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include "control.hpp"
@@ -22,6 +23,8 @@ struct Scenario {
   double dt = 1.0;                // RK4 step [s]
   double mission_duration = 6500.0;  // [s]
   double mode_duration = 600.0;      // single-mode cases [s]
+  /// ISO 8601 UTC time of t = 0 for the CCSDS messages; unset: io/ccsds.hpp kDefaultEpoch.
+  std::optional<std::string> epoch;
 };
 
 /// The paper's scenario.

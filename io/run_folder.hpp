@@ -22,6 +22,8 @@ struct RunLayout {
   std::string path(const std::string& rel) const { return dir + "/" + rel; }
   static std::string case_dir(Case c) { return case_name(c); }
   static std::string csv(Case c) { return case_dir(c) + "/" + case_name(c) + ".csv"; }
+  static std::string aem(Case c) { return case_dir(c) + "/" + case_name(c) + ".aem"; }
+  static std::string oem(Case c) { return case_dir(c) + "/" + case_name(c) + ".oem"; }
   static std::string events() { return "mission/mission_events.csv"; }
   static std::string plots_dir(Case c) { return case_dir(c) + "/plots"; }
   static std::string plots_list(Case c) { return plots_dir(c) + "/plots.txt"; }

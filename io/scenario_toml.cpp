@@ -11,6 +11,8 @@
 #include <toml++/toml.h>
 #include <vector>
 
+#include "io/ccsds.hpp"
+
 namespace marsadcs {
 
 namespace {
@@ -23,7 +25,7 @@ const std::map<std::string, std::vector<std::string>> kKeys = {
     {"spacecraft", {"inertia", "sigma0", "omega0"}},
     {"control", {"decay_time", "damping", "K", "P"}},
     {"modes", {"comm_angle", "gmo_secondary_axis"}},
-    {"simulation", {"dt", "mission_duration", "mode_duration"}},
+    {"simulation", {"dt", "mission_duration", "mode_duration", "epoch"}},
 };
 
 size_t edit_distance(const std::string& a, const std::string& b) {
@@ -209,6 +211,13 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
           else if (a == "n3") s.modes.gmo_secondary_axis = SecondaryAxis::n3;
           else rd.fail(node.source(), full + ": unknown axis '" + a + "' (allowed: \"n2\", \"n3\")");
         }
+      } else if (key == "epoch") {
+        s.epoch = rd.string(node, full);
+        try {
+          parse_ccsds_time(*s.epoch);
+        } catch (const InputError& e) {
+          rd.fail(node.source(), full + ": " + e.what());
+        }
       } else {
         const double v = rd.number(node, full);
         if (key == "dt") s.dt = v;
@@ -252,6 +261,10 @@ Scenario parse(std::string_view text, const std::string& source, bool require_ke
 }
 
 }  // namespace
+
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& allowed) {
+  return suggestion(key, allowed);
+}
 
 Scenario parse_scenario(std::string_view text, const std::string& source) {
   return parse(text, source, false);
@@ -333,6 +346,7 @@ std::string scenario_to_toml(const Scenario& s) {
      << axis_name(s.modes.gmo_secondary_axis) << "\"\n";
   os << "\n[simulation]\ndt = " << zero_sign(s.dt) << "\nmission_duration = " << zero_sign(s.mission_duration)
      << "\nmode_duration = " << zero_sign(s.mode_duration) << "\n";
+  if (s.epoch) os << "epoch = \"" << *s.epoch << "\"\n";
   return os.str();
 }
 

@@ -4,6 +4,7 @@
 /// InputErrors of the form "FILE:LINE: key: what is allowed".
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "engine/scenario.hpp"
 
@@ -18,5 +19,9 @@ Scenario load_scenario(const std::string& path);
 
 /// The scenario as TOML with every key (user units), for provenance in run folders.
 std::string scenario_to_toml(const Scenario& s);
+
+/// " (did you mean 'K'?)" for the allowed word K within 2 edits of key, else "" (also for the
+/// keywords of the CCSDS readers).
+std::string did_you_mean(const std::string& key, const std::vector<std::string>& allowed);
 
 }  // namespace marsadcs

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "io/ccsds.hpp"
 #include "io/files.hpp"
 #include "io/run_folder.hpp"
 #include "io/scenario_toml.hpp"
@@ -44,6 +45,8 @@ void write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Ca
   for (const auto& [c, tr] : traj) {
     fs::create_directories(L.path(RunLayout::case_dir(c)));
     write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, tr.samples); });
+    write_atomically(L.path(RunLayout::aem(c)), [&](std::ostream& o) { write_aem(o, tr.samples, scenario_epoch(s)); });
+    write_atomically(L.path(RunLayout::oem(c)), [&](std::ostream& o) { write_oem(o, s, tr.samples, scenario_epoch(s)); });
     if (c.mission)
       write_atomically(L.path(RunLayout::events()), [&](std::ostream& o) { write_events_csv(o, tr.events); });
     throw_if_stopped();

@@ -124,6 +124,8 @@ void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, float k) {
   std::snprintf(values[0], sizeof values[0], "%.2f deg", f.pointing_error_deg);
   std::snprintf(values[1], sizeof values[1], "%.4f deg/s", f.omega_BR_deg_s);
   std::snprintf(values[2], sizeof values[2], "%.2e N m", f.u_Nm);
+  if (!has_attitude(x))
+    for (auto& v : values) std::snprintf(v, sizeof v, "no attitude");
   for (int i = 0; i < 3; ++i) {
     const float y = ly + 40 * k + i * 24 * k;
     text(dl, mid, ImVec2(px, y), IM_COL32(200, 200, 200, 255), names[i]);

@@ -120,6 +120,8 @@ bool hidden_by_mars(const Scene& s, const glm::vec3& p) {
   return u > 0 && u < 0.999f;
 }
 
+bool has_attitude(const Sample& x) { return x.sigma_BN.allFinite(); }
+
 std::array<glm::vec3, 3> SceneBuilder::body_axes_N(const Sample& x) {
   const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
   return {to_glm(dcm_BN.row(0).transpose()), to_glm(dcm_BN.row(1).transpose()),
@@ -217,12 +219,14 @@ void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
     sc.lines.push_back({{r_lmo, r_gmo}, {rgba(mode_color(Mode::gmo))}, 2.5f, 0.0f, true});
   if (x.mode == Mode::nadir)
     sc.lines.push_back({{r_lmo, glm::normalize(r_lmo) * mars_radius_}, {rgba(mode_color(Mode::nadir))}, 3.0f, 0.0f, true});
-  // The nanosat (enlarged), its marker and body triad.
+  // The nanosat (enlarged), its marker and body triad (none in a gap of an imported attitude).
   const float s = craft_scale_overview();
-  add_nanosat(sc, x, s);
-  const auto b = body_axes_N(x);
-  for (int k = 0; k < 3; ++k)
-    add_arrow(sc, ArrowRole::body, k, r_lmo, r_lmo + 3.2f * s * b[k], rgba(axis_color(k)), 0.07f * s, false);
+  if (has_attitude(x)) {
+    add_nanosat(sc, x, s);
+    const auto b = body_axes_N(x);
+    for (int k = 0; k < 3; ++k)
+      add_arrow(sc, ArrowRole::body, k, r_lmo, r_lmo + 3.2f * s * b[k], rgba(axis_color(k)), 0.07f * s, false);
+  }
   sc.labels.push_back({r_lmo, "LMO", rgba(palette::lmo_orbit), 18});
   sc.markers.push_back({r_lmo, rgba(mode_color(x.mode)), 11.0f, "LMO"});
   // GMO craft: a small bus with panels along its orbit normal, and a glow marker.
@@ -244,12 +248,12 @@ void SceneBuilder::add_closeup(Scene& sc, std::size_t i) const {
   // Mars fills the lower background.
   add_mesh(sc, MeshKind::sphere, glm::vec3(0), glm::mat3(1), glm::vec3(mars_radius_), {1, 1, 1, 1},
            Material::mars);
-  add_nanosat(sc, x, s);
+  if (has_attitude(x)) add_nanosat(sc, x, s);
   // Body axes: solid lit arrows; reference axes: dashed, thinner, translucent cones.
   const auto b = body_axes_N(x);
   const auto r = reference_axes_N(x);
   const float len = 2.7f * s;
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 3 && has_attitude(x); ++k) {
     add_arrow(sc, ArrowRole::body, k, r_lmo, r_lmo + len * b[k], rgba(axis_color(k)), 0.05f * s, false);
     sc.labels.push_back({r_lmo + (len + 0.35f * s) * b[k], std::string{'b', char('1' + k)}, rgba(axis_color(k)), 18});
     if (x.mode != Mode::none) {

@@ -112,6 +112,10 @@ std::optional<glm::vec2> project_to_frame(const Scene& s, const glm::vec3& world
 /// s.occluder_radius at the origin) before reaching p.
 bool hidden_by_mars(const Scene& s, const glm::vec3& p);
 
+/// False for a sample without an attitude (sigma_BN not finite: a gap between the segments of
+/// an imported AEM): its frame shows no nanosat and no axes.
+bool has_attitude(const Sample& x);
+
 /// The two views of one frame.
 struct FrameScenes {
   Scene overview;  // inertial: Mars, both orbits, both craft, fills the frame
