@@ -54,7 +54,7 @@ int run_export(const ExportOptions& opt) {
   return 0;
 }
 
-const RegisterCommand reg{45, "export", "Write a trajectory CSV as CCSDS messages: the attitude as an AEM, the orbits as an OEM.", "--trajectory mission.csv --aem mission.aem --oem mission.oem", bind, run_export};
+const RegisterCommand reg{85, "export", "Write a trajectory CSV as CCSDS messages: the attitude as an AEM, the orbits as an OEM.", "--trajectory mission.csv --aem mission.aem --oem mission.oem", bind, run_export};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -64,6 +64,7 @@ int run_render(const RenderCliOptions& opt) {
   r.mars_texture = opt.texture;
   r.procedural_mars = opt.procedural;
   r.progress = !opt.quiet;
+  if (!opt.in.aem.empty()) r.banner = "ATTITUDE FROM AEM (angles from N)";
   const RenderStats st = render_frames(s, tr.samples, tr.events, r);
   folder.commit();
   std::fprintf(stderr, "%s: %d frames %dx%d in %.1f s (%.1f frames/s), Mars map: %s, renderer: %s\n",

@@ -297,6 +297,23 @@ class Kvn {
     }
     return out;
   }
+  // META_START, the metadata keywords (each in allowed, the mandatory ones present), META_STOP;
+  // line is set to the first metadata line.
+  std::map<std::string, KeyValue> metadata(const std::vector<std::string>& allowed,
+                                           const std::vector<std::string>& mandatory, const std::string& where,
+                                           int& line) {
+    expect("META_START");
+    line = this->line();
+    auto kv = block(allowed, {"META_STOP"}, where);
+    expect("META_STOP");
+    require(kv, mandatory, line, "the segment's metadata");
+    return kv;
+  }
+  // Before the first segment: refuses a message that has none.
+  void expect_segment(const std::string& what) {
+    skip_comments();
+    if (done()) fail(line(), "the " + what + " has no segment (META_START ... META_STOP and data lines)");
+  }
   void require(const std::map<std::string, KeyValue>& kv, const std::vector<std::string>& keys, int line,
                const std::string& where) const {
     for (const auto& k : keys)
@@ -399,19 +416,15 @@ Aem parse_aem(const std::string& text, const std::string& source) {
                                     "INTERPOLATION_METHOD", "INTERPOLATION_DEGREE"};
   const std::vector<std::string> types = v1 ? std::vector<std::string>{"QUATERNION", "QUATERNION/DERIVATIVE", "QUATERNION/RATE"}
                                             : std::vector<std::string>{"QUATERNION", "QUATERNION/DERIVATIVE", "QUATERNION/ANGVEL"};
+  std::vector<std::string> mandatory = {"OBJECT_NAME", "OBJECT_ID", "REF_FRAME_A", "REF_FRAME_B",
+                                        "TIME_SYSTEM", "START_TIME", "STOP_TIME", "ATTITUDE_TYPE"};
+  if (v1) mandatory.push_back("ATTITUDE_DIR");
   std::optional<CcsdsTime> origin;
   std::optional<double> previous;
-  in.skip_comments();
-  if (in.done()) in.fail(in.line(), "the AEM has no segment (META_START ... DATA_STOP)");
+  in.expect_segment("AEM");
   while (!in.done()) {
-    in.expect("META_START");
-    const int meta_line = in.line();
-    auto kv = in.block(meta_keys, {"META_STOP"}, "AEM " + aem.version + " metadata");
-    in.expect("META_STOP");
-    std::vector<std::string> mandatory = {"OBJECT_NAME", "OBJECT_ID", "REF_FRAME_A", "REF_FRAME_B",
-                                          "TIME_SYSTEM", "START_TIME", "STOP_TIME", "ATTITUDE_TYPE"};
-    if (v1) mandatory.push_back("ATTITUDE_DIR");
-    in.require(kv, mandatory, meta_line, "the segment's metadata");
+    int meta_line = 0;
+    auto kv = in.metadata(meta_keys, mandatory, "AEM " + aem.version + " metadata", meta_line);
     AemSegment seg;
     seg.object_name = kv["OBJECT_NAME"].value;
     seg.object_id = kv["OBJECT_ID"].value;
@@ -523,15 +536,12 @@ Oem parse_oem(const std::string& text, const std::string& source) {
                                               "USEABLE_STOP_TIME", "STOP_TIME", "INTERPOLATION",
                                               "INTERPOLATION_DEGREE"};
   std::optional<CcsdsTime> origin;
-  in.skip_comments();
-  if (in.done()) in.fail(in.line(), "the OEM has no segment (META_START ... META_STOP and data lines)");
+  in.expect_segment("OEM");
   while (!in.done()) {
-    in.expect("META_START");
-    const int meta_line = in.line();
-    auto kv = in.block(meta_keys, {"META_STOP"}, "OEM " + oem.version + " metadata");
-    in.expect("META_STOP");
-    in.require(kv, {"OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME", "TIME_SYSTEM", "START_TIME", "STOP_TIME"},
-               meta_line, "the segment's metadata");
+    int meta_line = 0;
+    auto kv = in.metadata(meta_keys,
+                          {"OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME", "TIME_SYSTEM", "START_TIME", "STOP_TIME"},
+                          "OEM " + oem.version + " metadata", meta_line);
     OemSegment seg;
     seg.object_name = kv["OBJECT_NAME"].value;
     seg.object_id = kv["OBJECT_ID"].value;

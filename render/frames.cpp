@@ -38,7 +38,8 @@ class FrameRenderer {
         samples_(samples),
         events_(events),
         width_(opt.width),
-        height_(opt.height) {}
+        height_(opt.height),
+        banner_(opt.banner) {}
 
   // Draws frame i into the context's target (not read back yet).
   void draw(std::size_t i) {
@@ -47,7 +48,7 @@ class FrameRenderer {
     drawer_.draw(f.overview, width_, height_);
     drawer_.draw(f.closeup, width_, height_);
     const HudInput in{&samples_[i], samples_.front().t, samples_.back().t, &spans_, &events_};
-    draw_hud(ui_, f, in, width_, height_);
+    draw_hud(ui_, f, in, width_, height_, banner_);
   }
 
   void render(std::size_t i, Image& out) {
@@ -68,6 +69,7 @@ class FrameRenderer {
   const std::vector<Sample>& samples_;
   const std::vector<SwitchEvent>& events_;
   int width_, height_;
+  std::string banner_;
 };
 
 std::size_t nearest_index(const std::vector<Sample>& samples, double t) {

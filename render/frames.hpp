@@ -23,6 +23,7 @@ struct RenderOptions {
   bool progress = true;            // progress line on stderr
   double fps = 30.0;               // video frame rate [1/s]
   int msaa = 4;                    // samples per pixel
+  std::string banner;              // HUD mode label instead of the mode table's (empty: the table's)
 };
 
 struct RenderStats {

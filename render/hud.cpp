@@ -103,7 +103,7 @@ void draw_timeline(ImDrawList* dl, ImGuiHeadless& ui, const HudInput& in, int wi
 }
 
 // Top-left panel: time, mode label, the three figures.
-void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, float k) {
+void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, const std::string& banner, float k) {
   const Face big = face(ui, 24 * k);
   const Face mid = face(ui, 18 * k);
   const float px = 16 * k, py = 14 * k, w = 330 * k;
@@ -112,7 +112,7 @@ void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, float k) {
   std::snprintf(buf, sizeof buf, "t = %.0f s  (%02d:%02d min)", x.t, int(x.t) / 60, int(x.t) % 60);
   text(dl, big, ImVec2(px, py), IM_COL32(255, 255, 255, 255), buf);
   // Mode as a coloured label.
-  const char* label = mode_info(x.mode).banner;
+  const char* label = banner.empty() ? mode_info(x.mode).banner : banner.c_str();
   const ImVec2 sz = text_size(mid, label);
   const float ly = py + 34 * k;
   dl->AddRectFilled(ImVec2(px, ly), ImVec2(px + sz.x + 16 * k, ly + sz.y + 8 * k), col(mode_color(x.mode)), 5 * k);
@@ -160,7 +160,8 @@ HudFigures hud_figures(const Sample& x) {
   return {mrp_angle(x.sigma_BR) * kRadToDeg, x.omega_BR_B.norm() * kRadToDeg, x.u_B.norm()};
 }
 
-void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, int width, int height) {
+void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, int width, int height,
+              const std::string& banner) {
   // Layout designed at 1280x720 and scaled with the frame, but never below 0.6 (text of 8.4 px
   // and more): smaller frames get a relatively larger HUD rather than unreadable text.
   const float k = std::max(0.6f, std::min(float(height) / 720.0f, float(width) / 1280.0f));
@@ -178,7 +179,7 @@ void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, 
   if (text_size(small, cap).x > float(v.w) - 12 * k) cap = "close-up:  b solid,  r dashed";
   dl->AddRectFilled(ImVec2(v.x, v.y + v.h - 20 * k), ImVec2(v.x + v.w, v.y + v.h), IM_COL32(0, 0, 0, 150));
   text(dl, small, ImVec2(v.x + 6 * k, v.y + v.h - 18 * k), IM_COL32(230, 230, 230, 255), cap);
-  draw_panel(dl, ui, *in.sample, k);
+  draw_panel(dl, ui, *in.sample, banner, k);
   draw_legend(dl, ui, width, height, k);
   draw_timeline(dl, ui, in, width, height, k);
   ui.end_and_draw();

@@ -27,7 +27,9 @@ struct HudFigures {
 };
 HudFigures hud_figures(const Sample& x);
 
-/// Draws the HUD into the bound framebuffer (ImGui frame begin .. end_and_draw inside).
-void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, int width, int height);
+/// Draws the HUD into the bound framebuffer (ImGui frame begin .. end_and_draw inside); banner
+/// replaces the mode table's label of the sample's mode when not empty.
+void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, int width, int height,
+              const std::string& banner = "");
 
 }  // namespace marsadcs

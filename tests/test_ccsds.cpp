@@ -71,7 +71,7 @@ std::size_t check_block(const std::vector<std::string>& lines, std::size_t i, co
   std::size_t next = 0;  // position in table
   std::set<std::string> seen;
   for (; i < lines.size() && lines[i] != end_word; ++i) {
-    if (lines[i].rfind("COMMENT ", 0) == 0) continue;
+    if (lines[i].empty() || lines[i].rfind("COMMENT ", 0) == 0) continue;  // blank lines are allowed anywhere
     INFO("line " << i + 1 << ": " << lines[i]);
     const std::string k = key_of(lines[i]);
     std::size_t at = next;
