@@ -128,7 +128,7 @@ LoadedTrajectory TrajectoryInput::load(const Scenario& s, double every) const {
     try {
       out.samples = ccsds_samples(a, o ? &*o : nullptr, s, times);
     } catch (const InputError& e) {
-      throw InputError(oem + ": " + e.what());
+      throw InputError(oem + ":" + e.what());  // "OEM:LINE: ..."
     }
     return out;
   }

@@ -558,6 +558,7 @@ Oem parse_oem(const std::string& text, const std::string& source) {
       seg.degree = int(d);
     }
     const SegmentTimes st = segment_times(in, kv, oem.time_system, origin);
+    if (!oem.time_system_line) oem.time_system_line = kv["TIME_SYSTEM"].line;
     seg.start = st.start;
     seg.stop = st.stop;
     // Each object's states increase in time; the objects' segments may cover the same span.
@@ -683,7 +684,7 @@ std::vector<Sample> ccsds_samples(const Aem& aem, const Oem* oem, const Scenario
   double offset = 0.0;  // OEM time of the AEM's origin
   if (oem) {
     if (oem->time_system != aem.time_system)
-      throw InputError("the OEM's TIME_SYSTEM " + oem->time_system + " differs from the AEM's " + aem.time_system +
+      throw InputError(std::to_string(oem->time_system_line) + ": the OEM's TIME_SYSTEM " + oem->time_system + " differs from the AEM's " + aem.time_system +
                        "; give both messages in one time system");
     offset = seconds_between(oem->origin, aem.origin);
     const AemSegment& a = aem.segments.front();

@@ -80,6 +80,7 @@ struct OemSegment {
 
 struct Oem {
   std::string version, time_system;
+  int time_system_line = 0;  // line of the first TIME_SYSTEM (for messages)
   CcsdsTime origin;
   std::vector<OemSegment> segments;
 };

@@ -351,7 +351,7 @@ TEST_CASE("ccsds: refused AEMs name file:line and what is wrong (exit 2)", "[io]
                                      "2030-01-01T00:00:00 3796 0 0 0 3.3 0\n2030-01-01T00:05:00 3796 990 0 0 3.3 0\n";
   const CmdResult r = run_marsadcs("plot --aem '" + kData + "v2_two_segments.aem' --oem '" + dir + "/tai.oem' --out '" + dir + "/p'", dir);
   CHECK(r.exit_code == 2);
-  CHECK(r.err.find("TIME_SYSTEM TAI differs from the AEM's UTC") != std::string::npos);
+  CHECK(r.err.find("tai.oem:9: the OEM's TIME_SYSTEM TAI differs from the AEM's UTC") != std::string::npos);
   // --aem with --trajectory, neither, --oem alone: usage errors.
   CHECK(run_marsadcs("plot --out '" + dir + "/p'", dir).exit_code == 2);
   CHECK(run_marsadcs("plot --oem '" + dir + "/tai.oem' --out '" + dir + "/p'", dir).exit_code == 2);
