@@ -24,6 +24,8 @@ struct Scenario {
   double dt = 1.0;                // RK4 step [s]
   double mission_duration = 6500.0;  // [s]
   double mode_duration = 600.0;      // single-mode cases [s]
+  /// ISO 8601 UTC time of t = 0 for the CCSDS messages; unset: io/ccsds.hpp kDefaultEpoch.
+  std::optional<std::string> epoch;
   // Optional models beyond the paper (absent: the paper's ideal actuators in a torque-free
   // environment, bit for bit). The torque-free case stays torque-free with them.
   std::optional<Vec3> max_torque;    // [actuators] per body axis [N m]: u_i clipped to +-max_i

@@ -24,9 +24,6 @@ bool is_campaign_section(const std::string& section);
 /// True when [section] key is a scenario key.
 bool is_scenario_key(const std::string& section, const std::string& key);
 
-/// " (did you mean 'K'?)" for the allowed key nearest to key (edit distance < 3), else "".
-std::string did_you_mean(const std::string& key, const std::vector<std::string>& allowed);
-
 /// Every scenario key as "section.key".
 std::vector<std::string> scenario_key_paths();
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/sha256.hpp"
+#include "io/ccsds.hpp"
 
 namespace marsadcs {
 
@@ -39,7 +40,7 @@ const std::map<std::string, std::vector<std::string>> kKeys = {
     {"spacecraft", {"inertia", "sigma0", "omega0"}},
     {"control", {"decay_time", "damping", "K", "P", "plugin", "plugin_sha256", "params"}},
     {"modes", {"comm_angle", "gmo_secondary_axis"}},
-    {"simulation", {"dt", "mission_duration", "mode_duration"}},
+    {"simulation", {"dt", "mission_duration", "mode_duration", "epoch"}},
     {"actuators", {"max_torque"}},
     {"environment", {"gravity_gradient", "torque"}},
 };
@@ -238,6 +239,13 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
           else if (a == "n3") s.modes.gmo_secondary_axis = SecondaryAxis::n3;
           else rd.fail(node.source(), full + ": unknown axis '" + a + "' (allowed: \"n2\", \"n3\")");
         }
+      } else if (key == "epoch") {
+        s.epoch = rd.string(node, full);
+        try {
+          parse_ccsds_time(*s.epoch);
+        } catch (const InputError& e) {
+          rd.fail(node.source(), full + ": " + e.what());
+        }
       } else if (section == "actuators") {
         s.max_torque = rd.vec3(node, full);
       } else if (section == "environment") {
@@ -434,6 +442,7 @@ std::string scenario_to_toml(const Scenario& s) {
      << axis_name(s.modes.gmo_secondary_axis) << "\"\n";
   os << "\n[simulation]\ndt = " << zero_sign(s.dt) << "\nmission_duration = " << zero_sign(s.mission_duration)
      << "\nmode_duration = " << zero_sign(s.mode_duration) << "\n";
+  if (s.epoch) os << "epoch = \"" << *s.epoch << "\"\n";
   // Beyond the paper: written only when set, so the paper's scenario.toml stays as it was.
   if (s.max_torque) {
     os << "\n[actuators]\nmax_torque = ";
