@@ -32,6 +32,8 @@ void bind(CLI::App* sub, ImgdiffOptions& o) {
   add_defaulted(sub, "--channel-tolerance", o.tol.channel_tolerance, "Levels (0..255) a channel may differ and still agree");
   add_defaulted(sub, "--max-fraction", o.tol.max_fraction, "Fraction (0..1) of pixels allowed over the channel tolerance");
   add_defaulted(sub, "--max-mean", o.tol.max_mean, "Largest mean |difference| over R, G, B [levels]");
+  add_defaulted(sub, "--min-ssim", o.tol.min_ssim,
+                "Lowest mean SSIM of the luminance (-1..1; -1 = no threshold)");
   add_defaulted(sub, "--amplify", o.amplify, "Diff image brightness per level of difference");
   sub->add_flag("--quiet", o.quiet, "Print only the pairs that differ (and the summary)");
 }
@@ -43,6 +45,8 @@ void check_options(const ImgdiffOptions& opt) {
     throw InputError("--max-fraction must lie in 0..1 (a fraction of the pixels, not a percentage)");
   if (!std::isfinite(opt.tol.max_mean) || opt.tol.max_mean < 0.0)
     throw InputError("--max-mean must be a finite number >= 0 levels");
+  if (!std::isfinite(opt.tol.min_ssim) || opt.tol.min_ssim < -1.0 || opt.tol.min_ssim > 1.0)
+    throw InputError("--min-ssim must lie in -1..1 (1 = identical structure; -1 = no threshold)");
   if (opt.amplify < 1 || opt.amplify > 255) throw InputError("--amplify must lie in 1..255");
 }
 

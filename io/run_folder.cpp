@@ -145,6 +145,7 @@ const char* kind_name(OutputKind kind) {
     case OutputKind::plot: return "plot";
     case OutputKind::render: return "render";
     case OutputKind::imgdiff: return "imgdiff";
+    case OutputKind::compare: return "compare";
   }
   return "";
 }

@@ -84,7 +84,7 @@ std::string make_temp_dir_beside(const std::string& target);
 std::vector<std::string> remove_stale_temp_dirs(const std::string& target);
 
 /// The commands that write a folder. Each recognises only its own earlier output.
-enum class OutputKind { run, plot, render, imgdiff };
+enum class OutputKind { run, plot, render, imgdiff, compare };
 
 /// The one rule for every command that writes a folder: dir may be written when it does not
 /// exist, is empty, or is provably an earlier output of the same kind. A run folder proves it

@@ -57,11 +57,87 @@ DiffStats compare_images(const Image& expected, const Image& actual, int channel
   const double mse = d.pixels ? sum_sq / samples : 0.0;
   d.psnr_db = mse > 0.0 ? 10.0 * std::log10(255.0 * 255.0 / mse)
                         : std::numeric_limits<double>::infinity();
+  d.ssim = expected.rgba == actual.rgba ? 1.0 : mean_ssim(expected, actual);  // identical: exactly 1
   return d;
 }
 
+namespace {
+
+// 8-bit luminance (Rec. 601 weights, rounded as MATLAB's rgb2gray) of every pixel, row-major.
+std::vector<double> luminance(const Image& img) {
+  std::vector<double> y(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    const std::uint8_t* p = img.rgba.data() + 4 * i;
+    y[i] = std::round(0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
+  }
+  return y;
+}
+
+constexpr double kSsimC1 = (0.01 * 255.0) * (0.01 * 255.0);
+constexpr double kSsimC2 = (0.03 * 255.0) * (0.03 * 255.0);
+
+// Local SSIM from the window's weighted means of x, y, x^2, y^2 and x y.
+double local_ssim(double mx, double my, double mxx, double myy, double mxy) {
+  const double vx = mxx - mx * mx, vy = myy - my * my, cxy = mxy - mx * my;
+  return ((2.0 * mx * my + kSsimC1) * (2.0 * cxy + kSsimC2)) /
+         ((mx * mx + my * my + kSsimC1) * (vx + vy + kSsimC2));
+}
+
+}  // namespace
+
+double mean_ssim(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size())
+    throw InputError("SSIM needs two images of the same size");
+  const std::vector<double> x = luminance(a), y = luminance(b);
+  const int w = a.width, h = a.height;
+  if (x.empty()) return 1.0;
+  constexpr int kWin = 11;
+  if (w < kWin || h < kWin) {  // one window of equal weights over the whole image
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      sx += x[i], sy += y[i], sxx += x[i] * x[i], syy += y[i] * y[i], sxy += x[i] * y[i];
+    }
+    const double n = double(x.size());
+    return local_ssim(sx / n, sy / n, sxx / n, syy / n, sxy / n);
+  }
+  // The 2-D Gaussian window is the outer product of this normalised 1-D one: filter the columns
+  // (vertical pass into one row of sums per statistic), then the rows of those sums.
+  std::array<double, kWin> g{};
+  double gsum = 0.0;
+  for (int i = 0; i < kWin; ++i) gsum += g[i] = std::exp(-double((i - 5) * (i - 5)) / (2.0 * 1.5 * 1.5));
+  for (double& v : g) v /= gsum;
+  std::vector<double> cx(w), cy(w), cxx(w), cyy(w), cxy(w);
+  double total = 0.0;
+  for (int r = 0; r + kWin <= h; ++r) {
+    std::fill(cx.begin(), cx.end(), 0.0), std::fill(cy.begin(), cy.end(), 0.0);
+    std::fill(cxx.begin(), cxx.end(), 0.0), std::fill(cyy.begin(), cyy.end(), 0.0);
+    std::fill(cxy.begin(), cxy.end(), 0.0);
+    for (int k = 0; k < kWin; ++k) {
+      const double gk = g[k];
+      const double* xr = x.data() + std::size_t(r + k) * w;
+      const double* yr = y.data() + std::size_t(r + k) * w;
+      for (int c = 0; c < w; ++c) {
+        const double xv = xr[c], yv = yr[c];
+        cx[c] += gk * xv, cy[c] += gk * yv;
+        cxx[c] += gk * xv * xv, cyy[c] += gk * yv * yv, cxy[c] += gk * xv * yv;
+      }
+    }
+    for (int c = 0; c + kWin <= w; ++c) {
+      double mx = 0, my = 0, mxx = 0, myy = 0, mxy = 0;
+      for (int k = 0; k < kWin; ++k) {
+        const double gk = g[k];
+        mx += gk * cx[c + k], my += gk * cy[c + k];
+        mxx += gk * cxx[c + k], myy += gk * cyy[c + k], mxy += gk * cxy[c + k];
+      }
+      total += local_ssim(mx, my, mxx, myy, mxy);
+    }
+  }
+  return total / (double(w - kWin + 1) * double(h - kWin + 1));
+}
+
 bool within_tolerance(const DiffStats& d, const DiffTolerance& tol) {
-  return d.same_size && d.fraction_over <= tol.max_fraction && d.mean_abs <= tol.max_mean;
+  return d.same_size && d.fraction_over <= tol.max_fraction && d.mean_abs <= tol.max_mean &&
+         (tol.min_ssim <= -1.0 || d.ssim >= tol.min_ssim);
 }
 
 namespace {
@@ -83,10 +159,14 @@ std::string describe(const DiffStats& d, const DiffTolerance& tol) {
   }
   std::snprintf(buf, sizeof buf,
                 "%.3f %% of pixels over %d levels (%zu px, limit %.3f %%), mean |diff| %.3f levels "
-                "(limit %.3f), PSNR %.1f dB",
+                "(limit %.3f), PSNR %.1f dB, SSIM %.5f",
                 100.0 * d.fraction_over, d.channel_tolerance, d.pixels_over, 100.0 * tol.max_fraction,
-                d.mean_abs, tol.max_mean, d.psnr_db);
+                d.mean_abs, tol.max_mean, d.psnr_db, d.ssim);
   std::string line = buf;
+  if (tol.min_ssim > -1.0) {
+    std::snprintf(buf, sizeof buf, " (limit %.5f)", tol.min_ssim);
+    line += buf;
+  }
   if (d.worst_diff > 0) {
     std::snprintf(buf, sizeof buf, ", worst pixel (%d, %d): expected %s actual %s (%d levels)",
                   d.worst_x, d.worst_y, hex_rgba(d.worst_expected).c_str(),
@@ -96,6 +176,18 @@ std::string describe(const DiffStats& d, const DiffTolerance& tol) {
     line += ", identical";
   }
   return line;
+}
+
+std::string describe_rule(const DiffTolerance& tol) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "at most %.3f %% of pixels over %d levels, mean |diff| at most %.3f levels",
+                100.0 * tol.max_fraction, tol.channel_tolerance, tol.max_mean);
+  std::string rule = buf;
+  if (tol.min_ssim > -1.0) {
+    std::snprintf(buf, sizeof buf, ", SSIM at least %.5f", tol.min_ssim);
+    rule += buf;
+  }
+  return rule;
 }
 
 Image diff_image(const Image& expected, const Image& actual, int channel_tolerance, int amplify) {
@@ -145,10 +237,11 @@ std::vector<std::string> pngs_under(const fs::path& root) {
   return names;
 }
 
-// One pair of files: read both, compare, write the diff image when asked.
-PairResult compare_files(const std::string& name, const std::string& expected_path,
-                         const std::string& actual_path, const DiffTolerance& tol,
-                         const std::string& diff_path, int amplify) {
+}  // namespace
+
+PairResult compare_png_files(const std::string& name, const std::string& expected_path,
+                             const std::string& actual_path, const DiffTolerance& tol,
+                             const std::string& diff_path, int amplify) {
   PairResult r;
   r.name = name;
   try {
@@ -167,8 +260,6 @@ PairResult compare_files(const std::string& name, const std::string& expected_pa
   return r;
 }
 
-}  // namespace
-
 std::vector<PairResult> compare_paths(const std::string& expected, const std::string& actual,
                                       const DiffTolerance& tol, const std::string& diff_out,
                                       int amplify) {
@@ -178,7 +269,7 @@ std::vector<PairResult> compare_paths(const std::string& expected, const std::st
   const bool dir_e = fs::is_directory(expected), dir_a = fs::is_directory(actual);
   if (dir_e != dir_a)
     throw InputError(expected + " and " + actual + ": cannot compare a file with a folder");
-  if (!dir_e) return {compare_files(actual, expected, actual, tol, diff_out, amplify)};
+  if (!dir_e) return {compare_png_files(actual, expected, actual, tol, diff_out, amplify)};
 
   // Folders: pair by relative path; a name on one side only is a difference.
   std::map<std::string, int> sides;  // bit 1: in expected, bit 2: in actual
@@ -195,7 +286,7 @@ std::vector<PairResult> compare_paths(const std::string& expected, const std::st
       continue;
     }
     const std::string diff_path = diff_out.empty() ? "" : (fs::path(diff_out) / name).string();
-    results.push_back(compare_files(name, (fs::path(expected) / name).string(),
+    results.push_back(compare_png_files(name, (fs::path(expected) / name).string(),
                                     (fs::path(actual) / name).string(), tol, diff_path, amplify));
   }
   return results;

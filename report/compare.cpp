@@ -1,0 +1,627 @@
+#include "report/compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "engine/types.hpp"
+#include "io/files.hpp"
+#include "report/html.hpp"
+
+namespace fs = std::filesystem;
+
+namespace marsadcs {
+
+const char* folder_kind_name(FolderKind k) { return k == FolderKind::run ? "run" : "campaign"; }
+
+namespace {
+
+bool regular(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(fs::symlink_status(p, ec));
+}
+
+}  // namespace
+
+FolderKind folder_kind(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a folder; give a run folder (from `marsadcs run`) or a campaign folder (from `marsadcs mc`)");
+  const fs::path d(dir);
+  if (!regular(d / RunLayout::provenance()))
+    throw InputError(dir + ": no provenance.toml: not a run or campaign folder (give a folder written by `marsadcs run` or `marsadcs mc`)");
+  const std::string command = read_provenance((d / RunLayout::provenance()).string()).command;
+  const auto need = [&](const std::string& file, const char* kind) {
+    if (!regular(d / file))
+      throw InputError(dir + ": a " + kind + " folder without " + file + "; give a complete folder (rerun the command that wrote it)");
+  };
+  if (command.rfind("marsadcs run", 0) == 0) {
+    need(RunLayout::index(), "run");
+    need(RunLayout::scenario(), "run");
+    return FolderKind::run;
+  }
+  if (command.rfind("marsadcs mc", 0) == 0) {
+    need("summary.csv", "campaign");
+    need(RunLayout::scenario(), "campaign");
+    return FolderKind::campaign;
+  }
+  throw InputError(dir + ": provenance.toml names the command '" + command +
+                   "', not `marsadcs run` or `marsadcs mc`: not a run or campaign folder");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Tolerances
+
+const std::vector<MetricKind>& metric_kinds() {
+  static const std::vector<MetricKind> kinds = {
+      {"settle_s", "s", "95 % settling time of the pointing error"},
+      {"overshoot", "-", "overshoot of sigma_B/R per axis, fraction of its largest value"},
+      {"peak_u_Nm", "N m", "peak |u_B,i| per body axis"},
+      {"initial_error_deg", "deg", "pointing error at the start of the window"},
+      {"peak_error_deg", "deg", "largest pointing error in the window"},
+      {"final_error_deg", "deg", "pointing error at the end"},
+      {"final_rate_deg_s", "deg/s", "rate error |omega_B/R| at the end"},
+      {"switch_s", "s", "mission switch times (located and step)"},
+      {"switch_modes", "", "the modes of each switch (text: must match)"},
+      {"gain", "", "the PD gains K [N m] and P [N m s]"},
+      {"drift", "-", "torque-free momentum and energy drift"},
+      {"check", "", "verification check verdicts (text: must match)"},
+      {"pass_fraction", "-", "campaign pass fraction and its 95 % lower bound"},
+      {"n", "-", "campaign run count"},
+  };
+  return kinds;
+}
+
+CompareTolerances default_tolerances() {
+  // Far above the round-off by which two machines or compilers may differ (relative 1e-12 on
+  // the states) and far below a change made on purpose (decay_time 120 -> 100 s moves the
+  // settling times by tens of seconds, the peak torques by 20 %).
+  CompareTolerances t;
+  t.fallback = {1e-9, 1e-6};
+  t.rules = {
+      {"settle_s", {1e-3, 1e-6}},           // 1 ms: the report shows 0.1 s, switches 1 ms
+      {"switch_s", {1e-3, 0.0}},            // located to 1e-7 s, reported to 1 ms
+      {"overshoot", {1e-6, 1e-4}},          // of a fraction
+      {"peak_u_Nm", {1e-9, 1e-6}},
+      {"initial_error_deg", {1e-6, 1e-6}},
+      {"peak_error_deg", {1e-6, 1e-6}},
+      {"final_error_deg", {1e-6, 1e-3}},    // residuals of 1e-3..1e-6 deg: relatively sensitive
+      {"final_rate_deg_s", {1e-6, 1e-3}},
+      {"gain", {0.0, 1e-9}},
+      {"drift", {1e-9, 0.0}},               // the check's own limit is 1e-6
+      {"pass_fraction", {0.0, 0.0}},        // one run changing its verdict is a change
+      {"n", {0.0, 0.0}},
+  };
+  return t;
+}
+
+namespace {
+
+std::string at(const std::string& file, const toml::node& n) {
+  return file + ":" + std::to_string(n.source().begin.line);
+}
+
+double nonnegative(const std::string& file, const std::string& key, const toml::node& n) {
+  const std::optional<double> v = n.value<double>();
+  if (!v || !std::isfinite(*v) || *v < 0.0)
+    throw InputError(at(file, n) + ": " + key + ": must be a finite number >= 0");
+  return *v;
+}
+
+}  // namespace
+
+CompareTolerances read_tolerances(const std::string& path) {
+  CompareTolerances t = default_tolerances();
+  t.source = path;
+  const std::string text = read_file(path, "tolerances", 1u << 20);
+  toml::table root;
+  try {
+    root = toml::parse(text, path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  for (const auto& [section, node] : root) {
+    const std::string s(section.str());
+    const toml::table* tab = node.as_table();
+    if (!tab || (s != "metrics" && s != "images"))
+      throw InputError(at(path, node) + ": " + s + ": unknown; the sections are [metrics] and [images]");
+    for (const auto& [k, v] : *tab) {
+      const std::string key(k.str()), full = s + "." + key;
+      if (s == "images") {
+        if (key == "channel_tolerance") {
+          const double c = nonnegative(path, full, v);
+          if (c > 255 || c != std::floor(c)) throw InputError(at(path, v) + ": " + full + ": a whole number of levels in 0..255");
+          t.images.channel_tolerance = int(c);
+        } else if (key == "max_fraction") {
+          t.images.max_fraction = nonnegative(path, full, v);
+          if (t.images.max_fraction > 1.0) throw InputError(at(path, v) + ": " + full + ": a fraction in 0..1");
+        } else if (key == "max_mean") {
+          t.images.max_mean = nonnegative(path, full, v);
+        } else if (key == "min_ssim") {
+          const std::optional<double> m = v.value<double>();
+          if (!m || !(*m >= -1.0 && *m <= 1.0)) throw InputError(at(path, v) + ": " + full + ": a number in -1..1 (-1 = no threshold)");
+          t.images.min_ssim = *m;
+        } else {
+          throw InputError(at(path, v) + ": " + full + ": unknown; allowed: channel_tolerance, max_fraction, max_mean, min_ssim");
+        }
+        continue;
+      }
+      const toml::table* rule = v.as_table();
+      if (!rule) throw InputError(at(path, v) + ": " + full + ": must be a table { abs = .., rel = .. }");
+      MetricTolerance m = key == "default" ? t.fallback : t.rules.count(key) ? t.rules.at(key) : t.fallback;
+      for (const auto& [rk, rv] : *rule) {
+        const std::string r(rk.str());
+        if (r == "abs") m.abs = nonnegative(path, full + ".abs", rv);
+        else if (r == "rel") m.rel = nonnegative(path, full + ".rel", rv);
+        else throw InputError(at(path, rv) + ": " + full + "." + r + ": unknown; allowed: abs, rel");
+      }
+      if (key == "default") {
+        t.fallback = m;
+      } else {
+        t.rules[key] = m;
+        t.where[key] = at(path, v);
+      }
+    }
+  }
+  return t;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Metrics
+
+namespace {
+
+MetricValue number(double x) { return {x, ""}; }
+MetricValue text(std::string s) { return {std::nullopt, std::move(s)}; }
+
+void add_window(std::vector<NamedMetric>& out, const std::string& prefix, const CaseMetrics& m) {
+  const auto add = [&](const std::string& name, const char* kind, MetricValue v) {
+    out.push_back({prefix + "." + name, kind, std::move(v)});
+  };
+  add("settle_s", "settle_s", m.settling_time ? number(*m.settling_time) : text("not settled"));
+  for (int i = 0; i < 3; ++i) add("overshoot[" + std::to_string(i + 1) + "]", "overshoot", number(m.overshoot[i]));
+  for (int i = 0; i < 3; ++i) add("peak_u_Nm[" + std::to_string(i + 1) + "]", "peak_u_Nm", number(m.peak_torque[i]));
+  add("initial_error_deg", "initial_error_deg", number(m.initial_error_deg));
+  add("peak_error_deg", "peak_error_deg", number(m.peak_error_deg));
+  add("final_error_deg", "final_error_deg", number(m.final_error_deg));
+  add("final_rate_deg_s", "final_rate_deg_s", number(m.final_rate_error_deg_s));
+}
+
+}  // namespace
+
+std::vector<NamedMetric> run_metrics(const ReportModel& m) {
+  const RunAnalysis& a = m.analysis;
+  std::vector<NamedMetric> out;
+  out.push_back({"gains.K", "gain", number(a.gains.K)});
+  out.push_back({"gains.P", "gain", number(a.gains.P)});
+  for (const auto& [c, ca] : a.cases) {
+    if (!c.mission && c.mode == Mode::none) continue;  // torque-free: the drifts below
+    add_window(out, case_name(c), ca.metrics);
+  }
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    const SwitchEvent& e = a.events[i];
+    const std::string p = "mission.switch" + std::to_string(i + 1);
+    out.push_back({p + ".modes", "switch_modes", text(std::string(mode_info(e.from).name) + " -> " + mode_info(e.to).name)});
+    out.push_back({p + ".t_located_s", "switch_s", number(e.t_located)});
+    out.push_back({p + ".t_step_s", "switch_s", number(e.t_step)});
+  }
+  for (std::size_t i = 0; i < a.slews.size(); ++i)
+    add_window(out, "mission.slew" + std::to_string(i + 1), a.slews[i].metrics);
+  if (a.cases.count(Case::single(Mode::none))) {
+    out.push_back({"free.momentum_drift", "drift", number(a.conservation.momentum_drift)});
+    out.push_back({"free.energy_drift", "drift", number(a.conservation.energy_drift)});
+  }
+  for (const Check& c : a.checks) out.push_back({"check: " + c.name, "check", text(check_status_name(c.status))});
+  return out;
+}
+
+namespace {
+
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+}  // namespace
+
+std::vector<NamedMetric> campaign_metrics(const std::string& summary_csv) {
+  static const std::vector<std::string> header = {"metric", "mean", "std", "min", "p01", "p05", "p50", "p95",
+                                                  "p99", "max", "n", "pass_fraction", "pass_lower95"};
+  const std::string body = read_file(summary_csv, "campaign summary");
+  std::istringstream in(body);
+  std::string line;
+  std::vector<NamedMetric> out;
+  for (int no = 1; std::getline(in, line); ++no) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const std::string where = summary_csv + ":" + std::to_string(no);
+    const std::vector<std::string> cells = split_csv(line);
+    if (no == 1) {
+      if (cells != header) {
+        std::string want;
+        for (const auto& h : header) want += (want.empty() ? "" : ",") + h;
+        throw InputError(where + ": header must be " + want);
+      }
+      continue;
+    }
+    if (line.empty()) continue;
+    if (cells.size() != header.size())
+      throw InputError(where + ": " + std::to_string(cells.size()) + " cells, expected " + std::to_string(header.size()));
+    if (cells[0].empty()) throw InputError(where + ": empty metric name");
+    for (std::size_t i = 1; i < cells.size(); ++i) {
+      if (cells[i].empty()) continue;  // a statistic that does not apply to this row
+      char* end = nullptr;
+      const double v = std::strtod(cells[i].c_str(), &end);
+      if (end != cells[i].c_str() + cells[i].size())
+        throw InputError(where + ": " + header[i] + ": '" + cells[i] + "' is not a number");
+      const std::string kind = header[i] == "n" ? "n" : header[i].rfind("pass_", 0) == 0 ? "pass_fraction" : cells[0];
+      out.push_back({cells[0] + "." + header[i], kind, number(v)});
+    }
+  }
+  if (out.empty() && body.empty()) throw InputError(summary_csv + ":1: empty file; rerun the campaign");
+  return out;
+}
+
+std::optional<double> MetricDelta::delta() const {
+  if (base && now && base->number && now->number) return *now->number - *base->number;
+  return std::nullopt;
+}
+
+namespace {
+
+bool agrees(const MetricValue& b, const MetricValue& n, const MetricTolerance& t) {
+  if (b.number && n.number) {
+    const double x = *b.number, y = *n.number;
+    if (!std::isfinite(x) || !std::isfinite(y)) return x == y || (std::isnan(x) && std::isnan(y));
+    return std::abs(y - x) <= t.abs + t.rel * std::abs(x);
+  }
+  return !b.number && !n.number && b.text == n.text;
+}
+
+}  // namespace
+
+std::vector<MetricDelta> compare_metrics(const std::vector<NamedMetric>& base, const std::vector<NamedMetric>& now,
+                                         const CompareTolerances& tol) {
+  std::set<std::string> known;
+  for (const MetricKind& k : metric_kinds()) known.insert(k.name);
+  for (const auto* side : {&base, &now})
+    for (const NamedMetric& m : *side) known.insert(m.kind), known.insert(m.name);
+  for (const auto& [key, where] : tol.where)
+    if (!known.count(key)) {
+      std::string kinds;
+      for (const MetricKind& k : metric_kinds()) kinds += (kinds.empty() ? "" : ", ") + std::string(k.name);
+      throw InputError(where + ": metrics." + key + ": no such metric or metric kind here; kinds: " + kinds +
+                       " (or a full name such as sun.settle_s; --verbose lists the names that differ)");
+    }
+  const auto rule = [&](const NamedMetric& m) {
+    if (auto it = tol.rules.find(m.name); it != tol.rules.end()) return it->second;
+    if (auto it = tol.rules.find(m.kind); it != tol.rules.end()) return it->second;
+    return tol.fallback;
+  };
+  std::map<std::string, const NamedMetric*> in_new;
+  for (const NamedMetric& m : now) in_new[m.name] = &m;
+  std::vector<MetricDelta> out;
+  std::set<std::string> seen;
+  for (const NamedMetric& b : base) {
+    MetricDelta d{b.name, b.kind, b.value, std::nullopt, rule(b), true};
+    seen.insert(b.name);
+    if (auto it = in_new.find(b.name); it != in_new.end()) {
+      d.now = it->second->value;
+      d.exceeded = !agrees(*d.base, *d.now, d.tol);
+    }
+    out.push_back(std::move(d));
+  }
+  for (const NamedMetric& n : now)
+    if (!seen.count(n.name)) out.push_back({n.name, n.kind, std::nullopt, n.value, rule(n), true});
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Scenarios
+
+namespace {
+
+void flatten(const toml::table& t, const std::string& prefix, std::map<std::string, std::string>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string key = prefix + std::string(k.str());
+    if (const toml::table* sub = v.as_table()) {
+      flatten(*sub, key + ".", out);
+    } else {
+      std::ostringstream os;
+      v.visit([&](const auto& x) { os << toml::toml_formatter{x, toml::format_flags::none}; });
+      out[key] = os.str();
+    }
+  }
+}
+
+std::map<std::string, std::string> flat_keys(const std::string& text, const std::string& source) {
+  try {
+    std::map<std::string, std::string> out;
+    flatten(toml::parse(text, source), "", out);
+    return out;
+  } catch (const toml::parse_error& e) {
+    throw InputError(source + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+}
+
+}  // namespace
+
+std::vector<ScenarioKeyDiff> compare_scenarios(const std::string& base_text, const std::string& base_source,
+                                               const std::string& new_text, const std::string& new_source) {
+  const auto b = flat_keys(base_text, base_source), n = flat_keys(new_text, new_source);
+  std::set<std::string> keys;
+  for (const auto* side : {&b, &n})
+    for (const auto& kv : *side) keys.insert(kv.first);
+  std::vector<ScenarioKeyDiff> out;
+  for (const std::string& k : keys) {
+    const std::string bv = b.count(k) ? b.at(k) : "", nv = n.count(k) ? n.at(k) : "";
+    if (bv != nv) out.push_back({k, bv, nv});
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Images
+
+std::vector<std::string> images_to_compare(const std::set<std::string>& files, FolderKind kind, bool frames) {
+  std::vector<std::string> out;
+  for (const std::string& f : files) {
+    if (!f.ends_with(".png")) continue;
+    const fs::path p(f);
+    const std::string folder = p.parent_path().generic_string();
+    const std::size_t slash = folder.find('/');
+    bool take = false;
+    if (kind == FolderKind::campaign) {
+      take = folder == "plots";
+    } else if (slash != std::string::npos && folder.find('/', slash + 1) == std::string::npos) {
+      const std::string sub = folder.substr(slash + 1);
+      take = sub == "plots" || sub == "stills" || (frames && sub == "frames");
+    }
+    if (take) out.push_back(f);
+  }
+  return out;
+}
+
+ImageCopies image_copies(const std::string& name) {
+  const std::string stem = "images/" + name.substr(0, name.size() - 4);  // without ".png"
+  return {stem + ".base.png", stem + ".new.png", stem + ".diff.png"};
+}
+
+// ---------------------------------------------------------------------------------------------
+// The model's verdicts and the page
+
+int CompareModel::metrics_exceeded() const {
+  return int(std::count_if(metrics.begin(), metrics.end(), [](const MetricDelta& d) { return d.exceeded; }));
+}
+
+int CompareModel::images_changed() const {
+  return int(std::count_if(images.begin(), images.end(),
+                           [](const ImageComparison& i) { return i.pair.status != PairStatus::within; }));
+}
+
+namespace {
+
+std::string plural(int n, const char* one, const char* many) { return std::to_string(n) + " " + (n == 1 ? one : many); }
+
+std::string value_text(const std::optional<MetricValue>& v) {
+  if (!v) return "(absent)";
+  if (!v->number) return v->text;
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.7g", *v->number);
+  return buf;
+}
+
+std::string delta_text(const MetricDelta& d) {
+  const std::optional<double> x = d.delta();
+  if (!x) return "";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%+.3g", *x);
+  return buf;
+}
+
+// "+-0.001" for abs + rel |base| at this base value.
+std::string tolerance_text(const MetricDelta& d) {
+  if (!(d.base && d.base->number)) return d.base && d.now ? "must match" : "";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "&plusmn;%.3g", d.tol.abs + d.tol.rel * std::abs(*d.base->number));
+  return buf;
+}
+
+std::string image_status(const PairResult& r) {
+  switch (r.status) {
+    case PairStatus::within: return "unchanged";
+    case PairStatus::different: return "changed";
+    case PairStatus::missing_actual: return "only in base";
+    case PairStatus::missing_expected: return "only in new";
+    case PairStatus::error: break;
+  }
+  return "unreadable";
+}
+
+}  // namespace
+
+std::string compare_summary(const CompareModel& m) {
+  return std::string("compare: ") + (m.differs() ? "DIFFERENT" : "SAME") + ": " +
+         std::to_string(m.metrics_exceeded()) + " of " + plural(int(m.metrics.size()), "metric", "metrics") +
+         " over tolerance, " + std::to_string(m.images_changed()) + " of " +
+         plural(int(m.images.size()), "image", "images") + " changed, " +
+         plural(int(m.scenario.size()), "scenario key", "scenario keys") + " changed";
+}
+
+std::vector<std::string> difference_lines(const CompareModel& m) {
+  std::vector<std::string> out;
+  for (const ScenarioKeyDiff& k : m.scenario)
+    out.push_back("scenario " + k.key + ": " + (k.base.empty() ? "(absent)" : k.base) + " -> " +
+                  (k.now.empty() ? "(absent)" : k.now));
+  for (const MetricDelta& d : m.metrics)
+    if (d.exceeded) {
+      const std::string delta = delta_text(d);
+      out.push_back("metric " + d.name + ": " + value_text(d.base) + " -> " + value_text(d.now) +
+                    (delta.empty() ? "" : " (" + delta + ")"));
+    }
+  for (const ImageComparison& i : m.images) {
+    const PairResult& r = i.pair;
+    if (r.status == PairStatus::within) continue;
+    const std::string why = r.status == PairStatus::different ? i.figures : r.status == PairStatus::error ? r.message : "";
+    out.push_back("image " + r.name + ": " + image_status(r) + (why.empty() ? "" : ": " + why));
+  }
+  return out;
+}
+
+namespace {
+
+constexpr const char* kCompareCss = R"css(
+:root { color-scheme: light dark; --fg: #1b1f24; --bg: #ffffff; --muted: #59636e; --line: #d0d7de;
+        --bad: #b3261e; --good: #1a7f37; --panel: #f6f8fa; }
+@media (prefers-color-scheme: dark) { :root { --fg: #e6edf3; --bg: #0d1117; --muted: #9198a1; --line: #3d444d;
+        --bad: #ff7b72; --good: #3fb950; --panel: #161b22; } }
+body { font: 15px/1.45 system-ui, sans-serif; color: var(--fg); background: var(--bg); margin: 0 auto;
+       max-width: 1500px; padding: 1rem 1.5rem 3rem; }
+h1 { font-size: 1.5rem; margin: .2rem 0 .6rem; } h2 { font-size: 1.2rem; margin-top: 2rem; }
+.verdict { font-size: 1.25rem; font-weight: 600; padding: .6rem 1rem; border-radius: 6px; border: 2px solid; }
+.verdict.same { color: var(--good); } .verdict.different { color: var(--bad); }
+.meta { color: var(--muted); } code { font-size: .92em; }
+.table-wrap { overflow-x: auto; }
+table { border-collapse: collapse; margin: .4rem 0; } th, td { border-bottom: 1px solid var(--line);
+        padding: .25rem .6rem; text-align: left; vertical-align: top; } td.num { text-align: right;
+        font-variant-numeric: tabular-nums; }
+.bad { color: var(--bad); font-weight: 600; } .good { color: var(--good); }
+.pair { border: 1px solid var(--line); border-radius: 6px; padding: .6rem; margin: 1rem 0; background: var(--panel); }
+.pair h3 { font-size: 1rem; margin: 0 0 .3rem; } .figures { color: var(--muted); font-size: .85rem; margin: 0 0 .5rem; }
+.row { display: flex; flex-wrap: wrap; gap: .6rem; } .row figure { margin: 0; flex: 1 1 300px; max-width: 100%; }
+figure img { width: 100%; height: auto; display: block; border: 1px solid var(--line); }
+figcaption { font-size: .85rem; color: var(--muted); }
+.stack { position: relative; cursor: pointer; } .stack img.new { position: absolute; left: 0; top: 0; opacity: 0; }
+.flip-controls { display: flex; gap: .6rem; align-items: center; font-size: .85rem; margin-top: .3rem; }
+.flip-controls input { flex: 1; }
+details { margin: .6rem 0; } summary { cursor: pointer; }
+)css";
+
+// Drives every .flip: the slider sets the new image's opacity (0 = base, 100 = new); the button
+// and a click on the picture flip between the two. data-showing says which one is on top.
+constexpr const char* kFlipScript = R"js(
+for (const f of document.querySelectorAll('.flip')) {
+  const img = f.querySelector('img.new'), range = f.querySelector('input[type=range]');
+  const button = f.querySelector('button'), label = f.querySelector('.showing');
+  const set = (v) => {
+    range.value = v; img.style.opacity = String(v / 100);
+    f.dataset.showing = v >= 50 ? 'new' : 'base';
+    label.textContent = v === 0 ? 'base' : v === 100 ? 'new' : v + ' % new';
+    button.textContent = v >= 50 ? 'Show base' : 'Show new';
+  };
+  range.addEventListener('input', () => set(Number(range.value)));
+  const flip = () => set(Number(range.value) >= 50 ? 0 : 100);
+  button.addEventListener('click', flip);
+  f.querySelector('.stack').addEventListener('click', flip);
+  set(0);
+}
+)js";
+
+std::string side_line(const char* label, const std::string& dir, const Provenance& p) {
+  std::string s = std::string("<li>") + label + ": <code>" + html_escape(dir) + "</code>";
+  if (!p.command.empty()) s += " &mdash; <code>" + html_escape(p.command) + "</code>";
+  if (!p.date_utc.empty()) s += ", " + html_escape(p.date_utc);
+  if (!p.git_commit.empty()) s += ", commit " + html_escape(p.git_commit);
+  return s + "</li>\n";
+}
+
+std::string metric_rows(const std::vector<MetricDelta>& ds, bool exceeded) {
+  std::string rows;
+  for (const MetricDelta& d : ds) {
+    if (d.exceeded != exceeded) continue;
+    rows += "<tr><th scope=\"row\"><code>" + html_escape(d.name) + "</code></th><td class=\"num\">" +
+            html_escape(value_text(d.base)) + "</td><td class=\"num\">" + html_escape(value_text(d.now)) +
+            "</td><td class=\"num\">" + delta_text(d) + "</td><td class=\"num\">" + tolerance_text(d) + "</td><td>" +
+            (d.exceeded ? "<span class=\"bad\">over</span>" : "<span class=\"good\">within</span>") + "</td></tr>\n";
+  }
+  return "<div class=\"table-wrap\"><table><thead><tr><th scope=\"col\">metric</th><th scope=\"col\">base</th>"
+         "<th scope=\"col\">new</th><th scope=\"col\">delta</th><th scope=\"col\">tolerance</th>"
+         "<th scope=\"col\">verdict</th></tr></thead><tbody>\n" + rows + "</tbody></table></div>\n";
+}
+
+std::string figure(const std::string& src, const std::string& caption, const std::string& alt) {
+  return "<figure><img src=\"" + html_escape(src) + "\" alt=\"" + html_escape(alt) + "\" loading=\"lazy\"><figcaption>" +
+         caption + "</figcaption></figure>";
+}
+
+std::string changed_image(const ImageComparison& i) {
+  const PairResult& r = i.pair;
+  const ImageCopies c = image_copies(r.name);
+  const std::string n = html_escape(r.name);
+  std::string s = "<div class=\"pair\" id=\"img-" + n + "\"><h3><code>" + n + "</code>: " + image_status(r) + "</h3>\n";
+  if (r.status != PairStatus::different) {
+    const std::string present = r.status == PairStatus::missing_actual ? c.base : r.status == PairStatus::missing_expected ? c.now : "";
+    if (r.status == PairStatus::error) s += "<p class=\"figures\">" + html_escape(r.message) + "</p>\n";
+    if (!present.empty()) s += "<div class=\"row\">" + figure(present, image_status(r), r.name + ", " + image_status(r)) + "</div>\n";
+    return s + "</div>\n";
+  }
+  s += "<p class=\"figures\">" + html_escape(i.figures) + "</p>\n<div class=\"row\">";
+  s += figure(c.base, "base", r.name + " in the base folder");
+  s += figure(c.now, "new", r.name + " in the new folder");
+  s += figure(c.diff, "difference (red: over the channel tolerance, blue: within, grey: unchanged)",
+              r.name + ": amplified difference, changed pixels red or blue on the dimmed base image");
+  s += "<figure class=\"flip\"><div class=\"stack\"><img class=\"base\" src=\"" + html_escape(c.base) + "\" alt=\"" + n +
+       ", base (flip view)\"><img class=\"new\" src=\"" + html_escape(c.now) + "\" alt=\"" + n +
+       ", new (flip view)\"></div><div class=\"flip-controls\"><button type=\"button\">Show new</button>"
+       "<input type=\"range\" min=\"0\" max=\"100\" value=\"0\" aria-label=\"Blend from base (0) to new (100)\">"
+       "<span class=\"showing\">base</span></div><figcaption>flip: click the picture or the button, or slide "
+       "to blend base into new</figcaption></figure>";
+  return s + "</div></div>\n";
+}
+
+}  // namespace
+
+std::string compare_html(const CompareModel& m) {
+  std::ostringstream o;
+  const bool differs = m.differs();
+  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
+       "<title>marsadcs compare: " << (differs ? "DIFFERENT" : "SAME") << "</title><style>" << kCompareCss
+    << "</style></head><body>\n<h1>marsadcs compare (" << folder_kind_name(m.kind) << " folders)</h1>\n";
+  o << "<section id=\"verdict\"><p class=\"verdict " << (differs ? "different\">DIFFERENT" : "same\">SAME") << ": "
+    << html_escape(compare_summary(m).substr(compare_summary(m).find(": ", 9) + 2)) << "</p>\n<ul class=\"meta\">"
+    << side_line("base", m.base_dir, m.base_provenance) << side_line("new", m.new_dir, m.new_provenance) << "<li>tolerances: "
+    << (m.tolerances.source.empty() ? std::string("built-in defaults") : "<code>" + html_escape(m.tolerances.source) + "</code>")
+    << "; images: imgdiff's rule (" << html_escape(m.image_rule) << ")"
+    << (m.frames ? "; animation frames included" : "; animation frames not compared (--frames)") << "</li></ul></section>\n";
+
+  o << "<section id=\"metrics\"><h2>Changed metrics (" << m.metrics_exceeded() << ")</h2>\n";
+  if (m.metrics_exceeded() > 0)
+    o << "<p>A metric is over when |new &minus; base| &gt; abs + rel &middot; |base|; a metric on one side only, "
+         "or a text (check verdict, switch modes, &ldquo;not settled&rdquo;) that differs, is over too.</p>\n"
+      << metric_rows(m.metrics, true);
+  else
+    o << "<p>Every metric is within its tolerance.</p>\n";
+  o << "<details><summary>" << int(m.metrics.size()) - m.metrics_exceeded() << " metrics within tolerance</summary>\n"
+    << metric_rows(m.metrics, false) << "</details></section>\n";
+
+  o << "<section id=\"scenario\"><h2>Changed scenario keys (" << m.scenario.size() << ")</h2>\n";
+  if (m.scenario.empty()) {
+    o << "<p>The two scenario.toml files hold the same keys and values.</p>\n";
+  } else {
+    o << "<div class=\"table-wrap\"><table><thead><tr><th scope=\"col\">key</th><th scope=\"col\">base</th>"
+         "<th scope=\"col\">new</th></tr></thead><tbody>\n";
+    for (const ScenarioKeyDiff& k : m.scenario)
+      o << "<tr><th scope=\"row\"><code>" << html_escape(k.key) << "</code></th><td><code>"
+        << html_escape(k.base.empty() ? "(absent)" : k.base) << "</code></td><td><code>"
+        << html_escape(k.now.empty() ? "(absent)" : k.now) << "</code></td></tr>\n";
+    o << "</tbody></table></div>\n";
+  }
+  o << "</section>\n<section id=\"images\"><h2>Changed images (" << m.images_changed() << " of " << m.images.size()
+    << ")</h2>\n";
+  for (const ImageComparison& i : m.images)
+    if (i.pair.status != PairStatus::within) o << changed_image(i);
+  o << "<details><summary>" << int(m.images.size()) - m.images_changed() << " unchanged images</summary><ul>\n";
+  for (const ImageComparison& i : m.images)
+    if (i.pair.status == PairStatus::within)
+      o << "<li><code>" << html_escape(i.pair.name) << "</code>: " << html_escape(i.figures) << "</li>\n";
+  o << "</ul></details></section>\n<script>" << kFlipScript << "</script>\n</body></html>\n";
+  return o.str();
+}
+
+}  // namespace marsadcs
