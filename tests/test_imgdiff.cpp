@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "engine/types.hpp"
 #include "render/imgdiff.hpp"
 #include "render/png_io.hpp"
 #include "cli_util.hpp"
@@ -276,4 +277,103 @@ TEST_CASE("marsadcs imgdiff: folders with a missing file exit 1 and list it", "[
   // With the file present on both sides the folders agree.
   write_png((root / "a/y.png").string(), img);
   CHECK(run_marsadcs("imgdiff " + q(root / "e") + " " + q(root / "a"), root, &out, &err) == 0);
+}
+
+namespace {
+
+// SSIM computed the slow, direct way (Wang et al. 2004, Eq. 13-16 with the weighted statistics
+// of their Section III-C): for every 11x11 window wholly inside the image, the 2-D Gaussian
+// weights w(i, j) = exp(-((i-5)^2 + (j-5)^2) / (2 * 1.5^2)) normalised over the 121 cells,
+// weighted means, variances and covariance, and the product of the three comparisons.
+double reference_ssim(const Image& a, const Image& b) {
+  const auto lum = [](const Image& img, int x, int y) {
+    const std::uint8_t* p = img.pixel(x, y);
+    return std::round(0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
+  };
+  double w[11][11], sum = 0.0;
+  for (int i = 0; i < 11; ++i)
+    for (int j = 0; j < 11; ++j) sum += w[i][j] = std::exp(-((i - 5.0) * (i - 5.0) + (j - 5.0) * (j - 5.0)) / 4.5);
+  const double C1 = 6.5025, C2 = 58.5225;  // (0.01 * 255)^2, (0.03 * 255)^2
+  double total = 0.0;
+  int windows = 0;
+  for (int y0 = 0; y0 + 11 <= a.height; ++y0)
+    for (int x0 = 0; x0 + 11 <= a.width; ++x0, ++windows) {
+      double mx = 0, my = 0;
+      for (int i = 0; i < 11; ++i)
+        for (int j = 0; j < 11; ++j) {
+          mx += w[i][j] / sum * lum(a, x0 + j, y0 + i);
+          my += w[i][j] / sum * lum(b, x0 + j, y0 + i);
+        }
+      double vx = 0, vy = 0, cxy = 0;
+      for (int i = 0; i < 11; ++i)
+        for (int j = 0; j < 11; ++j) {
+          const double dx = lum(a, x0 + j, y0 + i) - mx, dy = lum(b, x0 + j, y0 + i) - my;
+          vx += w[i][j] / sum * dx * dx, vy += w[i][j] / sum * dy * dy, cxy += w[i][j] / sum * dx * dy;
+        }
+      total += (2 * mx * my + C1) * (2 * cxy + C2) / ((mx * mx + my * my + C1) * (vx + vy + C2));
+    }
+  return total / windows;
+}
+
+}  // namespace
+
+TEST_CASE("mean_ssim: Wang et al. 2004 on luminance, against a direct computation", "[io]") {
+  SECTION("identical images: 1") {
+    const Image a = noise_image(40, 30, 7u);
+    CHECK(mean_ssim(a, a) == Approx(1.0).margin(1e-12));
+    CHECK(compare_images(a, a, 16).ssim == 1.0);
+  }
+  SECTION("flat grey 100 against 120: only the luminance term, (2 x y + C1) / (x^2 + y^2 + C1)") {
+    // No structure: sigma = 0 in every window, so the contrast-structure factor is C2 / C2.
+    const double expected = (2.0 * 100 * 120 + 6.5025) / (100.0 * 100 + 120.0 * 120 + 6.5025);
+    for (int side : {40, 8}) {  // windowed, and smaller than one window (one window of equal weights)
+      const Image a = make_image(side, side, 100, 100, 100), b = make_image(side, side, 120, 120, 120);
+      CHECK(mean_ssim(a, b) == Approx(expected).epsilon(1e-12));
+    }
+  }
+  SECTION("noise against noise: the separable filter equals the direct 2-D window sums") {
+    // Double precision both ways, summed in a different order: agreement to round-off (1e-9).
+    const Image a = noise_image(37, 23, 11u);
+    Image b = a;
+    for (std::size_t i = 0; i < b.rgba.size(); i += 7) b.rgba[i] = std::uint8_t(255 - b.rgba[i]);
+    const double direct = reference_ssim(a, b);
+    CHECK(direct < 0.9);  // the change is structural, not a rounding
+    CHECK(mean_ssim(a, b) == Approx(direct).margin(1e-9));
+    CHECK(compare_images(a, b, 16).ssim == Approx(direct).margin(1e-9));
+  }
+  SECTION("an inverted image: structure anti-correlated, SSIM below 0") {
+    Image a = noise_image(30, 30, 3u), b = a;
+    for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+      for (int c = 0; c < 3; ++c) a.rgba[i + c] = a.rgba[i], b.rgba[i + c] = std::uint8_t(255 - a.rgba[i]);
+    CHECK(mean_ssim(a, b) == Approx(reference_ssim(a, b)).margin(1e-9));
+    CHECK(mean_ssim(a, b) < 0.0);
+  }
+  SECTION("sizes must match") { CHECK_THROWS_AS(mean_ssim(make_image(4, 4), make_image(4, 5)), InputError); }
+}
+
+TEST_CASE("marsadcs imgdiff --min-ssim: a structural change the pixel rule lets through", "[cli]") {
+  const fs::path dir = scratch_dir("min-ssim");
+  // Flat grey against the same grey with a +-12-level checkerboard: no channel over 16 levels,
+  // mean |diff| 12 levels; with --max-mean 20 the pixel rule passes and only SSIM can object.
+  const Image a = make_image(64, 48, 128, 128, 128);
+  Image b = a;
+  for (int y = 0; y < b.height; ++y)
+    for (int x = 0; x < b.width; ++x)
+      for (int c = 0; c < 3; ++c) b.pixel(x, y)[c] = std::uint8_t((x + y) % 2 ? 140 : 116);
+  write_png((dir / "a.png").string(), a);
+  write_png((dir / "b.png").string(), b);
+  const double ssim = mean_ssim(a, b);  // checked against the direct computation above
+  REQUIRE(ssim < 0.9);
+  std::string out, err;
+  const std::string files = q(dir / "a.png") + " " + q(dir / "b.png") + " --max-mean 20";
+  CHECK(run_marsadcs("imgdiff " + files, dir, &out, &err) == 0);
+  char limit[64];
+  std::snprintf(limit, sizeof limit, " --min-ssim %.6f", ssim + 1e-3);
+  CHECK(run_marsadcs("imgdiff " + files + limit, dir, &out, &err) == 1);
+  CHECK_THAT(out, Catch::Contains("DIFF") && Catch::Contains("SSIM"));
+  std::snprintf(limit, sizeof limit, " --min-ssim %.6f", ssim - 1e-3);
+  CHECK(run_marsadcs("imgdiff " + files + limit, dir, &out, &err) == 0);
+  CHECK(run_marsadcs("imgdiff " + files + " --min-ssim 1.5", dir, &out, &err) == 2);
+  CHECK_THAT(err, Catch::Contains("--min-ssim must lie in -1..1"));
+  CHECK(marsadcs::test::count_lines(err) == 1);
 }

@@ -13,12 +13,15 @@ import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
 const args = process.argv.slice(2);
-const opt = { chromium: '/usr/bin/chromium', width: 1280, dark: false };
+const opt = { chromium: '/usr/bin/chromium', width: 1280, dark: false, flip: false, shotHeight: 0, shotScale: 1 };
 const pos = [];
 for (let i = 0; i < args.length; ++i) {
   if (args[i] === '--chromium') opt.chromium = args[++i];
   else if (args[i] === '--width') opt.width = Number(args[++i]);
   else if (args[i] === '--dark') opt.dark = true;
+  else if (args[i] === '--flip') opt.flip = true;
+  else if (args[i] === '--shot-height') opt.shotHeight = Number(args[++i]);
+  else if (args[i] === '--shot-scale') opt.shotScale = Number(args[++i]);
   else pos.push(args[i]);
 }
 if (pos.length !== 2) {
@@ -59,6 +62,42 @@ function send(method, params = {}, sessionId) {
   const id = nextId++;
   toBrowser.write(JSON.stringify({ id, method, params, ...(sessionId ? { sessionId } : {}) }) + '\0');
   return new Promise((ok, fail) => pending.set(id, { ok, fail }));
+}
+
+// Every .flip of a compare page: the new image starts hidden (base shown); a real mouse click on
+// the button shows the new one, a click on the picture the base again, the slider at 70 blends
+// 70 % of the new one in. Returns { flips, flipFailures }.
+async function checkFlips(sessionId) {
+  const evaluate = async (expression) =>
+    (await send('Runtime.evaluate', { expression, returnByValue: true }, sessionId)).result.value;
+  const state = (i) => evaluate(`(() => { const f = document.querySelectorAll('.flip')[${i}];
+    return { opacity: Number(getComputedStyle(f.querySelector('img.new')).opacity), showing: f.dataset.showing }; })()`);
+  const centre = (i, what) => evaluate(`(() => { const e = document.querySelectorAll('.flip')[${i}].querySelector('${what}');
+    e.scrollIntoView({ block: 'center' }); const r = e.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2 }; })()`);
+  const click = async ({ x, y }) => {
+    for (const type of ['mousePressed', 'mouseReleased'])
+      await send('Input.dispatchMouseEvent', { type, x, y, button: 'left', clickCount: 1 }, sessionId);
+  };
+  const flips = await evaluate(`document.querySelectorAll('.flip').length`);
+  const flipFailures = [];
+  for (let i = 0; i < flips; ++i) {
+    const expect = async (what, opacity, showing) => {
+      const s = await state(i);
+      if (Math.abs(s.opacity - opacity) > 1e-6 || s.showing !== showing)
+        flipFailures.push(`flip ${i}: ${what}: opacity ${s.opacity}, showing ${s.showing}`);
+    };
+    await expect('at first', 0, 'base');
+    await click(await centre(i, 'button'));
+    await expect('after a click on the button', 1, 'new');
+    await click(await centre(i, '.stack'));
+    await expect('after a click on the picture', 0, 'base');
+    await evaluate(`(() => { const r = document.querySelectorAll('.flip')[${i}].querySelector('input[type=range]');
+      r.value = '70'; r.dispatchEvent(new Event('input')); })()`);
+    await expect('slider at 70', 0.7, 'new');
+  }
+  await evaluate('window.scrollTo(0, 0)');
+  return { flips, flipFailures };
 }
 
 let finished = false;
@@ -122,16 +161,20 @@ try {
   const r = await send('Runtime.evaluate', { expression: probe, awaitPromise: true, returnByValue: true }, sessionId);
   if (r.exceptionDetails) throw new Error('probe failed: ' + JSON.stringify(r.exceptionDetails));
   const found = r.result.value;
+  if (opt.flip) Object.assign(found, await checkFlips(sessionId));
   // Full-page screenshot at the page's own height.
   await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: Math.min(found.height, 16000), deviceScaleFactor: 1, mobile }, sessionId);
   await sleep(300);
-  const png = await send('Page.captureScreenshot', { format: 'png', captureBeyondViewport: true }, sessionId);
+  const clip = opt.shotHeight > 0 || opt.shotScale !== 1
+    ? { clip: { x: 0, y: 0, width: opt.width, height: opt.shotHeight || found.height, scale: opt.shotScale } } : {};
+  const png = await send('Page.captureScreenshot', { format: 'png', captureBeyondViewport: true, ...clip }, sessionId);
   writeFileSync(shot, Buffer.from(png.data, 'base64'));
   const brokenImages = found.images.filter((i) => !(i.naturalWidth > 0));
   const badVideos = found.videos.filter((v) => v.error || v.readyState < 1 || !v.canPlay.some((c) => c === 'probably' || c === 'maybe') || !(v.width > 0));
   const result = { ...found, errors, brokenImages, badVideos, screenshot: shot };
   clearTimeout(watchdog);
-  finish(brokenImages.length || badVideos.length || errors.length ? 1 : 0, result);
+  const flipFailed = opt.flip && (found.flips === 0 || found.flipFailures.length > 0);
+  finish(brokenImages.length || badVideos.length || errors.length || flipFailed ? 1 : 0, result);
 } catch (e) {
   clearTimeout(watchdog);
   finish(2, { error: String(e.message ?? e), browserLog: browserLog.slice(-2000) });
