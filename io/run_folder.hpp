@@ -89,7 +89,7 @@ enum class OutputKind { run, plot, render, imgdiff, compare };
 /// The one rule for every command that writes a folder: dir may be written when it does not
 /// exist, is empty, or is provably an earlier output of the same kind. A run folder proves it
 /// with its files: provenance.toml parses and its command is `marsadcs run ...`, and index.html
-/// and scenario.toml are there. A plot, render or imgdiff folder holds the marker file
+/// and scenario.toml are there. A plot, render, imgdiff or compare folder holds the marker file
 /// `.marsadcs-KIND` that the command wrote into it.
 bool replaceable_output_dir(const std::string& dir, OutputKind kind);
 

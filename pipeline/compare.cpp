@@ -8,7 +8,6 @@
 #include "engine/types.hpp"
 #include "io/files.hpp"
 #include "io/run_folder.hpp"
-#include "render/png_io.hpp"
 
 namespace fs = std::filesystem;
 
@@ -64,12 +63,12 @@ std::vector<ImageComparison> compare_images_of(const ComparePlan& plan, const st
           copy_into(in_base.count(name) ? b : n, fs::path(out) / (in_base.count(name) ? c.base : c.now));
           continue;
         }
-        r.pair = compare_png_files(name, b.string(), n.string(), tol, "");
+        r.pair = compare_png_files(name, b.string(), n.string(), tol, (fs::path(out) / c.diff).string(), 8,
+                                   DiffWhen::different);
         if (r.pair.status != PairStatus::different) continue;
         r.figures = describe(r.pair.stats, tol);
         copy_into(b, fs::path(out) / c.base);
         copy_into(n, fs::path(out) / c.now);
-        write_png((fs::path(out) / c.diff).string(), diff_image(read_png(b.string()), read_png(n.string()), tol.channel_tolerance));
       } catch (const std::exception& e) {
         r.pair.status = PairStatus::error;
         r.pair.message = e.what();

@@ -63,12 +63,13 @@ DiffStats compare_images(const Image& expected, const Image& actual, int channel
 
 namespace {
 
-// 8-bit luminance (Rec. 601 weights, rounded as MATLAB's rgb2gray) of every pixel, row-major.
-std::vector<double> luminance(const Image& img) {
-  std::vector<double> y(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
+// 8-bit luminance (Rec. 601 weights, rounded as MATLAB's rgb2gray) of every pixel, row-major
+// (whole numbers 0..255: exact in a float, half the memory of doubles; sums are in double).
+std::vector<float> luminance(const Image& img) {
+  std::vector<float> y(static_cast<std::size_t>(img.width) * static_cast<std::size_t>(img.height));
   for (std::size_t i = 0; i < y.size(); ++i) {
     const std::uint8_t* p = img.rgba.data() + 4 * i;
-    y[i] = std::round(0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]);
+    y[i] = static_cast<float>(std::round(0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]));
   }
   return y;
 }
@@ -88,14 +89,15 @@ double local_ssim(double mx, double my, double mxx, double myy, double mxy) {
 double mean_ssim(const Image& a, const Image& b) {
   if (a.width != b.width || a.height != b.height || a.rgba.size() != b.rgba.size())
     throw InputError("SSIM needs two images of the same size");
-  const std::vector<double> x = luminance(a), y = luminance(b);
+  const std::vector<float> x = luminance(a), y = luminance(b);
   const int w = a.width, h = a.height;
   if (x.empty()) return 1.0;
   constexpr int kWin = 11;
   if (w < kWin || h < kWin) {  // one window of equal weights over the whole image
     double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      sx += x[i], sy += y[i], sxx += x[i] * x[i], syy += y[i] * y[i], sxy += x[i] * y[i];
+      const double xv = x[i], yv = y[i];
+      sx += xv, sy += yv, sxx += xv * xv, syy += yv * yv, sxy += xv * yv;
     }
     const double n = double(x.size());
     return local_ssim(sx / n, sy / n, sxx / n, syy / n, sxy / n);
@@ -114,8 +116,8 @@ double mean_ssim(const Image& a, const Image& b) {
     std::fill(cxy.begin(), cxy.end(), 0.0);
     for (int k = 0; k < kWin; ++k) {
       const double gk = g[k];
-      const double* xr = x.data() + std::size_t(r + k) * w;
-      const double* yr = y.data() + std::size_t(r + k) * w;
+      const float* xr = x.data() + std::size_t(r + k) * w;
+      const float* yr = y.data() + std::size_t(r + k) * w;
       for (int c = 0; c < w; ++c) {
         const double xv = xr[c], yv = yr[c];
         cx[c] += gk * xv, cy[c] += gk * yv;
@@ -241,7 +243,7 @@ std::vector<std::string> pngs_under(const fs::path& root) {
 
 PairResult compare_png_files(const std::string& name, const std::string& expected_path,
                              const std::string& actual_path, const DiffTolerance& tol,
-                             const std::string& diff_path, int amplify) {
+                             const std::string& diff_path, int amplify, DiffWhen when) {
   PairResult r;
   r.name = name;
   try {
@@ -249,7 +251,7 @@ PairResult compare_png_files(const std::string& name, const std::string& expecte
     const Image actual = read_png(actual_path);
     r.stats = compare_images(expected, actual, tol.channel_tolerance);
     r.status = within_tolerance(r.stats, tol) ? PairStatus::within : PairStatus::different;
-    if (!diff_path.empty()) {
+    if (!diff_path.empty() && (when == DiffWhen::always || r.status == PairStatus::different)) {
       if (fs::path(diff_path).has_parent_path()) fs::create_directories(fs::path(diff_path).parent_path());
       write_png(diff_path, diff_image(expected, actual, tol.channel_tolerance, amplify));
     }

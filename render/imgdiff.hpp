@@ -89,12 +89,15 @@ struct PairResult {
   std::string message;       // error text for PairStatus::error
 };
 
+/// Which pairs get a diff image: every pair, or only those over the tolerance.
+enum class DiffWhen { always, different };
+
 /// Reads two PNG files and compares them (name goes into the result); writes the diff image to
-/// diff_path when it is not empty (its folder created). A file that cannot be read or is not a
-/// PNG gives PairStatus::error with the reason.
+/// diff_path when it is not empty (its folder created) and `when` says so. A file that cannot be
+/// read or is not a PNG gives PairStatus::error with the reason.
 PairResult compare_png_files(const std::string& name, const std::string& expected_path,
                              const std::string& actual_path, const DiffTolerance& tol,
-                             const std::string& diff_path, int amplify = 8);
+                             const std::string& diff_path, int amplify = 8, DiffWhen when = DiffWhen::always);
 
 /// Compares two PNG files, or two folders of PNGs paired by relative path (searched
 /// recursively; a file on one side only is a difference). diff_out, when not empty, receives

@@ -486,7 +486,7 @@ h1 { font-size: 1.5rem; margin: .2rem 0 .6rem; } h2 { font-size: 1.2rem; margin-
 .verdict { font-size: 1.25rem; font-weight: 600; padding: .6rem 1rem; border-radius: 6px; border: 2px solid; }
 .verdict.same { color: var(--good); } .verdict.different { color: var(--bad); }
 .meta { color: var(--muted); } code { font-size: .92em; }
-.table-wrap { overflow-x: auto; }
+.table-wrap { overflow-x: auto; } .changed-metrics .table-wrap { max-height: 26rem; overflow-y: auto; }
 table { border-collapse: collapse; margin: .4rem 0; } th, td { border-bottom: 1px solid var(--line);
         padding: .25rem .6rem; text-align: left; vertical-align: top; } td.num { text-align: right;
         font-variant-numeric: tabular-nums; }
@@ -594,7 +594,7 @@ std::string compare_html(const CompareModel& m) {
   if (m.metrics_exceeded() > 0)
     o << "<p>A metric is over when |new &minus; base| &gt; abs + rel &middot; |base|; a metric on one side only, "
          "or a text (check verdict, switch modes, &ldquo;not settled&rdquo;) that differs, is over too.</p>\n"
-      << metric_rows(m.metrics, true);
+      << "<div class=\"changed-metrics\">" << metric_rows(m.metrics, true) << "</div>";
   else
     o << "<p>Every metric is within its tolerance.</p>\n";
   o << "<details><summary>" << int(m.metrics.size()) - m.metrics_exceeded() << " metrics within tolerance</summary>\n"
