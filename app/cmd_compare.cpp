@@ -35,7 +35,7 @@ int run_compare_command(const CompareOptions& o) {
   return m.differs() ? 1 : 0;
 }
 
-const RegisterCommand reg{55, "compare", "What changed between two run folders or two campaign folders: metrics with tolerances, scenario keys, images; writes DIR/index.html; exit 0 same, 1 different, 2 bad input.", "out_old out --out compare", bind, run_compare_command};
+const RegisterCommand reg{82, "compare", "What changed between two run folders or two campaign folders: metrics with tolerances, scenario keys, images; writes DIR/index.html; exit 0 same, 1 different, 2 bad input.", "out_old out --out compare", bind, run_compare_command};
 
 }  // namespace
 }  // namespace marsadcs::app

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <regex>
 
+#include "browser_util.hpp"
 #include "cli_run.hpp"
 #include "engine/types.hpp"
 #include "image_util.hpp"
@@ -349,26 +350,17 @@ TEST_CASE("marsadcs compare: bad input exits 2 with one line", "[cli]") {
 }
 
 TEST_CASE("compare page opens in headless Chromium: images load, the flip control works", "[browser]") {
-  if (std::system("command -v node >/dev/null 2>&1") != 0)
-    FAIL("node not found: install Debian's nodejs (scripts/setup.sh) to run the [browser] test");
-  if (!fs::exists("/usr/bin/chromium"))
-    FAIL("/usr/bin/chromium not found: install Debian's chromium (scripts/setup.sh)");
   const std::string dir = scratch_dir("compare-browser");
   const ShortRuns runs = short_runs(dir);
   const CliResult r = run_marsadcs({"compare", runs.a.string(), runs.b.string(), "--out", dir + "/cmp"}, dir);
   REQUIRE(r.exit_code == 1);
   // Screenshot of the top of the page beside the other test outputs (the README's picture).
   const std::string shot = std::string(MARSADCS_TEST_OUT) + "/compare-browser-screenshot.png";
-  std::string cmd = "node '";
-  cmd += MARSADCS_SOURCE_DIR;
-  cmd += "/tests/browser/check_page.mjs' '" + dir + "/cmp/index.html' '" + shot + "' --flip --width 1100";
-  cmd += " --shot-height 1500 --shot-scale 0.6 >'" + dir + "/check.json' 2>'" + dir + "/check.err'";
-  const int status = std::system(cmd.c_str());
-  const std::string json = slurp(dir + "/check.json");
+  const PageCheck page = check_page(dir + "/cmp/index.html", shot, "--flip --width 1100 --shot-height 1500 --shot-scale 0.6", dir);
+  const std::string& json = page.json;
   INFO(json.substr(0, 4000));
-  INFO(slurp(dir + "/check.err"));
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
+  INFO(page.err);
+  CHECK(page.exit_code == 0);
   CHECK(has(json, "\"brokenImages\":[]"));
   CHECK(has(json, "\"errors\":[]"));
   CHECK(has(json, "\"flipFailures\":[]"));

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <regex>
 
-#include "cli_util.hpp"
+#include "browser_util.hpp"
 
 using namespace marsadcs::test;
 namespace fs = std::filesystem;
@@ -21,11 +21,6 @@ int count(const std::string& text, const std::string& what) {
 }  // namespace
 
 TEST_CASE("report opens in headless Chromium: images load, videos play, no errors", "[browser]") {
-  // What the test needs must be there: fail loudly, never pass silently.
-  if (std::system("command -v node >/dev/null 2>&1") != 0)
-    FAIL("node not found: install Debian's nodejs (scripts/setup.sh) to run the [browser] test");
-  if (!fs::exists("/usr/bin/chromium"))
-    FAIL("/usr/bin/chromium not found: install Debian's chromium (scripts/setup.sh)");
   const std::string dir = scratch_dir("report-browser");
   std::ofstream(dir + "/short.toml") << "[simulation]\nmission_duration = 2200.0\nmode_duration = 200.0\n";
   const fs::path out = fs::path(dir) / "out";
@@ -34,17 +29,11 @@ TEST_CASE("report opens in headless Chromium: images load, videos play, no error
   REQUIRE(run.exit_code == 0);
   // Screenshot beside the other test outputs, for a person to look at.
   const std::string shot = std::string(MARSADCS_TEST_OUT) + "/report-browser-screenshot.png";
-  // Appended piece by piece: one long + chain trips GCC 12's -Warray-bounds false positive.
-  std::string cmd = "node '";
-  cmd += MARSADCS_SOURCE_DIR;
-  cmd += "/tests/browser/check_page.mjs' '" + (out / "index.html").string() + "' '" + shot + "'";
-  cmd += " >'" + dir + "/check.json' 2>'" + dir + "/check.err'";
-  const int status = std::system(cmd.c_str());
-  const std::string json = slurp(dir + "/check.json");
+  const PageCheck page = check_page((out / "index.html").string(), shot, "", dir);
+  const std::string& json = page.json;
   INFO(json.substr(0, 4000));
-  INFO(slurp(dir + "/check.err"));
-  REQUIRE(WIFEXITED(status));
-  CHECK(WEXITSTATUS(status) == 0);
+  INFO(page.err);
+  CHECK(page.exit_code == 0);
   CHECK(count(json, "\"brokenImages\":[]") == 1);
   CHECK(count(json, "\"badVideos\":[]") == 1);
   CHECK(count(json, "\"errors\":[]") == 1);
