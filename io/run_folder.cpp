@@ -146,6 +146,7 @@ const char* kind_name(OutputKind kind) {
     case OutputKind::render: return "render";
     case OutputKind::imgdiff: return "imgdiff";
     case OutputKind::mc: return "mc";
+    case OutputKind::compare: return "compare";
   }
   return "";
 }
