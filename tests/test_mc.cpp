@@ -362,3 +362,24 @@ TEST_CASE("mc: the worst run's folder holds its scenario, trajectory, plots and 
   CHECK_FALSE(std::filesystem::exists(worst[0] + "/mission/mission.mp4"));
   CHECK_THAT(slurp(dir + "/m/index.html"), Catch::Contains(std::filesystem::path(worst[0]).filename().string()));
 }
+
+TEST_CASE("mc: a plug-in law gives the same runs.csv at --jobs 1 and 2; compare finds the campaigns equal", "[mc][cli]") {
+  // The PID example as the law (its own init state per run and thread); a campaign compared
+  // with the same campaign at another --jobs has no difference.
+  const std::string dir = scratch_dir("mc_plugin");
+  std::filesystem::copy_file(std::string(MARSADCS_EXAMPLES_DIR) + "/pid.so", dir + "/pid.so");
+  std::ofstream(dir + "/c.toml") << "[control]\nplugin = \"pid.so\"\n[control.params]\nKi = 2e-5\nintegral_limit = 1e-3\n"
+                                 << kSmallCampaign;
+  const std::string c = dir + "/c.toml";
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --runs 12 --jobs 1 --worst 0 --out '" + dir + "/a'", dir).exit_code == 0);
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --runs 12 --jobs 2 --worst 0 --out '" + dir + "/b'", dir).exit_code == 0);
+  const std::string runs = slurp(dir + "/a/runs.csv");
+  CHECK(runs == slurp(dir + "/b/runs.csv"));
+  // The law is the plug-in: the PD's campaign differs.
+  std::ofstream(dir + "/pd.toml") << kSmallCampaign;
+  REQUIRE(run_marsadcs("mc --scenario '" + dir + "/pd.toml' --runs 12 --jobs 2 --worst 0 --out '" + dir + "/pd'", dir).exit_code == 0);
+  CHECK(runs != slurp(dir + "/pd/runs.csv"));
+  const auto same = run_marsadcs("compare '" + dir + "/a' '" + dir + "/b' --out '" + dir + "/cmp'", dir);
+  CHECK(same.exit_code == 0);
+  CHECK(std::filesystem::exists(dir + "/cmp/index.html"));
+}
