@@ -25,7 +25,7 @@ std::string number_text(double v) {
 }
 
 std::string values_text(const std::array<double, 3>& v, int n) {
-  if (n == 1) return number_text(v[0]);
+  if (n == 1 || (v[0] == v[1] && v[1] == v[2])) return number_text(v[0]);
   return "[" + number_text(v[0]) + ", " + number_text(v[1]) + ", " + number_text(v[2]) + "]";
 }
 
@@ -193,7 +193,8 @@ void read_dispersion(Campaign& c, const toml::table& full, const CampaignReader&
   d.requested = "normal, " + (sigma ? "sigma " + values_text(*sigma, d.components)
                                     : "relative sigma " + values_text(*rel, d.components)) +
                 " about " + values_text(d.mean, d.components) +
-                (min || max ? ", within [" + values_text(d.lo, d.components) + ", " + values_text(d.hi, d.components) + "]" : "");
+                (min ? ", re-drawn below " + values_text(d.lo, d.components) : "") +
+                (max ? ", re-drawn above " + values_text(d.hi, d.components) : "");
 }
 
 // A uniformly distributed rotation (Shoemake, "Uniform random rotations", Graphics Gems III).
