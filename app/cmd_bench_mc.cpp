@@ -8,6 +8,7 @@
 
 #include "app/command.hpp"
 #include "mc/runner.hpp"
+#include "pipeline/run.hpp"
 #include "paper_mc_embedded.hpp"
 
 namespace marsadcs::app {
@@ -23,10 +24,6 @@ void bind(CLI::App* sub, BenchMcOptions& o) {
   add_scenario_option(sub, o.scenario, "Campaign file (default: assets/scenarios/paper_mc.toml, built in)");
   add_defaulted(sub, "--runs", o.runs, "Runs per measurement")->check(CLI::Range(1L, kMaxRuns));
   sub->add_option("--jobs", o.jobs, "Threads (default: every core; 1 is measured too)")->check(CLI::Range(1, 256));
-}
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 int run_bench_mc(const BenchMcOptions& o) {

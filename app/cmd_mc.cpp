@@ -68,9 +68,7 @@ int run_mc_command(const McOptions& o) {
   }
   if (plan.campaign.dispersions.empty())
     std::fprintf(stderr, "marsadcs mc: note: nothing is dispersed (no [dispersions.SECTION.KEY] table): every run is the nominal scenario\n");
-  install_stop_handlers();
-  Progress progress;
-  try {
+  return run_with_progress("mc", plan.out, [&](Progress& progress) {
     const McResult r = run_mc(plan, [&](const std::string& text) { progress.line(text); });
     progress.done();
     const PassStat& all = r.summary.requirements.back();
@@ -82,17 +80,10 @@ int run_mc_command(const McOptions& o) {
                 r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, plan.jobs, r.total_seconds);
     std::fflush(stdout);
     return 0;
-  } catch (const Interrupted& e) {
-    progress.done();
-    std::fprintf(stderr, "marsadcs mc: %s; %s left as it was\n", e.what(), plan.out.c_str());
-    return 128 + e.signal;
-  } catch (...) {
-    progress.done();
-    throw;
-  }
+  });
 }
 
-const RegisterCommand reg{15, "mc", "Monte Carlo campaign: draw dispersed scenarios, run them, write runs.csv, summary.csv, plots, worst runs and DIR/index.html.",
+const RegisterCommand reg{84, "mc", "Monte Carlo campaign: draw dispersed scenarios, run them, write runs.csv, summary.csv, plots, worst runs and DIR/index.html.",
                           "--scenario assets/scenarios/paper_mc.toml --runs 200 --out mc", bind, run_mc_command};
 
 }  // namespace

@@ -65,22 +65,13 @@ void print_result(const RunResult& r, int jobs, bool strict) {
 
 int run_run(const RunOptions& o) {
   const RunPlan plan = plan_from(o);
-  install_stop_handlers();
-  Progress progress;
-  try {
+  return run_with_progress("run", plan.out, [&](Progress& progress) {
     const RunResult r = run_pipeline(plan, [&](const std::string& text) { progress.line(text); });
     progress.done();
     print_result(r, plan.jobs, o.strict);
     strict_verdict(r.checks, o.strict, r.out + "/index.html");
     return 0;
-  } catch (const Interrupted& e) {
-    progress.done();
-    std::fprintf(stderr, "marsadcs run: %s; %s left as it was\n", e.what(), plan.out.c_str());
-    return 128 + e.signal;
-  } catch (...) {
-    progress.done();
-    throw;
-  }
+  });
 }
 
 const RegisterCommand reg{10, "run", "The main job: simulate sun, nadir, gmo, mission and torque-free cases, write CSVs, plots, key frames, videos and DIR/index.html.", "--out out", bind, run_run};

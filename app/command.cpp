@@ -14,6 +14,7 @@
 #include "engine/orbit.hpp"
 #include "engine/types.hpp"
 #include "io/ccsds.hpp"
+#include "io/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/frames.hpp"
@@ -194,14 +195,32 @@ Progress::Progress() : t0_(now_s()), tty_(::isatty(2)) {}
 void Progress::line(const std::string& text) {
   const double s = now_s() - t0_;
   if (tty_)
-    std::fprintf(stderr, "\r\033[K[%6.1f s] %s", s, text.c_str());
+    std::fprintf(stderr, "\r\033[K[%6.1f s] %s", s, text.c_str()), open_ = true;
   else
     std::fprintf(stderr, "[%6.1f s] %s\n", s, text.c_str());
   std::fflush(stderr);
 }
 
 void Progress::done() {
-  if (tty_) std::fprintf(stderr, "\n");
+  if (open_) std::fprintf(stderr, "\n");
+  open_ = false;
+}
+
+int run_with_progress(const std::string& name, const std::string& out, const std::function<int(Progress&)>& body) {
+  install_stop_handlers();
+  Progress progress;
+  try {
+    const int rc = body(progress);
+    progress.done();
+    return rc;
+  } catch (const Interrupted& e) {
+    progress.done();
+    std::fprintf(stderr, "marsadcs %s: %s; %s left as it was\n", name.c_str(), e.what(), out.c_str());
+    return 128 + e.signal;
+  } catch (...) {
+    progress.done();
+    throw;
+  }
 }
 
 }  // namespace marsadcs::app

@@ -116,7 +116,7 @@ void check_trajectory_orbits(const Scenario& s, const std::vector<Sample>& sampl
                              const std::string& csv, const std::string& scenario_name);
 
 /// One progress line on stderr, with the elapsed time: rewritten in place on a terminal, one
-/// line per change otherwise. done() ends the line.
+/// line per change otherwise. done() ends the line (once; again is a no-op).
 class Progress {
  public:
   Progress();
@@ -126,7 +126,12 @@ class Progress {
  private:
   double t0_;
   bool tty_;
+  bool open_ = false;  // a line is shown on the terminal and not yet ended
 };
+
+/// Runs body with the stop handlers installed and a Progress line (ended on every exit): Ctrl-C
+/// or SIGTERM ends it with "marsadcs NAME: <signal>; OUT left as it was" and exit 128 + signal.
+int run_with_progress(const std::string& name, const std::string& out, const std::function<int(Progress&)>& body);
 
 /// Prints each failed check to stderr, one line each (none with strict: strict_verdict says it
 /// in one line); returns how many pass, fail and do not apply.

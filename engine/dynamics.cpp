@@ -27,7 +27,7 @@ namespace {
 // Classical RK4 over dt with the torque L(stage, state) at each stage (stage 0: t, 1: t + dt/2,
 // 2: t + dt), then the MRP shadow switch.
 template <class Torque>
-AttitudeState rk4(const AttitudeState& x, const Vec3& inertia, double dt, Torque&& L) {
+[[gnu::always_inline]] inline AttitudeState rk4(const AttitudeState& x, const Vec3& inertia, double dt, Torque&& L) {
   auto shifted = [](const AttitudeState& a, const AttitudeState& k, double h) {
     return AttitudeState{a.sigma_BN + h * k.sigma_BN, a.omega_BN_B + h * k.omega_BN_B};
   };

@@ -23,7 +23,6 @@ namespace marsadcs {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 }  // namespace
 
@@ -58,18 +57,18 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress) {
   auto ts = Clock::now();
   RunBatch batch{&c, plan.kase, plan.seed, 1, plan.runs, plan.jobs};
   const BatchResult br = run_batch(batch, [&](long done, long total) {
-    const double dt = since(ts);
+    const double dt = seconds_since(ts);
     say("mc: " + std::to_string(done) + "/" + std::to_string(total) + " runs (" +
         std::to_string(long(dt > 0 ? double(done) / dt : 0.0)) + " runs/s)");
   });
-  result.stats_seconds = since(ts);
+  result.stats_seconds = seconds_since(ts);
   result.summary = summarize_campaign(c, plan.kase, br.rows);
   result.worst = worst_runs(br.rows, plan.worst);
   const Trajectory nominal = simulate(c.nominal, plan.kase);
 
   OutputFolder folder(result.out, OutputKind::mc);
   const std::string dir = folder.path();
-  try {
+  in_output_folder(dir, result.out, [&] {
     write_atomically(dir + "/scenario.toml", [&](std::ostream& o) { o << c.text; });
     write_atomically(dir + "/runs.csv", [&](std::ostream& o) { write_runs_csv(o, c, plan.kase, br.rows); });
     write_atomically(dir + "/summary.csv", [&](std::ostream& o) { write_summary_csv(o, result.summary); });
@@ -126,21 +125,15 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress) {
     pv.command = plan.command;
     pv.cpu_cores = int(std::thread::hardware_concurrency());
     pv.stages = {{"statistics (" + std::to_string(plan.runs) + " runs)", result.stats_seconds}};
-    pv.run_seconds = since(t0);
+    pv.run_seconds = seconds_since(t0);
     write_provenance(dir + "/" + RunLayout::provenance(), pv);
     McPageInput page{&plan, &br.rows, &result.summary, plot_files, result.worst, result.stats_seconds};
     const std::string html = campaign_html(page);
     write_atomically(dir + "/" + RunLayout::index(), [&](std::ostream& o) { o << html; });
     write_report_css(dir);
     folder.commit();
-  } catch (const Interrupted&) {
-    throw;
-  } catch (const InputError& e) {
-    throw InputError(replace_all(e.what(), dir, result.out) + "; " + result.out + " left as it was");
-  } catch (const std::exception& e) {
-    throw std::runtime_error(replace_all(e.what(), dir, result.out) + "; " + result.out + " left as it was");
-  }
-  result.total_seconds = since(t0);
+  });
+  result.total_seconds = seconds_since(t0);
   return result;
 }
 

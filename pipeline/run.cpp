@@ -26,9 +26,24 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 }  // namespace
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void in_output_folder(const std::string& tmp, const std::string& target, const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const Interrupted&) {
+    throw;
+  } catch (const InputError& e) {
+    throw InputError(replace_all(e.what(), tmp, target) + "; " + target + " left as it was");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(replace_all(e.what(), tmp, target) + "; " + target + " left as it was");
+  }
+}
 
 std::map<Case, Trajectory> simulate_cases(const Scenario& s, const std::vector<Case>& cases) {
   std::map<Case, Trajectory> traj;
@@ -102,15 +117,15 @@ RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress) {
                              "--no-video for a report without videos");
   OutputFolder folder(result.out, OutputKind::run);
   const RunLayout L{folder.path()};
-  try {
+  in_output_folder(folder.path(), result.out, [&] {
     // Stage 1: simulate every case and write its CSV (+ events, scenario as run).
     auto ts = Clock::now();
     say("simulating " + std::to_string(plan.cases.size()) + " cases");
     const std::map<Case, Trajectory> traj = simulate_cases(plan.scenario, plan.cases);
-    result.stages.push_back({"simulate (" + std::to_string(plan.cases.size()) + " cases)", since(ts)});
+    result.stages.push_back({"simulate (" + std::to_string(plan.cases.size()) + " cases)", seconds_since(ts)});
     ts = Clock::now();
     write_trajectories(L, plan.scenario, traj);
-    result.stages.push_back({"write CSVs", since(ts)});
+    result.stages.push_back({"write CSVs", seconds_since(ts)});
 
     // Stage 2: plots and renders in child processes that inherit plan and trajectories.
     std::vector<Task> tasks;
@@ -132,7 +147,7 @@ RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress) {
       result.stages.push_back({r.name, r.seconds});
       result.max_task_rss_kb = std::max(result.max_task_rss_kb, r.max_rss_kb);
     }
-    result.parallel_wall = since(ts);
+    result.parallel_wall = seconds_since(ts);
     throw_if_stopped();
 
     // Stage 3: provenance, then the report from the folder just written.
@@ -147,25 +162,19 @@ RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress) {
     p.command = plan.command;
     p.cpu_cores = int(std::thread::hardware_concurrency());
     p.stages = result.stages;
-    p.run_seconds = since(t0);
+    p.run_seconds = seconds_since(t0);
     write_provenance(L.path(RunLayout::provenance()), p);
     const ReportModel model = load_report_model(folder.path());
     write_report(folder.path(), model);
-    result.stages.push_back({"report (index.html)", since(ts)});
+    result.stages.push_back({"report (index.html)", seconds_since(ts)});
     result.checks = model.analysis.checks;
     result.switches = model.analysis.events.size();
     throw_if_stopped();
 
     // Stage 4: move the finished folder into place.
     folder.commit();
-  } catch (const Interrupted&) {
-    throw;
-  } catch (const InputError& e) {
-    throw InputError(replace_all(e.what(), folder.path(), result.out) + "; " + result.out + " left as it was");
-  } catch (const std::exception& e) {
-    throw std::runtime_error(replace_all(e.what(), folder.path(), result.out) + "; " + result.out + " left as it was");
-  }
-  result.total_seconds = since(t0);
+  });
+  result.total_seconds = seconds_since(t0);
   return result;
 }
 

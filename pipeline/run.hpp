@@ -5,6 +5,7 @@
 /// trajectories in memory, so a child never re-reads the scenario, a CSV or its own argv. All of it
 /// is written into a temporary folder beside the output folder and moved into place only when
 /// every stage succeeded (OutputFolder, io/run_folder.hpp).
+#include <chrono>
 #include <functional>
 #include <map>
 #include <string>
@@ -62,6 +63,14 @@ using RunProgress = std::function<void(const std::string& text)>;
 /// into place. Throws InputError / std::runtime_error naming plan.out (never the temporary
 /// folder) or Interrupted; the previous plan.out is then as it was.
 RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress);
+
+/// Wall time since t0 [s].
+double seconds_since(std::chrono::steady_clock::time_point t0);
+
+/// Runs body, which writes into the temporary folder tmp of target: an InputError or other
+/// failure is rethrown (same kind) with tmp replaced by target and "; TARGET left as it was"
+/// added; Interrupted passes through.
+void in_output_folder(const std::string& tmp, const std::string& target, const std::function<void()>& body);
 
 // The stages, each usable alone.
 
