@@ -44,6 +44,7 @@ double clopper_pearson_lower(std::size_t k, std::size_t n, double confidence) {
 Envelope::Envelope(double duration, int time_bins)
     : duration_(duration),
       time_bins_(time_bins),
+      bins_per_second_(duration > 0 ? time_bins / duration : 0.0),
       counts_(std::size_t(time_bins) * kErrorBins, 0),
       max_(std::size_t(time_bins), 0.0) {}
 
@@ -69,10 +70,14 @@ double error_deg(double sigma2) { return 4.0 * std::atan(std::sqrt(sigma2)) * 18
 }  // namespace
 
 void Envelope::add_sigma2(double t, double s2) {
-  int i = duration_ > 0 ? int(t / duration_ * time_bins_) : 0;
-  i = std::clamp(i, 0, time_bins_ - 1);
+  const int i = std::clamp(int(t * bins_per_second_), 0, time_bins_ - 1);
   const auto& edges = sigma2_edges();
-  const int j = std::min(kErrorBins - 1, int(std::lower_bound(edges.begin(), edges.end(), s2) - edges.begin()));
+  // The bin j with edges[j - 1] < s2 <= edges[j] (the last bin takes everything above), found by
+  // walking from the previous sample's bin: errors change little from one step to the next.
+  int j = last_bin_;
+  while (j > 0 && s2 <= edges[std::size_t(j - 1)]) --j;
+  while (j < kErrorBins - 1 && s2 > edges[std::size_t(j)]) ++j;
+  last_bin_ = j;
   ++counts_[std::size_t(i) * kErrorBins + j];
   max_[i] = std::max(max_[i], s2);
 }

@@ -54,13 +54,18 @@ class Envelope {
   static double upper_edge(int j);
   /// Bytes of the counts and maxima (what a merge moves).
   std::size_t bytes() const { return counts_.size() * sizeof(std::uint64_t) + max_.size() * sizeof(double); }
-  friend bool operator==(const Envelope&, const Envelope&) = default;
+  /// Same counts and maxima (the search hint aside).
+  friend bool operator==(const Envelope& a, const Envelope& b) {
+    return a.duration_ == b.duration_ && a.time_bins_ == b.time_bins_ && a.counts_ == b.counts_ && a.max_ == b.max_;
+  }
 
  private:
   double duration_ = 0;
   int time_bins_ = 0;
+  double bins_per_second_ = 0.0;
   std::vector<std::uint64_t> counts_;  // time_bins x kErrorBins
   std::vector<double> max_;    // largest |sigma_BR|^2 per time bin
+  int last_bin_ = 0;           // error bin of the previous sample: the search starts there
 };
 
 }  // namespace marsadcs

@@ -54,11 +54,18 @@ CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, d
   CaseMetrics m;
   m.t_begin = t_begin;
   m.t_end = t_end;
+  // Samples are in increasing time (every trajectory source guarantees it): the window is one run.
+  const auto first = std::partition_point(samples.begin(), samples.end(), [&](const Sample& x) { return x.t < t_begin; });
+  const auto end = std::partition_point(first, samples.end(), [&](const Sample& x) { return x.t <= t_end; });
+  const auto n = static_cast<std::size_t>(end - first);
   std::vector<double> t, e, s[3];
+  t.reserve(n);
+  e.reserve(n);
+  for (auto& v : s) v.reserve(n);
   double sigma_peak = 0.0, saturated_time = 0.0;
   bool saturated = false;  // the previous sample's flag, held until this one
-  for (const Sample& x : samples) {
-    if (x.t < t_begin || x.t > t_end) continue;
+  for (auto it = first; it != end; ++it) {
+    const Sample& x = *it;
     if (saturated) saturated_time += x.t - t.back();
     saturated = x.saturated;
     t.push_back(x.t);
@@ -89,9 +96,7 @@ CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, d
     for (int i = 0; i < 3; ++i) m.overshoot[i] = overshoot(s[i], sigma_peak);
   m.peak_overshoot = m.overshoot.maxCoeff();
   // Final state: the last sample in the window.
-  const Sample* last = nullptr;
-  for (const Sample& x : samples)
-    if (x.t >= t_begin && x.t <= t_end) last = &x;
+  const Sample* last = &*(end - 1);
   m.final_error_deg = pointing_error_deg(*last);
   m.final_rate_error_deg_s = rate_error_deg_s(*last);
   return m;
