@@ -8,6 +8,7 @@
 #include "io/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "mc/campaign_run.hpp"
+#include "mc/mpi_campaign.hpp"
 
 namespace marsadcs::app {
 namespace {
@@ -58,28 +59,30 @@ McPlan plan_from(const McOptions& o) {
   return plan;
 }
 
-int run_mc_command(const McOptions& o) {
-  const McPlan plan = plan_from(o);
-  if (o.draw) {
-    const Draw d = draw_run(plan.campaign, plan.seed, std::uint64_t(*o.draw));
-    std::printf("# run %ld of campaign %s, seed %llu (marsadcs mc --draw)\n%s", *o.draw, plan.campaign.source.c_str(),
-                static_cast<unsigned long long>(plan.seed), scenario_to_toml(d.scenario).c_str());
-    return 0;
-  }
+// --draw: run I's scenario on stdout.
+int print_draw(const McPlan& plan, long run) {
+  const Draw d = draw_run(plan.campaign, plan.seed, std::uint64_t(run));
+  std::printf("# run %ld of campaign %s, seed %llu (marsadcs mc --draw)\n%s", run, plan.campaign.source.c_str(),
+              static_cast<unsigned long long>(plan.seed), scenario_to_toml(d.scenario).c_str());
+  return 0;
+}
+
+// The campaign with its statistics part by stats; prints progress and the result.
+int run_plan(const McPlan& plan, const CampaignStats& stats, const std::string& where) {
   if (plan.campaign.dispersions.empty())
     std::fprintf(stderr, "marsadcs mc: note: nothing is dispersed (no [dispersions.SECTION.KEY] table): every run is the nominal scenario\n");
   install_stop_handlers();
   Progress progress;
   try {
-    const McResult r = run_mc(plan, [&](const std::string& text) { progress.line(text); });
+    const McResult r = run_mc(plan, [&](const std::string& text) { progress.line(text); }, stats);
     progress.done();
     const PassStat& all = r.summary.requirements.back();
     std::printf("campaign: %s/index.html  (%zu runs, %zu ok", r.out.c_str(), r.summary.runs, r.summary.ok);
     if (!plan.campaign.requirements.empty())
       std::printf("; all requirements met by %zu = %.2f %%, at least %.2f %% with 95 %% confidence", all.passed,
                   100 * all.fraction, 100 * all.lower95);
-    std::printf(")\nstatistics: %.2f s (%.0f runs/s on %d jobs); total %.2f s\n", r.stats_seconds,
-                r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, plan.jobs, r.total_seconds);
+    std::printf(")\nstatistics: %.2f s (%.0f runs/s on %s); total %.2f s\n", r.stats_seconds,
+                r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, where.c_str(), r.total_seconds);
     std::fflush(stdout);
     return 0;
   } catch (const Interrupted& e) {
@@ -90,6 +93,53 @@ int run_mc_command(const McOptions& o) {
     progress.done();
     throw;
   }
+}
+
+#if MARSADCS_HAVE_MPI
+// Under mpirun / srun: every rank parses the same options; rank 0 checks the output folder, and
+// when every rank is ready rank 0 runs the campaign with the ranks as its statistics part.
+int run_mc_mpi(const McOptions& o) {
+  MpiCampaign mpi;
+  std::optional<McPlan> plan;
+  std::exception_ptr error;
+  try {
+    plan = plan_from(o);
+    if (mpi.rank() == 0 && !o.draw) check_mc_plan(*plan);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  if (!mpi.agree(error)) return 2;  // rank 0 says why
+  if (o.draw) return mpi.rank() == 0 ? print_draw(*plan, *o.draw) : 0;
+  if (mpi.rank() != 0) {
+    install_stop_handlers();
+    try {
+      mpi.work(plan_batch(*plan));
+    } catch (const Interrupted& e) {
+      return 128 + e.signal;  // mpirun ended the job: rank 0 or mpirun says why
+    } catch (const std::exception& e) {
+      throw std::runtime_error("rank " + std::to_string(mpi.rank()) + ": " + e.what());
+    }
+    return 0;
+  }
+  return run_plan(*plan, [&](const RunBatch& b, const RunsProgress& p) { return mpi.stats(b, p); },
+                  std::to_string(mpi.size()) + " MPI ranks");
+}
+#endif
+
+int run_mc_command(const McOptions& o) {
+  if (const int ranks = launcher_world_size(); ranks > 0) {
+#if MARSADCS_HAVE_MPI
+    return run_mc_mpi(o);
+#else
+    if (ranks > 1)
+      throw InputError("this marsadcs was built without MPI, so its " + std::to_string(ranks) +
+                       " processes cannot share one campaign: install Open MPI (apt-get install libopenmpi-dev "
+                       "openmpi-bin, or scripts/setup.sh) and rebuild, or run mc without mpirun (--jobs N)");
+#endif
+  }
+  const McPlan plan = plan_from(o);
+  if (o.draw) return print_draw(plan, *o.draw);
+  return run_plan(plan, run_batch, std::to_string(plan.jobs) + " jobs");
 }
 
 const RegisterCommand reg{15, "mc", "Monte Carlo campaign: draw dispersed scenarios, run them, write runs.csv, summary.csv, plots, worst runs and DIR/index.html.",

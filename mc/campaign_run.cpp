@@ -41,23 +41,28 @@ std::vector<long> worst_runs(const std::vector<RunRow>& rows, int k) {
   return out;
 }
 
-McResult run_mc(const McPlan& plan, const RunProgress& progress) {
+void check_mc_plan(const McPlan& plan) {
+  check_output_folder(plan.out, OutputKind::mc, {plan.campaign.source}, "--out");
+  if (plan.frames && plan.worst > 0 && !ffmpeg_available())
+    throw std::runtime_error("ffmpeg not found on PATH: install it (apt-get install ffmpeg), or add --no-frames "
+                             "for worst runs without frames and videos");
+}
+
+RunBatch plan_batch(const McPlan& plan) { return RunBatch{&plan.campaign, plan.kase, plan.seed, 1, plan.runs, plan.jobs}; }
+
+McResult run_mc(const McPlan& plan, const RunProgress& progress, const CampaignStats& stats) {
   const auto t0 = Clock::now();
   auto say = [&](const std::string& text) {
     if (progress) progress(text);
   };
   McResult result;
   result.out = fs::path(plan.out).lexically_normal().string();
-  check_output_folder(plan.out, OutputKind::mc, {plan.campaign.source}, "--out");
-  if (plan.frames && plan.worst > 0 && !ffmpeg_available())
-    throw std::runtime_error("ffmpeg not found on PATH: install it (apt-get install ffmpeg), or add --no-frames "
-                             "for worst runs without frames and videos");
+  check_mc_plan(plan);
 
-  // The statistics part, on threads (joined before anything forks).
+  // The statistics part, on threads or ranks (threads joined before anything forks).
   const Campaign& c = plan.campaign;
   auto ts = Clock::now();
-  RunBatch batch{&c, plan.kase, plan.seed, 1, plan.runs, plan.jobs};
-  const BatchResult br = run_batch(batch, [&](long done, long total) {
+  const BatchResult br = stats(plan_batch(plan), [&](long done, long total) {
     const double dt = since(ts);
     say("mc: " + std::to_string(done) + "/" + std::to_string(total) + " runs (" +
         std::to_string(long(dt > 0 ? double(done) / dt : 0.0)) + " runs/s)");

@@ -6,6 +6,7 @@
 ///   DIR/index.html, report.css, scenario.toml (the campaign file), provenance.toml
 ///   DIR/runs.csv, DIR/summary.csv, DIR/plots/{envelope,histograms,scatter}.png
 ///   DIR/worst/run_NNN/ scenario.toml, CASE/CASE.csv (+ events), CASE/plots, CASE/stills, CASE/CASE.mp4
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,8 +44,19 @@ struct McResult {
 /// draw: their scenario is reproduced by `mc --draw`).
 std::vector<long> worst_runs(const std::vector<RunRow>& rows, int k);
 
+/// The checks made before any run: the output folder may be written (the output-folder rule) and
+/// ffmpeg is there when videos are asked for. InputError / std::runtime_error otherwise.
+void check_mc_plan(const McPlan& plan);
+
+/// The statistics part: every run's row (in run order) and the envelope of a batch. run_batch
+/// (threads in this process) or the MPI ranks' (mc/mpi_campaign.hpp): both give the same result.
+using CampaignStats = std::function<BatchResult(const RunBatch&, const RunsProgress&)>;
+
+/// The batch of all runs of a plan.
+RunBatch plan_batch(const McPlan& plan);
+
 /// Runs the plan (InputError / std::runtime_error naming plan.out; the previous folder is then
-/// as it was).
-McResult run_mc(const McPlan& plan, const RunProgress& progress);
+/// as it was), the statistics part by stats.
+McResult run_mc(const McPlan& plan, const RunProgress& progress, const CampaignStats& stats = run_batch);
 
 }  // namespace marsadcs

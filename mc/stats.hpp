@@ -54,6 +54,10 @@ class Envelope {
   static double upper_edge(int j);
   /// Bytes of the counts and maxima (what a merge moves).
   std::size_t bytes() const { return counts_.size() * sizeof(std::uint64_t) + max_.size() * sizeof(double); }
+  /// The counts (time bin major) and the per-bin largest |sigma_BR|^2, for reductions across
+  /// processes: counts add (MPI_SUM), maxima take the larger (MPI_MAX).
+  std::span<std::uint64_t> counts_data() { return counts_; }
+  std::span<double> max_data() { return max_; }
   friend bool operator==(const Envelope&, const Envelope&) = default;
 
  private:

@@ -7,6 +7,7 @@ PKGS=(
   libeigen3-dev libosmesa6-dev libglm-dev libstb-dev libimgui-dev libpng-dev zlib1g-dev
   catch2 libcli11-dev libtomlplusplus-dev libboost-dev
   fonts-dejavu-core ffmpeg
+  libopenmpi-dev openmpi-bin
 )
 # Optional extras: a real Mars map and a browser for the report test.
 EXTRA=(openuniverse-common chromium nodejs)

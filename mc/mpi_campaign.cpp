@@ -1,0 +1,325 @@
+#include "mc/mpi_campaign.hpp"
+
+// The C API only (Open MPI and MPICH would otherwise pull in their deprecated C++ bindings).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+
+#include "io/files.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+constexpr int kTagRows = 1;   // rank > 0 -> 0: the rows of its last chunk (none at first), asking for more
+constexpr int kTagChunk = 2;  // 0 -> rank: int64 first, last of its next chunk (last < first: no more)
+constexpr int kTagFail = 3;   // rank > 0 -> 0: why it cannot go on (text)
+constexpr double kRootSilenceSeconds = 60.0;  // a rank's longest wait for rank 0 (busy with one run at most)
+
+// One row on the wire, fixed size for a campaign (native byte order: the ranks of a job run one
+// binary on one kind of machine):
+//   0  int64   run
+//   8  uint64  key
+//  16  uint8   status; uint8 defined-metrics mask (bit m); uint8 pass; uint8 0; uint32 error length
+//  24  double  metric value [kMetricCount] (0 when not defined)
+//  80  double  drawn value [columns]
+//  ..  uint8   requirement met [requirements]
+// A chunk's message is int64 first, int64 last, its rows in run order, then the error texts of
+// its rows that did not end ok, one after the other.
+struct RowLayout {
+  std::size_t columns = 0, requirements = 0;
+  static constexpr std::size_t kHeader = 24 + 8 * kMetricCount;
+  std::size_t bytes() const { return kHeader + 8 * columns + requirements; }
+};
+
+template <typename T>
+void put(std::vector<char>& buf, std::size_t at, const T& v) {
+  std::memcpy(buf.data() + at, &v, sizeof v);
+}
+template <typename T>
+T get(const std::vector<char>& buf, std::size_t at) {
+  T v;
+  std::memcpy(&v, buf.data() + at, sizeof v);
+  return v;
+}
+
+std::vector<char> chunk_header(long first, long last) {
+  std::vector<char> buf(16);
+  put(buf, 0, std::int64_t(first));
+  put(buf, 8, std::int64_t(last));
+  return buf;
+}
+
+// Appends r's fixed part at the end of buf (error texts are appended after every row).
+void pack_row(std::vector<char>& buf, const RowLayout& L, const RunRow& r) {
+  const std::size_t at = buf.size();
+  buf.resize(at + L.bytes(), 0);
+  put(buf, at, std::int64_t(r.run));
+  put(buf, at + 8, r.key);
+  std::uint8_t mask = 0;
+  for (int m = 0; m < kMetricCount; ++m)
+    if (r.metrics.value[std::size_t(m)]) {
+      mask |= std::uint8_t(1u << m);
+      put(buf, at + 24 + 8 * std::size_t(m), *r.metrics.value[std::size_t(m)]);
+    }
+  put(buf, at + 16, std::uint8_t(r.metrics.status));
+  put(buf, at + 17, mask);
+  put(buf, at + 18, std::uint8_t(r.pass));
+  put(buf, at + 20, std::uint32_t(r.metrics.error.size()));
+  for (std::size_t k = 0; k < L.columns; ++k) put(buf, at + RowLayout::kHeader + 8 * k, r.values[k]);
+  for (std::size_t k = 0; k < L.requirements; ++k)
+    put(buf, at + RowLayout::kHeader + 8 * L.columns + k, std::uint8_t(r.req[k]));
+}
+
+// The rows of a chunk message into rows[run - first_run]; how many.
+long unpack_rows(const std::vector<char>& buf, const RowLayout& L, std::vector<RunRow>& rows, long first_run) {
+  const long first = long(get<std::int64_t>(buf, 0)), last = long(get<std::int64_t>(buf, 8));
+  const long n = std::max(0L, last - first + 1);
+  std::size_t text = 16 + std::size_t(n) * L.bytes();
+  if (buf.size() < text) throw std::runtime_error("a chunk message is cut short");
+  for (long i = 0; i < n; ++i) {
+    const std::size_t at = 16 + std::size_t(i) * L.bytes();
+    RunRow r;
+    r.run = long(get<std::int64_t>(buf, at));
+    r.key = get<std::uint64_t>(buf, at + 8);
+    r.metrics.status = RunStatus(get<std::uint8_t>(buf, at + 16));
+    const auto mask = get<std::uint8_t>(buf, at + 17);
+    r.pass = get<std::uint8_t>(buf, at + 18) != 0;
+    const auto error_len = get<std::uint32_t>(buf, at + 20);
+    for (int m = 0; m < kMetricCount; ++m)
+      if (mask & (1u << m)) r.metrics.value[std::size_t(m)] = get<double>(buf, at + 24 + 8 * std::size_t(m));
+    for (std::size_t k = 0; k < L.columns; ++k) r.values.push_back(get<double>(buf, at + RowLayout::kHeader + 8 * k));
+    for (std::size_t k = 0; k < L.requirements; ++k)
+      r.req.push_back(get<std::uint8_t>(buf, at + RowLayout::kHeader + 8 * L.columns + k) != 0);
+    if (text + error_len > buf.size()) throw std::runtime_error("a chunk message is cut short");
+    r.metrics.error.assign(buf.data() + text, error_len);
+    text += error_len;
+    rows[std::size_t(r.run - first_run)] = std::move(r);
+  }
+  return n;
+}
+
+RowLayout layout_of(const RunBatch& b) { return {b.campaign->columns().size(), b.campaign->requirements.size()}; }
+
+std::string runs_text(long first, long last) {
+  return first == last ? "run " + std::to_string(first) : "runs " + std::to_string(first) + "-" + std::to_string(last);
+}
+
+// Waits for n requests, at most seconds (checking the stop flag); false on time-out.
+bool wait_bounded(MPI_Request* rq, int n, double seconds) {
+  const auto t0 = Clock::now();
+  for (;;) {
+    int flag = 0;
+    MPI_Testall(n, rq, &flag, MPI_STATUSES_IGNORE);
+    if (flag) return true;
+    throw_if_stopped();
+    if (since(t0) > seconds) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+}
+
+void send_bytes(const std::vector<char>& buf, int tag) {
+  MPI_Request rq;
+  MPI_Isend(buf.data(), int(buf.size()), MPI_BYTE, 0, tag, MPI_COMM_WORLD, &rq);
+  if (!wait_bounded(&rq, 1, kRootSilenceSeconds))
+    throw std::runtime_error("rank 0 took nothing for " + std::to_string(int(kRootSilenceSeconds)) + " s");
+}
+
+// The envelope reduction, bounded: counts add, maxima take the larger.
+bool reduce_envelope(Envelope& env, int rank, double seconds) {
+  auto counts = env.counts_data();
+  auto maxima = env.max_data();
+  MPI_Request rq[2];
+  MPI_Ireduce(rank == 0 ? MPI_IN_PLACE : counts.data(), counts.data(), int(counts.size()), MPI_UINT64_T, MPI_SUM, 0,
+              MPI_COMM_WORLD, &rq[0]);
+  MPI_Ireduce(rank == 0 ? MPI_IN_PLACE : maxima.data(), maxima.data(), int(maxima.size()), MPI_DOUBLE, MPI_MAX, 0,
+              MPI_COMM_WORLD, &rq[1]);
+  return wait_bounded(rq, 2, seconds);
+}
+
+// Test-only fault: MARSADCS_TEST_MPI_FAIL_RANK=R and MARSADCS_TEST_MPI_FAIL_AFTER=N make rank R
+// _exit(3) before its run N + 1, as a rank that crashes or is killed.
+long fail_after(int rank) {
+  const char* r = std::getenv("MARSADCS_TEST_MPI_FAIL_RANK");
+  const char* n = std::getenv("MARSADCS_TEST_MPI_FAIL_AFTER");
+  return r && n && std::atoi(r) == rank ? std::atol(n) : -1;
+}
+
+}  // namespace
+
+MpiCampaign::MpiCampaign() {
+  MPI_Init(nullptr, nullptr);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiCampaign::~MpiCampaign() {
+  if (finalize_) MPI_Finalize();
+}
+
+bool MpiCampaign::agree(const std::exception_ptr& error) {
+  int mine = error ? rank_ : size_, first = size_;
+  MPI_Request rq;
+  MPI_Iallreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD, &rq);
+  if (!wait_bounded(&rq, 1, kRootSilenceSeconds)) {
+    finalize_ = false;
+    throw std::runtime_error("the ranks did not all start within " + std::to_string(int(kRootSilenceSeconds)) + " s");
+  }
+  if (rank_ != 0) return first == size_;
+  if (error) std::rethrow_exception(error);
+  if (first < size_)
+    throw InputError("rank " + std::to_string(first) + " could not set up the campaign (are the scenario and the "
+                     "output's parent folder on a file system every node sees?)");
+  return true;
+}
+
+BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) {
+  const long n = b.last - b.first + 1;
+  const RowLayout L = layout_of(b);
+  BatchResult out;
+  out.rows.resize(std::size_t(std::max(0L, n)));
+  Envelope env(campaign_duration(*b.campaign, b.kase), b.time_bins);
+  // Chunks: about 8 per rank (dynamic: a slow rank takes fewer), at most 256 runs.
+  const long chunk = std::clamp(n / (8L * size_), 1L, 256L);
+  struct Held {
+    long first = 1, last = 0;  // its chunk (none when last < first)
+    Clock::time_point since = Clock::now();
+    bool finished = false;     // told there is no more work
+  };
+  std::vector<Held> held(static_cast<std::size_t>(size_));
+  held[0].finished = true;
+  int active = size_ - 1;
+  long next = b.first, done = 0, own = 0;
+  double own_seconds = 0.0;
+  finalize_ = false;  // from here until the reduction, a failure leaves without MPI_Finalize
+  auto hand_out = [&](int r) {
+    Held& h = held[std::size_t(r)];
+    h.since = Clock::now();
+    if (next <= b.last) {
+      h.first = next;
+      h.last = std::min(b.last, next + chunk - 1);
+      next = h.last + 1;
+    } else {
+      h.first = 1;
+      h.last = 0;
+      h.finished = true;
+      --active;
+    }
+    const std::int64_t a[2] = {h.first, h.last};
+    MPI_Send(a, 2, MPI_INT64_T, r, kTagChunk, MPI_COMM_WORLD);  // 16 bytes: sent eagerly, never blocks
+  };
+  auto holders = [&] {
+    std::string s;
+    for (int r = 1; r < size_; ++r)
+      if (const Held& h = held[std::size_t(r)]; !h.finished && h.last >= h.first)
+        s += (s.empty() ? "" : ", ") + ("rank " + std::to_string(r) + " held " + runs_text(h.first, h.last));
+    return s.empty() ? std::string("no rank held runs") : s;
+  };
+  std::vector<Sample> buffer;
+  auto last_progress = Clock::now();
+  try {
+    while (active > 0 || next <= b.last) {
+      throw_if_stopped();
+      int flag = 0;
+      MPI_Status st;
+      while (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st) == MPI_SUCCESS && flag) {
+        int bytes = 0;
+        MPI_Get_count(&st, MPI_BYTE, &bytes);
+        std::vector<char> msg(std::size_t(std::max(0, bytes)));
+        MPI_Recv(msg.data(), bytes, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        const Held& h = held[std::size_t(st.MPI_SOURCE)];
+        if (st.MPI_TAG == kTagFail)
+          throw std::runtime_error("rank " + std::to_string(st.MPI_SOURCE) + " failed in its " +
+                                   runs_text(h.first, h.last) + ": " + std::string(msg.begin(), msg.end()));
+        done += unpack_rows(msg, L, out.rows, b.first);
+        hand_out(st.MPI_SOURCE);
+      }
+      // A rank is lost when it is silent far longer than its chunk takes at rank 0's pace.
+      const double limit = kSilenceSeconds + 20.0 * double(chunk) * (own ? own_seconds / double(own) : 0.0);
+      for (int r = 1; r < size_; ++r)
+        if (const Held& h = held[std::size_t(r)]; !h.finished && since(h.since) > limit)
+          throw std::runtime_error("rank " + std::to_string(r) + " sent nothing for " + std::to_string(int(limit)) +
+                                   " s while it held " + (h.last >= h.first ? runs_text(h.first, h.last) : "no runs") +
+                                   ": it is hung or dead");
+      if (next <= b.last) {  // rank 0 computes too, one run between looks at the mailbox
+        const auto t0 = Clock::now();
+        const long i = next++;
+        out.rows[std::size_t(i - b.first)] = run_one(*b.campaign, b.kase, b.seed, i, buffer, &env);
+        own_seconds += since(t0);
+        ++own;
+        ++done;
+      } else {
+        std::this_thread::sleep_for(std::chrono::microseconds(200));
+      }
+      if (progress && Clock::now() - last_progress > std::chrono::milliseconds(500)) {
+        last_progress = Clock::now();
+        progress(done, n);
+      }
+    }
+    if (!reduce_envelope(env, 0, kSilenceSeconds))
+      throw std::runtime_error("the envelope reduction did not end within " + std::to_string(int(kSilenceSeconds)) + " s");
+  } catch (const Interrupted& e) {
+    // mpirun stops every rank (SIGTERM) when one exits early: its report names that rank.
+    throw std::runtime_error(std::string(e.what()) + " while " + holders() +
+                             " (mpirun stops the whole job when a rank exits early; its report names the rank)");
+  }
+  finalize_ = true;
+  if (progress) progress(n, n);
+  out.envelope = std::move(env);
+  return out;
+}
+
+void MpiCampaign::work(const RunBatch& b) {
+  const RowLayout L = layout_of(b);
+  Envelope env(campaign_duration(*b.campaign, b.kase), b.time_bins);
+  const long fail = fail_after(rank_);
+  long ran = 0;
+  std::vector<Sample> buffer;
+  std::vector<char> msg = chunk_header(1, 0);
+  finalize_ = false;
+  for (;;) {
+      send_bytes(msg, kTagRows);
+      std::int64_t a[2] = {1, 0};
+      MPI_Request rq;
+      MPI_Irecv(a, 2, MPI_INT64_T, 0, kTagChunk, MPI_COMM_WORLD, &rq);
+      if (!wait_bounded(&rq, 1, kRootSilenceSeconds))
+        throw std::runtime_error("rank 0 sent nothing for " + std::to_string(int(kRootSilenceSeconds)) + " s");
+      if (a[1] < a[0]) break;
+      msg = chunk_header(long(a[0]), long(a[1]));
+      std::string errors;
+      for (long i = long(a[0]); i <= long(a[1]); ++i) {
+        if (ran == fail) ::_exit(3);
+        RunRow r;
+        try {
+          r = run_one(*b.campaign, b.kase, b.seed, i, buffer, &env);
+        } catch (const Interrupted&) {
+          throw;
+        } catch (const std::exception& e) {
+          // Rank 0 says it in one line and ends the job; this rank waits for that, bounded.
+          const std::string text = "run " + std::to_string(i) + ": " + e.what();
+          send_bytes(std::vector<char>(text.begin(), text.end()), kTagFail);
+          std::this_thread::sleep_for(std::chrono::seconds(int(kSilenceSeconds)));
+          throw;
+        }
+        pack_row(msg, L, r);
+        errors += r.metrics.error;
+        ++ran;
+      }
+      msg.insert(msg.end(), errors.begin(), errors.end());
+  }
+  if (!reduce_envelope(env, rank_, kRootSilenceSeconds))
+    throw std::runtime_error("rank 0 did not take the envelope within " + std::to_string(int(kRootSilenceSeconds)) + " s");
+  finalize_ = true;
+}
+
+}  // namespace marsadcs

@@ -1,0 +1,67 @@
+#pragma once
+/// `marsadcs mc` on the ranks of an MPI job (`mpirun -n P`, Slurm's `srun`). Rank 0 coordinates
+/// and computes too; it hands out chunks of run indices on request (dynamic assignment: runs
+/// differ in cost), every rank runs run_one on its chunks and sends back one message per chunk
+/// of fixed-size rows (the byte layout is in mpi_campaign.cpp; a run that did not end ok adds
+/// its error text), and at the end the envelopes are reduced (counts MPI_SUM as uint64, maxima
+/// MPI_MAX). Rank 0 puts every row at its run index, so runs.csv and summary.csv are
+/// byte-identical to `mc --jobs 1` for any P; it then writes the folder with run_mc (plots and
+/// worst runs in its fork pool). Every wait is bounded: a rank that sends nothing for
+/// kSilenceSeconds while it holds runs fails the campaign naming the rank and its runs.
+///
+/// Built only when CMake finds MPI (MARSADCS_HAVE_MPI); launcher_world_size() always is, so a
+/// build without MPI can tell it was started by mpirun and say so.
+#include <cstdlib>
+#include <exception>
+#include <string>
+
+#include "mc/runner.hpp"
+
+namespace marsadcs {
+
+/// Size of the MPI job this process was started in, from the launcher's environment (mpirun:
+/// OMPI_COMM_WORLD_SIZE; srun / PMI: PMI_SIZE, PMIX_SIZE or SLURM_STEP_NUM_TASKS with
+/// SLURM_PROCID); 0 when no launcher started it.
+inline int launcher_world_size() {
+  for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_SIZE"})
+    if (const char* v = std::getenv(name)) return std::atoi(v);
+  if (std::getenv("SLURM_PROCID"))
+    if (const char* v = std::getenv("SLURM_STEP_NUM_TASKS")) return std::atoi(v);
+  return 0;
+}
+
+#if MARSADCS_HAVE_MPI
+
+/// One MPI job for one campaign: MPI_Init on construction (only on the mc path), MPI_Finalize on
+/// destruction when no rank can still be busy; otherwise (a rank lost, or rank 0 failing while
+/// runs are out) the process exits without it and mpirun ends the job: no wait on a dead or
+/// hung rank.
+class MpiCampaign {
+ public:
+  static constexpr double kSilenceSeconds = 10.0;  // longest silence of a rank holding runs
+  MpiCampaign();
+  ~MpiCampaign();
+  MpiCampaign(const MpiCampaign&) = delete;
+  MpiCampaign& operator=(const MpiCampaign&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+
+  /// Every rank, after its set-up (plan parsed; rank 0: the output folder checked): error is
+  /// that rank's failure or null. Rank 0 rethrows its own error or throws one naming the first
+  /// failed rank; the other ranks return false when any rank failed (they exit quietly: rank 0
+  /// says why), true otherwise.
+  bool agree(const std::exception_ptr& error);
+
+  /// Rank 0: the statistics part over every rank (a CampaignStats for run_mc).
+  BatchResult stats(const RunBatch& b, const RunsProgress& progress);
+  /// Ranks > 0: takes chunks from rank 0 until there are none, then joins the reduction.
+  void work(const RunBatch& b);
+
+ private:
+  int rank_ = 0, size_ = 1;
+  bool finalize_ = true;  // false while runs are out, and after a rank was lost
+};
+
+#endif
+
+}  // namespace marsadcs
