@@ -266,8 +266,10 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
         progress(done, n);
       }
     }
+    const auto t_reduce = Clock::now();
     if (!reduce_envelope(env, 0, kSilenceSeconds))
       throw std::runtime_error("the envelope reduction did not end within " + std::to_string(int(kSilenceSeconds)) + " s");
+    reduce_seconds_ = since(t_reduce);
   } catch (const Interrupted& e) {
     // mpirun stops every rank (SIGTERM) when one exits early: its report names that rank.
     throw std::runtime_error(std::string(e.what()) + " while " + holders() +

@@ -45,6 +45,8 @@ class MpiCampaign {
   MpiCampaign& operator=(const MpiCampaign&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
+  /// Rank 0, after stats: how long the envelope reduction took [s] (the last rank's arrival included).
+  double reduce_seconds() const { return reduce_seconds_; }
 
   /// Every rank, after its set-up (plan parsed; rank 0: the output folder checked): error is
   /// that rank's failure or null. Rank 0 rethrows its own error or throws one naming the first
@@ -59,6 +61,7 @@ class MpiCampaign {
 
  private:
   int rank_ = 0, size_ = 1;
+  double reduce_seconds_ = 0.0;
   bool finalize_ = true;  // false while runs are out, and after a rank was lost
 };
 
