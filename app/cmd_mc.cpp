@@ -123,7 +123,7 @@ int run_mc_mpi(const McOptions& o) {
   }
   const int rc = run_plan(*plan, [&](const RunBatch& b, const RunsProgress& p) { return mpi.stats(b, p); },
                           std::to_string(mpi.size()) + " MPI ranks");
-  std::fprintf(stderr, "marsadcs mc: envelope reduced over %d ranks in %.2f ms (%zu bytes per rank)\n", mpi.size(),
+  if (rc == 0) std::fprintf(stderr, "marsadcs mc: envelope reduced over %d ranks in %.2f ms (%zu bytes per rank)\n", mpi.size(),
                1e3 * mpi.reduce_seconds(), Envelope(1.0, plan_batch(*plan).time_bins).bytes());
   return rc;
 }
