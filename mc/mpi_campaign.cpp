@@ -290,34 +290,34 @@ void MpiCampaign::work(const RunBatch& b) {
   std::vector<char> msg = chunk_header(1, 0);
   finalize_ = false;
   for (;;) {
-      send_bytes(msg, kTagRows);
-      std::int64_t a[2] = {1, 0};
-      MPI_Request rq;
-      MPI_Irecv(a, 2, MPI_INT64_T, 0, kTagChunk, MPI_COMM_WORLD, &rq);
-      if (!wait_bounded(&rq, 1, kRootSilenceSeconds))
-        throw std::runtime_error("rank 0 sent nothing for " + std::to_string(int(kRootSilenceSeconds)) + " s");
-      if (a[1] < a[0]) break;
-      msg = chunk_header(long(a[0]), long(a[1]));
-      std::string errors;
-      for (long i = long(a[0]); i <= long(a[1]); ++i) {
-        if (ran == fail) ::_exit(3);
-        RunRow r;
-        try {
-          r = run_one(*b.campaign, b.kase, b.seed, i, buffer, &env);
-        } catch (const Interrupted&) {
-          throw;
-        } catch (const std::exception& e) {
-          // Rank 0 says it in one line and ends the job; this rank waits for that, bounded.
-          const std::string text = "run " + std::to_string(i) + ": " + e.what();
-          send_bytes(std::vector<char>(text.begin(), text.end()), kTagFail);
-          std::this_thread::sleep_for(std::chrono::seconds(int(kSilenceSeconds)));
-          throw;
-        }
-        pack_row(msg, L, r);
-        errors += r.metrics.error;
-        ++ran;
+    send_bytes(msg, kTagRows);
+    std::int64_t a[2] = {1, 0};
+    MPI_Request rq;
+    MPI_Irecv(a, 2, MPI_INT64_T, 0, kTagChunk, MPI_COMM_WORLD, &rq);
+    if (!wait_bounded(&rq, 1, kRootSilenceSeconds))
+      throw std::runtime_error("rank 0 sent nothing for " + std::to_string(int(kRootSilenceSeconds)) + " s");
+    if (a[1] < a[0]) break;
+    msg = chunk_header(long(a[0]), long(a[1]));
+    std::string errors;
+    for (long i = long(a[0]); i <= long(a[1]); ++i) {
+      if (ran == fail) ::_exit(3);
+      RunRow r;
+      try {
+        r = run_one(*b.campaign, b.kase, b.seed, i, buffer, &env);
+      } catch (const Interrupted&) {
+        throw;
+      } catch (const std::exception& e) {
+        // Rank 0 says it in one line and ends the job; this rank waits for that, bounded.
+        const std::string text = "run " + std::to_string(i) + ": " + e.what();
+        send_bytes(std::vector<char>(text.begin(), text.end()), kTagFail);
+        std::this_thread::sleep_for(std::chrono::seconds(int(kSilenceSeconds)));
+        throw;
       }
-      msg.insert(msg.end(), errors.begin(), errors.end());
+      pack_row(msg, L, r);
+      errors += r.metrics.error;
+      ++ran;
+    }
+    msg.insert(msg.end(), errors.begin(), errors.end());
   }
   if (!reduce_envelope(env, rank_, kRootSilenceSeconds))
     throw std::runtime_error("rank 0 did not take the envelope within " + std::to_string(int(kRootSilenceSeconds)) + " s");
