@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds a second tree (build-sanitize/) with -DMARSADCS_SANITIZE=ON
 # (AddressSanitizer + UndefinedBehaviorSanitizer, any UB is fatal), then runs the [engine], [io],
-# [cli], [gl] and [plot] tests under it; [cli] tests run the sanitized binary as well. Exit 0
+# [cli] (but not [mpi]), [gl] and [plot] tests under it; [cli] tests run the sanitized binary as well. Exit 0
 # only when every test passes with no sanitizer report; prints one summary line.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -23,7 +23,9 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detec
 export LSAN_OPTIONS=suppressions=$supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-spec='[engine],[io],[cli],[gl],[plot]'
+# Not the [mpi] tests: Open MPI's own start-up allocations would read as leaks, and mpirun of a
+# sanitized binary is not what is under test (the plain build runs them under ctest).
+spec='[engine],[io],[cli]~[mpi],[gl],[plot]'
 if "$build/tests/marsadcs_tests" "$spec" >"$log" 2>&1 && ! grep -qE 'ERROR: (Address|Leak)Sanitizer|runtime error:' "$log"; then
   echo "sanitize: ASan+UBSan clean, $(grep -oE '[0-9]+ assertions in [0-9]+ test cases' "$log" | tail -1) ($spec)"
 else
