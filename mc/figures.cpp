@@ -11,6 +11,8 @@ namespace {
 
 Rgba rgba(Rgb c, std::uint8_t a = 255) { return {c.r, c.g, c.b, a}; }
 
+constexpr std::size_t kMaxScatterPoints = 5000;
+
 std::string axis_label(const MetricInfo& m) {
   return std::string(m.label) + (std::string(m.unit) == "-" ? "" : std::string(" [") + m.unit + "]");
 }
@@ -99,6 +101,9 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
   const MetricInfo& mi = metric_info(m);
   f.title = std::string(mi.label) + " against each dispersed parameter";
   f.legend = {{LegendItem::patch, rgba(palette::axis2), "pass"}, {LegendItem::patch, rgba(palette::axis1), "fail"}};
+  std::size_t n_pass = 0, n_fail = 0;
+  for (const RunRow& r : *in.rows)
+    if (r.metrics.get(m)) ++(r.pass ? n_pass : n_fail);
   for (std::size_t k = 0; k < cols.size(); ++k) {
     Panel p;
     p.title = cols[k];
@@ -106,8 +111,13 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
     p.y.label = axis_label(mi);
     p.legend = false;
     Series pass{"", {}, {}, rgba(palette::axis2, 200), 2.0f, true}, fail{"", {}, {}, rgba(palette::axis1, 220), 2.5f, true};
+    // At most kMaxScatterPoints per colour (every stride-th run of that colour): more dots only
+    // overprint, and drawing 1e5 of them would take far more memory than the campaign itself.
+    const std::size_t stride_pass = 1 + n_pass / kMaxScatterPoints, stride_fail = 1 + n_fail / kMaxScatterPoints;
+    std::size_t i_pass = 0, i_fail = 0;
     for (const RunRow& r : *in.rows)
       if (auto y = r.metrics.get(m)) {
+        if ((r.pass ? i_pass++ % stride_pass : i_fail++ % stride_fail) != 0) continue;
         Series& s = r.pass ? pass : fail;
         s.x.push_back(r.values[k]);
         s.y.push_back(*y);
