@@ -11,16 +11,16 @@ cxx=${FUZZ_CXX:-clang++}
 mkdir -p "$out/obj" "$out/artifacts"
 
 flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
-       -fno-sanitize-recover=undefined -I"$root" $(pkg-config --cflags eigen3)
+       -fno-sanitize-recover=undefined -I"$root" -I"$root/include" $(pkg-config --cflags eigen3)
        -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1)
-libs=(-ltomlplusplus)
+libs=(-ltomlplusplus -ldl)  # libdl: the engine loads control-law plug-ins
 
-# Library sources the targets need (engine + the two readers), compiled once for both; an
-# object is rebuilt when its source or any engine/io header is newer.
-newest_header=$(ls -t "$root"/engine/*.hpp "$root"/io/*.hpp | head -1)
+# Library sources the targets need (engine + the two readers and what they use), compiled once
+# for both; an object is rebuilt when its source or any engine/io/include header is newer.
+newest_header=$(ls -t "$root"/engine/*.hpp "$root"/io/*.hpp "$root"/include/marsadcs/*.h | head -1)
 objs=()
 for src in "$root"/engine/*.cpp "$root"/io/scenario_toml.cpp "$root"/io/trajectory_csv.cpp \
-           "$root"/io/files.cpp; do
+           "$root"/io/files.cpp "$root"/io/ccsds.cpp "$root"/io/sha256.cpp "$root"/io/run_folder.cpp; do
   obj="$out/obj/$(basename "$(dirname "$src")")_$(basename "$src" .cpp).o"
   objs+=("$obj")
   [[ "$obj" -nt "$src" && "$obj" -nt "$newest_header" ]] && continue
