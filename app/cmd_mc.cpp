@@ -67,12 +67,12 @@ int print_draw(const McPlan& plan, long run) {
   return 0;
 }
 
-// The campaign with its statistics part by stats; prints progress and the result.
-int run_plan(const McPlan& plan, const CampaignStats& stats, const std::string& where) {
+// The campaign with its two parts done by parts; prints progress and the result.
+int run_plan(const McPlan& plan, const McParts& parts) {
   if (plan.campaign.dispersions.empty())
     std::fprintf(stderr, "marsadcs mc: note: nothing is dispersed (no [dispersions.SECTION.KEY] table): every run is the nominal scenario\n");
   return run_with_progress("mc", plan.out, [&](Progress& progress) {
-    const McResult r = run_mc(plan, [&](const std::string& text) { progress.line(text); }, stats);
+    const McResult r = run_mc(plan, [&](const std::string& text) { progress.line(text); }, parts);
     progress.done();
     const PassStat& all = r.summary.requirements.back();
     std::printf("campaign: %s/index.html  (%zu runs, %zu ok", r.out.c_str(), r.summary.runs, r.summary.ok);
@@ -80,7 +80,7 @@ int run_plan(const McPlan& plan, const CampaignStats& stats, const std::string& 
       std::printf("; all requirements met by %zu = %.2f %%, at least %.2f %% with 95 %% confidence", all.passed,
                   100 * all.fraction, 100 * all.lower95);
     std::printf(")\nstatistics: %.2f s (%.0f runs/s on %s); total %.2f s\n", r.stats_seconds,
-                r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, where.c_str(), r.total_seconds);
+                r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, workers_text(plan).c_str(), r.total_seconds);
     std::fflush(stdout);
     return 0;
   });
@@ -88,7 +88,7 @@ int run_plan(const McPlan& plan, const CampaignStats& stats, const std::string& 
 
 #if MARSADCS_HAVE_MPI
 // Under mpirun / srun: every rank parses the same options; rank 0 checks the output folder, and
-// when every rank is ready rank 0 runs the campaign with the ranks as its statistics part.
+// when every rank is ready rank 0 runs the campaign with the ranks doing the runs and the worst runs.
 int run_mc_mpi(const McOptions& o) {
   MpiCampaign mpi;
   std::optional<McPlan> plan;
@@ -105,6 +105,7 @@ int run_mc_mpi(const McOptions& o) {
     install_stop_handlers();
     try {
       mpi.work(plan_batch(*plan));
+      mpi.render_jobs(*plan);
     } catch (const Interrupted& e) {
       return 128 + e.signal;  // mpirun ended the job: rank 0 or mpirun says why
     } catch (const std::exception& e) {
@@ -112,8 +113,13 @@ int run_mc_mpi(const McOptions& o) {
     }
     return 0;
   }
-  const int rc = run_plan(*plan, [&](const RunBatch& b, const RunsProgress& p) { return mpi.stats(b, p); },
-                          std::to_string(mpi.size()) + " MPI ranks");
+  McParts parts;
+  parts.stats = [&](const RunBatch& b, const RunsProgress& p) { return mpi.stats(b, p); };
+  parts.renders = [&](const McPlan& p, std::vector<Task> local, const std::vector<WorstJob>& jobs, const RunProgress& say) {
+    return mpi.renders(p, std::move(local), jobs, say);
+  };
+  plan->ranks = mpi.size();
+  const int rc = run_plan(*plan, parts);
   if (rc == 0) std::fprintf(stderr, "marsadcs mc: envelope reduced over %d ranks in %.2f ms (%zu bytes per rank)\n", mpi.size(),
                1e3 * mpi.reduce_seconds(), Envelope(1.0, plan_batch(*plan).time_bins).bytes());
   return rc;
@@ -133,7 +139,7 @@ int run_mc_command(const McOptions& o) {
   }
   const McPlan plan = plan_from(o);
   if (o.draw) return print_draw(plan, *o.draw);
-  return run_plan(plan, run_batch, std::to_string(plan.jobs) + " jobs");
+  return run_plan(plan, McParts{});
 }
 
 const RegisterCommand reg{84, "mc", "Monte Carlo campaign: draw dispersed scenarios, run them, write runs.csv, summary.csv, plots, worst runs and DIR/index.html.",

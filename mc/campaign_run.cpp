@@ -12,7 +12,6 @@
 #include "io/sha256.hpp"
 #include "mc/figures.hpp"
 #include "mc/page.hpp"
-#include "pipeline/pool.hpp"
 #include "render/video.hpp"
 #include "report/html.hpp"
 
@@ -25,6 +24,11 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 }  // namespace
+
+std::string workers_text(const McPlan& plan) {
+  if (plan.ranks > 0) return std::to_string(plan.ranks) + (plan.ranks == 1 ? " MPI rank" : " MPI ranks");
+  return std::to_string(plan.jobs) + (plan.jobs == 1 ? " job" : " jobs");
+}
 
 std::vector<long> worst_runs(const std::vector<RunRow>& rows, int k) {
   std::vector<const RunRow*> ok;
@@ -49,7 +53,44 @@ void check_mc_plan(const McPlan& plan) {
 
 RunBatch plan_batch(const McPlan& plan) { return RunBatch{&plan.campaign, plan.kase, plan.seed, 1, plan.runs, plan.jobs}; }
 
-McResult run_mc(const McPlan& plan, const RunProgress& progress, const CampaignStats& stats) {
+void write_worst_run(const McPlan& plan, const WorstJob& job) {
+  RunPlan rp;
+  rp.scenario = draw_run(plan.campaign, plan.seed, std::uint64_t(job.run)).scenario;
+  rp.cases = {plan.kase};
+  rp.width = plan.width;
+  rp.height = plan.height;
+  rp.video = plan.video;
+  rp.frames = plan.frames;
+  rp.videos = plan.frames;
+  const Trajectory tr = simulate(rp.scenario, plan.kase);
+  const RunLayout L{job.dir};
+  fs::create_directories(L.dir);
+  write_trajectories(L, rp.scenario, {{plan.kase, tr}});
+  plot_case(L, plan.kase, tr);
+  render_case(L, rp, plan.kase, tr);
+}
+
+Task worst_task(const McPlan& plan, const WorstJob& job) {
+  const double frames = plan.frames ? campaign_duration(plan.campaign, plan.kase) / plan.video.every(plan.kase) : 0.0;
+  return {"worst run " + std::to_string(job.run), [&plan, job] { write_worst_run(plan, job); }, 3.0 + frames};
+}
+
+std::vector<StageTime> render_in_pool(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
+                                      const RunProgress& say) {
+  for (const WorstJob& job : jobs) local.push_back(worst_task(plan, job));
+  const auto done = run_tasks(std::move(local), std::max(1, plan.jobs), [&](int n, int total, const std::vector<std::string>& running) {
+    std::string names;
+    for (const auto& r : running) names += (names.empty() ? "" : ", ") + r;
+    if (say)
+      say("mc: plots and worst runs " + std::to_string(n) + "/" + std::to_string(total) + " done" +
+          (names.empty() ? "" : "; running: " + names));
+  });
+  std::vector<StageTime> stages;
+  for (const TaskResult& r : done) stages.push_back({r.name, r.seconds});
+  return stages;
+}
+
+McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& parts) {
   const auto t0 = Clock::now();
   auto say = [&](const std::string& text) {
     if (progress) progress(text);
@@ -61,7 +102,7 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const CampaignS
   // The statistics part, on threads or ranks (threads joined before anything forks).
   const Campaign& c = plan.campaign;
   auto ts = Clock::now();
-  const BatchResult br = stats(plan_batch(plan), [&](long done, long total) {
+  const BatchResult br = parts.stats(plan_batch(plan), [&](long done, long total) {
     const double dt = seconds_since(ts);
     say("mc: " + std::to_string(done) + "/" + std::to_string(total) + " runs (" +
         std::to_string(long(dt > 0 ? double(done) / dt : 0.0)) + " runs/s)");
@@ -79,46 +120,15 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const CampaignS
     write_atomically(dir + "/summary.csv", [&](std::ostream& o) { write_summary_csv(o, result.summary); });
 
     // Figures and worst runs in forked children (each its own GL context).
-    std::map<long, std::pair<Scenario, Trajectory>> worst;
-    for (long run : result.worst) {
-      Draw d = draw_run(c, plan.seed, std::uint64_t(run));
-      Trajectory tr = simulate(d.scenario, plan.kase);
-      worst.emplace(run, std::make_pair(std::move(d.scenario), std::move(tr)));
-    }
     const CampaignFigureInput fin{&c, plan.kase, &br.rows, &br.envelope, &nominal.samples, plan.plot_width, plan.plot_height};
     const std::vector<NamedFigure> figs = campaign_figures(fin, result.summary);
     std::vector<std::string> plot_files;
     for (const auto& f : figs) plot_files.push_back(f.file);
-    std::vector<Task> tasks;
-    tasks.push_back({"campaign plots", [&] { write_figures(figs, dir + "/plots"); }, 1.0});
-    std::vector<RunPlan> plans;
-    plans.reserve(worst.size());
-    for (auto& [run, st] : worst) {
-      RunPlan rp;
-      rp.scenario = st.first;
-      rp.cases = {plan.kase};
-      rp.width = plan.width;
-      rp.height = plan.height;
-      rp.video = plan.video;
-      rp.frames = plan.frames;
-      rp.videos = plan.frames;
-      plans.push_back(rp);
-      const RunLayout L{dir + "/worst/" + worst_dir_name(run, plan.runs)};
-      const RunPlan* p = &plans.back();
-      const Trajectory* tr = &st.second;
-      const Case kase = plan.kase;
-      fs::create_directories(L.dir);
-      write_trajectories(L, st.first, {{kase, *tr}});
-      tasks.push_back({"plots run " + std::to_string(run), [L, kase, tr] { plot_case(L, kase, *tr); }, 1.0});
-      tasks.push_back({"render run " + std::to_string(run), [L, p, kase, tr] { render_case(L, *p, kase, *tr); },
-                       3.0 + (plan.frames ? tr->samples.back().t / plan.video.every(kase) : 0.0)});
-    }
-    run_tasks(std::move(tasks), std::max(1, plan.jobs), [&](int n, int total, const std::vector<std::string>& running) {
-      std::string names;
-      for (const auto& r : running) names += (names.empty() ? "" : ", ") + r;
-      say("mc: plots and worst runs " + std::to_string(n) + "/" + std::to_string(total) + " done" +
-          (names.empty() ? "" : "; running: " + names));
-    });
+    std::vector<Task> local;
+    local.push_back({"campaign plots", [&] { write_figures(figs, dir + "/plots"); }, 1.0});
+    std::vector<WorstJob> jobs;
+    for (long run : result.worst) jobs.push_back({run, dir + "/worst/" + worst_dir_name(run, plan.runs)});
+    const std::vector<StageTime> render_stages = parts.renders(plan, std::move(local), jobs, say);
     throw_if_stopped();
 
     Provenance pv;
@@ -130,6 +140,7 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const CampaignS
     pv.command = plan.command;
     pv.cpu_cores = int(std::thread::hardware_concurrency());
     pv.stages = {{"statistics (" + std::to_string(plan.runs) + " runs)", result.stats_seconds}};
+    pv.stages.insert(pv.stages.end(), render_stages.begin(), render_stages.end());
     pv.run_seconds = seconds_since(t0);
     write_provenance(dir + "/" + RunLayout::provenance(), pv);
     McPageInput page{&plan, &br.rows, &result.summary, plot_files, result.worst, result.stats_seconds};

@@ -1,7 +1,8 @@
 #pragma once
 /// `marsadcs mc`: a campaign from plan to folder. The statistics part (mc/runner.hpp) runs on
-/// threads; then, with every thread joined, the figures and the worst runs' renders run in
-/// forked children (pipeline/pool.hpp), and the page is assembled. Everything is written into a
+/// threads (or MPI ranks); then, with every thread joined, the figures and the worst runs run in
+/// forked children (pipeline/pool.hpp; under MPI the worst runs spread over the ranks), and the
+/// page is assembled. Everything is written into a
 /// temporary folder moved into place at the end (OutputFolder), like `run`.
 ///   DIR/index.html, report.css, scenario.toml (the campaign file), provenance.toml
 ///   DIR/runs.csv, DIR/summary.csv, DIR/plots/{envelope,histograms,scatter}.png
@@ -12,6 +13,7 @@
 
 #include "io/run_folder.hpp"
 #include "mc/outputs.hpp"
+#include "pipeline/pool.hpp"
 #include "pipeline/run.hpp"
 
 namespace marsadcs {
@@ -23,6 +25,7 @@ struct McPlan {
   std::uint64_t seed = 1;
   std::string out = "mc";
   int jobs = 2;
+  int ranks = 0;                        // MPI ranks doing the runs (0: not under MPI; then jobs threads)
   int worst = 3;                        // worst runs rendered (0: none)
   bool frames = true;                   // worst runs: frames and video (false: key frames only)
   int width = 1280, height = 720;       // worst runs' frames [px]
@@ -38,6 +41,9 @@ struct McResult {
   double stats_seconds = 0.0;           // the statistics part [s]
   double total_seconds = 0.0;
 };
+
+/// Who does the runs, for the page and the output: "2 jobs" or "4 MPI ranks".
+std::string workers_text(const McPlan& plan);
 
 /// The K worst runs: failing runs first, then by settle_s, largest first (unsettled counts as
 /// infinite), ties by run; runs that diverged or failed are not rendered (they have nothing to
@@ -55,8 +61,37 @@ using CampaignStats = std::function<BatchResult(const RunBatch&, const RunsProgr
 /// The batch of all runs of a plan.
 RunBatch plan_batch(const McPlan& plan);
 
+/// One worst run to write: its run index and its folder (DIR/worst/run_NNN in the campaign's
+/// temporary folder). Any process that has the plan can do it: it draws and simulates the run again.
+struct WorstJob {
+  long run = 0;
+  std::string dir;
+};
+
+/// Writes a worst run's folder in this process: the drawn scenario, CASE/CASE.csv (+ events,
+/// AEM, OEM), the plots, the key frames, and the frames and video when plan.frames.
+void write_worst_run(const McPlan& plan, const WorstJob& job);
+
+/// write_worst_run as a task for the pool (named "worst run N", weighted by its frame count).
+Task worst_task(const McPlan& plan, const WorstJob& job);
+
+/// The figures and worst runs: local are the tasks only this process can do (the campaign plots:
+/// they need every row); returns each task's wall time as a provenance stage.
+using CampaignRenders = std::function<std::vector<StageTime>(const McPlan&, std::vector<Task> local,
+                                                             const std::vector<WorstJob>&, const RunProgress&)>;
+
+/// CampaignRenders in this process's pool, plan.jobs children at a time.
+std::vector<StageTime> render_in_pool(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
+                                      const RunProgress& say);
+
+/// Who does the two parts of a campaign: threads and this process's pool, or the MPI ranks.
+struct McParts {
+  CampaignStats stats = run_batch;
+  CampaignRenders renders = render_in_pool;
+};
+
 /// Runs the plan (InputError / std::runtime_error naming plan.out; the previous folder is then
-/// as it was), the statistics part by stats.
-McResult run_mc(const McPlan& plan, const RunProgress& progress, const CampaignStats& stats = run_batch);
+/// as it was).
+McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& parts = {});
 
 }  // namespace marsadcs

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <deque>
 #include <stdexcept>
 #include <thread>
 
@@ -24,6 +25,9 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 constexpr int kTagRows = 1;   // rank > 0 -> 0: the rows of its last chunk (none at first), asking for more
 constexpr int kTagChunk = 2;  // 0 -> rank: int64 first, last of its next chunk (last < first: no more)
 constexpr int kTagFail = 3;   // rank > 0 -> 0: why it cannot go on (text)
+constexpr int kTagWant = 4;   // rank > 0 -> 0: int64 worst run it wrote (-1: none yet), double its seconds; asking for one
+constexpr int kTagJob = 5;    // 0 -> rank: int64 worst run to write (-1: no more), then its folder (text)
+constexpr int kTagAlive = 6;  // rank > 0 -> 0: still writing its worst run (empty)
 constexpr double kRootSilenceSeconds = 60.0;  // a rank's longest wait for rank 0 (busy with one run at most)
 
 // One row on the wire, fixed size for a campaign (native byte order: the ranks of a job run one
@@ -147,12 +151,49 @@ bool reduce_envelope(Envelope& env, int rank, double seconds) {
   return wait_bounded(rq, 2, seconds);
 }
 
-// Test-only fault: MARSADCS_TEST_MPI_FAIL_RANK=R and MARSADCS_TEST_MPI_FAIL_AFTER=N make rank R
-// _exit(3) before its run N + 1, as a rank that crashes or is killed.
-long fail_after(int rank) {
+// Test-only faults: MARSADCS_TEST_MPI_FAIL_RANK=R and MARSADCS_TEST_MPI_FAIL_AFTER=N make rank R
+// fail before its run N + 1: with MARSADCS_TEST_MPI_FAIL_HOW unset or "exit" it _exit(3)s, as a
+// rank that crashes or is killed; "throw" makes that run throw, as a run whose draw fails;
+// "render" makes its first worst run throw instead.
+struct Fault {
+  long after = -1;  // runs before the fault (-1: none)
+  std::string how;
+};
+Fault fault_of(int rank) {
   const char* r = std::getenv("MARSADCS_TEST_MPI_FAIL_RANK");
   const char* n = std::getenv("MARSADCS_TEST_MPI_FAIL_AFTER");
-  return r && n && std::atoi(r) == rank ? std::atol(n) : -1;
+  const char* how = std::getenv("MARSADCS_TEST_MPI_FAIL_HOW");
+  if (!r || !n || std::atoi(r) != rank) return {};
+  return {std::atol(n), how ? how : "exit"};
+}
+
+// A rank > 0 whose work failed: tells rank 0 (which says it in one line and ends the job), then
+// waits for that, bounded; the caller rethrows.
+void tell_root_failed(const std::string& text) {
+  send_bytes(std::vector<char>(text.begin(), text.end()), kTagFail);
+  std::this_thread::sleep_for(std::chrono::seconds(int(MpiCampaign::kSilenceSeconds)));
+}
+
+// The next message with this tag from this source (MPI_ANY_SOURCE: any), waiting at most seconds.
+std::vector<char> recv_bounded(int source, int tag, double seconds, int* from = nullptr) {
+  const auto t0 = Clock::now();
+  for (;;) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &st);
+    if (flag) {
+      int bytes = 0;
+      MPI_Get_count(&st, MPI_BYTE, &bytes);
+      std::vector<char> msg(std::size_t(std::max(0, bytes)));
+      MPI_Recv(msg.data(), bytes, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      if (from) *from = st.MPI_SOURCE;
+      return msg;
+    }
+    throw_if_stopped();
+    if (since(t0) > seconds)
+      throw std::runtime_error("rank 0 sent nothing for " + std::to_string(int(seconds)) + " s");
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
 }
 
 }  // namespace
@@ -215,8 +256,8 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
       h.finished = true;
       --active;
     }
-    const std::int64_t a[2] = {h.first, h.last};
-    MPI_Send(a, 2, MPI_INT64_T, r, kTagChunk, MPI_COMM_WORLD);  // 16 bytes: sent eagerly, never blocks
+    const std::vector<char> a = chunk_header(h.first, h.last);
+    MPI_Send(a.data(), int(a.size()), MPI_BYTE, r, kTagChunk, MPI_COMM_WORLD);  // 16 bytes: sent eagerly, never blocks
   };
   auto holders = [&] {
     std::string s;
@@ -284,33 +325,29 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
 void MpiCampaign::work(const RunBatch& b) {
   const RowLayout L = layout_of(b);
   Envelope env(campaign_duration(*b.campaign, b.kase), b.time_bins);
-  const long fail = fail_after(rank_);
+  const Fault fault = fault_of(rank_);
   long ran = 0;
   std::vector<Sample> buffer;
   std::vector<char> msg = chunk_header(1, 0);
   finalize_ = false;
   for (;;) {
     send_bytes(msg, kTagRows);
-    std::int64_t a[2] = {1, 0};
-    MPI_Request rq;
-    MPI_Irecv(a, 2, MPI_INT64_T, 0, kTagChunk, MPI_COMM_WORLD, &rq);
-    if (!wait_bounded(&rq, 1, kRootSilenceSeconds))
-      throw std::runtime_error("rank 0 sent nothing for " + std::to_string(int(kRootSilenceSeconds)) + " s");
+    const std::vector<char> reply = recv_bounded(0, kTagChunk, kRootSilenceSeconds);
+    if (reply.size() != 16) throw std::runtime_error("a chunk message from rank 0 has the wrong size");
+    const std::int64_t a[2] = {get<std::int64_t>(reply, 0), get<std::int64_t>(reply, 8)};
     if (a[1] < a[0]) break;
     msg = chunk_header(long(a[0]), long(a[1]));
     std::string errors;
     for (long i = long(a[0]); i <= long(a[1]); ++i) {
-      if (ran == fail) ::_exit(3);
+      if (ran == fault.after && fault.how == "exit") ::_exit(3);
       RunRow r;
       try {
+        if (ran == fault.after && fault.how == "throw") throw std::runtime_error("test fault (MARSADCS_TEST_MPI_FAIL_HOW)");
         r = run_one(*b.campaign, b.kase, b.seed, i, buffer, &env);
       } catch (const Interrupted&) {
         throw;
       } catch (const std::exception& e) {
-        // Rank 0 says it in one line and ends the job; this rank waits for that, bounded.
-        const std::string text = "run " + std::to_string(i) + ": " + e.what();
-        send_bytes(std::vector<char>(text.begin(), text.end()), kTagFail);
-        std::this_thread::sleep_for(std::chrono::seconds(int(kSilenceSeconds)));
+        tell_root_failed("run " + std::to_string(i) + ": " + e.what());
         throw;
       }
       pack_row(msg, L, r);
@@ -321,6 +358,145 @@ void MpiCampaign::work(const RunBatch& b) {
   }
   if (!reduce_envelope(env, rank_, kRootSilenceSeconds))
     throw std::runtime_error("rank 0 did not take the envelope within " + std::to_string(int(kRootSilenceSeconds)) + " s");
+  finalize_ = true;
+}
+
+std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
+                                            const RunProgress& say) {
+  struct Held {
+    long run = -1;             // the worst run it writes (-1: none)
+    Clock::time_point since = Clock::now();
+    bool finished = false;     // told there is no more
+  };
+  std::vector<Held> held(static_cast<std::size_t>(size_));
+  held[0].finished = true;
+  int active = size_ - 1;
+  std::deque<WorstJob> queue(jobs.begin(), jobs.end());  // worst first
+  std::vector<StageTime> stages;
+  const int total = int(local.size() + jobs.size());
+  std::vector<std::string> own_running;
+  auto report = [&] {
+    if (!say) return;
+    std::string text = "mc: plots and worst runs " + std::to_string(stages.size()) + "/" + std::to_string(total) + " done";
+    for (const std::string& name : own_running) text += "; rank 0: " + name;
+    for (int r = 1; r < size_; ++r)
+      if (held[std::size_t(r)].run >= 0) text += "; rank " + std::to_string(r) + ": worst run " + std::to_string(held[std::size_t(r)].run);
+    say(text);
+  };
+  auto hand_out = [&](int r) {
+    Held& h = held[std::size_t(r)];
+    std::vector<char> msg(8);
+    if (queue.empty()) {
+      put(msg, 0, std::int64_t(-1));
+      h.run = -1;
+      h.finished = true;
+      --active;
+    } else {
+      put(msg, 0, std::int64_t(queue.front().run));
+      msg.insert(msg.end(), queue.front().dir.begin(), queue.front().dir.end());
+      h.run = queue.front().run;
+      queue.pop_front();
+    }
+    MPI_Send(msg.data(), int(msg.size()), MPI_BYTE, r, kTagJob, MPI_COMM_WORLD);  // a path: sent eagerly
+    report();
+  };
+  // Answers every rank that asked or said it is alive; throws for a failed or silent rank.
+  auto serve = [&] {
+    int flag = 0;
+    MPI_Status st;
+    while (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st) == MPI_SUCCESS && flag) {
+      int bytes = 0;
+      MPI_Get_count(&st, MPI_BYTE, &bytes);
+      std::vector<char> msg(std::size_t(std::max(0, bytes)));
+      MPI_Recv(msg.data(), bytes, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      const int r = st.MPI_SOURCE;
+      Held& h = held[std::size_t(r)];
+      h.since = Clock::now();
+      if (st.MPI_TAG == kTagFail)
+        throw std::runtime_error("rank " + std::to_string(r) + " failed writing worst run " + std::to_string(h.run) + ": " +
+                                 std::string(msg.begin(), msg.end()));
+      if (st.MPI_TAG != kTagWant) continue;
+      if (msg.size() != 16) throw std::runtime_error("a request from rank " + std::to_string(r) + " has the wrong size");
+      if (const auto run = get<std::int64_t>(msg, 0); run >= 0)
+        stages.push_back({"worst run " + std::to_string(run) + " on rank " + std::to_string(r), get<double>(msg, 8)});
+      hand_out(r);
+    }
+    for (int r = 1; r < size_; ++r)
+      if (const Held& h = held[std::size_t(r)]; !h.finished && since(h.since) > kSilenceSeconds)
+        throw std::runtime_error("rank " + std::to_string(r) + " sent nothing for " + std::to_string(int(kSilenceSeconds)) +
+                                 " s while " + (h.run >= 0 ? "it wrote worst run " + std::to_string(h.run) : "rank 0 waited for it") +
+                                 ": it is hung or dead");
+  };
+  // Rank 0's own children: the local tasks first, then worst runs from the queue the ranks
+  // take from (the ranks that asked are answered first).
+  std::size_t next_local = 0;
+  const TaskSource source = [&]() -> std::optional<Task> {
+    serve();
+    if (next_local < local.size()) return std::move(local[next_local++]);
+    if (queue.empty()) return std::nullopt;
+    Task t = worst_task(plan, queue.front());
+    t.name += " on rank 0";
+    queue.pop_front();
+    return t;
+  };
+  finalize_ = false;  // ranks wait for work: a failure leaves without MPI_Finalize
+  const auto own = run_tasks(source, size_ == 1 ? std::max(1, plan.jobs) : 1, total,
+                             [&](int, int, const std::vector<std::string>& running) {
+                               own_running = running;
+                               report();
+                             },
+                             serve);
+  for (const TaskResult& r : own) stages.push_back({r.name, r.seconds});
+  own_running.clear();
+  while (active > 0) {
+    throw_if_stopped();
+    serve();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  finalize_ = true;
+  report();
+  return stages;
+}
+
+void MpiCampaign::render_jobs(const McPlan& plan) {
+  const Fault fault = fault_of(rank_);
+  std::int64_t done_run = -1;
+  double done_seconds = 0.0;
+  finalize_ = false;
+  for (;;) {
+    std::vector<char> want(16);
+    put(want, 0, done_run);
+    put(want, 8, done_seconds);
+    send_bytes(want, kTagWant);
+    const std::vector<char> msg = recv_bounded(0, kTagJob, kRootSilenceSeconds);
+    if (msg.size() < 8) throw std::runtime_error("a worst-run message from rank 0 is cut short");
+    const WorstJob job{long(get<std::int64_t>(msg, 0)), std::string(msg.begin() + 8, msg.end())};
+    if (job.run < 0) break;
+    const auto t0 = Clock::now();
+    auto alive = Clock::now();
+    try {
+      if (fault.after >= 0 && fault.how == "render") throw std::runtime_error("test fault (MARSADCS_TEST_MPI_FAIL_HOW)");
+      bool taken = false;
+      run_tasks([&]() -> std::optional<Task> {
+                  if (taken) return std::nullopt;
+                  taken = true;
+                  return worst_task(plan, job);
+                },
+                1, 1, nullptr,
+                [&] {
+                  if (since(alive) < kAliveSeconds) return;
+                  alive = Clock::now();
+                  send_bytes({}, kTagAlive);
+                });
+    } catch (const Interrupted&) {
+      throw;
+    } catch (const std::exception& e) {
+      tell_root_failed(e.what());
+      throw;
+    }
+    done_run = job.run;
+    done_seconds = since(t0);
+  }
   finalize_ = true;
 }
 

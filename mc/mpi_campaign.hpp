@@ -5,9 +5,13 @@
 /// of fixed-size rows (the byte layout is in mpi_campaign.cpp; a run that did not end ok adds
 /// its error text), and at the end the envelopes are reduced (counts MPI_SUM as uint64, maxima
 /// MPI_MAX). Rank 0 puts every row at its run index, so runs.csv and summary.csv are
-/// byte-identical to `mc --jobs 1` for any P; it then writes the folder with run_mc (plots and
-/// worst runs in its fork pool). Every wait is bounded: a rank that sends nothing for
-/// kSilenceSeconds while it holds runs fails the campaign naming the rank and its runs.
+/// byte-identical to `mc --jobs 1` for any P; it then writes the folder with run_mc. The worst
+/// runs are handed out the same way, one per request: every rank draws, simulates and renders
+/// its worst runs into the campaign's temporary folder (the output's parent must be on a file
+/// system every rank sees), rank 0 does the campaign plots first and then takes worst runs too.
+/// Every wait is bounded: a rank that sends nothing for kSilenceSeconds while it holds work (a
+/// rendering rank says it is alive every kAliveSeconds) fails the campaign naming the rank and
+/// its runs.
 ///
 /// Built only when CMake finds MPI (MARSADCS_HAVE_MPI); launcher_world_size() always is, so a
 /// build without MPI can tell it was started by mpirun and say so.
@@ -15,7 +19,7 @@
 #include <exception>
 #include <string>
 
-#include "mc/runner.hpp"
+#include "mc/campaign_run.hpp"
 
 namespace marsadcs {
 
@@ -39,6 +43,7 @@ inline int launcher_world_size() {
 class MpiCampaign {
  public:
   static constexpr double kSilenceSeconds = 10.0;  // longest silence of a rank holding runs
+  static constexpr double kAliveSeconds = 2.0;     // a rendering rank's "still here" period
   MpiCampaign();
   ~MpiCampaign();
   MpiCampaign(const MpiCampaign&) = delete;
@@ -58,6 +63,14 @@ class MpiCampaign {
   BatchResult stats(const RunBatch& b, const RunsProgress& progress);
   /// Ranks > 0: takes chunks from rank 0 until there are none, then joins the reduction.
   void work(const RunBatch& b);
+
+  /// Rank 0: CampaignRenders over every rank. Rank 0 runs the local tasks, then worst runs, one
+  /// child at a time when there are other ranks (a rank is a core; plan.jobs when alone); the
+  /// other ranks take worst runs as they ask. Stages are named "worst run N on rank R".
+  std::vector<StageTime> renders(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
+                                 const RunProgress& say);
+  /// Ranks > 0, after work: writes worst runs handed out by rank 0 until there are none.
+  void render_jobs(const McPlan& plan);
 
  private:
   int rank_ = 0, size_ = 1;

@@ -68,7 +68,7 @@ std::string campaign_html(const McPageInput& in) {
          "at least " + pct(all.lower95) + " with 95 % confidence");
   card("", "Runs", std::to_string(s.runs), std::to_string(s.ok) + " ok, " + std::to_string(s.runs - s.ok) + " diverged or failed");
   card("", "Statistics part", num(in.stats_seconds, 2) + " s",
-       num(in.stats_seconds > 0 ? double(s.runs) / in.stats_seconds : 0.0, 0) + " runs/s on " + std::to_string(plan.jobs) + " jobs");
+       num(in.stats_seconds > 0 ? double(s.runs) / in.stats_seconds : 0.0, 0) + " runs/s on " + workers_text(plan));
   o << "</div></div></header>\n<main>\n";
 
   // Requirements.

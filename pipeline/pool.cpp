@@ -24,7 +24,7 @@ using Clock = std::chrono::steady_clock;
 struct Running {
   pid_t pid;
   int error_fd;  // read end of the child's error pipe
-  std::size_t task;
+  std::string name;
   Clock::time_point start;
 };
 
@@ -77,24 +77,24 @@ void stop_all(std::vector<Running>& running) {
   ::_exit(code);  // no atexit handlers or destructors of the parent's state
 }
 
-Running start(const std::vector<Task>& tasks, std::size_t i) {
+Running start(const Task& task) {
   int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(tasks[i].name + ": cannot create a pipe: " + std::strerror(errno));
+  if (::pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error(task.name + ": cannot create a pipe: " + std::strerror(errno));
   std::fflush(nullptr);  // nothing buffered is written twice
   const pid_t pid = ::fork();
   if (pid < 0) {
     ::close(fds[0]);
     ::close(fds[1]);
-    throw std::runtime_error(tasks[i].name + ": cannot start a process: " + std::strerror(errno));
+    throw std::runtime_error(task.name + ": cannot start a process: " + std::strerror(errno));
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child_main(tasks[i], fds[1]);
+    child_main(task, fds[1]);
   }
   ::setpgid(pid, pid);  // also from the parent: no race with a stop before the child ran
   ::close(fds[1]);
   ::fcntl(fds[0], F_SETFL, O_NONBLOCK);
-  return {pid, fds[0], i, Clock::now()};
+  return {pid, fds[0], task.name, Clock::now()};
 }
 
 // Whatever the child wrote on its error pipe (it has exited: the write end is closed).
@@ -116,22 +116,36 @@ std::string describe(int status) {
 
 std::vector<TaskResult> run_tasks(std::vector<Task> tasks, int parallel, const TaskProgress& progress) {
   std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) { return a.weight > b.weight; });
-  const int total = static_cast<int>(tasks.size());
+  std::size_t next = 0;
+  const TaskSource source = [&]() -> std::optional<Task> {
+    if (next == tasks.size()) return std::nullopt;
+    return std::move(tasks[next++]);
+  };
+  return run_tasks(source, parallel, static_cast<int>(tasks.size()), progress, nullptr);
+}
+
+std::vector<TaskResult> run_tasks(const TaskSource& next, int parallel, int total, const TaskProgress& progress,
+                                  const std::function<void()>& tick) {
   std::vector<TaskResult> results;
   std::vector<Running> running;
-  std::size_t next = 0;
+  bool more = true;
   auto report = [&] {
     std::vector<std::string> names;
-    for (const Running& r : running) names.push_back(tasks[r.task].name);
+    for (const Running& r : running) names.push_back(r.name);
     if (progress) progress(static_cast<int>(results.size()), total, names);
   };
   try {
-    while (next < tasks.size() || !running.empty()) {
+    while (more || !running.empty()) {
       throw_if_stopped();
-      // Fill the free slots, heaviest task first.
+      // Fill the free slots, in the source's order.
       bool started = false;
-      while (static_cast<int>(running.size()) < std::max(1, parallel) && next < tasks.size()) {
-        running.push_back(start(tasks, next++));
+      while (more && static_cast<int>(running.size()) < std::max(1, parallel)) {
+        std::optional<Task> task = next();
+        if (!task) {
+          more = false;
+          break;
+        }
+        running.push_back(start(*task));
         started = true;
       }
       if (started) report();
@@ -147,7 +161,7 @@ std::vector<TaskResult> run_tasks(std::vector<Task> tasks, int parallel, const T
         const Running done = running[i];
         running.erase(running.begin() + static_cast<long>(i));
         const std::string error = drain(done.error_fd);
-        const std::string& name = tasks[done.task].name;
+        const std::string& name = done.name;
         if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
           stop_all(running);
           throw_if_stopped();  // a child killed by the same Ctrl-C
@@ -158,6 +172,7 @@ std::vector<TaskResult> run_tasks(std::vector<Task> tasks, int parallel, const T
         reaped = true;
       }
       if (reaped) report();
+      if (tick) tick();
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   } catch (...) {

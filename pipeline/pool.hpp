@@ -5,6 +5,7 @@
 /// parent; stopping kills the child and whatever it started. The parent must not have started a
 /// GL context or threads before run_tasks (the run pipeline simulates, then forks).
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,14 @@ using TaskProgress = std::function<void(int done, int total, const std::vector<s
 /// group, SIGKILL after 0.5 s) and throws: std::runtime_error "NAME: MESSAGE" with the child's
 /// own error message (InputError when the child's error was one), or Interrupted.
 std::vector<TaskResult> run_tasks(std::vector<Task> tasks, int parallel, const TaskProgress& progress);
+
+/// The next task to start, or nullopt when there are no more (it is not asked again).
+using TaskSource = std::function<std::optional<Task>()>;
+
+/// As run_tasks, with tasks taken from next as slots free up (in its order; total is only
+/// passed on to progress), and tick called about every 20 ms while children run (the MPI
+/// campaign answers its ranks from it; an exception from tick stops the children and passes).
+std::vector<TaskResult> run_tasks(const TaskSource& next, int parallel, int total, const TaskProgress& progress,
+                                  const std::function<void()>& tick);
 
 }  // namespace marsadcs

@@ -1,8 +1,10 @@
 // `marsadcs mc` on MPI ranks: the same files as the single-process campaign for any number of
-// ranks, and a rank that dies mid-campaign failing the command with the rank named and the
-// previous folder untouched. Run under ctest like every test; tagged [mpi].
+// ranks (the worst runs written by other ranks included), and a rank that dies, or whose run or
+// worst run fails, failing the command with the rank named and the previous folder untouched.
+// Run under ctest like every test; tagged [mpi].
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -29,9 +31,19 @@ std::string mpirun(int ranks, const std::string& env = "") {
          std::to_string(ranks) + " --oversubscribe";
 }
 
+// Two worst runs: rank 0 does the campaign plots first, so another rank takes at least one.
 std::string mc_args(const std::string& campaign, const std::string& out, int runs) {
   return "mc --scenario '" + campaign + "' --runs " + std::to_string(runs) +
-         " --worst 1 --no-frames --size 160x90 --out '" + out + "'";
+         " --worst 2 --no-frames --size 160x90 --out '" + out + "'";
+}
+
+// The worst-run folders of a campaign, by name.
+std::vector<std::string> worst_dirs(const std::string& out) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(out + "/worst"))
+    if (e.is_directory()) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
 }
 
 }  // namespace
@@ -57,33 +69,52 @@ TEST_CASE("mc under mpirun -n 2, 3 and 8 writes the files of mc --jobs 1", "[mpi
     CHECK(slurp(out + "/runs.csv") == runs);
     CHECK(slurp(out + "/summary.csv") == slurp(dir + "/one/summary.csv"));
     CHECK(slurp(out + "/plots/envelope.png") == slurp(dir + "/one/plots/envelope.png"));
-    // The worst run, rendered by rank 0's fork pool after MPI_Init, is there as in one process.
-    std::size_t worst = 0;
-    for (const auto& e : fs::directory_iterator(out + "/worst")) worst += e.is_directory();
-    CHECK(worst == 1);
+    // The worst runs, drawn and simulated again by whichever rank took them, are the same runs
+    // with the same trajectories as in one process; provenance says who wrote them, and a rank
+    // other than 0 wrote at least one.
+    const auto names = worst_dirs(out);
+    REQUIRE(names == worst_dirs(dir + "/one"));
+    REQUIRE(names.size() == 2);
+    for (const std::string& w : names)
+      CHECK(slurp(out + "/worst/" + w + "/mission/mission.csv") == slurp(dir + "/one/worst/" + w + "/mission/mission.csv"));
+    const std::string prov = slurp(out + "/provenance.toml");
+    std::size_t elsewhere = 0;
+    for (int r = 1; r < p; ++r) elsewhere += prov.find("on rank " + std::to_string(r) + "'") != std::string::npos;
+    CHECK(elsewhere >= 1);
   }
 }
 
-TEST_CASE("mc under mpirun: a rank that exits mid-campaign fails it naming the rank; the old folder stays",
-          "[mpi][mc][cli]") {
+TEST_CASE("mc under mpirun: a rank that dies, or whose run or worst run fails, fails it naming the rank; "
+          "the old folder stays", "[mpi][mc][cli]") {
   const std::string dir = scratch_dir("mpi_fault");
   const std::string c = write_small_campaign(dir);
   const std::string out = dir + "/mc";
   REQUIRE(run_marsadcs(mc_args(c, out, 8) + " --jobs 1", dir).exit_code == 0);
   const std::string before = slurp(out + "/runs.csv") + slurp(out + "/provenance.toml");
-  // Rank 1 _exit(3)s before its sixth run (test-only variables in mc/mpi_campaign.cpp); 400 runs
-  // so the campaign is still going when it does.
-  const auto r = run_marsadcs_with(mpirun(2, "MARSADCS_TEST_MPI_FAIL_RANK=1 MARSADCS_TEST_MPI_FAIL_AFTER=5"),
-                                   mc_args(c, out, 400), dir);
-  INFO(r.err);
-  CHECK(r.exit_code != 0);
-  CHECK(r.exit_code != 124);  // not ended by the hang guard
-  // Rank 0's one line names the rank and the runs it held; mpirun's report names it too.
-  CHECK(r.err.find("marsadcs mc: error: ") != std::string::npos);
-  CHECK(r.err.find("rank 1 held runs ") != std::string::npos);
-  CHECK(slurp(out + "/runs.csv") + slurp(out + "/provenance.toml") == before);
-  for (const auto& e : fs::directory_iterator(dir))
-    CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  struct Fault {
+    std::string env;       // test-only variables read by mc/mpi_campaign.cpp
+    int runs;              // enough that the campaign is still going when the fault comes
+    std::string expected;  // in rank 0's one line
+  };
+  for (const Fault& f : {Fault{"MARSADCS_TEST_MPI_FAIL_AFTER=5", 400, "rank 1 held runs "},  // _exit(3) before its 6th run
+                         Fault{"MARSADCS_TEST_MPI_FAIL_AFTER=5 MARSADCS_TEST_MPI_FAIL_HOW=throw", 400, "rank 1 failed in its runs "},
+                         Fault{"MARSADCS_TEST_MPI_FAIL_AFTER=0 MARSADCS_TEST_MPI_FAIL_HOW=render", 8, "rank 1 failed writing worst run "}}) {
+    INFO(f.env);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = run_marsadcs_with(mpirun(2, "MARSADCS_TEST_MPI_FAIL_RANK=1 " + f.env), mc_args(c, out, f.runs), dir);
+    INFO(r.err);
+    CHECK(r.exit_code != 0);
+    CHECK(r.exit_code != 124);  // not ended by the hang guard
+    CHECK(r.err.find("marsadcs mc: error: ") != std::string::npos);
+    CHECK(r.err.find(f.expected) != std::string::npos);
+    if (f.env.find("HOW=") != std::string::npos) CHECK(r.err.find("test fault") != std::string::npos);
+    // "Within seconds": rank 0 does not wait out the other rank's 10 s silence bound (a generous
+    // 60 s here, for a loaded machine: the faults come after about 1 s).
+    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60));
+    CHECK(slurp(out + "/runs.csv") + slurp(out + "/provenance.toml") == before);
+    for (const auto& e : fs::directory_iterator(dir))
+      CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
+  }
 }
 
 #else
