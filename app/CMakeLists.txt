@@ -2,6 +2,9 @@
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(marsadcs ${APP_SOURCES})
 target_link_libraries(marsadcs PRIVATE marsadcs_mc marsadcs_pipeline marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
+# CLI11 is header-only and every cmd_*.cpp includes it (with Eigen, through app/command.hpp):
+# parsed once instead of per file (it was 20-40 s per file under the sanitizers).
+target_precompile_headers(marsadcs PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <functional> <string> <vector>)
 target_compile_definitions(marsadcs PRIVATE MARSADCS_VERSION="${PROJECT_VERSION}"
                                             MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}")
 # The binary lives at build/marsadcs (the README's commands use that path).

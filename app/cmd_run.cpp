@@ -32,8 +32,7 @@ void bind(CLI::App* sub, RunOptions& o) {
 // The options as a plan: everything decided here, nothing re-derived later.
 RunPlan plan_from(const RunOptions& o) {
   RunPlan plan;
-  plan.scenario = scenario_or_paper(o.scenario);
-  validate(plan.scenario);
+  plan.scenario = scenario_or_paper(o.scenario);  // checked by the reader
   plan.scenario_source = o.scenario;
   if (!o.scenario.empty()) plan.scenario_source_text = read_file(o.scenario, "scenario");
   std::tie(plan.width, plan.height) = parse_size(o.size);

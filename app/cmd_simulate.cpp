@@ -52,7 +52,7 @@ int run_simulate(const SimulateOptions& opt) {
       throw InputError("--duration must be a finite number > 0 s");
     (c.mission ? s.mission_duration : s.mode_duration) = *opt.duration;
   }
-  validate(s);
+  validate_values(s);  // --dt / --duration changed numbers only: the plug-in was loaded with the scenario
   const std::string events = check_outputs(opt, c);
   const Trajectory tr = simulate(s, c);
   install_stop_handlers();  // from here on outputs exist: Ctrl-C removes them (exit 128 + signal)

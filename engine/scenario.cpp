@@ -74,6 +74,12 @@ void check_orbit(const std::string& name, const CircularOrbit& o, double mars_ra
 }  // namespace
 
 void validate(const Scenario& s) {
+  validate_values(s);
+  // Last: loading runs the user's code (init and free), only for an otherwise valid scenario.
+  check_control_plugin(s.plugin);
+}
+
+void validate_values(const Scenario& s) {
   positive("mars.mu", s.mu, "km^3/s^2");
   positive("mars.radius", s.mars_radius, "km");
   at_most("mars.radius", s.mars_radius, kMaxRadius, "km");
@@ -144,8 +150,6 @@ void validate(const Scenario& s) {
        << " are allowed (raise dt or shorten the run)";
     fail("simulation.dt", os.str());
   }
-  // Last: loading runs the user's code (init and free), only for an otherwise valid scenario.
-  check_control_plugin(s.plugin);
 }
 
 }  // namespace marsadcs

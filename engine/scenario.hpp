@@ -49,6 +49,11 @@ inline constexpr std::uint64_t kMaxSteps = 5000000;
 
 void validate(const Scenario& s);
 
+/// validate without loading the control-law plug-in: for a scenario whose plug-in (file and
+/// [control.params]) was checked already and whose numbers alone changed (a campaign's draws,
+/// simulate's --dt and --duration).
+void validate_values(const Scenario& s);
+
 constexpr double kDeg = kPi / 180.0;  // [rad/deg]
 
 }  // namespace marsadcs

@@ -15,8 +15,11 @@ namespace marsadcs {
 toml::table parse_scenario_toml(std::string_view text, const std::string& source);
 
 /// The scenario a table gives: every check of parse_scenario, messages at the table's lines.
-/// The campaign sections ([dispersions], [requirements]) are skipped.
-Scenario scenario_from_table(const toml::table& root, const std::string& source);
+/// The campaign sections ([dispersions], [requirements]) are skipped. With checked_plugin, the
+/// table's [control] plug-in is that one, read and loaded already (a campaign's draws change
+/// numbers only): it is not read, hashed or loaded again.
+Scenario scenario_from_table(const toml::table& root, const std::string& source,
+                             const ControlPlugin* checked_plugin = nullptr);
 
 /// True for the sections only `marsadcs mc` reads.
 bool is_campaign_section(const std::string& section);

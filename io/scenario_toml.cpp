@@ -146,7 +146,8 @@ class Reader {
 
 namespace {
 
-Scenario parse(const toml::table& root, const std::string& source, bool require_keys) {
+Scenario parse(const toml::table& root, const std::string& source, bool require_keys,
+               const ControlPlugin* checked_plugin = nullptr) {
   Reader rd(source);
   Scenario s = paper_scenario();
   std::string plugin_sha256;  // [control] plugin_sha256, when given
@@ -262,7 +263,9 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
   // Altitudes are above [mars].radius, whichever order the keys came in.
   if (lmo_alt) s.lmo.radius = s.mars_radius + lmo_altitude;
   if (gmo_alt) s.gmo.radius = s.mars_radius + gmo_altitude;
-  if (!s.plugin.path.empty()) {
+  if (checked_plugin && s.plugin.path == checked_plugin->path && s.plugin.params == checked_plugin->params) {
+    s.plugin.sha256 = checked_plugin->sha256;
+  } else if (!s.plugin.path.empty()) {
     const toml::source_region where = root.at_path("control.plugin").node()->source();
     std::error_code ec;
     const std::string& path = s.plugin.path;
@@ -286,7 +289,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
 
   // Physical checks, reported at the line of the offending key when it is in the file.
   try {
-    validate(s);
+    checked_plugin ? validate_values(s) : validate(s);
   } catch (const InputError& e) {
     const std::string msg = e.what();
     const std::string key = msg.substr(0, msg.find(':'));
@@ -337,8 +340,8 @@ std::vector<std::string> scenario_key_paths() {
   return paths;
 }
 
-Scenario scenario_from_table(const toml::table& root, const std::string& source) {
-  return parse(root, source, false);
+Scenario scenario_from_table(const toml::table& root, const std::string& source, const ControlPlugin* checked_plugin) {
+  return parse(root, source, false, checked_plugin);
 }
 
 bool is_campaign_section(const std::string& section) {

@@ -101,8 +101,7 @@ std::vector<double> nominal_value(const Campaign& c, const toml::table& full, co
 }
 
 void read_dispersion(Campaign& c, const toml::table& full, const CampaignReader& rd, const toml::table& tbl,
-                     Dispersion& d, bool mission) {
-  (void)mission;
+                     Dispersion& d) {
   const std::string name = "dispersions." + d.path;
   const toml::node* dist = tbl.get("distribution");
   if (!dist || !dist->is_string())
@@ -274,7 +273,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
             rd.fail(sub, "dispersions." + path + ": the scenario gives " + key + ".radius; disperse " + key + ".radius instead");
           if (d.key == "radius" && (d.section == "lmo" || d.section == "gmo") && c.base.at_path(key + ".altitude").node())
             rd.fail(sub, "dispersions." + path + ": the scenario gives " + key + ".altitude; disperse " + key + ".altitude instead");
-          read_dispersion(c, full, rd, *params, d, mission);
+          read_dispersion(c, full, rd, *params, d);
           c.dispersions.push_back(std::move(d));
         }
       } else {
@@ -364,7 +363,7 @@ Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
       for (int i = 0; i < d.components; ++i) out.values.push_back(v[i]);
     }
     try {
-      out.scenario = scenario_from_table(t, c.source);
+      out.scenario = scenario_from_table(t, c.source, &c.nominal.plugin);  // the plug-in was loaded with the nominal
       return out;
     } catch (const InputError& e) {
       last_error = e.what();

@@ -131,11 +131,10 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
 
 }  // namespace
 
-Metric deciding_metric(const Campaign& c, const CampaignSummary& s) {
+Metric deciding_metric(const CampaignSummary& s) {
   const PassStat* worst = nullptr;
   for (const PassStat& p : s.requirements)
     if (!p.metric.empty() && (!worst || p.fraction < worst->fraction)) worst = &p;
-  (void)c;
   return worst ? find_metric(worst->metric)->metric : Metric::settle_s;
 }
 
@@ -144,7 +143,7 @@ std::vector<NamedFigure> campaign_figures(const CampaignFigureInput& in, const C
   out.push_back({"envelope.png", envelope_figure(in)});
   out.push_back({"histograms.png", histogram_figure(in)});
   if (!in.campaign->dispersions.empty())
-    out.push_back({"scatter.png", scatter_figure(in, deciding_metric(*in.campaign, s))});
+    out.push_back({"scatter.png", scatter_figure(in, deciding_metric(s))});
   return out;
 }
 

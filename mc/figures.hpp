@@ -20,7 +20,7 @@ struct CampaignFigureInput {
 };
 
 /// The metric the scatter plots show: the requirement with the lowest pass fraction, else settle_s.
-Metric deciding_metric(const Campaign& c, const CampaignSummary& s);
+Metric deciding_metric(const CampaignSummary& s);
 
 /// envelope.png, histograms.png and (when something is dispersed) scatter.png.
 std::vector<NamedFigure> campaign_figures(const CampaignFigureInput& in, const CampaignSummary& s);

@@ -15,21 +15,6 @@ std::string num(double x, int decimals = 3) { return reader_number(x, decimals);
 
 std::string pct(double f, int decimals = 1) { return reader_number(100.0 * f, decimals) + " %"; }
 
-// Markup of the plot labels ("\u03c3_{B/R}") as HTML.
-std::string label_html(const std::string& s) {
-  std::string out;
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '_' && i + 1 < s.size() && s[i + 1] == '{') {
-      const std::size_t end = s.find('}', i);
-      out += "<sub>" + html_escape(s.substr(i + 2, end - i - 2)) + "</sub>";
-      i = end;
-    } else {
-      out += html_escape(std::string(1, s[i]));
-    }
-  }
-  return out;
-}
-
 std::string unit_of(const MetricInfo& m) { return std::string(m.unit) == "-" ? "" : std::string(" ") + m.unit; }
 
 }  // namespace
@@ -46,11 +31,7 @@ std::string campaign_html(const McPageInput& in) {
   const CampaignSummary& s = *in.summary;
   const auto& rows = *in.rows;
   std::ostringstream o;
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-       "<meta name=\"color-scheme\" content=\"light dark\">\n"
-       "<title>marsadcs campaign: " << s.runs << " runs</title>\n"
-       "<link rel=\"stylesheet\" href=\"" << RunLayout::css() << "\">\n</head>\n<body>\n";
+  o << page_head("marsadcs campaign: " + std::to_string(s.runs) + " runs");
   const PassStat& all = s.requirements.back();
   o << "<header class=\"hero\"><div class=\"wrap\">\n<p class=\"kicker\">marsadcs Monte Carlo campaign</p>\n"
        "<h1>" << s.runs << " dispersed runs, case " << html_escape(case_title(plan.kase)) << "</h1>\n"
@@ -60,8 +41,7 @@ std::string campaign_html(const McPageInput& in) {
        "<code>marsadcs mc --scenario " << html_escape(c.source) << " --seed " << plan.seed
     << " --draw I</code> prints its scenario.</p>\n<div class=\"cards\">\n";
   auto card = [&](const std::string& cls, const std::string& label, const std::string& value, const std::string& sub) {
-    o << "<div class=\"card " << cls << "\"><span class=\"label\">" << html_escape(label) << "</span><span class=\"value\">"
-      << html_escape(value) << "</span><span class=\"sub\">" << html_escape(sub) << "</span></div>\n";
+    o << card_html(cls, label, value, sub);
   };
   if (!c.requirements.empty())
     card(all.passed == all.n ? "pass" : "fail", "All requirements", pct(all.fraction),
@@ -85,7 +65,7 @@ std::string campaign_html(const McPageInput& in) {
       const std::string what = m ? std::string(m->name) + " &le; " + num(p.max) + html_escape(unit_of(*m)) : "all requirements";
       o << "<tr><th>" << what << "</th><td>" << p.passed << " / " << p.n << "</td><td>" << pct(p.fraction)
         << "</td><td>" << pct(p.lower95) << "</td><td>" << pct(p.fraction) << " of " << p.n << " runs "
-        << (m ? "have " + label_html(m->label) + " within " + num(p.max) + html_escape(unit_of(*m)) : std::string("meet every requirement"))
+        << (m ? "have " + subscripts(m->label) + " within " + num(p.max) + html_escape(unit_of(*m)) : std::string("meet every requirement"))
         << "; at least " << pct(p.lower95) << " with 95 % confidence</td></tr>\n";
     }
     o << "</tbody></table></div>\n";
@@ -121,7 +101,7 @@ std::string campaign_html(const McPageInput& in) {
        "<th>mean</th><th>std</th><th>min</th><th>p05</th><th>p50</th><th>p95</th><th>p99</th><th>max</th></tr></thead><tbody>\n";
   for (const auto& [m, st] : s.metrics) {
     const MetricInfo& mi = metric_info(m);
-    o << "<tr><th title=\"" << html_escape(mi.description) << "\">" << label_html(mi.label) << html_escape(unit_of(mi).empty() ? "" : " [" + std::string(mi.unit) + "]")
+    o << "<tr><th title=\"" << html_escape(mi.description) << "\">" << subscripts(mi.label) << html_escape(unit_of(mi).empty() ? "" : " [" + std::string(mi.unit) + "]")
       << "</th><td>" << st.n << "</td>";
     for (double v : {st.mean, st.std, st.min, st.p05, st.p50, st.p95, st.p99, st.max})
       o << "<td>" << (st.n ? num(v) : "-") << "</td>";

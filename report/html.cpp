@@ -34,6 +34,45 @@ std::string html_escape(std::string_view text) {
   return out;
 }
 
+std::string subscripts(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    const bool word_start = i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1]));
+    const bool next_digit = i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1]));
+    const bool word_end = i + 2 >= text.size() || !std::isalnum(static_cast<unsigned char>(text[i + 2]));
+    if (const std::size_t end = text.find('}', i); c == '_' && i + 1 < text.size() && text[i + 1] == '{' && end != text.npos) {
+      out += "<sub>" + html_escape(text.substr(i + 2, end - i - 2)) + "</sub>";
+      i = end;
+    } else if (c == '_' && i + 1 < text.size()) {
+      out += "<sub>" + html_escape(text.substr(i + 1, 1)) + "</sub>";
+      ++i;
+    } else if ((c == 'b' || c == 'n' || c == 'r') && word_start && next_digit && word_end) {
+      out += std::string(1, c) + "<sub>" + text[i + 1] + "</sub>";
+      ++i;
+    } else {
+      out += html_escape(text.substr(i, 1));
+    }
+  }
+  return out;
+}
+
+std::string page_head(std::string_view title) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+         "<meta name=\"color-scheme\" content=\"light dark\">\n"
+         "<title>" + html_escape(title) + "</title>\n"
+         "<link rel=\"stylesheet\" href=\"" + RunLayout::css() + "\">\n</head>\n<body>\n";
+}
+
+std::string card_html(std::string_view cls, std::string_view label, std::string_view value, std::string_view note,
+                      bool note_is_html) {
+  return "<div class=\"card " + std::string(cls) + "\"><span class=\"label\">" + html_escape(label) +
+         "</span><span class=\"value\">" + html_escape(value) + "</span><span class=\"sub\">" +
+         (note_is_html ? std::string(note) : html_escape(note)) + "</span></div>\n";
+}
+
+
 namespace {
 
 // Every number on the page goes through reader_number (report/number_format.hpp): at least 3
@@ -52,27 +91,6 @@ std::string vec3(const Vec3& v, int decimals, double scale = 1.0) {
 }
 
 const char* mode_label(Mode m) { return mode_info(m).short_label; }
-
-// Plain text of the mode table as HTML: "R_s" -> R<sub>s</sub>, "b3"/"n2" -> b<sub>3</sub>.
-std::string subscripts(std::string_view text) {
-  std::string out;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    const bool word_start = i == 0 || !std::isalnum(static_cast<unsigned char>(text[i - 1]));
-    const bool next_digit = i + 1 < text.size() && std::isdigit(static_cast<unsigned char>(text[i + 1]));
-    const bool word_end = i + 2 >= text.size() || !std::isalnum(static_cast<unsigned char>(text[i + 2]));
-    if (c == '_' && i + 1 < text.size()) {
-      out += "<sub>" + html_escape(text.substr(i + 1, 1)) + "</sub>";
-      ++i;
-    } else if ((c == 'b' || c == 'n' || c == 'r') && word_start && next_digit && word_end) {
-      out += std::string(1, c) + "<sub>" + text[i + 1] + "</sub>";
-      ++i;
-    } else {
-      out += html_escape(text.substr(i, 1));
-    }
-  }
-  return out;
-}
 
 // A table; cells are HTML already (callers escape text).
 struct Table {
@@ -187,14 +205,7 @@ class Page {
     return r ? r->renderer : "";
   }
 
-  void head() {
-    o_ << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-          "<meta name=\"color-scheme\" content=\"light dark\">\n"
-          "<title>marsadcs report: LMO nanosatellite attitude control</title>\n"
-          "<link rel=\"stylesheet\" href=\""
-       << RunLayout::css() << "\">\n</head>\n<body>\n";
-  }
+  void head() { o_ << page_head("marsadcs report: LMO nanosatellite attitude control"); }
 
   void hero() {
     const Scenario& s = a_.scenario;
@@ -241,9 +252,7 @@ class Page {
 
   void card(const std::string& cls, const std::string& label, const std::string& value,
             const std::string& note, bool note_is_html = false) {
-    o_ << "<div class=\"card " << cls << "\"><span class=\"label\">" << html_escape(label)
-       << "</span><span class=\"value\">" << html_escape(value) << "</span><span class=\"sub\">"
-       << (note_is_html ? note : html_escape(note)) << "</span></div>\n";
+    o_ << card_html(cls, label, value, note, note_is_html);
   }
 
   void nav() {

@@ -12,6 +12,20 @@ namespace marsadcs {
 /// Text with & < > " ' escaped for HTML.
 std::string html_escape(std::string_view text);
 
+// Parts shared by the pages that use report.css (the mission report, the campaign page).
+
+/// Plain text with subscripts as HTML (escaped otherwise): "_{B/R}" (the plot labels' markup) and
+/// "R_s" (one character) -> <sub>..</sub>; "b3" / "n2" / "r1" as a word -> b<sub>3</sub>.
+std::string subscripts(std::string_view text);
+
+/// From <!DOCTYPE html> to <body>: UTF-8, viewport, light and dark colours, the title (escaped)
+/// and the stylesheet report.css next to the page.
+std::string page_head(std::string_view title);
+
+/// One summary card of a page's header: label, value and a note (escaped unless note_is_html).
+std::string card_html(std::string_view cls, std::string_view label, std::string_view value, std::string_view note,
+                      bool note_is_html = false);
+
 /// The page as a string, a pure function of the model (files referenced relative to the run
 /// folder; only files the model lists are linked).
 std::string report_html(const ReportModel& m);

@@ -3,13 +3,16 @@
 # (AddressSanitizer + UndefinedBehaviorSanitizer, any UB is fatal), then runs the [engine], [io],
 # [cli] (but not [mpi]), [gl] and [plot] tests under it; [cli] tests run the sanitized binary as well. Exit 0
 # only when every test passes with no sanitizer report; prints one summary line.
+# -O1 -g1 (line tables: reports keep file:line), the usual ASan level: it builds in about 3/4 of
+# -O2 -g's time. The tests run as SANITIZE_JOBS processes at once, each every other test name.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
 jobs=${SANITIZE_JOBS:-2}
 log="$build/sanitize-tests.log"
 
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMARSADCS_SANITIZE=ON >/dev/null
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DMARSADCS_SANITIZE=ON >/dev/null
 cmake --build "$build" -j"$jobs" >"$build/sanitize-build.log" 2>&1 || {
   tail -n 30 "$build/sanitize-build.log" >&2
   echo "sanitize: build FAILED (see $build/sanitize-build.log)"
@@ -26,8 +29,20 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # Not the [mpi] tests: Open MPI's own start-up allocations would read as leaks, and mpirun of a
 # sanitized binary is not what is under test (the plain build runs them under ctest).
 spec='[engine],[io],[cli]~[mpi],[gl],[plot]'
-if "$build/tests/marsadcs_tests" "$spec" >"$log" 2>&1 && ! grep -qE 'ERROR: (Address|Leak)Sanitizer|runtime error:' "$log"; then
-  echo "sanitize: ASan+UBSan clean, $(grep -oE '[0-9]+ assertions in [0-9]+ test cases' "$log" | tail -1) ($spec)"
+# The matching test names, escaped for Catch's test-name files (\ , [ ]), dealt out in turn.
+"$build/tests/marsadcs_tests" "$spec" --list-test-names-only | grep -v '^$' | sed -e 's/\\/\\\\/g' -e 's/[],[]/\\&/g' >"$build/sanitize-tests.txt"
+pids=()
+for ((k = 0; k < jobs; ++k)); do
+  awk -v k="$k" -v n="$jobs" '(NR - 1) % n == k' "$build/sanitize-tests.txt" >"$build/sanitize-tests-$k.txt"
+  "$build/tests/marsadcs_tests" -f "$build/sanitize-tests-$k.txt" >"$log.$k" 2>&1 &
+  pids+=($!)
+done
+failed=0
+for ((k = 0; k < jobs; ++k)); do wait "${pids[$k]}" || failed=1; done
+cat "$log".* >"$log"
+if ((failed == 0)) && ! grep -qE 'ERROR: (Address|Leak)Sanitizer|runtime error:' "$log"; then
+  counts=$(grep -ohE '[0-9]+ assertions in [0-9]+ test cases' "$log" | awk '{a += $1; t += $4} END {print a " assertions in " t " test cases"}')
+  echo "sanitize: ASan+UBSan clean, $counts ($spec, $jobs processes)"
 else
   grep -E -B2 -A25 'ERROR: (Address|Leak)Sanitizer|runtime error:|FAILED' "$log" | head -n 80 >&2 || true
   echo "sanitize: FAILED under ASan+UBSan (see $log)"

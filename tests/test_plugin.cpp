@@ -11,6 +11,7 @@
 #include "engine/simulate.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/sha256.hpp"
+#include "mc/campaign.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::test;
@@ -107,6 +108,25 @@ TEST_CASE("A plug-in is initialised once per simulation and freed on every exit 
   const std::string text = slurp(log);
   CHECK(count(text, "init") == 2);
   CHECK(count(text, "free") == 2);
+}
+
+TEST_CASE("A campaign loads its plug-in once: its draws are not loaded again, each run initialises it once",
+          "[engine][mc]") {
+  const fs::path dir = fresh_dir("plugin_campaign_init");
+  const std::string log = (dir / "log.txt").string();
+  const Campaign c = parse_campaign("[control]\nplugin = '" + faulty("none") + "'\n[control.params]\nlog = '" + log +
+                                        "'\n[dispersions.spacecraft.inertia]\ndistribution = 'normal'\n"
+                                        "relative_sigma = 0.05\n",
+                                    "campaign.toml", true);
+  CHECK(count(slurp(log), "init") == 1);  // the nominal scenario's check at load
+  std::vector<Scenario> drawn;
+  for (std::uint64_t run = 1; run <= 5; ++run) drawn.push_back(draw_run(c, 7, run).scenario);
+  CHECK(count(slurp(log), "init") == 1);  // drawing changes numbers only
+  CHECK(drawn[0].plugin.sha256 == c.nominal.plugin.sha256);
+  CHECK(drawn[0].inertia != c.nominal.inertia);
+  simulate(drawn[0], Case::single(Mode::sun), 10.0);
+  CHECK(count(slurp(log), "init") == 2);
+  CHECK(count(slurp(log), "free") == 2);
 }
 
 TEST_CASE("[control] plugin and [control.params] read back from scenario_to_toml", "[io]") {
