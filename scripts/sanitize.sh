@@ -30,7 +30,8 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 # sanitized binary is not what is under test (the plain build runs them under ctest).
 spec='[engine],[io],[cli]~[mpi],[gl],[plot]'
 # The matching test names, escaped for Catch's test-name files (\ , [ ]), dealt out in turn.
-"$build/tests/marsadcs_tests" "$spec" --list-test-names-only | grep -v '^$' | sed -e 's/\\/\\\\/g' -e 's/[],[]/\\&/g' >"$build/sanitize-tests.txt"
+# (Catch 2 exits with the number of tests listed.)
+{ "$build/tests/marsadcs_tests" "$spec" --list-test-names-only || true; } | grep -v '^$' | sed -e 's/\\/\\\\/g' -e 's/[],[]/\\&/g' >"$build/sanitize-tests.txt"
 pids=()
 for ((k = 0; k < jobs; ++k)); do
   awk -v k="$k" -v n="$jobs" '(NR - 1) % n == k' "$build/sanitize-tests.txt" >"$build/sanitize-tests-$k.txt"
