@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstring>
 #include <deque>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -119,6 +120,25 @@ std::string runs_text(long first, long last) {
   return first == last ? "run " + std::to_string(first) : "runs " + std::to_string(first) + "-" + std::to_string(last);
 }
 
+// A message that has arrived, received.
+struct Message {
+  int source = 0, tag = 0;
+  std::vector<char> bytes;
+};
+
+// The next message that is already there from source with tag (MPI_ANY_SOURCE / MPI_ANY_TAG:
+// any), or nothing.
+std::optional<Message> poll_message(int source = MPI_ANY_SOURCE, int tag = MPI_ANY_TAG) {
+  int flag = 0;
+  MPI_Status st;
+  if (MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &st) != MPI_SUCCESS || !flag) return std::nullopt;
+  int bytes = 0;
+  MPI_Get_count(&st, MPI_BYTE, &bytes);
+  Message m{st.MPI_SOURCE, st.MPI_TAG, std::vector<char>(std::size_t(std::max(0, bytes)))};
+  MPI_Recv(m.bytes.data(), bytes, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return m;
+}
+
 // Waits for n requests, at most seconds (checking the stop flag); false on time-out.
 bool wait_bounded(MPI_Request* rq, int n, double seconds) {
   const auto t0 = Clock::now();
@@ -174,28 +194,17 @@ void tell_root_failed(const std::string& text) {
   std::this_thread::sleep_for(std::chrono::seconds(int(MpiCampaign::kSilenceSeconds)));
 }
 
-// The next message with this tag from this source (MPI_ANY_SOURCE: any), waiting at most seconds.
-std::vector<char> recv_bounded(int source, int tag, double seconds, int* from = nullptr) {
+// The next message from source with tag, waiting at most seconds.
+std::vector<char> recv_bounded(int source, int tag, double seconds) {
   const auto t0 = Clock::now();
   for (;;) {
-    int flag = 0;
-    MPI_Status st;
-    MPI_Iprobe(source, tag, MPI_COMM_WORLD, &flag, &st);
-    if (flag) {
-      int bytes = 0;
-      MPI_Get_count(&st, MPI_BYTE, &bytes);
-      std::vector<char> msg(std::size_t(std::max(0, bytes)));
-      MPI_Recv(msg.data(), bytes, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      if (from) *from = st.MPI_SOURCE;
-      return msg;
-    }
+    if (std::optional<Message> m = poll_message(source, tag)) return std::move(m->bytes);
     throw_if_stopped();
     if (since(t0) > seconds)
       throw std::runtime_error("rank 0 sent nothing for " + std::to_string(int(seconds)) + " s");
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
 }
-
 }  // namespace
 
 MpiCampaign::MpiCampaign() {
@@ -271,19 +280,13 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
   try {
     while (active > 0 || next <= b.last) {
       throw_if_stopped();
-      int flag = 0;
-      MPI_Status st;
-      while (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st) == MPI_SUCCESS && flag) {
-        int bytes = 0;
-        MPI_Get_count(&st, MPI_BYTE, &bytes);
-        std::vector<char> msg(std::size_t(std::max(0, bytes)));
-        MPI_Recv(msg.data(), bytes, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        const Held& h = held[std::size_t(st.MPI_SOURCE)];
-        if (st.MPI_TAG == kTagFail)
-          throw std::runtime_error("rank " + std::to_string(st.MPI_SOURCE) + " failed in its " +
-                                   runs_text(h.first, h.last) + ": " + std::string(msg.begin(), msg.end()));
-        done += unpack_rows(msg, L, out.rows, b.first);
-        hand_out(st.MPI_SOURCE);
+      while (const std::optional<Message> m = poll_message()) {
+        const Held& h = held[std::size_t(m->source)];
+        if (m->tag == kTagFail)
+          throw std::runtime_error("rank " + std::to_string(m->source) + " failed in its " + runs_text(h.first, h.last) +
+                                   ": " + std::string(m->bytes.begin(), m->bytes.end()));
+        done += unpack_rows(m->bytes, L, out.rows, b.first);
+        hand_out(m->source);
       }
       // A rank is lost when it is silent far longer than its chunk takes at rank 0's pace.
       const double limit = kSilenceSeconds + 20.0 * double(chunk) * (own ? own_seconds / double(own) : 0.0);
@@ -402,20 +405,15 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
   };
   // Answers every rank that asked or said it is alive; throws for a failed or silent rank.
   auto serve = [&] {
-    int flag = 0;
-    MPI_Status st;
-    while (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st) == MPI_SUCCESS && flag) {
-      int bytes = 0;
-      MPI_Get_count(&st, MPI_BYTE, &bytes);
-      std::vector<char> msg(std::size_t(std::max(0, bytes)));
-      MPI_Recv(msg.data(), bytes, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      const int r = st.MPI_SOURCE;
+    while (const std::optional<Message> m = poll_message()) {
+      const int r = m->source;
+      const std::vector<char>& msg = m->bytes;
       Held& h = held[std::size_t(r)];
       h.since = Clock::now();
-      if (st.MPI_TAG == kTagFail)
+      if (m->tag == kTagFail)
         throw std::runtime_error("rank " + std::to_string(r) + " failed writing worst run " + std::to_string(h.run) + ": " +
                                  std::string(msg.begin(), msg.end()));
-      if (st.MPI_TAG != kTagWant) continue;
+      if (m->tag != kTagWant) continue;
       if (msg.size() != 16) throw std::runtime_error("a request from rank " + std::to_string(r) + " has the wrong size");
       if (const auto run = get<std::int64_t>(msg, 0); run >= 0)
         stages.push_back({"worst run " + std::to_string(run) + " on rank " + std::to_string(r), get<double>(msg, 8)});
@@ -440,18 +438,29 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
     return t;
   };
   finalize_ = false;  // ranks wait for work: a failure leaves without MPI_Finalize
-  const auto own = run_tasks(source, size_ == 1 ? std::max(1, plan.jobs) : 1, total,
-                             [&](int, int, const std::vector<std::string>& running) {
-                               own_running = running;
-                               report();
-                             },
-                             serve);
-  for (const TaskResult& r : own) stages.push_back({r.name, r.seconds});
-  own_running.clear();
-  while (active > 0) {
-    throw_if_stopped();
-    serve();
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  try {
+    const auto own = run_tasks(source, size_ == 1 ? std::max(1, plan.jobs) : 1, total,
+                               [&](int, int, const std::vector<std::string>& running) {
+                                 own_running = running;
+                                 report();
+                               },
+                               serve);
+    for (const TaskResult& r : own) stages.push_back({r.name, r.seconds});
+    own_running.clear();
+    while (active > 0) {
+      throw_if_stopped();
+      serve();
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  } catch (const Interrupted& e) {
+    // mpirun stops every rank (SIGTERM) when one exits early: say which were writing worst runs.
+    std::string writing;
+    for (int r = 1; r < size_; ++r)
+      if (held[std::size_t(r)].run >= 0)
+        writing += (writing.empty() ? "" : ", ") + ("rank " + std::to_string(r) + " wrote worst run " +
+                                                    std::to_string(held[std::size_t(r)].run));
+    throw std::runtime_error(std::string(e.what()) + " while " + (writing.empty() ? "no rank wrote a worst run" : writing) +
+                             " (mpirun stops the whole job when a rank exits early; its report names the rank)");
   }
   finalize_ = true;
   report();
