@@ -33,7 +33,11 @@ void bind(CLI::App* sub, SimulateOptions& o) {
 // Returns the events path ("" when none is written).
 std::string check_outputs(const SimulateOptions& o, Case c) {
   if (!o.out.empty()) check_output_file(o.out, {o.scenario}, "--out");
-  if (!c.mission) return "";
+  if (!c.mission) {
+    if (!o.events.empty())
+      throw InputError("--events: only the mission case has mode switches; drop --events, or use --case mission");
+    return "";
+  }
   const std::string events = !o.events.empty() ? o.events : o.out.empty() ? "" : events_path_for(o.out);
   if (!events.empty()) check_output_file(events, {o.scenario, o.out}, "--events");
   return events;

@@ -177,6 +177,8 @@ TEST_CASE("simulate refuses bad options and unwritable outputs in one line", "[c
       {{"--case", "sun", "--out", (not_a_folder / "x.csv").string()}, "cannot write"},
       // The output path is an existing folder: the finished file cannot replace it.
       {{"--case", "sun", "--out", out_dir.string()}, out_dir.string() + ":"},
+      // Switch events exist for the mission only: asking for them elsewhere is a mistake.
+      {{"--case", "sun", "--out", out, "--events", (out_dir / "e.csv").string()}, "--events: only the mission case"},
   };
   for (const auto& o : opts) {
     std::vector<std::string> args{"simulate"};
