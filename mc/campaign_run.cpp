@@ -66,7 +66,7 @@ void write_worst_run(const McPlan& plan, const WorstJob& job) {
   const RunLayout L{job.dir};
   fs::create_directories(L.dir);
   write_trajectories(L, rp.scenario, {{plan.kase, tr}});
-  plot_case(L, plan.kase, tr);
+  plot_case(L, rp.scenario, plan.kase, tr);
   render_case(L, rp, plan.kase, tr);
 }
 

@@ -68,10 +68,11 @@ void write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Ca
   }
 }
 
-void plot_case(const RunLayout& L, Case c, const Trajectory& tr) {
+void plot_case(const RunLayout& L, const Scenario& s, Case c, const Trajectory& tr) {
   fs::create_directories(L.path(RunLayout::plots_dir(c)));
   PlotOptions po;
   po.title_prefix = case_title(c);
+  po.torque_limit = s.max_torque;
   const auto files = write_plots(tr.samples, tr.events, L.path(RunLayout::plots_dir(c)), po);
   write_lines(L.path(RunLayout::plots_list(c)), files);
 }
@@ -131,7 +132,7 @@ RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress) {
     std::vector<Task> tasks;
     for (const auto& [c, tr] : traj) {
       const double duration = tr.samples.back().t;
-      tasks.push_back({"plots " + case_name(c), [&L, c, &tr] { plot_case(L, c, tr); }, 1.0 + duration / 6500.0});
+      tasks.push_back({"plots " + case_name(c), [&L, &plan, c, &tr] { plot_case(L, plan.scenario, c, tr); }, 1.0 + duration / 6500.0});
       if (!c.is_free())
         tasks.push_back({"render " + case_name(c), [&L, &plan, c, &tr] { render_case(L, plan, c, tr); },
                          3.0 + duration / plan.video.every(c)});

@@ -80,8 +80,8 @@ std::map<Case, Trajectory> simulate_cases(const Scenario& s, const std::vector<C
 /// scenario.toml, every CASE/CASE.csv and mission/mission_events.csv.
 void write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Case, Trajectory>& traj);
 
-/// CASE/plots/*.png and CASE/plots/plots.txt.
-void plot_case(const RunLayout& L, Case c, const Trajectory& tr);
+/// CASE/plots/*.png and CASE/plots/plots.txt (u.png with the scenario's torque limits, if any).
+void plot_case(const RunLayout& L, const Scenario& s, Case c, const Trajectory& tr);
 
 /// CASE/stills/*.png, CASE/frames/*.png, CASE/CASE.mp4 (as the plan says) and CASE/render.toml.
 void render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajectory& tr);

@@ -89,6 +89,29 @@ Panel vector_panel(const CaseContext& c, const std::vector<Sample>& samples, Vec
   return p;
 }
 
+// The torque limit of each axis as grey lines at +-limit across the run (one legend entry per
+// distinct limit), so saturation shows as the curves running along them.
+void add_torque_limits(Panel& p, const CaseContext& c, const Vec3& limit) {
+  std::vector<double> drawn;
+  for (int i = 0; i < 3; ++i) {
+    if (std::find(drawn.begin(), drawn.end(), limit[i]) != drawn.end()) continue;
+    drawn.push_back(limit[i]);
+    for (double sign : {1.0, -1.0}) {
+      Series s;
+      if (sign > 0) {
+        char text[48];
+        std::snprintf(text, sizeof text, "limit \u00b1%g N m", limit[i]);
+        s.label = text;
+      }
+      s.color = {120, 120, 120, 255};
+      s.width = 1.5f;
+      s.x = {c.t.front(), c.t.back()};
+      s.y = {sign * limit[i], sign * limit[i]};
+      p.series.push_back(std::move(s));
+    }
+  }
+}
+
 Panel pointing_error_panel(const CaseContext& c, const std::vector<Sample>& samples) {
   Panel p = time_panel(c, "Pointing error \u03a6", "\u03a6 [deg]");
   p.y.scale = ScaleKind::log10;
@@ -187,6 +210,7 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   panels.push_back({"sigma_BR.png", vector_panel(c, samples, &Sample::sigma_BR, 1.0, "Attitude error \u03c3_{B/R}", "\u03c3_{B/R} [-]", "\u03c3")});
   panels.push_back({"omega_BR.png", vector_panel(c, samples, &Sample::omega_BR_B, deg, "Rate error \u03c9_{B/R}", "\u03c9_{B/R} [deg/s]", "\u03c9")});
   panels.push_back({"u.png", vector_panel(c, samples, &Sample::u_B, 1.0, "Control torque u", "u [N m]", "u")});
+  if (opt.torque_limit) add_torque_limits(panels.back().panel, c, *opt.torque_limit);
   panels.push_back({"pointing_error.png", pointing_error_panel(c, samples)});
 
   std::vector<NamedFigure> out;

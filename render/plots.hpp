@@ -8,6 +8,7 @@
 /// that starts late (|t0| > kOffsetAbove x its duration, e.g. t = 1e9 .. 1e9 + 600 s) is
 /// plotted against t - t0, with t0 in the axis label: absolute tick labels would need more
 /// digits than fit (or than a double holds).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,7 @@ namespace marsadcs {
 struct PlotOptions {
   int width = 1200, height = 700;  // [px] of each single plot; the summary is 1.5 W x 2 H
   std::string title_prefix;        // e.g. "Mission"; titles read "Mission: Attitude ..."
+  std::optional<Vec3> torque_limit;  // [N m] per axis ([actuators] max_torque): grey lines at +-limit on u
 };
 
 /// Writes every plot PNG of one case into out_dir (created when missing), with stable names:

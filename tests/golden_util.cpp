@@ -74,7 +74,7 @@ NamedImages render_frames_at(const std::vector<Sample>& samples,
 
 NamedImages render_plots(const std::vector<Sample>& samples, const std::string& folder) {
   // Small, yet large enough that the summary grid stays legible.
-  const PlotOptions opt{640, 400, "Mission"};
+  const PlotOptions opt{640, 400, "Mission", std::nullopt};
   const std::string dir = marsadcs::test::scratch_dir("golden_work/" + folder);
   NamedImages images;
   for (const auto& file : write_plots(samples, mission().events, dir, opt))

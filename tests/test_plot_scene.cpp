@@ -214,6 +214,29 @@ TEST_CASE("case figures: stable names, mode shading, switch markers, units", "[p
   }
 }
 
+TEST_CASE("case figures: a torque limit is drawn at +-limit on u, once per distinct value", "[plot]") {
+  const auto samples = two_mode_samples(300, 1);
+  PlotOptions opt;
+  CHECK(case_figures(samples, {}, opt)[4].figure.panels.at(0).series.size() == 3);  // u_1..3 only
+  opt.torque_limit = Vec3(1e-3, 1e-3, 2e-3);
+  const auto figs = case_figures(samples, {}, opt);
+  REQUIRE(figs[4].file == "u.png");
+  const Panel& u = figs[4].figure.panels.at(0);
+  // Three components, then +-1e-3 and +-2e-3 as horizontal lines over the whole run.
+  REQUIRE(u.series.size() == 3 + 4);
+  const double expected[] = {1e-3, -1e-3, 2e-3, -2e-3};
+  for (int k = 0; k < 4; ++k) {
+    const Series& s = u.series[std::size_t(3 + k)];
+    CHECK(s.y == std::vector<double>{expected[k], expected[k]});
+    CHECK(s.x == std::vector<double>{0.0, samples.back().t});
+  }
+  CHECK(u.series[3].label == "limit \u00b10.001 N m");
+  CHECK(u.series[4].label.empty());  // one legend entry per limit
+  // The summary's u panel shows them too; other plots do not.
+  CHECK(figs.back().figure.panels.at(4).series.size() == 7);
+  CHECK(figs[0].figure.panels.at(0).series.size() == 3);
+}
+
 TEST_CASE("case figures: single mode has no shading or timeline; long runs in minutes", "[plot]") {
   auto samples = two_mode_samples(90, 1);  // all sun
   auto figs = case_figures(samples, {}, PlotOptions{});
