@@ -453,6 +453,10 @@ class Page {
       o_ << "<a class=\"button\" href=\"" << RunLayout::csv(c) << "\">Trajectory CSV</a>";
     if (c.mission && exists(RunLayout::events()))
       o_ << "<a class=\"button\" href=\"" << RunLayout::events() << "\">Switch events CSV</a>";
+    if (exists(RunLayout::aem(c)))
+      o_ << "<a class=\"button\" href=\"" << RunLayout::aem(c) << "\" title=\"CCSDS attitude ephemeris message (KVN)\">Attitude (CCSDS AEM)</a>";
+    if (exists(RunLayout::oem(c)))
+      o_ << "<a class=\"button\" href=\"" << RunLayout::oem(c) << "\" title=\"CCSDS orbit ephemeris message (KVN)\">Orbits (CCSDS OEM)</a>";
     if (exists(video)) o_ << "<a class=\"button\" href=\"" << video << "\">Video (MP4)</a>";
     if (exists(RunLayout::frames_dir(c))) o_ << "<a class=\"button\" href=\"" << RunLayout::frames_dir(c) << "/\">Animation frames (PNG)</a>";
     o_ << "</p>\n";

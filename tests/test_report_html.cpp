@@ -74,6 +74,8 @@ fs::path make_fixture(const std::string& name, const Scenario& s, bool media) {
     for (const char* f : {"start.png", "mid_slew.png", "settled.png"})
       write_png(L.path(RunLayout::stills_dir(Case::single(Mode::sun))) + "/" + f);
     write_bytes(L.path(RunLayout::video(Case::single(Mode::sun))), "not really a video");
+    write_bytes(L.path(RunLayout::aem(Case::single(Mode::sun))), "not really an AEM");
+    write_bytes(L.path(RunLayout::oem(Case::single(Mode::sun))), "not really an OEM");
     write_render_info(L.path(RunLayout::render_info(Case::single(Mode::sun))),
                       {121, 3.5, "llvmpipe (LLVM 15.0.6, 256 bits) / 4.5 (Core Profile) Mesa 22.3.6", true, 5.0, 960, 540,
                        "/usr/share/openuniverse/textures/mars.jpg"});
@@ -191,6 +193,9 @@ TEST_CASE("report from a fixture run folder: sections, values, links", "[report]
     CHECK(has(html, "poster=\"sun/stills/start.png\""));
     CHECK(has(html, "<source src=\"sun/sun.mp4\" type=\"video/mp4\">"));
     CHECK_FALSE(has(html, "nadir/nadir.mp4"));  // not rendered, so not linked
+    CHECK(has(html, "href=\"sun/sun.aem\""));     // the CCSDS messages of the case, when there
+    CHECK(has(html, "href=\"sun/sun.oem\""));
+    CHECK_FALSE(has(html, "nadir/nadir.aem"));
   }
   SECTION("every referenced file exists, all links relative") {
     const auto refs = references(html);
