@@ -240,7 +240,10 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
   out.rows.resize(std::size_t(std::max(0L, n)));
   Envelope env(campaign_duration(*b.campaign, b.kase), b.time_bins);
   // Chunks: about 8 per rank (dynamic: a slow rank takes fewer), at most 256 runs.
-  const long chunk = std::clamp(n / (8L * size_), 1L, 256L);
+  // Guided chunks: a rank asking gets 1/(4 P) of the runs left, at most 256 (so rows flow back
+  // steadily) and at least 1: large while much is left, single runs at the end, so no rank
+  // idles for long while another finishes a big last chunk.
+  const long chunk = std::clamp(n / (4L * size_), 1L, 256L);  // the largest chunk
   struct Held {
     long first = 1, last = 0;  // its chunk (none when last < first)
     Clock::time_point since = Clock::now();
@@ -250,6 +253,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
   held[0].finished = true;
   int active = size_ - 1;
   long next = b.first, done = 0, own = 0;
+  auto chunk_now = [&] { return std::clamp((b.last - next + 1) / (4L * size_), 1L, chunk); };
   double own_seconds = 0.0;
   finalize_ = false;  // from here until the reduction, a failure leaves without MPI_Finalize
   auto hand_out = [&](int r) {
@@ -257,7 +261,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
     h.since = Clock::now();
     if (next <= b.last) {
       h.first = next;
-      h.last = std::min(b.last, next + chunk - 1);
+      h.last = std::min(b.last, next + chunk_now() - 1);
       next = h.last + 1;
     } else {
       h.first = 1;
