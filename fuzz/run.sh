@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, ASan + UBSan) for the scenario parser and the trajectory
-# CSV reader into build-fuzz/, then runs each for FUZZ_SECONDS (default 60) from the seed corpus
-# in fuzz/corpus/. Exit 0 only when both ran the whole time without a crash; prints one summary
-# line. Crash inputs land in build-fuzz/artifacts/ (turn each into a regression test).
+# Builds the libFuzzer targets (clang, ASan + UBSan) for the scenario parser, the trajectory
+# CSV reader and the CCSDS AEM/OEM readers into build-fuzz/, then runs each for FUZZ_SECONDS
+# (default 40) from the seed corpus in fuzz/corpus/. Exit 0 only when all ran the whole time
+# without a crash; prints one summary line. Crash inputs land in build-fuzz/artifacts/ (turn each into a regression test).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${FUZZ_BUILD_DIR:-$root/build-fuzz}
-seconds=${FUZZ_SECONDS:-60}
+seconds=${FUZZ_SECONDS:-40}
 cxx=${FUZZ_CXX:-clang++}
 mkdir -p "$out/obj" "$out/artifacts"
 
@@ -15,12 +15,12 @@ flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,addre
        -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1)
 libs=(-ltomlplusplus -ldl)  # libdl: the engine loads control-law plug-ins
 
-# Library sources the targets need (engine + the two readers and what they use), compiled once
-# for both; an object is rebuilt when its source or any engine/io/include header is newer.
+# The sources of the two libraries the targets link, marsadcs_engine and marsadcs_io (every .cpp
+# of engine/ and io/, as their CMakeLists glob them), compiled once for both; an object is
+# rebuilt when its source or any engine/io/include header is newer.
 newest_header=$(ls -t "$root"/engine/*.hpp "$root"/io/*.hpp "$root"/include/marsadcs/*.h | head -1)
 objs=()
-for src in "$root"/engine/*.cpp "$root"/io/scenario_toml.cpp "$root"/io/trajectory_csv.cpp \
-           "$root"/io/files.cpp "$root"/io/ccsds.cpp "$root"/io/sha256.cpp "$root"/io/run_folder.cpp; do
+for src in "$root"/engine/*.cpp "$root"/io/*.cpp; do
   obj="$out/obj/$(basename "$(dirname "$src")")_$(basename "$src" .cpp).o"
   objs+=("$obj")
   [[ "$obj" -nt "$src" && "$obj" -nt "$newest_header" ]] && continue
@@ -28,7 +28,7 @@ for src in "$root"/engine/*.cpp "$root"/io/scenario_toml.cpp "$root"/io/trajecto
   while (( $(jobs -r | wc -l) >= 2 )); do wait -n; done
 done
 wait
-for t in scenario trajectory_csv; do
+for t in scenario trajectory_csv ccsds; do
   "$cxx" "${flags[@]}" -fsanitize=fuzzer "$root/fuzz/fuzz_$t.cpp" "${objs[@]}" "${libs[@]}" \
     -o "$out/fuzz_$t"
 done
@@ -36,7 +36,7 @@ done
 # Run each target; the working corpus grows in build-fuzz, the seeds in the repo stay as they are.
 summary=()
 status=0
-for t in scenario:scenario:toml.dict trajectory_csv:csv:csv.dict; do
+for t in scenario:scenario:toml.dict trajectory_csv:csv:csv.dict ccsds:ccsds:ccsds.dict; do
   IFS=: read -r name seeds dict <<<"$t"
   work="$out/corpus_$name"
   mkdir -p "$work"
@@ -53,5 +53,5 @@ for t in scenario:scenario:toml.dict trajectory_csv:csv:csv.dict; do
     tail -n 40 "$log" >&2
   fi
 done
-echo "fuzz: ${summary[0]}; ${summary[1]}"
+echo "fuzz: ${summary[0]}; ${summary[1]}; ${summary[2]}"
 exit $status
