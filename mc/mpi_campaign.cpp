@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstring>
 #include <deque>
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -382,9 +383,11 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
   std::vector<StageTime> stages;
   const int total = int(local.size() + jobs.size());
   std::vector<std::string> own_running;
+  int own_done = 0;  // rank 0's tasks finished (their stages are added at the end)
   auto report = [&] {
     if (!say) return;
-    std::string text = "mc: plots and worst runs " + std::to_string(stages.size()) + "/" + std::to_string(total) + " done";
+    std::string text = "mc: plots and worst runs " + std::to_string(int(stages.size()) + own_done) + "/" +
+                       std::to_string(total) + " done";
     for (const std::string& name : own_running) text += "; rank 0: " + name;
     for (int r = 1; r < size_; ++r)
       if (held[std::size_t(r)].run >= 0) text += "; rank " + std::to_string(r) + ": worst run " + std::to_string(held[std::size_t(r)].run);
@@ -400,7 +403,9 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
       --active;
     } else {
       put(msg, 0, std::int64_t(queue.front().run));
-      msg.insert(msg.end(), queue.front().dir.begin(), queue.front().dir.end());
+      // Absolute: a rank on another node may have started in another working folder.
+      const std::string dir = std::filesystem::absolute(queue.front().dir).string();
+      msg.insert(msg.end(), dir.begin(), dir.end());
       h.run = queue.front().run;
       queue.pop_front();
     }
@@ -415,8 +420,7 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
       Held& h = held[std::size_t(r)];
       h.since = Clock::now();
       if (m->tag == kTagFail)
-        throw std::runtime_error("rank " + std::to_string(r) + " failed writing worst run " + std::to_string(h.run) + ": " +
-                                 std::string(msg.begin(), msg.end()));
+        throw std::runtime_error("rank " + std::to_string(r) + " failed writing " + std::string(msg.begin(), msg.end()));  // "worst run N: why"
       if (m->tag != kTagWant) continue;
       if (msg.size() != 16) throw std::runtime_error("a request from rank " + std::to_string(r) + " has the wrong size");
       if (const auto run = get<std::int64_t>(msg, 0); run >= 0)
@@ -444,12 +448,14 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
   finalize_ = false;  // ranks wait for work: a failure leaves without MPI_Finalize
   try {
     const auto own = run_tasks(source, size_ == 1 ? std::max(1, plan.jobs) : 1, total,
-                               [&](int, int, const std::vector<std::string>& running) {
+                               [&](int n, int, const std::vector<std::string>& running) {
+                                 own_done = n;
                                  own_running = running;
                                  report();
                                },
                                serve);
     for (const TaskResult& r : own) stages.push_back({r.name, r.seconds});
+    own_done = 0;
     own_running.clear();
     while (active > 0) {
       throw_if_stopped();
@@ -467,7 +473,6 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
                              " (mpirun stops the whole job when a rank exits early; its report names the rank)");
   }
   finalize_ = true;
-  report();
   return stages;
 }
 
@@ -488,7 +493,8 @@ void MpiCampaign::render_jobs(const McPlan& plan) {
     const auto t0 = Clock::now();
     auto alive = Clock::now();
     try {
-      if (fault.after >= 0 && fault.how == "render") throw std::runtime_error("test fault (MARSADCS_TEST_MPI_FAIL_HOW)");
+      if (fault.after >= 0 && fault.how == "render")  // as the pool says a failed task: "NAME: why"
+        throw std::runtime_error("worst run " + std::to_string(job.run) + ": test fault (MARSADCS_TEST_MPI_FAIL_HOW)");
       bool taken = false;
       run_tasks([&]() -> std::optional<Task> {
                   if (taken) return std::nullopt;
