@@ -24,12 +24,14 @@ std::string write_small_campaign(const std::string& dir) {
   return path;
 }
 
+#if MARSADCS_HAVE_MPI
 // mpirun as root in the test container, more ranks than cores allowed; `timeout` turns a hang
 // into a failure (120 s: the campaigns here take about a second).
 std::string mpirun(int ranks, const std::string& env = "") {
   return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + env + " exec timeout 120 mpirun -n " +
          std::to_string(ranks) + " --oversubscribe";
 }
+#endif
 
 // Two worst runs: rank 0 does the campaign plots first, so another rank takes at least one.
 std::string mc_args(const std::string& campaign, const std::string& out, int runs) {
@@ -37,6 +39,7 @@ std::string mc_args(const std::string& campaign, const std::string& out, int run
          " --worst 2 --no-frames --size 160x90 --out '" + out + "'";
 }
 
+#if MARSADCS_HAVE_MPI
 // The worst-run folders of a campaign, by name.
 std::vector<std::string> worst_dirs(const std::string& out) {
   std::vector<std::string> names;
@@ -45,6 +48,7 @@ std::vector<std::string> worst_dirs(const std::string& out) {
   std::sort(names.begin(), names.end());
   return names;
 }
+#endif
 
 }  // namespace
 
