@@ -87,17 +87,30 @@ int run_plan(const McPlan& plan, const McParts& parts) {
 }
 
 #if MARSADCS_HAVE_MPI
-// Under mpirun / srun: every rank parses the same options; rank 0 checks the output folder, and
-// when every rank is ready rank 0 runs the campaign with the ranks doing the runs and the worst runs.
+// Under mpirun / srun: rank 0 makes the plan from the options (reads the campaign file, checks
+// the output folder) and sends it to every rank as text; when every rank is ready, rank 0 runs
+// the campaign with the ranks doing the runs and the worst runs.
 int run_mc_mpi(const McOptions& o) {
   MpiCampaign mpi;
   std::optional<McPlan> plan;
   std::exception_ptr error;
-  try {
-    plan = plan_from(o);
-    if (mpi.rank() == 0 && !o.draw) check_mc_plan(*plan);
-  } catch (...) {
-    error = std::current_exception();
+  std::string text;
+  if (mpi.rank() == 0) {
+    try {
+      plan = plan_from(o);
+      if (!o.draw) check_mc_plan(*plan);
+      text = plan_to_text(*plan);
+    } catch (...) {
+      error = std::current_exception();
+    }
+  }
+  text = mpi.share(text);  // empty when rank 0 could not make the plan
+  if (mpi.rank() != 0 && !text.empty()) {
+    try {
+      plan = plan_from_text(text);
+    } catch (...) {
+      error = std::current_exception();
+    }
   }
   if (!mpi.agree(error)) return 2;  // rank 0 says why
   if (o.draw) return mpi.rank() == 0 ? print_draw(*plan, *o.draw) : 0;

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <sstream>
+#include <toml++/toml.h>
 #include <thread>
 
 #include "io/files.hpp"
@@ -24,6 +26,47 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 }  // namespace
+
+std::string plan_to_text(const McPlan& plan) {
+  const toml::table t{{"campaign_text", plan.campaign.text},
+                      {"campaign_source", plan.campaign.source},
+                      {"case", case_name(plan.kase)},
+                      {"runs", std::int64_t(plan.runs)},
+                      {"seed", std::to_string(plan.seed)},  // uint64: TOML integers are signed
+                      {"out", plan.out},
+                      {"jobs", plan.jobs},
+                      {"worst", plan.worst},
+                      {"frames", plan.frames},
+                      {"width", plan.width},
+                      {"height", plan.height},
+                      {"command", plan.command}};
+  std::ostringstream o;
+  o << t;
+  return o.str();
+}
+
+McPlan plan_from_text(const std::string& text) {
+  const toml::table t = toml::parse(std::string_view(text), std::string_view("campaign plan"));
+  auto need = [&](const char* key) -> const toml::node& {
+    const toml::node* n = t.get(key);
+    if (!n) throw std::runtime_error(std::string("the campaign plan from rank 0 has no ") + key);
+    return *n;
+  };
+  McPlan plan;
+  plan.kase = case_from_name(need("case").value_or(std::string()));
+  plan.campaign = parse_campaign(need("campaign_text").value_or(std::string()),
+                                 need("campaign_source").value_or(std::string()), plan.kase.mission);
+  plan.runs = long(need("runs").value_or(std::int64_t(0)));
+  plan.seed = std::stoull(need("seed").value_or(std::string("0")));
+  plan.out = need("out").value_or(std::string());
+  plan.jobs = need("jobs").value_or(1);
+  plan.worst = need("worst").value_or(0);
+  plan.frames = need("frames").value_or(false);
+  plan.width = need("width").value_or(0);
+  plan.height = need("height").value_or(0);
+  plan.command = need("command").value_or(std::string());
+  return plan;
+}
 
 std::string workers_text(const McPlan& plan) {
   if (plan.ranks > 0) return std::to_string(plan.ranks) + (plan.ranks == 1 ? " MPI rank" : " MPI ranks");

@@ -42,6 +42,12 @@ struct McResult {
   double total_seconds = 0.0;
 };
 
+/// The plan as text for another process (an MPI rank): the campaign file's text and source and
+/// every decided option, as TOML. plan_from_text reads it back; the campaign is parsed from its
+/// text again (every rank needs the parsed tables), never from the command line or the file.
+std::string plan_to_text(const McPlan& plan);
+McPlan plan_from_text(const std::string& text);
+
 /// Who does the runs, for the page and the output: "2 jobs" or "4 MPI ranks".
 std::string workers_text(const McPlan& plan);
 

@@ -218,6 +218,24 @@ MpiCampaign::~MpiCampaign() {
   if (finalize_) MPI_Finalize();
 }
 
+std::string MpiCampaign::share(const std::string& text) {
+  std::int64_t size = rank_ == 0 ? std::int64_t(text.size()) : 0;
+  MPI_Request rq;
+  MPI_Ibcast(&size, 1, MPI_INT64_T, 0, MPI_COMM_WORLD, &rq);
+  const std::string late = "rank 0 sent no campaign plan within " + std::to_string(int(kRootSilenceSeconds)) + " s";
+  if (!wait_bounded(&rq, 1, kRootSilenceSeconds)) {
+    finalize_ = false;
+    throw std::runtime_error(late);
+  }
+  std::string out = rank_ == 0 ? text : std::string(std::size_t(size), '\0');
+  MPI_Ibcast(out.data(), int(size), MPI_BYTE, 0, MPI_COMM_WORLD, &rq);
+  if (!wait_bounded(&rq, 1, kRootSilenceSeconds)) {
+    finalize_ = false;
+    throw std::runtime_error(late);
+  }
+  return out;
+}
+
 bool MpiCampaign::agree(const std::exception_ptr& error) {
   int mine = error ? rank_ : size_, first = size_;
   MPI_Request rq;
@@ -229,8 +247,8 @@ bool MpiCampaign::agree(const std::exception_ptr& error) {
   if (rank_ != 0) return first == size_;
   if (error) std::rethrow_exception(error);
   if (first < size_)
-    throw InputError("rank " + std::to_string(first) + " could not set up the campaign (are the scenario and the "
-                     "output's parent folder on a file system every node sees?)");
+    throw InputError("rank " + std::to_string(first) + " could not set up the campaign rank 0 sent (is the control-law "
+                     "plug-in, if any, on a file system every node sees?)");
   return true;
 }
 

@@ -53,6 +53,9 @@ class MpiCampaign {
   /// Rank 0, after stats: how long the envelope reduction took [s] (the last rank's arrival included).
   double reduce_seconds() const { return reduce_seconds_; }
 
+  /// Rank 0's text on every rank (a broadcast, bounded): rank 0 passes it, the others get it.
+  std::string share(const std::string& text);
+
   /// Every rank, after its set-up (plan parsed; rank 0: the output folder checked): error is
   /// that rank's failure or null. Rank 0 rethrows its own error or throws one naming the first
   /// failed rank; the other ranks return false when any rank failed (they exit quietly: rank 0
