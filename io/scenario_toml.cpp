@@ -263,7 +263,10 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
   // Altitudes are above [mars].radius, whichever order the keys came in.
   if (lmo_alt) s.lmo.radius = s.mars_radius + lmo_altitude;
   if (gmo_alt) s.gmo.radius = s.mars_radius + gmo_altitude;
-  if (checked_plugin && s.plugin.path == checked_plugin->path && s.plugin.params == checked_plugin->params) {
+  // The caller's checked plug-in stands for this one only when it is the same file and params.
+  const bool plugin_checked =
+      checked_plugin && s.plugin.path == checked_plugin->path && s.plugin.params == checked_plugin->params;
+  if (plugin_checked) {
     s.plugin.sha256 = checked_plugin->sha256;
   } else if (!s.plugin.path.empty()) {
     const toml::source_region where = root.at_path("control.plugin").node()->source();
@@ -289,7 +292,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
 
   // Physical checks, reported at the line of the offending key when it is in the file.
   try {
-    checked_plugin ? validate_values(s) : validate(s);
+    plugin_checked ? validate_values(s) : validate(s);
   } catch (const InputError& e) {
     const std::string msg = e.what();
     const std::string key = msg.substr(0, msg.find(':'));

@@ -118,15 +118,18 @@ Task worst_task(const McPlan& plan, const WorstJob& job) {
   return {"worst run " + std::to_string(job.run), [&plan, job] { write_worst_run(plan, job); }, 3.0 + frames};
 }
 
+std::string renders_progress_text(int done, int total, const std::vector<std::string>& running) {
+  std::string names;
+  for (const auto& r : running) names += (names.empty() ? "" : ", ") + r;
+  return "mc: plots and worst runs " + std::to_string(done) + "/" + std::to_string(total) + " done" +
+         (names.empty() ? "" : "; running: " + names);
+}
+
 std::vector<StageTime> render_in_pool(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
                                       const RunProgress& say) {
   for (const WorstJob& job : jobs) local.push_back(worst_task(plan, job));
   const auto done = run_tasks(std::move(local), std::max(1, plan.jobs), [&](int n, int total, const std::vector<std::string>& running) {
-    std::string names;
-    for (const auto& r : running) names += (names.empty() ? "" : ", ") + r;
-    if (say)
-      say("mc: plots and worst runs " + std::to_string(n) + "/" + std::to_string(total) + " done" +
-          (names.empty() ? "" : "; running: " + names));
+    if (say) say(renders_progress_text(n, total, running));
   });
   std::vector<StageTime> stages;
   for (const TaskResult& r : done) stages.push_back({r.name, r.seconds});

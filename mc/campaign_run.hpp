@@ -86,6 +86,9 @@ Task worst_task(const McPlan& plan, const WorstJob& job);
 using CampaignRenders = std::function<std::vector<StageTime>(const McPlan&, std::vector<Task> local,
                                                              const std::vector<WorstJob>&, const RunProgress&)>;
 
+/// The progress line of the renders part: "mc: plots and worst runs 2/4 done; running: A, B".
+std::string renders_progress_text(int done, int total, const std::vector<std::string>& running);
+
 /// CampaignRenders in this process's pool, plan.jobs children at a time.
 std::vector<StageTime> render_in_pool(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
                                       const RunProgress& say);

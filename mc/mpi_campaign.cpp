@@ -22,7 +22,6 @@ namespace marsadcs {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 constexpr int kTagRows = 1;   // rank > 0 -> 0: the rows of its last chunk (none at first), asking for more
 constexpr int kTagChunk = 2;  // 0 -> rank: int64 first, last of its next chunk (last < first: no more)
@@ -148,7 +147,7 @@ bool wait_bounded(MPI_Request* rq, int n, double seconds) {
     MPI_Testall(n, rq, &flag, MPI_STATUSES_IGNORE);
     if (flag) return true;
     throw_if_stopped();
-    if (since(t0) > seconds) return false;
+    if (seconds_since(t0) > seconds) return false;
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
 }
@@ -201,7 +200,7 @@ std::vector<char> recv_bounded(int source, int tag, double seconds) {
   for (;;) {
     if (std::optional<Message> m = poll_message(source, tag)) return std::move(m->bytes);
     throw_if_stopped();
-    if (since(t0) > seconds)
+    if (seconds_since(t0) > seconds)
       throw std::runtime_error("rank 0 sent nothing for " + std::to_string(int(seconds)) + " s");
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
@@ -314,7 +313,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
       // A rank is lost when it is silent far longer than its chunk takes at rank 0's pace.
       const double limit = kSilenceSeconds + 20.0 * double(chunk) * (own ? own_seconds / double(own) : 0.0);
       for (int r = 1; r < size_; ++r)
-        if (const Held& h = held[std::size_t(r)]; !h.finished && since(h.since) > limit)
+        if (const Held& h = held[std::size_t(r)]; !h.finished && seconds_since(h.since) > limit)
           throw std::runtime_error("rank " + std::to_string(r) + " sent nothing for " + std::to_string(int(limit)) +
                                    " s while it held " + (h.last >= h.first ? runs_text(h.first, h.last) : "no runs") +
                                    ": it is hung or dead");
@@ -322,7 +321,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
         const auto t0 = Clock::now();
         const long i = next++;
         out.rows[std::size_t(i - b.first)] = run_one(*b.campaign, b.kase, b.seed, i, buffer, &env);
-        own_seconds += since(t0);
+        own_seconds += seconds_since(t0);
         ++own;
         ++done;
       } else {
@@ -336,7 +335,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
     const auto t_reduce = Clock::now();
     if (!reduce_envelope(env, 0, kSilenceSeconds))
       throw std::runtime_error("the envelope reduction did not end within " + std::to_string(int(kSilenceSeconds)) + " s");
-    reduce_seconds_ = since(t_reduce);
+    reduce_seconds_ = seconds_since(t_reduce);
   } catch (const Interrupted& e) {
     // mpirun stops every rank (SIGTERM) when one exits early: its report names that rank.
     throw std::runtime_error(std::string(e.what()) + " while " + holders() +
@@ -404,12 +403,11 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
   int own_done = 0;  // rank 0's tasks finished (their stages are added at the end)
   auto report = [&] {
     if (!say) return;
-    std::string text = "mc: plots and worst runs " + std::to_string(int(stages.size()) + own_done) + "/" +
-                       std::to_string(total) + " done";
-    for (const std::string& name : own_running) text += "; rank 0: " + name;
+    std::vector<std::string> running = own_running;  // rank 0's own ("worst run 18 on rank 0")
     for (int r = 1; r < size_; ++r)
-      if (held[std::size_t(r)].run >= 0) text += "; rank " + std::to_string(r) + ": worst run " + std::to_string(held[std::size_t(r)].run);
-    say(text);
+      if (held[std::size_t(r)].run >= 0)
+        running.push_back("worst run " + std::to_string(held[std::size_t(r)].run) + " on rank " + std::to_string(r));
+    say(renders_progress_text(int(stages.size()) + own_done, total, running));
   };
   auto hand_out = [&](int r) {
     Held& h = held[std::size_t(r)];
@@ -446,7 +444,7 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
       hand_out(r);
     }
     for (int r = 1; r < size_; ++r)
-      if (const Held& h = held[std::size_t(r)]; !h.finished && since(h.since) > kSilenceSeconds)
+      if (const Held& h = held[std::size_t(r)]; !h.finished && seconds_since(h.since) > kSilenceSeconds)
         throw std::runtime_error("rank " + std::to_string(r) + " sent nothing for " + std::to_string(int(kSilenceSeconds)) +
                                  " s while " + (h.run >= 0 ? "it wrote worst run " + std::to_string(h.run) : "rank 0 waited for it") +
                                  ": it is hung or dead");
@@ -521,7 +519,7 @@ void MpiCampaign::render_jobs(const McPlan& plan) {
                 },
                 1, 1, nullptr,
                 [&] {
-                  if (since(alive) < kAliveSeconds) return;
+                  if (seconds_since(alive) < kAliveSeconds) return;
                   alive = Clock::now();
                   send_bytes({}, kTagAlive);
                 });
@@ -532,7 +530,7 @@ void MpiCampaign::render_jobs(const McPlan& plan) {
       throw;
     }
     done_run = job.run;
-    done_seconds = since(t0);
+    done_seconds = seconds_since(t0);
   }
   finalize_ = true;
 }
