@@ -12,6 +12,17 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(MARSADCS_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(MARSADCS_TESTS "Build the Catch2 tests" ON)
 
+# ccache, when installed (scripts/setup.sh installs it): base_dir makes paths below the source tree
+# relative in the cache key, so a fresh clone in another folder reuses what this machine compiled.
+option(MARSADCS_CCACHE "Compile through ccache when it is installed" ON)
+find_program(MARSADCS_CCACHE_PROGRAM ccache)
+if(MARSADCS_CCACHE AND MARSADCS_CCACHE_PROGRAM)
+  set(MARSADCS_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_CURRENT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+      CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime ${MARSADCS_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${MARSADCS_LAUNCHER})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MARSADCS_LAUNCHER})
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(MARSADCS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -28,7 +39,7 @@ find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (the campaign's Clop
 # Sources include one another as "engine/x.hpp", "render/y.hpp", ...
 set(MARSADCS_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
-# Version and commit for provenance.
+# Version and commit for --version and provenance (io/build_info.cpp.in).
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
                 OUTPUT_VARIABLE MARSADCS_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 if(NOT MARSADCS_GIT_COMMIT)
@@ -37,6 +48,7 @@ endif()
 
 add_subdirectory(engine)
 add_subdirectory(io)
+add_subdirectory(analysis)
 add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(pipeline)

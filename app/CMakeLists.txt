@@ -5,8 +5,6 @@ target_link_libraries(marsadcs PRIVATE marsadcs_mc marsadcs_pipeline marsadcs_re
 # CLI11 is header-only and every cmd_*.cpp includes it (with Eigen, through app/command.hpp):
 # parsed once instead of per file (it was 20-40 s per file under the sanitizers).
 target_precompile_headers(marsadcs PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <functional> <string> <vector>)
-target_compile_definitions(marsadcs PRIVATE MARSADCS_VERSION="${PROJECT_VERSION}"
-                                            MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}")
 # The binary lives at build/marsadcs (the README's commands use that path).
 set_target_properties(marsadcs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The example campaign, built in for bench-mc (runs from any folder).

@@ -5,8 +5,8 @@
 #include <sys/resource.h>
 
 #include "app/command.hpp"
-#include "render/plot_draw.hpp"
-#include "render/plots.hpp"
+#include "render/plots/plot_draw.hpp"
+#include "render/plots/plots.hpp"
 
 namespace marsadcs::app {
 namespace {

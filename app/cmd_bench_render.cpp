@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "app/command.hpp"
-#include "render/frames.hpp"
+#include "render/frames/frames.hpp"
 
 namespace marsadcs::app {
 namespace {

@@ -1,4 +1,4 @@
-// marsadcs imgdiff: compare PNG files or folders of PNGs (render/imgdiff.hpp); exit 0 within
+// marsadcs imgdiff: compare PNG files or folders of PNGs (render/gl/imgdiff.hpp); exit 0 within
 // tolerance, 1 different, 2 error.
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include "app/command.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
-#include "render/imgdiff.hpp"
+#include "render/gl/imgdiff.hpp"
 #include "io/run_folder.hpp"
 
 namespace fs = std::filesystem;

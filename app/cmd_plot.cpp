@@ -6,7 +6,7 @@
 #include "app/command.hpp"
 #include "io/files.hpp"
 #include "io/trajectory_csv.hpp"
-#include "render/plots.hpp"
+#include "render/plots/plots.hpp"
 #include "io/run_folder.hpp"
 
 namespace marsadcs::app {

@@ -6,8 +6,8 @@
 #include "app/command.hpp"
 #include "io/files.hpp"
 #include "io/trajectory_csv.hpp"
-#include "render/frames.hpp"
-#include "render/video.hpp"
+#include "render/frames/frames.hpp"
+#include "render/frames/video.hpp"
 #include "io/run_folder.hpp"
 
 namespace marsadcs::app {

@@ -17,9 +17,9 @@
 #include "io/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
-#include "render/frames.hpp"
-#include "render/plots.hpp"
-#include "report/checks.hpp"
+#include "render/frames/frames.hpp"
+#include "render/plots/plots.hpp"
+#include "analysis/checks.hpp"
 
 namespace marsadcs::app {
 

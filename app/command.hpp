@@ -10,7 +10,7 @@
 
 #include "engine/simulate.hpp"
 
-#include "report/checks.hpp"
+#include "analysis/checks.hpp"
 
 namespace marsadcs::app {
 
@@ -69,9 +69,9 @@ CLI::Option* add_size_option(CLI::App* sub, std::string& size, const std::string
 CLI::Option* add_output_folder_option(CLI::App* sub, std::string& out, const std::string& what,
                                       const std::string& kind);
 
-/// "WxH" of a default RenderOptions (render/frames.hpp): the frame size of render, bench-render and run.
+/// "WxH" of a default RenderOptions (render/frames/frames.hpp): the frame size of render, bench-render and run.
 std::string default_frame_size();
-/// "WxH" of a default PlotOptions (render/plots.hpp): the size of one plot.
+/// "WxH" of a default PlotOptions (render/plots/plots.hpp): the size of one plot.
 std::string default_plot_size();
 
 /// Refuses an empty value ("--dt ''") for every option of sub that takes one, with a message

@@ -4,6 +4,7 @@
 #include <exception>
 #include <string>
 
+#include "io/build_info.hpp"
 #include "app/command.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
@@ -19,8 +20,8 @@ int main(int argc, char** argv) {
     const char* advice = dynamic_cast<const CLI::ExcludesError*>(&e) ? ": give only one of them" : "";
     return "marsadcs: error: " + std::string(e.what()) + advice + " (see --help)\n";
   });
-  root.set_version_flag("--version", std::string("marsadcs ") + MARSADCS_VERSION + " (" +
-                                         MARSADCS_GIT_COMMIT + ")");
+  root.set_version_flag("--version", std::string("marsadcs ") + program_version() + " (" +
+                                         git_commit() + ")");
   auto& cmds = app::commands();
   std::sort(cmds.begin(), cmds.end(), [](auto& a, auto& b) { return a.order < b.order; });
   std::vector<CLI::App*> subs;

@@ -1,6 +1,9 @@
 # marsadcs_engine: the physics. Depends on Eigen only (no GL, GLM, ImGui, no file formats), and on
-# libdl to load control-law plug-ins (engine/control.cpp).
-file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# libdl to load control-law plug-ins (engine/control.cpp). New physics lives in rooms of its own
+# (engine/actuators/, engine/sensors/, engine/estimation/), wired into the step by simulate.cpp.
+file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/actuators/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/estimation/*.cpp)
 add_library(marsadcs_engine STATIC ${ENGINE_SOURCES})
 # include/: the public C header of control-law plug-ins (marsadcs/controller.h).
 target_include_directories(marsadcs_engine PUBLIC ${MARSADCS_ROOT} ${MARSADCS_ROOT}/include)

@@ -16,12 +16,14 @@ flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,addre
 libs=(-ltomlplusplus -ldl)  # libdl: the engine loads control-law plug-ins
 
 # The sources of the two libraries the targets link, marsadcs_engine and marsadcs_io (every .cpp
-# of engine/ and io/, as their CMakeLists glob them), compiled once for both; an object is
+# of engine/ (with its rooms) and io/, as their CMakeLists glob them), compiled once for both; an object is
 # rebuilt when its source or any engine/io/include header is newer.
-newest_header=$(ls -t "$root"/engine/*.hpp "$root"/io/*.hpp "$root"/include/marsadcs/*.h | head -1)
+shopt -s globstar nullglob  # engine/ has rooms of its own (engine/actuators/, ...)
+newest_header=$(ls -t "$root"/engine/**/*.hpp "$root"/io/*.hpp "$root"/include/marsadcs/*.h | head -1)
 objs=()
-for src in "$root"/engine/*.cpp "$root"/io/*.cpp; do
-  obj="$out/obj/$(basename "$(dirname "$src")")_$(basename "$src" .cpp).o"
+for src in "$root"/engine/**/*.cpp "$root"/io/*.cpp; do
+  rel=${src#"$root"/}
+  obj="$out/obj/${rel//\//_}"; obj=${obj%.cpp}.o
   objs+=("$obj")
   [[ "$obj" -nt "$src" && "$obj" -nt "$newest_header" ]] && continue
   "$cxx" "${flags[@]}" -c "$src" -o "$obj" &

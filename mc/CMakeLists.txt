@@ -14,5 +14,3 @@ if(MPI_C_FOUND)
 else()
   message(STATUS "MPI not found: `marsadcs mc` runs in one process only (apt-get install libopenmpi-dev openmpi-bin)")
 endif()
-target_compile_definitions(marsadcs_mc PRIVATE MARSADCS_VERSION="${PROJECT_VERSION}"
-                                               MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}")

@@ -1,3 +1,4 @@
+#include "io/build_info.hpp"
 #include "mc/campaign_run.hpp"
 
 #include <algorithm>
@@ -14,7 +15,7 @@
 #include "io/sha256.hpp"
 #include "mc/figures.hpp"
 #include "mc/page.hpp"
-#include "render/video.hpp"
+#include "render/frames/video.hpp"
 #include "report/html.hpp"
 
 namespace fs = std::filesystem;
@@ -178,8 +179,8 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
     throw_if_stopped();
 
     Provenance pv;
-    pv.version = MARSADCS_VERSION;
-    pv.git_commit = MARSADCS_GIT_COMMIT;
+    pv.version = program_version();
+    pv.git_commit = git_commit();
     pv.scenario_source = c.source;
     pv.scenario_sha256 = sha256_hex(c.text);
     pv.date_utc = utc_now_iso();

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/palette.hpp"
+#include "render/gl/palette.hpp"
 
 namespace marsadcs {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "mc/outputs.hpp"
-#include "render/plots.hpp"
+#include "render/plots/plots.hpp"
 
 namespace marsadcs {
 

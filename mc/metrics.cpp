@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "report/analysis.hpp"
-#include "report/metrics.hpp"
+#include "analysis/analysis.hpp"
+#include "analysis/metrics.hpp"
 
 namespace marsadcs {
 

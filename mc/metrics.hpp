@@ -1,6 +1,6 @@
 #pragma once
 /// What a campaign measures per run: the metric table (one home for names, units, labels) and
-/// the measurement of one trajectory, built on the report's metrics (report/metrics.hpp) so a
+/// the measurement of one trajectory, built on the report's metrics (analysis/metrics.hpp) so a
 /// campaign's settling time is the report's.
 #include <array>
 #include <optional>

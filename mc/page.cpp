@@ -1,3 +1,4 @@
+#include "io/build_info.hpp"
 #include "mc/page.hpp"
 
 #include <sstream>
@@ -5,7 +6,7 @@
 #include "io/run_folder.hpp"
 #include "mc/figures.hpp"
 #include "report/html.hpp"
-#include "report/number_format.hpp"
+#include "analysis/number_format.hpp"
 
 namespace marsadcs {
 
@@ -153,7 +154,7 @@ std::string campaign_html(const McPageInput& in) {
     if (bad > 20) o << "<li>... and " << bad - 20 << " more (status column of runs.csv)</li>\n";
     o << "</ul>\n";
   }
-  o << "</section>\n</main>\n<footer><div class=\"wrap\">marsadcs " << html_escape(MARSADCS_VERSION)
+  o << "</section>\n</main>\n<footer><div class=\"wrap\">marsadcs " << html_escape(program_version())
     << " &middot; <code>" << html_escape(plan.command) << "</code></div></footer>\n</body>\n</html>\n";
   return o.str();
 }

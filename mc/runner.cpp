@@ -8,7 +8,7 @@
 
 #include "io/files.hpp"
 #include "mc/random.hpp"
-#include "report/metrics.hpp"
+#include "analysis/metrics.hpp"
 
 namespace marsadcs {
 

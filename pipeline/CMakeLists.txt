@@ -3,6 +3,3 @@
 file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(marsadcs_pipeline STATIC ${PIPELINE_SOURCES})
 target_link_libraries(marsadcs_pipeline PUBLIC marsadcs_render marsadcs_report marsadcs_io)
-# Version and commit for the run's provenance.
-target_compile_definitions(marsadcs_pipeline PRIVATE MARSADCS_VERSION="${PROJECT_VERSION}"
-                                                     MARSADCS_GIT_COMMIT="${MARSADCS_GIT_COMMIT}")

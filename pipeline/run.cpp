@@ -1,3 +1,4 @@
+#include "io/build_info.hpp"
 #include "pipeline/run.hpp"
 
 #include <sys/resource.h>
@@ -13,9 +14,9 @@
 #include "io/sha256.hpp"
 #include "io/trajectory_csv.hpp"
 #include "pipeline/pool.hpp"
-#include "render/frames.hpp"
-#include "render/plots.hpp"
-#include "render/video.hpp"
+#include "render/frames/frames.hpp"
+#include "render/plots/plots.hpp"
+#include "render/frames/video.hpp"
 #include "report/html.hpp"
 
 namespace fs = std::filesystem;
@@ -155,8 +156,8 @@ RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress) {
     ts = Clock::now();
     say("writing the report");
     Provenance p;
-    p.version = MARSADCS_VERSION;
-    p.git_commit = MARSADCS_GIT_COMMIT;
+    p.version = program_version();
+    p.git_commit = git_commit();
     p.scenario_source = plan.scenario_source.empty() ? "built-in (paper)" : plan.scenario_source;
     p.scenario_sha256 = sha256_hex(plan.scenario_source.empty() ? scenario_to_toml(plan.scenario) : plan.scenario_source_text);
     p.date_utc = utc_now_iso();

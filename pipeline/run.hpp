@@ -13,8 +13,8 @@
 
 #include "engine/simulate.hpp"
 #include "io/run_folder.hpp"
-#include "render/frames.hpp"
-#include "report/checks.hpp"
+#include "render/frames/frames.hpp"
+#include "analysis/checks.hpp"
 
 namespace marsadcs {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "render/imgdiff.hpp"  // DiffTolerance and PairResult: plain data only, nothing linked
+#include "render/gl/imgdiff.hpp"  // DiffTolerance and PairResult: plain data only, nothing linked
 #include "report/model.hpp"
 
 namespace marsadcs {

@@ -10,7 +10,7 @@
 
 #include "io/files.hpp"
 #include "report/css_embedded.hpp"
-#include "report/number_format.hpp"
+#include "analysis/number_format.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/sha256.hpp"
 
@@ -75,7 +75,7 @@ std::string card_html(std::string_view cls, std::string_view label, std::string_
 
 namespace {
 
-// Every number on the page goes through reader_number (report/number_format.hpp): at least 3
+// Every number on the page goes through reader_number (analysis/number_format.hpp): at least 3
 // significant digits, scientific notation for huge and tiny values, "not finite" for inf/NaN.
 std::string num(double x, int decimals) { return reader_number(x, decimals); }
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "report/analysis.hpp"
+#include "analysis/analysis.hpp"
 
 namespace marsadcs {
 

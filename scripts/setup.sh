@@ -8,6 +8,7 @@ PKGS=(
   catch2 libcli11-dev libtomlplusplus-dev libboost-dev
   fonts-dejavu-core ffmpeg
   libopenmpi-dev openmpi-bin
+  ccache
 )
 # Optional extras: a real Mars map and a browser for the report test.
 EXTRA=(openuniverse-common chromium nodejs)

@@ -8,9 +8,9 @@
 
 #include "cli_util.hpp"
 #include "engine/scenario.hpp"
-#include "render/gl_context.hpp"
-#include "render/plots.hpp"
-#include "render/png_io.hpp"
+#include "render/gl/gl_context.hpp"
+#include "render/plots/plots.hpp"
+#include "render/gl/png_io.hpp"
 
 namespace marsadcs::golden {
 

@@ -1,16 +1,16 @@
 #pragma once
 // Shared by the golden image tests: the pinned mission, frame and plot settings, golden files in
 // tests/golden/, and checks that write actual / expected / diff images on failure.
-// (Kept free of render/scene.hpp and render/plots.hpp so each test file can include either.)
+// (Kept free of render/frames/scene.hpp and render/plots/plots.hpp so each test file can include either.)
 #include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "engine/simulate.hpp"
-#include "render/frames.hpp"
-#include "render/image.hpp"
-#include "render/imgdiff.hpp"
+#include "render/frames/frames.hpp"
+#include "render/gl/image.hpp"
+#include "render/gl/imgdiff.hpp"
 
 namespace marsadcs::golden {
 

@@ -2,7 +2,7 @@
 // Synthetic test images shared by the PNG, comparator and golden tests.
 #include <cstdint>
 
-#include "render/image.hpp"
+#include "render/gl/image.hpp"
 
 namespace marsadcs::test {
 

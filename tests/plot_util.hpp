@@ -3,7 +3,7 @@
 #include <string>
 #include <utility>
 
-#include "render/plot_model.hpp"
+#include "render/plots/plot_model.hpp"
 
 namespace marsadcs::test {
 

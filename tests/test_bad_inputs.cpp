@@ -11,7 +11,7 @@
 #include "engine/simulate.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
-#include "render/png_io.hpp"
+#include "render/gl/png_io.hpp"
 
 namespace fs = std::filesystem;
 using namespace marsadcs;

@@ -20,10 +20,10 @@
 #include "engine/simulate.hpp"
 #include "io/files.hpp"
 #include "io/trajectory_csv.hpp"
-#include "render/frames.hpp"
-#include "render/plot_scene.hpp"
-#include "render/plots.hpp"
-#include "render/png_io.hpp"
+#include "render/frames/frames.hpp"
+#include "render/plots/plot_scene.hpp"
+#include "render/plots/plots.hpp"
+#include "render/gl/png_io.hpp"
 
 namespace fs = std::filesystem;
 using namespace marsadcs;

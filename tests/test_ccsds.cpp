@@ -14,7 +14,7 @@
 #include "io/ccsds.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
-#include "render/scene.hpp"
+#include "render/frames/scene.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::test;

@@ -5,7 +5,7 @@
 
 #include "cli_util.hpp"
 #include "io/trajectory_csv.hpp"
-#include "render/png_io.hpp"
+#include "render/gl/png_io.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::test;

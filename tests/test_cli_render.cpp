@@ -5,8 +5,8 @@
 #include <fstream>
 
 #include "cli_util.hpp"
-#include "render/png_io.hpp"
-#include "render/video.hpp"
+#include "render/gl/png_io.hpp"
+#include "render/frames/video.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::test;

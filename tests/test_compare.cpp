@@ -10,7 +10,7 @@
 #include "cli_run.hpp"
 #include "engine/types.hpp"
 #include "image_util.hpp"
-#include "render/png_io.hpp"
+#include "render/gl/png_io.hpp"
 #include "report/compare.hpp"
 
 using namespace marsadcs;

@@ -19,7 +19,7 @@
 #include "cli_util.hpp"
 #include "engine/mrp.hpp"
 #include "golden_util.hpp"
-#include "render/png_io.hpp"
+#include "render/gl/png_io.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::golden;

@@ -8,12 +8,12 @@
 #include <functional>
 
 #include "golden_util.hpp"
-#include "render/gl_context.hpp"
-#include "render/gl_draw.hpp"
-#include "render/hud.hpp"
-#include "render/imgui_headless.hpp"
-#include "render/mars_map.hpp"
-#include "render/scene.hpp"
+#include "render/gl/gl_context.hpp"
+#include "render/frames/gl_draw.hpp"
+#include "render/frames/hud.hpp"
+#include "render/gl/imgui_headless.hpp"
+#include "render/frames/mars_map.hpp"
+#include "render/frames/scene.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::golden;

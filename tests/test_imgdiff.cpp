@@ -10,8 +10,8 @@
 #include <string>
 
 #include "engine/types.hpp"
-#include "render/imgdiff.hpp"
-#include "render/png_io.hpp"
+#include "render/gl/imgdiff.hpp"
+#include "render/gl/png_io.hpp"
 #include "cli_util.hpp"
 #include "image_util.hpp"
 

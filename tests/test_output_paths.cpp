@@ -16,7 +16,7 @@
 #include "cli_run.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
-#include "render/video.hpp"
+#include "render/frames/video.hpp"
 #include "io/run_folder.hpp"
 
 using namespace marsadcs;

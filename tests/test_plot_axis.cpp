@@ -5,8 +5,8 @@
 #include <cmath>
 #include <limits>
 
-#include "render/plot_axis.hpp"
-#include "render/plot_decimate.hpp"
+#include "render/plots/plot_axis.hpp"
+#include "render/plots/plot_decimate.hpp"
 
 using namespace marsadcs;
 

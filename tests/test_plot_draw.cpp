@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "render/plot_draw.hpp"
-#include "render/plots.hpp"
-#include "render/png_io.hpp"
+#include "render/plots/plot_draw.hpp"
+#include "render/plots/plots.hpp"
+#include "render/gl/png_io.hpp"
 #include "plot_util.hpp"
 
 using namespace marsadcs;

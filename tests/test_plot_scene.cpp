@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "render/palette.hpp"
-#include "render/plot_scene.hpp"
-#include "render/plots.hpp"
+#include "render/gl/palette.hpp"
+#include "render/plots/plot_scene.hpp"
+#include "render/plots/plots.hpp"
 #include "plot_util.hpp"
 
 using namespace marsadcs;

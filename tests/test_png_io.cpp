@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/types.hpp"
-#include "render/png_io.hpp"
+#include "render/gl/png_io.hpp"
 #include "cli_util.hpp"
 #include "image_util.hpp"
 

@@ -6,10 +6,10 @@
 
 #include "cli_util.hpp"
 #include "engine/simulate.hpp"
-#include "render/frames.hpp"
-#include "render/palette.hpp"
-#include "render/png_io.hpp"
-#include "render/scene.hpp"
+#include "render/frames/frames.hpp"
+#include "render/gl/palette.hpp"
+#include "render/gl/png_io.hpp"
+#include "render/frames/scene.hpp"
 
 using namespace marsadcs;
 

@@ -3,9 +3,9 @@
 
 #include <imgui.h>
 
-#include "render/gl.hpp"
-#include "render/gl_context.hpp"
-#include "render/imgui_headless.hpp"
+#include "render/gl/gl.hpp"
+#include "render/gl/gl_context.hpp"
+#include "render/gl/imgui_headless.hpp"
 
 using namespace marsadcs;
 

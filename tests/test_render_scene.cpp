@@ -5,9 +5,9 @@
 
 #include "engine/scenario.hpp"
 #include "engine/simulate.hpp"
-#include "render/frames.hpp"
-#include "render/hud.hpp"
-#include "render/scene.hpp"
+#include "render/frames/frames.hpp"
+#include "render/frames/hud.hpp"
+#include "render/frames/scene.hpp"
 
 using namespace marsadcs;
 

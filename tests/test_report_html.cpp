@@ -16,7 +16,7 @@
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 #include "report/html.hpp"
-#include "report/number_format.hpp"
+#include "analysis/number_format.hpp"
 #include "io/sha256.hpp"
 
 using namespace marsadcs;

@@ -1,13 +1,13 @@
-// Metrics and verification checks against analytic signals (report/metrics.hpp, checks.hpp).
+// Metrics and verification checks against analytic signals (analysis/metrics.hpp, checks.hpp).
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <limits>
 
 #include "engine/mrp.hpp"
-#include "report/checks.hpp"
-#include "report/metrics.hpp"
-#include "report/analysis.hpp"
+#include "analysis/checks.hpp"
+#include "analysis/metrics.hpp"
+#include "analysis/analysis.hpp"
 
 using namespace marsadcs;
 

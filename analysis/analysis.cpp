@@ -1,0 +1,131 @@
+#include "analysis/analysis.hpp"
+
+#include <cmath>
+
+#include "io/scenario_toml.hpp"
+#include "io/trajectory_csv.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+// Every value the report derives from the scenario and the trajectories, by name, for the
+// "no non-finite value" check (an extreme but valid scenario can overflow one of them).
+std::vector<std::pair<std::string, double>> derived_values(const RunAnalysis& a) {
+  std::vector<std::pair<std::string, double>> v = {
+      {"P", a.gains.P}, {"K", a.gains.K}, {"LMO period", a.lmo_period}, {"GMO period", a.gmo_period},
+      {"torque-free momentum drift", a.conservation.momentum_drift},
+      {"torque-free energy drift", a.conservation.energy_drift}};
+  for (int i = 0; i < 3; ++i) {
+    const std::string axis = std::to_string(i + 1);
+    v.insert(v.end(), {{"T_" + axis, a.axes.decay_time[i]},
+                       {"xi_" + axis, a.axes.damping[i]},
+                       {"omega_n," + axis, a.axes.natural_frequency[i]}});
+  }
+  auto add_metrics = [&](const std::string& what, const CaseMetrics& m) {
+    v.insert(v.end(), {{what + " settling time", m.settling_time.value_or(0.0)},
+                       {what + " initial error", m.initial_error_deg},
+                       {what + " peak error", m.peak_error_deg},
+                       {what + " overshoot", m.peak_overshoot},
+                       {what + " peak torque", m.peak_torque.maxCoeff()},
+                       {what + " final error", m.final_error_deg},
+                       {what + " final rate error", m.final_rate_error_deg_s},
+                       {what + " peak disturbance torque", m.peak_disturbance.maxCoeff()},
+                       {what + " steady-state error", m.steady_error_deg.value_or(0.0)}});
+  };
+  for (const auto& [c, ca] : a.cases) add_metrics(case_name(c), ca.metrics);
+  for (std::size_t k = 0; k < a.slews.size(); ++k) add_metrics("slew " + std::to_string(k + 1), a.slews[k].metrics);
+  return v;
+}
+
+}  // namespace
+
+std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
+                                 const std::vector<SwitchEvent>& events) {
+  if (samples.empty()) return {};
+  // The slew shown: the initial acquisition, or the mission's first switch.
+  // The mission's window ends before the second switch's step (as in the report's slew table):
+  // that step already has the next slew's large error.
+  double t0 = samples.front().t;
+  double t1 = samples.back().t;
+  CaseMetrics m;
+  const std::vector<SlewMetrics> slews =
+      c.mission ? slew_metrics(samples, events) : std::vector<SlewMetrics>{};
+  if (!slews.empty()) {
+    t0 = slews[0].event.t_step;
+    t1 = slews[0].metrics.t_end;
+    m = slews[0].metrics;
+  } else {
+    m = window_metrics(samples, t0, t1);
+  }
+  const double settled = t0 + m.settling_time.value_or(t1 - t0);
+  const double mid = 0.5 * (t0 + settled);
+  const bool first = !c.mission || events.empty();
+  return {{"start.png", "Start", samples.front().t},
+          {"mid_slew.png", first ? "Mid-slew" : "Mid-slew after the first switch", mid},
+          {"settled.png", first ? "Settled (95 %)" : "Settled after the first switch", settled}};
+}
+
+RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
+                    std::vector<SwitchEvent> events) {
+  RunAnalysis a;
+  a.scenario = s;
+  a.gains = scenario_gains(s);
+  a.axes = axis_response(s.inertia, a.gains);
+  a.T_max = a.axes.decay_time.maxCoeff();
+  // 2 pi sqrt(r^3 / mu), as r sqrt(r / mu) so that r^3 does not overflow first.
+  auto period = [&](const CircularOrbit& o) { return 2 * M_PI * o.radius * std::sqrt(o.radius / s.mu); };
+  a.lmo_period = period(s.lmo);
+  a.gmo_period = period(s.gmo);
+  a.paper_orbits = has_paper_orbits(s);
+  a.paper_control = has_paper_control(s);
+  a.events = std::move(events);
+  const DisturbanceModel disturbance{&a.scenario, a.T_max};
+  for (auto& [c, samples] : trajectories) {
+    CaseAnalysis ca;
+    ca.kase = c;
+    ca.samples = std::move(samples);
+    if (ca.samples.empty()) throw InputError(std::string(case_name(c)) + ": empty trajectory");
+    // Mission: the initial acquisition, up to the first switch.
+    // The torque-free case stays torque-free: no environment in it.
+    ca.metrics = window_metrics(ca.samples, ca.samples.front().t, acquisition_end(c, ca.samples, a.events),
+                                c.is_free() ? DisturbanceModel{} : disturbance);
+    ca.key_frames = key_frames(c, ca.samples, c.mission ? a.events
+                                                                 : std::vector<SwitchEvent>{});
+    a.cases.emplace(c, std::move(ca));
+  }
+  if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events, disturbance);
+  a.switches = compare_switches(a.events, a.paper_orbits, a.paper);
+
+  // Verification checks, in the order the report lists them.
+  a.checks.push_back(check_gain_design(s, a.gains));
+  for (Mode m : pointing_modes())
+    if (auto it = a.cases.find(Case::single(m)); it != a.cases.end())
+      a.checks.push_back(check_settling(mode_info(m).short_label, it->second.metrics, a.T_max));
+  if (auto it = a.cases.find(Case::full_mission()); it != a.cases.end())
+    a.checks.push_back(check_switch_times(a.events, a.paper_orbits, a.paper, it->second.samples.back().t));
+  if (a.cases.count(Case::free())) {
+    a.conservation = conservation_drift(a.cases[Case::free()].samples, s.inertia);
+    for (Check& c : check_conservation(a.conservation, kConservationTolerance)) a.checks.push_back(c);
+  }
+  std::vector<std::pair<std::string, const std::vector<Sample>*>> all;
+  for (auto& [c, ca] : a.cases) all.emplace_back(case_name(c), &ca.samples);
+  a.checks.push_back(check_finite(all, derived_values(a)));
+  return a;
+}
+
+double acquisition_end(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events) {
+  return c.mission && !events.empty() ? std::nextafter(events.front().t_step, -1e300) : samples.back().t;
+}
+
+RunAnalysis analyse_run(const std::string& dir) {
+  const RunLayout L{dir};
+  const Scenario s = load_scenario(L.path(RunLayout::scenario()));
+  std::map<Case, std::vector<Sample>> trajectories;
+  for (Case c : all_cases()) trajectories[c] = read_trajectory_csv(L.path(RunLayout::csv(c)));
+  RunAnalysis a = analyse(s, std::move(trajectories), read_events_csv(L.path(RunLayout::events())));
+  a.dir = dir;
+  return a;
+}
+
+}  // namespace marsadcs

@@ -1,0 +1,69 @@
+#pragma once
+/// Everything the report says about a run, computed from the files of a run folder (the
+/// trajectories and events, never pixels): per-case metrics, the mission's slews and switch
+/// comparison, the gains and Eq. 31 per-axis response, and the verification checks.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/control.hpp"
+#include "engine/scenario.hpp"
+#include "analysis/checks.hpp"
+#include "analysis/metrics.hpp"
+#include "io/run_folder.hpp"
+
+namespace marsadcs {
+
+/// Conservation tolerance of the torque-free case [-]: RK4 at dt = 1 s drifts ~4e-8 over
+/// 600 s (16x less per halving of dt); a wrong dynamics term drifts O(1).
+constexpr double kConservationTolerance = 1e-6;
+
+/// One key frame: file name (in CASE/stills/), caption and simulation time [s].
+struct KeyFrame {
+  std::string file, label;
+  double t = 0.0;
+};
+/// Key frames of a case: start (t = 0), mid-slew and settled. Single-mode cases: the initial
+/// acquisition; mission: the slew after the first switch. Settled = the 95 % settling time,
+/// mid-slew = half of it (the end of the window when the case never settles).
+std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
+                                 const std::vector<SwitchEvent>& events);
+
+/// End of the first acquisition: the last sample (single-mode cases) or just before the step of
+/// the mission's first switch.
+double acquisition_end(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events);
+
+struct CaseAnalysis {
+  Case kase = Case::single(Mode::sun);
+  std::vector<Sample> samples;
+  CaseMetrics metrics;                 // single-mode: whole run; mission: until the first switch
+  std::vector<KeyFrame> key_frames;
+};
+
+struct RunAnalysis {
+  std::string dir;
+  Scenario scenario;
+  PdGains gains;
+  AxisResponse axes;
+  double T_max = 0.0;                  // largest T_i [s]
+  double lmo_period = 0.0, gmo_period = 0.0;  // orbit periods 2 pi sqrt(r^3 / mu) [s]
+  bool paper_orbits = false, paper_control = false;
+  std::map<Case, CaseAnalysis> cases;
+  std::vector<SwitchEvent> events;
+  std::vector<SlewMetrics> slews;
+  std::vector<SwitchComparison> switches;
+  Conservation conservation;
+  std::vector<Check> checks;
+  PaperValues paper;
+};
+
+/// Reads DIR/scenario.toml and every CASE/CASE.csv (+ mission events); InputError naming the
+/// missing or malformed file.
+RunAnalysis analyse_run(const std::string& dir);
+
+/// Analysis of trajectories already in memory (same results as from their files).
+RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
+                    std::vector<SwitchEvent> events);
+
+}  // namespace marsadcs

@@ -1,0 +1,269 @@
+#include "render/plots/plots.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "engine/mrp.hpp"
+#include "engine/scenario.hpp"
+#include "render/gl/palette.hpp"
+#include "render/plots/plot_draw.hpp"
+#include "render/gl/png_io.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+Rgba rgba(Rgb c, std::uint8_t a = 255) { return {c.r, c.g, c.b, a}; }
+
+// Seconds or minutes, by the run's length, from t0 (offset) when the run starts late.
+struct TimeAxis {
+  double per_second = 1.0;  // axis units per second
+  double offset = 0.0;      // [s] subtracted from every time
+  std::string label = "t [s]", unit = "s";
+  double at(double t) const { return (t - offset) * per_second; }
+};
+
+TimeAxis time_axis(const std::vector<Sample>& samples) {
+  const double t0 = samples.front().t, span = samples.back().t - t0;
+  TimeAxis ta;
+  if (span > kMinutesAbove) ta = {1.0 / 60.0, 0.0, "t [min]", "min"};
+  if (std::fabs(t0) > kOffsetAbove * span) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, t0);
+    ta.offset = t0;
+    ta.label = "t \u2212 t_{0} [" + ta.unit + "],  t_{0} = " + with_minus_sign(std::string(buf, r.ptr)) + " s";
+  }
+  return ta;
+}
+
+// The mode spans in axis units.
+std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples, const TimeAxis& ta) {
+  std::vector<ModeSpan> spans = mode_spans(samples);
+  for (ModeSpan& s : spans) {
+    s.t0 = ta.at(s.t0);
+    s.t1 = ta.at(s.t1);
+  }
+  return spans;
+}
+
+// What every time-history panel shares: time axis, mode shading, switch markers.
+struct CaseContext {
+  TimeAxis ta;
+  std::vector<double> t;  // axis units
+  std::vector<ModeSpan> spans;
+  std::vector<SwitchEvent> events;
+  bool modes_vary = false;
+  AxisRange t_range;
+};
+
+Panel time_panel(const CaseContext& c, std::string title, std::string y_label) {
+  Panel p;
+  p.title = std::move(title);
+  p.x.label = c.ta.label;
+  p.x.range = c.t_range;
+  p.y.label = std::move(y_label);
+  if (c.modes_vary) {
+    for (const auto& s : c.spans) p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), mode_name(s.mode)});
+    for (const auto& e : c.events) p.markers.push_back({c.ta.at(e.t_located), "", {70, 70, 70, 200}});
+    if (!c.events.empty()) p.marker_legend = "mode switch";
+  }
+  return p;
+}
+
+// A panel of the three components of one vector quantity, scaled by `scale`.
+Panel vector_panel(const CaseContext& c, const std::vector<Sample>& samples, Vec3 Sample::*field,
+                   double scale, std::string title, std::string y_label, const std::string& symbol) {
+  Panel p = time_panel(c, std::move(title), std::move(y_label));
+  for (int i = 0; i < 3; ++i) {
+    Series s;
+    s.label = symbol + "_{" + std::to_string(i + 1) + "}";
+    s.color = rgba(axis_color(i));
+    s.x = c.t;
+    s.y.reserve(samples.size());
+    for (const Sample& smp : samples) s.y.push_back((smp.*field)[i] * scale);
+    p.series.push_back(std::move(s));
+  }
+  return p;
+}
+
+// The torque limit of each axis as grey lines at +-limit across the run (one legend entry per
+// distinct limit), so saturation shows as the curves running along them.
+void add_torque_limits(Panel& p, const CaseContext& c, const Vec3& limit) {
+  std::vector<double> drawn;
+  for (int i = 0; i < 3; ++i) {
+    if (std::find(drawn.begin(), drawn.end(), limit[i]) != drawn.end()) continue;
+    drawn.push_back(limit[i]);
+    for (double sign : {1.0, -1.0}) {
+      Series s;
+      if (sign > 0) {
+        char text[48];
+        std::snprintf(text, sizeof text, "limit \u00b1%g N m", limit[i]);
+        s.label = text;
+      }
+      s.color = {120, 120, 120, 255};
+      s.width = 1.5f;
+      s.x = {c.t.front(), c.t.back()};
+      s.y = {sign * limit[i], sign * limit[i]};
+      p.series.push_back(std::move(s));
+    }
+  }
+}
+
+Panel pointing_error_panel(const CaseContext& c, const std::vector<Sample>& samples) {
+  Panel p = time_panel(c, "Pointing error \u03a6", "\u03a6 [deg]");
+  p.y.scale = ScaleKind::log10;
+  Series s;
+  s.label = "\u03a6 = 4 arctan|\u03c3_{B/R}|";
+  s.color = {25, 25, 25, 255};
+  s.x = c.t;
+  for (const Sample& smp : samples) s.y.push_back(mrp_angle(smp.sigma_BR) / kDeg);
+  p.series.push_back(std::move(s));
+  return p;
+}
+
+// Mode timeline: one bar row per mode, switches marked and labelled with their time.
+Panel mode_timeline_panel(const CaseContext& c) {
+  Panel p = time_panel(c, "Pointing mode", "");
+  p.bands.clear();
+  std::vector<Mode> shown;
+  for (const ModeInfo& row : mode_table())
+    for (const auto& s : c.spans)
+      if (s.mode == row.mode) {
+        shown.push_back(row.mode);
+        break;
+      }
+  // Top row first: the first mode of the mode table gets the highest value.
+  for (std::size_t i = 0; i < shown.size(); ++i)
+    p.y.categories.push_back({static_cast<double>(shown.size() - i), mode_name(shown[i])});
+  p.y.range = AxisRange{0.4, shown.size() + 0.6};
+  for (const auto& s : c.spans) {
+    const auto row = std::find(shown.begin(), shown.end(), s.mode) - shown.begin();
+    const double y = static_cast<double>(shown.size() - row);
+    p.bars.push_back({s.t0, s.t1, y - 0.3, y + 0.3, rgba(mode_color(s.mode)), ""});
+  }
+  for (auto& m : p.markers) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.1f %s", m.x, c.ta.unit.c_str());
+    m.label = buf;
+  }
+  return p;
+}
+
+// Smaller type for small panels (cells under 850 x 420 px), so plots keep their area.
+PlotStyle style_for(double cell_w, double cell_h) {
+  PlotStyle st;
+  if (cell_w < 850 || cell_h < 420) {
+    st.title_px = 18;
+    st.label_px = st.tick_px = st.legend_px = st.small_px = 14;
+    st.pad = 8;
+    st.tick_length = 5;
+  }
+  return st;
+}
+
+// The summary's shared legend: the modes present and the switch marker (taken off the panels).
+void share_mode_legend(Figure& summary) {
+  for (auto& p : summary.panels) {
+    for (auto& b : p.bands) {
+      const LegendItem item{LegendItem::patch, b.color, b.label};
+      bool known = false;
+      for (const auto& l : summary.legend) known |= l.label == item.label;
+      if (!known) summary.legend.push_back(item);
+      b.label.clear();
+    }
+    if (!p.marker_legend.empty() && !p.markers.empty() && &p == &summary.panels.back())
+      summary.legend.push_back({LegendItem::dash, p.markers.front().color, p.marker_legend});
+  }
+  for (auto& p : summary.panels) p.marker_legend.clear();
+}
+
+std::string titled(const PlotOptions& opt, const std::string& title) {
+  return opt.title_prefix.empty() ? title : opt.title_prefix + ": " + title;
+}
+
+}  // namespace
+
+std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
+                                      const std::vector<SwitchEvent>& events,
+                                      const PlotOptions& opt) {
+  if (samples.empty()) throw InputError("empty trajectory: nothing to plot");
+  CaseContext c;
+  c.ta = time_axis(samples);
+  for (const Sample& s : samples) c.t.push_back(c.ta.at(s.t));
+  c.spans = mode_spans(samples, c.ta);
+  c.events = events;
+  c.modes_vary = c.spans.size() > 1 || !events.empty();
+  c.t_range = linear_range(c.t.front(), c.t.back(), 0.0);
+
+  // The six panels, in the order of the summary grid (two columns).
+  const double deg = 1.0 / kDeg;
+  struct Named {
+    std::string file;
+    Panel panel;
+  };
+  std::vector<Named> panels;
+  panels.push_back({"sigma_BN.png", vector_panel(c, samples, &Sample::sigma_BN, 1.0, "Attitude \u03c3_{B/N}", "\u03c3_{B/N} [-]", "\u03c3")});
+  panels.push_back({"omega_BN.png", vector_panel(c, samples, &Sample::omega_BN_B, deg, "Angular velocity \u03c9_{B/N}", "\u03c9_{B/N} [deg/s]", "\u03c9")});
+  panels.push_back({"sigma_BR.png", vector_panel(c, samples, &Sample::sigma_BR, 1.0, "Attitude error \u03c3_{B/R}", "\u03c3_{B/R} [-]", "\u03c3")});
+  panels.push_back({"omega_BR.png", vector_panel(c, samples, &Sample::omega_BR_B, deg, "Rate error \u03c9_{B/R}", "\u03c9_{B/R} [deg/s]", "\u03c9")});
+  panels.push_back({"u.png", vector_panel(c, samples, &Sample::u_B, 1.0, "Control torque u", "u [N m]", "u")});
+  if (opt.torque_limit) add_torque_limits(panels.back().panel, c, *opt.torque_limit);
+  panels.push_back({"pointing_error.png", pointing_error_panel(c, samples)});
+
+  std::vector<NamedFigure> out;
+  Figure summary;
+  summary.width = opt.width * 3 / 2;
+  summary.height = opt.height * 2;
+  summary.cols = 2;
+  summary.title = opt.title_prefix.empty() ? "Attitude control time histories" : opt.title_prefix;
+  summary.style = style_for(summary.width / 2.0, summary.height / 3.0);
+  for (auto& n : panels) {
+    summary.panels.push_back(n.panel);
+    Figure f;
+    f.width = opt.width;
+    f.height = opt.height;
+    f.style = style_for(f.width, f.height);
+    n.panel.title = titled(opt, n.panel.title);
+    f.panels.push_back(std::move(n.panel));
+    out.push_back({n.file, std::move(f)});
+  }
+  if (c.modes_vary) {
+    Figure f;
+    f.width = opt.width;
+    f.height = std::max(240, opt.height * 45 / 100);
+    f.style = style_for(f.width, opt.height);
+    f.panels.push_back(mode_timeline_panel(c));
+    f.panels.back().title = titled(opt, f.panels.back().title);
+    out.push_back({"mode_timeline.png", std::move(f)});
+  }
+  share_mode_legend(summary);
+  out.push_back({"summary.png", std::move(summary)});
+  return out;
+}
+
+std::vector<std::string> write_plots(const std::vector<Sample>& samples,
+                                     const std::vector<SwitchEvent>& events,
+                                     const std::string& out_dir, const PlotOptions& opt) {
+  return write_figures(case_figures(samples, events, opt), out_dir);
+}
+
+std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, const std::string& out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw InputError(out_dir + ": cannot create the plot folder (" + ec.message() + ")");
+  // Draw each figure; PNG encoding overlaps with drawing the next one.
+  PlotRenderer renderer;
+  PngWriteQueue queue(2);
+  std::vector<std::string> names;
+  for (const auto& f : figs) {
+    queue.push((std::filesystem::path(out_dir) / f.file).string(), renderer.render(f.figure));
+    names.push_back(f.file);
+  }
+  queue.finish();
+  return names;
+}
+
+}  // namespace marsadcs

@@ -1,0 +1,56 @@
+#pragma once
+/// The time-history plots of one case (the paper's Figures 1-4): sigma_B/N, omega_B/N [deg/s],
+/// sigma_B/R, omega_B/R [deg/s], control torque u [N m], the pointing error angle
+/// Phi = 4 atan(|sigma_B/R|) [deg] on a log axis, a mode timeline when the mode varies, and a
+/// summary grid of the six panels. When the mode varies the time axis is shaded by mode (the
+/// palette's mode colours, as in the HUD) and every switch is marked at its located time.
+/// Time axis in seconds, or minutes for runs longer than kMinutesAbove (said on the axis). A run
+/// that starts late (|t0| > kOffsetAbove x its duration, e.g. t = 1e9 .. 1e9 + 600 s) is
+/// plotted against t - t0, with t0 in the axis label: absolute tick labels would need more
+/// digits than fit (or than a double holds).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/simulate.hpp"
+#include "render/plots/plot_model.hpp"
+
+namespace marsadcs {
+
+struct PlotOptions {
+  int width = 1200, height = 700;  // [px] of each single plot; the summary is 1.5 W x 2 H
+  std::string title_prefix;        // e.g. "Mission"; titles read "Mission: Attitude ..."
+  std::optional<Vec3> torque_limit;  // [N m] per axis ([actuators] max_torque): grey lines at +-limit on u
+};
+
+/// Writes every plot PNG of one case into out_dir (created when missing), with stable names:
+/// sigma_BN.png, omega_BN.png, sigma_BR.png, omega_BR.png, u.png, pointing_error.png,
+/// mode_timeline.png (only when the mode varies or events exist) and summary.png. Returns the
+/// file names written (no folder part), in display order. InputError for an empty trajectory.
+std::vector<std::string> write_plots(const std::vector<Sample>& samples,
+                                     const std::vector<SwitchEvent>& events,
+                                     const std::string& out_dir, const PlotOptions& opt);
+
+/// Runs longer than this [s] get a time axis in minutes.
+inline constexpr double kMinutesAbove = 3.0 * 3600.0;
+
+/// Start time / duration ratio above which the time axis shows t - t0.
+inline constexpr double kOffsetAbove = 1000.0;
+
+/// One figure and the file name it is written to.
+struct NamedFigure {
+  std::string file;
+  Figure figure;
+};
+
+/// The figures write_plots draws, in display order (no GL; for tests and other front ends).
+/// InputError "empty trajectory: nothing to plot" when samples is empty.
+std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
+                                      const std::vector<SwitchEvent>& events,
+                                      const PlotOptions& opt);
+
+/// Draws figures into out_dir (created when missing) as PNGs named by NamedFigure::file; returns
+/// the file names in order. Needs no GL context (it makes its own): call it in a child process.
+std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, const std::string& out_dir);
+
+}  // namespace marsadcs
