@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <toml++/toml.h>
 #include <unistd.h>
 
@@ -121,6 +122,19 @@ std::string utc_now_iso() {
   return b;
 }
 
+namespace {
+
+// The marker marsadcs writes into each temporary folder it makes: only a folder that holds it,
+// with this process's PID and the target's name, is ever removed by the stale-temporary sweep.
+const char* const kTempMarker = ".marsadcs-temporary";
+
+std::string temp_marker_text(long pid, const std::string& target_name) {
+  return "temporary output folder of marsadcs process " + std::to_string(pid) + " for " + target_name +
+         "; removed once that process has ended\n";
+}
+
+}  // namespace
+
 std::string make_temp_dir_beside(const std::string& target) {
   static std::atomic<int> counter{0};
   fs::path t = fs::path(target);
@@ -129,7 +143,16 @@ std::string make_temp_dir_beside(const std::string& target) {
     const std::string tmp = t.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
                             std::to_string(counter++);
     std::error_code ec;
-    if (fs::create_directory(tmp, ec)) return tmp;
+    if (fs::create_directory(tmp, ec)) {
+      std::ofstream marker(fs::path(tmp) / kTempMarker, std::ios::binary);
+      marker << temp_marker_text(::getpid(), t.filename().string());
+      marker.close();
+      if (!marker) {
+        fs::remove_all(tmp, ec);
+        throw InputError(tmp + ": cannot write into the temporary output folder; check the free space");
+      }
+      return tmp;
+    }
     if (ec && ec != std::errc::file_exists)
       throw InputError(tmp + ": cannot create the temporary output folder (" + ec.message() +
                        "); check that the parent folder exists and is writable");
@@ -198,6 +221,15 @@ std::vector<std::string> remove_stale_temp_dirs(const std::string& target) {
   for (const auto& e : fs::directory_iterator(parent, ec)) {
     const pid_t pid = temp_pid(e.path().filename().string(), prefix);
     if (pid <= 0 || pid == ::getpid()) continue;
+    // Only marsadcs' own: a real folder (not a link, never a file) of this user, holding the
+    // marker written when it was made, for this PID and this target.
+    struct stat st {};
+    if (::lstat(e.path().c_str(), &st) != 0 || !S_ISDIR(st.st_mode) || st.st_uid != ::getuid()) continue;
+    const fs::path marker = e.path() / kTempMarker;
+    if (!regular_file(marker) || fs::file_size(marker, ec) > 4096 || ec) continue;
+    std::ifstream in(marker, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text != temp_marker_text(pid, t.filename().string())) continue;
     if (::kill(pid, 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to ask): keep
     std::error_code rm;
     fs::remove_all(e.path(), rm);
@@ -254,6 +286,7 @@ void check_output_folder(const std::string& dir, OutputKind kind, const std::vec
 
 void replace_dir(const std::string& tmp, const std::string& target, OutputKind kind) {
   std::error_code ec;
+  fs::remove(fs::path(tmp) / kTempMarker, ec);  // the finished output is no temporary any more
   const bool exists = fs::exists(fs::symlink_status(target, ec));
   if (exists && !replaceable_output_dir(target, kind))
     throw InputError(target + ": exists and is not a marsadcs " + std::string(kind_name(kind)) +

@@ -77,12 +77,15 @@ std::vector<std::string> read_lines(const std::string& path);  // empty when abs
 /// Current UTC time as 2026-12-13T19:20:00Z.
 std::string utc_now_iso();
 
-/// A fresh temporary folder beside target (same file system): TARGET.tmp-PID-N.
+/// A fresh temporary folder beside target (same file system): TARGET.tmp-PID-N, holding the
+/// marker file .marsadcs-temporary (PID and target name), which replace_dir removes.
 std::string make_temp_dir_beside(const std::string& target);
 
 /// Removes the temporary folders TARGET.tmp-PID-N* beside target whose process PID no longer
-/// exists (left by a run killed with SIGKILL), saying so on stderr; returns their paths. One whose
-/// process still runs is never touched.
+/// exists (left by a run killed with SIGKILL), saying so on stderr; returns their paths. Only
+/// marsadcs' own are touched: a folder (never a file or a link) owned by this user that holds the
+/// marker make_temp_dir_beside wrote for that PID and target; one whose process still runs, and
+/// anything else that merely has such a name (a user's dated backup), are never touched.
 std::vector<std::string> remove_stale_temp_dirs(const std::string& target);
 
 /// The commands that write a folder. Each recognises only its own earlier output.

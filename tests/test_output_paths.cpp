@@ -92,6 +92,31 @@ pid_t dead_pid() {
   return pid;
 }
 
+// The temporary folder a marsadcs process made beside target and left behind when it died
+// (make_temp_dir_beside in a child that then exits without cleaning up); returns its path.
+std::string temp_left_by_dead_process(const std::string& target) {
+  int fds[2];
+  REQUIRE(::pipe(fds) == 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    try {
+      const std::string tmp = make_temp_dir_beside(target);
+      std::ofstream(fs::path(tmp) / "partial.csv") << "partial";
+      (void)!::write(fds[1], tmp.data(), tmp.size());
+    } catch (...) {
+    }
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string tmp(4096, '\0');
+  const ssize_t n = ::read(fds[0], tmp.data(), tmp.size());
+  ::close(fds[0]);
+  ::waitpid(pid, nullptr, 0);
+  REQUIRE(n > 0);
+  tmp.resize(std::size_t(n));
+  return tmp;
+}
+
 // MP4 boxes: 4-byte big-endian size (header included), 4-byte type, payload.
 std::string box(const std::string& type, std::size_t payload) {
   const std::size_t n = payload + 8;
@@ -391,9 +416,8 @@ TEST_CASE("run without ffmpeg stops before any work unless --no-video asks for a
   CHECK(named_like(base, "out").empty());
   // A stale temporary folder of a process that no longer exists is removed by the next run,
   // one of a live process (this test) is not.
-  const std::string stale = "out.tmp-" + std::to_string(dead_pid()) + "-0";
-  const std::string live = "out.tmp-" + std::to_string(::getpid()) + "-7";
-  write_text(base / stale / "sun" / "sun.csv", "partial");
+  const std::string stale = fs::path(temp_left_by_dead_process(out)).filename().string();
+  const std::string live = fs::path(make_temp_dir_beside(out)).filename().string();
   write_text(base / live / "x", "in use");
   r = short_run(no_ffmpeg, "--no-video --no-frames", scen, out, base);
   INFO(r.err);
@@ -488,4 +512,52 @@ TEST_CASE("a full disk is exit 1 with one line, for simulate and run", "[cli]") 
   CHECK(has(r.err, "write failed"));
   CHECK_FALSE(has(r.err, ".tmp"));
   CHECK(entries_in(base).empty());
+}
+
+TEST_CASE("the stale-temporary sweep removes only marsadcs' own temporaries, whatever else is named like one",
+          "[io]") {
+  const fs::path base = scratch_dir("sweep_only_own");
+  const std::string out = (base / "camp").string();
+  // marsadcs' own, left by a process that died: removed.
+  const std::string own = temp_left_by_dead_process(out);
+  // A user's files and folders that merely look like temporaries of a dead process ("PID" 2024,
+  // 19990101 and 1 are not running): a dated backup, a plain file, a folder without the marker,
+  // a folder whose marker names another process or another target, a link to a marked folder.
+  write_text(base / "camp.tmp-2024-01-15" / "notes.txt", "backup");
+  write_text(base / "camp.tmp-19990101-2.tex", "thesis");
+  const std::string dead = std::to_string(dead_pid());
+  write_text(base / ("camp.tmp-" + dead + "-0") / "data.csv", "mine");
+  const std::string marker = slurp((fs::path(own) / ".marsadcs-temporary").string());
+  REQUIRE(has(marker, "marsadcs process"));
+  // The PID in a temporary's name NAME.tmp-PID-N.
+  auto pid_of = [](const std::string& path) {
+    const std::string name = fs::path(path).filename().string();
+    const std::size_t at = name.find(".tmp-") + 5;
+    return name.substr(at, name.find('-', at) - at);
+  };
+  const std::string forged = "camp.tmp-" + dead + "-1";  // the dead child's marker, under another PID
+  write_text(base / forged / ".marsadcs-temporary", marker);
+  const std::string other_target = fs::path(temp_left_by_dead_process((base / "campaign").string())).filename().string();
+  const std::string renamed = "camp.tmp-" + pid_of(other_target) + "-9";
+  fs::rename(base / other_target, base / renamed);  // its marker names "campaign", not "camp"
+  fs::create_directories(base / "elsewhere");
+  const std::string marked_elsewhere = temp_left_by_dead_process((base / "elsewhere" / "camp").string());
+  const std::string link = "camp.tmp-" + pid_of(marked_elsewhere) + "-8";  // marker right, but a link
+  fs::create_directory_symlink(marked_elsewhere, base / link);
+
+  const std::vector<std::string> removed = remove_stale_temp_dirs(out);
+  CHECK(removed == std::vector<std::string>{own});
+  CHECK_FALSE(fs::exists(own));
+  CHECK(slurp((base / "camp.tmp-2024-01-15" / "notes.txt").string()) == "backup");
+  CHECK(slurp((base / "camp.tmp-19990101-2.tex").string()) == "thesis");
+  CHECK(slurp((base / ("camp.tmp-" + dead + "-0") / "data.csv").string()) == "mine");
+  CHECK(fs::exists(base / forged / ".marsadcs-temporary"));
+  CHECK(fs::exists(base / renamed / ".marsadcs-temporary"));
+  CHECK(fs::is_symlink(base / link));
+  CHECK(fs::exists(fs::path(marked_elsewhere) / "partial.csv"));
+  // A finished output keeps no marker: it is no temporary any more.
+  const std::string tmp = make_temp_dir_beside(out);
+  write_text(fs::path(tmp) / RunLayout::provenance(), "command = \"marsadcs run\"\n");
+  replace_dir(tmp, out);
+  CHECK_FALSE(fs::exists(fs::path(out) / ".marsadcs-temporary"));
 }
