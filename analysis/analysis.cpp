@@ -120,7 +120,7 @@ double acquisition_end(Case c, const std::vector<Sample>& samples, const std::ve
 
 RunAnalysis analyse_run(const std::string& dir) {
   const RunLayout L{dir};
-  const Scenario s = load_scenario(L.path(RunLayout::scenario()));
+  const Scenario s = load_recorded_scenario(L.path(RunLayout::scenario()));  // runs no plug-in
   std::map<Case, std::vector<Sample>> trajectories;
   for (Case c : all_cases()) trajectories[c] = read_trajectory_csv(L.path(RunLayout::csv(c)));
   RunAnalysis a = analyse(s, std::move(trajectories), read_events_csv(L.path(RunLayout::events())));

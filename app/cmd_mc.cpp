@@ -1,5 +1,6 @@
 // marsadcs mc: a Monte Carlo campaign. Options become an McPlan; mc/campaign_run.hpp does the
 // work; this file prints its progress and its result. --draw I prints run I's scenario.
+#include <charconv>
 #include <cstdio>
 #include <optional>
 #include <thread>
@@ -25,7 +26,18 @@ void bind(CLI::App* sub, McOptions& o) {
   add_scenario_option(sub, o.scenario, "Campaign file: a scenario with [dispersions] and [requirements] "
                                        "(default: the paper's scenario, nothing dispersed)");
   sub->add_option("--runs", o.runs, "Dispersed runs (default: [dispersions] runs, else 100)")->check(CLI::Range(1L, kMaxRuns));
-  sub->add_option("--seed", o.seed, "Campaign seed (default: [dispersions] seed, else 1)");
+  // CLI11 alone folds "-1" and values past 2^64 - 1 onto other seeds: only plain digits that fit.
+  const CLI::Validator seed_range(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        if (text.empty() || ptr != end || ec != std::errc{})
+          return "--seed must be a whole number from 0 to 18446744073709551615, got '" + text + "'";
+        return "";
+      },
+      "0..2^64-1");
+  sub->add_option("--seed", o.seed, "Campaign seed 0..2^64-1 (default: [dispersions] seed, else 1)")->check(seed_range);
   add_defaulted(sub, "--case", o.kase, "mission | sun | nadir | gmo")
       ->check(CLI::IsMember({"mission", "sun", "nadir", "gmo"}));
   add_defaulted(sub, "--out", o.out, "Campaign folder to write (replaced only when the campaign succeeds)");
@@ -55,6 +67,7 @@ McPlan plan_from(const McOptions& o) {
   if (!o.scenario.empty()) plan.command += " --scenario " + o.scenario;
   plan.command += " --runs " + std::to_string(plan.runs) + " --seed " + std::to_string(plan.seed) + " --case " + o.kase +
                   " --out " + o.out;
+  plan.command += " --jobs " + std::to_string(plan.jobs) + " --worst " + std::to_string(plan.worst) + " --size " + o.size;
   if (!o.frames) plan.command += " --no-frames";
   return plan;
 }

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/command.hpp"
+#include "io/run_folder.hpp"
 #include "report/html.hpp"
 
 namespace marsadcs::app {
@@ -13,6 +14,11 @@ struct ReportOptions {
 };
 
 int run_report(const ReportOptions& o) {
+  // Another command's folder is named as such, not as a run with a missing trajectory.
+  if (const auto kind = output_kind_of(o.run); kind && *kind != OutputKind::run)
+    throw InputError("--run " + o.run + ": is a `marsadcs " + output_kind_name(*kind) +
+                     "` folder, not a run folder; `marsadcs report` rebuilds the report of a folder written by "
+                     "`marsadcs run`");
   const RunAnalysis a = write_report(o.run);
   const std::string index = o.run + "/" + RunLayout::index();
   std::printf("report: %s  (%s)\n", index.c_str(), tally_text(print_failed_checks(a.checks, o.strict)).c_str());

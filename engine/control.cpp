@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/process_guard.hpp"
+
 namespace marsadcs {
 
 PdGains design_gains(const Vec3& inertia, const ControlDesign& design) {
@@ -34,7 +36,7 @@ namespace {
 
 }  // namespace
 
-ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin) : gains_(gains), path_(plugin.path) {
+ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin) : gains_(gains), path_(plugin.path), step_timeout_(plugin.step_timeout) {
   if (path_.empty()) return;
   // dlopen searches the library path for a bare name: a name without '/' is a file here.
   const std::string file = path_.find('/') == std::string::npos ? "./" + path_ : path_;
@@ -66,6 +68,7 @@ ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin) : gain
                             "; rebuild the plug-in against its include/marsadcs/controller.h");
   void* state = nullptr;
   if (init) {
+    const PluginCall call(path_, "marsadcs_control_init", 0.0, step_timeout_);
     state = init(plugin.params.c_str());
     if (!state)
       plugin_error(path_, "marsadcs_control_init returned NULL (the plug-in refused its [control.params]"
@@ -80,13 +83,20 @@ ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin) : gain
 
 ControlLaw::~ControlLaw() {
   if (!handle_) return;
-  if (free_) free_(state_);
+  if (free_) {
+    const PluginCall call(path_, "marsadcs_control_free", 0.0, step_timeout_);
+    free_(state_);
+  }
   dlclose(handle_);
 }
 
 Vec3 ControlLaw::plugin_torque(const marsadcs_control_in& in) {
   double u[3] = {0.0, 0.0, 0.0};
-  const int rc = control_(&in, u, state_);
+  int rc = 0;
+  {
+    const PluginCall call(path_, "marsadcs_control", in.t, step_timeout_);
+    rc = control_(&in, u, state_);
+  }
   char msg[512];
   if (rc != 0) {
     std::snprintf(msg, sizeof msg, "control plug-in %s: marsadcs_control returned %d at t = %.6g s; the run stops",

@@ -47,6 +47,7 @@ struct ControlPlugin {
   std::string path;    // the shared library; a path with a '/' (io resolves it beside the scenario)
   std::string params;  // the [control.params] table as TOML text, handed to marsadcs_control_init
   std::string sha256;  // of the file as loaded (for the report; "" when not computed)
+  double step_timeout = 0.0;  // [s] bound on one call ([control] step_timeout); 0: unbounded
 };
 
 /// The control law of one simulation: the built-in PD (Eq. 29, bit for bit pd_control) or a
@@ -76,6 +77,7 @@ class ControlLaw {
   using FreeFn = void (*)(void*);
   PdGains gains_;
   std::string path_;
+  double step_timeout_ = 0.0;
   void* handle_ = nullptr;
   void* state_ = nullptr;
   ControlFn control_ = nullptr;

@@ -1,7 +1,6 @@
 #include "modes.hpp"
 
-#include <cassert>
-
+#include "engine/demand.hpp"
 #include "orbit.hpp"
 #include "scenario.hpp"
 
@@ -36,14 +35,19 @@ const std::vector<ModeInfo>& mode_table() {
 
 const ModeInfo& mode_info(Mode m) {
   // Indexed by the enum value (the per-step loop asks for the active mode's reference each step).
-  static const std::array<const ModeInfo*, 4> by_mode = [] {
-    std::array<const ModeInfo*, 4> index{};
-    for (const ModeInfo& row : mode_table()) index.at(static_cast<std::size_t>(row.mode)) = &row;
+  // Sized by the table itself: a row per enum value, the values 0..N-1.
+  static const std::vector<const ModeInfo*> by_mode = [] {
+    std::vector<const ModeInfo*> index(mode_table().size(), nullptr);
+    for (const ModeInfo& row : mode_table()) {
+      const auto i = static_cast<std::size_t>(row.mode);
+      MARSADCS_DEMAND(i < index.size() && !index[i], "the Mode values are 0..N-1, one row each in mode_table()");
+      index[i] = &row;
+    }
     return index;
   }();
-  const ModeInfo* row = by_mode.at(static_cast<std::size_t>(m));
-  assert(row && "every Mode has a row in mode_table()");
-  return *row;
+  const auto i = static_cast<std::size_t>(m);
+  MARSADCS_DEMAND(i < by_mode.size(), "every Mode has a row in mode_table()");
+  return *by_mode[i];
 }
 
 const std::vector<Mode>& pointing_modes() {

@@ -1,7 +1,7 @@
 #pragma once
 /// The one table of pointing modes. Every layer (engine, CSV, plots, frames, HUD, report, command
 /// line) reads a mode's spelling, labels, colour and reference frame from this table, so adding a
-/// pointing mode means: an enum value, its row in kModeTable, and its reference-frame function
+/// pointing mode means: an enum value, its row in mode_table() (engine/modes.cpp), and its reference-frame function
 /// (see the README's "Layout" section). The mission's switching logic (Table 2 of the paper) is
 /// the one place that chooses among the modes by rule.
 #include <array>

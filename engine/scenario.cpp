@@ -120,6 +120,13 @@ void validate_values(const Scenario& s) {
        << " N m s; they must be finite and > 0 (change decay_time, damping or give K and P)";
     fail("control", os.str());
   }
+  if (s.plugin.step_timeout != 0.0) {
+    // A day per call is no bound a user means; past it the nanosecond clock arithmetic overflows too.
+    positive("control.step_timeout", s.plugin.step_timeout, "s");
+    at_most("control.step_timeout", s.plugin.step_timeout, 86400.0, "s");
+    if (s.plugin.path.empty())
+      fail("control.step_timeout", "bounds the calls into a plug-in only; give control.plugin too, or remove it");
+  }
   if (s.plugin.path.empty() && !s.plugin.params.empty())
     fail("control.params", "is handed to a plug-in only; give control.plugin too, or remove [control.params]");
   if (s.max_torque)

@@ -117,7 +117,7 @@ void write_segment_times(std::ostream& out, const CcsdsTime& e, const std::vecto
 
 CcsdsTime parse_ccsds_time(const std::string& text) {
   const auto bad = [&](const std::string& why) {
-    return InputError("time '" + text + "' " + why +
+    return InputError("time " + quoted_excerpt(text) + " " + why +
                       "; expected ISO 8601 YYYY-MM-DDThh:mm:ss[.fff] or YYYY-DDDThh:mm:ss[.fff] (UTC)");
   };
   std::size_t p = 0;
@@ -243,27 +243,19 @@ struct KeyValue {
   int line = 0;
 };
 
-// The lines of a KVN message, read top-down; blank lines are skipped.
+// The lines of a KVN message, read top-down and one at a time from the text (never all split up
+// front: a message of short lines would take many times its size); blank lines are skipped.
 class Kvn {
  public:
-  Kvn(const std::string& text, std::string source) : source_(std::move(source)) {
-    std::istringstream is(text);
-    int no = 0;
-    for (std::string l; std::getline(is, l);) {
-      ++no;
-      l = trim(l);
-      if (!l.empty()) lines_.push_back({no, l});
-    }
-    last_line_ = no;
-  }
+  Kvn(const std::string& text, std::string source) : source_(std::move(source)), all_(text) { advance(); }
 
   [[noreturn]] void fail(int line, const std::string& msg) const {
     throw InputError(source_ + ":" + std::to_string(line) + ": " + msg);
   }
-  bool done() const { return pos_ >= lines_.size(); }
-  const std::string& text() const { return lines_[pos_].second; }
-  int line() const { return done() ? last_line_ : lines_[pos_].first; }
-  void next() { ++pos_; }
+  bool done() const { return !has_line_; }
+  const std::string& text() const { return current_; }
+  int line() const { return done() ? line_no_ : current_no_; }
+  void next() { advance(); }
   bool is_comment() const { return !done() && (text() == "COMMENT" || starts_with(text(), "COMMENT ")); }
   void skip_comments() {
     while (is_comment()) next();
@@ -271,13 +263,13 @@ class Kvn {
   // The current line as KEY = VALUE.
   std::pair<std::string, std::string> key_value() const {
     const auto eq = text().find('=');
-    if (eq == std::string::npos) fail(line(), "expected KEYWORD = VALUE, got '" + text() + "'");
+    if (eq == std::string::npos) fail(line(), "expected KEYWORD = VALUE, got " + quoted_excerpt(text()));
     return {trim(text().substr(0, eq)), trim(text().substr(eq + 1))};
   }
   void expect(const std::string& word) {
     skip_comments();
     if (done()) fail(line(), "the message ends where " + word + " is expected");
-    if (text() != word) fail(line(), "expected " + word + ", got '" + text() + "'");
+    if (text() != word) fail(line(), "expected " + word + ", got " + quoted_excerpt(text()));
     next();
   }
   // KEY = VALUE lines until one of the stop words (not consumed) or the end; every key must be
@@ -289,7 +281,7 @@ class Kvn {
       if (std::find(stops.begin(), stops.end(), text()) != stops.end()) break;
       const auto [k, v] = key_value();
       if (std::find(allowed.begin(), allowed.end(), k) == allowed.end())
-        fail(line(), "unknown " + where + " keyword '" + k + "'" + did_you_mean(k, allowed));
+        fail(line(), "unknown " + where + " keyword " + quoted_excerpt(k) + did_you_mean(k, allowed));
       if (out.count(k)) fail(line(), k + " given twice (first on line " + std::to_string(out[k].line) + ")");
       if (v.empty()) fail(line(), k + " has no value");
       out[k] = {v, line()};
@@ -323,7 +315,7 @@ class Kvn {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-      fail(line, what + ": '" + text + "' is not a finite number");
+      fail(line, what + ": " + quoted_excerpt(text) + " is not a finite number");
     return v;
   }
   CcsdsTime time(const std::string& text, int line, const std::string& what) const {
@@ -336,10 +328,32 @@ class Kvn {
   const std::string& source() const { return source_; }
 
  private:
+  // To the next non-blank line (trimmed), or to the end.
+  void advance() {
+    has_line_ = false;
+    while (pos_ < all_.size()) {
+      const std::size_t nl = all_.find('\n', pos_);
+      const std::size_t end = nl == std::string_view::npos ? all_.size() : nl;
+      std::string_view l = all_.substr(pos_, end - pos_);
+      pos_ = nl == std::string_view::npos ? all_.size() : nl + 1;
+      ++line_no_;
+      const auto b = l.find_first_not_of(" \t\r");
+      if (b == std::string_view::npos) continue;
+      l = l.substr(b, l.find_last_not_of(" \t\r") - b + 1);
+      current_.assign(l);
+      current_no_ = line_no_;
+      has_line_ = true;
+      return;
+    }
+  }
+
   std::string source_;
-  std::vector<std::pair<int, std::string>> lines_;
-  std::size_t pos_ = 0;
-  int last_line_ = 0;
+  std::string_view all_;  // the whole message (the caller's text outlives this reader)
+  std::size_t pos_ = 0;   // start of the next unread line
+  int line_no_ = 0;       // lines read so far (at the end: the message's last line)
+  std::string current_;
+  int current_no_ = 0;
+  bool has_line_ = false;
 };
 
 const std::vector<std::string> kTimeSystems = {"GMST", "GPS", "MET", "MRT", "SCLK", "TAI", "TCB",
@@ -384,18 +398,26 @@ double data_epoch(const Kvn& in, const std::string& text, const CcsdsTime& origi
                   std::optional<double> previous, bool first_in_segment) {
   const double t = seconds_between(origin, in.time(text, in.line(), "epoch"));
   if (t < seg.start || t > seg.stop)
-    in.fail(in.line(), "epoch " + text + " lies outside the segment's START_TIME .. STOP_TIME");
+    in.fail(in.line(), "epoch " + quoted_excerpt(text) + " lies outside the segment's START_TIME .. STOP_TIME");
   if (previous && (first_in_segment ? t < *previous : !(t > *previous)))
-    in.fail(in.line(), "epoch " + text + " does not increase (times must increase through the message)");
+    in.fail(in.line(), "epoch " + quoted_excerpt(text) + " does not increase (times must increase through the message)");
   return t;
 }
 
 bool body_frame(const std::string& name) { return starts_with(name, "SC_BODY"); }
 
+// The data lines a message may hold: memory stays near the file's size (a record is 64 bytes, a
+// data line at least 30), and no run of marsadcs writes more.
+[[noreturn]] void too_many_records(const Kvn& in, const char* what) {
+  in.fail(in.line(), std::string("more than ") + std::to_string(kMaxCcsdsRecords) + " data lines; not an " + what +
+                         " marsadcs can use (its longest run has " + std::to_string(kMaxSteps + 1) + " samples)");
+}
+
 }  // namespace
 
 Aem parse_aem(const std::string& text, const std::string& source) {
   Kvn in(text, source);
+  std::uint64_t records = 0;
   Aem aem;
   aem.version = read_version(in, "CCSDS_AEM_VERS");
   const bool v1 = aem.version == "1.0";
@@ -512,6 +534,7 @@ Aem parse_aem(const std::string& text, const std::string& source) {
         rec.omega_BN_B = 2.0 * Vec3(-b1 * d0 + b0 * d1 + b3 * d2 - b2 * d3, -b2 * d0 - b3 * d1 + b0 * d2 + b1 * d3,
                                     -b3 * d0 + b2 * d1 - b1 * d2 + b0 * d3);
       }
+      if (++records > kMaxCcsdsRecords) too_many_records(in, "AEM");
       seg.records.push_back(rec);
     }
     if (in.done()) in.fail(in.line(), "the message ends inside DATA_START ... DATA_STOP; add DATA_STOP");
@@ -526,6 +549,7 @@ Aem parse_aem(const std::string& text, const std::string& source) {
 
 Oem parse_oem(const std::string& text, const std::string& source) {
   Kvn in(text, source);
+  std::uint64_t records = 0;
   Oem oem;
   oem.version = read_version(in, "CCSDS_OEM_VERS");
   const int header_line = in.line();
@@ -580,6 +604,7 @@ Oem parse_oem(const std::string& text, const std::string& source) {
       previous = t;
       double v[6];
       for (int k = 0; k < 6; ++k) v[k] = in.number(f[std::size_t(k) + 1], in.line(), "field " + std::to_string(k + 2));
+      if (++records > kMaxCcsdsRecords) too_many_records(in, "OEM");
       seg.records.push_back({t, Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])});
     }
     if (seg.records.empty()) in.fail(in.line(), "segment without data lines");
@@ -595,9 +620,14 @@ Oem read_oem(const std::string& path) { return parse_oem(read_file(path, "OEM", 
 // ---------------------------------------------------------------------------------- interpolation
 
 std::optional<AttitudeRecord> aem_attitude_at(const Aem& aem, double t) {
-  for (const AemSegment& seg : aem.segments) {
-    const auto& r = seg.records;
-    if (t < r.front().t || t > r.back().t) continue;
+  // Segments follow each other in time (a segment may start at the previous one's last epoch):
+  // the first whose last record is not before t is the only one that can hold t, found by
+  // bisection (a message of many one-line segments stays fast).
+  const auto first = std::lower_bound(aem.segments.begin(), aem.segments.end(), t,
+                                      [](const AemSegment& seg, double v) { return seg.records.back().t < v; });
+  if (first == aem.segments.end() || t < first->records.front().t) return std::nullopt;
+  {
+    const auto& r = first->records;
     const auto it = std::lower_bound(r.begin(), r.end(), t, [](const AttitudeRecord& a, double v) { return a.t < v; });
     if (it->t == t) {
       AttitudeRecord out = *it;

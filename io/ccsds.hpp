@@ -93,6 +93,8 @@ Oem read_oem(const std::string& path);
 
 /// Largest AEM or OEM read: the longest run's data lines (kMaxSteps + 1) at 256 bytes each.
 inline constexpr std::uint64_t kMaxCcsdsBytes = (kMaxSteps + 2) * 256;
+/// Data lines per message: the longest run's samples, and a few more.
+inline constexpr std::uint64_t kMaxCcsdsRecords = kMaxSteps + 2;
 
 /// The attitude at t: spherical linear interpolation between the two records of one segment
 /// around t (never across segments), the rate interpolated linearly, or the slerp's constant

@@ -13,8 +13,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <chrono>
 #include <cstdint>
+#include <mutex>
+#include <semaphore.h>
+#include <sys/wait.h>
+#include <thread>
 
+#include "engine/process_guard.hpp"
 #include "engine/types.hpp"
 
 namespace fs = std::filesystem;
@@ -24,8 +32,43 @@ namespace marsadcs {
 namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
+sem_t g_stop_sem;  // posted by the handler (sem_post is async-signal-safe), awaited by the watchdog
 
-extern "C" void on_stop_signal(int sig) { g_stop = sig; }
+extern "C" void on_stop_signal(int sig) {
+  g_stop = sig;
+  ::sem_post(&g_stop_sem);
+}
+
+// What exit_now must undo: temporary outputs (owned strings) and child process groups.
+std::array<std::atomic<std::string*>, 64> g_temporaries{};
+std::array<std::atomic<int>, 64> g_child_groups{};
+
+void kill_children_and_remove_temporaries() {
+  for (auto& g : g_child_groups)
+    if (const int pgid = g.exchange(0); pgid > 0) {
+      ::kill(-pgid, SIGKILL);
+      ::waitpid(pgid, nullptr, 0);
+    }
+  for (auto& t : g_temporaries)
+    if (std::string* path = t.exchange(nullptr)) {
+      std::error_code ec;
+      fs::remove_all(*path, ec);
+    }
+}
+
+// After a stop signal, the work has 0.8 s to wind down by itself (it checks the flag between
+// steps, blocks and frames); past that the process ends here, whatever thread is stuck.
+void stop_watchdog() {
+  while (::sem_wait(&g_stop_sem) != 0) {
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  const int sig = g_stop;
+  const std::string call = plugin_call_in_progress();
+  exit_now(128 + sig, std::string("marsadcs: interrupted by ") + ::strsignal(sig) + "; " +
+                          (call.empty() ? "the work did not stop within 0.8 s"
+                                        : call + ", which had not returned") +
+                          ": stopped at once, temporary output removed");
+}
 
 // Forwards to a file buffer in 64 KiB blocks, checking the stop flag before each block and
 // keeping the errno of a failed write (disk full, file too large).
@@ -88,12 +131,14 @@ std::string write_temp(const std::string& path, const FileWriter& write) {
     throw InputError(path + ": cannot write (" + std::strerror(err) +
                      "); check that the folder exists and is writable");
   }
+  register_temporary(tmp);
   StoppableBuf buf(file);
   std::ostream out(&buf);
   out.exceptions(std::ios::badbit);  // a failed block throws at once instead of going on
   const auto discard = [&] {
     file.close();
     std::remove(tmp.c_str());
+    forget_temporary(tmp);
   };
   try {
     write(out);
@@ -110,6 +155,7 @@ std::string write_temp(const std::string& path, const FileWriter& write) {
   if (!file.close()) {
     const int err = errno;
     std::remove(tmp.c_str());
+    forget_temporary(tmp);
     throw write_failed(path, err);
   }
   return tmp;
@@ -120,7 +166,65 @@ std::string write_temp(const std::string& path, const FileWriter& write) {
 Interrupted::Interrupted(int sig)
     : std::runtime_error(std::string("interrupted by ") + ::strsignal(sig)), signal(sig) {}
 
+std::string excerpt(std::string_view text, std::size_t max_bytes) {
+  std::string out;
+  for (unsigned char c : text.substr(0, max_bytes)) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    }
+  }
+  if (text.size() > max_bytes) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
+}
+
+std::string quoted_excerpt(std::string_view text, std::size_t max_bytes) {
+  return "'" + excerpt(text, max_bytes) + "'";
+}
+
+void register_temporary(const std::string& path) {
+  auto* owned = new std::string(path);
+  for (auto& t : g_temporaries) {
+    std::string* expected = nullptr;
+    if (t.compare_exchange_strong(expected, owned)) return;
+  }
+  delete owned;  // more than 64 at once: this one is only cleaned up on the ordinary paths
+}
+
+void forget_temporary(const std::string& path) {
+  for (auto& t : g_temporaries) {
+    std::string* p = t.load();
+    if (p && *p == path && t.compare_exchange_strong(p, nullptr)) {
+      delete p;
+      return;
+    }
+  }
+}
+
+void register_child_group(int pgid) {
+  for (auto& g : g_child_groups) {
+    int expected = 0;
+    if (g.compare_exchange_strong(expected, pgid)) return;
+  }
+}
+
+void forget_child_group(int pgid) {
+  for (auto& g : g_child_groups) {
+    int expected = pgid;
+    if (g.compare_exchange_strong(expected, 0)) return;
+  }
+}
+
 void install_stop_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ::sem_init(&g_stop_sem, 0, 0);
+    add_exit_cleanup(kill_children_and_remove_temporaries);
+    std::thread(stop_watchdog).detach();
+  });
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
@@ -135,6 +239,13 @@ void throw_if_stopped() {
 
 void write_all_atomically(const std::vector<std::pair<std::string, FileWriter>>& files) {
   std::vector<std::string> temps;
+  // Every temporary is renamed or removed on the way out of here: none stays registered.
+  struct Forget {
+    std::vector<std::string>& temps;
+    ~Forget() {
+      for (const auto& t : temps) forget_temporary(t);
+    }
+  } forget{temps};
   try {
     for (const auto& [path, write] : files) temps.push_back(write_temp(path, write));
   } catch (...) {

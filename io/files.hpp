@@ -6,6 +6,7 @@
 #include <ostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -17,10 +18,28 @@ struct Interrupted : std::runtime_error {
   int signal;
 };
 
-/// Installs SIGINT / SIGTERM handlers that only raise the stop flag (no SA_RESTART).
+/// Installs SIGINT / SIGTERM handlers that only raise the stop flag (no SA_RESTART), and a
+/// watchdog thread: when the process has not ended 0.8 s after the signal (a control-law plug-in
+/// that never returns, work between two checks of the flag), it ends it at once with 128 +
+/// signal, one line on stderr, the registered temporary outputs removed and the registered
+/// child process groups killed (exit_now).
 void install_stop_handlers();
+
+/// Temporary outputs (files and folders) that exit_now removes when the process has to end at
+/// once; forget one when it was renamed into place or removed.
+void register_temporary(const std::string& path);
+void forget_temporary(const std::string& path);
+/// Child process groups (pool children) that exit_now kills first, before the temporaries go.
+void register_child_group(int pgid);
+void forget_child_group(int pgid);
 /// Throws Interrupted when the stop flag is up.
 void throw_if_stopped();
+
+/// A piece of a user's file for an error message: at most max_bytes of it, bytes outside
+/// printable ASCII as \xHH (an invisible character shows where it is, an escape sequence never
+/// reaches the terminal), "... (N bytes)" when cut; quoted_excerpt puts it in single quotes.
+std::string excerpt(std::string_view text, std::size_t max_bytes = 80);
+std::string quoted_excerpt(std::string_view text, std::size_t max_bytes = 80);
 
 using FileWriter = std::function<void(std::ostream&)>;
 

@@ -151,6 +151,7 @@ std::string make_temp_dir_beside(const std::string& target) {
         fs::remove_all(tmp, ec);
         throw InputError(tmp + ": cannot write into the temporary output folder; check the free space");
       }
+      register_temporary(tmp);
       return tmp;
     }
     if (ec && ec != std::errc::file_exists)
@@ -254,6 +255,19 @@ bool replaceable_output_dir(const std::string& dir, OutputKind kind) {
   return first + "\n" == marker_text(kind);
 }
 
+std::optional<OutputKind> output_kind_of(const std::string& dir) {
+  for (OutputKind k : {OutputKind::run, OutputKind::plot, OutputKind::render, OutputKind::imgdiff, OutputKind::mc,
+                       OutputKind::compare}) {
+    std::error_code ec;
+    if (k == OutputKind::run ? provable_run(dir) : regular_file(fs::path(dir) / marker_name(k)) &&
+                                                       replaceable_output_dir(dir, k) && !fs::is_empty(dir, ec))
+      return k;
+  }
+  return std::nullopt;
+}
+
+std::string output_kind_name(OutputKind kind) { return kind_name(kind); }
+
 void check_output_folder(const std::string& dir, OutputKind kind, const std::vector<std::string>& inputs,
                          const std::string& option) {
   const std::string what = option + " " + dir;
@@ -294,6 +308,7 @@ void replace_dir(const std::string& tmp, const std::string& target, OutputKind k
   if (!exists) {
     fs::rename(tmp, target, ec);
     if (ec) throw std::runtime_error(target + ": cannot move the finished output into place: " + ec.message());
+    forget_temporary(tmp);
     return;
   }
   // Swap the two folders in one step, then delete the old output now sitting at tmp.
@@ -307,10 +322,12 @@ void replace_dir(const std::string& tmp, const std::string& target, OutputKind k
       fs::rename(old, target);
       throw std::runtime_error(target + ": cannot move the finished output into place: " + ec.message());
     }
+    forget_temporary(tmp);
     fs::remove_all(old, ec);
     return;
   }
-  fs::remove_all(tmp, ec);
+  fs::remove_all(tmp, ec);  // the previous output, swapped to tmp's name
+  forget_temporary(tmp);
 }
 
 OutputFolder::OutputFolder(std::string target, OutputKind kind) : kind_(kind) {
@@ -326,7 +343,10 @@ OutputFolder::OutputFolder(std::string target, OutputKind kind) : kind_(kind) {
 
 OutputFolder::~OutputFolder() {
   std::error_code ec;
-  if (!committed_) fs::remove_all(tmp_, ec);
+  if (!committed_) {
+    fs::remove_all(tmp_, ec);
+    forget_temporary(tmp_);
+  }
 }
 
 std::string OutputFolder::redirect(const std::string& p) const {

@@ -98,6 +98,10 @@ enum class OutputKind { run, plot, render, imgdiff, mc, compare };
 /// the marker file `.marsadcs-KIND` that the command wrote into it.
 bool replaceable_output_dir(const std::string& dir, OutputKind kind);
 
+/// Which command wrote dir, by the same proof (a run's files, the others' marker), or none.
+std::optional<OutputKind> output_kind_of(const std::string& dir);
+std::string output_kind_name(OutputKind kind);  // "run", "plot", "render", "imgdiff", "mc", "compare"
+
 /// Applies that rule before any work, with the other refusals (InputError naming option, e.g.
 /// "--out"): an empty path, a symbolic link, a file, the current folder or one that holds it, a
 /// folder whose nearest existing parent is not writable, and a folder that is, lies inside or

@@ -2,6 +2,8 @@
 
 #include "scenario_table.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
+#include "io/files.hpp"
 #include "io/sha256.hpp"
 #include "io/ccsds.hpp"
 
@@ -38,7 +41,7 @@ const std::map<std::string, std::vector<std::string>> kKeys = {
     {"lmo", {"radius", "altitude", "inclination", "raan", "theta0"}},
     {"gmo", {"radius", "altitude", "inclination", "raan", "theta0"}},
     {"spacecraft", {"inertia", "sigma0", "omega0"}},
-    {"control", {"decay_time", "damping", "K", "P", "plugin", "plugin_sha256", "params"}},
+    {"control", {"decay_time", "damping", "K", "P", "plugin", "plugin_sha256", "params", "step_timeout"}},
     {"modes", {"comm_angle", "gmo_secondary_axis"}},
     {"simulation", {"dt", "mission_duration", "mode_duration", "epoch"}},
     {"actuators", {"max_torque"}},
@@ -146,8 +149,10 @@ class Reader {
 
 namespace {
 
+// recorded: a finished folder's scenario.toml, read by report/compare: the plug-in is taken as
+// written (its path and plugin_sha256, as text) and never read, loaded or run.
 Scenario parse(const toml::table& root, const std::string& source, bool require_keys,
-               const ControlPlugin* checked_plugin = nullptr) {
+               const ControlPlugin* checked_plugin = nullptr, bool recorded = false) {
   Reader rd(source);
   Scenario s = paper_scenario();
   std::string plugin_sha256;  // [control] plugin_sha256, when given
@@ -221,6 +226,9 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
         s.plugin.path = fs::absolute(fs::path(source).parent_path() / given).lexically_normal().string();
       } else if (section == "control" && key == "plugin_sha256") {
         plugin_sha256 = rd.string(node, full);
+        // Hex digits in either case name the same digest.
+        std::transform(plugin_sha256.begin(), plugin_sha256.end(), plugin_sha256.begin(),
+                       [](unsigned char c) { return char(std::tolower(c)); });
       } else if (section == "control" && key == "params") {
         const toml::table* params = node.as_table();
         if (!params)
@@ -231,6 +239,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
         if (key == "decay_time") s.control.decay_time = v;
         else if (key == "damping") s.control.damping = v;
         else if (key == "K") s.control.K = v;
+        else if (key == "step_timeout") s.plugin.step_timeout = v;
         else s.control.P = v;
       } else if (section == "modes") {
         if (key == "comm_angle") deg(s.modes.comm_angle);
@@ -266,14 +275,21 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
   // The caller's checked plug-in stands for this one only when it is the same file and params.
   const bool plugin_checked =
       checked_plugin && s.plugin.path == checked_plugin->path && s.plugin.params == checked_plugin->params;
-  if (plugin_checked) {
+  if (recorded) {
+    s.plugin.sha256 = plugin_sha256;
+  } else if (plugin_checked) {
     s.plugin.sha256 = checked_plugin->sha256;
   } else if (!s.plugin.path.empty()) {
     const toml::source_region where = root.at_path("control.plugin").node()->source();
     std::error_code ec;
     const std::string& path = s.plugin.path;
-    if (!fs::is_regular_file(path, ec))
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st))
       rd.fail(where, "control.plugin: " + path + ": no such file (the path is relative to the scenario file's folder)");
+    if (!fs::is_regular_file(st))
+      rd.fail(where, "control.plugin: " + path + ": is " +
+                         (fs::is_directory(st) ? "a folder" : "not a regular file (a device, FIFO or socket)") +
+                         ", expected a shared library");
     if (fs::file_size(path, ec) > kMaxPluginBytes)
       rd.fail(where, "control.plugin: " + path + ": larger than 256 MiB; not a control-law plug-in");
     std::ifstream in(path, std::ios::binary);
@@ -292,7 +308,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
 
   // Physical checks, reported at the line of the offending key when it is in the file.
   try {
-    plugin_checked ? validate_values(s) : validate(s);
+    plugin_checked || recorded ? validate_values(s) : validate(s);
   } catch (const InputError& e) {
     const std::string msg = e.what();
     const std::string key = msg.substr(0, msg.find(':'));
@@ -357,18 +373,8 @@ bool is_scenario_key(const std::string& section, const std::string& key) {
 }
 
 std::string read_scenario_text(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(path + ": is a folder, expected a scenario TOML file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open scenario file (does it exist and is it readable?)");
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0) throw InputError(path + ": cannot read scenario file (is it a regular file?)");
-  if (size > (1 << 20)) throw InputError(path + ": scenario file is larger than 1 MiB; not a scenario");
-  in.seekg(0);
-  std::string text(static_cast<size_t>(size), '\0');
-  in.read(text.data(), size);
+  // read_file refuses a folder, FIFO or device before open() could block on it.
+  std::string text = read_file(path, "scenario", 1u << 20);
   if (text.find('\0') != std::string::npos)
     throw InputError(path + ": scenario file contains NUL bytes; it is not a TOML text file");
   return text;
@@ -376,6 +382,10 @@ std::string read_scenario_text(const std::string& path) {
 
 Scenario parse_scenario(std::string_view text, const std::string& source) {
   return parse(parse_scenario_toml(text, source), source, false);
+}
+
+Scenario load_recorded_scenario(const std::string& path) {
+  return parse(parse_scenario_toml(read_scenario_text(path), path), path, true, nullptr, true);
 }
 
 Scenario load_scenario(const std::string& path) {
@@ -439,6 +449,7 @@ std::string scenario_to_toml(const Scenario& s) {
   if (!s.plugin.path.empty()) {
     os << "plugin = " << toml::value<std::string>(s.plugin.path) << "\n";
     if (!s.plugin.sha256.empty()) os << "plugin_sha256 = \"" << s.plugin.sha256 << "\"\n";
+    if (s.plugin.step_timeout > 0.0) os << "step_timeout = " << zero_sign(s.plugin.step_timeout) << "\n";
   }
   if (!s.plugin.params.empty()) {
     toml::table wrapped{{"control", toml::table{{"params", toml::parse(s.plugin.params)}}}};

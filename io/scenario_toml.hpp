@@ -17,6 +17,12 @@ Scenario parse_scenario(std::string_view text, const std::string& source);
 /// text, or without a single key: an empty scenario file is taken for the wrong file).
 Scenario load_scenario(const std::string& path);
 
+/// A finished folder's scenario.toml (run, campaign), for the readers (report, compare): the same
+/// checks, but a control-law plug-in is taken as recorded (its path and plugin_sha256, as text)
+/// and never read, loaded or run: reading a folder runs no user code, and a plug-in rebuilt or
+/// deleted since does not block reading it.
+Scenario load_recorded_scenario(const std::string& path);
+
 /// The scenario as TOML with every key (user units), for provenance in run folders.
 std::string scenario_to_toml(const Scenario& s);
 

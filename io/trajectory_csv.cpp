@@ -43,22 +43,6 @@ std::vector<std::string> split(const std::string& line) {
   return cells;
 }
 
-// Text for a message with bytes outside printable ASCII as \xHH, so an invisible character
-// (a UTF-16 mark, a no-break space) shows where it is.
-std::string visible(const std::string& text) {
-  std::string out;
-  for (unsigned char c : text) {
-    if (c >= 0x20 && c < 0x7f) {
-      out += char(c);
-    } else {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\x%02X", c);
-      out += hex;
-    }
-  }
-  return out;
-}
-
 [[noreturn]] void fail(const std::string& source, size_t line, const std::string& msg) {
   throw InputError(source + ":" + std::to_string(line) + ": " + msg);
 }
@@ -159,7 +143,7 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
                                    "' (expected: " + trajectory_csv_header() + ")");
         if (cells[i] != expected[i])
           fail(source, number, "header column " + std::to_string(i + 1) + " is '" +
-                                   visible(cells[i].substr(0, 40)) + "', expected '" + expected[i] + "'");
+                                   excerpt(cells[i].substr(0, 40)) + "', expected '" + expected[i] + "'");
       }
       saturated_column = cells.size() > expected.size() && cells[expected.size()] == kSaturated;
       if (cells.size() > expected.size() + saturated_column)

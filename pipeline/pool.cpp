@@ -35,6 +35,7 @@ void stop_all(std::vector<Running>& running) {
   while (!running.empty() && Clock::now() < deadline) {
     std::erase_if(running, [](const Running& r) {
       if (::waitpid(r.pid, nullptr, WNOHANG) != r.pid) return false;
+      forget_child_group(r.pid);
       ::close(r.error_fd);
       return true;
     });
@@ -43,6 +44,7 @@ void stop_all(std::vector<Running>& running) {
   for (const Running& r : running) {
     ::kill(-r.pid, SIGKILL);
     ::waitpid(r.pid, nullptr, 0);
+    forget_child_group(r.pid);
     ::close(r.error_fd);
   }
   running.clear();
@@ -92,6 +94,7 @@ Running start(const Task& task) {
     child_main(task, fds[1]);
   }
   ::setpgid(pid, pid);  // also from the parent: no race with a stop before the child ran
+  register_child_group(pid);  // killed first if the process has to end at once
   ::close(fds[1]);
   ::fcntl(fds[0], F_SETFL, O_NONBLOCK);
   return {pid, fds[0], task.name, Clock::now()};
@@ -159,6 +162,7 @@ std::vector<TaskResult> run_tasks(const TaskSource& next, int parallel, int tota
           continue;
         }
         const Running done = running[i];
+        forget_child_group(done.pid);
         running.erase(running.begin() + static_cast<long>(i));
         const std::string error = drain(done.error_fd);
         const std::string& name = done.name;

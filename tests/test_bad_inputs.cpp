@@ -1,6 +1,8 @@
 // Bad input never crashes, never writes half a file, and says in one line what was wrong.
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -146,11 +148,38 @@ TEST_CASE("huge missing and folder scenarios are refused", "[cli][io]") {
   }
   REQUIRE(fs::file_size(huge) > (2u << 20) - 1);
   const std::vector<BadCase> cases = {
-      {huge, "larger than 1 MiB", 0, {}},
+      {huge, "more than the 1.0 MiB allowed", 0, {}},
       {dir / "no_such_file.toml", "cannot open scenario file", 0, {}},
       {dir, "is a folder, expected a scenario", 0, {}},
   };
   for (const auto& c : cases) check_bad_scenario(c, "bad_generated_run/" + c.file.filename().string());
+}
+
+TEST_CASE("a FIFO or device as --scenario is refused at once by every command that reads one", "[cli]") {
+  const fs::path dir = fresh_dir("bad_fifo");
+  const fs::path fifo = dir / "scenario.toml";
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const fs::path out_dir = fresh_dir("bad_fifo/out"), log_dir = fresh_dir("bad_fifo/log");
+  const std::string out = (out_dir / "x").string();
+  const std::string csv = (dir / "sun.csv").string();
+  REQUIRE(run_marsadcs({"simulate", "--case", "sun", "--duration", "10", "--out", csv}, log_dir).exit_code == 0);
+  const std::vector<std::vector<std::string>> commands = {
+      {"simulate", "--out", out + ".csv"}, {"run", "--out", out}, {"mc", "--out", out, "--runs", "2"},
+      {"export", "--trajectory", csv, "--aem", out + ".aem"}};
+  for (const std::string& source : {fifo.string(), std::string("/dev/zero")}) {
+    for (auto args : commands) {
+      args.insert(args.begin() + 1, {"--scenario", source});
+      INFO(args[0] << " --scenario " << source);
+      // Opening a FIFO for reading blocks until a writer comes: a hang here is the bug (the
+      // `timeout` makes it a failure with exit 124 instead of a test that never ends).
+      std::string line;
+      for (const auto& a : args) line += test::shell_quote(a) + " ";
+      const test::CmdResult t = test::run_marsadcs_with("timeout 30", line, log_dir.string());
+      check_clean_failure(t, 2, source == fifo.string() ? "is a FIFO (named pipe), expected a scenario file"
+                                                        : "is a character device, expected a scenario file",
+                          out_dir);
+    }
+  }
 }
 
 TEST_CASE("simulate refuses bad options and unwritable outputs in one line", "[cli]") {
@@ -505,4 +534,35 @@ TEST_CASE("a UTF-8 byte-order mark before a CSV header is accepted; invisible he
   INFO(r.err);
   CHECK(r.exit_code == 0);
   CHECK(fs::exists(dir / "plots" / "u.png"));
+}
+
+TEST_CASE("mc --seed takes only whole numbers from 0 to 2^64 - 1: nothing is folded onto another seed", "[cli]") {
+  const fs::path out_dir = fresh_dir("bad_seed/out"), log_dir = fresh_dir("bad_seed/log");
+  for (const std::string seed : {"-1", "18446744073709551616", "99999999999999999999999", "1e3", "0x10", " 7", ""}) {
+    INFO("--seed '" << seed << "'");
+    const CliResult r = run_marsadcs({"mc", "--seed", seed, "--runs", "2", "--out", (out_dir / "m").string()}, log_dir);
+    check_clean_failure(r, 2, "--seed", out_dir);
+  }
+  // The largest seed is a seed: --draw reads it (and prints run 1's scenario) without a campaign.
+  const CliResult r = run_marsadcs({"mc", "--seed", "18446744073709551615", "--draw", "1"}, log_dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(r.out.find("[control]") != std::string::npos);
+}
+
+TEST_CASE("report --run of another command's folder names that folder's kind", "[cli]") {
+  const fs::path dir = fresh_dir("report_wrong_kind"), log_dir = fresh_dir("report_wrong_kind/log");
+  const std::string camp = (dir / "camp").string(), plots = (dir / "plots").string();
+  const std::string csv = (dir / "sun.csv").string();
+  REQUIRE(run_marsadcs({"mc", "--runs", "2", "--worst", "0", "--out", camp}, log_dir).exit_code == 0);
+  REQUIRE(run_marsadcs({"simulate", "--case", "sun", "--duration", "20", "--out", csv}, log_dir).exit_code == 0);
+  REQUIRE(run_marsadcs({"plot", "--trajectory", csv, "--out", plots, "--size", "320x200"}, log_dir).exit_code == 0);
+  for (const auto& [folder, kind] : {std::pair{camp, "mc"}, std::pair{plots, "plot"}}) {
+    const std::string before = slurp(folder + "/.marsadcs-" + kind);
+    const CliResult r = run_marsadcs({"report", "--run", folder}, log_dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find(std::string("is a `marsadcs ") + kind + "` folder, not a run folder") != std::string::npos);
+    CHECK(slurp(folder + "/.marsadcs-" + kind) == before);
+  }
 }

@@ -396,3 +396,69 @@ TEST_CASE("ccsds: plot and render an imported AEM with its OEM; run writes CASE.
   }
   CHECK(slurp(dir + "/run/scenario.toml").find("epoch = \"2031-07-04T00:00:00Z\"") != std::string::npos);
 }
+
+namespace {
+
+// An AEM 2.0 of n one-line segments: segment k holds the attitude "turned (k mod 180) deg about
+// b3" at t = 2k s (epochs of 2030-01-01, which the messages above use too; under 180 deg the
+// short MRP is tan(angle / 4) b3 itself).
+std::string one_line_segments(int n) {
+  std::ostringstream o;
+  o << "CCSDS_AEM_VERS = 2.0\nORIGINATOR = TEST\nCREATION_DATE = 2026-12-15T00:00:00\n";
+  for (int k = 0; k < n; ++k) {
+    const int s = 2 * k;
+    char epoch[64];
+    std::snprintf(epoch, sizeof epoch, "2030-01-01T%02d:%02d:%02d", s / 3600, (s / 60) % 60, s % 60);
+    const double half = 0.5 * (k % 180) * kDeg;
+    o << "META_START\nOBJECT_NAME = T\nOBJECT_ID = 1\nREF_FRAME_A = EME2000\nREF_FRAME_B = SC_BODY_1\n"
+      << "TIME_SYSTEM = UTC\nSTART_TIME = " << epoch << "\nSTOP_TIME = " << epoch
+      << "\nATTITUDE_TYPE = QUATERNION\nMETA_STOP\nDATA_START\n"
+      << epoch << " 0 0 " << format_double(std::sin(half)) << " " << format_double(std::cos(half)) << "\nDATA_STOP\n";
+  }
+  return o.str();
+}
+
+}  // namespace
+
+TEST_CASE("ccsds: lookups in an AEM of many one-line segments find the one segment that holds t", "[io]") {
+  const int n = 3000;
+  const Aem aem = parse_aem(one_line_segments(n), "many.aem");
+  REQUIRE(aem.segments.size() == std::size_t(n));
+  for (int k = 0; k < n; k += 7) {
+    INFO("segment " << k);
+    // At its epoch: the segment's own attitude (the quaternion was printed with 17 digits; the
+    // conversion to the MRP costs a few ulp of |sigma| <= 1, so 4e-15 covers the round trip).
+    const auto at = aem_attitude_at(aem, 2.0 * k);
+    REQUIRE(at);
+    CHECK((at->sigma_BN - Vec3(0, 0, std::tan((k % 180) * kDeg / 4))).norm() < 4e-15);
+    // Between two one-line segments no segment holds t: no attitude.
+    CHECK_FALSE(aem_attitude_at(aem, 2.0 * k + 1.0));
+  }
+  CHECK_FALSE(aem_attitude_at(aem, -1.0));
+  CHECK_FALSE(aem_attitude_at(aem, 2.0 * n));
+  // Where a segment starts at the previous one's last epoch, that epoch belongs to the earlier one.
+  const Aem two = read_aem(kData + "v2_two_segments.aem");
+  Aem joined = two;
+  joined.segments[1].records.front().t = joined.segments[0].records.back().t;
+  const auto at = aem_attitude_at(joined, joined.segments[0].records.back().t);
+  REQUIRE(at);
+  CHECK(at->sigma_BN == joined.segments[0].records.back().sigma_BN);
+}
+
+TEST_CASE("ccsds: an error quotes at most a bounded, escaped excerpt of the offending line", "[io]") {
+  // A 1 MB header line with terminal escape sequences and a NUL-free binary tail.
+  std::string line = "\x1b[31mRED\x1b[0m" + std::string(1 << 20, 'x') + "\x07";
+  const std::string text = "CCSDS_AEM_VERS = 2.0\n" + line + "\nCREATION_DATE = 2026-12-15T00:00:00\n";
+  try {
+    parse_aem(text, "long.aem");
+    FAIL("no error for a header line without '='");
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    INFO(msg.substr(0, 300));
+    CHECK(msg.rfind("long.aem:2: ", 0) == 0);
+    CHECK(msg.size() < 300);  // 80 bytes of excerpt, escaped at most 4x, plus the words around it
+    CHECK(msg.find('\x1b') == std::string::npos);
+    CHECK(msg.find("\\x1B[31mRED") != std::string::npos);
+    CHECK(msg.find("(" + std::to_string(line.size()) + " bytes)") != std::string::npos);
+  }
+}

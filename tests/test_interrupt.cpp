@@ -210,3 +210,135 @@ TEST_CASE("a run killed with SIGKILL leaves a temporary folder that the next run
   CHECK(temp_folders_beside(out).empty());
   CHECK(fs::exists(out / "index.html"));
 }
+
+namespace {
+
+std::string faulty_plugin(const std::string& fault) {
+  return std::string(MARSADCS_TEST_PLUGINS_DIR) + "/faulty_" + fault + ".so";
+}
+
+// A scenario naming a plug-in that logs to log_file; extra goes into [control].
+fs::path plugin_scenario(const fs::path& dir, const std::string& fault, const fs::path& log_file,
+                         const std::string& extra = "") {
+  const fs::path p = dir / "law.toml";
+  std::ofstream(p) << "[control]\nplugin = '" << faulty_plugin(fault) << "'\n" << extra << "\n[control.params]\nlog = '"
+                   << log_file.string() << "'\n\n[simulation]\nmission_duration = 60.0\nmode_duration = 60.0\n";
+  return p;
+}
+
+// Waits until file holds word (an event the program's plug-in writes); fails loudly as a hang.
+void wait_for_word(const fs::path& file, const std::string& word, std::chrono::seconds limit) {
+  const auto t0 = Clock::now();
+  for (;;) {
+    std::ifstream in(file);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find(word) != std::string::npos) return;
+    if (Clock::now() - t0 > limit) FAIL("HANG: '" << word << "' never appeared in " << file.string());
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+// Runs marsadcs args to its end (stdout/stderr into dir) and returns its exit code; a hang or a
+// death by signal fails the test.
+int exit_code_of(const std::vector<std::string>& args, const fs::path& dir) {
+  const int status = wait_for(spawn_marsadcs(args, dir), std::chrono::seconds(120));
+  REQUIRE(status != -1);
+  REQUIRE(WIFEXITED(status));
+  return WEXITSTATUS(status);
+}
+
+std::string slurp_file(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
+TEST_CASE("Ctrl-C and SIGTERM stop run, simulate and mc while a plug-in never returns", "[cli]") {
+  struct Try {
+    std::vector<std::string> args;  // after --scenario FILE
+    int sig;
+    bool folder;  // the output is a folder (its temporary is TARGET.tmp-*)
+  };
+  const fs::path base = marsadcs::test::scratch_dir("interrupt_hung_plugin");
+  const std::vector<Try> tries = {
+      {{"run", "--no-frames", "--no-video", "--out"}, SIGTERM, true},
+      {{"simulate", "--case", "sun", "--out"}, SIGINT, false},
+      {{"mc", "--runs", "3", "--no-frames", "--out"}, SIGTERM, true},
+  };
+  for (const Try& t : tries) {
+    const fs::path dir = base / t.args[0];
+    fs::create_directories(dir);
+    const fs::path log = dir / "plugin.log";
+    const fs::path scen = plugin_scenario(dir, "hang", log);
+    const fs::path out = dir / (t.folder ? "out" : "out.csv");
+    std::vector<std::string> args{t.args[0], "--scenario", scen.string()};
+    args.insert(args.end(), t.args.begin() + 1, t.args.end());
+    args.push_back(out.string());
+    INFO(args[0] << " with signal " << t.sig);
+    const pid_t pid = spawn_marsadcs(args, dir);
+    wait_for_word(log, "hang", std::chrono::seconds(120));  // the plug-in is stuck in its call now
+    const auto t0 = Clock::now();
+    kill(pid, t.sig);
+    // The contract is "about a second"; a wait of 60 s only tells a stop from a hang.
+    const int status = wait_for(pid, std::chrono::seconds(60));
+    const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    WARN(args[0] << " stopped " << seconds << " s after the signal");
+    REQUIRE(status != -1);
+    const std::string err = slurp_file(dir / "stderr");
+    INFO(err);
+    if (WIFSIGNALED(status)) {
+      // simulate installs its handlers only once it has outputs to remove: before, the signal's
+      // default action ends it (the shell's status is 128 + signal too) and nothing was written.
+      CHECK(args[0] == "simulate");
+      CHECK(WTERMSIG(status) == t.sig);
+    } else {
+      REQUIRE(WIFEXITED(status));
+      CHECK(WEXITSTATUS(status) == 128 + t.sig);
+      CHECK(err.find("interrupted by") != std::string::npos);
+      CHECK(err.find("faulty_hang.so in marsadcs_control") != std::string::npos);
+    }
+    CHECK_FALSE(fs::exists(out));
+    CHECK(temp_folders_beside(out).empty());
+  }
+}
+
+TEST_CASE("a plug-in call longer than control.step_timeout ends the run, naming plug-in and bound", "[cli]") {
+  const fs::path dir = marsadcs::test::scratch_dir("plugin_step_timeout");
+  const fs::path log = dir / "plugin.log";
+  const fs::path scen = plugin_scenario(dir, "hang", log, "step_timeout = 0.5");
+  const fs::path out = dir / "out";
+  // A previous run folder stays as it was.
+  fs::create_directories(out);
+  CHECK(exit_code_of({"run", "--scenario", scen.string(), "--no-frames", "--no-video", "--out", out.string()}, dir) ==
+        1);
+  const std::string err = slurp_file(dir / "stderr");
+  INFO(err);
+  CHECK(err.find("faulty_hang.so in marsadcs_control at t = 5") != std::string::npos);
+  CHECK(err.find("step_timeout = 0.5 s") != std::string::npos);
+  CHECK(fs::is_empty(out));
+  CHECK(temp_folders_beside(out).empty());
+  // Without a plug-in the bound means nothing: refused, with the line.
+  std::ofstream(dir / "no_plugin.toml") << "[control]\nstep_timeout = 2\n";
+  CHECK(exit_code_of({"simulate", "--scenario", (dir / "no_plugin.toml").string(), "--out", (dir / "x.csv").string()},
+                     dir) == 2);
+  CHECK(slurp_file(dir / "stderr").find("no_plugin.toml:2: control.step_timeout") != std::string::npos);
+}
+
+TEST_CASE("a plug-in that calls exit() ends marsadcs with exit 1 and one line naming it", "[cli]") {
+  const fs::path dir = marsadcs::test::scratch_dir("plugin_calls_exit");
+  const fs::path scen = plugin_scenario(dir, "exit", dir / "plugin.log");
+  for (const std::string cmd : {"simulate", "run"}) {
+    INFO(cmd);
+    const fs::path out = dir / (cmd == "run" ? "out" : "out.csv");
+    std::vector<std::string> args{cmd, "--scenario", scen.string(), "--out", out.string()};
+    if (cmd == "run") args.insert(args.begin() + 1, {"--no-frames", "--no-video"});
+    CHECK(exit_code_of(args, dir) == 1);
+    const std::string err = slurp_file(dir / "stderr");
+    INFO(err);
+    CHECK(err.find("faulty_exit.so in marsadcs_control at t = 5 s called exit()") != std::string::npos);
+    CHECK(std::count(err.begin(), err.end(), '\n') == (cmd == "run" ? 2 : 1));  // run: + its progress line
+    CHECK_FALSE(fs::exists(out));
+    CHECK(temp_folders_beside(out).empty());
+  }
+}

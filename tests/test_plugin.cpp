@@ -221,3 +221,49 @@ TEST_CASE("run with a plug-in: the report names its file and SHA-256", "[cli][re
   // The run folder's scenario.toml pins the plug-in it ran with.
   CHECK(slurp(out + "/scenario.toml").find("plugin_sha256 = \"" + sha + "\"") != std::string::npos);
 }
+
+TEST_CASE("report and compare of a folder run no plug-in code and still read it once the plug-in is gone",
+          "[cli][report]") {
+  const fs::path dir = fresh_dir("plugin_readers");
+  // A private copy of a plug-in that logs each init: the run initialises it, the readers never.
+  const fs::path so = dir / "logging_law.so";
+  fs::copy_file(faulty("none"), so);
+  const fs::path log = dir / "init.log";
+  const std::string scenario = plugin_scenario(dir, so.string(), "[control.params]\nlog = '" + log.string() + "'\n");
+  const std::string run1 = (dir / "run1").string(), run2 = (dir / "run2").string();
+  for (const std::string& out : {run1, run2}) {
+    const auto r = run_marsadcs({"run", "--scenario", scenario, "--out", out, "--size", "160x90", "--no-video",
+                                 "--no-frames"}, dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+  }
+  const int inits = count(slurp(log.string()), "init");
+  REQUIRE(inits > 0);
+  // Rebuilt (here: other bytes) and then deleted: neither blocks reading the folders.
+  std::ofstream(so, std::ios::binary) << "not the library any more";
+  auto r = run_marsadcs({"report", "--run", run1}, dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  fs::remove(so);
+  r = run_marsadcs({"report", "--run", run2}, dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  r = run_marsadcs({"compare", run1, run2, "--out", (dir / "cmp").string()}, dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(count(slurp(log.string()), "init") == inits);
+  // The recorded digest still names the law in the rebuilt report.
+  CHECK(slurp(run1 + "/index.html").find("logging_law.so") != std::string::npos);
+}
+
+TEST_CASE("plugin_sha256 is compared without regard to the case of its hex digits", "[io]") {
+  const fs::path dir = fresh_dir("plugin_sha_case");
+  std::string sha = sha256_hex(slurp(example("pd.so")));
+  for (char& c : sha) c = char(std::toupper(static_cast<unsigned char>(c)));
+  const std::string scenario = plugin_scenario(dir, example("pd.so"), "plugin_sha256 = '" + sha + "'\n");
+  CHECK_NOTHROW(load_scenario(scenario));
+  // A different digest in capitals is still refused.
+  sha[0] = sha[0] == 'A' ? 'B' : 'A';
+  const std::string wrong = plugin_scenario(dir, example("pd.so"), "plugin_sha256 = '" + sha + "'\n");
+  CHECK_THROWS_WITH(load_scenario(wrong), Catch::Contains("has SHA-256"));
+}

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #define FAULT_NONE 0
 #define FAULT_NO_CONTROL 1 /* marsadcs_control missing */
@@ -14,6 +15,8 @@
 #define FAULT_INIT_NULL 3  /* marsadcs_control_init returns NULL */
 #define FAULT_RETURN 4     /* marsadcs_control returns 7 from t = 5 s */
 #define FAULT_NAN 5        /* a NaN torque from t = 5 s */
+#define FAULT_HANG 6       /* from t = 5 s never returns (logs "hang" first), whatever signals come */
+#define FAULT_EXIT 7       /* calls exit(0) at t = 5 s */
 
 typedef struct {
   char log[512];
@@ -50,6 +53,11 @@ int marsadcs_control(const marsadcs_control_in* in, double u_B[3], void* state) 
   u_B[0] = u_B[1] = u_B[2] = 0.0;
   if (in->t >= 5.0 && FAULT == FAULT_RETURN) return 7;
   if (in->t >= 5.0 && FAULT == FAULT_NAN) u_B[1] = NAN;
+  if (in->t >= 5.0 && FAULT == FAULT_HANG) {
+    note(state, "hang");
+    for (;;) sleep(1); /* a signal handler's return lands back here */
+  }
+  if (in->t >= 5.0 && FAULT == FAULT_EXIT) exit(0);
   return 0;
 }
 #endif
