@@ -1,0 +1,93 @@
+#include "analysis/mode_requirements.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "analysis/metrics.hpp"
+
+namespace marsadcs {
+
+ModeBounds default_mode_bounds(Mode) { return {400.0, 1.0, 0.99, 0.01}; }
+
+std::optional<double> weighted_quantile(std::span<const double> values, std::span<const double> weights, double q) {
+  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+  if (!(total > 0.0)) return std::nullopt;
+  std::vector<std::size_t> order(values.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  const double need = q * total * (1.0 - 1e-12);
+  double cum = 0.0;
+  for (std::size_t i : order) {
+    cum += weights[i];
+    if (weights[i] > 0.0 && cum >= need) return values[i];
+  }
+  // Rounding left the sum short of q: the largest value with weight.
+  for (std::size_t k = order.size(); k-- > 0;)
+    if (weights[order[k]] > 0.0) return values[order[k]];
+  return std::nullopt;
+}
+
+namespace {
+
+// Counted samples of some stretch of time: error, rate error, weight, and whether in spec.
+struct Counted {
+  std::vector<double> error, rate, weight;
+  double within_accuracy = 0.0, within_stability = 0.0, in_spec = 0.0;  // [s]
+  double total = 0.0;                                                  // [s]
+
+  void add(double e, double r, double w, const ModeBounds& b) {
+    error.push_back(e);
+    rate.push_back(r);
+    weight.push_back(w);
+    total += w;
+    within_accuracy += e <= b.accuracy_deg ? w : 0.0;
+    within_stability += r <= b.stability_deg_s ? w : 0.0;
+    in_spec += e <= b.accuracy_deg && r <= b.stability_deg_s ? w : 0.0;
+  }
+
+  PointingStats stats() const {
+    PointingStats s;
+    s.counted_s = total;
+    if (!(total > 0.0)) return s;
+    s.accuracy_p99_deg = weighted_quantile(error, weight, 0.99);
+    s.stability_p99_deg_s = weighted_quantile(rate, weight, 0.99);
+    s.accuracy_fraction = within_accuracy / total;
+    s.stability_fraction = within_stability / total;
+    s.in_spec_fraction = in_spec / total;
+    return s;
+  }
+};
+
+}  // namespace
+
+ModeRequirementMetrics mode_requirement_metrics(const std::vector<Sample>& samples, const ModeBoundsSet& bounds) {
+  ModeRequirementMetrics out;
+  std::array<Counted, 4> per_mode;
+  double in_spec = 0.0, total = 0.0;
+  std::size_t k = 0;  // the first sample of the span
+  for (const ModeSpan& span : mode_spans(samples)) {
+    const auto& b = bounds[std::size_t(span.mode)];
+    const std::size_t first = k;
+    while (k < samples.size() && samples[k].t < span.t1) ++k;
+    if (!b) continue;
+    ModeWindow w{span.mode, span.t0, span.t0 + b->settle_allowance_s, span.t1, {}};
+    Counted window;
+    // Each sample holds over [t_i, t_i+1); its part after t_count is its weight.
+    for (std::size_t i = first; i < k && i + 1 < samples.size(); ++i) {
+      const double weight = samples[i + 1].t - std::max(samples[i].t, w.t_count);
+      if (!(weight > 0.0)) continue;
+      const double e = pointing_error_deg(samples[i]), r = rate_error_deg_s(samples[i]);
+      window.add(e, r, weight, *b);
+      per_mode[std::size_t(span.mode)].add(e, r, weight, *b);
+    }
+    w.stats = window.stats();
+    in_spec += window.in_spec;
+    total += window.total;
+    out.windows.push_back(std::move(w));
+  }
+  for (std::size_t m = 0; m < per_mode.size(); ++m) out.modes[m] = per_mode[m].stats();
+  if (total > 0.0) out.in_spec_fraction = in_spec / total;
+  return out;
+}
+
+}  // namespace marsadcs

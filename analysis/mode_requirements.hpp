@@ -1,0 +1,69 @@
+#pragma once
+/// Pointing requirements per mode, as an ADCS review writes them: in each mode window (from each
+/// switch into the mode, or the start of the run, to the next switch or the end of the run), the
+/// time after the window's first settle_allowance_s is counted; over the counted time, the share
+/// within the pointing-error bound (accuracy), the share within the rate-error bound (stability)
+/// and the time-weighted p99 of both errors; over every mode's counted time, the share in which
+/// both bounds of the current mode hold (in spec).
+///
+/// Time weighting: each sample holds over the interval to the next sample (its dt), as the
+/// controller's torque does; the part of that interval inside the counted time is its weight.
+/// The last sample of a run ends the run and weighs nothing.
+#include <array>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "engine/simulate.hpp"
+
+namespace marsadcs {
+
+/// The requirement of one pointing mode.
+struct ModeBounds {
+  double settle_allowance_s = 0.0;  // after each switch into the mode, not counted [s]
+  double accuracy_deg = 0.0;        // pointing-error bound 4 atan |sigma_BR| [deg]
+  double accuracy_fraction = 0.99;  // share of the counted time that must be within each bound [-]
+  double stability_deg_s = 0.0;     // rate-error bound |omega_BR| [deg/s]
+};
+
+/// The run report's bounds (the README's defaults, "Pointing requirements per mode"): what a
+/// campaign's [requirements.MODE] key takes when not given.
+ModeBounds default_mode_bounds(Mode m);
+
+/// Bounds per mode, indexed by the Mode value; a mode without bounds is not judged.
+using ModeBoundsSet = std::array<std::optional<ModeBounds>, 4>;
+
+/// Time-weighted numbers of some counted time. Everything but counted_s is nullopt when no time
+/// was counted.
+struct PointingStats {
+  double counted_s = 0.0;                      // [s]
+  std::optional<double> accuracy_p99_deg;      // p99 of the pointing error [deg]
+  std::optional<double> accuracy_fraction;     // share with error <= accuracy_deg [-]
+  std::optional<double> stability_p99_deg_s;   // p99 of the rate error [deg/s]
+  std::optional<double> stability_fraction;    // share with rate error <= stability_deg_s [-]
+  std::optional<double> in_spec_fraction;      // share within both bounds [-]
+  bool exercised() const { return counted_s > 0.0; }
+};
+
+/// One mode window: [t_switch, t_end) in the mode, counted from t_count = t_switch + allowance.
+struct ModeWindow {
+  Mode mode = Mode::none;
+  double t_switch = 0.0, t_count = 0.0, t_end = 0.0;  // [s]
+  PointingStats stats;
+};
+
+struct ModeRequirementMetrics {
+  std::vector<ModeWindow> windows;          // every window of a mode with bounds, in time order
+  std::array<PointingStats, 4> modes;       // per mode (by Mode value), over all its windows
+  std::optional<double> in_spec_fraction;   // over the counted time of every mode with bounds
+};
+
+/// The metrics of a trajectory (samples in increasing time) against the bounds.
+ModeRequirementMetrics mode_requirement_metrics(const std::vector<Sample>& samples, const ModeBoundsSet& bounds);
+
+/// Time-weighted quantile: the smallest value v such that the weights of the values <= v sum to
+/// at least q of the total (a share within 1e-12 of q counts as reaching it: the weights are
+/// sums of sample intervals, rounded). nullopt when the total weight is 0. Weights >= 0.
+std::optional<double> weighted_quantile(std::span<const double> values, std::span<const double> weights, double q);
+
+}  // namespace marsadcs
