@@ -1,14 +1,17 @@
 #pragma once
 /// A Monte Carlo campaign file: a scenario plus [dispersions] (runs, seed and one sub-table per
 /// dispersed scenario key, addressed by its path, e.g. [dispersions.spacecraft.inertia]) and
-/// [requirements] (metric = maximum). Values are in the scenario file's units (deg, deg/s, km,
-/// kg m^2, ...). Run 0 is the nominal scenario; runs 1..N are drawn.
+/// [requirements] (metric = maximum; [requirements.MODE] per pointing mode and
+/// [requirements.mission] in_spec_fraction, README "Pointing requirements per mode"). Values are
+/// in the scenario file's units (deg, deg/s, km, kg m^2, ...). Run 0 is the nominal scenario;
+/// runs 1..N are drawn.
 #include <array>
 #include <cstdint>
 #include <string>
 #include <toml++/toml.h>
 #include <vector>
 
+#include "analysis/mode_requirements.hpp"
 #include "engine/scenario.hpp"
 
 namespace marsadcs {
@@ -32,10 +35,14 @@ struct Dispersion {
   std::string requested;
 };
 
+/// One requirement: a bound on a metric of the metric table (mc/metrics.hpp). Its runs.csv
+/// column is req_<metric>.
 struct Requirement {
-  std::string metric;  // a metric of the metric table (mc/metrics.hpp)
-  double max = 0.0;    // a run passes when metric <= max
+  std::string metric;     // [requirements] key, or the per-mode fraction it judges
+  double bound = 0.0;     // a run passes when metric <= bound (at_least: metric >= bound)
+  bool at_least = false;
   int line = 0;
+  bool meets(double v) const { return at_least ? v >= bound : v <= bound; }
 };
 
 struct Campaign {
@@ -47,7 +54,8 @@ struct Campaign {
   std::uint64_t seed = 0;
   bool has_runs = false, has_seed = false;
   std::vector<Dispersion> dispersions;  // in path order
-  std::vector<Requirement> requirements;
+  std::vector<Requirement> requirements;  // [requirements] in key order, then per mode, then mission
+  ModeBoundsSet mode_bounds;              // [requirements.MODE]
   /// Every dispersed column, in order.
   std::vector<std::string> columns() const;
 };
@@ -55,7 +63,7 @@ struct Campaign {
 /// Reads a campaign (InputError "FILE:LINE: key: what is wrong", like the scenario reader):
 /// unknown keys, a dispersion of a key that is not a numeric scenario key, parameters that
 /// cannot be met (sigma < 0, min >= max, ...), requirements on unknown metrics (mission-only
-/// metrics allowed only when mission is true).
+/// metrics allowed only when mission is true), per-mode bounds that are not positive numbers.
 Campaign load_campaign(const std::string& path, bool mission);
 Campaign parse_campaign(const std::string& text, const std::string& source, bool mission);
 

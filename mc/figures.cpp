@@ -53,7 +53,7 @@ Figure envelope_figure(const CampaignFigureInput& in) {
 Figure histogram_figure(const CampaignFigureInput& in) {
   Figure f;
   f.cols = 2;
-  const auto metrics = case_metrics_list(in.kase);
+  const auto metrics = case_metrics_list(in.kase, in.campaign->mode_bounds);
   f.width = in.width;
   f.height = int(in.height * 0.55 * ((metrics.size() + 1) / 2));
   f.title = "Metric histograms (" + std::to_string(in.rows->size()) + " runs)";
@@ -71,7 +71,7 @@ Figure histogram_figure(const CampaignFigureInput& in) {
       if (r.metric == mi.name) req = &r;
     if (!v.empty()) {
       double lo = *std::min_element(v.begin(), v.end()), hi = *std::max_element(v.begin(), v.end());
-      if (req) lo = std::min(lo, req->max), hi = std::max(hi, req->max);
+      if (req) lo = std::min(lo, req->bound), hi = std::max(hi, req->bound);
       if (!(hi > lo)) lo -= 0.5, hi += 0.5;
       const double margin = 0.04 * (hi - lo);
       p.x.range = AxisRange{lo - margin, hi + margin};  // the requirement line stays in view
@@ -84,7 +84,7 @@ Figure histogram_figure(const CampaignFigureInput& in) {
                             double(count[std::size_t(b)]), {70, 110, 170, 255}, ""});
     }
     if (req) {
-      p.markers.push_back({req->max, "", {200, 40, 40, 230}});
+      p.markers.push_back({req->bound, "", {200, 40, 40, 230}});
       p.marker_legend = "requirement";
     }
     f.panels.push_back(std::move(p));

@@ -5,6 +5,7 @@
 
 #include "analysis/analysis.hpp"
 #include "analysis/metrics.hpp"
+#include "engine/modes.hpp"
 
 namespace marsadcs {
 
@@ -21,16 +22,45 @@ const std::vector<MetricInfo>& metric_table() {
       {Metric::n_switches, "n_switches", "mode switches", "-", true, "number of mode switches in the mission"},
       {Metric::worst_slew_settle_s, "worst_slew_settle_s", "longest slew settling time", "s", true,
        "largest 95 % settling time of the slews after the mission's switches"},
+      {Metric::in_spec_fraction, "in_spec_fraction", "time in spec", "-", false,
+       "share of the counted time of every mode with [requirements.MODE] in which both bounds of the mode hold",
+       Mode::none, true},
   };
-  return table;
+  static const std::vector<MetricInfo> full = [] {
+    std::vector<MetricInfo> t = table;
+    for (Mode m : pointing_modes()) {
+      const std::string mode = mode_name(m), label = mode_info(m).short_label;
+      auto add = [&](ModeMetric k, const char* name, const std::string& l, const char* unit, const std::string& what) {
+        t.push_back({mode_metric(m, k), mode + "_" + name, label + " " + l, unit, false, what + " in " + mode_info(m).label + ", after each switch's settle allowance", m, k != ModeMetric::counted_s});
+      };
+      add(ModeMetric::counted_s, "counted_s", "counted time", "s", "time counted");
+      add(ModeMetric::accuracy_p99_deg, "accuracy_p99_deg", "pointing error p99", "deg", "time-weighted p99 of 4 atan |\u03c3_{B/R}|");
+      add(ModeMetric::accuracy_fraction, "accuracy_fraction", "share within accuracy", "-", "share of the counted time with the pointing error within accuracy_deg");
+      add(ModeMetric::stability_p99_deg_s, "stability_p99_deg_s", "rate error p99", "deg/s", "time-weighted p99 of |\u03c9_{B/R}|");
+      add(ModeMetric::stability_fraction, "stability_fraction", "share within stability", "-", "share of the counted time with the rate error within stability_deg_s");
+    }
+    return t;
+  }();
+  return full;
+}
+
+Metric mode_metric(Mode m, ModeMetric k) {
+  const auto& modes = pointing_modes();
+  const auto pos = std::find(modes.begin(), modes.end(), m) - modes.begin();
+  return Metric(int(Metric::in_spec_fraction) + 1 + int(pos) * kModeMetricCount + int(k));
 }
 
 const MetricInfo& metric_info(Metric m) { return metric_table()[static_cast<int>(m)]; }
 
-std::vector<Metric> case_metrics_list(Case c) {
+std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds) {
+  const bool any = std::any_of(bounds.begin(), bounds.end(), [](const auto& b) { return b.has_value(); });
   std::vector<Metric> out;
-  for (const MetricInfo& m : metric_table())
-    if (c.mission || !m.mission_only) out.push_back(m.metric);
+  for (const MetricInfo& m : metric_table()) {
+    if (m.mission_only && !c.mission) continue;
+    if (m.metric == Metric::in_spec_fraction && !any) continue;
+    if (m.mode != Mode::none && !bounds[std::size_t(m.mode)]) continue;
+    out.push_back(m.metric);
+  }
   return out;
 }
 
@@ -49,7 +79,8 @@ const char* status_name(RunStatus s) {
   return "";
 }
 
-RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events) {
+RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                       const ModeBoundsSet& bounds) {
   RunMetrics r;
   auto set = [&](Metric m, std::optional<double> v) { r.value[static_cast<int>(m)] = v; };
   const CaseMetrics acq = window_metrics(samples, samples.front().t, acquisition_end(c, samples, events));
@@ -75,6 +106,19 @@ RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::ve
       worst = std::max(worst.value_or(0.0), *s.metrics.settling_time);
     }
     set(Metric::worst_slew_settle_s, worst);
+  }
+  if (std::any_of(bounds.begin(), bounds.end(), [](const auto& b) { return b.has_value(); })) {
+    const ModeRequirementMetrics mr = mode_requirement_metrics(samples, bounds);
+    set(Metric::in_spec_fraction, mr.in_spec_fraction);
+    for (Mode m : pointing_modes()) {
+      if (!bounds[std::size_t(m)]) continue;
+      const PointingStats& st = mr.modes[std::size_t(m)];
+      set(mode_metric(m, ModeMetric::counted_s), st.counted_s);
+      set(mode_metric(m, ModeMetric::accuracy_p99_deg), st.accuracy_p99_deg);
+      set(mode_metric(m, ModeMetric::accuracy_fraction), st.accuracy_fraction);
+      set(mode_metric(m, ModeMetric::stability_p99_deg_s), st.stability_p99_deg_s);
+      set(mode_metric(m, ModeMetric::stability_fraction), st.stability_fraction);
+    }
   }
   return r;
 }

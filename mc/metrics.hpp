@@ -1,32 +1,43 @@
 #pragma once
 /// What a campaign measures per run: the metric table (one home for names, units, labels) and
 /// the measurement of one trajectory, built on the report's metrics (analysis/metrics.hpp) so a
-/// campaign's settling time is the report's.
-#include <array>
+/// campaign's settling time is the report's, and its per-mode accuracy and stability the
+/// report's (analysis/mode_requirements.hpp).
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "analysis/mode_requirements.hpp"
 #include "engine/simulate.hpp"
 
 namespace marsadcs {
 
-enum class Metric { settle_s, overshoot_pct, peak_u_Nm, max_rate_deg_s, final_error_deg, n_switches, worst_slew_settle_s };
-inline constexpr int kMetricCount = 7;
+/// The whole-run metrics, then in_spec_fraction; the per-mode metrics follow (mode_metric).
+enum class Metric : int { settle_s, overshoot_pct, peak_u_Nm, max_rate_deg_s, final_error_deg, n_switches, worst_slew_settle_s, in_spec_fraction };
+/// The metrics of each pointing mode with [requirements.MODE], "MODE_<name>" in the table.
+enum class ModeMetric : int { counted_s, accuracy_p99_deg, accuracy_fraction, stability_p99_deg_s, stability_fraction };
+inline constexpr int kModeMetricCount = 5;
+/// The metric of kind k of pointing mode m.
+Metric mode_metric(Mode m, ModeMetric k);
 
 struct MetricInfo {
   Metric metric;
-  const char* name;         // runs.csv / summary.csv column, [requirements] key
-  const char* label;        // for pages and plot axes (plot markup)
+  std::string name;         // runs.csv / summary.csv column, [requirements] key (whole-run metrics)
+  std::string label;        // for pages and plot axes (plot markup)
   const char* unit;         // "s", "%", "N m", "deg/s", "deg", "-"
   bool mission_only;
-  const char* description;  // one sentence for the page
+  std::string description;  // one sentence for the page
+  Mode mode = Mode::none;   // a per-mode metric's mode
+  bool windowed = false;    // measured over mode windows: defined only when they counted time
 };
-/// The metrics in column order.
+/// The metrics in column order (index = Metric value).
 const std::vector<MetricInfo>& metric_table();
 const MetricInfo& metric_info(Metric m);
-/// The metrics of a case (the mission has the two switch metrics too).
-std::vector<Metric> case_metrics_list(Case c);
+/// Number of metrics in the table.
+inline int metric_count() { return int(metric_table().size()); }
+/// The metrics of a case (the mission has the two switch metrics too) and, when some mode has
+/// bounds, in_spec_fraction and the per-mode metrics of every mode with bounds.
+std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds = {});
 /// Metric by name; nullptr when unknown.
 const MetricInfo* find_metric(const std::string& name);
 
@@ -37,7 +48,8 @@ const char* status_name(RunStatus s);
 struct RunMetrics {
   RunStatus status = RunStatus::ok;
   std::string error;                                        // why, when not ok
-  std::array<std::optional<double>, kMetricCount> value{};  // nullopt: not defined (not settled, not ok)
+  /// Per metric of the table; nullopt: not defined (not settled, not exercised, not ok).
+  std::vector<std::optional<double>> value = std::vector<std::optional<double>>(std::size_t(metric_count()));
   std::optional<double> get(Metric m) const { return value[static_cast<int>(m)]; }
 };
 
@@ -45,7 +57,10 @@ struct RunMetrics {
 /// acquisition (single-mode: the whole run; mission: until the first switch, as the report),
 /// peak_u_Nm = max |u_B,i|, max_rate_deg_s = max |omega_BN_B|, final_error_deg at the last
 /// sample, and for the mission n_switches and the longest slew settling time (nullopt when a
-/// slew does not settle before the next switch).
-RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events);
+/// slew does not settle before the next switch); with bounds, the per-mode metrics of the modes
+/// with bounds (MODE_counted_s 0 and the others nullopt when a mode counted no time) and
+/// in_spec_fraction.
+RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                       const ModeBoundsSet& bounds = {});
 
 }  // namespace marsadcs

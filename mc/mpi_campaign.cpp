@@ -35,16 +35,17 @@ constexpr double kRootSilenceSeconds = 60.0;  // a rank's longest wait for rank 
 // binary on one kind of machine):
 //   0  int64   run
 //   8  uint64  key
-//  16  uint8   status; uint8 defined-metrics mask (bit m); uint8 pass; uint8 0; uint32 error length
-//  24  double  metric value [kMetricCount] (0 when not defined)
-//  80  double  drawn value [columns]
+//  16  uint8   status; uint8 pass; uint16 0; uint32 error length
+//  24  uint64  defined-metrics mask (bit m)
+//  32  double  metric value [metric_count()] (0 when not defined)
+//  ..  double  drawn value [columns]
 //  ..  uint8   requirement met [requirements]
 // A chunk's message is int64 first, int64 last, its rows in run order, then the error texts of
 // its rows that did not end ok, one after the other.
 struct RowLayout {
   std::size_t columns = 0, requirements = 0;
-  static constexpr std::size_t kHeader = 24 + 8 * kMetricCount;
-  std::size_t bytes() const { return kHeader + 8 * columns + requirements; }
+  static std::size_t header() { return 32 + 8 * std::size_t(metric_count()); }
+  std::size_t bytes() const { return header() + 8 * columns + requirements; }
 };
 
 template <typename T>
@@ -71,19 +72,19 @@ void pack_row(std::vector<char>& buf, const RowLayout& L, const RunRow& r) {
   buf.resize(at + L.bytes(), 0);
   put(buf, at, std::int64_t(r.run));
   put(buf, at + 8, r.key);
-  std::uint8_t mask = 0;
-  for (int m = 0; m < kMetricCount; ++m)
-    if (r.metrics.value[std::size_t(m)]) {
-      mask |= std::uint8_t(1u << m);
-      put(buf, at + 24 + 8 * std::size_t(m), *r.metrics.value[std::size_t(m)]);
+  std::uint64_t mask = 0;
+  for (std::size_t m = 0; m < r.metrics.value.size(); ++m)
+    if (r.metrics.value[m]) {
+      mask |= std::uint64_t(1) << m;
+      put(buf, at + 32 + 8 * m, *r.metrics.value[m]);
     }
   put(buf, at + 16, std::uint8_t(r.metrics.status));
-  put(buf, at + 17, mask);
-  put(buf, at + 18, std::uint8_t(r.pass));
+  put(buf, at + 17, std::uint8_t(r.pass));
   put(buf, at + 20, std::uint32_t(r.metrics.error.size()));
-  for (std::size_t k = 0; k < L.columns; ++k) put(buf, at + RowLayout::kHeader + 8 * k, r.values[k]);
+  put(buf, at + 24, mask);
+  for (std::size_t k = 0; k < L.columns; ++k) put(buf, at + RowLayout::header() + 8 * k, r.values[k]);
   for (std::size_t k = 0; k < L.requirements; ++k)
-    put(buf, at + RowLayout::kHeader + 8 * L.columns + k, std::uint8_t(r.req[k]));
+    put(buf, at + RowLayout::header() + 8 * L.columns + k, std::uint8_t(r.req[k]));
 }
 
 // The rows of a chunk message into rows[run - first_run]; how many.
@@ -98,14 +99,14 @@ long unpack_rows(const std::vector<char>& buf, const RowLayout& L, std::vector<R
     r.run = long(get<std::int64_t>(buf, at));
     r.key = get<std::uint64_t>(buf, at + 8);
     r.metrics.status = RunStatus(get<std::uint8_t>(buf, at + 16));
-    const auto mask = get<std::uint8_t>(buf, at + 17);
-    r.pass = get<std::uint8_t>(buf, at + 18) != 0;
+    r.pass = get<std::uint8_t>(buf, at + 17) != 0;
     const auto error_len = get<std::uint32_t>(buf, at + 20);
-    for (int m = 0; m < kMetricCount; ++m)
-      if (mask & (1u << m)) r.metrics.value[std::size_t(m)] = get<double>(buf, at + 24 + 8 * std::size_t(m));
-    for (std::size_t k = 0; k < L.columns; ++k) r.values.push_back(get<double>(buf, at + RowLayout::kHeader + 8 * k));
+    const auto mask = get<std::uint64_t>(buf, at + 24);
+    for (std::size_t m = 0; m < r.metrics.value.size(); ++m)
+      if (mask & (std::uint64_t(1) << m)) r.metrics.value[m] = get<double>(buf, at + 32 + 8 * m);
+    for (std::size_t k = 0; k < L.columns; ++k) r.values.push_back(get<double>(buf, at + RowLayout::header() + 8 * k));
     for (std::size_t k = 0; k < L.requirements; ++k)
-      r.req.push_back(get<std::uint8_t>(buf, at + RowLayout::kHeader + 8 * L.columns + k) != 0);
+      r.req.push_back(get<std::uint8_t>(buf, at + RowLayout::header() + 8 * L.columns + k) != 0);
     if (text + error_len > buf.size()) throw std::runtime_error("a chunk message is cut short");
     r.metrics.error.assign(buf.data() + text, error_len);
     text += error_len;
@@ -114,7 +115,10 @@ long unpack_rows(const std::vector<char>& buf, const RowLayout& L, std::vector<R
   return n;
 }
 
-RowLayout layout_of(const RunBatch& b) { return {b.campaign->columns().size(), b.campaign->requirements.size()}; }
+RowLayout layout_of(const RunBatch& b) {
+  if (metric_count() > 64) throw std::logic_error("the row layout's metric mask holds 64 metrics");
+  return {b.campaign->columns().size(), b.campaign->requirements.size()};
+}
 
 std::string runs_text(long first, long last) {
   return first == last ? "run " + std::to_string(first) : "runs " + std::to_string(first) + "-" + std::to_string(last);

@@ -1,5 +1,6 @@
 #include "mc/outputs.hpp"
 
+#include "engine/modes.hpp"
 #include "io/trajectory_csv.hpp"
 
 namespace marsadcs {
@@ -8,28 +9,39 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
   CampaignSummary s;
   s.runs = rows.size();
   for (const RunRow& r : rows) s.ok += r.metrics.status == RunStatus::ok;
-  for (Metric m : case_metrics_list(kase)) {
+  for (Metric m : case_metrics_list(kase, c.mode_bounds)) {
     std::vector<double> v;
     for (const RunRow& r : rows)
       if (auto x = r.metrics.get(m)) v.push_back(*x);
     s.metrics.emplace_back(m, summarize(v));
   }
-  auto pass_stat = [&](std::string name, std::string metric, double max, auto&& passed) {
-    PassStat p{std::move(name), std::move(metric), max, 0, rows.size(), 0.0, 0.0};
-    for (const RunRow& r : rows) p.passed += passed(r);
+  for (Mode m : pointing_modes())
+    if (c.mode_bounds[std::size_t(m)]) {
+      NotExercised ne{m, 0};
+      for (const RunRow& r : rows)
+        ne.runs += r.metrics.status == RunStatus::ok && r.metrics.get(mode_metric(m, ModeMetric::counted_s)).value_or(0.0) == 0.0;
+      s.not_exercised.push_back(ne);
+    }
+  auto pass_stat = [&](std::string name, const Requirement* req, auto&& passed) {
+    PassStat p{std::move(name), req ? req->metric : "", req ? req->bound : 0.0, req && req->at_least, 0, rows.size()};
+    const MetricInfo* m = req ? find_metric(req->metric) : nullptr;
+    for (const RunRow& r : rows) {
+      p.passed += passed(r);
+      p.not_exercised += m && m->windowed && r.metrics.status == RunStatus::ok && !r.metrics.get(m->metric);
+    }
     p.fraction = p.n ? double(p.passed) / double(p.n) : 0.0;
     p.lower95 = clopper_pearson_lower(p.passed, p.n);
     return p;
   };
   for (std::size_t k = 0; k < c.requirements.size(); ++k)
-    s.requirements.push_back(pass_stat("req_" + c.requirements[k].metric, c.requirements[k].metric,
-                                       c.requirements[k].max, [k](const RunRow& r) { return r.req[k]; }));
-  s.requirements.push_back(pass_stat("pass", "", 0.0, [](const RunRow& r) { return r.pass; }));
+    s.requirements.push_back(pass_stat("req_" + c.requirements[k].metric, &c.requirements[k],
+                                       [k](const RunRow& r) { return r.req[k]; }));
+  s.requirements.push_back(pass_stat("pass", nullptr, [](const RunRow& r) { return r.pass; }));
   return s;
 }
 
 void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows) {
-  const auto metrics = case_metrics_list(kase);
+  const auto metrics = case_metrics_list(kase, c.mode_bounds);
   o << "run,seed";
   for (const auto& col : c.columns()) o << "," << col;
   for (Metric m : metrics) o << "," << metric_info(m).name;
@@ -58,6 +70,7 @@ void write_summary_csv(std::ostream& o, const CampaignSummary& s) {
     for (double v : {st.mean, st.std, st.min, st.p01, st.p05, st.p50, st.p95, st.p99, st.max}) o << "," << format_double(v);
     o << "," << st.n << ",,\n";
   }
+  for (const NotExercised& ne : s.not_exercised) o << "not_exercised_" << mode_name(ne.mode) << ",,,,,,,,,," << ne.runs << ",,\n";
   for (const PassStat& p : s.requirements)
     o << p.name << ",,,,,,,,,," << p.n << "," << format_double(p.fraction) << "," << format_double(p.lower95) << "\n";
 }

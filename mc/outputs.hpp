@@ -13,13 +13,22 @@ namespace marsadcs {
 struct PassStat {
   std::string name;        // "req_settle_s", or "pass" for all requirements together
   std::string metric;      // the metric ("" for pass)
-  double max = 0.0;        // the requirement [metric's unit]
+  double bound = 0.0;      // the requirement [metric's unit]
+  bool at_least = false;   // metric >= bound (else <=)
   std::size_t passed = 0, n = 0;
+  std::size_t not_exercised = 0;  // per-mode and mission requirements: ok runs that counted no time
   double fraction = 0.0, lower95 = 0.0;
+};
+
+/// Runs that never counted time in a mode with bounds.
+struct NotExercised {
+  Mode mode = Mode::none;
+  std::size_t runs = 0;  // ok runs with MODE_counted_s = 0
 };
 
 struct CampaignSummary {
   std::vector<std::pair<Metric, SummaryStats>> metrics;  // the case's metrics, in table order
+  std::vector<NotExercised> not_exercised;               // per mode with bounds, in mode order
   std::vector<PassStat> requirements;                   // per requirement, then "pass"
   std::size_t runs = 0, ok = 0;                          // runs, runs that did not diverge or fail
 };
@@ -32,7 +41,9 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
 void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows);
 
 /// summary.csv: metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95. Metric
-/// rows leave the pass cells empty; requirement rows (req_NAME, pass) fill only n and the pass cells.
+/// rows leave the pass cells empty; not_exercised_MODE rows (per mode with bounds) fill only n,
+/// the runs that counted no time in it; requirement rows (req_NAME, pass) fill only n and the
+/// pass cells.
 void write_summary_csv(std::ostream& o, const CampaignSummary& s);
 
 }  // namespace marsadcs

@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "engine/modes.hpp"
 #include "io/run_folder.hpp"
 #include "mc/figures.hpp"
 #include "report/html.hpp"
@@ -17,6 +18,30 @@ std::string num(double x, int decimals = 3) { return reader_number(x, decimals);
 std::string pct(double f, int decimals = 1) { return reader_number(100.0 * f, decimals) + " %"; }
 
 std::string unit_of(const MetricInfo& m) { return std::string(m.unit) == "-" ? "" : std::string(" ") + m.unit; }
+
+// A requirement line of the table (HTML): what is bounded, and what the passing runs do.
+struct RequirementText {
+  std::string what, statement;
+};
+
+RequirementText requirement_text(const Campaign& c, const PassStat& p, const MetricInfo* m) {
+  if (!m) return {"all requirements", "meet every requirement"};
+  if (m->metric == Metric::in_spec_fraction)
+    return {"in spec &ge; " + pct(p.bound) + " of the counted time",
+            "are in spec (both bounds of the current mode) for at least " + pct(p.bound) +
+                " of the time counted in the modes with requirements"};
+  if (m->mode == Mode::none)
+    return {m->name + " &le; " + num(p.bound) + html_escape(unit_of(*m)),
+            "have " + subscripts(m->label) + " within " + num(p.bound) + html_escape(unit_of(*m))};
+  const ModeBounds& b = *c.mode_bounds[std::size_t(m->mode)];
+  const bool accuracy = m->metric == mode_metric(m->mode, ModeMetric::accuracy_fraction);
+  const std::string mode = html_escape(mode_info(m->mode).short_label);
+  const std::string bound = accuracy ? "pointing error &le; " + num(b.accuracy_deg) + " deg"
+                                     : "rate error &le; " + num(b.stability_deg_s, 4) + " deg/s";
+  return {mode + (accuracy ? " accuracy: " : " stability: ") + bound + ", &ge; " + pct(p.bound),
+          "keep the " + bound + " for at least " + pct(p.bound) + " of the time counted in " + mode + " (from " +
+              num(b.settle_allowance_s, 0) + " s after each switch into it)"};
+}
 
 }  // namespace
 
@@ -57,16 +82,19 @@ std::string campaign_html(const McPageInput& in) {
   if (c.requirements.empty()) {
     o << "<p>The campaign file has no <code>[requirements]</code>: statistics only.</p>\n";
   } else {
-    o << "<p>A run passes a requirement when its metric does not exceed the maximum (a run that diverged fails every "
-         "requirement). The lower bound is the one-sided 95 % Clopper-Pearson bound: with 95 % confidence the true pass "
-         "probability is at least that.</p>\n<div class=\"table-wrap\"><table class=\"checks\"><thead><tr><th>requirement</th>"
-         "<th>passed</th><th>pass fraction</th><th>95 % lower bound</th><th>statement</th></tr></thead><tbody>\n";
+    o << "<p>A run passes a whole-run requirement when its metric does not exceed the maximum, a per-mode requirement "
+         "when the share of the mode's counted time (after each switch's settle allowance) within the bound is at "
+         "least the required share. A run that diverged fails every requirement; a run that counted no time in a "
+         "mode with a requirement is <em>not exercised</em> there, counted on its own and not a pass. The lower bound "
+         "is the one-sided 95 % Clopper-Pearson bound: with 95 % confidence the true pass probability is at least "
+         "that.</p>\n<div class=\"table-wrap\"><table class=\"checks\"><thead><tr><th>requirement</th>"
+         "<th>passed</th><th>not exercised</th><th>pass fraction</th><th>95 % lower bound</th><th>statement</th></tr></thead><tbody>\n";
     for (const PassStat& p : s.requirements) {
       const MetricInfo* m = p.metric.empty() ? nullptr : find_metric(p.metric);
-      const std::string what = m ? std::string(m->name) + " &le; " + num(p.max) + html_escape(unit_of(*m)) : "all requirements";
-      o << "<tr><th>" << what << "</th><td>" << p.passed << " / " << p.n << "</td><td>" << pct(p.fraction)
-        << "</td><td>" << pct(p.lower95) << "</td><td>" << pct(p.fraction) << " of " << p.n << " runs "
-        << (m ? "have " + subscripts(m->label) + " within " + num(p.max) + html_escape(unit_of(*m)) : std::string("meet every requirement"))
+      const RequirementText t = requirement_text(c, p, m);
+      o << "<tr><th>" << t.what << "</th><td>" << p.passed << " / " << p.n << "</td><td>"
+        << (m && m->windowed ? std::to_string(p.not_exercised) : std::string("-")) << "</td><td>" << pct(p.fraction)
+        << "</td><td>" << pct(p.lower95) << "</td><td>" << pct(p.fraction) << " of " << p.n << " runs " << t.statement
         << "; at least " << pct(p.lower95) << " with 95 % confidence</td></tr>\n";
     }
     o << "</tbody></table></div>\n";

@@ -34,14 +34,14 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::
     row.metrics.error = e.what();
   }
   if (row.metrics.status == RunStatus::ok) {
-    row.metrics = measure_run(kase, buffer, events);
+    row.metrics = measure_run(kase, buffer, events, c.mode_bounds);
     if (env)
       for (const Sample& x : buffer) env->add_sigma2(x.t, x.sigma_BR.squaredNorm());
   }
   row.pass = row.metrics.status == RunStatus::ok;
   for (const Requirement& r : c.requirements) {
     const auto v = row.metrics.get(find_metric(r.metric)->metric);
-    const bool ok = row.metrics.status == RunStatus::ok && v && *v <= r.max;
+    const bool ok = row.metrics.status == RunStatus::ok && v && r.meets(*v);
     row.req.push_back(ok);
     row.pass = row.pass && ok;
   }

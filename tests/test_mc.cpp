@@ -420,3 +420,89 @@ TEST_CASE("mc: a plug-in law gives the same runs.csv at --jobs 1 and 2; compare 
   CHECK(same.exit_code == 0);
   CHECK(std::filesystem::exists(dir + "/cmp/index.html"));
 }
+
+TEST_CASE("campaign files: per-mode requirements are read with defaults and refused with file:line", "[mc]") {
+  auto err = [](const std::string& t) { return error_of(t); };
+  CHECK_THAT(err("[requirements.gmo]\naccuracy = 1.0\n"),
+             Catch::Contains("c.toml:2") && Catch::Contains("unknown key 'accuracy'") &&
+                 Catch::Contains("did you mean 'accuracy_deg'"));
+  CHECK_THAT(err("[requirements.gmo]\naccuracy_fraction = 1.5\n"), Catch::Contains("c.toml:2") && Catch::Contains("(0, 1]"));
+  CHECK_THAT(err("[requirements.sun]\nstability_deg_s = 0\n"), Catch::Contains("must be > 0"));
+  CHECK_THAT(err("[requirements.nadir]\nsettle_allowance_s = -1\n"), Catch::Contains("must be >= 0 s"));
+  CHECK_THAT(err("[requirements]\ngmo = 3\n"), Catch::Contains("c.toml:2") && Catch::Contains("must be a table [requirements.gmo]"));
+  CHECK_THAT(err("[requirements.mission]\nin_spec_fraction = 0.9\n"),
+             Catch::Contains("c.toml:2") && Catch::Contains("add at least one [requirements.MODE]"));
+  CHECK_THAT(err("[requirements.gmo]\n[requirements.mission]\nin_spec = 0.9\n"), Catch::Contains("did you mean 'in_spec_fraction'"));
+  // A per-mode metric is not a whole-run maximum.
+  CHECK_THAT(err("[requirements]\ngmo_accuracy_p99_deg = 1.0\n"), Catch::Contains("[requirements.MODE]"));
+  // Keys absent from a mode's table take the run report's defaults; the whole-run requirements
+  // come first, then two per mode (mode table order), then the mission's.
+  const Campaign c = parse_campaign("[requirements]\nsettle_s = 400.0\n[requirements.mission]\nin_spec_fraction = 0.8\n"
+                                    "[requirements.gmo]\naccuracy_deg = 2.0\n[requirements.sun]\n",
+                                    "c.toml", true);
+  REQUIRE(c.mode_bounds[std::size_t(Mode::gmo)]);
+  CHECK(c.mode_bounds[std::size_t(Mode::gmo)]->accuracy_deg == 2.0);
+  CHECK(c.mode_bounds[std::size_t(Mode::gmo)]->settle_allowance_s == default_mode_bounds(Mode::gmo).settle_allowance_s);
+  CHECK(c.mode_bounds[std::size_t(Mode::sun)]->stability_deg_s == default_mode_bounds(Mode::sun).stability_deg_s);
+  CHECK_FALSE(c.mode_bounds[std::size_t(Mode::nadir)]);
+  std::vector<std::string> names;
+  for (const Requirement& r : c.requirements) names.push_back(r.metric);
+  CHECK(names == std::vector<std::string>{"settle_s", "sun_accuracy_fraction", "sun_stability_fraction",
+                                          "gmo_accuracy_fraction", "gmo_stability_fraction", "in_spec_fraction"});
+  CHECK(c.requirements.back().bound == 0.8);
+  CHECK(c.requirements.back().at_least);
+}
+
+TEST_CASE("mc: per-mode requirements give their columns, byte-identical at --jobs 1 and 2; not exercised is no pass", "[mc][cli]") {
+  // The small campaign (2500 s missions, the orbit phase dispersed: some runs never reach every
+  // mode) with a requirement per mode and the mission's time in spec.
+  const std::string dir = scratch_dir("mc_modes");
+  const std::string c = dir + "/c.toml";
+  std::ofstream(c) << kSmallCampaign
+                   << "[requirements.sun]\nsettle_allowance_s = 300.0\naccuracy_deg = 0.5\nstability_deg_s = 0.01\n"
+                      "[requirements.nadir]\n[requirements.gmo]\naccuracy_fraction = 0.95\n"
+                      "[requirements.mission]\nin_spec_fraction = 0.9\n";
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --jobs 1 --worst 0 --out '" + dir + "/a'", dir).exit_code == 0);
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --jobs 2 --worst 0 --out '" + dir + "/b'", dir).exit_code == 0);
+  const std::string runs = slurp(dir + "/a/runs.csv"), summary = slurp(dir + "/a/summary.csv");
+  CHECK(runs == slurp(dir + "/b/runs.csv"));
+  CHECK(summary == slurp(dir + "/b/summary.csv"));
+  std::istringstream lines(runs);
+  std::string header, line;
+  std::getline(lines, header);
+  const auto idx = header_index(header);
+  for (const char* col : {"in_spec_fraction", "gmo_counted_s", "gmo_accuracy_p99_deg", "gmo_accuracy_fraction",
+                          "gmo_stability_p99_deg_s", "gmo_stability_fraction", "sun_accuracy_fraction", "nadir_counted_s",
+                          "req_sun_accuracy_fraction", "req_gmo_stability_fraction", "req_in_spec_fraction"})
+    CHECK(idx.count(col) == 1);
+  // Each requirement column follows from its metric and bound; a mode without counted time has
+  // empty metric cells and fails. Count those runs per mode as summary.csv must.
+  std::map<std::string, std::size_t> not_exercised;
+  const std::map<std::string, double> share = {{"sun", 0.99}, {"nadir", 0.99}, {"gmo", 0.95}};
+  std::size_t rows = 0;
+  while (std::getline(lines, line)) {
+    const auto row = split(line);
+    ++rows;
+    REQUIRE(row[idx.at("status")] == "ok");
+    for (const auto& [mode, f] : share) {
+      const std::string counted = row[idx.at(mode + "_counted_s")];
+      REQUIRE_FALSE(counted.empty());
+      for (const char* kind : {"accuracy", "stability"}) {
+        const std::string v = row[idx.at(mode + "_" + kind + "_fraction")];
+        CHECK(v.empty() == (std::stod(counted) == 0.0));
+        CHECK(row[idx.at("req_" + mode + "_" + kind + "_fraction")] == (!v.empty() && std::stod(v) >= f ? "1" : "0"));
+      }
+      not_exercised[mode] += std::stod(counted) == 0.0;
+    }
+    const std::string in_spec = row[idx.at("in_spec_fraction")];
+    CHECK(row[idx.at("req_in_spec_fraction")] == (!in_spec.empty() && std::stod(in_spec) >= 0.9 ? "1" : "0"));
+  }
+  CHECK(rows == 24);
+  for (const auto& [mode, n] : not_exercised)
+    CHECK_THAT(summary, Catch::Contains("\nnot_exercised_" + mode + ",,,,,,,,,," + std::to_string(n) + ",,\n"));
+  // A single-mode campaign never enters the other modes: every run not exercised there, none passing.
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --case sun --runs 6 --jobs 2 --worst 0 --out '" + dir + "/sun'", dir).exit_code == 0);
+  const std::string sun = slurp(dir + "/sun/summary.csv");
+  CHECK_THAT(sun, Catch::Contains("\nnot_exercised_gmo,,,,,,,,,,6,,\n") && Catch::Contains("\nreq_gmo_accuracy_fraction,,,,,,,,,,6,0,0\n"));
+  CHECK_THAT(slurp(dir + "/sun/index.html"), Catch::Contains("GMO accuracy"));
+}
