@@ -243,10 +243,8 @@ std::string list_text(std::span<const char* const> keys) {
   return list;
 }
 
-// [requirements.MODE]: every key optional (the run report's defaults); two requirements, the
-// shares within the accuracy and the stability bound, each at least accuracy_fraction.
-void read_mode_bounds(Campaign& c, const CampaignReader& rd, const std::string& key, const toml::node& node,
-                      std::vector<Requirement>& out) {
+// [requirements.MODE]: every key optional (the run report's defaults).
+void read_mode_bounds(Campaign& c, const CampaignReader& rd, const std::string& key, const toml::node& node) {
   const std::string name = "requirements." + key;
   const toml::table* t = node.as_table();
   if (!t) rd.fail(node, name + ": must be a table [" + name + "] (keys " + list_text(kModeKeys) + ")");
@@ -270,9 +268,15 @@ void read_mode_bounds(Campaign& c, const CampaignReader& rd, const std::string& 
     if (kk == "accuracy_fraction" && !(*field > 0 && *field <= 1)) rd.fail(v, full + ": must be in (0, 1]");
   }
   c.mode_bounds[std::size_t(mode)] = b;
-  const int line = int(node.source().begin.line);
-  out.push_back({metric_info(mode_metric(mode, ModeMetric::accuracy_fraction)).name, b.accuracy_fraction, true, line});
-  out.push_back({metric_info(mode_metric(mode, ModeMetric::stability_fraction)).name, b.accuracy_fraction, true, line});
+}
+
+// The two requirements of every mode with bounds, in mode table order: the shares within the
+// accuracy and the stability bound, each at least accuracy_fraction.
+void add_mode_requirements(Campaign& c, const std::array<int, 4>& lines) {
+  for (Mode m : pointing_modes())
+    if (const auto& b = c.mode_bounds[std::size_t(m)])
+      for (ModeMetric k : {ModeMetric::accuracy_fraction, ModeMetric::stability_fraction})
+        c.requirements.push_back({metric_info(mode_metric(m, k)).name, b->accuracy_fraction, true, lines[std::size_t(m)]});
 }
 
 // [requirements.mission] in_spec_fraction: a share of the counted time of the modes with bounds.
@@ -360,7 +364,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
     std::vector<std::string> names;
     for (const MetricInfo& m : metric_table())
       if ((mission || !m.mission_only) && m.mode == Mode::none && !m.windowed) names.push_back(m.name);
-    std::vector<Requirement> per_mode;
+    std::array<int, 4> mode_lines{};
     const toml::node* mission_table = nullptr;
     for (auto&& [k, node] : *t) {
       const std::string key(k.str());
@@ -369,7 +373,8 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
         continue;
       }
       if (is_mode_key(key)) {
-        read_mode_bounds(c, rd, key, node, per_mode);
+        read_mode_bounds(c, rd, key, node);
+        mode_lines[std::size_t(mode_from_name(key))] = int(node.source().begin.line);
         continue;
       }
       const MetricInfo* m = find_metric(key);
@@ -386,7 +391,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
       if (v < 0) rd.fail(node, "requirements." + key + ": a requirement is a maximum and must be >= 0");
       c.requirements.push_back({key, v, false, int(node.source().begin.line)});
     }
-    c.requirements.insert(c.requirements.end(), per_mode.begin(), per_mode.end());
+    add_mode_requirements(c, mode_lines);
     if (mission_table) read_mission_requirement(c, rd, *mission_table);
   }
   return c;

@@ -423,8 +423,8 @@ TEST_CASE("mc: a plug-in law gives the same runs.csv at --jobs 1 and 2; compare 
 
 TEST_CASE("campaign files: per-mode requirements are read with defaults and refused with file:line", "[mc]") {
   auto err = [](const std::string& t) { return error_of(t); };
-  CHECK_THAT(err("[requirements.gmo]\naccuracy = 1.0\n"),
-             Catch::Contains("c.toml:2") && Catch::Contains("unknown key 'accuracy'") &&
+  CHECK_THAT(err("[requirements.gmo]\nacuracy_deg = 1.0\n"),
+             Catch::Contains("c.toml:2") && Catch::Contains("unknown key 'acuracy_deg'") &&
                  Catch::Contains("did you mean 'accuracy_deg'"));
   CHECK_THAT(err("[requirements.gmo]\naccuracy_fraction = 1.5\n"), Catch::Contains("c.toml:2") && Catch::Contains("(0, 1]"));
   CHECK_THAT(err("[requirements.sun]\nstability_deg_s = 0\n"), Catch::Contains("must be > 0"));
@@ -432,7 +432,7 @@ TEST_CASE("campaign files: per-mode requirements are read with defaults and refu
   CHECK_THAT(err("[requirements]\ngmo = 3\n"), Catch::Contains("c.toml:2") && Catch::Contains("must be a table [requirements.gmo]"));
   CHECK_THAT(err("[requirements.mission]\nin_spec_fraction = 0.9\n"),
              Catch::Contains("c.toml:2") && Catch::Contains("add at least one [requirements.MODE]"));
-  CHECK_THAT(err("[requirements.gmo]\n[requirements.mission]\nin_spec = 0.9\n"), Catch::Contains("did you mean 'in_spec_fraction'"));
+  CHECK_THAT(err("[requirements.gmo]\n[requirements.mission]\nin_spec_fracton = 0.9\n"), Catch::Contains("did you mean 'in_spec_fraction'"));
   // A per-mode metric is not a whole-run maximum.
   CHECK_THAT(err("[requirements]\ngmo_accuracy_p99_deg = 1.0\n"), Catch::Contains("[requirements.MODE]"));
   // Keys absent from a mode's table take the run report's defaults; the whole-run requirements
