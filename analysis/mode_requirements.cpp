@@ -7,7 +7,7 @@
 
 namespace marsadcs {
 
-ModeBounds default_mode_bounds(Mode) { return {400.0, 1.0, 0.99, 0.01}; }
+ModeBounds default_mode_bounds(Mode) { return {600.0, 1.0, 0.99, 0.02}; }
 
 std::optional<double> weighted_quantile(std::span<const double> values, std::span<const double> weights, double q) {
   const double total = std::accumulate(weights.begin(), weights.end(), 0.0);

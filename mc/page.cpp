@@ -95,6 +95,7 @@ std::string campaign_html(const McPageInput& in) {
       o << "<tr><th>" << t.what << "</th><td>" << p.passed << " / " << p.n << "</td><td>"
         << (m && m->windowed ? std::to_string(p.not_exercised) : std::string("-")) << "</td><td>" << pct(p.fraction)
         << "</td><td>" << pct(p.lower95) << "</td><td>" << pct(p.fraction) << " of " << p.n << " runs " << t.statement
+        << (p.not_exercised ? " (" + std::to_string(p.not_exercised) + " runs counted no time there: not exercised, no pass)" : "")
         << "; at least " << pct(p.lower95) << " with 95 % confidence</td></tr>\n";
     }
     o << "</tbody></table></div>\n";
