@@ -1,7 +1,6 @@
 #include "analysis/mode_requirements.hpp"
 
 #include <algorithm>
-#include <numeric>
 
 #include "analysis/metrics.hpp"
 
@@ -10,21 +9,31 @@ namespace marsadcs {
 ModeBounds default_mode_bounds(Mode) { return {600.0, 1.0, 0.99, 0.02}; }
 
 std::optional<double> weighted_quantile(std::span<const double> values, std::span<const double> weights, double q) {
-  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
-  if (!(total > 0.0)) return std::nullopt;
-  std::vector<std::size_t> order(values.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  std::vector<std::pair<double, double>> vw;  // (value, weight > 0)
+  vw.reserve(values.size());
+  double total = 0.0;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (weights[i] > 0.0) vw.emplace_back(values[i], weights[i]), total += weights[i];
+  if (vw.empty()) return std::nullopt;
   const double need = q * total * (1.0 - 1e-12);
-  double cum = 0.0;
-  for (std::size_t i : order) {
-    cum += weights[i];
-    if (weights[i] > 0.0 && cum >= need) return values[i];
+  // Weighted selection (quickselect, O(n)): the answer's sorted position stays in [lo, hi);
+  // below = the weight of everything sorted before lo.
+  const auto by_value = [](const auto& a, const auto& b) { return a.first < b.first; };
+  std::size_t lo = 0, hi = vw.size();
+  double below = 0.0;
+  while (hi - lo > 1) {
+    const std::size_t mid = lo + (hi - lo - 1) / 2;  // in [lo, hi - 2]: either branch shrinks the range
+    std::nth_element(vw.begin() + std::ptrdiff_t(lo), vw.begin() + std::ptrdiff_t(mid), vw.begin() + std::ptrdiff_t(hi), by_value);
+    double w = 0.0;  // of the smallest mid - lo + 1 of the range
+    for (std::size_t i = lo; i <= mid; ++i) w += vw[i].second;
+    if (below + w >= need) {
+      hi = mid + 1;
+    } else {
+      below += w;
+      lo = mid + 1;
+    }
   }
-  // Rounding left the sum short of q: the largest value with weight.
-  for (std::size_t k = order.size(); k-- > 0;)
-    if (weights[order[k]] > 0.0) return values[order[k]];
-  return std::nullopt;
+  return vw[lo < hi ? lo : hi - 1].first;  // lo == hi only when rounding left the sum short of need
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // applied after every switch, and a mode never entered.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/mode_requirements.hpp"
@@ -129,4 +130,26 @@ TEST_CASE("weighted quantile: the smallest value reaching the share, by weight",
   CHECK(*weighted_quantile(v, w, 0.0) == 1.0);
   const std::vector<double> zero = {0.0, 0.0, 0.0};
   CHECK_FALSE(weighted_quantile(v, zero, 0.5));
+  // Against a sort and a running sum here, on values with many ties and weights in eighths
+  // (sums exact in binary), for shares on and between the steps.
+  std::vector<double> x, wx;
+  for (int i = 0; i < 997; ++i) {
+    x.push_back(double((i * 37) % 23));
+    wx.push_back(double(1 + (i * 11) % 5) / 8.0);
+  }
+  std::vector<std::size_t> order(x.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+  double total = 0.0;
+  for (double w : wx) total += w;
+  for (double q : {0.0, 0.01, 0.25, 0.5, 0.9, 0.99, 0.999, 1.0}) {
+    double cum = 0.0, expected = x[order.back()];
+    for (std::size_t i : order)
+      if ((cum += wx[i]) >= q * total) {
+        expected = x[i];
+        break;
+      }
+    INFO("q = " << q);
+    CHECK(*weighted_quantile(x, wx, q) == expected);
+  }
 }
