@@ -13,6 +13,7 @@
 #include "analysis/number_format.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/sha256.hpp"
+#include "analysis/mode_requirements.hpp"
 
 namespace fs = std::filesystem;
 
@@ -156,6 +157,33 @@ std::string key_frame_alt(Case c, const KeyFrame& f) {
   return std::string(case_title(c)) + ", " + label + " frame at t = " + reader_number(f.t, 0) +
          " s: Mars with both orbits and the craft, and a close-up of the nanosatellite with its body "
          "axes (solid) and the reference axes (dashed)";
+}
+
+// Per-mode accuracy and stability of every mode window, against the campaign defaults (README
+// "Pointing requirements per mode"), so one run and a campaign speak the same language.
+std::string mode_windows_html(const std::vector<Sample>& samples) {
+  ModeBoundsSet bounds;
+  for (Mode m : pointing_modes()) bounds[std::size_t(m)] = default_mode_bounds(m);
+  const ModeRequirementMetrics r = mode_requirement_metrics(samples, bounds);
+  if (r.windows.empty()) return "";
+  const ModeBounds d = default_mode_bounds(r.windows.front().mode);
+  Table t{{"mode", "window [s]", "counted from [s]", "counted [s]", "pointing error p99 [deg]",
+           "within " + num(d.accuracy_deg, 1) + " deg", "rate error p99 [deg/s]", "within " + num(d.stability_deg_s, 2) + " deg/s"}};
+  auto share = [](const std::optional<double>& f) { return f ? num(100.0 * *f, 1) + " %" : std::string("&mdash;"); };
+  auto opt = [](const std::optional<double>& v, int decimals) { return v ? num(*v, decimals) : std::string("&mdash;"); };
+  for (const ModeWindow& w : r.windows)
+    t.rows.push_back({mode_label(w.mode), num(w.t_switch, 0) + " &ndash; " + num(w.t_end, 0), num(w.t_count, 0),
+                      num(w.stats.counted_s, 0), opt(w.stats.accuracy_p99_deg, 3), share(w.stats.accuracy_fraction),
+                      opt(w.stats.stability_p99_deg_s, 4), share(w.stats.stability_fraction)});
+  std::ostringstream o;
+  o << "<h3>Pointing accuracy and stability per mode window</h3>\n<p>From " << num(d.settle_allowance_s, 0)
+    << " s after each switch into the mode (the slew's allowance) to the next switch: time-weighted p99 of the "
+       "pointing and rate error and the share of the counted time within " << num(d.accuracy_deg, 1) << " deg and "
+    << num(d.stability_deg_s, 2) << " deg/s, the defaults of a campaign's <code>[requirements.MODE]</code> (a window "
+       "shorter than the allowance counts nothing).";
+  if (r.in_spec_fraction) o << " In spec (both bounds) " << share(r.in_spec_fraction) << " of the counted time.";
+  o << "</p>\n" << t.html();
+  return o.str();
 }
 
 class Page {
@@ -540,6 +568,7 @@ class Page {
     o_ << "<h3>Slew after each switch</h3>\n<p>From the controller's switch step to the next switch "
           "(or the end); settled = 95 % of the pointing error at that step.</p>\n"
        << sl.html();
+    o_ << mode_windows_html(k->samples);
     o_ << "<h3>Initial acquisition (t = 0 to the first switch)</h3>\n";
     metrics_table(k->metrics);
     const Sample& last = k->samples.back();

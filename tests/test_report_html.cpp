@@ -168,6 +168,17 @@ TEST_CASE("report from a fixture run folder: sections, values, links", "[report]
     CHECK(std::regex_search(html, std::regex(R"(<td>1917\.\d{3}</td>)")));
     CHECK(std::regex_search(html, std::regex(R"(<td>5468\.\d{3}</td>|<td>5469\.\d{3}</td>)")));
   }
+  SECTION("the mission's mode windows with the campaign defaults") {
+    // The paper's four switches make five windows (sun, nadir, gmo, nadir, sun); the GMO window
+    // starts at the step after the 3056.1 s crossing and counts from 600 s (the default) later.
+    const auto at = html.find("<h3>Pointing accuracy and stability per mode window</h3>");
+    REQUIRE(at != std::string::npos);
+    const std::string table = html.substr(at, html.find("</table>", at) - at);
+    std::size_t rows = 0;
+    for (std::size_t p = 0; (p = table.find("<tr><th scope=\"row\">", p)) != std::string::npos; ++p) ++rows;
+    CHECK(rows == 5);
+    CHECK(has(table, "<th scope=\"row\">GMO</th><td>3057 &ndash; 4067</td><td>3657</td><td>410</td>"));
+  }
   SECTION("verification table lists every check with a result") {
     CHECK(a.checks.size() == 8);
     std::size_t badges = 0;
