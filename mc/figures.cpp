@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/number_format.hpp"
 #include "render/gl/palette.hpp"
 
 namespace marsadcs {
@@ -25,10 +26,27 @@ Figure envelope_figure(const CampaignFigureInput& in) {
   p.x.range = AxisRange{0.0, e.duration()};
   p.y.label = "pointing error \u03a6 [deg]";
   p.y.scale = ScaleKind::log10;
-  for (const ModeSpan& s : mode_spans(*in.nominal))
-    p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), std::string(mode_name(s.mode)) + " (nominal)"});
   const Rgba full{40, 70, 140, 50}, b99{40, 70, 140, 90}, b90{40, 70, 140, 150};
   const double floor = Envelope::kMinDeg;
+  // The y range in whole decades over what the bars show, and above it a strip of a third of a
+  // decade with the nominal run's modes, which the bands never cover (the shading behind the
+  // bands stays as well).
+  double lo = 0.0, hi = 0.0;
+  for (int i = 0; i < e.time_bins(); ++i)
+    if (e.count(i)) {
+      const double a = std::max(e.quantile(i, 0.0), floor), b = std::max(e.max(i), floor);
+      lo = lo > 0.0 ? std::min(lo, a) : a;
+      hi = std::max(hi, b);
+    }
+  if (hi > 0.0) {
+    const double y0 = std::pow(10.0, std::floor(std::log10(lo))), y1 = std::pow(10.0, std::ceil(std::log10(hi) + 1e-9));
+    const double strip = y1 * std::pow(10.0, 1.0 / 3.0);
+    p.y.range = AxisRange{y0, strip};
+    for (const ModeSpan& s : mode_spans(*in.nominal))
+      p.bars.push_back({s.t0, s.t1, y1 * std::pow(10.0, 0.05), strip, rgba(mode_color(s.mode), 220), ""});
+  }
+  for (const ModeSpan& s : mode_spans(*in.nominal))
+    p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), std::string(mode_name(s.mode)) + " (nominal)"});
   Series median{"median", {}, {}, {10, 20, 60, 255}, 2.0f};
   for (int i = 0; i < e.time_bins(); ++i) {
     if (e.count(i) == 0) continue;
@@ -72,19 +90,29 @@ Figure histogram_figure(const CampaignFigureInput& in) {
     if (!v.empty()) {
       double lo = *std::min_element(v.begin(), v.end()), hi = *std::max_element(v.begin(), v.end());
       if (req) lo = std::min(lo, req->bound), hi = std::max(hi, req->bound);
-      if (!(hi > lo)) lo -= 0.5, hi += 0.5;
-      const double margin = 0.04 * (hi - lo);
-      p.x.range = AxisRange{lo - margin, hi + margin};  // the requirement line stays in view
+      // Positive values spanning more than two decades: log-x bins, or all but the top decade
+      // would share one bar.
+      const bool log = lo > 0.0 && hi > 100.0 * lo;
+      auto to = [&](double x) { return log ? std::log10(x) : x; };
+      auto from = [&](double u) { return log ? std::pow(10.0, u) : u; };
+      double ulo = to(lo), uhi = to(hi);
+      if (!(uhi > ulo)) ulo -= 0.5, uhi += 0.5;
+      const double margin = 0.04 * (uhi - ulo);
+      p.x.range = AxisRange{from(ulo - margin), from(uhi + margin)};  // the requirement line stays in view
+      if (log) p.x.scale = ScaleKind::log10;
       const int bins = std::clamp(int(std::sqrt(double(v.size()))), 5, 40);
       std::vector<int> count(std::size_t(bins), 0);
-      for (double x : v) ++count[std::size_t(std::min(bins - 1, int((x - lo) / (hi - lo) * bins)))];
+      for (double x : v) ++count[std::size_t(std::clamp(int((to(x) - ulo) / (uhi - ulo) * bins), 0, bins - 1))];
       for (int b = 0; b < bins; ++b)
         if (count[std::size_t(b)])
-          p.bars.push_back({lo + (hi - lo) * b / bins, lo + (hi - lo) * (b + 1) / bins, 0.0,
+          p.bars.push_back({from(ulo + (uhi - ulo) * b / bins), from(ulo + (uhi - ulo) * (b + 1) / bins), 0.0,
                             double(count[std::size_t(b)]), {70, 110, 170, 255}, ""});
     }
     if (req) {
-      p.markers.push_back({req->bound, "", {200, 40, 40, 230}});
+      // The requirement's value as text at the top of its line: "<= 400 s", ">= 0.99".
+      const std::string unit = std::string(mi.unit) == "-" ? "" : std::string(" ") + mi.unit;
+      p.markers.push_back({req->bound, std::string(req->at_least ? "\u2265 " : "\u2264 ") + reader_number(req->bound, 0) + unit,
+                           {200, 40, 40, 230}});
       p.marker_legend = "requirement";
     }
     f.panels.push_back(std::move(p));

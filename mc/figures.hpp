@@ -1,7 +1,8 @@
 #pragma once
 /// The campaign's figures as plot models (no GL): the pointing-error envelope over time
 /// (median line, 90 %, 99 % and full-range bands per time bin, log axis, the nominal run's modes
-/// shaded), one histogram per metric with its requirement line, and scatter plots of the
+/// shaded and as a strip above the bands), one histogram per metric (log x when its positive
+/// values span more than two decades) with its requirement line and value, and scatter plots of the
 /// deciding metric against every dispersed parameter (passing runs green, failing red).
 #include <vector>
 

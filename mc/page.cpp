@@ -142,8 +142,8 @@ std::string campaign_html(const McPageInput& in) {
   // Plots.
   o << "<section id=\"plots\"><h2>Plots</h2>\n";
   for (const std::string& f : in.plots) {
-    std::string alt = f == "envelope.png" ? "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, nominal modes shaded"
-                      : f == "histograms.png" ? "Histogram of every metric over the runs, with the requirement as a red dashed line"
+    std::string alt = f == "envelope.png" ? "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, nominal modes shaded and as a strip along the top"
+                      : f == "histograms.png" ? "Histogram of every metric over the runs (log x when its values span more than two decades), with the requirement as a red dashed line labelled with its value"
                                               : "Scatter plots of the deciding metric against each dispersed parameter, passing runs green, failing red";
     o << "<figure class=\"wide\"><a href=\"plots/" << f << "\"><img src=\"plots/" << f << "\" alt=\"" << html_escape(alt)
       << "\" loading=\"lazy\"></a><figcaption>" << html_escape(alt) << "</figcaption></figure>\n";
