@@ -194,6 +194,11 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
     const std::string html = campaign_html(page);
     write_atomically(dir + "/" + RunLayout::index(), [&](std::ostream& o) { o << html; });
     write_report_css(dir);
+    if (std::find(plot_files.begin(), plot_files.end(), "scatter.png") != plot_files.end()) {
+      const std::string points = campaign_points_script(page, read_file(dir + "/plots/scatter.json", "scatter plot geometry"));
+      write_atomically(dir + "/" + kCampaignPointsScript, [&](std::ostream& o) { o << points; });
+      write_report_js(dir);
+    }
     folder.commit();
   });
   result.total_seconds = seconds_since(t0);

@@ -101,9 +101,7 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
   const MetricInfo& mi = metric_info(m);
   f.title = std::string(mi.label) + " against each dispersed parameter";
   f.legend = {{LegendItem::patch, rgba(palette::axis2), "pass"}, {LegendItem::patch, rgba(palette::axis1), "fail"}};
-  std::size_t n_pass = 0, n_fail = 0;
-  for (const RunRow& r : *in.rows)
-    if (r.metrics.get(m)) ++(r.pass ? n_pass : n_fail);
+  const std::vector<std::size_t> shown = scatter_rows(*in.rows, m);
   for (std::size_t k = 0; k < cols.size(); ++k) {
     Panel p;
     p.title = cols[k];
@@ -111,17 +109,12 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
     p.y.label = axis_label(mi);
     p.legend = false;
     Series pass{"", {}, {}, rgba(palette::axis2, 200), 2.0f, true}, fail{"", {}, {}, rgba(palette::axis1, 220), 2.5f, true};
-    // At most kMaxScatterPoints per colour (every stride-th run of that colour): more dots only
-    // overprint, and drawing 1e5 of them would take far more memory than the campaign itself.
-    const std::size_t stride_pass = 1 + n_pass / kMaxScatterPoints, stride_fail = 1 + n_fail / kMaxScatterPoints;
-    std::size_t i_pass = 0, i_fail = 0;
-    for (const RunRow& r : *in.rows)
-      if (auto y = r.metrics.get(m)) {
-        if ((r.pass ? i_pass++ % stride_pass : i_fail++ % stride_fail) != 0) continue;
-        Series& s = r.pass ? pass : fail;
-        s.x.push_back(r.values[k]);
-        s.y.push_back(*y);
-      }
+    for (std::size_t i : shown) {
+      const RunRow& r = (*in.rows)[i];
+      Series& s = r.pass ? pass : fail;
+      s.x.push_back(r.values[k]);
+      s.y.push_back(*r.metrics.get(m));
+    }
     p.series.push_back(std::move(pass));
     p.series.push_back(std::move(fail));
     f.panels.push_back(std::move(p));
@@ -130,6 +123,20 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
 }
 
 }  // namespace
+
+std::vector<std::size_t> scatter_rows(const std::vector<RunRow>& rows, Metric m) {
+  // At most kMaxScatterPoints per colour (every stride-th run of that colour): more dots only
+  // overprint, and drawing 1e5 of them would take far more memory than the campaign itself.
+  std::size_t n_pass = 0, n_fail = 0;
+  for (const RunRow& r : rows)
+    if (r.metrics.get(m)) ++(r.pass ? n_pass : n_fail);
+  const std::size_t stride_pass = 1 + n_pass / kMaxScatterPoints, stride_fail = 1 + n_fail / kMaxScatterPoints;
+  std::size_t i_pass = 0, i_fail = 0;
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].metrics.get(m) && (rows[i].pass ? i_pass++ % stride_pass : i_fail++ % stride_fail) == 0) out.push_back(i);
+  return out;
+}
 
 Metric deciding_metric(const CampaignSummary& s) {
   const PassStat* worst = nullptr;

@@ -22,6 +22,10 @@ struct CampaignFigureInput {
 /// The metric the scatter plots show: the requirement with the lowest pass fraction, else settle_s.
 Metric deciding_metric(const CampaignSummary& s);
 
+/// The rows (indices into rows) the scatter plots draw for metric m: those where m is defined, at
+/// most 5000 per colour (pass, fail), every k-th of a colour when there are more.
+std::vector<std::size_t> scatter_rows(const std::vector<RunRow>& rows, Metric m);
+
 /// envelope.png, histograms.png and (when something is dispersed) scatter.png.
 std::vector<NamedFigure> campaign_figures(const CampaignFigureInput& in, const CampaignSummary& s);
 

@@ -1,12 +1,15 @@
 #include "io/build_info.hpp"
 #include "mc/page.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "io/run_folder.hpp"
 #include "mc/figures.hpp"
 #include "report/html.hpp"
 #include "analysis/number_format.hpp"
+#include "io/trajectory_csv.hpp"
 
 namespace marsadcs {
 
@@ -14,11 +17,58 @@ namespace {
 
 std::string num(double x, int decimals = 3) { return reader_number(x, decimals); }
 
+// A JSON number (shortest round-trip; null when not finite).
+std::string json_double(double v) { return std::isfinite(v) ? format_double(v) : "null"; }
+
 std::string pct(double f, int decimals = 1) { return reader_number(100.0 * f, decimals) + " %"; }
 
 std::string unit_of(const MetricInfo& m) { return std::string(m.unit) == "-" ? "" : std::string(" ") + m.unit; }
 
+// Links to the rendered worst runs (worst first) that fail requirement k (the last: all of them).
+std::string failing_worst_links(const McPageInput& in, std::size_t k) {
+  std::string links;
+  const std::size_t reqs = in.summary->requirements.size() - 1;
+  for (long run : in.worst) {
+    const RunRow& r = (*in.rows)[std::size_t(run - 1)];
+    const bool fails = k < reqs ? !(k < r.req.size() && r.req[k]) : !r.pass;
+    if (fails)
+      links += (links.empty() ? "" : ", ") + std::string("<a href=\"worst/") + worst_dir_name(run, in.summary->runs) +
+               "/\">run " + std::to_string(run) + "</a>";
+  }
+  return links.empty() ? (in.worst.empty() ? "none rendered" : "none among the rendered") : links;
+}
+
+std::string campaign_command(const McPlan& plan) {
+  return "marsadcs mc --scenario " + plan.campaign.source + " --seed " + std::to_string(plan.seed);
+}
+
 }  // namespace
+
+std::string campaign_points_script(const McPageInput& in, const std::string& scatter_geometry) {
+  const Metric m = deciding_metric(*in.summary);
+  const MetricInfo& mi = metric_info(m);
+  std::string o = "// The campaign page's scatter points (marsadcs mc): run, drawn values, deciding metric.\n"
+                  "window.marsadcsCampaign = {\"scatter\":{\"png\":\"plots/scatter.png\",\"geometry\":" +
+                  scatter_geometry + "},\"command\":" + json_string(campaign_command(*in.plan)) + ",\"metric\":" +
+                  json_string(mi.name) + ",\"points\":[";
+  const auto& rows = *in.rows;
+  bool first = true;
+  for (std::size_t i : scatter_rows(rows, m)) {
+    const RunRow& r = rows[i];
+    std::string text = r.pass ? "pass" : "fail";
+    for (const auto& [metric, st] : in.summary->metrics)
+      if (const auto v = r.metrics.get(metric))
+        text += std::string(", ") + metric_info(metric).name + " " + num(*v) + unit_of(metric_info(metric));
+    o += std::string(first ? "" : ",") + "{\"run\":" + std::to_string(r.run) + ",\"x\":[";
+    for (std::size_t k = 0; k < r.values.size(); ++k) o += (k ? "," : "") + json_double(r.values[k]);
+    o += "],\"y\":" + json_double(*r.metrics.get(m)) + ",\"text\":" + json_string(text);
+    const bool worst = std::find(in.worst.begin(), in.worst.end(), r.run) != in.worst.end();
+    if (worst) o += ",\"folder\":" + json_string("worst/" + worst_dir_name(r.run, in.summary->runs));
+    o += "}";
+    first = false;
+  }
+  return o + "]};\n";
+}
 
 std::string worst_dir_name(long run, long runs) {
   std::string digits = std::to_string(run), width = std::to_string(runs);
@@ -39,8 +89,7 @@ std::string campaign_html(const McPageInput& in) {
        "<p class=\"lede\">Campaign file " << html_escape(c.source) << ", seed " << plan.seed
     << ". Run 0 is the nominal scenario; runs 1 .. " << s.runs
     << " draw every dispersed key from its own stream, so run I depends only on (seed, I): "
-       "<code>marsadcs mc --scenario " << html_escape(c.source) << " --seed " << plan.seed
-    << " --draw I</code> prints its scenario.</p>\n<div class=\"cards\">\n";
+       "<code>" << html_escape(campaign_command(plan)) << " --draw I</code> prints its scenario.</p>\n<div class=\"cards\">\n";
   auto card = [&](const std::string& cls, const std::string& label, const std::string& value, const std::string& sub) {
     o << card_html(cls, label, value, sub);
   };
@@ -60,14 +109,15 @@ std::string campaign_html(const McPageInput& in) {
     o << "<p>A run passes a requirement when its metric does not exceed the maximum (a run that diverged fails every "
          "requirement). The lower bound is the one-sided 95 % Clopper-Pearson bound: with 95 % confidence the true pass "
          "probability is at least that.</p>\n<div class=\"table-wrap\"><table class=\"checks\"><thead><tr><th>requirement</th>"
-         "<th>passed</th><th>pass fraction</th><th>95 % lower bound</th><th>statement</th></tr></thead><tbody>\n";
-    for (const PassStat& p : s.requirements) {
+         "<th>passed</th><th>pass fraction</th><th>95 % lower bound</th><th>statement</th><th>worst failing runs</th></tr></thead><tbody>\n";
+    for (std::size_t k = 0; k < s.requirements.size(); ++k) {
+      const PassStat& p = s.requirements[k];
       const MetricInfo* m = p.metric.empty() ? nullptr : find_metric(p.metric);
       const std::string what = m ? std::string(m->name) + " &le; " + num(p.max) + html_escape(unit_of(*m)) : "all requirements";
       o << "<tr><th>" << what << "</th><td>" << p.passed << " / " << p.n << "</td><td>" << pct(p.fraction)
         << "</td><td>" << pct(p.lower95) << "</td><td>" << pct(p.fraction) << " of " << p.n << " runs "
         << (m ? "have " + subscripts(m->label) + " within " + num(p.max) + html_escape(unit_of(*m)) : std::string("meet every requirement"))
-        << "; at least " << pct(p.lower95) << " with 95 % confidence</td></tr>\n";
+        << "; at least " << pct(p.lower95) << " with 95 % confidence</td><td>" << failing_worst_links(in, k) << "</td></tr>\n";
     }
     o << "</tbody></table></div>\n";
   }
@@ -155,7 +205,11 @@ std::string campaign_html(const McPageInput& in) {
     o << "</ul>\n";
   }
   o << "</section>\n</main>\n<footer><div class=\"wrap\">marsadcs " << html_escape(program_version())
-    << " &middot; <code>" << html_escape(plan.command) << "</code></div></footer>\n</body>\n</html>\n";
+    << " &middot; <code>" << html_escape(plan.command) << "</code></div></footer>\n";
+  // The scatter plot's hover and click (report.js); without JavaScript the page is whole.
+  if (std::find(in.plots.begin(), in.plots.end(), "scatter.png") != in.plots.end())
+    o << "<script src=\"" << kCampaignPointsScript << "\"></script>\n<script src=\"" << kReportScript << "\"></script>\n";
+  o << "</body>\n</html>\n";
   return o.str();
 }
 

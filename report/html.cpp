@@ -10,6 +10,8 @@
 
 #include "io/files.hpp"
 #include "report/css_embedded.hpp"
+#include "report/js_embedded.hpp"
+#include "report/timeline.hpp"
 #include "analysis/number_format.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/sha256.hpp"
@@ -32,6 +34,18 @@ std::string html_escape(std::string_view text) {
     }
   }
   return out;
+}
+
+std::string json_string(std::string_view text) {
+  std::string o = "\"";
+  for (char ch : text) {
+    if (ch == '"' || ch == '\\') o += '\\';
+    if (ch == '<')
+      o += "\\u003c";
+    else if (static_cast<unsigned char>(ch) >= 0x20)
+      o += ch;
+  }
+  return o + "\"";
 }
 
 std::string subscripts(std::string_view text) {
@@ -612,7 +626,12 @@ class Page {
     else if (r)
       o_ << "Mars surface: marsadcs' procedural map. ";
     o_ << "Paper: G. Savidge, <em>Attitude Dynamics and Control of a Nano-Satellite Orbiting "
-          "Mars</em>, University of Colorado Boulder.</p></div></footer>\n</body>\n</html>\n";
+          "Mars</em>, University of Colorado Boulder.</p></div></footer>\n";
+    // The time controls: each case's data, then the script that adds the controls at load
+    // (without JavaScript the page is the static report above).
+    for (Case c : all_cases())
+      if (kase(c)) o_ << "<script src=\"" << timeline_script_path(c) << "\"></script>\n";
+    o_ << "<script src=\"" << kReportScript << "\"></script>\n</body>\n</html>\n";
   }
 };
 
@@ -624,11 +643,21 @@ void write_report(const std::string& run_dir, const ReportModel& m) {
   const RunLayout L{run_dir};
   const std::string page = report_html(m);
   write_report_css(run_dir);
+  write_report_js(run_dir);
+  for (Case c : all_cases())
+    if (m.analysis.cases.count(c)) {
+      const std::string text = timeline_script(m, c);
+      write_atomically(L.path(timeline_script_path(c)), [&](std::ostream& o) { o << text; });
+    }
   write_atomically(L.path(RunLayout::index()), [&](std::ostream& o) { o << page; });
 }
 
 void write_report_css(const std::string& dir) {
   write_atomically(dir + "/" + RunLayout::css(), [&](std::ostream& o) { o << kReportCss; });
+}
+
+void write_report_js(const std::string& dir) {
+  write_atomically(dir + "/" + kReportScript, [&](std::ostream& o) { o << kReportJs; });
 }
 
 RunAnalysis write_report(const std::string& run_dir) {

@@ -1,7 +1,8 @@
 #pragma once
 /// The HTML mission report: DIR/index.html assembled from the report model of a run folder
 /// (report/model.hpp: the analysis of its trajectories and the list of its files). Self-contained: relative links only, no
-/// scripts, no network; the stylesheet is copied next to it. Only files that exist are linked.
+/// network; the stylesheet and the script are copied next to it. Only files that exist are linked.
+/// The script only adds the time controls: without JavaScript the page shows all its content.
 #include <string>
 #include <string_view>
 
@@ -11,6 +12,10 @@ namespace marsadcs {
 
 /// Text with & < > " ' escaped for HTML.
 std::string html_escape(std::string_view text);
+
+/// Plain text as a JSON string literal, safe inside a script: quotes and backslashes escaped,
+/// '<' as \u003c (never "</script"), control characters dropped.
+std::string json_string(std::string_view text);
 
 // Parts shared by the pages that use report.css (the mission report, the campaign page).
 
@@ -30,12 +35,18 @@ std::string card_html(std::string_view cls, std::string_view label, std::string_
 /// folder; only files the model lists are linked).
 std::string report_html(const ReportModel& m);
 
-/// Writes DIR/index.html and DIR/report.css (assets/report.css, embedded at build time)
-/// atomically from the model.
+/// Writes DIR/index.html, DIR/report.css, DIR/report.js (assets/, embedded at build time) and
+/// each case's CASE/CASE_timeline.js (report/timeline.hpp) atomically from the model.
 void write_report(const std::string& run_dir, const ReportModel& m);
 
 /// DIR/report.css (assets/report.css, embedded at build time), for every page that uses it.
 void write_report_css(const std::string& dir);
+
+/// The pages' script (assets/report.js, embedded at build time): the run report's time controls
+/// and the campaign page's scatter hover. It only adds to a page; without it the page is whole.
+inline constexpr const char* kReportScript = "report.js";
+/// Writes DIR/report.js.
+void write_report_js(const std::string& dir);
 
 /// load_report_model, then the above. Returns the analysis (for the caller's summary of the checks).
 RunAnalysis write_report(const std::string& run_dir);

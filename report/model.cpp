@@ -5,6 +5,7 @@
 
 #include "io/files.hpp"
 #include "io/sha256.hpp"
+#include "render/plots/plots.hpp"
 
 namespace fs = std::filesystem;
 
@@ -27,6 +28,10 @@ ReportModel load_report_model(const std::string& run_dir) {
       for (const std::string& f : m.files)
         if (f.starts_with(prefix) && f.ends_with(".png") && f.find('/', prefix.size()) == std::string::npos)
           plots.push_back(f.substr(prefix.size()));  // std::set: sorted by name
+    }
+    for (const std::string& f : plots) {
+      const std::string png = RunLayout::plots_dir(c) + "/" + f, json = RunLayout::plots_dir(c) + "/" + geometry_file_for(f);
+      if (m.has(png) && m.has(json)) m.plot_geometry[png] = read_file(L.path(json), "plot geometry");
     }
     if (!plots.empty()) m.plots[c] = plots;
   }

@@ -17,6 +17,9 @@ struct ReportModel {
   std::map<Case, std::vector<std::string>> plots;  // plot file names in display order
   std::set<std::string> files;                     // every path in the folder, relative ("sun/sun.mp4")
   std::string scenario_sha256;                     // of scenario.toml, "" when absent
+  // The axes geometry beside each listed plot ("sun/plots/u.png" -> the text of sun/plots/u.json,
+  // render/plots/plots.hpp), for the page's time cursors; plots without one get no cursor.
+  std::map<std::string, std::string> plot_geometry;
   bool has(const std::string& rel) const { return files.count(rel) > 0; }
 };
 

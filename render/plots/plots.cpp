@@ -11,6 +11,7 @@
 #include "render/gl/palette.hpp"
 #include "render/plots/plot_draw.hpp"
 #include "render/gl/png_io.hpp"
+#include "io/files.hpp"
 
 namespace marsadcs {
 
@@ -214,6 +215,7 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   panels.push_back({"pointing_error.png", pointing_error_panel(c, samples)});
 
   std::vector<NamedFigure> out;
+  const TimeScale time{c.ta.offset, c.ta.per_second};
   Figure summary;
   summary.width = opt.width * 3 / 2;
   summary.height = opt.height * 2;
@@ -228,7 +230,7 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
     f.style = style_for(f.width, f.height);
     n.panel.title = titled(opt, n.panel.title);
     f.panels.push_back(std::move(n.panel));
-    out.push_back({n.file, std::move(f)});
+    out.push_back({n.file, std::move(f), time});
   }
   if (c.modes_vary) {
     Figure f;
@@ -237,10 +239,10 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
     f.style = style_for(f.width, opt.height);
     f.panels.push_back(mode_timeline_panel(c));
     f.panels.back().title = titled(opt, f.panels.back().title);
-    out.push_back({"mode_timeline.png", std::move(f)});
+    out.push_back({"mode_timeline.png", std::move(f), time});
   }
   share_mode_legend(summary);
-  out.push_back({"summary.png", std::move(summary)});
+  out.push_back({"summary.png", std::move(summary), time});
   return out;
 }
 
@@ -248,6 +250,44 @@ std::vector<std::string> write_plots(const std::vector<Sample>& samples,
                                      const std::vector<SwitchEvent>& events,
                                      const std::string& out_dir, const PlotOptions& opt) {
   return write_figures(case_figures(samples, events, opt), out_dir);
+}
+
+namespace {
+
+// Shortest round-trip text of a double (JSON has no inf/NaN: those become null).
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string axis_json(const AxisMap& a) {
+  return std::string("{\"scale\":\"") + (a.kind == ScaleKind::log10 ? "log10" : "linear") +
+         "\",\"lo\":" + json_number(a.range.lo) + ",\"hi\":" + json_number(a.range.hi) +
+         ",\"px_lo\":" + json_number(a.px_lo) + ",\"px_hi\":" + json_number(a.px_hi) + "}";
+}
+
+}  // namespace
+
+std::string geometry_file_for(const std::string& png_file) {
+  return std::filesystem::path(png_file).replace_extension(".json").string();
+}
+
+std::string figure_geometry_json(const NamedFigure& f, const PlotScene& scene) {
+  std::string o = "{\"png\":\"" + f.file + "\",\"width\":" + std::to_string(scene.width) +
+                  ",\"height\":" + std::to_string(scene.height) + ",\"time\":";
+  o += f.time ? "{\"offset_s\":" + json_number(f.time->offset) + ",\"per_second\":" +
+                    json_number(f.time->per_second) + "}"
+              : std::string("null");
+  o += ",\"panels\":[";
+  for (std::size_t i = 0; i < scene.panels.size(); ++i) {
+    const PanelGeometry& g = scene.panels[i];
+    o += std::string(i ? "," : "") + "{\"plot\":[" + json_number(g.plot.x0) + "," + json_number(g.plot.y0) + "," +
+         json_number(g.plot.x1) + "," + json_number(g.plot.y1) + "],\"x\":" + axis_json(g.x) +
+         ",\"y\":" + axis_json(g.y) + "}";
+  }
+  return o + "]}\n";
 }
 
 std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, const std::string& out_dir) {
@@ -259,7 +299,11 @@ std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, con
   PngWriteQueue queue(2);
   std::vector<std::string> names;
   for (const auto& f : figs) {
-    queue.push((std::filesystem::path(out_dir) / f.file).string(), renderer.render(f.figure));
+    const PlotScene scene = renderer.layout(f.figure);
+    const std::string json = figure_geometry_json(f, scene);
+    write_atomically((std::filesystem::path(out_dir) / geometry_file_for(f.file)).string(),
+                     [&](std::ostream& o) { o << json; });
+    queue.push((std::filesystem::path(out_dir) / f.file).string(), renderer.draw(scene));
     names.push_back(f.file);
   }
   queue.finish();

@@ -14,6 +14,7 @@
 
 #include "engine/simulate.hpp"
 #include "render/plots/plot_model.hpp"
+#include "render/plots/plot_scene.hpp"
 
 namespace marsadcs {
 
@@ -26,7 +27,8 @@ struct PlotOptions {
 /// Writes every plot PNG of one case into out_dir (created when missing), with stable names:
 /// sigma_BN.png, omega_BN.png, sigma_BR.png, omega_BR.png, u.png, pointing_error.png,
 /// mode_timeline.png (only when the mode varies or events exist) and summary.png. Returns the
-/// file names written (no folder part), in display order. InputError for an empty trajectory.
+/// file names written (no folder part), in display order; each PNG has its axes geometry
+/// beside it (NAME.json, see figure_geometry_json). InputError for an empty trajectory.
 std::vector<std::string> write_plots(const std::vector<Sample>& samples,
                                      const std::vector<SwitchEvent>& events,
                                      const std::string& out_dir, const PlotOptions& opt);
@@ -37,11 +39,30 @@ inline constexpr double kMinutesAbove = 3.0 * 3600.0;
 /// Start time / duration ratio above which the time axis shows t - t0.
 inline constexpr double kOffsetAbove = 1000.0;
 
-/// One figure and the file name it is written to.
+/// How a time axis maps seconds to its axis units: axis = (t - offset) * per_second.
+struct TimeScale {
+  double offset = 0.0;      // [s]
+  double per_second = 1.0;  // axis units per second (1/60 on a minutes axis)
+};
+
+/// One figure and the file name it is written to; time set when its x axis is the time.
 struct NamedFigure {
   std::string file;
   Figure figure;
+  std::optional<TimeScale> time;
 };
+
+/// The axes geometry of a laid-out figure as one JSON object, written beside each PNG as
+/// NAME.json (sigma_BN.png -> sigma_BN.json) so that a page can place a cursor or hit-test a
+/// click exactly: {"png", "width", "height" [px], "time": {"offset_s", "per_second"} or null,
+/// "panels": [{"plot": [x0, y0, x1, y1] (the plot-area rectangle, pixels from the top-left
+/// corner), "x" and "y": {"scale": "linear"|"log10", "lo", "hi" (data range), "px_lo", "px_hi"
+/// (the pixels lo and hi map to)}}]}. Numbers in shortest round-trip form. The mapping is that of
+/// AxisMap::to_px: linear, or linear in log10(v) on a log axis.
+std::string figure_geometry_json(const NamedFigure& f, const PlotScene& scene);
+
+/// "sigma_BN.png" -> "sigma_BN.json".
+std::string geometry_file_for(const std::string& png_file);
 
 /// The figures write_plots draws, in display order (no GL; for tests and other front ends).
 /// InputError "empty trajectory: nothing to plot" when samples is empty.
@@ -49,8 +70,8 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const std::vector<SwitchEvent>& events,
                                       const PlotOptions& opt);
 
-/// Draws figures into out_dir (created when missing) as PNGs named by NamedFigure::file; returns
-/// the file names in order. Needs no GL context (it makes its own): call it in a child process.
+/// Draws figures into out_dir (created when missing) as PNGs named by NamedFigure::file, each
+/// with its geometry file beside it (figure_geometry_json); returns the PNG names in order. Needs no GL context (it makes its own): call it in a child process.
 std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, const std::string& out_dir);
 
 }  // namespace marsadcs

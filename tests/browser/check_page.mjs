@@ -5,7 +5,14 @@
 // screenshot. Prints one JSON line with the findings; exit 0 when all checks pass, 1 when one
 // fails, 2 on bad usage or when the browser cannot be driven.
 //   node check_page.mjs INDEX.html SCREENSHOT.png [--chromium PATH] [--width PX] [--dark]
+//        [--timeline CASE --at T --states FILE] [--campaign --states FILE] [--no-js] [--text] [--timing]
 // (--width 390 shows the phone layout, --dark the prefers-color-scheme: dark colours).
+// --timeline drives the run report's time control of CASE with real input (drags the slider,
+// clicks a plot, follows the first switch link, then opens INDEX.html#CASE&t=T afresh) and writes
+// what the page then shows to FILE, one tab-separated line per item (see timelineStates);
+// --campaign hovers and clicks a point of the campaign page's scatter plot (see campaignStates).
+// --no-js opens the page with JavaScript disabled; --text adds the page's text (innerText);
+// --timing adds loadMs, from the navigation to the load event with every time control built.
 import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -13,7 +20,8 @@ import { join, resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 
 const args = process.argv.slice(2);
-const opt = { chromium: '/usr/bin/chromium', width: 1280, dark: false, flip: false, shotHeight: 0, shotScale: 1 };
+const opt = { chromium: '/usr/bin/chromium', width: 1280, dark: false, flip: false, shotHeight: 0, shotScale: 1,
+  timeline: '', at: 0, states: '', campaign: false, noJs: false, text: false, timing: false };
 const pos = [];
 for (let i = 0; i < args.length; ++i) {
   if (args[i] === '--chromium') opt.chromium = args[++i];
@@ -22,6 +30,13 @@ for (let i = 0; i < args.length; ++i) {
   else if (args[i] === '--flip') opt.flip = true;
   else if (args[i] === '--shot-height') opt.shotHeight = Number(args[++i]);
   else if (args[i] === '--shot-scale') opt.shotScale = Number(args[++i]);
+  else if (args[i] === '--timeline') opt.timeline = args[++i];
+  else if (args[i] === '--at') opt.at = Number(args[++i]);
+  else if (args[i] === '--states') opt.states = args[++i];
+  else if (args[i] === '--campaign') opt.campaign = true;
+  else if (args[i] === '--no-js') opt.noJs = true;
+  else if (args[i] === '--text') opt.text = true;
+  else if (args[i] === '--timing') opt.timing = true;
   else pos.push(args[i]);
 }
 if (pos.length !== 2) {
@@ -100,6 +115,121 @@ async function checkFlips(sessionId) {
   return { flips, flipFailures };
 }
 
+
+// Page helpers shared by the interactive checks.
+const pageTools = (sessionId) => {
+  const evaluate = async (expression) => {
+    const r = await send('Runtime.evaluate', { expression, returnByValue: true, awaitPromise: true }, sessionId);
+    if (r.exceptionDetails) throw new Error('evaluate failed: ' + JSON.stringify(r.exceptionDetails).slice(0, 500));
+    return r.result.value;
+  };
+  const mouse = async (type, x, y, buttons = 0) =>
+    send('Input.dispatchMouseEvent', { type, x, y, button: type === 'mouseMoved' && !buttons ? 'none' : 'left', buttons, clickCount: 1 }, sessionId);
+  const click = async ({ x, y }) => { await mouse('mouseMoved', x, y); await mouse('mousePressed', x, y, 1); await mouse('mouseReleased', x, y); };
+  // Waits for every image (lazy ones made eager) and until no video of the page is seeking, then
+  // two animation frames.
+  const settle = () => evaluate(`(async () => { const imgs = [...document.images]; imgs.forEach((i) => { i.loading = 'eager'; });
+    await Promise.all(imgs.map((i) => i.decode().catch(() => {}))); for (let i = 0; i < 200 && [...document.querySelectorAll('video')].some((v) => v.seeking); ++i)
+    await new Promise((r) => setTimeout(r, 20)); await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))); return true; })()`);
+  return { evaluate, mouse, click, settle };
+};
+
+// What the time control of case C shows, as tab-separated lines tagged with the action's name:
+//   state NAME TIME SLIDER VIDEO_TIME HASH CONTROL_TOP (the control's time [s]; VIDEO_TIME "none" without a video)
+//   cursor NAME SRC X TOP                              (image pixels of the cursor's centre line and top)
+//   readout NAME KEY TEXT
+// and: clicked click SRC IMAGE_X (where the plot was clicked), followed switch T (the link's time),
+// scrolled fragment TOP (the control's top in the view right after the page opened at #C&t=T).
+async function timelineStates(sessionId, C, at, page) {
+  const { evaluate, mouse, click, settle } = pageTools(sessionId);
+  const lines = [];
+  const record = async (name) => {
+    await settle();
+    const s = await evaluate(`(() => {
+      const C = ${JSON.stringify(C)};
+      const root = document.querySelector('.tl[data-case="' + C + '"]');
+      if (!root) return null;
+      const v = document.querySelector('video source[src="' + C + '/' + C + '.mp4"]')?.closest('video');
+      const cursors = [...document.querySelectorAll('.tl-cursor')].map((c) => {
+        const img = c.parentElement.querySelector('img');
+        const r = c.getBoundingClientRect(), ir = img.getBoundingClientRect(), k = img.naturalWidth / img.clientWidth;
+        return { src: img.getAttribute('src'), x: (r.left + r.width / 2 - ir.left - img.clientLeft) * k,
+                 top: (r.top - ir.top - img.clientTop) * img.naturalHeight / img.clientHeight };
+      }).filter((c) => c.src.startsWith(C + '/'));
+      const readout = [...root.querySelectorAll('dd')].map((d) => [d.className.replace('tl-v-', ''), d.textContent]);
+      return { t: root.dataset.t, slider: root.querySelector('.tl-slider').value, video: v ? v.currentTime : 'none', hash: location.hash,
+               top: root.getBoundingClientRect().top, cursors, readout };
+    })()`);
+    if (!s) throw new Error('no time control for ' + C);
+    lines.push(['state', name, s.t, s.slider, s.video, s.hash || '-', s.top].join('\t'));
+    for (const c of s.cursors) lines.push(['cursor', name, c.src, c.x, c.top].join('\t'));
+    for (const [k, t] of s.readout) lines.push(['readout', name, k, t].join('\t'));
+  };
+  await evaluate(`(() => { document.querySelectorAll('details').forEach((d) => { d.open = true; }); return true; })()`);
+  // Drag the slider's thumb from 30 % to 62 % of the track with the mouse.
+  const box = await evaluate(`(() => { const s = document.querySelector('.tl[data-case="${C}"] .tl-slider');
+    s.scrollIntoView({ block: 'center', behavior: 'instant' }); const r = s.getBoundingClientRect(); return { x: r.left, y: r.top + r.height / 2, w: r.width }; })()`);
+  await mouse('mouseMoved', box.x + 0.3 * box.w, box.y);
+  await mouse('mousePressed', box.x + 0.3 * box.w, box.y, 1);
+  for (const f of [0.4, 0.5, 0.62]) await mouse('mouseMoved', box.x + f * box.w, box.y, 1);
+  await mouse('mouseReleased', box.x + 0.62 * box.w, box.y);
+  await record('drag');
+  // Click the sigma_BN plot at 40 % of its width, half its height.
+  const plot = await evaluate(`(() => { const img = document.querySelector('img[src="${C}/plots/sigma_BN.png"]');
+    img.scrollIntoView({ block: 'center', behavior: 'instant' }); const r = img.getBoundingClientRect();
+    const x = Math.round(r.left + 0.4 * r.width), y = Math.round(r.top + 0.5 * r.height);  // MouseEvent.clientX is whole pixels
+    return { x, y, imageX: (x - r.left - img.clientLeft) * img.naturalWidth / img.clientWidth }; })()`);
+  await click(plot);
+  lines.push(['clicked', 'click', `${C}/plots/sigma_BN.png`, plot.imageX].join('\t'));
+  await record('click');
+  // Follow the first mode-switch link.
+  const link = await evaluate(`(() => { const a = document.querySelector('.tl[data-case="${C}"] a.tl-switch');
+    if (!a) return null; a.scrollIntoView({ block: 'center', behavior: 'instant' }); const r = a.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2, t: a.dataset.t }; })()`);
+  if (link) {
+    await click(link);
+    lines.push(['followed', 'switch', link.t].join('\t'));
+    await record('switch');
+  }
+  // Open the page afresh at #C&t=at.
+  let loaded = false;
+  listeners.push((m) => { if (m.sessionId === sessionId && m.method === 'Page.loadEventFired') loaded = true; });
+  await send('Page.navigate', { url: 'about:blank' }, sessionId);
+  await sleep(200);
+  loaded = false;
+  await send('Page.navigate', { url: pathToFileURL(resolve(page)).href + `#${C}&t=${at}` }, sessionId);
+  for (let i = 0; i < 300 && !loaded; ++i) await sleep(50);
+  await evaluate(`(async () => { const v = document.querySelector('video source[src="${C}/${C}.mp4"]')?.closest('video');
+    for (let i = 0; v && i < 250 && v.readyState < 1; ++i) await new Promise((r) => setTimeout(r, 20)); return true; })()`);
+  lines.push(['scrolled', 'fragment', await evaluate(`document.querySelector('.tl[data-case="${C}"]').getBoundingClientRect().top`)].join('\t'));
+  await evaluate(`(() => { document.querySelectorAll('details').forEach((d) => { d.open = true; }); return true; })()`);
+  await record('fragment');
+  return lines;
+}
+
+// The campaign page's scatter plot: hover over the first point, then click it.
+//   hover POINT_X POINT_Y TIP_TEXT ; pick TEXT ; command TEXT ; folder HREF|-
+async function campaignStates(sessionId) {
+  const { evaluate, mouse, click, settle } = pageTools(sessionId);
+  const lines = [];
+  const target = await evaluate(`(() => { const d = window.marsadcsCampaign; if (!d) return null;
+    const img = document.querySelector('img[src="' + d.scatter.png + '"]'); img.scrollIntoView({ block: 'center', behavior: 'instant' });
+    const r = img.getBoundingClientRect(), k = img.clientWidth / img.naturalWidth;
+    const p = d.scatter.geometry.panels[0], q = d.points[0];
+    const px = (a, v) => a.px_lo + (a.scale === 'log10' ? (Math.log10(v) - Math.log10(a.lo)) / (Math.log10(a.hi) - Math.log10(a.lo)) : (v - a.lo) / (a.hi - a.lo)) * (a.px_hi - a.px_lo);
+    return { x: r.left + img.clientLeft + px(p.x, q.x[0]) * k, y: r.top + img.clientTop + px(p.y, q.y) * k, run: q.run }; })()`);
+  if (!target) throw new Error('no campaign data on the page');
+  await mouse('mouseMoved', target.x, target.y);
+  await settle();
+  lines.push(['hover', target.run, await evaluate(`document.querySelector('.mc-tip').hidden ? '(hidden)' : document.querySelector('.mc-tip').textContent`)].join('\t'));
+  await click(target);
+  await settle();
+  const pick = await evaluate(`(() => { const p = document.querySelector('.mc-pick'); const a = p.querySelector('a.mc-folder');
+    return { text: p.textContent, command: p.querySelector('code')?.textContent ?? '', folder: a ? a.getAttribute('href') : '-' }; })()`);
+  lines.push(['pick', pick.text].join('\t'), ['command', pick.command].join('\t'), ['folder', pick.folder].join('\t'));
+  return lines;
+}
+
 let finished = false;
 async function finish(code, result) {
   if (finished) return;
@@ -129,12 +259,21 @@ try {
       errors.push(`log: ${m.params.entry.text} ${m.params.entry.url ?? ''}`.trim());
   });
   for (const d of ['Page', 'Runtime', 'Log']) await send(`${d}.enable`, {}, sessionId);
+  if (opt.noJs) await send('Emulation.setScriptExecutionDisabled', { value: true }, sessionId);
   const mobile = opt.width < 600;
   await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: 900, deviceScaleFactor: 1, mobile }, sessionId);
   if (opt.dark) await send('Emulation.setEmulatedMedia', { features: [{ name: 'prefers-color-scheme', value: 'dark' }] }, sessionId);
+  const navigated = performance.now();
   await send('Page.navigate', { url: pathToFileURL(resolve(page)).href }, sessionId);
-  for (let i = 0; i < 300 && !loaded; ++i) await sleep(100);
+  for (let i = 0; i < 3000 && !loaded; ++i) await sleep(10);
   if (!loaded) throw new Error('page did not fire its load event within 30 s');
+  const loadMs = performance.now() - navigated;
+  if (opt.noJs) {
+    // Scripts off: no timers run, so no probe; the page's text only.
+    const text = (await send('Runtime.evaluate', { expression: 'document.body.innerText', returnByValue: true }, sessionId)).result.value;
+    clearTimeout(watchdog);
+    finish(errors.length ? 1 : 0, { text, errors });
+  } else {
   // Lazy images and video metadata: scroll through the page, then wait for every element.
   const probe = `(async () => {
     const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
@@ -161,7 +300,11 @@ try {
   const r = await send('Runtime.evaluate', { expression: probe, awaitPromise: true, returnByValue: true }, sessionId);
   if (r.exceptionDetails) throw new Error('probe failed: ' + JSON.stringify(r.exceptionDetails));
   const found = r.result.value;
+  if (opt.timing) found.loadMs = loadMs;
+  if (opt.text) found.text = (await send('Runtime.evaluate', { expression: 'document.body.innerText', returnByValue: true }, sessionId)).result.value;
   if (opt.flip) Object.assign(found, await checkFlips(sessionId));
+  if (opt.timeline) writeFileSync(opt.states, (await timelineStates(sessionId, opt.timeline, opt.at, page)).join('\n') + '\n');
+  if (opt.campaign) writeFileSync(opt.states, (await campaignStates(sessionId)).join('\n') + '\n');
   // Full-page screenshot at the page's own height.
   await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: Math.min(found.height, 16000), deviceScaleFactor: 1, mobile }, sessionId);
   await sleep(300);
@@ -175,6 +318,7 @@ try {
   clearTimeout(watchdog);
   const flipFailed = opt.flip && (found.flips === 0 || found.flipFailures.length > 0);
   finish(brokenImages.length || badVideos.length || errors.length || flipFailed ? 1 : 0, result);
+  }
 } catch (e) {
   clearTimeout(watchdog);
   finish(2, { error: String(e.message ?? e), browserLog: browserLog.slice(-2000) });

@@ -1,0 +1,292 @@
+// The run report's time control: its data file (CASE/CASE_timeline.js) within its size budget,
+// decimated by time to CSV samples; and, in headless Chromium with real mouse input
+// (tests/browser/check_page.mjs --timeline), the slider, a click on a plot, a switch link and the
+// URL fragment move the video, every plot cursor and the readout together: the video within one
+// frame, each cursor within 1 px of the x that the plot's geometry file gives for the time, the
+// readout equal to the CSV's sample at or before that time. With JavaScript off the page's text is
+// that of the page without its scripts.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <regex>
+#include <sstream>
+
+#include "browser_util.hpp"
+#include "geometry_util.hpp"
+#include "report/timeline.hpp"
+
+using namespace marsadcs;
+using namespace marsadcs::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A CSV as header -> column and rows of cells (read here, not with the program's reader).
+struct Csv {
+  std::map<std::string, std::size_t> col;
+  std::vector<std::vector<std::string>> rows;
+  const std::string& at(std::size_t r, const std::string& name) const { return rows[r].at(col.at(name)); }
+  double num(std::size_t r, const std::string& name) const { return std::stod(at(r, name)); }
+};
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, sep)) out.push_back(cell);
+  return out;
+}
+Csv read_csv(const std::string& path) {
+  Csv c;
+  std::istringstream in(slurp(path));
+  std::string line;
+  std::getline(in, line);
+  const auto head = split(line, ',');
+  for (std::size_t i = 0; i < head.size(); ++i) c.col[head[i]] = i;
+  while (std::getline(in, line))
+    if (!line.empty()) c.rows.push_back(split(line, ','));
+  return c;
+}
+
+// |printed - exact| within half a unit of the 4th significant digit (the readout's stated
+// precision), plus 1e-12 relative for the degree and mN m conversions' rounding.
+bool printed_4(const std::string& text, double exact) {
+  const double v = std::stod(text);
+  if (exact == 0.0) return v == 0.0;
+  const double unit = std::pow(10.0, std::floor(std::log10(std::fabs(exact))) - 3);
+  return std::fabs(v - exact) <= 0.5 * unit * (1 + 1e-9) + 1e-12 * std::fabs(exact);
+}
+
+struct State {
+  double t = 0, slider = 0, top = 0;
+  std::string video, hash;
+  std::vector<std::tuple<std::string, double, double>> cursors;  // src, x, top [image px]
+  std::map<std::string, std::string> readout;
+};
+
+std::map<std::string, State> read_states(const std::string& path, std::map<std::string, std::string>& extra) {
+  std::map<std::string, State> out;
+  std::istringstream in(slurp(path));
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto f = split(line, '\t');
+    if (f.size() < 2) continue;
+    if (f[0] == "state" && f.size() >= 7) {
+      State& s = out[f[1]];
+      s.t = std::stod(f[2]);
+      s.slider = std::stod(f[3]);
+      s.video = f[4];
+      s.hash = f[5];
+      s.top = std::stod(f[6]);
+    } else if (f[0] == "cursor" && f.size() >= 5) {
+      out[f[1]].cursors.emplace_back(f[2], std::stod(f[3]), std::stod(f[4]));
+    } else if (f[0] == "readout" && f.size() >= 4) {
+      out[f[1]].readout[f[2]] = f[3];
+    } else {
+      extra[f[0]] = line;
+    }
+  }
+  return out;
+}
+
+// The three numbers of "a / b / c".
+std::vector<std::string> triple(const std::string& text) {
+  std::vector<std::string> out;
+  for (const auto& p : split(text, '/')) out.push_back(std::regex_replace(p, std::regex("^ +| +$"), ""));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("timeline data: the paper mission's rows fit 2 MB; a small budget keeps every k-th CSV sample", "[report]") {
+  // The paper mission's shape: 6501 samples at 1 s with full-length numbers.
+  ReportModel m;
+  CaseAnalysis k;
+  for (int i = 0; i <= 6500; ++i) {
+    Sample s{};
+    s.t = i;
+    s.mode = i < 1918 ? Mode::sun : Mode::gmo;
+    const double a = 0.1234567890123456789 + i * 1.1e-7;
+    s.sigma_BR = Vec3(a, -a / 3, a / 7);
+    s.omega_BN_B = Vec3(-a / 11, a / 13, -a / 17) * 1e-3;
+    s.omega_BR_B = Vec3(a / 19, -a / 23, a / 29) * 1e-4;
+    s.u_B = Vec3(-a / 31, a / 37, -a / 41) * 1e-3;
+    s.sigma_BN = s.sigma_BR;
+    s.r_LMO_N = s.r_GMO_N = Vec3::Zero();
+    k.samples.push_back(s);
+  }
+  m.analysis.cases[Case::full_mission()] = k;
+  m.analysis.events.push_back({1917.6, 1918.0, Mode::sun, Mode::gmo});
+  const std::string full = timeline_script(m, Case::full_mission());
+  CHECK(full.size() <= 2'000'000);
+  CHECK(full.find("\"stride\":1,") != std::string::npos);  // it fits without decimation
+  // A row: t, then the mode's index in the script's list of modes.
+  const std::size_t modes = full.find("\"modes\":[");
+  REQUIRE(modes != std::string::npos);
+  const std::string list = full.substr(modes, full.find("]]", modes) - modes);
+  int gmo = -1;
+  for (std::size_t p = list.find("[\""), i = 0; p != std::string::npos; p = list.find("[\"", p + 1), ++i)
+    if (list.compare(p, 6, "[\"gmo\"") == 0) gmo = int(i);
+  REQUIRE(gmo >= 0);
+  CHECK(full.find("[1918," + std::to_string(gmo) + ",") != std::string::npos);
+  CHECK(full.find("[1917,") != std::string::npos);
+  // A budget of 300 kB: the first stride that fits, and only rows at multiples of it.
+  const std::string small = timeline_script(m, Case::full_mission(), 300'000);
+  CHECK(small.size() <= 300'000);
+  std::smatch sm;
+  REQUIRE(std::regex_search(small, sm, std::regex("\"stride\":([0-9]+),")));
+  const int stride = std::stoi(sm[1]);
+  CHECK(stride > 1);
+  CHECK(timeline_script(m, Case::full_mission(), 300'000).size() == small.size());  // deterministic
+  const std::regex row("\\[([0-9]+),[0-9],");
+  int rows = 0;
+  for (auto it = std::sregex_iterator(small.begin(), small.end(), row); it != std::sregex_iterator(); ++it, ++rows)
+    CHECK(std::stoi((*it)[1]) == rows * stride);
+  CHECK(rows == 6500 / stride + 1);
+  // With stride - 1 the rows would not have fitted (the stride is the smallest that fits): the
+  // full script's rows are about (full size / stride) bytes per stride step.
+  CHECK(double(full.size()) / (stride - 1) > 300'000 * 0.98);
+  CHECK_THROWS_AS(timeline_script(m, Case::full_mission(), 100), InputError);
+  CHECK_THROWS_AS(timeline_script(m, Case::single(Mode::sun)), InputError);
+}
+
+TEST_CASE("report time control in headless Chromium: slider, plot click, switch link and URL fragment agree", "[browser]") {
+  const std::string dir = scratch_dir("report-timeline");
+  std::ofstream(dir + "/short.toml") << "[simulation]\nmission_duration = 2200.0\nmode_duration = 200.0\n";
+  const fs::path out = fs::path(dir) / "out";
+  const CmdResult run =
+      run_marsadcs("run --scenario '" + dir + "/short.toml' --size 320x180 --out '" + out.string() + "'", dir);
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  REQUIRE(fs::exists(out / "mission" / "mission.mp4"));
+  const double at = 1234.5;  // between two samples: the readout shows t = 1234
+  const std::string states_file = dir + "/states.tsv";
+  const PageCheck page = check_page((out / "index.html").string(), dir + "/shot.png",
+                                    "--timeline mission --at 1234.5 --states '" + states_file + "'", dir);
+  INFO(page.json.substr(0, 3000));
+  INFO(page.err);
+  REQUIRE(page.exit_code == 0);
+  CHECK(page.json.find("\"errors\":[]") != std::string::npos);
+  std::map<std::string, std::string> extra;
+  const auto states = read_states(states_file, extra);
+  INFO(slurp(states_file).substr(0, 3000));
+
+  const Csv csv = read_csv((out / "mission" / "mission.csv").string());
+  const Csv events = read_csv((out / "mission" / "mission_events.csv").string());
+  REQUIRE(!events.rows.empty());
+  const double t0 = csv.num(0, "t"), t1 = csv.num(csv.rows.size() - 1, "t");
+  // Video: frame k at t0 + k every, shown from k / fps; fps as ffprobe reads it from the file.
+  std::smatch m;
+  const std::string render_toml = slurp((out / "mission" / "render.toml").string());
+  REQUIRE(std::regex_search(render_toml, m, std::regex("every = ([0-9.]+)")));
+  const double every = std::stod(m[1]);
+  const std::string rate_file = dir + "/rate.txt";
+  const std::string ffprobe = "ffprobe -v error -select_streams v -show_entries stream=r_frame_rate -of csv=p=0 '" +
+                              (out / "mission" / "mission.mp4").string() + "' >'" + rate_file + "'";
+  REQUIRE(std::system(ffprobe.c_str()) == 0);
+  const std::string rate = slurp(rate_file);
+  REQUIRE(std::regex_search(rate, m, std::regex("([0-9]+)/([0-9]+)")));
+  const double fps = std::stod(m[1]) / std::stod(m[2]);
+  // Geometry of every plot of the mission on the page (plots.txt lists them).
+  std::map<std::string, std::pair<GeoTime, std::vector<GeoPanel>>> geo;
+  std::size_t panels = 0;
+  for (const auto& f : split(slurp((out / "mission" / "plots" / "plots.txt").string()), '\n')) {
+    if (f.empty()) continue;
+    const std::string json = slurp((out / "mission" / "plots" / fs::path(f).replace_extension(".json")).string());
+    geo["mission/plots/" + f] = {geo_time(json), geo_panels(json)};
+    panels += geo["mission/plots/" + f].second.size();
+  }
+  REQUIRE(panels >= 13);  // the summary's 6, the 6 single plots and the mode timeline
+
+  auto check_state = [&](const std::string& name, const State& s) {
+    INFO("action: " << name << ", t = " << s.t);
+    CHECK(s.t >= t0);
+    CHECK(s.t <= t1);
+    CHECK(std::fabs(s.slider - s.t) <= 0.5 + 1e-9);  // the slider's step is the 1 s sample interval
+    // The video within one frame.
+    REQUIRE(s.video != "none");
+    CHECK(std::fabs(std::stod(s.video) - (s.t - t0) / every / fps) <= 1.0 / fps);
+    // Every cursor within 1 px of the time's x, on the panel whose plot area it spans.
+    CHECK(s.cursors.size() == panels);
+    for (const auto& [src, x, top] : s.cursors) {
+      INFO(src << " cursor at x = " << x << ", top = " << top);
+      REQUIRE(geo.count(src) == 1);
+      const auto& [time, ps] = geo.at(src);
+      const GeoPanel* p = nullptr;
+      for (const auto& q : ps)  // its top edge at the plot area's (to 1 px), within its columns
+        if (std::fabs(q.y0 - top) <= 1.0 && x >= q.x0 - 1.0 && x <= q.x1 + 1.0) p = &q;
+      REQUIRE(p != nullptr);
+      CHECK(std::fabs(x - p->x.px(time.axis(s.t))) <= 1.0);
+    }
+    // The readout: the CSV's last sample at or before t, at the stated 4 significant digits.
+    std::size_t r = 0;
+    while (r + 1 < csv.rows.size() && csv.num(r + 1, "t") <= s.t) ++r;
+    const auto& ro = s.readout;
+    REQUIRE(ro.count("t") == 1);
+    CHECK(std::stod(ro.at("t")) == csv.num(r, "t"));
+    CHECK(ro.at("mode") == csv.at(r, "mode"));
+    const double sbr = std::hypot(csv.num(r, "sigma_BR_1"), csv.num(r, "sigma_BR_2"), csv.num(r, "sigma_BR_3"));
+    CHECK(printed_4(ro.at("phi"), 4 * std::atan(sbr) * 180 / M_PI));
+    const double wbr = std::hypot(csv.num(r, "omega_BR_B_1"), csv.num(r, "omega_BR_B_2"), csv.num(r, "omega_BR_B_3"));
+    CHECK(printed_4(ro.at("wbr"), wbr * 180 / M_PI));
+    const auto wbn = triple(ro.at("wbn")), u = triple(ro.at("u"));
+    REQUIRE(wbn.size() == 3);
+    REQUIRE(u.size() == 3);
+    for (int i = 0; i < 3; ++i) {
+      CHECK(printed_4(wbn[i], csv.num(r, "omega_BN_B_" + std::to_string(i + 1)) * 180 / M_PI));
+      CHECK(printed_4(u[i], csv.num(r, "u_B_" + std::to_string(i + 1)) * 1e3));
+    }
+    return r;
+  };
+
+  REQUIRE(states.count("drag") == 1);
+  const State& drag = states.at("drag");
+  check_state("drag", drag);
+  CHECK(drag.t > t0 + 0.4 * (t1 - t0));  // dragged from 30 % to 62 % of the track
+  CHECK(drag.t < t0 + 0.75 * (t1 - t0));
+  CHECK(drag.hash == "#mission&t=" + std::to_string(int(drag.t)));  // the view is in the address
+
+  REQUIRE(states.count("click") == 1);
+  const State& click = states.at("click");
+  check_state("click", click);
+  REQUIRE(extra.count("clicked") == 1);
+  const double image_x = std::stod(split(extra.at("clicked"), '\t').at(3));
+  const auto& [ts, sp] = geo.at("mission/plots/sigma_BN.png");
+  const double t_clicked = sp.at(0).x.value(image_x) / ts.per_second + ts.offset;
+  CHECK(std::fabs(click.t - t_clicked) <= 1e-6 * (t1 - t0));  // float arithmetic of the mapping
+
+  REQUIRE(states.count("switch") == 1);
+  const State& sw = states.at("switch");
+  check_state("switch", sw);
+  CHECK(sw.t == events.num(0, "t_step_s"));  // the controller's first step in the new mode
+  CHECK(sw.readout.at("mode") == events.at(0, "to"));
+  CHECK(sw.hash == "#mission&t=" + events.at(0, "t_step_s"));
+
+  REQUIRE(states.count("fragment") == 1);
+  const State& frag = states.at("fragment");
+  const std::size_t row = check_state("fragment", frag);
+  CHECK(frag.t == at);
+  CHECK(csv.num(row, "t") == 1234.0);
+  REQUIRE(extra.count("scrolled") == 1);
+  const double top = std::stod(split(extra.at("scrolled"), '\t').at(2));
+  CHECK(top >= 0.0);  // the mission's control scrolled into the 900 px view
+  CHECK(top < 900.0);
+
+  // JavaScript off: the same text as the page without its scripts (JavaScript on).
+  std::string html = slurp((out / "index.html").string());
+  const std::string stripped = std::regex_replace(html, std::regex("<script src=\"[^\"]*\"></script>\n"), "");
+  REQUIRE(stripped.size() < html.size());
+  std::ofstream(out / "index_noscript.html") << stripped;
+  const PageCheck off = check_page((out / "index.html").string(), dir + "/off.png", "--no-js --text", dir);
+  const PageCheck plain = check_page((out / "index_noscript.html").string(), dir + "/plain.png", "--text", dir);
+  REQUIRE(off.exit_code == 0);
+  REQUIRE(plain.exit_code == 0);
+  const auto text = [](const std::string& json) {
+    const std::size_t a = json.find("\"text\":\"");
+    REQUIRE(a != std::string::npos);
+    return json.substr(a, json.find("\",\"", a) - a);
+  };
+  CHECK(text(off.json).size() > 2000);
+  CHECK(text(off.json) == text(plain.json));
+}
