@@ -6,6 +6,7 @@
 // fails, 2 on bad usage or when the browser cannot be driven.
 //   node check_page.mjs INDEX.html SCREENSHOT.png [--chromium PATH] [--width PX] [--dark]
 //        [--timeline CASE --at T --states FILE] [--campaign --states FILE] [--no-js] [--text] [--timing]
+//        [--shot-height PX] [--shot-scale F] [--shot-from SELECTOR]
 // (--width 390 shows the phone layout, --dark the prefers-color-scheme: dark colours).
 // --timeline drives the run report's time control of CASE with real input (drags the slider,
 // clicks a plot, follows the first switch link, then opens INDEX.html#CASE&t=T afresh) and writes
@@ -21,7 +22,7 @@ import { pathToFileURL } from 'node:url';
 
 const args = process.argv.slice(2);
 const opt = { chromium: '/usr/bin/chromium', width: 1280, dark: false, flip: false, shotHeight: 0, shotScale: 1,
-  timeline: '', at: 0, states: '', campaign: false, noJs: false, text: false, timing: false };
+  timeline: '', at: 0, states: '', campaign: false, noJs: false, text: false, timing: false, shotFrom: '' };
 const pos = [];
 for (let i = 0; i < args.length; ++i) {
   if (args[i] === '--chromium') opt.chromium = args[++i];
@@ -37,6 +38,7 @@ for (let i = 0; i < args.length; ++i) {
   else if (args[i] === '--no-js') opt.noJs = true;
   else if (args[i] === '--text') opt.text = true;
   else if (args[i] === '--timing') opt.timing = true;
+  else if (args[i] === '--shot-from') opt.shotFrom = args[++i];
   else pos.push(args[i]);
 }
 if (pos.length !== 2) {
@@ -207,7 +209,7 @@ async function timelineStates(sessionId, C, at, page) {
   return lines;
 }
 
-// The campaign page's scatter plot: hover over the first point, then click it.
+// The campaign page's scatter plot: hover over the first worst run's point (else the first), then click it.
 //   hover POINT_X POINT_Y TIP_TEXT ; pick TEXT ; command TEXT ; folder HREF|-
 async function campaignStates(sessionId) {
   const { evaluate, mouse, click, settle } = pageTools(sessionId);
@@ -215,7 +217,7 @@ async function campaignStates(sessionId) {
   const target = await evaluate(`(() => { const d = window.marsadcsCampaign; if (!d) return null;
     const img = document.querySelector('img[src="' + d.scatter.png + '"]'); img.scrollIntoView({ block: 'center', behavior: 'instant' });
     const r = img.getBoundingClientRect(), k = img.clientWidth / img.naturalWidth;
-    const p = d.scatter.geometry.panels[0], q = d.points[0];
+    const p = d.scatter.geometry.panels[0], q = d.points.find((x) => x.folder) || d.points[0];
     const px = (a, v) => a.px_lo + (a.scale === 'log10' ? (Math.log10(v) - Math.log10(a.lo)) / (Math.log10(a.hi) - Math.log10(a.lo)) : (v - a.lo) / (a.hi - a.lo)) * (a.px_hi - a.px_lo);
     return { x: r.left + img.clientLeft + px(p.x, q.x[0]) * k, y: r.top + img.clientTop + px(p.y, q.y) * k, run: q.run }; })()`);
   if (!target) throw new Error('no campaign data on the page');
@@ -272,8 +274,8 @@ try {
     // Scripts off: no timers run, so no probe; the page's text only.
     const text = (await send('Runtime.evaluate', { expression: 'document.body.innerText', returnByValue: true }, sessionId)).result.value;
     clearTimeout(watchdog);
-    finish(errors.length ? 1 : 0, { text, errors });
-  } else {
+    await finish(errors.length ? 1 : 0, { text, errors });  // exits the process
+  }
   // Lazy images and video metadata: scroll through the page, then wait for every element.
   const probe = `(async () => {
     const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
@@ -308,8 +310,11 @@ try {
   // Full-page screenshot at the page's own height.
   await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: Math.min(found.height, 16000), deviceScaleFactor: 1, mobile }, sessionId);
   await sleep(300);
-  const clip = opt.shotHeight > 0 || opt.shotScale !== 1
-    ? { clip: { x: 0, y: 0, width: opt.width, height: opt.shotHeight || found.height, scale: opt.shotScale } } : {};
+  // --shot-from SELECTOR: the shot starts at that element's top (e.g. a time control).
+  const shotTop = opt.shotFrom ? (await send('Runtime.evaluate', { expression:
+    `document.querySelector(${JSON.stringify(opt.shotFrom)}).getBoundingClientRect().top + window.scrollY - 8`, returnByValue: true }, sessionId)).result.value : 0;
+  const clip = opt.shotHeight > 0 || opt.shotScale !== 1 || opt.shotFrom
+    ? { clip: { x: 0, y: shotTop, width: opt.width, height: opt.shotHeight || found.height - shotTop, scale: opt.shotScale } } : {};
   const png = await send('Page.captureScreenshot', { format: 'png', captureBeyondViewport: true, ...clip }, sessionId);
   writeFileSync(shot, Buffer.from(png.data, 'base64'));
   const brokenImages = found.images.filter((i) => !(i.naturalWidth > 0));
@@ -318,7 +323,6 @@ try {
   clearTimeout(watchdog);
   const flipFailed = opt.flip && (found.flips === 0 || found.flipFailures.length > 0);
   finish(brokenImages.length || badVideos.length || errors.length || flipFailed ? 1 : 0, result);
-  }
 } catch (e) {
   clearTimeout(watchdog);
   finish(2, { error: String(e.message ?? e), browserLog: browserLog.slice(-2000) });
