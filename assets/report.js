@@ -327,7 +327,7 @@
     const tip = el('div', { class: 'mc-tip', role: 'status', hidden: '' });
     const pick = el('div', { class: 'mc-pick', role: 'status', 'aria-live': 'polite' });
     host.append(tip);
-    host.after(pick);
+    (host.closest('a') || host).after(pick);  // outside the image's link
     // Image pixel of each point in each panel (one per dispersed column), for the nearest within 8 px.
     const pts = g.panels.flatMap((p, k) => data.points.map((q) => ({ q, x: toPx(p.x, q.x[k]), y: toPx(p.y, q.y) })));
     const nearest = (e) => {
