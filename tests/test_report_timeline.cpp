@@ -263,6 +263,13 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
   CHECK(sw.readout.at("mode") == events.at(0, "to"));
   CHECK(sw.hash == "#mission&t=" + events.at(0, "t_step_s"));
 
+  // Keyboard only, from the switch's time: ArrowRight is one slider step (the 1 s samples), '.' one
+  // animation frame (the video's `every`).
+  REQUIRE(states.count("keys") == 1);
+  const State& keys = states.at("keys");
+  check_state("keys", keys);
+  CHECK(keys.t == Approx(sw.t + 1.0 + every).margin(1e-9));
+
   REQUIRE(states.count("fragment") == 1);
   const State& frag = states.at("fragment");
   const std::size_t row = check_state("fragment", frag);

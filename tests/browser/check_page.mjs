@@ -140,6 +140,7 @@ const pageTools = (sessionId) => {
 //   state NAME TIME SLIDER VIDEO_TIME HASH CONTROL_TOP (the control's time [s]; VIDEO_TIME "none" without a video)
 //   cursor NAME SRC X TOP                              (image pixels of the cursor's centre line and top)
 //   readout NAME KEY TEXT
+// Actions: drag, click, switch, keys (ArrowRight then '.' on the focused slider), fragment;
 // and: clicked click SRC IMAGE_X (where the plot was clicked), followed switch T (the link's time),
 // scrolled fragment TOP (the control's top in the view right after the page opened at #C&t=T).
 async function timelineStates(sessionId, C, at, page) {
@@ -193,6 +194,15 @@ async function timelineStates(sessionId, C, at, page) {
     lines.push(['followed', 'switch', link.t].join('\t'));
     await record('switch');
   }
+  // Keyboard only: the slider focused, one ArrowRight (a slider step), then '.' (one frame).
+  await evaluate(`(() => { document.querySelector('.tl[data-case="${C}"] .tl-slider').focus(); return true; })()`);
+  const key = async (k, code, vk, text) => {
+    await send('Input.dispatchKeyEvent', { type: 'keyDown', key: k, code, windowsVirtualKeyCode: vk, ...(text ? { text } : {}) }, sessionId);
+    await send('Input.dispatchKeyEvent', { type: 'keyUp', key: k, code, windowsVirtualKeyCode: vk }, sessionId);
+  };
+  await key('ArrowRight', 'ArrowRight', 39);
+  await key('.', 'Period', 190, '.');
+  await record('keys');
   // Open the page afresh at #C&t=at.
   let loaded = false;
   listeners.push((m) => { if (m.sessionId === sessionId && m.method === 'Page.loadEventFired') loaded = true; });
