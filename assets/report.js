@@ -273,6 +273,7 @@
       this.play.textContent = '\u25B6';
       this.play.setAttribute('aria-label', 'Play');
       if (this.video && !this.video.paused) this.video.pause();
+      if (this.video) this.seek(this.simTime(this.video.currentTime), 'video');  // where the video stopped
       this.share();
     }
 
