@@ -36,6 +36,9 @@ find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # header-only Boost.Math (the campaign's Clopper-Pearson bound)
 
+# The Python module's prerequisites (before the libraries: they are then built with -fPIC).
+include(python/bindings.cmake)
+
 # Sources include one another as "engine/x.hpp", "render/y.hpp", ...
 set(MARSADCS_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 
@@ -55,6 +58,9 @@ add_subdirectory(pipeline)
 add_subdirectory(mc)
 add_subdirectory(app)
 add_subdirectory(examples/controllers)
+if(MARSADCS_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()
 if(MARSADCS_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -35,6 +35,10 @@ namespace {
 }  // namespace
 
 ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin) : gains_(gains), path_(plugin.path) {
+  if (plugin.function) {
+    function_ = plugin.function;
+    return;
+  }
   if (path_.empty()) return;
   // dlopen searches the library path for a bare name: a name without '/' is a file here.
   const std::string file = path_.find('/') == std::string::npos ? "./" + path_ : path_;
@@ -86,7 +90,7 @@ ControlLaw::~ControlLaw() {
 
 Vec3 ControlLaw::plugin_torque(const marsadcs_control_in& in) {
   double u[3] = {0.0, 0.0, 0.0};
-  const int rc = control_(&in, u, state_);
+  const int rc = function_ ? function_(in, u) : control_(&in, u, state_);
   char msg[512];
   if (rc != 0) {
     std::snprintf(msg, sizeof msg, "control plug-in %s: marsadcs_control returned %d at t = %.6g s; the run stops",

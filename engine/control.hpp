@@ -1,5 +1,6 @@
 #pragma once
 /// PD attitude control (paper section X, Eq. 29-33, docs/paper-errata.md erratum 5).
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -47,6 +48,9 @@ struct ControlPlugin {
   std::string path;    // the shared library; a path with a '/' (io resolves it beside the scenario)
   std::string params;  // the [control.params] table as TOML text, handed to marsadcs_control_init
   std::string sha256;  // of the file as loaded (for the report; "" when not computed)
+  /// A law in this process instead of a file (the Python bindings' control=callable): called
+  /// like marsadcs_control (0 = ok, u_B [N m]); path then only names it in messages. Unset: none.
+  std::function<int(const marsadcs_control_in& in, double u_B[3])> function;
 };
 
 /// The control law of one simulation: the built-in PD (Eq. 29, bit for bit pd_control) or a
@@ -64,7 +68,7 @@ class ControlLaw {
   ControlLaw(const ControlLaw&) = delete;
   ControlLaw& operator=(const ControlLaw&) = delete;
 
-  bool is_plugin() const { return handle_ != nullptr; }
+  bool is_plugin() const { return handle_ != nullptr || function_ != nullptr; }
   const PdGains& gains() const { return gains_; }
 
   /// The plug-in's torque for one step [N m]; SimulationError naming the plug-in, the time and
@@ -80,6 +84,7 @@ class ControlLaw {
   void* state_ = nullptr;
   ControlFn control_ = nullptr;
   FreeFn free_ = nullptr;
+  std::function<int(const marsadcs_control_in&, double*)> function_;  // ControlPlugin::function
 };
 
 /// Loads, checks and releases the plug-in (init and free included) so that a bad one is an

@@ -9,6 +9,7 @@ PKGS=(
   fonts-dejavu-core ffmpeg
   libopenmpi-dev openmpi-bin
   ccache
+  python3-dev python3-numpy pybind11-dev python3-pytest python3-png python3-matplotlib
 )
 # Optional extras: a real Mars map and a browser for the report test.
 EXTRA=(openuniverse-common chromium nodejs)

@@ -233,17 +233,38 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
   return stats;
 }
 
-void render_stills(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                   const std::vector<std::pair<double, std::string>>& shots, const RenderOptions& opt) {
+namespace {
+
+// The stills' common part: checks, the map and one renderer, then shoot(renderer).
+template <class F>
+void with_still_renderer(const Scenario& s, const std::vector<Sample>& samples,
+                         const std::vector<SwitchEvent>& events, const RenderOptions& opt, F&& shoot) {
   validate_render_options(opt);
   check_samples(samples);
   const MarsMap map = choose_mars_map(opt.mars_texture, opt.procedural_mars);
   FrameRenderer renderer(s, samples, events, opt, map);
+  shoot(renderer);
+}
+
+}  // namespace
+
+void render_stills(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                   const std::vector<std::pair<double, std::string>>& shots, const RenderOptions& opt) {
+  with_still_renderer(s, samples, events, opt, [&](FrameRenderer& renderer) {
+    Image img;
+    for (const auto& [t, path] : shots) {
+      renderer.render(nearest_index(samples, t), img);
+      write_png(path, img);
+    }
+  });
+}
+
+Image render_image(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                   double t, const RenderOptions& opt) {
   Image img;
-  for (const auto& [t, path] : shots) {
-    renderer.render(nearest_index(samples, t), img);
-    write_png(path, img);
-  }
+  with_still_renderer(s, samples, events, opt,
+                      [&](FrameRenderer& renderer) { renderer.render(nearest_index(samples, t), img); });
+  return img;
 }
 
 void render_still(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,

@@ -10,6 +10,7 @@
 
 #include "engine/scenario.hpp"
 #include "engine/simulate.hpp"
+#include "render/gl/image.hpp"
 
 namespace marsadcs {
 
@@ -56,6 +57,10 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
 void render_still(const Scenario& s, const std::vector<Sample>& samples,
                   const std::vector<SwitchEvent>& events, double t, const std::string& png_path,
                   const RenderOptions& opt);
+
+/// The still of render_still in memory (the same pixels its PNG holds), without a file.
+Image render_image(const Scenario& s, const std::vector<Sample>& samples,
+                   const std::vector<SwitchEvent>& events, double t, const RenderOptions& opt);
 
 /// Several stills with one context and one map upload: (t [s], png path) pairs.
 void render_stills(const Scenario& s, const std::vector<Sample>& samples,

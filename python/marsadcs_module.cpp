@@ -1,0 +1,851 @@
+// The marsadcs Python module: a thin layer over the C++ libraries (README "Python"). Scenarios
+// go through the scenario reader (same checks, same messages), simulations through the engine,
+// numbers through analysis/ and mc/, pixels through render/. An InputError becomes a ValueError
+// with the same text, any other failure a RuntimeError; an exception raised by a Python control
+// law passes through unchanged (with its traceback).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/analysis.hpp"
+#include "analysis/metrics.hpp"
+#include "engine/simulate.hpp"
+#include "io/build_info.hpp"
+#include "io/scenario_table.hpp"
+#include "io/scenario_toml.hpp"
+#include "io/trajectory_csv.hpp"
+#include "mc/campaign.hpp"
+#include "mc/metrics.hpp"
+#include "mc/outputs.hpp"
+#include "mc/runner.hpp"
+#include "pipeline/run.hpp"
+#include "render/frames/frames.hpp"
+#include "render/gl/png_io.hpp"
+#include "render/plots/plots.hpp"
+
+namespace py = pybind11;
+using namespace marsadcs;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Scenario: the engine's Scenario plus its TOML form (every key, the scenario file's units),
+// from which attribute access is derived, so a new scenario key appears without code here.
+
+struct PyScenario {
+  Scenario s;
+  toml::table table;     // scenario_to_toml(s), parsed
+  toml::table campaign;  // [dispersions] / [requirements] of the file it came from (may be empty)
+  std::string source;    // the file, or "scenario" for text and the built-in one
+
+  PyScenario(Scenario sc, std::string src, toml::table camp = {})
+      : s(std::move(sc)), campaign(std::move(camp)), source(std::move(src)) {
+    table = parse_scenario_toml(scenario_to_toml(s), source);
+  }
+  std::string to_toml() const { return scenario_to_toml(s); }
+};
+
+toml::table campaign_sections(const toml::table& root) {
+  toml::table out;
+  for (const auto& [k, v] : root)
+    if (is_campaign_section(std::string(k.str()))) out.insert(k, v);
+  return out;
+}
+
+PyScenario scenario_from_text(const std::string& text, const std::string& source, bool file) {
+  const toml::table root = parse_scenario_toml(text, source);
+  Scenario s = file ? load_scenario(source) : parse_scenario(text, source);
+  return PyScenario(std::move(s), source, campaign_sections(root));
+}
+
+py::object to_python(const toml::node& n) {
+  if (auto v = n.as_boolean()) return py::bool_(v->get());
+  if (auto v = n.as_integer()) return py::int_(v->get());
+  if (auto v = n.as_floating_point()) return py::float_(v->get());
+  if (auto v = n.as_string()) return py::str(v->get());
+  if (auto a = n.as_array()) {
+    py::list out;
+    for (const auto& e : *a) out.append(to_python(e));
+    return out;
+  }
+  if (auto t = n.as_table()) {
+    py::dict out;
+    for (const auto& [k, v] : *t) out[py::str(std::string(k.str()))] = to_python(v);
+    return out;
+  }
+  return py::none();
+}
+
+// A Python value as a TOML node (bool before int: True is an int in Python).
+std::unique_ptr<toml::node> to_toml_node(const py::handle& v, const std::string& key) {
+  if (py::isinstance<py::bool_>(v)) return std::make_unique<toml::value<bool>>(v.cast<bool>());
+  if (py::isinstance<py::int_>(v)) return std::make_unique<toml::value<std::int64_t>>(v.cast<std::int64_t>());
+  if (py::hasattr(v, "tolist") && !py::isinstance<py::str>(v)) return to_toml_node(v.attr("tolist")(), key);  // NumPy
+  if (py::isinstance<py::float_>(v)) return std::make_unique<toml::value<double>>(v.cast<double>());
+  if (py::isinstance<py::str>(v)) return std::make_unique<toml::value<std::string>>(v.cast<std::string>());
+  if (py::isinstance<py::dict>(v)) {
+    auto t = std::make_unique<toml::table>();
+    for (auto [k, e] : v.cast<py::dict>()) t->insert(py::str(k).cast<std::string>(), std::move(*to_toml_node(e, key)));
+    return t;
+  }
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+    auto a = std::make_unique<toml::array>();
+    for (auto e : v) a->push_back(std::move(*to_toml_node(e, key)));
+    return a;
+  }
+  throw py::type_error(key + ": cannot be set to a " + std::string(py::str(v.get_type().attr("__name__"))));
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    const auto dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+const std::vector<std::string>& key_paths() {
+  static const std::vector<std::string> keys = scenario_key_paths();
+  return keys;
+}
+
+bool is_key(const std::string& path) {
+  for (const auto& k : key_paths())
+    if (k == path) return true;
+  return false;
+}
+
+bool is_section(const std::string& name) {
+  for (const auto& k : key_paths())
+    if (k.rfind(name + ".", 0) == 0) return true;
+  return false;
+}
+
+// KeyError naming the allowed keys, as the reader's "unknown key" message does.
+[[noreturn]] void unknown_key(const std::string& path) {
+  const auto dot = path.find('.');
+  if (dot == std::string::npos || !is_section(path.substr(0, dot))) {
+    std::vector<std::string> sections;
+    for (const auto& k : key_paths()) {
+      const std::string sec = k.substr(0, k.find('.'));
+      if (sections.empty() || sections.back() != sec) sections.push_back(sec);
+    }
+    std::string allowed;
+    for (const auto& s : sections) allowed += (allowed.empty() ? "" : ", ") + s;
+    throw py::attribute_error("unknown scenario section '" + path.substr(0, dot) + "'" +
+                              did_you_mean(path.substr(0, dot), sections) + " (sections: " + allowed + ")");
+  }
+  const std::string section = path.substr(0, dot);
+  std::vector<std::string> keys;
+  for (const auto& k : key_paths())
+    if (k.rfind(section + ".", 0) == 0) keys.push_back(k.substr(dot + 1));
+  std::string allowed;
+  for (const auto& k : keys) allowed += (allowed.empty() ? "" : ", ") + k;
+  throw py::attribute_error("unknown key '" + path.substr(dot + 1) + "' in [" + section + "]" +
+                            did_you_mean(path.substr(dot + 1), keys) + " (allowed: " + allowed + ")");
+}
+
+py::object get_key(const PyScenario& p, const std::string& path) {
+  if (!is_key(path)) unknown_key(path);
+  const toml::node* n = p.table.at_path(path).node();
+  return n ? to_python(*n) : py::none();  // an optional key not set (K, max_torque, ...): None
+}
+
+// Sets one key (None removes it) through the scenario reader: the same checks and messages as a
+// file; the scenario is unchanged when it refuses.
+void set_key(PyScenario& p, const std::string& path, const py::handle& value) {
+  if (!is_key(path)) unknown_key(path);
+  const auto parts = split_path(path);
+  toml::table root = p.table;
+  toml::table* section = root[parts[0]].as_table();
+  if (!section) section = root.insert_or_assign(parts[0], toml::table{}).first->second.as_table();
+  // radius and altitude of an orbit are two spellings of one number: the new one replaces the other.
+  if (parts[1] == "altitude") section->erase("radius");
+  if (parts[1] == "radius" && parts[0] != "mars") section->erase("altitude");
+  if (value.is_none())
+    section->erase(parts[1]);
+  else
+    section->insert_or_assign(parts[1], std::move(*to_toml_node(value, path)));
+  if (section->empty()) root.erase(parts[0]);
+  for (const auto& [k, v] : p.campaign) root.insert(k, v);
+  Scenario s = scenario_from_table(root, p.source, &p.s.plugin);
+  p = PyScenario(std::move(s), p.source, p.campaign);
+}
+
+// s.control: the keys of one section as attributes.
+struct SectionView {
+  std::shared_ptr<PyScenario> owner;
+  std::string name;
+  std::vector<std::string> keys() const {
+    std::vector<std::string> out;
+    for (const auto& k : key_paths())
+      if (k.rfind(name + ".", 0) == 0) out.push_back(k.substr(name.size() + 1));
+    return out;
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Trajectory: the engine's samples, handed to NumPy as strided views (no copy).
+
+struct PyTrajectory {
+  std::shared_ptr<PyScenario> scenario;  // a snapshot of the scenario it was simulated with
+  Case kase;
+  Trajectory tr;
+};
+
+// One CSV column: the vector member and component, or t.
+struct Column {
+  std::string name;
+  Vec3 Sample::*field = nullptr;  // null: t
+  int component = 0;
+};
+
+const std::vector<Column>& numeric_columns() {
+  static const std::vector<Column> cols = [] {
+    static const std::pair<const char*, Vec3 Sample::*> vectors[] = {
+        {"sigma_BN", &Sample::sigma_BN}, {"omega_BN_B", &Sample::omega_BN_B}, {"sigma_BR", &Sample::sigma_BR},
+        {"omega_BR_B", &Sample::omega_BR_B}, {"u_B", &Sample::u_B}, {"r_LMO_N", &Sample::r_LMO_N},
+        {"r_GMO_N", &Sample::r_GMO_N}};
+    std::vector<Column> out{{"t", nullptr, 0}};
+    for (const auto& [name, field] : vectors)
+      for (int i = 0; i < 3; ++i) out.push_back({std::string(name) + "_" + std::to_string(i + 1), field, i});
+    return out;
+  }();
+  return cols;
+}
+
+py::array column_view(const py::object& self, const Column& c) {
+  const auto& tr = self.cast<const PyTrajectory&>().tr;
+  const Sample& first = tr.samples.front();
+  const double* p = c.field ? &(first.*c.field)[c.component] : &first.t;
+  py::array a(py::dtype::of<double>(), {py::ssize_t(tr.samples.size())}, {py::ssize_t(sizeof(Sample))}, p, self);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+py::array vector_view(const py::object& self, Vec3 Sample::*field) {
+  const auto& tr = self.cast<const PyTrajectory&>().tr;
+  const double* p = &(tr.samples.front().*field)[0];
+  py::array a(py::dtype::of<double>(), {py::ssize_t(tr.samples.size()), py::ssize_t(3)},
+              {py::ssize_t(sizeof(Sample)), py::ssize_t(sizeof(double))}, p, self);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+// The mode column as NumPy unicode strings, filled in C++ (one pass, no Python object per sample).
+py::array mode_column(const std::vector<Sample>& samples) {
+  std::size_t width = 1;
+  for (Mode m : {Mode::none, Mode::sun, Mode::nadir, Mode::gmo}) width = std::max(width, std::strlen(mode_name(m)));
+  py::array a(py::dtype("<U" + std::to_string(width)), std::vector<py::ssize_t>{py::ssize_t(samples.size())});
+  auto* out = static_cast<char32_t*>(a.mutable_data());
+  std::memset(out, 0, samples.size() * width * sizeof(char32_t));
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const char* name = mode_name(samples[k].mode);
+    for (std::size_t i = 0; name[i]; ++i) out[k * width + i] = char32_t(name[i]);
+  }
+  return a;
+}
+
+template <class T, class F>
+py::array_t<T> gather(const std::vector<Sample>& samples, F&& f) {
+  py::array_t<T> a(py::ssize_t(samples.size()));
+  T* out = a.mutable_data();
+  for (std::size_t k = 0; k < samples.size(); ++k) out[k] = f(samples[k]);
+  return a;
+}
+
+bool has_saturated_column(const PyTrajectory& t) { return t.scenario->s.max_torque.has_value(); }
+
+py::dict trajectory_dict(const py::object& self) {
+  const auto& t = self.cast<const PyTrajectory&>();
+  py::dict d;
+  d["t"] = column_view(self, numeric_columns()[0]);
+  d["mode"] = mode_column(t.tr.samples);
+  for (std::size_t i = 1; i < numeric_columns().size(); ++i)
+    d[py::str(numeric_columns()[i].name)] = column_view(self, numeric_columns()[i]);
+  if (has_saturated_column(t))
+    d["saturated"] = gather<bool>(t.tr.samples, [](const Sample& s) { return s.saturated; });
+  return d;
+}
+
+// A switch with the events CSV's column names.
+py::dict event_dict(const SwitchEvent& e) {
+  return py::dict(py::arg("t_located_s") = e.t_located, py::arg("t_step_s") = e.t_step,
+                  py::arg("from") = mode_name(e.from), py::arg("to") = mode_name(e.to));
+}
+
+py::list events_list(const std::vector<SwitchEvent>& events) {
+  py::list out;
+  for (const auto& e : events) out.append(event_dict(e));
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The control-law input: the plug-in ABI's marsadcs_control_in, field by field (a new ABI field
+// is one more line in control_input_fields).
+
+struct ControlInput {
+  marsadcs_control_in in;
+};
+
+py::array_t<double> vec3_array(const double* v) {
+  py::array_t<double> a(3);
+  std::memcpy(a.mutable_data(), v, 3 * sizeof(double));
+  return a;
+}
+
+struct ControlField {
+  const char* name;
+  const char* doc;
+  py::object (*get)(const marsadcs_control_in&);
+};
+
+const std::vector<ControlField>& control_input_fields() {
+  static const std::vector<ControlField> fields = {
+      {"t", "time of this step [s]", [](const marsadcs_control_in& i) -> py::object { return py::float_(i.t); }},
+      {"dt", "length of the step that follows [s]",
+       [](const marsadcs_control_in& i) -> py::object { return py::float_(i.dt); }},
+      {"mode", "pointing mode: 0 none, 1 sun, 2 nadir, 3 gmo",
+       [](const marsadcs_control_in& i) -> py::object { return py::int_(i.mode); }},
+      {"sigma_BN", "MRP of B relative to N [-]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.sigma_BN); }},
+      {"omega_BN_B", "rate of B relative to N, in B [rad/s]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.omega_BN_B); }},
+      {"sigma_BR", "MRP attitude error to the active reference [-]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.sigma_BR); }},
+      {"omega_BR_B", "rate error to the active reference, in B [rad/s]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.omega_BR_B); }},
+      {"omega_RN_B", "reference rate, in B [rad/s]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.omega_RN_B); }},
+      {"inertia", "principal inertia [kg m^2]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.inertia); }},
+  };
+  return fields;
+}
+
+// The engine's in-process law calling a Python callable once per step.
+std::function<int(const marsadcs_control_in&, double*)> python_law(py::object f) {
+  return [f = std::move(f)](const marsadcs_control_in& in, double* u) {
+    const py::object r = f(ControlInput{in});
+    // Any array-like of 3 numbers (a NumPy array passes without a copy).
+    const auto u_B = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(r);
+    if (!u_B)
+      throw py::type_error("control: the callable must return the torque u_B as 3 numbers [N m], got " +
+                           std::string(py::str(py::type::handle_of(r).attr("__name__"))));
+    if (u_B.size() != 3)
+      throw py::value_error("control: the callable returned " + std::to_string(u_B.size()) + " numbers at t = " +
+                            format_double(in.t) + " s; it must return u_B as 3 numbers [N m]");
+    std::memcpy(u, u_B.data(), 3 * sizeof(double));
+    return 0;
+  };
+}
+
+Case case_arg(const std::string& name) { return case_from_name(name); }
+
+// simulate's dt and duration: the CLI's --dt and --duration.
+Scenario with_overrides(Scenario s, Case c, std::optional<double> dt, std::optional<double> duration) {
+  if (dt) {
+    if (!std::isfinite(*dt) || *dt <= 0.0) throw InputError("dt must be a finite number > 0 s");
+    s.dt = *dt;
+  }
+  if (duration) {
+    if (!std::isfinite(*duration) || *duration <= 0.0) throw InputError("duration must be a finite number > 0 s");
+    (c.mission ? s.mission_duration : s.mode_duration) = *duration;
+  }
+  if (dt || duration) validate_values(s);
+  return s;
+}
+
+std::shared_ptr<PyTrajectory> simulate_py(const PyScenario& sc, const std::string& case_name_,
+                                          std::optional<double> dt, std::optional<double> duration,
+                                          py::object control) {
+  const Case c = case_arg(case_name_);
+  Scenario s = with_overrides(sc.s, c, dt, duration);
+  auto out = std::make_shared<PyTrajectory>();
+  out->scenario = std::make_shared<PyScenario>(s, sc.source, sc.campaign);
+  out->kase = c;
+  if (!control.is_none()) {
+    if (!PyCallable_Check(control.ptr())) throw py::type_error("control: must be a callable taking the step's input");
+    Scenario with_law = s;
+    with_law.plugin.path = "(Python control law)";
+    with_law.plugin.function = python_law(control);
+    out->tr = simulate(with_law, c);  // the callable needs the GIL: kept
+  } else {
+    py::gil_scoped_release release;
+    out->tr = simulate(s, c);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Metrics
+
+py::object opt(const std::optional<double>& v) { return v ? py::object(py::float_(*v)) : py::none(); }
+py::list vec(const Vec3& v) { return py::cast(std::vector<double>{v[0], v[1], v[2]}); }
+
+py::dict metrics_dict(const CaseMetrics& m) {
+  py::dict d;
+  d["t_begin"] = m.t_begin;
+  d["t_end"] = m.t_end;
+  d["settling_time"] = opt(m.settling_time);
+  d["initial_error_deg"] = m.initial_error_deg;
+  d["peak_error_deg"] = m.peak_error_deg;
+  d["overshoot"] = vec(m.overshoot);
+  d["peak_overshoot"] = m.peak_overshoot;
+  d["peak_torque"] = vec(m.peak_torque);
+  d["final_error_deg"] = m.final_error_deg;
+  d["final_rate_error_deg_s"] = m.final_rate_error_deg_s;
+  d["samples"] = m.samples;
+  d["saturated_share"] = m.saturated_share;
+  d["peak_disturbance"] = vec(m.peak_disturbance);
+  d["steady_error_deg"] = opt(m.steady_error_deg);
+  return d;
+}
+
+// The report's verification checks: name, requirement, measured, status ("pass", "FAIL", "n/a").
+py::list checks_list(const std::vector<Check>& checks) {
+  py::list out;
+  for (const auto& c : checks)
+    out.append(py::dict(py::arg("name") = c.name, py::arg("requirement") = c.requirement,
+                        py::arg("measured") = c.measured, py::arg("status") = check_status_name(c.status)));
+  return out;
+}
+
+py::dict analyse_py(const PyTrajectory& t) {
+  const RunAnalysis a = analyse(t.scenario->s, {{t.kase, t.tr.samples}}, t.tr.events);
+  py::dict d = metrics_dict(a.cases.at(t.kase).metrics);
+  d["case"] = case_name(t.kase);
+  d["K"] = a.gains.K;
+  d["P"] = a.gains.P;
+  d["decay_time"] = vec(a.axes.decay_time);
+  d["damping"] = vec(a.axes.damping);
+  d["natural_frequency"] = vec(a.axes.natural_frequency);
+  d["T_max"] = a.T_max;
+  d["lmo_period"] = a.lmo_period;
+  d["gmo_period"] = a.gmo_period;
+  py::list slews;
+  for (const auto& s : a.slews) {
+    py::dict e = event_dict(s.event);
+    e["metrics"] = metrics_dict(s.metrics);
+    slews.append(e);
+  }
+  d["slews"] = slews;
+  py::list switches;
+  for (const auto& s : a.switches) {
+    py::dict e = event_dict(s.event);
+    e["paper_time_s"] = s.has_paper ? py::object(py::float_(s.paper_time)) : py::none();
+    e["difference_s"] = s.has_paper ? py::object(py::float_(s.difference)) : py::none();
+    switches.append(e);
+  }
+  d["switches"] = switches;
+  d["checks"] = checks_list(a.checks);
+  return d;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Monte Carlo
+
+struct PyCampaignResult {
+  std::shared_ptr<Campaign> campaign;
+  Case kase;
+  std::uint64_t seed;
+  std::vector<RunRow> rows;
+};
+
+std::shared_ptr<PyCampaignResult> mc_py(const py::object& what, const std::string& case_name_,
+                                        std::optional<long> runs, std::optional<std::uint64_t> seed, int jobs) {
+  const Case c = case_arg(case_name_);
+  auto campaign = std::make_shared<Campaign>();
+  if (py::isinstance<PyScenario>(what)) {
+    const auto& sc = what.cast<const PyScenario&>();
+    std::ostringstream text;
+    text << sc.to_toml();
+    if (!sc.campaign.empty()) text << "\n" << sc.campaign << "\n";
+    *campaign = parse_campaign(text.str(), sc.source, c.mission);
+  } else {
+    *campaign = load_campaign(py::str(what).cast<std::string>(), c.mission);
+  }
+  auto out = std::make_shared<PyCampaignResult>();
+  out->campaign = campaign;
+  out->kase = c;
+  out->seed = seed ? *seed : campaign->has_seed ? campaign->seed : 1;
+  const long n = runs ? *runs : campaign->has_runs ? campaign->runs : 100;
+  if (n < 1 || n > kMaxRuns) throw InputError("runs must be 1 .. " + std::to_string(kMaxRuns));
+  if (jobs < 1) throw InputError("jobs must be >= 1");
+  py::gil_scoped_release release;
+  out->rows = run_batch(RunBatch{campaign.get(), c, out->seed, 1, n, jobs}, {}).rows;
+  return out;
+}
+
+py::dict runs_dict(const PyCampaignResult& r) {
+  const auto& rows = r.rows;
+  py::dict d;
+  py::array_t<long> run(py::ssize_t(rows.size()));
+  py::array_t<std::uint64_t> key(py::ssize_t(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) run.mutable_data()[i] = rows[i].run, key.mutable_data()[i] = rows[i].key;
+  d["run"] = run;
+  d["seed"] = key;
+  const auto columns = r.campaign->columns();
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    py::array_t<double> a(py::ssize_t(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].values[c];
+    d[py::str(columns[c])] = a;
+  }
+  for (Metric m : case_metrics_list(r.kase)) {
+    py::array_t<double> a(py::ssize_t(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].metrics.get(m).value_or(NAN);
+    d[py::str(metric_info(m).name)] = a;
+  }
+  for (std::size_t q = 0; q < r.campaign->requirements.size(); ++q) {
+    py::array_t<bool> a(py::ssize_t(rows.size()));
+    for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].req[q];
+    d[py::str("req_" + r.campaign->requirements[q].metric)] = a;
+  }
+  py::array_t<bool> pass(py::ssize_t(rows.size()));
+  for (std::size_t i = 0; i < rows.size(); ++i) pass.mutable_data()[i] = rows[i].pass;
+  d["pass"] = pass;
+  py::list status;
+  for (const auto& row : rows) status.append(status_name(row.metrics.status));
+  d["status"] = py::module_::import("numpy").attr("array")(status);
+  return d;
+}
+
+py::dict summary_dict(const PyCampaignResult& r) {
+  const CampaignSummary s = summarize_campaign(*r.campaign, r.kase, r.rows);
+  py::dict metrics;
+  for (const auto& [m, st] : s.metrics)
+    metrics[py::str(metric_info(m).name)] =
+        py::dict(py::arg("n") = st.n, py::arg("mean") = st.mean, py::arg("std") = st.std, py::arg("min") = st.min,
+                 py::arg("p01") = st.p01, py::arg("p05") = st.p05, py::arg("p50") = st.p50, py::arg("p95") = st.p95,
+                 py::arg("p99") = st.p99, py::arg("max") = st.max);
+  py::dict reqs;
+  for (const auto& p : s.requirements)
+    reqs[py::str(p.name)] = py::dict(py::arg("metric") = p.metric, py::arg("max") = p.max, py::arg("passed") = p.passed,
+                                     py::arg("n") = p.n, py::arg("fraction") = p.fraction, py::arg("lower95") = p.lower95);
+  py::dict d;
+  d["metrics"] = metrics;
+  d["requirements"] = reqs;
+  d["runs"] = s.runs;
+  d["ok"] = s.ok;
+  return d;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pictures and the main job
+
+std::pair<int, int> size_arg(const std::pair<int, int>& size) {
+  if (size.first < 1 || size.second < 1) throw InputError("size: width and height must be >= 1 px");
+  return size;
+}
+
+// An RGBA image as H x W x 3 uint8 (alpha dropped), one copy in C++.
+py::array_t<std::uint8_t> rgb_array(const Image& img) {
+  py::array_t<std::uint8_t> a({py::ssize_t(img.height), py::ssize_t(img.width), py::ssize_t(3)});
+  std::uint8_t* out = a.mutable_data();
+  const std::size_t n = std::size_t(img.width) * std::size_t(img.height);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) out[3 * i + c] = img.rgba[4 * i + c];
+  return a;
+}
+
+py::array_t<std::uint8_t> render_frame_py(const PyScenario& sc, const PyTrajectory& t, double time,
+                                          std::pair<int, int> size, bool procedural_mars) {
+  RenderOptions ro;
+  std::tie(ro.width, ro.height) = size_arg(size);
+  ro.progress = false;
+  ro.procedural_mars = procedural_mars;
+  Image img;
+  {
+    py::gil_scoped_release release;
+    img = render_image(sc.s, t.tr.samples, t.tr.events, time, ro);
+  }
+  return rgb_array(img);
+}
+
+std::vector<std::string> plot_py(const PyTrajectory& t, const std::string& out_dir) {
+  PlotOptions po;
+  po.title_prefix = case_title(t.kase);
+  po.torque_limit = t.scenario->s.max_torque;
+  py::gil_scoped_release release;
+  auto files = write_plots(t.tr.samples, t.tr.events, out_dir, po);
+  for (auto& f : files) f = out_dir + "/" + f;
+  return files;
+}
+
+py::dict run_py(const PyScenario& sc, const std::string& out_dir, int jobs, bool frames, bool videos,
+                std::pair<int, int> size) {
+  RunPlan plan;
+  plan.scenario = sc.s;
+  plan.scenario_source = sc.source == "scenario" ? "" : sc.source + " (from Python)";
+  plan.scenario_source_text = sc.to_toml();
+  std::tie(plan.width, plan.height) = size_arg(size);
+  plan.frames = frames;
+  plan.videos = videos;
+  plan.out = out_dir;
+  if (jobs < 1) throw InputError("jobs must be >= 1");
+  plan.jobs = jobs;
+  plan.command = "python: marsadcs.run";
+  RunResult r;
+  {
+    py::gil_scoped_release release;
+    r = run_pipeline(plan, {});
+  }
+  py::dict d;
+  d["out"] = r.out;
+  d["total_seconds"] = r.total_seconds;
+  d["switches"] = r.switches;
+  d["checks"] = checks_list(r.checks);
+  return d;
+}
+
+// The engine's own time for simulate() of a case (no Python in the loop), for python/bench.py.
+double engine_seconds(const PyScenario& sc, const std::string& case_name_, std::optional<double> dt) {
+  const Case c = case_arg(case_name_);
+  const Scenario s = with_overrides(sc.s, c, dt, std::nullopt);
+  py::gil_scoped_release release;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Trajectory tr = simulate(s, c);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+py::array_t<std::uint8_t> read_png_py(const std::string& path) { return rgb_array(read_png(path)); }
+
+}  // namespace
+
+PYBIND11_MODULE(marsadcs, m) {
+  m.doc() = R"(marsadcs: attitude dynamics and control of a nanosatellite in low Mars orbit.
+
+A thin layer over the C++ engine: the same scenario checks and messages (an input error is a
+ValueError with the command line's text, a failure during a run a RuntimeError), the same
+numbers bit for bit as `marsadcs simulate`, and NumPy arrays in and out.
+
+    import marsadcs
+    s = marsadcs.Scenario.paper()
+    s.control.decay_time = 90.0          # validated like a scenario file
+    tr = marsadcs.simulate(s, case="mission")
+    tr.t, tr.sigma_BR_1, tr.events       # NumPy views of the trajectory, switch events
+    marsadcs.analyse(tr)["settling_time"]
+
+See the README's "Python" section for every call.)";
+
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+
+  py::class_<SectionView>(m, "Section", "One section of a scenario ([control], [lmo], ...): its keys as attributes.")
+      .def("__getattr__",
+           [](const SectionView& v, const std::string& key) { return get_key(*v.owner, v.name + "." + key); })
+      .def("__setattr__", [](SectionView& v, const std::string& key,
+                             py::object value) { set_key(*v.owner, v.name + "." + key, value); })
+      .def("__dir__", &SectionView::keys)
+      .def("keys", &SectionView::keys, "The keys of this section (set or not).")
+      .def("__repr__", [](const SectionView& v) {
+        std::string out = "<[" + v.name + "]";
+        for (const auto& k : v.keys()) out += " " + k + "=" + std::string(py::repr(get_key(*v.owner, v.name + "." + k)));
+        return out + ">";
+      });
+
+  py::class_<PyScenario, std::shared_ptr<PyScenario>>(m, "Scenario", R"(A scenario: everything constant about one run.
+
+Every key of a scenario file is an attribute of its section, in the file's units (degrees,
+km, s, kg m^2): s.control.decay_time, s.lmo.inclination, s.spacecraft.inertia, or by path
+s["control.decay_time"]. An optional key that is not set (control.K, actuators.max_torque,
+...) reads as None; assigning None removes it. Assignment is checked by the scenario reader:
+a bad value raises ValueError with the reader's message and leaves the scenario unchanged.
+The attribute list comes from the scenario key table, so new keys appear without changes here.)")
+      .def_static("paper", [] { return std::make_shared<PyScenario>(paper_scenario(), "scenario"); },
+                  "The paper's scenario (Table 1, Eq. 2-3, gains by Eq. 32-33).")
+      .def_static("load", [](const std::string& path) {
+                    return std::make_shared<PyScenario>(scenario_from_text(read_scenario_text(path), path, true));
+                  }, py::arg("path"),
+                  "Reads a scenario (or campaign) TOML file. ValueError 'FILE:LINE: key: ...' when it is not valid; "
+                  "a campaign's [dispersions] and [requirements] are kept for mc(scenario).")
+      .def_static("from_toml", [](const std::string& text, const std::string& source) {
+                    return std::make_shared<PyScenario>(scenario_from_text(text, source, false));
+                  }, py::arg("text"), py::arg("source") = "scenario",
+                  "Parses scenario TOML text (every key optional: a missing key keeps the paper's value); "
+                  "source names it in messages.")
+      .def("to_toml", &PyScenario::to_toml, "The scenario as TOML with every key (the scenario file's units).")
+      .def("copy", [](const PyScenario& p) { return std::make_shared<PyScenario>(p); }, "An independent copy.")
+      .def("keys", [](const PyScenario&) { return key_paths(); }, "Every scenario key as 'section.key'.")
+      .def_property_readonly("source", [](const PyScenario& p) { return p.source; }, "The file it was read from, or 'scenario'.")
+      .def_property_readonly("gains", [](const PyScenario& p) {
+            const PdGains g = scenario_gains(p.s);
+            return py::dict(py::arg("K") = g.K, py::arg("P") = g.P);
+          }, "The PD gains the scenario gives: {'K': [N m], 'P': [N m s]} (explicit or by the design rule).")
+      .def("__getitem__", [](const PyScenario& p, const std::string& path) { return get_key(p, path); })
+      .def("__setitem__", [](PyScenario& p, const std::string& path, py::object v) { set_key(p, path, v); })
+      .def("__getattr__", [](std::shared_ptr<PyScenario> p, const std::string& name) {
+        if (!is_section(name)) unknown_key(name);
+        return SectionView{std::move(p), name};
+      })
+      .def("__dir__", [](const PyScenario&) {
+        std::vector<std::string> out{"paper", "load", "from_toml", "to_toml", "copy", "keys", "source", "gains"};
+        for (const auto& k : key_paths()) {
+          const std::string sec = k.substr(0, k.find('.'));
+          if (out.back() != sec) out.push_back(sec);
+        }
+        return out;
+      })
+      .def("__repr__", [](const PyScenario& p) { return "<marsadcs.Scenario from " + p.source + ">"; });
+
+  auto traj = py::class_<PyTrajectory, std::shared_ptr<PyTrajectory>>(m, "Trajectory", R"(A simulated case.
+
+Columns are read-only NumPy arrays named like the trajectory CSV's (t, mode, sigma_BN_1 ..
+r_GMO_N_3, and saturated with a torque limit), viewing the engine's samples without a copy (a
+column keeps the trajectory alive). sigma_BN, omega_BN_B, sigma_BR, omega_BR_B, u_B, r_LMO_N
+and r_GMO_N are N x 3 views. Units: t [s], omega [rad/s], u [N m], r [km].)");
+  for (const Column& c : numeric_columns())
+    traj.def_property_readonly(c.name.c_str(), [c](py::object self) { return column_view(self, c); },
+                               ("The CSV column " + c.name + " (read-only view)").c_str());
+  for (const auto& [name, field] : std::vector<std::pair<const char*, Vec3 Sample::*>>{
+           {"sigma_BN", &Sample::sigma_BN}, {"omega_BN_B", &Sample::omega_BN_B}, {"sigma_BR", &Sample::sigma_BR},
+           {"omega_BR_B", &Sample::omega_BR_B}, {"u_B", &Sample::u_B}, {"r_LMO_N", &Sample::r_LMO_N},
+           {"r_GMO_N", &Sample::r_GMO_N}})
+    traj.def_property_readonly(name, [field = field](py::object self) { return vector_view(self, field); },
+                               (std::string(name) + " as an N x 3 read-only view").c_str());
+  traj.def_property_readonly("mode", [](const PyTrajectory& t) { return mode_column(t.tr.samples); },
+                             "The mode column as strings ('sun', 'nadir', 'gmo', 'none').")
+      .def_property_readonly("mode_code", [](const PyTrajectory& t) {
+            return gather<int>(t.tr.samples, [](const Sample& s) { return int(s.mode); });
+          }, "The mode as the plug-in ABI's numbers: 0 none, 1 sun, 2 nadir, 3 gmo.")
+      .def_property_readonly("saturated", [](const PyTrajectory& t) {
+            return gather<bool>(t.tr.samples, [](const Sample& s) { return s.saturated; });
+          }, "True where the actuator limit clipped u_B (always False without [actuators] max_torque).")
+      .def_property_readonly("events", [](const PyTrajectory& t) { return events_list(t.tr.events); },
+                             "Mode switches (mission): dicts with the events CSV's columns t_located_s, t_step_s, from, to.")
+      .def_property_readonly("case", [](const PyTrajectory& t) { return case_name(t.kase); }, "The case simulated.")
+      .def_property_readonly("scenario", [](const PyTrajectory& t) { return std::make_shared<PyScenario>(*t.scenario); },
+                             "The scenario it was simulated with (dt and duration overrides included).")
+      .def_property_readonly("columns", [](const PyTrajectory& t) {
+            std::vector<std::string> out{"t", "mode"};
+            for (std::size_t i = 1; i < numeric_columns().size(); ++i) out.push_back(numeric_columns()[i].name);
+            if (has_saturated_column(t)) out.push_back("saturated");
+            return out;
+          }, "The CSV's column names, in order.")
+      .def("as_dict", &trajectory_dict, "Every CSV column by name, in CSV order: {name: numpy array}.")
+      .def("to_pandas", [](py::object self) {
+            py::module_ pd;
+            try {
+              pd = py::module_::import("pandas");
+            } catch (py::error_already_set&) {
+              throw py::import_error("to_pandas needs pandas (apt-get install python3-pandas); as_dict() gives the arrays");
+            }
+            return pd.attr("DataFrame")(trajectory_dict(self));
+          }, "The columns as a pandas DataFrame (needs pandas).")
+      .def("__len__", [](const PyTrajectory& t) { return t.tr.samples.size(); })
+      .def("__repr__", [](const PyTrajectory& t) {
+        return "<marsadcs.Trajectory " + case_name(t.kase) + ": " + std::to_string(t.tr.samples.size()) +
+               " samples, t = 0 .. " + format_double(t.tr.samples.back().t) + " s>";
+      });
+
+  auto ci = py::class_<ControlInput>(m, "ControlInput", R"(What a control law sees at the start of a step.
+
+The fields of the C plug-in ABI's marsadcs_control_in (include/marsadcs/controller.h): t, dt,
+mode (0 none, 1 sun, 2 nadir, 3 gmo), sigma_BN, omega_BN_B, sigma_BR, omega_BR_B, omega_RN_B,
+inertia (3-vectors as NumPy arrays). fields lists them; as_dict() gives them all.)");
+  for (const ControlField& f : control_input_fields())
+    ci.def_property_readonly(f.name, [get = f.get](const ControlInput& c) { return get(c.in); }, f.doc);
+  ci.def_property_readonly_static("fields", [](py::object) {
+      std::vector<std::string> out;
+      for (const auto& f : control_input_fields()) out.push_back(f.name);
+      return out;
+    }, "The field names.")
+      .def("as_dict", [](const ControlInput& c) {
+        py::dict d;
+        for (const auto& f : control_input_fields()) d[f.name] = f.get(c.in);
+        return d;
+      }, "Every field by name.");
+
+  m.def("simulate", &simulate_py, py::arg("scenario"), py::arg("case") = "mission", py::arg("dt") = py::none(),
+        py::arg("duration") = py::none(), py::arg("control") = py::none(),
+        R"(simulate(scenario, case="mission", dt=None, duration=None, control=None) -> Trajectory
+
+Simulates one case, as `marsadcs simulate --case CASE [--dt DT] [--duration T]`: the arrays
+equal that command's CSV bit for bit. case: mission, sun, nadir, gmo or free. dt [s]
+overrides simulation.dt; duration [s] overrides mission_duration (mission) or mode_duration.
+
+control: a Python control law used instead of the built-in PD (or the scenario's plug-in).
+It is called once at the start of every step with a ControlInput (the C plug-in ABI's inputs)
+and returns the torque u_B [N m] as 3 numbers, held over the step. An exception raised in it
+stops the run and propagates with its traceback; a non-finite torque is a RuntimeError.
+
+ValueError for a bad case, dt or duration (the command line's messages); RuntimeError when
+the integration diverges.)");
+  m.def("analyse", &analyse_py, py::arg("trajectory"),
+        R"(analyse(trajectory) -> dict
+
+The report's numbers for one trajectory: settling_time [s] (95 %, None when not settled),
+initial/peak/final_error_deg, overshoot (per axis), peak_overshoot, peak_torque [N m],
+final_rate_error_deg_s, samples, saturated_share, peak_disturbance, steady_error_deg over the
+first acquisition (mission: until the first switch); the gains K, P and the per-axis
+decay_time, damping, natural_frequency, T_max; orbit periods; for the mission the slews (each
+switch with the metrics of the slew after it) and switches (against the paper's times); and
+the report's checks (name, requirement, measured, status).)");
+  m.def("mc", &mc_py, py::arg("campaign"), py::arg("case") = "mission", py::arg("runs") = py::none(),
+        py::arg("seed") = py::none(), py::arg("jobs") = 1,
+        R"(mc(campaign, case="mission", runs=None, seed=None, jobs=1) -> Campaign
+
+Runs a Monte Carlo campaign, as `marsadcs mc` does for its statistics (no folder written).
+campaign: a campaign file's path, or a Scenario read from one (its [dispersions] and
+[requirements] kept, its keys as changed in Python). runs and seed default to the file's
+[dispersions] runs and seed (else 100 and 1); jobs: threads. The result has runs (a dict of
+NumPy arrays with the columns of runs.csv: NaN where a metric is undefined), summary (the
+statistics of summary.csv as dicts) and draw(i), run i's scenario.)");
+  py::class_<PyCampaignResult, std::shared_ptr<PyCampaignResult>>(m, "Campaign", "The result of mc().")
+      .def_property_readonly("runs", &runs_dict, "runs.csv as {column: numpy array}, one entry per run 1..N.")
+      .def_property_readonly("summary", &summary_dict,
+                             "summary.csv as dicts: metrics {name: {n, mean, std, min, p01 .. p99, max}}, "
+                             "requirements {name: {metric, max, passed, n, fraction, lower95}}, runs, ok.")
+      .def_property_readonly("seed", [](const PyCampaignResult& r) { return r.seed; }, "The campaign seed used.")
+      .def_property_readonly("columns", [](const PyCampaignResult& r) { return r.campaign->columns(); },
+                             "The dispersed columns.")
+      .def("draw", [](const PyCampaignResult& r, long i) {
+            if (i < 0) throw InputError("draw: the run number must be >= 0 (0 is the nominal)");
+            return std::make_shared<PyScenario>(draw_run(*r.campaign, r.seed, std::uint64_t(i)).scenario,
+                                                r.campaign->source);
+          }, py::arg("i"), "Run i's scenario (0: the nominal), as `marsadcs mc --draw i`.");
+  m.def("render_frame", &render_frame_py, py::arg("scenario"), py::arg("trajectory"), py::arg("t"),
+        py::arg("size") = std::pair<int, int>{1280, 720}, py::arg("procedural_mars") = false,
+        R"(render_frame(scenario, trajectory, t, size=(1280, 720)) -> numpy uint8 array H x W x 3
+
+The frame `marsadcs render` draws for the sample nearest time t [s] (overview, close-up and
+HUD), as RGB pixels: the same pixels as its PNG. procedural_mars: the built-in Mars map
+instead of the texture.)");
+  m.def("plot", &plot_py, py::arg("trajectory"), py::arg("out_dir"),
+        R"(plot(trajectory, out_dir) -> list of PNG paths
+
+Writes the case's plots (sigma_BN, omega_BN, sigma_BR, omega_BR, u, pointing_error,
+mode_timeline when the mode varies, summary) into out_dir, as `marsadcs plot` does.)");
+  m.def("run", &run_py, py::arg("scenario"), py::arg("out_dir"), py::arg("jobs") = 2, py::arg("frames") = true,
+        py::arg("videos") = true, py::arg("size") = std::pair<int, int>{1280, 720},
+        R"(run(scenario, out_dir, jobs=2, frames=True, videos=True, size=(1280, 720)) -> dict
+
+The main job, as `marsadcs run`: every case simulated, CSVs, plots, renders, videos and the
+HTML report in out_dir (written beside and moved into place when complete). Returns out,
+total_seconds, switches and the report's checks.)");
+  m.def("read_png", &read_png_py, py::arg("path"),
+        "read_png(path) -> numpy uint8 array H x W x 3: a PNG's RGB pixels through marsadcs's own reader.");
+  m.def("_engine_seconds", &engine_seconds, py::arg("scenario"), py::arg("case") = "mission",
+        py::arg("dt") = py::none(),
+        "_engine_seconds(scenario, case='mission', dt=None) -> float: wall time [s] of the engine's simulate() "
+        "alone, as simulate() would run it (for python/bench.py).");
+  m.attr("__version__") = program_version();
+}

@@ -1,0 +1,91 @@
+"""simulate(): the arrays are the CSV of `marsadcs simulate`, bit for bit, without a copy."""
+import math
+
+import numpy as np
+import pytest
+
+import marsadcs
+from conftest import bits, cli, read_csv
+
+
+@pytest.mark.parametrize("case, extra", [("mission", {}), ("free", {}),
+                                         ("gmo", {"dt": 0.5, "duration": 300.0})])
+def test_columns_equal_the_cli_csv_bit_for_bit(tmp_path, paper, case, extra):
+    out = tmp_path / f"{case}.csv"
+    args = ["simulate", "--case", case, "--out", out]
+    if extra:
+        args += ["--dt", extra["dt"], "--duration", extra["duration"]]
+    cli(*args)
+    want = read_csv(out)
+    tr = marsadcs.simulate(paper, case=case, **extra)
+    got = tr.as_dict()
+    assert list(got) == list(want) == tr.columns
+    for name, cells in want.items():
+        if name == "mode":
+            assert list(got[name]) == cells
+        else:
+            # float() of the writer's shortest round-trip text is the double it printed.
+            assert np.array_equal(bits(got[name]), bits([float(c) for c in cells])), name
+    if case == "mission":
+        events = read_csv(tmp_path / "mission_events.csv")
+        assert [e["t_located_s"] for e in tr.events] == [float(c) for c in events["t_located_s"]]
+        assert [e["t_step_s"] for e in tr.events] == [float(c) for c in events["t_step_s"]]
+        assert [e["from"] for e in tr.events] == events["from"]
+        assert [e["to"] for e in tr.events] == events["to"]
+
+
+def test_columns_are_read_only_views_of_one_buffer(mission):
+    t, s1, sigma = mission.t, mission.sigma_BN_1, mission.sigma_BN
+    assert not t.flags.writeable and not sigma.flags.writeable
+    # Strided views of the same samples: one sample apart in every column.
+    assert t.strides == s1.strides == sigma.strides[:1]
+    assert np.may_share_memory(t, s1) and np.may_share_memory(s1, sigma)
+    assert np.array_equal(sigma[:, 0], s1)
+    with pytest.raises(ValueError):
+        t[0] = 1.0
+    # A column outlives the Python name of its trajectory.
+    col = marsadcs.simulate(marsadcs.Scenario.paper(), case="sun", duration=50.0).t
+    assert col[-1] == 50.0 and len(col) == 51
+
+
+def test_paper_mission_switches(mission):
+    # The paper's switch times (Table 2 applied to its orbits), given to the second.
+    paper = [(1917.0, "sun", "nadir"), (3056.0, "nadir", "gmo"), (4066.0, "gmo", "nadir"),
+             (5469.0, "nadir", "sun")]
+    assert len(mission.events) == len(paper)
+    for e, (t, frm, to) in zip(mission.events, paper):
+        assert (e["from"], e["to"]) == (frm, to)
+        # Read off the paper's figure to the second: within 1 s.
+        assert abs(e["t_located_s"] - t) < 1.0
+        # At dt = 1 s the controller takes the new mode at the first step after the crossing.
+        assert e["t_step_s"] == math.ceil(e["t_located_s"])
+    # The mode column agrees: first step in each new mode.
+    mode = mission.mode
+    for e in mission.events:
+        k = int(e["t_step_s"])  # dt = 1 s: sample k is t = k
+        assert mode[k - 1] == e["from"] and mode[k] == e["to"]
+
+
+def test_dt_and_duration_override(paper):
+    tr = marsadcs.simulate(paper, case="nadir", dt=0.25, duration=10.0)
+    assert len(tr) == 41 and tr.t[-1] == 10.0 and tr.t[1] == 0.25
+    assert tr.scenario.simulation.dt == 0.25 and tr.scenario.simulation.mode_duration == 10.0
+    assert paper.simulation.dt == 1.0  # the caller's scenario is unchanged
+
+
+def test_vector_views_and_modes(mission):
+    assert mission.u_B.shape == (len(mission), 3)
+    assert set(np.unique(mission.mode)) == {"sun", "nadir", "gmo"}
+    assert np.array_equal(mission.mode_code[mission.mode == "gmo"], np.full((mission.mode == "gmo").sum(), 3))
+    assert not mission.saturated.any()
+
+
+def test_to_pandas_or_a_clear_import_error(mission):
+    try:
+        import pandas  # noqa: F401
+    except ImportError:
+        with pytest.raises(ImportError, match="pandas"):
+            mission.to_pandas()
+    else:
+        df = mission.to_pandas()
+        assert list(df.columns) == mission.columns
