@@ -340,7 +340,16 @@ const std::vector<ControlField>& control_input_fields() {
 std::function<int(const marsadcs_control_in&, double*)> python_law(py::object f) {
   return [f = std::move(f)](const marsadcs_control_in& in, double* u) {
     const py::object r = f(ControlInput{in});
-    // Any array-like of 3 numbers (a NumPy array passes without a copy).
+    // A list or tuple of 3 numbers read directly (NumPy's conversion of a list costs microseconds).
+    if ((PyList_Check(r.ptr()) || PyTuple_Check(r.ptr())) && PySequence_Fast_GET_SIZE(r.ptr()) == 3) {
+      PyObject** items = PySequence_Fast_ITEMS(r.ptr());
+      for (int i = 0; i < 3; ++i) {
+        u[i] = PyFloat_AsDouble(items[i]);
+        if (u[i] == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+      }
+      return 0;
+    }
+    // Any other array-like of 3 numbers (a float64 NumPy array passes without a copy).
     const auto u_B = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(r);
     if (!u_B)
       throw py::type_error("control: the callable must return the torque u_B as 3 numbers [N m], got " +
@@ -776,9 +785,7 @@ inertia (3-vectors as NumPy arrays). fields lists them; as_dict() gives them all
 
   m.def("simulate", &simulate_py, py::arg("scenario"), py::arg("case") = "mission", py::arg("dt") = py::none(),
         py::arg("duration") = py::none(), py::arg("control") = py::none(),
-        R"(simulate(scenario, case="mission", dt=None, duration=None, control=None) -> Trajectory
-
-Simulates one case, as `marsadcs simulate --case CASE [--dt DT] [--duration T]`: the arrays
+        R"(Simulates one case, as `marsadcs simulate --case CASE [--dt DT] [--duration T]`: the arrays
 equal that command's CSV bit for bit. case: mission, sun, nadir, gmo or free. dt [s]
 overrides simulation.dt; duration [s] overrides mission_duration (mission) or mode_duration.
 
@@ -790,9 +797,7 @@ stops the run and propagates with its traceback; a non-finite torque is a Runtim
 ValueError for a bad case, dt or duration (the command line's messages); RuntimeError when
 the integration diverges.)");
   m.def("analyse", &analyse_py, py::arg("trajectory"),
-        R"(analyse(trajectory) -> dict
-
-The report's numbers for one trajectory: settling_time [s] (95 %, None when not settled),
+        R"(The report's numbers for one trajectory: settling_time [s] (95 %, None when not settled),
 initial/peak/final_error_deg, overshoot (per axis), peak_overshoot, peak_torque [N m],
 final_rate_error_deg_s, samples, saturated_share, peak_disturbance, steady_error_deg over the
 first acquisition (mission: until the first switch); the gains K, P and the per-axis
@@ -801,9 +806,7 @@ switch with the metrics of the slew after it) and switches (against the paper's 
 the report's checks (name, requirement, measured, status).)");
   m.def("mc", &mc_py, py::arg("campaign"), py::arg("case") = "mission", py::arg("runs") = py::none(),
         py::arg("seed") = py::none(), py::arg("jobs") = 1,
-        R"(mc(campaign, case="mission", runs=None, seed=None, jobs=1) -> Campaign
-
-Runs a Monte Carlo campaign, as `marsadcs mc` does for its statistics (no folder written).
+        R"(Runs a Monte Carlo campaign, as `marsadcs mc` does for its statistics (no folder written).
 campaign: a campaign file's path, or a Scenario read from one (its [dispersions] and
 [requirements] kept, its keys as changed in Python). runs and seed default to the file's
 [dispersions] runs and seed (else 100 and 1); jobs: threads. The result has runs (a dict of
@@ -824,21 +827,15 @@ statistics of summary.csv as dicts) and draw(i), run i's scenario.)");
           }, py::arg("i"), "Run i's scenario (0: the nominal), as `marsadcs mc --draw i`.");
   m.def("render_frame", &render_frame_py, py::arg("scenario"), py::arg("trajectory"), py::arg("t"),
         py::arg("size") = std::pair<int, int>{1280, 720}, py::arg("procedural_mars") = false,
-        R"(render_frame(scenario, trajectory, t, size=(1280, 720)) -> numpy uint8 array H x W x 3
-
-The frame `marsadcs render` draws for the sample nearest time t [s] (overview, close-up and
+        R"(The frame `marsadcs render` draws for the sample nearest time t [s] (overview, close-up and
 HUD), as RGB pixels: the same pixels as its PNG. procedural_mars: the built-in Mars map
 instead of the texture.)");
   m.def("plot", &plot_py, py::arg("trajectory"), py::arg("out_dir"),
-        R"(plot(trajectory, out_dir) -> list of PNG paths
-
-Writes the case's plots (sigma_BN, omega_BN, sigma_BR, omega_BR, u, pointing_error,
+        R"(Writes the case's plots (sigma_BN, omega_BN, sigma_BR, omega_BR, u, pointing_error,
 mode_timeline when the mode varies, summary) into out_dir, as `marsadcs plot` does.)");
   m.def("run", &run_py, py::arg("scenario"), py::arg("out_dir"), py::arg("jobs") = 2, py::arg("frames") = true,
         py::arg("videos") = true, py::arg("size") = std::pair<int, int>{1280, 720},
-        R"(run(scenario, out_dir, jobs=2, frames=True, videos=True, size=(1280, 720)) -> dict
-
-The main job, as `marsadcs run`: every case simulated, CSVs, plots, renders, videos and the
+        R"(The main job, as `marsadcs run`: every case simulated, CSVs, plots, renders, videos and the
 HTML report in out_dir (written beside and moved into place when complete). Returns out,
 total_seconds, switches and the report's checks.)");
   m.def("read_png", &read_png_py, py::arg("path"),
