@@ -36,7 +36,12 @@ namespace {
 
 }  // namespace
 
-ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin) : gains_(gains), path_(plugin.path), step_timeout_(plugin.step_timeout) {
+ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin)
+    : gains_(gains), path_(plugin.path), step_timeout_(plugin.step_timeout) {
+  if (plugin.function) {
+    function_ = plugin.function;
+    return;
+  }
   if (path_.empty()) return;
   // dlopen searches the library path for a bare name: a name without '/' is a file here.
   const std::string file = path_.find('/') == std::string::npos ? "./" + path_ : path_;
@@ -93,7 +98,9 @@ ControlLaw::~ControlLaw() {
 Vec3 ControlLaw::plugin_torque(const marsadcs_control_in& in) {
   double u[3] = {0.0, 0.0, 0.0};
   int rc = 0;
-  {
+  if (function_) {
+    rc = function_(in, u);  // in this process (Python): its own errors carry their traceback
+  } else {
     const PluginCall call(path_, "marsadcs_control", in.t, step_timeout_);
     rc = control_(&in, u, state_);
   }
