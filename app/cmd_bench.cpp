@@ -1,5 +1,6 @@
 // marsadcs bench: engine cost per step (the speed target lives here, never in tests).
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "app/command.hpp"
@@ -13,17 +14,13 @@ struct BenchOptions {
   int repeats = 3;
 };
 
-int run_bench(const BenchOptions& opt) {
-  using clock = std::chrono::steady_clock;
-  Scenario s = paper_scenario();
-  s.dt = opt.dt;
-  validate(s);
-  std::printf("engine benchmark, mission case, %g s simulated\n", s.mission_duration);
-  // Per-step cost without logging: the sink only folds one number so nothing is optimised away.
+using clock = std::chrono::steady_clock;
+
+// Per-step cost of the mission without logging (best of the repeats): the sink only folds one
+// number so nothing is optimised away.
+double ns_per_step(const Scenario& s, int repeats, long& steps, double& checksum) {
   double best_ns = 1e300;
-  long steps = 0;
-  double checksum = 0.0;
-  for (int r = 0; r < opt.repeats; ++r) {
+  for (int r = 0; r < repeats; ++r) {
     steps = 0;
     const auto t0 = clock::now();
     simulate_each(s, Case::full_mission(), std::nullopt, [&](const Sample& x) {
@@ -33,8 +30,43 @@ int run_bench(const BenchOptions& opt) {
     const double ns = std::chrono::duration<double, std::nano>(clock::now() - t0).count();
     best_ns = std::min(best_ns, ns / steps);
   }
+  return best_ns;
+}
+
+// The paper's craft with four wheels in a pyramid (as assets/scenarios/wheels_pyramid.toml, in
+// a torque-free environment like the paper case) and thruster unloading.
+Scenario pyramid_scenario(double dt) {
+  Scenario s = paper_scenario();
+  Wheels w;
+  const double c = std::sqrt(1.0 / 3.0);
+  w.G_s.resize(3, 4);
+  w.G_s << c, -c, -c, c, c, c, -c, -c, c, c, c, c;
+  w.J_s.setConstant(4, 6e-4);
+  w.max_torque = 0.01;
+  w.max_speed = 6000 * kRadPerSecPerRpm;
+  w.speed0.setZero(4);
+  w.coulomb_friction = 1e-5;
+  w.viscous_friction = 1e-7;
+  s.wheels = w;
+  s.momentum = MomentumUnloading{0.8, 0.2, 5e-3, 0.15, 70};
+  s.dt = dt;
+  validate(s);
+  return s;
+}
+
+int run_bench(const BenchOptions& opt) {
+  Scenario s = paper_scenario();
+  s.dt = opt.dt;
+  validate(s);
+  std::printf("engine benchmark, mission case, %g s simulated\n", s.mission_duration);
+  long steps = 0;
+  double checksum = 0.0;
+  const double best_ns = ns_per_step(s, opt.repeats, steps, checksum);
   std::printf("  dt = %g s: %ld steps, best of %d: %.1f ns/step (orbits, mode, reference, control, RK4)\n",
               s.dt, steps, opt.repeats, best_ns);
+  const double wheel_ns = ns_per_step(pyramid_scenario(opt.dt), opt.repeats, steps, checksum);
+  std::printf("  dt = %g s: %ld steps, best of %d: %.1f ns/step with four reaction wheels (%.2fx the paper case)\n",
+              s.dt, steps, opt.repeats, wheel_ns, wheel_ns / best_ns);
   // Whole mission at the paper's step, with the Trajectory in memory.
   s.dt = 1.0;
   double best_ms = 1e300;

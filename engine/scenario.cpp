@@ -126,6 +126,13 @@ void validate_values(const Scenario& s) {
     for (int i = 0; i < 3; ++i) positive("actuators.max_torque", (*s.max_torque)[i], "N m");
   if (s.disturbance_torque)
     for (int i = 0; i < 3; ++i) finite("environment.torque", (*s.disturbance_torque)[i]);
+  if (s.wheels && s.max_torque)
+    fail("actuators.max_torque", "[wheels] makes the torque and limits it (wheels.max_torque per motor); keep "
+                                 "[wheels] and remove [actuators] max_torque, or remove [wheels] for the ideal "
+                                 "torque clipped per body axis");
+  if (s.wheels) check_wheels(*s.wheels, s.inertia);
+  if (s.momentum && !s.wheels) fail("momentum", "unloads reaction wheels; give [wheels] too, or remove [momentum]");
+  if (s.momentum) check_momentum(*s.momentum);
   positive("simulation.dt", s.dt, "s");
   positive("simulation.mission_duration", s.mission_duration, "s");
   positive("simulation.mode_duration", s.mode_duration, "s");

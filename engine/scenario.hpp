@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "actuators/wheels.hpp"
 #include "control.hpp"
 #include "orbit.hpp"
 #include "reference.hpp"
@@ -32,6 +33,11 @@ struct Scenario {
   bool gravity_gradient = false;     // [environment] L_gg = 3 mu / |R|^5 (R_B x [I] R_B)
   std::optional<Vec3> disturbance_torque;  // [environment] torque: constant, body-fixed [N m]
   bool has_environment() const { return gravity_gradient || disturbance_torque.has_value(); }
+  /// [wheels]: the control torque is made by reaction wheels (engine/actuators/wheels.hpp);
+  /// exclusive with max_torque.
+  std::optional<Wheels> wheels;
+  /// [momentum]: thruster unloading of the wheels (needs wheels).
+  std::optional<MomentumUnloading> momentum;
 };
 
 /// The paper's scenario.

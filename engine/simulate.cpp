@@ -160,6 +160,22 @@ class StepModel {
   double cos_comm_angle_;
 };
 
+// The wheels make the law's torque (out.u_B on entry) for the step that follows: motor torques,
+// the torque they apply to the body, their momentum, and the unloading hysteresis.
+void drive_wheels(const WheelPlant& plant, const MomentumUnloading* momentum, const WheelState& x,
+                  bool& unloading, Sample& out) {
+  out.Omega = x.Omega;
+  out.h_B = plant.momentum_B(x);
+  if (momentum) unloading = unloading_active(*momentum, plant.wheels().max_speed, x.Omega, unloading);
+  out.unloading = unloading;
+  if (out.mode == Mode::none) {
+    out.u_s.setZero(x.Omega.size());
+  } else {
+    out.u_s = plant.motor_torques(out.u_B, x.Omega, out.saturated);
+  }
+  out.u_B = plant.body_torque(out.u_s, x.Omega);
+}
+
 std::string format_time(double t) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", t);
@@ -200,6 +216,16 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
   StepModel model(s, c);  // loads the plug-in (its own init state) for this run only
   AttitudeState x{s.sigma0_BN, s.omega0_BN_B};
   Sample sample;
+  // With [wheels]: their speeds are states of the same RK4 step; unloading never in the
+  // torque-free case (its couple is external).
+  std::optional<WheelPlant> plant;
+  WheelVec Omega;
+  bool unloading = false;
+  const MomentumUnloading* momentum = s.momentum && !c.is_free() ? &*s.momentum : nullptr;
+  if (s.wheels) {
+    plant.emplace(*s.wheels, s.inertia);
+    Omega = s.wheels->speed0;
+  }
   // Steps at t_k = k dt; the last one is shortened to end exactly at T.
   const long n = static_cast<long>(std::ceil(T / s.dt - 1e-9));
   double t = 0.0, t_prev = 0.0;
@@ -207,6 +233,7 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
   for (long k = 0;; ++k) {
     // The step that follows; the last row (no step follows) tells the plug-in dt.
     model.evaluate(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample);
+    if (plant) drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, unloading, sample);
     if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt);
     if (events && k > 0 && sample.mode != prev_mode) {
       // Locate the crossing inside the step just taken.
@@ -225,8 +252,19 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
     if (x.omega_BN_B.squaredNorm() * h * h > kMaxRotationPerStep * kMaxRotationPerStep)
       throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
                             coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt"));
-    x = model.has_environment() ? rk4_step(x, s.inertia, sample.u_B, model.environment(t, h), h)
-                                : rk4_step(x, s.inertia, sample.u_B, t_next - t);
+    if (plant) {
+      const Vec3 L_B = sample.unloading ? unloading_couple(*momentum, sample.h_B) : Vec3::Zero();
+      const std::optional<StepEnvironment> env =
+          model.has_environment() ? std::optional<StepEnvironment>(model.environment(t, h)) : std::nullopt;
+      const WheelState w = plant->rk4_step(WheelState{x.sigma_BN, x.omega_BN_B, Omega}, sample.u_s, L_B,
+                                           env ? &*env : nullptr, h);
+      x = {w.sigma_BN, w.omega_BN_B};
+      Omega = w.Omega;
+      if (!Omega.allFinite()) non_finite(t_next, "Omega (wheel speeds)", s.dt);
+    } else {
+      x = model.has_environment() ? rk4_step(x, s.inertia, sample.u_B, model.environment(t, h), h)
+                                  : rk4_step(x, s.inertia, sample.u_B, t_next - t);
+    }
     t_prev = t;
     if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);
     if (!x.omega_BN_B.allFinite() || x.omega_BN_B.squaredNorm() > 1e12)  // |omega| > 1e6 rad/s

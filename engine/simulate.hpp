@@ -46,6 +46,12 @@ struct Sample {
   Vec3 r_LMO_N;      // [km]
   Vec3 r_GMO_N;      // [km]
   bool saturated = false;  // the actuator limit clipped an axis of u_B (never without a limit)
+  // With [wheels] only (empty, zero and false without): u_B above is then the torque the wheels
+  // applied to the body at t, -G_s (u_s - friction), and saturated a motor limit (torque or speed).
+  WheelVec Omega;             // wheel speeds relative to B at t [rad/s]
+  WheelVec u_s;               // motor torques held over the step that follows [N m]
+  Vec3 h_B = Vec3::Zero();    // the wheels' momentum in B, G_s h_s [N m s]
+  bool unloading = false;     // the thrusters unload over the step that follows
 };
 
 /// A run of one mode: [t0, t1) in mode, t1 = the time of the first sample of the next run (of

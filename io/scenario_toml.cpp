@@ -43,6 +43,8 @@ const std::map<std::string, std::vector<std::string>> kKeys = {
     {"simulation", {"dt", "mission_duration", "mode_duration", "epoch"}},
     {"actuators", {"max_torque"}},
     {"environment", {"gravity_gradient", "torque"}},
+    {"wheels", {"axes", "inertia", "max_torque", "max_speed", "speed0", "coulomb_friction", "viscous_friction"}},
+    {"momentum", {"start", "stop", "thruster_torque", "arm", "isp"}},
 };
 
 size_t edit_distance(const std::string& a, const std::string& b) {
@@ -110,6 +112,16 @@ class Reader {
     return v;
   }
 
+  /// One number, or an array of numbers (any length >= 1).
+  std::vector<double> numbers(const toml::node& n, const std::string& key) const {
+    if (!n.is_array()) return {number(n, key)};
+    const toml::array& arr = *n.as_array();
+    if (arr.empty()) fail(n.source(), key + ": must be a number or a non-empty array of numbers, got []");
+    std::vector<double> v;
+    for (size_t i = 0; i < arr.size(); ++i) v.push_back(number(*arr.get(i), key + "[" + std::to_string(i) + "]"));
+    return v;
+  }
+
   std::string string(const toml::node& n, const std::string& key) const {
     if (auto v = n.value<std::string>(); v && n.is_string()) return *v;
     fail(n.source(), key + ": must be a string, got " + type_name(n));
@@ -145,6 +157,77 @@ class Reader {
 }  // namespace
 
 namespace {
+
+// [wheels] and [momentum] into the scenario: every count against the axes' at the key's line,
+// each non-zero axis normalised, rpm converted to rad/s (here only, and back in the writer).
+void read_wheels(const toml::table& root, const Reader& rd, Scenario& s) {
+  if (const toml::node* m = root.get("momentum"); m && m->is_table()) {
+    const toml::table& t = *m->as_table();
+    for (const char* key : {"thruster_torque", "arm", "isp"})
+      if (!t.contains(key))
+        rd.fail(t.source(), std::string("momentum: missing key '") + key +
+                                "' (give start, stop, thruster_torque [N m], arm [m] and isp [s])");
+    MomentumUnloading u;
+    auto get = [&](const char* key, double& out) {
+      if (const toml::node* n = t.get(key)) out = rd.number(*n, std::string("momentum.") + key);
+    };
+    get("start", u.start);
+    get("stop", u.stop);
+    get("thruster_torque", u.thruster_torque);
+    get("arm", u.arm);
+    get("isp", u.isp);
+    s.momentum = u;
+  }
+  const toml::node* node = root.get("wheels");
+  if (!node || !node->is_table()) return;
+  const toml::table& t = *node->as_table();
+  for (const char* key : {"axes", "inertia", "max_torque", "max_speed"})
+    if (!t.contains(key))
+      rd.fail(t.source(), std::string("wheels: missing key '") + key +
+                              "' (give axes, inertia [kg m^2], max_torque [N m] and max_speed [rpm])");
+  Wheels w;
+  const toml::node& axes = *t.get("axes");
+  const toml::array* rows = axes.as_array();
+  if (!rows || rows->empty() || !rows->get(0)->is_array())
+    rd.fail(axes.source(), "wheels.axes: must be an array of spin axes, one [x, y, z] row a wheel, got " +
+                               rd.type_name(axes));
+  if (rows->size() < 3 || rows->size() > size_t(kMaxWheels))
+    rd.fail(axes.source(), "wheels.axes: give 3 to " + std::to_string(kMaxWheels) + " wheels (one row a wheel), got " +
+                               std::to_string(rows->size()));
+  const int n = int(rows->size());
+  w.G_s.resize(3, n);
+  for (int i = 0; i < n; ++i) {
+    const std::string key = "wheels.axes[" + std::to_string(i) + "]";
+    const toml::node& row = *rows->get(size_t(i));
+    const Vec3 g = rd.vec3(row, key);
+    const double len = g.stableNorm();
+    if (!(len > 1e-9))
+      rd.fail(row.source(), key + ": the spin axis of wheel " + std::to_string(i + 1) + " has zero length; give its direction in B");
+    w.G_s.col(i) = g / len;
+  }
+  auto per_wheel = [&](const char* key, WheelVec& out, double scale, double fill) {
+    const std::string full = std::string("wheels.") + key;
+    const toml::node* v = t.get(key);
+    out.setConstant(n, fill);
+    if (!v) return;
+    const std::vector<double> values = rd.numbers(*v, full);
+    if (values.size() != 1 && int(values.size()) != n)
+      rd.fail(v->source(), full + ": gives " + std::to_string(values.size()) + " values for " + std::to_string(n) +
+                               " wheels (wheels.axes has " + std::to_string(n) + " rows); give one value or " +
+                               std::to_string(n));
+    for (int i = 0; i < n; ++i) out[i] = values[values.size() == 1 ? 0 : size_t(i)] * scale;
+  };
+  per_wheel("inertia", w.J_s, 1.0, 0.0);
+  per_wheel("speed0", w.speed0, kRadPerSecPerRpm, 0.0);
+  auto get = [&](const char* key, double& out, double scale) {
+    if (const toml::node* v = t.get(key)) out = rd.number(*v, std::string("wheels.") + key) * scale;
+  };
+  get("max_torque", w.max_torque, 1.0);
+  get("max_speed", w.max_speed, kRadPerSecPerRpm);
+  get("coulomb_friction", w.coulomb_friction, 1.0);
+  get("viscous_friction", w.viscous_friction, 1.0);
+  s.wheels = w;
+}
 
 Scenario parse(const toml::table& root, const std::string& source, bool require_keys,
                const ControlPlugin* checked_plugin = nullptr) {
@@ -252,6 +335,8 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
       } else if (section == "environment") {
         if (key == "gravity_gradient") s.gravity_gradient = rd.boolean(node, full);
         else s.disturbance_torque = rd.vec3(node, full);
+      } else if (section == "wheels" || section == "momentum") {
+        // Read as a whole below (counts are checked across keys).
       } else {
         const double v = rd.number(node, full);
         if (key == "dt") s.dt = v;
@@ -260,6 +345,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
       }
     }
   }
+  read_wheels(root, rd, s);
   // Altitudes are above [mars].radius, whichever order the keys came in.
   if (lmo_alt) s.lmo.radius = s.mars_radius + lmo_altitude;
   if (gmo_alt) s.gmo.radius = s.mars_radius + gmo_altitude;
@@ -308,6 +394,8 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
                "spacecraft.inertia", "control"};
     else if (key == "simulation.dt")
       paths = {key, "simulation.mission_duration", "simulation.mode_duration"};
+    else if (key == "wheels.inertia")
+      paths = {key, "spacecraft.inertia"};
     if (dot != std::string::npos) paths.push_back(key.substr(0, dot));
     toml::source_region where{};
     for (const auto& p : paths)
@@ -393,28 +481,31 @@ std::string scenario_to_toml(const Scenario& s) {
     if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
     return t;
   };
-  // Angles are held in radians, read as degrees * kDeg: write the shortest degree value that
-  // reads back to the same radians bit for bit, which is what the user typed ("30.0", where
-  // rad / kDeg gives 29.999999999999996). Candidates: rad / kDeg rounded to 1..17 digits, then
-  // its neighbouring doubles; rad / kDeg itself when none maps back exactly.
-  auto degrees = [&](double rad) {
-    const double deg = rad / kDeg;
+  // Angles are held in radians, read as degrees * kDeg (wheel speeds in rad/s, read as rpm *
+  // kRadPerSecPerRpm): write the shortest file value that reads back to the same internal value
+  // bit for bit, which is what the user typed ("30.0", where rad / kDeg gives
+  // 29.999999999999996). Candidates: value / unit rounded to 1..17 digits, then its neighbouring
+  // doubles; value / unit itself when none maps back exactly.
+  auto in_unit = [&](double value, double unit) {
+    const double typed = value / unit;
     char buf[64];
     for (int digits = 1; digits <= 17; ++digits) {
-      const auto r = std::to_chars(buf, buf + sizeof buf, deg, std::chars_format::general, digits);
+      const auto r = std::to_chars(buf, buf + sizeof buf, typed, std::chars_format::general, digits);
       double back = 0.0;
       std::from_chars(buf, r.ptr, back);
-      if (back * kDeg == rad) return zero_sign(back);
+      if (back * unit == value) return zero_sign(back);
     }
-    double up = deg, down = deg;
+    double up = typed, down = typed;
     for (int k = 0; k < 4; ++k) {
       up = std::nextafter(up, HUGE_VAL);
       down = std::nextafter(down, -HUGE_VAL);
-      if (up * kDeg == rad) return zero_sign(up);
-      if (down * kDeg == rad) return zero_sign(down);
+      if (up * unit == value) return zero_sign(up);
+      if (down * unit == value) return zero_sign(down);
     }
-    return zero_sign(deg);
+    return zero_sign(typed);
   };
+  auto degrees = [&](double rad) { return in_unit(rad, kDeg); };
+  auto rpm = [&](double rad_s) { return in_unit(rad_s, kRadPerSecPerRpm); };
   std::ostringstream os;
   auto v3 = [&](const Vec3& v, auto&& text) {
     os << "[" << text(v[0]) << ", " << text(v[1]) << ", " << text(v[2]) << "]";
@@ -461,6 +552,36 @@ std::string scenario_to_toml(const Scenario& s) {
     os << "torque = ";
     v3(*s.disturbance_torque, zero_sign);
     os << "\n";
+  }
+  if (s.wheels) {
+    const Wheels& w = *s.wheels;
+    // One number when every wheel has the same value (so that `mc` can disperse it).
+    auto list = [&](const WheelVec& v, auto&& text) {
+      if ((v.array() == v[0]).all()) {
+        os << text(v[0]);
+        return;
+      }
+      os << "[";
+      for (int i = 0; i < v.size(); ++i) os << (i ? ", " : "") << text(v[i]);
+      os << "]";
+    };
+    os << "\n[wheels]\naxes = [";
+    for (int i = 0; i < w.count(); ++i) {
+      os << (i ? ", " : "");
+      v3(w.G_s.col(i), zero_sign);
+    }
+    os << "]\ninertia = ";
+    list(w.J_s, zero_sign);
+    os << "\nmax_torque = " << zero_sign(w.max_torque) << "\nmax_speed = " << rpm(w.max_speed) << "\nspeed0 = ";
+    list(w.speed0, rpm);
+    os << "\ncoulomb_friction = " << zero_sign(w.coulomb_friction)
+       << "\nviscous_friction = " << zero_sign(w.viscous_friction) << "\n";
+  }
+  if (s.momentum) {
+    const MomentumUnloading& m = *s.momentum;
+    os << "\n[momentum]\nstart = " << zero_sign(m.start) << "\nstop = " << zero_sign(m.stop)
+       << "\nthruster_torque = " << zero_sign(m.thruster_torque) << "\narm = " << zero_sign(m.arm)
+       << "\nisp = " << zero_sign(m.isp) << "\n";
   }
   return os.str();
 }

@@ -16,6 +16,8 @@ const char* const kVectors[] = {"sigma_BN", "omega_BN_B", "sigma_BR", "omega_BR_
 constexpr int kColumns = 2 + 7 * 3;
 // The optional last column: 1 when the actuator limit clipped u_B at that step.
 constexpr const char* kSaturated = "saturated";
+// With wheels, the last column: 1 while the thrusters unload the wheels over the step that follows.
+constexpr const char* kUnloading = "unloading";
 
 Vec3 Sample::*const kFields[] = {&Sample::sigma_BN, &Sample::omega_BN_B, &Sample::sigma_BR,
                                  &Sample::omega_BR_B, &Sample::u_B, &Sample::r_LMO_N,
@@ -95,14 +97,40 @@ void for_each_line(const std::string& text, const std::string& source, F&& f) {
   }
 }
 
+// The wheel columns (after `saturated`): Omega_1..n [rpm], us_1..n [N m], h_B_1..3 [N m s], unloading.
+std::vector<std::string> wheel_columns(int wheels) {
+  std::vector<std::string> c;
+  for (const char* name : {"Omega_", "us_"})
+    for (int i = 1; i <= wheels; ++i) c.push_back(name + std::to_string(i));
+  for (int i = 1; i <= 3; ++i) c.push_back("h_B_" + std::to_string(i));
+  c.push_back(kUnloading);
+  return c;
+}
+
 }  // namespace
 
-std::string trajectory_csv_header(bool saturated_column) {
+std::string trajectory_csv_header(bool saturated_column, int wheels) {
   std::string h = "t,mode";
   for (const char* v : kVectors)
     for (int i = 1; i <= 3; ++i) h += std::string(",") + v + "_" + std::to_string(i);
-  return saturated_column ? h + "," + kSaturated : h;
+  if (saturated_column || wheels > 0) h += std::string(",") + kSaturated;
+  if (wheels > 0)
+    for (const std::string& c : wheel_columns(wheels)) h += "," + c;
+  return h;
 }
+
+namespace {
+
+// Appends ",v"; the last line of defence: a CSV never carries NaN or inf (column() names it).
+template <class Column>
+void append_cell(std::string& line, double v, double t, Column&& column) {
+  if (!std::isfinite(v))
+    throw SimulationError("refusing to write a non-finite " + column() + " at t = " + format_double(t) + " s");
+  line += ',';
+  append_double(line, v);
+}
+
+}  // namespace
 
 std::string format_double(double v) {
   std::string s;
@@ -111,8 +139,9 @@ std::string format_double(double v) {
 }
 
 void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
-                          bool saturated_column) {
-  out << trajectory_csv_header(saturated_column) << "\n";
+                          bool saturated_column, int wheels) {
+  out << trajectory_csv_header(saturated_column, wheels) << "\n";
+  const std::vector<std::string> wheel_names = wheel_columns(wheels);
   std::string line;
   for (const Sample& s : samples) {
     line.clear();
@@ -121,17 +150,19 @@ void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
     line += mode_name(s.mode);
     int c = 0;
     for (auto field : kFields)
-      for (int i = 0; i < 3; ++i, ++c) {
-        const double v = (s.*field)[i];
-        // Last line of defence: a CSV never carries NaN or inf.
-        if (!std::isfinite(v))
-          throw SimulationError("refusing to write a non-finite " + std::string(kVectors[c / 3]) +
-                                "_" + std::to_string(i + 1) + " at t = " + format_double(s.t) +
-                                " s");
-        line += ',';
-        append_double(line, v);
-      }
-    if (saturated_column) line += s.saturated ? ",1" : ",0";
+      for (int i = 0; i < 3; ++i, ++c)
+        append_cell(line, (s.*field)[i], s.t, [&] { return std::string(kVectors[c / 3]) + "_" + std::to_string(i + 1); });
+    if (saturated_column || wheels > 0) line += s.saturated ? ",1" : ",0";
+    if (wheels > 0) {
+      if (s.Omega.size() != wheels || s.u_s.size() != wheels)
+        throw SimulationError("the trajectory has no speeds of " + std::to_string(wheels) + " wheels at t = " +
+                              format_double(s.t) + " s");
+      for (int i = 0; i < wheels; ++i)
+        append_cell(line, s.Omega[i] / kRadPerSecPerRpm, s.t, [&] { return wheel_names[i]; });
+      for (int i = 0; i < wheels; ++i) append_cell(line, s.u_s[i], s.t, [&] { return wheel_names[wheels + i]; });
+      for (int i = 0; i < 3; ++i) append_cell(line, s.h_B[i], s.t, [&] { return wheel_names[2 * wheels + i]; });
+      line += s.unloading ? ",1" : ",0";
+    }
     line += '\n';
     out << line;
   }
@@ -149,6 +180,8 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
     throw InputError(source + ": contains NUL bytes; not a trajectory CSV");
   std::vector<Sample> samples;
   bool header_seen = false, saturated_column = false;
+  size_t wheels = 0;
+  std::vector<std::string> wheel_names;  // with wheels: their column names
   std::vector<std::string> expected = split(trajectory_csv_header());
   for_each_line(text, source, [&](const std::string& line, size_t number) {
     const auto cells = split(line);
@@ -162,12 +195,28 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
                                    visible(cells[i].substr(0, 40)) + "', expected '" + expected[i] + "'");
       }
       saturated_column = cells.size() > expected.size() && cells[expected.size()] == kSaturated;
-      if (cells.size() > expected.size() + saturated_column)
-        fail(source, number, "unknown extra column '" + cells[expected.size() + saturated_column].substr(0, 40) + "'");
+      // Wheel columns follow `saturated`: as many Omega_i as wheels, then the rest in order.
+      size_t next = expected.size() + saturated_column;
+      for (size_t i = next; i < cells.size() && cells[i].rfind("Omega_", 0) == 0; ++i) ++wheels;
+      if (wheels > 0) {
+        if (!saturated_column) fail(source, number, "the wheel columns must follow the 'saturated' column");
+        if (wheels > kMaxWheels)
+          fail(source, number, std::to_string(wheels) + " Omega_ columns; at most " + std::to_string(kMaxWheels) + " wheels");
+        wheel_names = wheel_columns(int(wheels));
+        for (const std::string& name : wheel_names) {
+          if (next >= cells.size() || cells[next] != name)
+            fail(source, number, "header column " + std::to_string(next + 1) + " is '" +
+                                     (next < cells.size() ? visible(cells[next].substr(0, 40)) : std::string()) +
+                                     "', expected '" + name + "'");
+          ++next;
+        }
+      }
+      if (cells.size() > next)
+        fail(source, number, "unknown extra column '" + cells[next].substr(0, 40) + "'");
       header_seen = true;
       return;
     }
-    const size_t columns = kColumns + saturated_column;
+    const size_t columns = kColumns + saturated_column + (wheels > 0 ? 2 * wheels + 4 : 0);
     if (cells.size() != columns)
       fail(source, number, "row has " + std::to_string(cells.size()) + " cells, expected " +
                                std::to_string(columns) + " (truncated file?)");
@@ -187,6 +236,20 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
         fail(source, number, std::string("column '") + kSaturated + "': '" + cells[kColumns].substr(0, 40) +
                                  "' must be 0 or 1");
       s.saturated = cells[kColumns] == "1";
+    }
+    if (wheels > 0) {
+      const int n = int(wheels);
+      const size_t at = kColumns + 1;
+      const std::vector<std::string>& names = wheel_names;
+      s.Omega.resize(n);
+      s.u_s.resize(n);
+      for (int i = 0; i < n; ++i) s.Omega[i] = parse_number(cells[at + i], source, number, names[i]) * kRadPerSecPerRpm;
+      for (int i = 0; i < n; ++i) s.u_s[i] = parse_number(cells[at + n + i], source, number, names[n + i]);
+      for (int i = 0; i < 3; ++i) s.h_B[i] = parse_number(cells[at + 2 * n + i], source, number, names[2 * n + i]);
+      const std::string& u = cells[at + 2 * n + 3];
+      if (u != "0" && u != "1")
+        fail(source, number, std::string("column '") + kUnloading + "': '" + u.substr(0, 40) + "' must be 0 or 1");
+      s.unloading = u == "1";
     }
     if (!samples.empty() && !(s.t > samples.back().t))
       fail(source, number, "column 't': times must increase (" + format_double(s.t) +

@@ -12,16 +12,23 @@
 
 namespace marsadcs {
 
-/// The trajectory header line (no newline); with `,saturated` at the end when asked.
-std::string trajectory_csv_header(bool saturated_column = false);
+/// The trajectory header line (no newline); with `,saturated` at the end when asked, and with
+/// wheels > 0 also (after saturated) Omega_1..n [rpm], us_1..n [N m], h_B_1..3 [N m s], unloading.
+std::string trajectory_csv_header(bool saturated_column = false, int wheels = 0);
 
 /// saturated_column: add the `saturated` column (0/1: the actuator limit clipped u_B), written
-/// only for a scenario with a torque limit so that other CSVs stay as they were.
+/// only for a scenario with a torque limit so that other CSVs stay as they were. wheels: the
+/// scenario's wheel count (0: none), which adds `saturated` and the wheel columns.
 void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
-                          bool saturated_column = false);
+                          bool saturated_column = false, int wheels = 0);
+
+/// The writer's columns for a scenario: (saturated column, wheel count).
+inline bool csv_saturated_column(const Scenario& s) { return s.max_torque.has_value() || s.wheels.has_value(); }
+inline int csv_wheel_count(const Scenario& s) { return s.wheels ? s.wheels->count() : 0; }
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events);
 
-/// Parses a trajectory CSV, with or without the `saturated` column (without: saturated = false).
+/// Parses a trajectory CSV, with or without the `saturated` column (without: saturated = false)
+/// and the wheel columns (Omega read back in rad/s).
 /// InputError "FILE:LINE: ..." on a missing/unknown column, a short row, a non-numeric or
 /// non-finite cell, a saturated cell other than 0 or 1, an unknown mode, times not increasing,
 /// or no rows.
@@ -29,9 +36,10 @@ std::vector<Sample> read_trajectory_csv(const std::string& path);
 std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::string& source);
 
 /// Largest trajectory CSV read: one row per step of the longest run a scenario may ask for
-/// (kMaxSteps + 1 rows) at 600 bytes a row (the writer's longest, 582: 23 numbers of at most 24
-/// characters, a mode name and the commas).
-inline constexpr std::uint64_t kMaxTrajectoryCsvBytes = (kMaxSteps + 2) * 600;
+/// (kMaxSteps + 1 rows) at 1100 bytes a row (the writer's longest, 582 without wheels: 23 numbers
+/// of at most 24 characters, a mode name and the commas; with 8 wheels 19 more numbers and two
+/// flags: 1061).
+inline constexpr std::uint64_t kMaxTrajectoryCsvBytes = (kMaxSteps + 2) * 1100;
 /// Largest events CSV read: at most one switch per step, 64 bytes a row.
 inline constexpr std::uint64_t kMaxEventsCsvBytes = (kMaxSteps + 2) * 64;
 

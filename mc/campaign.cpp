@@ -134,6 +134,10 @@ void read_dispersion(Campaign& c, const toml::table& full, const CampaignReader&
     }
   }
   const std::vector<double> nominal = nominal_value(c, full, d, rd, tbl);
+  // A dispersion has at most 3 components (a per-wheel array of more wheels: give one number).
+  if (nominal.size() > 3)
+    rd.fail(tbl, name + ": " + d.path + " has " + std::to_string(nominal.size()) +
+                     " values; a dispersion takes a number or 3 (give " + d.path + " as one number to disperse it)");
   d.components = int(nominal.size());
   for (int i = 0; i < d.components; ++i) d.nominal[i] = nominal[i];
   auto get = [&](const char* key) -> std::optional<std::array<double, 3>> {

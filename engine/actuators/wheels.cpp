@@ -1,0 +1,203 @@
+#include "engine/actuators/wheels.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "engine/mrp.hpp"
+
+namespace marsadcs {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& key, const std::string& what) { throw InputError(key + ": " + what); }
+
+void positive(const std::string& key, double v, const char* unit) {
+  if (!std::isfinite(v) || !(v > 0.0)) {
+    std::ostringstream os;
+    os << "must be a finite number > 0 " << unit << ", got " << v;
+    fail(key, os.str());
+  }
+}
+
+void non_negative(const std::string& key, double v, const char* unit) {
+  if (!std::isfinite(v) || v < 0.0) {
+    std::ostringstream os;
+    os << "must be a finite number >= 0 " << unit << ", got " << v;
+    fail(key, os.str());
+  }
+}
+
+double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+Mat3 inertia_without_wheels(const Vec3& inertia, const Wheels& w) {
+  Mat3 I = inertia.asDiagonal();
+  for (int i = 0; i < w.count(); ++i) I -= w.J_s[i] * w.G_s.col(i) * w.G_s.col(i).transpose();
+  return I;
+}
+
+void check_wheels(const Wheels& w, const Vec3& inertia) {
+  const int n = w.count();
+  if (n < 3 || n > kMaxWheels)
+    fail("wheels.axes", "give 3 to " + std::to_string(kMaxWheels) + " wheels (one row a wheel), got " +
+                            std::to_string(n));
+  if (w.J_s.size() != n || w.speed0.size() != n)
+    fail("wheels", "inertia and speed0 must give one value per wheel (" + std::to_string(n) + ")");
+  for (int i = 0; i < n; ++i) {
+    const double len = w.G_s.col(i).norm();
+    if (!std::isfinite(len) || std::abs(len - 1.0) > 1e-12)
+      fail("wheels.axes", "axis " + std::to_string(i + 1) + " must be a unit vector (the reader normalises a "
+                          "non-zero one); got length " + std::to_string(len));
+    // Parallel (or opposite) spin axes: |g_i x g_j| = sin of their angle; 1e-6 rad is no mounting.
+    for (int j = 0; j < i; ++j)
+      if (w.G_s.col(i).cross(w.G_s.col(j)).norm() < 1e-6)
+        fail("wheels.axes", "axes " + std::to_string(j + 1) + " and " + std::to_string(i + 1) +
+                                " are parallel; each wheel needs its own spin direction");
+  }
+  // Rank 3: the smallest singular value of G_s against the largest (unit columns: largest >= 1).
+  const Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxWheels>> svd(w.G_s);
+  const Vec3 sv = svd.singularValues();
+  if (!(sv[2] > 1e-6 * sv[0]))
+    fail("wheels.axes", "the spin axes span fewer than three directions (coplanar); the wheels cannot "
+                        "make a torque about every body axis: tilt an axis out of their plane");
+  for (int i = 0; i < n; ++i) positive("wheels.inertia", w.J_s[i], "kg m^2");
+  positive("wheels.max_torque", w.max_torque, "N m");
+  positive("wheels.max_speed", w.max_speed / kRadPerSecPerRpm, "rpm");
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(w.speed0[i]) || std::abs(w.speed0[i]) > w.max_speed) {
+      std::ostringstream os;
+      os << "wheel " << i + 1 << " starts at " << w.speed0[i] / kRadPerSecPerRpm
+         << " rpm, beyond max_speed = " << w.max_speed / kRadPerSecPerRpm << " rpm";
+      fail("wheels.speed0", os.str());
+    }
+  non_negative("wheels.coulomb_friction", w.coulomb_friction, "N m");
+  non_negative("wheels.viscous_friction", w.viscous_friction, "N m s/rad");
+  const Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia_without_wheels(inertia, w));
+  if (!(eig.eigenvalues().minCoeff() > 0.0)) {
+    std::ostringstream os;
+    os << "spacecraft.inertia minus the wheels' J_s g g^T is not positive definite (smallest eigenvalue "
+       << eig.eigenvalues().minCoeff()
+       << " kg m^2); spacecraft.inertia is the whole craft's, wheels included: the wheels' spin inertias "
+          "must be far smaller";
+    fail("wheels.inertia", os.str());
+  }
+}
+
+void check_momentum(const MomentumUnloading& m) {
+  auto fraction = [](const char* key, double v) {
+    if (!std::isfinite(v) || !(v > 0.0) || v > 1.0) {
+      std::ostringstream os;
+      os << "must be a fraction of max_speed in (0, 1], got " << v;
+      fail(key, os.str());
+    }
+  };
+  fraction("momentum.start", m.start);
+  fraction("momentum.stop", m.stop);
+  if (!(m.stop < m.start)) {
+    std::ostringstream os;
+    os << "must be below momentum.start (hysteresis), got stop = " << m.stop << ", start = " << m.start;
+    fail("momentum.stop", os.str());
+  }
+  positive("momentum.thruster_torque", m.thruster_torque, "N m");
+  positive("momentum.arm", m.arm, "m");
+  positive("momentum.isp", m.isp, "s");
+}
+
+WheelPlant::WheelPlant(const Wheels& w, const Vec3& inertia)
+    : w_(w), inertia_(inertia), I_RW_(inertia_without_wheels(inertia, w)) {
+  I_RW_inv_ = I_RW_.inverse();
+  const Mat3 GGt = w.G_s * w.G_s.transpose();
+  G_pinv_ = w.G_s.transpose() * GGt.inverse();
+  J_inv_ = w.J_s.cwiseInverse();
+}
+
+WheelVec WheelPlant::motor_torques(const Vec3& u_B, const WheelVec& Omega, bool& saturated) const {
+  WheelVec u_s = -(G_pinv_ * u_B);
+  saturated = false;
+  for (int i = 0; i < u_s.size(); ++i) {
+    const double u = std::clamp(u_s[i], -w_.max_torque, w_.max_torque);
+    saturated = saturated || u != u_s[i];
+    u_s[i] = u;
+    if (std::abs(Omega[i]) >= w_.max_speed && u * Omega[i] > 0.0) {
+      u_s[i] = 0.0;
+      saturated = true;
+    }
+  }
+  return u_s;
+}
+
+WheelVec WheelPlant::friction(const WheelVec& Omega) const {
+  WheelVec f(Omega.size());
+  for (int i = 0; i < Omega.size(); ++i)
+    f[i] = w_.coulomb_friction * sign(Omega[i]) + w_.viscous_friction * Omega[i];
+  return f;
+}
+
+Vec3 WheelPlant::body_torque(const WheelVec& u_s, const WheelVec& Omega) const {
+  return -(w_.G_s * (u_s - friction(Omega)));
+}
+
+WheelState WheelPlant::rate(const WheelState& x, const WheelVec& u_s, const Vec3& L_B) const {
+  const Vec3& w = x.omega_BN_B;
+  const WheelVec u_net = u_s - friction(x.Omega);
+  const WheelVec h_s = w_.J_s.cwiseProduct(w_.G_s.transpose() * w + x.Omega);
+  const Vec3 H_B = I_RW_ * w + w_.G_s * h_s;
+  const Vec3 omega_dot = I_RW_inv_ * (L_B - w.cross(H_B) - w_.G_s * u_net);
+  return {mrp_rate(x.sigma_BN, w), omega_dot, u_net.cwiseProduct(J_inv_) - w_.G_s.transpose() * omega_dot};
+}
+
+WheelState WheelPlant::rk4_step(const WheelState& x, const WheelVec& u_s, const Vec3& L_B,
+                                const StepEnvironment* env, double dt) const {
+  auto torque = [&](int stage, const WheelState& xs) -> Vec3 {
+    return env ? Vec3(L_B + env->at(stage, xs.sigma_BN, inertia_)) : L_B;
+  };
+  auto shifted = [](const WheelState& a, const WheelState& k, double h) {
+    return WheelState{a.sigma_BN + h * k.sigma_BN, a.omega_BN_B + h * k.omega_BN_B, a.Omega + h * k.Omega};
+  };
+  const WheelState k1 = rate(x, u_s, torque(0, x));
+  const WheelState x2 = shifted(x, k1, 0.5 * dt);
+  const WheelState k2 = rate(x2, u_s, torque(1, x2));
+  const WheelState x3 = shifted(x, k2, 0.5 * dt);
+  const WheelState k3 = rate(x3, u_s, torque(1, x3));
+  const WheelState x4 = shifted(x, k3, dt);
+  const WheelState k4 = rate(x4, u_s, torque(2, x4));
+  const double h6 = dt / 6.0;
+  WheelState next{x.sigma_BN + h6 * (k1.sigma_BN + 2.0 * k2.sigma_BN + 2.0 * k3.sigma_BN + k4.sigma_BN),
+                  x.omega_BN_B + h6 * (k1.omega_BN_B + 2.0 * k2.omega_BN_B + 2.0 * k3.omega_BN_B + k4.omega_BN_B),
+                  x.Omega + h6 * (k1.Omega + 2.0 * k2.Omega + 2.0 * k3.Omega + k4.Omega)};
+  next.sigma_BN = mrp_short(next.sigma_BN);
+  return next;
+}
+
+WheelVec WheelPlant::axial_momentum(const WheelState& x) const {
+  return w_.J_s.cwiseProduct(w_.G_s.transpose() * x.omega_BN_B + x.Omega);
+}
+
+Vec3 WheelPlant::momentum_B(const WheelState& x) const { return w_.G_s * axial_momentum(x); }
+
+Vec3 WheelPlant::total_momentum_N(const WheelState& x) const {
+  return mrp_to_dcm(x.sigma_BN).transpose() * (I_RW_ * x.omega_BN_B + momentum_B(x));
+}
+
+double WheelPlant::kinetic_energy(const WheelState& x) const {
+  const WheelVec rel = w_.G_s.transpose() * x.omega_BN_B + x.Omega;
+  return 0.5 * x.omega_BN_B.dot(I_RW_ * x.omega_BN_B) + 0.5 * rel.dot(w_.J_s.cwiseProduct(rel));
+}
+
+bool unloading_active(const MomentumUnloading& m, double max_speed, const WheelVec& Omega, bool was_active) {
+  const double peak = Omega.cwiseAbs().maxCoeff();
+  return was_active ? !(peak < m.stop * max_speed) : peak >= m.start * max_speed;
+}
+
+Vec3 unloading_couple(const MomentumUnloading& m, const Vec3& h_B) {
+  return Vec3(-m.thruster_torque * sign(h_B[0]), -m.thruster_torque * sign(h_B[1]),
+              -m.thruster_torque * sign(h_B[2]));
+}
+
+double propellant_rate(const MomentumUnloading& m, const Vec3& couple) {
+  return couple.cwiseAbs().sum() / (m.arm * m.isp * kG0);
+}
+
+}  // namespace marsadcs
