@@ -207,12 +207,13 @@ void check_step_for_rate(double omega, double dt) {
   if (omega * dt > kMaxRotationPerStep) throw InputError(coarse_step_text("omega0", omega, dt, "dt"));
 }
 
-void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
-                   const std::function<void(const Sample&)>& sink,
-                   std::vector<SwitchEvent>* events) {
-  const double T = duration ? *duration : case_duration(s, c);
-  if (!std::isfinite(T) || T < 0.0) throw InputError("duration must be a finite number >= 0 s");
-  if (!std::isfinite(s.dt) || !(s.dt > 0.0)) throw InputError("dt must be a finite number > 0 s");
+namespace {
+
+// The step loop; kWheels: the wheel speeds are states (a separate instantiation, so that the
+// paper's loop is compiled as it was without wheels).
+template <bool kWheels>
+void step_loop(const Scenario& s, Case c, double T, const std::function<void(const Sample&)>& sink,
+               std::vector<SwitchEvent>* events) {
   StepModel model(s, c);  // loads the plug-in (its own init state) for this run only
   AttitudeState x{s.sigma0_BN, s.omega0_BN_B};
   Sample sample;
@@ -222,7 +223,7 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
   WheelVec Omega;
   bool unloading = false;
   const MomentumUnloading* momentum = s.momentum && !c.is_free() ? &*s.momentum : nullptr;
-  if (s.wheels) {
+  if constexpr (kWheels) {
     plant.emplace(*s.wheels, s.inertia);
     Omega = s.wheels->speed0;
   }
@@ -233,7 +234,8 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
   for (long k = 0;; ++k) {
     // The step that follows; the last row (no step follows) tells the plug-in dt.
     model.evaluate(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample);
-    if (plant) drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, unloading, sample);
+    if constexpr (kWheels)
+      drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, unloading, sample);
     if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt);
     if (events && k > 0 && sample.mode != prev_mode) {
       // Locate the crossing inside the step just taken.
@@ -252,7 +254,7 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
     if (x.omega_BN_B.squaredNorm() * h * h > kMaxRotationPerStep * kMaxRotationPerStep)
       throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
                             coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt"));
-    if (plant) {
+    if constexpr (kWheels) {
       const Vec3 L_B = sample.unloading ? unloading_couple(*momentum, sample.h_B) : Vec3::Zero();
       const std::optional<StepEnvironment> env =
           model.has_environment() ? std::optional<StepEnvironment>(model.environment(t, h)) : std::nullopt;
@@ -271,6 +273,20 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
       non_finite(t_next, "omega_BN_B", s.dt);
     t = t_next;
   }
+}
+
+}  // namespace
+
+void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
+                   const std::function<void(const Sample&)>& sink,
+                   std::vector<SwitchEvent>* events) {
+  const double T = duration ? *duration : case_duration(s, c);
+  if (!std::isfinite(T) || T < 0.0) throw InputError("duration must be a finite number >= 0 s");
+  if (!std::isfinite(s.dt) || !(s.dt > 0.0)) throw InputError("dt must be a finite number > 0 s");
+  if (s.wheels)
+    step_loop<true>(s, c, T, sink, events);
+  else
+    step_loop<false>(s, c, T, sink, events);
 }
 
 std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples) {

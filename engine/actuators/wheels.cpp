@@ -30,6 +30,11 @@ void non_negative(const std::string& key, double v, const char* unit) {
 
 double sign(double v) { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 
+// A wheel's axial friction torque at the speed Omega [N m].
+double axial_friction(const Wheels& w, double Omega) {
+  return w.coulomb_friction * sign(Omega) + w.viscous_friction * Omega;
+}
+
 }  // namespace
 
 Mat3 inertia_without_wheels(const Vec3& inertia, const Wheels& w) {
@@ -130,8 +135,7 @@ WheelVec WheelPlant::motor_torques(const Vec3& u_B, const WheelVec& Omega, bool&
 
 WheelVec WheelPlant::friction(const WheelVec& Omega) const {
   WheelVec f(Omega.size());
-  for (int i = 0; i < Omega.size(); ++i)
-    f[i] = w_.coulomb_friction * sign(Omega[i]) + w_.viscous_friction * Omega[i];
+  for (int i = 0; i < Omega.size(); ++i) f[i] = axial_friction(w_, Omega[i]);
   return f;
 }
 
@@ -139,36 +143,94 @@ Vec3 WheelPlant::body_torque(const WheelVec& u_s, const WheelVec& Omega) const {
   return -(w_.G_s * (u_s - friction(Omega)));
 }
 
+namespace {
+
+// The step's arithmetic with the wheel count N fixed at compile time (unrolled 3 x N products),
+// or Eigen::Dynamic (any count up to kMaxWheels, no allocation).
+template <int N>
+struct FixedWheels {
+  using VecN = Eigen::Matrix<double, N, 1, 0, N == Eigen::Dynamic ? kMaxWheels : N, 1>;
+  struct State {
+    Vec3 sigma, omega;
+    VecN Omega;
+  };
+  Eigen::Map<const Eigen::Matrix<double, 3, N>> G;
+  VecN J, J_inv;
+  const Wheels& w;
+  bool has_friction;
+  Vec3 inertia;
+  const Mat3& I_RW_inv;
+
+  // X_dot: [I_RW] omega_dot = L - omega x H_B - G u_net, H_B = [I] omega + G (J Omega) (the same
+  // as [I_RW] omega + G h_s, since [I] = [I_RW] + G J G^T), Omega_dot = u_net / J - G^T omega_dot.
+  State rate(const State& x, const VecN& u_s, const Vec3& L_B) const {
+    VecN u_net = u_s;
+    if (has_friction)
+      for (int i = 0; i < N; ++i) u_net[i] -= axial_friction(w, x.Omega[i]);
+    const Vec3 H_B = inertia.cwiseProduct(x.omega) + G * J.cwiseProduct(x.Omega);
+    const Vec3 omega_dot = I_RW_inv * (L_B - x.omega.cross(H_B) - G * u_net);
+    return {mrp_rate(x.sigma, x.omega), omega_dot, u_net.cwiseProduct(J_inv) - G.transpose() * omega_dot};
+  }
+
+  template <class Torque>
+  WheelState rk4(const WheelState& x0, const WheelVec& u_s_dyn, double dt, Torque&& L) const {
+    const State x{x0.sigma_BN, x0.omega_BN_B, x0.Omega};
+    const VecN u_s = u_s_dyn;
+    auto shifted = [](const State& a, const State& k, double h) {
+      return State{a.sigma + h * k.sigma, a.omega + h * k.omega, a.Omega + h * k.Omega};
+    };
+    const State k1 = rate(x, u_s, L(0, x.sigma));
+    const State x2 = shifted(x, k1, 0.5 * dt);
+    const State k2 = rate(x2, u_s, L(1, x2.sigma));
+    const State x3 = shifted(x, k2, 0.5 * dt);
+    const State k3 = rate(x3, u_s, L(1, x3.sigma));
+    const State x4 = shifted(x, k3, dt);
+    const State k4 = rate(x4, u_s, L(2, x4.sigma));
+    const double h6 = dt / 6.0;
+    WheelState next{x.sigma + h6 * (k1.sigma + 2.0 * k2.sigma + 2.0 * k3.sigma + k4.sigma),
+                    x.omega + h6 * (k1.omega + 2.0 * k2.omega + 2.0 * k3.omega + k4.omega),
+                    x.Omega + h6 * (k1.Omega + 2.0 * k2.Omega + 2.0 * k3.Omega + k4.Omega)};
+    next.sigma_BN = mrp_short(next.sigma_BN);
+    return next;
+  }
+};
+
+template <int N>
+FixedWheels<N> fixed(const Wheels& w, const Vec3& inertia, const Mat3& I_RW_inv) {
+  return {Eigen::Map<const Eigen::Matrix<double, 3, N>>(w.G_s.data(), 3, w.count()),
+          w.J_s,
+          w.J_s.cwiseInverse(),
+          w,
+          w.coulomb_friction != 0.0 || w.viscous_friction != 0.0,
+          inertia,
+          I_RW_inv};
+}
+
+template <int N>
+WheelState fixed_step(const Wheels& w, const Vec3& inertia, const Mat3& I_RW_inv, const WheelState& x,
+                      const WheelVec& u_s, const Vec3& L_B, const StepEnvironment* env, double dt) {
+  const FixedWheels<N> f = fixed<N>(w, inertia, I_RW_inv);
+  if (!env) return f.rk4(x, u_s, dt, [&](int, const Vec3&) -> const Vec3& { return L_B; });
+  return f.rk4(x, u_s, dt, [&](int stage, const Vec3& sigma) -> Vec3 { return L_B + env->at(stage, sigma, inertia); });
+}
+
+}  // namespace
+
 WheelState WheelPlant::rate(const WheelState& x, const WheelVec& u_s, const Vec3& L_B) const {
-  const Vec3& w = x.omega_BN_B;
-  const WheelVec u_net = u_s - friction(x.Omega);
-  const WheelVec h_s = w_.J_s.cwiseProduct(w_.G_s.transpose() * w + x.Omega);
-  const Vec3 H_B = I_RW_ * w + w_.G_s * h_s;
-  const Vec3 omega_dot = I_RW_inv_ * (L_B - w.cross(H_B) - w_.G_s * u_net);
-  return {mrp_rate(x.sigma_BN, w), omega_dot, u_net.cwiseProduct(J_inv_) - w_.G_s.transpose() * omega_dot};
+  const auto f = fixed<Eigen::Dynamic>(w_, inertia_, I_RW_inv_);
+  const auto d = f.rate({x.sigma_BN, x.omega_BN_B, x.Omega}, u_s, L_B);
+  return {d.sigma, d.omega, d.Omega};
 }
 
 WheelState WheelPlant::rk4_step(const WheelState& x, const WheelVec& u_s, const Vec3& L_B,
                                 const StepEnvironment* env, double dt) const {
-  auto torque = [&](int stage, const WheelState& xs) -> Vec3 {
-    return env ? Vec3(L_B + env->at(stage, xs.sigma_BN, inertia_)) : L_B;
-  };
-  auto shifted = [](const WheelState& a, const WheelState& k, double h) {
-    return WheelState{a.sigma_BN + h * k.sigma_BN, a.omega_BN_B + h * k.omega_BN_B, a.Omega + h * k.Omega};
-  };
-  const WheelState k1 = rate(x, u_s, torque(0, x));
-  const WheelState x2 = shifted(x, k1, 0.5 * dt);
-  const WheelState k2 = rate(x2, u_s, torque(1, x2));
-  const WheelState x3 = shifted(x, k2, 0.5 * dt);
-  const WheelState k3 = rate(x3, u_s, torque(1, x3));
-  const WheelState x4 = shifted(x, k3, dt);
-  const WheelState k4 = rate(x4, u_s, torque(2, x4));
-  const double h6 = dt / 6.0;
-  WheelState next{x.sigma_BN + h6 * (k1.sigma_BN + 2.0 * k2.sigma_BN + 2.0 * k3.sigma_BN + k4.sigma_BN),
-                  x.omega_BN_B + h6 * (k1.omega_BN_B + 2.0 * k2.omega_BN_B + 2.0 * k3.omega_BN_B + k4.omega_BN_B),
-                  x.Omega + h6 * (k1.Omega + 2.0 * k2.Omega + 2.0 * k3.Omega + k4.Omega)};
-  next.sigma_BN = mrp_short(next.sigma_BN);
-  return next;
+  switch (w_.count()) {
+    case 3: return fixed_step<3>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    case 4: return fixed_step<4>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    case 5: return fixed_step<5>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    case 6: return fixed_step<6>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    default: return fixed_step<Eigen::Dynamic>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+  }
 }
 
 WheelVec WheelPlant::axial_momentum(const WheelState& x) const {
