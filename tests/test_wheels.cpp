@@ -4,12 +4,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 
 #include "engine/actuators/wheels.hpp"
 #include "engine/scenario.hpp"
 #include "engine/simulate.hpp"
 #include "io/scenario_toml.hpp"
+#include "io/trajectory_csv.hpp"
 
 using namespace marsadcs;
 
@@ -288,4 +290,36 @@ TEST_CASE("wheels: every bad set-up refused at its file:line", "[io]") {
     CHECK(msg.rfind(b.where, 0) == 0);
     if (msg.rfind(b.where, 0) != 0) FAIL_CHECK("got: " + msg);
   }
+}
+
+TEST_CASE("wheels: the trajectory CSV carries the wheel columns and reads them back", "[io]") {
+  Scenario s = wheel_scenario(1.0);
+  s.momentum = MomentumUnloading{0.8, 0.2, 5e-3, 0.15, 70};
+  s.wheels->speed0.setConstant(4, 5000 * kRadPerSecPerRpm);  // unloading from t = 0
+  const Trajectory tr = simulate(s, Case::full_mission(), 20.0);
+  std::ostringstream os;
+  write_trajectory_csv(os, tr.samples, csv_saturated_column(s), csv_wheel_count(s));
+  const std::string text = os.str();
+  CHECK(text.substr(0, text.find('\n')).find(
+            ",r_GMO_N_3,saturated,Omega_1,Omega_2,Omega_3,Omega_4,us_1,us_2,us_3,us_4,h_B_1,h_B_2,h_B_3,unloading") !=
+        std::string::npos);
+  const std::vector<Sample> back = parse_trajectory_csv(text, "w.csv");
+  REQUIRE(back.size() == tr.samples.size());
+  for (size_t k = 0; k < back.size(); ++k) {
+    const Sample &a = tr.samples[k], &b = back[k];
+    // rpm in the file: rad/s -> rpm -> rad/s is within 2 ulps (two roundings).
+    CHECK((a.Omega - b.Omega).cwiseAbs().maxCoeff() <= 4.5e-16 * a.Omega.cwiseAbs().maxCoeff());
+    CHECK(a.u_s == b.u_s);
+    CHECK(a.h_B == b.h_B);
+    CHECK(a.unloading == b.unloading);
+    CHECK(a.u_B == b.u_B);
+  }
+  CHECK(back.front().unloading);
+  // Without wheels the paper's columns, unchanged.
+  CHECK(trajectory_csv_header(csv_saturated_column(paper_scenario()), csv_wheel_count(paper_scenario())) ==
+        trajectory_csv_header());
+  // A wheel column out of order is refused at the header line.
+  std::string bad = text;
+  bad.replace(bad.find("us_1,us_2"), 9, "us_2,us_1");
+  CHECK_THROWS_WITH(parse_trajectory_csv(bad, "w.csv"), Catch::Contains("w.csv:1: header column") && Catch::Contains("expected 'us_1'"));
 }
