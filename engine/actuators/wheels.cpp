@@ -154,16 +154,16 @@ struct FixedWheels {
     Vec3 sigma, omega;
     VecN Omega;
   };
-  Eigen::Map<const Eigen::Matrix<double, 3, N>> G;
+  Eigen::Matrix<double, 3, N, 0, 3, N == Eigen::Dynamic ? kMaxWheels : N> G;
   VecN J, J_inv;
   const Wheels& w;
   bool has_friction;
   Vec3 inertia;
-  const Mat3& I_RW_inv;
+  Mat3 I_RW_inv;
 
   // X_dot: [I_RW] omega_dot = L - omega x H_B - G u_net, H_B = [I] omega + G (J Omega) (the same
   // as [I_RW] omega + G h_s, since [I] = [I_RW] + G J G^T), Omega_dot = u_net / J - G^T omega_dot.
-  State rate(const State& x, const VecN& u_s, const Vec3& L_B) const {
+  [[gnu::always_inline]] State rate(const State& x, const VecN& u_s, const Vec3& L_B) const {
     VecN u_net = u_s;
     if (has_friction)
       for (int i = 0; i < N; ++i) u_net[i] -= axial_friction(w, x.Omega[i]);
