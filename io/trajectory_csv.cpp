@@ -190,13 +190,13 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
         for (const std::string& name : wheel_names) {
           if (next >= cells.size() || cells[next] != name)
             fail(source, number, "header column " + std::to_string(next + 1) + " is '" +
-                                     (next < cells.size() ? visible(cells[next].substr(0, 40)) : std::string()) +
+                                     (next < cells.size() ? excerpt(cells[next].substr(0, 40)) : std::string()) +
                                      "', expected '" + name + "'");
           ++next;
         }
       }
       if (cells.size() > next)
-        fail(source, number, "unknown extra column '" + cells[next].substr(0, 40) + "'");
+        fail(source, number, "unknown extra column " + quoted_excerpt(cells[next], 40));
       header_seen = true;
       return;
     }

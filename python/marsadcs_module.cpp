@@ -513,7 +513,7 @@ py::dict runs_dict(const PyCampaignResult& r) {
     for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].values[c];
     d[py::str(columns[c])] = a;
   }
-  for (Metric m : case_metrics_list(r.kase)) {
+  for (Metric m : case_metrics_list(r.kase, r.campaign->mode_bounds)) {  // the columns of write_runs_csv
     py::array_t<double> a(py::ssize_t(rows.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].metrics.get(m).value_or(NAN);
     d[py::str(metric_info(m).name)] = a;
@@ -542,8 +542,9 @@ py::dict summary_dict(const PyCampaignResult& r) {
                  py::arg("p99") = st.p99, py::arg("max") = st.max);
   py::dict reqs;
   for (const auto& p : s.requirements)
-    reqs[py::str(p.name)] = py::dict(py::arg("metric") = p.metric, py::arg("max") = p.max, py::arg("passed") = p.passed,
-                                     py::arg("n") = p.n, py::arg("fraction") = p.fraction, py::arg("lower95") = p.lower95);
+    reqs[py::str(p.name)] = py::dict(py::arg("metric") = p.metric, py::arg("bound") = p.bound,
+                                     py::arg("at_least") = p.at_least, py::arg("passed") = p.passed,
+                                     py::arg("not_exercised") = p.not_exercised, py::arg("n") = p.n, py::arg("fraction") = p.fraction, py::arg("lower95") = p.lower95);
   py::dict d;
   d["metrics"] = metrics;
   d["requirements"] = reqs;
@@ -816,7 +817,7 @@ statistics of summary.csv as dicts) and draw(i), run i's scenario.)");
       .def_property_readonly("runs", &runs_dict, "runs.csv as {column: numpy array}, one entry per run 1..N.")
       .def_property_readonly("summary", &summary_dict,
                              "summary.csv as dicts: metrics {name: {n, mean, std, min, p01 .. p99, max}}, "
-                             "requirements {name: {metric, max, passed, n, fraction, lower95}}, runs, ok.")
+                             "requirements {name: {metric, bound, at_least, passed, not_exercised, n, fraction, lower95}}, runs, ok.")
       .def_property_readonly("seed", [](const PyCampaignResult& r) { return r.seed; }, "The campaign seed used.")
       .def_property_readonly("columns", [](const PyCampaignResult& r) { return r.campaign->columns(); },
                              "The dispersed columns.")
