@@ -142,21 +142,32 @@ std::string make_temp_dir_beside(const std::string& target) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     const std::string tmp = t.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
                             std::to_string(counter++);
+    // Made as TMP.new, marked, then renamed to TMP: a folder named TMP always holds its marker,
+    // so a process killed at any moment never leaves an unmarked temporary the sweep must keep.
+    const std::string staged = tmp + ".new";
     std::error_code ec;
-    if (fs::create_directory(tmp, ec)) {
-      std::ofstream marker(fs::path(tmp) / kTempMarker, std::ios::binary);
-      marker << temp_marker_text(::getpid(), t.filename().string());
-      marker.close();
-      if (!marker) {
-        fs::remove_all(tmp, ec);
-        throw InputError(tmp + ": cannot write into the temporary output folder; check the free space");
-      }
-      register_temporary(tmp);
-      return tmp;
+    if (!fs::create_directory(staged, ec)) {
+      if (ec && ec != std::errc::file_exists)
+        throw InputError(tmp + ": cannot create the temporary output folder (" + ec.message() +
+                         "); check that the parent folder exists and is writable");
+      continue;
     }
-    if (ec && ec != std::errc::file_exists)
-      throw InputError(tmp + ": cannot create the temporary output folder (" + ec.message() +
-                       "); check that the parent folder exists and is writable");
+    std::ofstream marker(fs::path(staged) / kTempMarker, std::ios::binary);
+    marker << temp_marker_text(::getpid(), t.filename().string());
+    marker.close();
+    if (!marker) {
+      fs::remove_all(staged, ec);
+      throw InputError(tmp + ": cannot write into the temporary output folder; check the free space");
+    }
+    int moved = ::renameat2(AT_FDCWD, staged.c_str(), AT_FDCWD, tmp.c_str(), RENAME_NOREPLACE);
+    if (moved != 0 && errno == EINVAL && !fs::exists(fs::symlink_status(tmp, ec)))  // no RENAME_NOREPLACE here
+      moved = ::rename(staged.c_str(), tmp.c_str());
+    if (moved != 0) {
+      fs::remove_all(staged, ec);  // TMP exists (a stale one of a reused PID): the next name
+      continue;
+    }
+    register_temporary(tmp);
+    return tmp;
   }
   throw InputError(target + ": cannot find a free temporary folder name beside it");
 }
