@@ -142,9 +142,9 @@ std::string make_temp_dir_beside(const std::string& target) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     const std::string tmp = t.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
                             std::to_string(counter++);
-    // Made as TMP.new, marked, then renamed to TMP: a folder named TMP always holds its marker,
-    // so a process killed at any moment never leaves an unmarked temporary the sweep must keep.
-    const std::string staged = tmp + ".new";
+    // Made as the hidden .TMP, marked, then renamed to TMP: a folder named TMP always holds its
+    // marker, so a process killed at any moment never leaves an unmarked TMP the sweep must keep.
+    const std::string staged = (t.parent_path() / ("." + fs::path(tmp).filename().string())).string();
     std::error_code ec;
     if (!fs::create_directory(staged, ec)) {
       if (ec && ec != std::errc::file_exists)
@@ -231,7 +231,9 @@ std::vector<std::string> remove_stale_temp_dirs(const std::string& target) {
   std::vector<std::string> removed;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(parent, ec)) {
-    const pid_t pid = temp_pid(e.path().filename().string(), prefix);
+    // TARGET.tmp-PID-N, or its hidden stage .TARGET.tmp-PID-N (made, then marked, then renamed).
+    const std::string name = e.path().filename().string();
+    const pid_t pid = temp_pid(name.starts_with('.') ? name.substr(1) : name, prefix);
     if (pid <= 0 || pid == ::getpid()) continue;
     // Only marsadcs' own: a real folder (not a link, never a file) of this user, holding the
     // marker written when it was made, for this PID and this target.
