@@ -56,17 +56,24 @@ void kill_children_and_remove_temporaries() {
     }
 }
 
-// After a stop signal, the work has 0.8 s to wind down by itself (it checks the flag between
-// steps, blocks and frames); past that the process ends here, whatever thread is stuck.
+// After a stop signal the work winds down by itself (it checks the flag between steps, blocks and
+// frames, and cleans up on its way out). A call into a plug-in that has not returned 0.8 s after
+// the signal will not: the process ends here then. Anything else gets 10 s (a last resort: the
+// ordinary path also finishes ffmpeg and removes what only it knows of).
 void stop_watchdog() {
   while (::sem_wait(&g_stop_sem) != 0) {
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(800));
+  const auto signalled = std::chrono::steady_clock::now();
+  std::string call;
+  for (;;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
+    call = plugin_call_in_progress();
+    if ((!call.empty() && waited >= 0.8) || waited >= 10.0) break;
+  }
   const int sig = g_stop;
-  const std::string call = plugin_call_in_progress();
   exit_now(128 + sig, std::string("marsadcs: interrupted by ") + ::strsignal(sig) + "; " +
-                          (call.empty() ? "the work did not stop within 0.8 s"
-                                        : call + ", which had not returned") +
+                          (call.empty() ? "the work did not stop within 10 s" : call + ", which had not returned") +
                           ": stopped at once, temporary output removed");
 }
 

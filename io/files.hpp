@@ -19,9 +19,9 @@ struct Interrupted : std::runtime_error {
 };
 
 /// Installs SIGINT / SIGTERM handlers that only raise the stop flag (no SA_RESTART), and a
-/// watchdog thread: when the process has not ended 0.8 s after the signal (a control-law plug-in
-/// that never returns, work between two checks of the flag), it ends it at once with 128 +
-/// signal, one line on stderr, the registered temporary outputs removed and the registered
+/// watchdog thread: when a control-law plug-in call has not returned 0.8 s after the signal (or
+/// the process has not ended after 10 s, whatever holds it), it ends the process at once with
+/// 128 + signal, one line on stderr, the registered temporary outputs removed and the registered
 /// child process groups killed (exit_now).
 void install_stop_handlers();
 

@@ -103,6 +103,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   const std::string pid = std::to_string(::getpid());
   tmp_ = path + ".tmp" + pid + ".mp4";
   log_ = path + ".tmp" + pid + ".log";
+  register_temporary(tmp_);  // removed by exit_now too, should the process have to end at once
+  register_temporary(log_);
   // Check the folder is writable before starting ffmpeg.
   {
     std::ofstream probe(log_);
@@ -131,6 +133,8 @@ VideoEncoder::~VideoEncoder() {
   if (pipe_) ::pclose(pipe_);
   std::remove(tmp_.c_str());
   std::remove(log_.c_str());
+  forget_temporary(tmp_);
+  forget_temporary(log_);
 }
 
 void VideoEncoder::add(const Image& frame) {
