@@ -626,36 +626,33 @@ std::optional<AttitudeRecord> aem_attitude_at(const Aem& aem, double t) {
   const auto first = std::lower_bound(aem.segments.begin(), aem.segments.end(), t,
                                       [](const AemSegment& seg, double v) { return seg.records.back().t < v; });
   if (first == aem.segments.end() || t < first->records.front().t) return std::nullopt;
-  {
-    const auto& r = first->records;
-    const auto it = std::lower_bound(r.begin(), r.end(), t, [](const AttitudeRecord& a, double v) { return a.t < v; });
-    if (it->t == t) {
-      AttitudeRecord out = *it;
-      if (!out.omega_BN_B && r.size() > 1) {  // the slerp's rate of the interval that starts here (or ends)
-        const std::size_t k = std::size_t(it - r.begin());
-        const std::size_t a = k + 1 < r.size() ? k : k - 1;
-        const Mat3 turn = mrp_to_dcm(r[a + 1].sigma_BN) * mrp_to_dcm(r[a].sigma_BN).transpose();
-        const Vec3 s = dcm_to_mrp(turn);
-        out.omega_BN_B = s.norm() > 0 ? Vec3(s.normalized() * 4.0 * std::atan(s.norm()) / (r[a + 1].t - r[a].t)) : Vec3::Zero();
-      }
-      if (!out.omega_BN_B) out.omega_BN_B = Vec3::Zero();
-      return out;
+  const auto& r = first->records;
+  const auto it = std::lower_bound(r.begin(), r.end(), t, [](const AttitudeRecord& a, double v) { return a.t < v; });
+  if (it->t == t) {
+    AttitudeRecord out = *it;
+    if (!out.omega_BN_B && r.size() > 1) {  // the slerp's rate of the interval that starts here (or ends)
+      const std::size_t k = std::size_t(it - r.begin());
+      const std::size_t a = k + 1 < r.size() ? k : k - 1;
+      const Mat3 turn = mrp_to_dcm(r[a + 1].sigma_BN) * mrp_to_dcm(r[a].sigma_BN).transpose();
+      const Vec3 s = dcm_to_mrp(turn);
+      out.omega_BN_B = s.norm() > 0 ? Vec3(s.normalized() * 4.0 * std::atan(s.norm()) / (r[a + 1].t - r[a].t)) : Vec3::Zero();
     }
-    const AttitudeRecord& p = *(it - 1);
-    const AttitudeRecord& q = *it;
-    const double u = (t - p.t) / (q.t - p.t);
-    // Slerp of [BN]: the relative turn [B1 B0] = [B1 N][B0 N]^T about its fixed axis e by u phi.
-    const Mat3 dcm0 = mrp_to_dcm(p.sigma_BN);
-    const Vec3 s = dcm_to_mrp(mrp_to_dcm(q.sigma_BN) * dcm0.transpose());
-    const double phi = 4.0 * std::atan(s.norm());
-    const Vec3 e = s.norm() > 0 ? Vec3(s.normalized()) : Vec3::UnitX();
-    const Vec3 s_u = e * std::tan(u * phi / 4.0);
-    AttitudeRecord out{t, mrp_short(dcm_to_mrp(mrp_to_dcm(s_u) * dcm0)), std::nullopt};
-    out.omega_BN_B = p.omega_BN_B && q.omega_BN_B ? Vec3((1 - u) * *p.omega_BN_B + u * *q.omega_BN_B)
-                                                  : Vec3(e * phi / (q.t - p.t));
+    if (!out.omega_BN_B) out.omega_BN_B = Vec3::Zero();
     return out;
   }
-  return std::nullopt;
+  const AttitudeRecord& p = *(it - 1);
+  const AttitudeRecord& q = *it;
+  const double u = (t - p.t) / (q.t - p.t);
+  // Slerp of [BN]: the relative turn [B1 B0] = [B1 N][B0 N]^T about its fixed axis e by u phi.
+  const Mat3 dcm0 = mrp_to_dcm(p.sigma_BN);
+  const Vec3 s = dcm_to_mrp(mrp_to_dcm(q.sigma_BN) * dcm0.transpose());
+  const double phi = 4.0 * std::atan(s.norm());
+  const Vec3 e = s.norm() > 0 ? Vec3(s.normalized()) : Vec3::UnitX();
+  const Vec3 s_u = e * std::tan(u * phi / 4.0);
+  AttitudeRecord out{t, mrp_short(dcm_to_mrp(mrp_to_dcm(s_u) * dcm0)), std::nullopt};
+  out.omega_BN_B = p.omega_BN_B && q.omega_BN_B ? Vec3((1 - u) * *p.omega_BN_B + u * *q.omega_BN_B)
+                                                : Vec3(e * phi / (q.t - p.t));
+  return out;
 }
 
 std::optional<Vec3> oem_position_at(const OemSegment& seg, double t) {
