@@ -163,17 +163,17 @@ class StepModel {
 // The wheels make the law's torque (out.u_B on entry) for the step that follows: motor torques,
 // the torque they apply to the body, their momentum, and the unloading hysteresis.
 void drive_wheels(const WheelPlant& plant, const MomentumUnloading* momentum, const WheelState& x,
-                  bool& unloading, Sample& out) {
-  out.Omega = x.Omega;
-  out.h_B = plant.momentum_B(x);
+                  bool& unloading, Sample& out, WheelSample& wheels) {
+  wheels.Omega = x.Omega;
+  wheels.h_B = plant.momentum_B(x);
   if (momentum) unloading = unloading_active(*momentum, plant.wheels().max_speed, x.Omega, unloading);
-  out.unloading = unloading;
+  wheels.unloading = unloading;
   if (out.mode == Mode::none) {
-    out.u_s.setZero(x.Omega.size());
+    wheels.u_s.setZero(x.Omega.size());
   } else {
-    out.u_s = plant.motor_torques(out.u_B, x.Omega, out.saturated);
+    wheels.u_s = plant.motor_torques(out.u_B, x.Omega, out.saturated);
   }
-  out.u_B = plant.body_torque(out.u_s, x.Omega);
+  out.u_B = plant.body_torque(wheels.u_s, x.Omega);
 }
 
 std::string format_time(double t) {
@@ -211,12 +211,12 @@ namespace {
 
 // The step loop; kWheels: the wheel speeds are states (a separate instantiation, so that the
 // paper's loop is compiled as it was without wheels).
-template <bool kWheels>
-void step_loop(const Scenario& s, Case c, double T, const std::function<void(const Sample&)>& sink,
-               std::vector<SwitchEvent>* events) {
+template <bool kWheels, class Sink>
+void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vector<SwitchEvent>* events) {
   StepModel model(s, c);  // loads the plug-in (its own init state) for this run only
   AttitudeState x{s.sigma0_BN, s.omega0_BN_B};
   Sample sample;
+  WheelSample wheel_sample;
   // With [wheels]: their speeds are states of the same RK4 step; unloading never in the
   // torque-free case (its couple is external).
   std::optional<WheelPlant> plant;
@@ -235,7 +235,8 @@ void step_loop(const Scenario& s, Case c, double T, const std::function<void(con
     // The step that follows; the last row (no step follows) tells the plug-in dt.
     model.evaluate(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample);
     if constexpr (kWheels)
-      drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, unloading, sample);
+      drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, unloading, sample,
+                   wheel_sample);
     if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt);
     if (events && k > 0 && sample.mode != prev_mode) {
       // Locate the crossing inside the step just taken.
@@ -246,7 +247,7 @@ void step_loop(const Scenario& s, Case c, double T, const std::function<void(con
       }
     }
     prev_mode = sample.mode;
-    sink(sample);
+    sink(StepLog{sample, kWheels ? &wheel_sample : nullptr});
     if (k >= n) break;
     const double t_next = std::min((k + 1) * s.dt, T);
     // |omega| h > limit, compared squared: no sqrt per step.
@@ -255,10 +256,10 @@ void step_loop(const Scenario& s, Case c, double T, const std::function<void(con
       throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
                             coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt"));
     if constexpr (kWheels) {
-      const Vec3 L_B = sample.unloading ? unloading_couple(*momentum, sample.h_B) : Vec3::Zero();
+      const Vec3 L_B = wheel_sample.unloading ? unloading_couple(*momentum, wheel_sample.h_B) : Vec3::Zero();
       const std::optional<StepEnvironment> env =
           model.has_environment() ? std::optional<StepEnvironment>(model.environment(t, h)) : std::nullopt;
-      const WheelState w = plant->rk4_step(WheelState{x.sigma_BN, x.omega_BN_B, Omega}, sample.u_s, L_B,
+      const WheelState w = plant->rk4_step(WheelState{x.sigma_BN, x.omega_BN_B, Omega}, wheel_sample.u_s, L_B,
                                            env ? &*env : nullptr, h);
       x = {w.sigma_BN, w.omega_BN_B};
       Omega = w.Omega;
@@ -275,10 +276,8 @@ void step_loop(const Scenario& s, Case c, double T, const std::function<void(con
   }
 }
 
-}  // namespace
-
-void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
-                   const std::function<void(const Sample&)>& sink,
+template <class Sink>
+void run_step_loop(const Scenario& s, Case c, std::optional<double> duration, const Sink& sink,
                    std::vector<SwitchEvent>* events) {
   const double T = duration ? *duration : case_duration(s, c);
   if (!std::isfinite(T) || T < 0.0) throw InputError("duration must be a finite number >= 0 s");
@@ -287,6 +286,20 @@ void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
     step_loop<true>(s, c, T, sink, events);
   else
     step_loop<false>(s, c, T, sink, events);
+}
+
+}  // namespace
+
+void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
+                   const std::function<void(const Sample&)>& sink,
+                   std::vector<SwitchEvent>* events) {
+  run_step_loop(s, c, duration, [&](const StepLog& log) { sink(log.sample); }, events);
+}
+
+void simulate_each_log(const Scenario& s, Case c, std::optional<double> duration,
+                       const std::function<void(const StepLog&)>& sink,
+                       std::vector<SwitchEvent>* events) {
+  run_step_loop(s, c, duration, sink, events);
 }
 
 std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples) {
@@ -305,8 +318,15 @@ Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration) {
   Trajectory tr;
   tr.gains = scenario_gains(s);
   const double T = duration ? *duration : case_duration(s, c);
-  if (std::isfinite(T) && s.dt > 0.0) tr.samples.reserve(static_cast<size_t>(T / s.dt) + 2);
-  simulate_each(s, c, duration, [&](const Sample& smp) { tr.samples.push_back(smp); },
+  if (std::isfinite(T) && s.dt > 0.0) {
+    tr.samples.reserve(static_cast<size_t>(T / s.dt) + 2);
+    if (s.wheels) tr.wheels.reserve(tr.samples.capacity());
+  }
+  run_step_loop(s, c, duration,
+                [&](const StepLog& log) {
+                  tr.samples.push_back(log.sample);
+                  if (log.wheels) tr.wheels.push_back(*log.wheels);
+                },
                 c.mission ? &tr.events : nullptr);
   return tr;
 }

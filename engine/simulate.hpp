@@ -46,8 +46,13 @@ struct Sample {
   Vec3 r_LMO_N;      // [km]
   Vec3 r_GMO_N;      // [km]
   bool saturated = false;  // the actuator limit clipped an axis of u_B (never without a limit)
-  // With [wheels] only (empty, zero and false without): u_B above is then the torque the wheels
-  // applied to the body at t, -G_s (u_s - friction), and saturated a motor limit (torque or speed).
+  // With [wheels] u_B above is the torque the wheels applied to the body at t, -G_s (u_s -
+  // friction), and saturated a motor limit (torque or speed); their own states are in WheelSample.
+};
+
+/// The wheels at one logged step (with [wheels] only; Trajectory::wheels, one per sample), kept
+/// beside Sample so that a run without wheels carries none of it.
+struct WheelSample {
   WheelVec Omega;             // wheel speeds relative to B at t [rad/s]
   WheelVec u_s;               // motor torques held over the step that follows [N m]
   Vec3 h_B = Vec3::Zero();    // the wheels' momentum in B, G_s h_s [N m s]
@@ -76,6 +81,14 @@ struct Trajectory {
   PdGains gains;
   std::vector<Sample> samples;
   std::vector<SwitchEvent> events;  // mission only
+  std::vector<WheelSample> wheels;  // with [wheels]: one per sample; else empty
+};
+
+/// What the step loop hands its sink for one step: the sample and, when the scenario has them,
+/// the wheels' states (else null).
+struct StepLog {
+  const Sample& sample;
+  const WheelSample* wheels = nullptr;
 };
 
 /// Mode of Table 2 at time t from the two orbits alone.
@@ -103,6 +116,10 @@ void check_step_for_rate(double omega, double dt);
 void simulate_each(const Scenario& s, Case c, std::optional<double> duration,
                    const std::function<void(const Sample&)>& sink,
                    std::vector<SwitchEvent>* events = nullptr);
+/// simulate_each with everything a step logs (wheels and the like beside the sample).
+void simulate_each_log(const Scenario& s, Case c, std::optional<double> duration,
+                       const std::function<void(const StepLog&)>& sink,
+                       std::vector<SwitchEvent>* events = nullptr);
 
 /// simulate_each collected into a Trajectory.
 Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration = std::nullopt);

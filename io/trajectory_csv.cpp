@@ -122,12 +122,19 @@ std::string format_double(double v) {
   return s;
 }
 
-void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
-                          bool saturated_column, int wheels) {
+namespace {
+
+void write_rows(std::ostream& out, const std::vector<Sample>& samples, const std::vector<WheelSample>* wheel_rows,
+                bool saturated_column) {
+  const int wheels = wheel_rows && !wheel_rows->empty() ? int(wheel_rows->front().Omega.size()) : 0;
+  if (wheel_rows && !wheel_rows->empty() && wheel_rows->size() != samples.size())
+    throw SimulationError("the trajectory has " + std::to_string(wheel_rows->size()) + " wheel rows for " +
+                          std::to_string(samples.size()) + " samples");
   out << trajectory_csv_header(saturated_column, wheels) << "\n";
   const std::vector<std::string> wheel_names = wheel_columns(wheels);
   std::string line;
-  for (const Sample& s : samples) {
+  for (size_t k = 0; k < samples.size(); ++k) {
+    const Sample& s = samples[k];
     line.clear();
     append_double(line, s.t);
     line += ',';
@@ -138,18 +145,29 @@ void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
         append_cell(line, (s.*field)[i], s.t, [&] { return std::string(kVectors[c / 3]) + "_" + std::to_string(i + 1); });
     if (saturated_column || wheels > 0) line += s.saturated ? ",1" : ",0";
     if (wheels > 0) {
-      if (s.Omega.size() != wheels || s.u_s.size() != wheels)
+      const WheelSample& w = (*wheel_rows)[k];
+      if (w.Omega.size() != wheels || w.u_s.size() != wheels)
         throw SimulationError("the trajectory has no speeds of " + std::to_string(wheels) + " wheels at t = " +
                               format_double(s.t) + " s");
       for (int i = 0; i < wheels; ++i)
-        append_cell(line, s.Omega[i] / kRadPerSecPerRpm, s.t, [&] { return wheel_names[i]; });
-      for (int i = 0; i < wheels; ++i) append_cell(line, s.u_s[i], s.t, [&] { return wheel_names[wheels + i]; });
-      for (int i = 0; i < 3; ++i) append_cell(line, s.h_B[i], s.t, [&] { return wheel_names[2 * wheels + i]; });
-      line += s.unloading ? ",1" : ",0";
+        append_cell(line, w.Omega[i] / kRadPerSecPerRpm, s.t, [&] { return wheel_names[i]; });
+      for (int i = 0; i < wheels; ++i) append_cell(line, w.u_s[i], s.t, [&] { return wheel_names[wheels + i]; });
+      for (int i = 0; i < 3; ++i) append_cell(line, w.h_B[i], s.t, [&] { return wheel_names[2 * wheels + i]; });
+      line += w.unloading ? ",1" : ",0";
     }
     line += '\n';
     out << line;
   }
+}
+
+}  // namespace
+
+void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples, bool saturated_column) {
+  write_rows(out, samples, nullptr, saturated_column);
+}
+
+void write_trajectory_csv(std::ostream& out, const Trajectory& tr, bool saturated_column) {
+  write_rows(out, tr.samples, &tr.wheels, saturated_column);
 }
 
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events) {
@@ -159,10 +177,11 @@ void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events)
         << mode_name(e.from) << "," << mode_name(e.to) << "\n";
 }
 
-std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::string& source) {
+Trajectory parse_trajectory(const std::string& text, const std::string& source) {
   if (text.find('\0') != std::string::npos)
     throw InputError(source + ": contains NUL bytes; not a trajectory CSV");
-  std::vector<Sample> samples;
+  Trajectory tr;
+  std::vector<Sample>& samples = tr.samples;
   bool header_seen = false, saturated_column = false;
   size_t wheels = 0;
   std::vector<std::string> wheel_names;  // with wheels: their column names
@@ -225,15 +244,16 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
       const int n = int(wheels);
       const size_t at = kColumns + 1;
       const std::vector<std::string>& names = wheel_names;
-      s.Omega.resize(n);
-      s.u_s.resize(n);
-      for (int i = 0; i < n; ++i) s.Omega[i] = parse_number(cells[at + i], source, number, names[i]) * kRadPerSecPerRpm;
-      for (int i = 0; i < n; ++i) s.u_s[i] = parse_number(cells[at + n + i], source, number, names[n + i]);
-      for (int i = 0; i < 3; ++i) s.h_B[i] = parse_number(cells[at + 2 * n + i], source, number, names[2 * n + i]);
+      WheelSample& w = tr.wheels.emplace_back();
+      w.Omega.resize(n);
+      w.u_s.resize(n);
+      for (int i = 0; i < n; ++i) w.Omega[i] = parse_number(cells[at + i], source, number, names[i]) * kRadPerSecPerRpm;
+      for (int i = 0; i < n; ++i) w.u_s[i] = parse_number(cells[at + n + i], source, number, names[n + i]);
+      for (int i = 0; i < 3; ++i) w.h_B[i] = parse_number(cells[at + 2 * n + i], source, number, names[2 * n + i]);
       const std::string& u = cells[at + 2 * n + 3];
       if (u != "0" && u != "1")
         fail(source, number, std::string("column '") + kUnloading + "': '" + u.substr(0, 40) + "' must be 0 or 1");
-      s.unloading = u == "1";
+      w.unloading = u == "1";
     }
     if (!samples.empty() && !(s.t > samples.back().t))
       fail(source, number, "column 't': times must increase (" + format_double(s.t) +
@@ -242,12 +262,18 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
   });
   if (!header_seen) throw InputError(source + ": empty file; expected a trajectory CSV with header " + trajectory_csv_header());
   if (samples.empty()) throw InputError(source + ": no data rows after the header");
-  return samples;
+  return tr;
 }
 
-std::vector<Sample> read_trajectory_csv(const std::string& path) {
-  return parse_trajectory_csv(read_file(path, "trajectory CSV", kMaxTrajectoryCsvBytes), path);
+std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::string& source) {
+  return std::move(parse_trajectory(text, source).samples);
 }
+
+Trajectory read_trajectory(const std::string& path) {
+  return parse_trajectory(read_file(path, "trajectory CSV", kMaxTrajectoryCsvBytes), path);
+}
+
+std::vector<Sample> read_trajectory_csv(const std::string& path) { return std::move(read_trajectory(path).samples); }
 
 namespace {
 

@@ -17,21 +17,24 @@ namespace marsadcs {
 std::string trajectory_csv_header(bool saturated_column = false, int wheels = 0);
 
 /// saturated_column: add the `saturated` column (0/1: the actuator limit clipped u_B), written
-/// only for a scenario with a torque limit so that other CSVs stay as they were. wheels: the
-/// scenario's wheel count (0: none), which adds `saturated` and the wheel columns.
-void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
-                          bool saturated_column = false, int wheels = 0);
+/// only for a scenario with a torque limit so that other CSVs stay as they were. A trajectory
+/// with wheel rows (Trajectory::wheels) adds `saturated` and the wheel columns.
+void write_trajectory_csv(std::ostream& out, const Trajectory& tr, bool saturated_column = false);
+/// The samples alone (no wheel columns).
+void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples, bool saturated_column = false);
 
-/// The writer's columns for a scenario: (saturated column, wheel count).
+/// Whether the writer adds the `saturated` column for a scenario.
 inline bool csv_saturated_column(const Scenario& s) { return s.max_torque.has_value() || s.wheels.has_value(); }
-inline int csv_wheel_count(const Scenario& s) { return s.wheels ? s.wheels->count() : 0; }
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events);
 
 /// Parses a trajectory CSV, with or without the `saturated` column (without: saturated = false)
-/// and the wheel columns (Omega read back in rad/s).
+/// and the wheel columns (into Trajectory::wheels, Omega read back in rad/s; read_trajectory).
 /// InputError "FILE:LINE: ..." on a missing/unknown column, a short row, a non-numeric or
 /// non-finite cell, a saturated cell other than 0 or 1, an unknown mode, times not increasing,
 /// or no rows.
+Trajectory read_trajectory(const std::string& path);
+Trajectory parse_trajectory(const std::string& text, const std::string& source);
+/// The samples alone of read_trajectory / parse_trajectory.
 std::vector<Sample> read_trajectory_csv(const std::string& path);
 std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::string& source);
 

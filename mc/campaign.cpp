@@ -10,7 +10,7 @@
 #include "io/scenario_table.hpp"
 #include "io/scenario_toml.hpp"
 #include "mc/metrics.hpp"
-#include "mc/random.hpp"
+#include "engine/random.hpp"
 
 namespace marsadcs {
 

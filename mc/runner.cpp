@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "io/files.hpp"
-#include "mc/random.hpp"
+#include "engine/random.hpp"
 #include "analysis/metrics.hpp"
 
 namespace marsadcs {

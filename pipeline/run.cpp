@@ -60,7 +60,7 @@ void write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Ca
   write_atomically(L.path(RunLayout::scenario()), [&](std::ostream& o) { o << scenario_text; });
   for (const auto& [c, tr] : traj) {
     fs::create_directories(L.path(RunLayout::case_dir(c)));
-    write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, tr.samples, csv_saturated_column(s), csv_wheel_count(s)); });
+    write_atomically(L.path(RunLayout::csv(c)), [&](std::ostream& o) { write_trajectory_csv(o, tr, csv_saturated_column(s)); });
     write_atomically(L.path(RunLayout::aem(c)), [&](std::ostream& o) { write_aem(o, tr.samples, scenario_epoch(s)); });
     write_atomically(L.path(RunLayout::oem(c)), [&](std::ostream& o) { write_oem(o, s, tr.samples, scenario_epoch(s)); });
     if (c.mission)

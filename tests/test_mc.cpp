@@ -16,7 +16,7 @@
 #include "io/scenario_toml.hpp"
 #include "mc/campaign_run.hpp"
 #include "mc/outputs.hpp"
-#include "mc/random.hpp"
+#include "engine/random.hpp"
 #include "mc/stats.hpp"
 
 using namespace marsadcs;

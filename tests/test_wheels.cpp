@@ -33,7 +33,8 @@ Wheels pyramid(double J = 0.01, double max_torque = 0.05) {
   return w;
 }
 
-WheelState state_of(const Sample& x) { return {x.sigma_BN, x.omega_BN_B, x.Omega}; }
+WheelState state_of(const Sample& x, const WheelSample& w) { return {x.sigma_BN, x.omega_BN_B, w.Omega}; }
+WheelState state_of(const Trajectory& tr, size_t k) { return state_of(tr.samples[k], tr.wheels[k]); }
 
 }  // namespace
 
@@ -123,8 +124,9 @@ TEST_CASE("wheels: total momentum in N conserved over the mission with the PD dr
     Vec3 H0 = Vec3::Zero();
     double drift = 0.0;
     bool first = true;
-    simulate_each(s, Case::full_mission(), std::nullopt, [&](const Sample& x) {
-      const Vec3 H = plant.total_momentum_N(state_of(x));
+    simulate_each_log(s, Case::full_mission(), std::nullopt, [&](const StepLog& log) {
+      REQUIRE(log.wheels);
+      const Vec3 H = plant.total_momentum_N(state_of(log.sample, *log.wheels));
       if (first) H0 = H, first = false;
       drift = std::max(drift, (H - H0).norm() / H0.norm());
     });
@@ -144,14 +146,16 @@ TEST_CASE("wheels: kinetic energy changes by the motor work alone", "[engine]") 
   const WheelPlant plant(*s.wheels, s.inertia);
   const Trajectory tr = simulate(s, Case::full_mission(), 1200.0);
   const auto& x = tr.samples;
+  const auto& w = tr.wheels;
+  REQUIRE(w.size() == x.size());
   double work = 0.0, bound = 0.0, largest = 0.0;
   for (size_t k = 0; k + 1 < x.size(); ++k) {
     const double h = x[k + 1].t - x[k].t;
-    work += h * x[k].u_s.dot(0.5 * (x[k].Omega + x[k + 1].Omega));
-    if (k > 0) bound += h / 12.0 * std::abs(x[k].u_s.dot(x[k + 1].Omega - 2.0 * x[k].Omega + x[k - 1].Omega));
-    largest = std::max(largest, std::abs(plant.kinetic_energy(state_of(x[k + 1])) - plant.kinetic_energy(state_of(x[0]))));
+    work += h * w[k].u_s.dot(0.5 * (w[k].Omega + w[k + 1].Omega));
+    if (k > 0) bound += h / 12.0 * std::abs(w[k].u_s.dot(w[k + 1].Omega - 2.0 * w[k].Omega + w[k - 1].Omega));
+    largest = std::max(largest, std::abs(plant.kinetic_energy(state_of(tr, k + 1)) - plant.kinetic_energy(state_of(tr, 0))));
   }
-  const double dT = plant.kinetic_energy(state_of(x.back())) - plant.kinetic_energy(state_of(x.front()));
+  const double dT = plant.kinetic_energy(state_of(tr, x.size() - 1)) - plant.kinetic_energy(state_of(tr, 0));
   std::printf("wheels: kinetic energy change %.6g J, motor work %.6g J, trapezoid bound %.3g J\n", dT, work, bound);
   REQUIRE(largest > 1e-3);  // the wheels did work (the test can fail)
   // The trapezoid bound (doubled for the second-difference estimate of Omega'' and the motor
@@ -171,12 +175,12 @@ TEST_CASE("wheels: the torque-free case with spinning wheels keeps H_N and energ
     s.wheels->speed0 *= kRadPerSecPerRpm;
     const WheelPlant plant(*s.wheels, s.inertia);
     const Trajectory tr = simulate(s, Case::free(), 600.0);
-    const WheelState a = state_of(tr.samples.front()), b = state_of(tr.samples.back());
+    const WheelState a = state_of(tr, 0), b = state_of(tr, tr.samples.size() - 1);
     drift_H[j] = (plant.total_momentum_N(b) - plant.total_momentum_N(a)).norm() / plant.total_momentum_N(a).norm();
     drift_T[j] = std::abs(plant.kinetic_energy(b) - plant.kinetic_energy(a)) / plant.kinetic_energy(a);
     std::printf("wheels: torque-free, spinning wheels, dt = %g s: relative drift |H_N| %.3g, energy %.3g\n", dts[j],
                 drift_H[j], drift_T[j]);
-    CHECK(tr.samples.back().u_s.isZero(0.0));  // no motor torque in the torque-free case
+    CHECK(tr.wheels.back().u_s.isZero(0.0));  // no motor torque in the torque-free case
   }
   CHECK(drift_H[1] < drift_H[0] / 10);
   CHECK(drift_T[1] < drift_T[0] / 10);
@@ -190,12 +194,12 @@ TEST_CASE("wheels: unloading keeps the wheels below start and spends propellant"
   s.momentum = MomentumUnloading{0.8, 0.2, 5e-3, 0.15, 70};
   validate(s);
   const Trajectory tr = simulate(s, Case::full_mission());
-  REQUIRE(tr.samples.front().unloading);
+  REQUIRE(tr.wheels.size() == tr.samples.size());
+  REQUIRE(tr.wheels.front().unloading);
   bool stopped = false;
-  for (const Sample& x : tr.samples) stopped = stopped || !x.unloading;
+  for (const WheelSample& x : tr.wheels) stopped = stopped || !x.unloading;
   CHECK(stopped);
-  const Sample& last = tr.samples.back();
-  CHECK(last.Omega.cwiseAbs().maxCoeff() < 0.8 * s.wheels->max_speed);
+  CHECK(tr.wheels.back().Omega.cwiseAbs().maxCoeff() < 0.8 * s.wheels->max_speed);
   // Couple direction: -sign(h_B) per axis, propellant |couple| / (arm isp g0).
   const Vec3 c = unloading_couple(*s.momentum, Vec3(0.3, -0.1, 0.0));
   CHECK(c == Vec3(-5e-3, 5e-3, 0.0));
@@ -208,7 +212,7 @@ TEST_CASE("wheels: the paper scenario has none, and without [wheels] the samples
   CHECK_FALSE(s.momentum);
   CHECK(scenario_to_toml(s).find("[wheels]") == std::string::npos);
   const Trajectory tr = simulate(s, Case::full_mission(), 10.0);
-  CHECK(tr.samples.back().Omega.size() == 0);
+  CHECK(tr.wheels.empty());
 }
 
 namespace {
@@ -298,26 +302,30 @@ TEST_CASE("wheels: the trajectory CSV carries the wheel columns and reads them b
   s.wheels->speed0.setConstant(4, 5000 * kRadPerSecPerRpm);  // unloading from t = 0
   const Trajectory tr = simulate(s, Case::full_mission(), 20.0);
   std::ostringstream os;
-  write_trajectory_csv(os, tr.samples, csv_saturated_column(s), csv_wheel_count(s));
+  write_trajectory_csv(os, tr, csv_saturated_column(s));
   const std::string text = os.str();
   CHECK(text.substr(0, text.find('\n')).find(
             ",r_GMO_N_3,saturated,Omega_1,Omega_2,Omega_3,Omega_4,us_1,us_2,us_3,us_4,h_B_1,h_B_2,h_B_3,unloading") !=
         std::string::npos);
-  const std::vector<Sample> back = parse_trajectory_csv(text, "w.csv");
+  const Trajectory back_tr = parse_trajectory(text, "w.csv");
+  const std::vector<WheelSample>& back = back_tr.wheels;
   REQUIRE(back.size() == tr.samples.size());
+  REQUIRE(back_tr.samples.size() == tr.samples.size());
   for (size_t k = 0; k < back.size(); ++k) {
-    const Sample &a = tr.samples[k], &b = back[k];
+    const WheelSample &a = tr.wheels[k], &b = back[k];
     // rpm in the file: rad/s -> rpm -> rad/s is within 2 ulps (two roundings).
     CHECK((a.Omega - b.Omega).cwiseAbs().maxCoeff() <= 4.5e-16 * a.Omega.cwiseAbs().maxCoeff());
     CHECK(a.u_s == b.u_s);
     CHECK(a.h_B == b.h_B);
     CHECK(a.unloading == b.unloading);
-    CHECK(a.u_B == b.u_B);
+    CHECK(tr.samples[k].u_B == back_tr.samples[k].u_B);
   }
   CHECK(back.front().unloading);
   // Without wheels the paper's columns, unchanged.
-  CHECK(trajectory_csv_header(csv_saturated_column(paper_scenario()), csv_wheel_count(paper_scenario())) ==
-        trajectory_csv_header());
+  CHECK(trajectory_csv_header(csv_saturated_column(paper_scenario())) == trajectory_csv_header());
+  std::ostringstream paper_csv;
+  write_trajectory_csv(paper_csv, simulate(paper_scenario(), Case::full_mission(), 2.0), false);
+  CHECK(paper_csv.str().substr(0, paper_csv.str().find('\n')) == trajectory_csv_header());
   // A wheel column out of order is refused at the header line.
   std::string bad = text;
   bad.replace(bad.find("us_1,us_2"), 9, "us_2,us_1");

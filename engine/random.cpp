@@ -1,4 +1,4 @@
-#include "mc/random.hpp"
+#include "engine/random.hpp"
 
 #include <cmath>
 

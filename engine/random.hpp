@@ -1,5 +1,5 @@
 #pragma once
-/// The campaign's random numbers, made from raw generator bits by marsadcs's own algorithm so a
+/// The random numbers of campaigns and simulated sensors, made from raw generator bits by marsadcs's own algorithm so a
 /// run's draws are the same on every machine, library and number of jobs (the standard
 /// library's distributions differ between implementations). The algorithm (README, "Monte
 /// Carlo campaigns"):
