@@ -67,8 +67,10 @@ ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin)
   auto* control = reinterpret_cast<ControlFn>(symbol("marsadcs_control", true));
   auto* init = reinterpret_cast<void* (*)(const char*)>(symbol("marsadcs_control_init", false));
   auto* free_fn = reinterpret_cast<FreeFn>(symbol("marsadcs_control_free", false));
-  if (const int v = abi(); v != MARSADCS_CONTROLLER_ABI)
-    plugin_error(path_, "marsadcs_control_abi() returned " + std::to_string(v) + ", this marsadcs needs " +
+  // Version 1's fields are the first of version 2's struct, unchanged: a version 1 plug-in reads
+  // the prefix it knows.
+  if (const int v = abi(); v != 1 && v != MARSADCS_CONTROLLER_ABI)
+    plugin_error(path_, "marsadcs_control_abi() returned " + std::to_string(v) + ", this marsadcs takes 1 or " +
                             std::to_string(MARSADCS_CONTROLLER_ABI) +
                             "; rebuild the plug-in against its include/marsadcs/controller.h");
   void* state = nullptr;

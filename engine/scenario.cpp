@@ -143,6 +143,10 @@ void validate_values(const Scenario& s) {
   positive("simulation.dt", s.dt, "s");
   positive("simulation.mission_duration", s.mission_duration, "s");
   positive("simulation.mode_duration", s.mode_duration, "s");
+  if (s.sensors) {
+    check_sensors(*s.sensors, s.dt);
+    check_estimation(s.estimation);
+  }
   if (s.dt > s.mission_duration || s.dt > s.mode_duration) {
     std::ostringstream os;
     os << "the step must not exceed the durations, got dt = " << s.dt

@@ -7,6 +7,8 @@
 
 #include "actuators/wheels.hpp"
 #include "control.hpp"
+#include "estimation/mekf.hpp"
+#include "sensors/sensors.hpp"
 #include "orbit.hpp"
 #include "reference.hpp"
 
@@ -38,6 +40,12 @@ struct Scenario {
   std::optional<Wheels> wheels;
   /// [momentum]: thruster unloading of the wheels (needs wheels).
   std::optional<MomentumUnloading> momentum;
+  /// [sensors]: a gyro and a star tracker (engine/sensors/sensors.hpp); with [estimation] filter
+  /// "mekf" (the default once [sensors] is given) the control law acts on the MEKF's estimate.
+  std::optional<Sensors> sensors;
+  Estimation estimation;  // [estimation]; read only with [sensors]
+  /// Whether the craft estimates its attitude (sensors and filter "mekf"); else control on truth.
+  bool has_estimator() const { return sensors.has_value() && estimation.filter == Estimation::Filter::mekf; }
 };
 
 /// The paper's scenario.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "estimation/navigation.hpp"
 #include "mrp.hpp"
 
 namespace marsadcs {
@@ -77,6 +78,15 @@ namespace {
 // The plug-in ABI's mode numbers are the enum's.
 static_assert(int(Mode::none) == 0 && int(Mode::sun) == 1 && int(Mode::nadir) == 2 && int(Mode::gmo) == 3);
 
+// What the control law is given beyond the truth: with an estimator the state it acts on, and
+// for a plug-in of ABI 2 the filter and the wheels (each null when the scenario has none).
+struct LawInputs {
+  const AttitudeState* known = nullptr;  // the estimate (sigma_BN_hat, gyro rate - bias_hat)
+  const Navigation* navigation = nullptr;
+  const WheelPlant* plant = nullptr;
+  const WheelVec* Omega = nullptr;
+};
+
 // Everything evaluated at the start of a step.
 class StepModel {
  public:
@@ -89,7 +99,8 @@ class StepModel {
         cos_comm_angle_(std::cos(s.modes.comm_angle)) {}
 
   /// h: the length of the step that follows (the plug-in's dt).
-  void evaluate(double t, double h, const AttitudeState& x, Sample& out) {
+  /// The logged errors are the truth's; the torque comes from what the law is given (law).
+  void evaluate(double t, double h, const AttitudeState& x, Sample& out, const LawInputs& law = {}) {
     // The GMO's frame and velocity are needed in comm mode only; its position always (mode rule).
     const OrbitPoint p_lmo = lmo_.at(t);
     out.t = t;
@@ -110,10 +121,26 @@ class StepModel {
     const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
     out.sigma_BR = dcm_to_mrp(dcm_BN * ref.dcm_RN.transpose());
     out.omega_BR_B = x.omega_BN_B - dcm_BN * ref.omega_RN_N;
-    out.u_B = law_.is_plugin() ? plugin_torque(t, h, out, dcm_BN * ref.omega_RN_N)
-                               : pd_control(law_.gains(), out.sigma_BR, out.omega_BR_B);
+    if (law.known) {
+      // The same errors from what the craft knows: the law acts on these.
+      const Mat3 dcm_BN_hat = mrp_to_dcm(law.known->sigma_BN);
+      const Vec3 omega_RN_B_hat = dcm_BN_hat * ref.omega_RN_N;
+      const LawView v{law.known->sigma_BN, law.known->omega_BN_B, dcm_to_mrp(dcm_BN_hat * ref.dcm_RN.transpose()),
+                      law.known->omega_BN_B - omega_RN_B_hat, omega_RN_B_hat};
+      out.u_B = law_.is_plugin() ? plugin_torque(t, h, out.mode, v, law) : pd_control(law_.gains(), v.sigma_BR, v.omega_BR_B);
+    } else {
+      out.u_B = law_.is_plugin()
+                    ? plugin_torque(t, h, out.mode,
+                                    LawView{out.sigma_BN, out.omega_BN_B, out.sigma_BR, out.omega_BR_B,
+                                            dcm_BN * ref.omega_RN_N},
+                                    law)
+                    : pd_control(law_.gains(), out.sigma_BR, out.omega_BR_B);
+    }
     out.saturated = s_.max_torque && clip_torque(out.u_B, *s_.max_torque);
   }
+
+  /// The LMO's position at t [km].
+  Vec3 r_LMO_N(double t) const { return lmo_.r_N(t); }
 
   /// Whether the step needs the environment's torques (never in the torque-free case).
   bool has_environment() const { return s_.has_environment() && !c_.is_free(); }
@@ -138,18 +165,43 @@ class StepModel {
     return mode_info(m).reference(ReferenceContext{s_, lmo_, gmo_}, p_lmo, t);
   }
 
-  Vec3 plugin_torque(double t, double h, const Sample& now, const Vec3& omega_RN_B) {
+  // The attitude and errors a law is given (the truth's or the estimate's).
+  struct LawView {
+    Vec3 sigma_BN, omega_BN_B, sigma_BR, omega_BR_B, omega_RN_B;
+  };
+
+  Vec3 plugin_torque(double t, double h, Mode mode, const LawView& v, const LawInputs& law) {
     marsadcs_control_in in{};
     in.t = t;
     in.dt = h;
-    in.mode = static_cast<int>(now.mode);
+    in.mode = static_cast<int>(mode);
     auto put = [](double* dst, const Vec3& v) { for (int i = 0; i < 3; ++i) dst[i] = v[i]; };
-    put(in.sigma_BN, now.sigma_BN);
-    put(in.omega_BN_B, now.omega_BN_B);
-    put(in.sigma_BR, now.sigma_BR);
-    put(in.omega_BR_B, now.omega_BR_B);
-    put(in.omega_RN_B, omega_RN_B);
+    put(in.sigma_BN, v.sigma_BN);
+    put(in.omega_BN_B, v.omega_BN_B);
+    put(in.sigma_BR, v.sigma_BR);
+    put(in.omega_BR_B, v.omega_BR_B);
+    put(in.omega_RN_B, v.omega_RN_B);
     put(in.inertia, s_.inertia);
+    // ABI 2's fields (a version 1 plug-in never reads them).
+    put(in.omega_meas_B, v.omega_BN_B);
+    if (law.navigation) {
+      in.estimated = 1;
+      put(in.omega_meas_B, law.navigation->omega_meas());
+      put(in.bias_hat, law.navigation->filter().bias_hat());
+      Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(in.P) = law.navigation->filter().P();
+    }
+    if (law.plant) {
+      const Wheels& w = law.plant->wheels();
+      in.n_wheels = w.count();
+      for (int i = 0; i < w.count(); ++i) {
+        in.Omega[i] = (*law.Omega)[i];
+        put(in.G_s[i], w.G_s.col(i));
+        in.J_s[i] = w.J_s[i];
+      }
+      in.wheel_max_torque = w.max_torque;
+      in.wheel_max_speed = w.max_speed;
+      put(in.h_B, law.plant->momentum_B(WheelState{v.sigma_BN, v.omega_BN_B, *law.Omega}));
+    }
     return law_.plugin_torque(in);
   }
 
@@ -209,14 +261,17 @@ void check_step_for_rate(double omega, double dt) {
 
 namespace {
 
-// The step loop; kWheels: the wheel speeds are states (a separate instantiation, so that the
-// paper's loop is compiled as it was without wheels).
-template <bool kWheels, class Sink>
+// The step loop; kWheels: the wheel speeds are states; kEstimate: the gyro, star tracker and
+// MEKF run at the gyro's rate inside each step and the law acts on the estimate (separate
+// instantiations, so that the paper's loop is compiled as it was without them).
+template <bool kWheels, bool kEstimate, class Sink>
 void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vector<SwitchEvent>* events) {
+  static_assert(kMaxWheels == MARSADCS_MAX_WHEELS);
   StepModel model(s, c);  // loads the plug-in (its own init state) for this run only
   AttitudeState x{s.sigma0_BN, s.omega0_BN_B};
   Sample sample;
   WheelSample wheel_sample;
+  EstimateSample estimate_sample;
   // With [wheels]: their speeds are states of the same RK4 step; unloading never in the
   // torque-free case (its couple is external).
   std::optional<WheelPlant> plant;
@@ -227,16 +282,52 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
     plant.emplace(*s.wheels, s.inertia);
     Omega = s.wheels->speed0;
   }
+  // With an estimator: one gyro sample (and filter propagation) per sub-step of a step.
+  std::optional<Navigation> navigation;
+  long ticks_per_step = 1;
+  AttitudeState known;
+  if constexpr (kEstimate) {
+    navigation.emplace(*s.sensors, s.estimation, s.mars_radius);
+    navigation->start(x, model.r_LMO_N(0.0));
+    ticks_per_step = gyro_ticks_per_step(*s.sensors, s.dt);
+  }
+  // One RK4 step of the truth over [t0, t0 + h] with the torque held.
+  auto advance = [&](double t0, double h) {
+    if constexpr (kWheels) {
+      const Vec3 L_B = wheel_sample.unloading ? unloading_couple(*momentum, wheel_sample.h_B) : Vec3::Zero();
+      const std::optional<StepEnvironment> env =
+          model.has_environment() ? std::optional<StepEnvironment>(model.environment(t0, h)) : std::nullopt;
+      const WheelState w = plant->rk4_step(WheelState{x.sigma_BN, x.omega_BN_B, Omega}, wheel_sample.u_s, L_B,
+                                           env ? &*env : nullptr, h);
+      x = {w.sigma_BN, w.omega_BN_B};
+      Omega = w.Omega;
+      if (!Omega.allFinite()) non_finite(t0 + h, "Omega (wheel speeds)", s.dt);
+    } else {
+      x = model.has_environment() ? rk4_step(x, s.inertia, sample.u_B, model.environment(t0, h), h)
+                                  : rk4_step(x, s.inertia, sample.u_B, h);
+    }
+  };
   // Steps at t_k = k dt; the last one is shortened to end exactly at T.
   const long n = static_cast<long>(std::ceil(T / s.dt - 1e-9));
   double t = 0.0, t_prev = 0.0;
   Mode prev_mode = Mode::none;
   for (long k = 0;; ++k) {
     // The step that follows; the last row (no step follows) tells the plug-in dt.
-    model.evaluate(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample);
+    LawInputs law;
+    if constexpr (kEstimate) {
+      known = navigation->control_state();
+      law.known = &known;
+      law.navigation = &*navigation;
+    }
+    if constexpr (kWheels) {
+      law.plant = &*plant;
+      law.Omega = &Omega;
+    }
+    model.evaluate(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample, law);
     if constexpr (kWheels)
       drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, unloading, sample,
                    wheel_sample);
+    if constexpr (kEstimate) navigation->log(x, estimate_sample);
     if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt);
     if (events && k > 0 && sample.mode != prev_mode) {
       // Locate the crossing inside the step just taken.
@@ -247,7 +338,7 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
       }
     }
     prev_mode = sample.mode;
-    sink(StepLog{sample, kWheels ? &wheel_sample : nullptr});
+    sink(StepLog{sample, kWheels ? &wheel_sample : nullptr, kEstimate ? &estimate_sample : nullptr});
     if (k >= n) break;
     const double t_next = std::min((k + 1) * s.dt, T);
     // |omega| h > limit, compared squared: no sqrt per step.
@@ -255,18 +346,18 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
     if (x.omega_BN_B.squaredNorm() * h * h > kMaxRotationPerStep * kMaxRotationPerStep)
       throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
                             coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt"));
-    if constexpr (kWheels) {
-      const Vec3 L_B = wheel_sample.unloading ? unloading_couple(*momentum, wheel_sample.h_B) : Vec3::Zero();
-      const std::optional<StepEnvironment> env =
-          model.has_environment() ? std::optional<StepEnvironment>(model.environment(t, h)) : std::nullopt;
-      const WheelState w = plant->rk4_step(WheelState{x.sigma_BN, x.omega_BN_B, Omega}, wheel_sample.u_s, L_B,
-                                           env ? &*env : nullptr, h);
-      x = {w.sigma_BN, w.omega_BN_B};
-      Omega = w.Omega;
-      if (!Omega.allFinite()) non_finite(t_next, "Omega (wheel speeds)", s.dt);
+    if constexpr (kEstimate) {
+      // Whole gyro periods (the last, shortened step in as many equal parts).
+      const long ticks = k + 1 < n ? ticks_per_step
+                                   : std::max(1L, static_cast<long>(std::ceil(h * s.sensors->gyro.rate - 1e-9)));
+      const double hs = h / double(ticks);
+      for (long j = 0; j < ticks; ++j) {
+        const double t0 = t + double(j) * hs;
+        advance(t0, hs);
+        navigation->tick(x, model.r_LMO_N(t0 + hs), hs);
+      }
     } else {
-      x = model.has_environment() ? rk4_step(x, s.inertia, sample.u_B, model.environment(t, h), h)
-                                  : rk4_step(x, s.inertia, sample.u_B, t_next - t);
+      advance(t, h);
     }
     t_prev = t;
     if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);
@@ -282,10 +373,16 @@ void run_step_loop(const Scenario& s, Case c, std::optional<double> duration, co
   const double T = duration ? *duration : case_duration(s, c);
   if (!std::isfinite(T) || T < 0.0) throw InputError("duration must be a finite number >= 0 s");
   if (!std::isfinite(s.dt) || !(s.dt > 0.0)) throw InputError("dt must be a finite number > 0 s");
-  if (s.wheels)
-    step_loop<true>(s, c, T, sink, events);
-  else
-    step_loop<false>(s, c, T, sink, events);
+  if (s.has_estimator()) {
+    if (s.wheels)
+      step_loop<true, true>(s, c, T, sink, events);
+    else
+      step_loop<false, true>(s, c, T, sink, events);
+  } else if (s.wheels) {
+    step_loop<true, false>(s, c, T, sink, events);
+  } else {
+    step_loop<false, false>(s, c, T, sink, events);
+  }
 }
 
 }  // namespace
@@ -321,11 +418,13 @@ Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration) {
   if (std::isfinite(T) && s.dt > 0.0) {
     tr.samples.reserve(static_cast<size_t>(T / s.dt) + 2);
     if (s.wheels) tr.wheels.reserve(tr.samples.capacity());
+    if (s.has_estimator()) tr.estimates.reserve(tr.samples.capacity());
   }
   run_step_loop(s, c, duration,
                 [&](const StepLog& log) {
                   tr.samples.push_back(log.sample);
                   if (log.wheels) tr.wheels.push_back(*log.wheels);
+                  if (log.estimate) tr.estimates.push_back(*log.estimate);
                 },
                 c.mission ? &tr.events : nullptr);
   return tr;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dynamics.hpp"
+#include "estimation/navigation.hpp"
 #include "modes.hpp"
 #include "scenario.hpp"
 
@@ -82,13 +83,15 @@ struct Trajectory {
   std::vector<Sample> samples;
   std::vector<SwitchEvent> events;  // mission only
   std::vector<WheelSample> wheels;  // with [wheels]: one per sample; else empty
+  std::vector<EstimateSample> estimates;  // with an estimator ([sensors]): one per sample; else empty
 };
 
 /// What the step loop hands its sink for one step: the sample and, when the scenario has them,
-/// the wheels' states (else null).
+/// the wheels' states and the estimator's (else null).
 struct StepLog {
   const Sample& sample;
   const WheelSample* wheels = nullptr;
+  const EstimateSample* estimate = nullptr;
 };
 
 /// Mode of Table 2 at time t from the two orbits alone.

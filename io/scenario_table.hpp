@@ -27,7 +27,10 @@ bool is_campaign_section(const std::string& section);
 /// True when [section] key is a scenario key.
 bool is_scenario_key(const std::string& section, const std::string& key);
 
-/// Every scenario key as "section.key".
+/// True for a scenario section, also one inside another ("sensors.gyro").
+bool is_scenario_section(const std::string& section);
+
+/// Every scenario key as "section.key" (a key of a sub-table as "sensors.gyro.rate").
 std::vector<std::string> scenario_key_paths();
 
 /// A scenario file's bytes (InputError when missing, a folder, over 1 MiB or binary).

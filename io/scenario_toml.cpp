@@ -48,7 +48,14 @@ const std::map<std::string, std::vector<std::string>> kKeys = {
     {"environment", {"gravity_gradient", "torque"}},
     {"wheels", {"axes", "inertia", "max_torque", "max_speed", "speed0", "coulomb_friction", "viscous_friction"}},
     {"momentum", {"start", "stop", "thruster_torque", "arm", "isp"}},
+    {"sensors", {"seed", "run", "gyro", "star_tracker"}},
+    {"sensors.gyro", {"rate", "arw", "rrw", "bias0"}},
+    {"sensors.star_tracker", {"rate", "noise", "boresight", "sun_exclusion", "mars_exclusion"}},
+    {"estimation", {"filter", "sigma0_deg", "bias_sigma0"}},
 };
+
+// Sections that sit inside another ([sensors.gyro] in [sensors]): read by read_sensors.
+bool is_sub_section(const std::string& section) { return section.find('.') != std::string::npos; }
 
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> d(b.size() + 1);
@@ -232,6 +239,74 @@ void read_wheels(const toml::table& root, const Reader& rd, Scenario& s) {
   s.wheels = w;
 }
 
+// [sensors] with its sub-tables [sensors.gyro] and [sensors.star_tracker], and [estimation]: the
+// files' units (deg/h, arcsec, deg) converted to the engine's here only (and back in the writer).
+void read_sensors(const toml::table& root, const Reader& rd, Scenario& s) {
+  // Every key of a table known, with its line.
+  auto known_keys = [&](const toml::table& t, const std::string& section) {
+    const std::vector<std::string>& allowed = kKeys.at(section);
+    for (auto&& [k, node] : t) {
+      const std::string key(k.str());
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+        rd.fail(node.source(), "unknown key '" + key + "' in [" + section + "]" + suggestion(key, allowed) +
+                                   "; allowed: " + join(allowed));
+    }
+  };
+  auto table = [&](const toml::table& parent, const char* key, const std::string& section) -> const toml::table* {
+    const toml::node* n = parent.get(key);
+    if (!n) return nullptr;
+    if (!n->is_table()) rd.fail(n->source(), section + ": must be a table written [" + section + "], got " + rd.type_name(*n));
+    known_keys(*n->as_table(), section);
+    return n->as_table();
+  };
+  auto number = [&](const toml::table& t, const std::string& section, const char* key, double& out, double unit) {
+    if (const toml::node* n = t.get(key)) out = rd.number(*n, section + "." + key) * unit;
+  };
+  auto vector = [&](const toml::table& t, const std::string& section, const char* key, Vec3& out, double unit) {
+    if (const toml::node* n = t.get(key)) out = rd.vec3(*n, section + "." + key) * unit;
+  };
+  const toml::table* sensors = table(root, "sensors", "sensors");
+  const toml::table* estimation = table(root, "estimation", "estimation");
+  if (estimation) {
+    if (const toml::node* f = estimation->get("filter")) {
+      const std::string name = rd.string(*f, "estimation.filter");
+      if (name == "mekf") s.estimation.filter = Estimation::Filter::mekf;
+      else if (name == "truth") s.estimation.filter = Estimation::Filter::truth;
+      else rd.fail(f->source(), "estimation.filter: unknown filter '" + excerpt(name.substr(0, 40)) + "' (allowed: \"mekf\", \"truth\")");
+    }
+    number(*estimation, "estimation", "sigma0_deg", s.estimation.sigma0, kDeg);
+    number(*estimation, "estimation", "bias_sigma0", s.estimation.bias_sigma0, kRadPerSecPerDegPerHour);
+    if (!sensors && s.estimation.filter == Estimation::Filter::mekf)
+      rd.fail(estimation->source(), "estimation: the \"mekf\" filter needs [sensors] (a gyro and a star tracker); "
+                                    "give [sensors], or filter = \"truth\"");
+  }
+  if (!sensors) return;
+  Sensors x;
+  for (auto [key, out] : {std::pair<const char*, std::uint64_t*>{"seed", &x.seed}, {"run", &x.run}})
+    if (const toml::node* n = sensors->get(key)) {
+      const double v = rd.number(*n, std::string("sensors.") + key);
+      if (!n->is_integer() || v < 0 || v > 9007199254740992.0)
+        rd.fail(n->source(), std::string("sensors.") + key + ": must be a whole number in [0, 2^53]");
+      *out = std::uint64_t(v);
+    }
+  const toml::table* gyro = table(*sensors, "gyro", "sensors.gyro");
+  const toml::table* tracker = table(*sensors, "star_tracker", "sensors.star_tracker");
+  if (!gyro || !tracker)
+    rd.fail(sensors->source(), std::string("sensors: missing table [sensors.") + (gyro ? "star_tracker" : "gyro") +
+                                   "] (the estimator needs a gyro and a star tracker)");
+  number(*gyro, "sensors.gyro", "rate", x.gyro.rate, 1.0);
+  number(*gyro, "sensors.gyro", "arw", x.gyro.arw, kArwUnit);
+  number(*gyro, "sensors.gyro", "rrw", x.gyro.rrw, kRrwUnit);
+  vector(*gyro, "sensors.gyro", "bias0", x.gyro.bias0, kRadPerSecPerDegPerHour);
+  StarTrackerModel& st = x.star_tracker;
+  number(*tracker, "sensors.star_tracker", "rate", st.rate, 1.0);
+  vector(*tracker, "sensors.star_tracker", "noise", st.noise, kRadPerArcsec);
+  vector(*tracker, "sensors.star_tracker", "boresight", st.boresight_B, 1.0);
+  number(*tracker, "sensors.star_tracker", "sun_exclusion", st.sun_exclusion, kDeg);
+  number(*tracker, "sensors.star_tracker", "mars_exclusion", st.mars_exclusion, kDeg);
+  s.sensors = x;
+}
+
 // recorded: a finished folder's scenario.toml, read by report/compare: the plug-in is taken as
 // written (its path and plugin_sha256, as text) and never read, loaded or run.
 Scenario parse(const toml::table& root, const std::string& source, bool require_keys,
@@ -247,7 +322,8 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
     throw InputError(source + ": scenario file has no keys; give at least one [section] with a "
                               "key (see assets/scenarios/paper.toml)");
   std::vector<std::string> section_names;
-  for (auto& kv : kKeys) section_names.push_back(kv.first);
+  for (auto& kv : kKeys)
+    if (!is_sub_section(kv.first)) section_names.push_back(kv.first);
 
   for (auto&& [section_key, section_node] : root) {
     const std::string section(section_key.str());
@@ -344,8 +420,8 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
       } else if (section == "environment") {
         if (key == "gravity_gradient") s.gravity_gradient = rd.boolean(node, full);
         else s.disturbance_torque = rd.vec3(node, full);
-      } else if (section == "wheels" || section == "momentum") {
-        // Read as a whole below (counts are checked across keys).
+      } else if (section == "wheels" || section == "momentum" || section == "sensors" || section == "estimation") {
+        // Read as a whole below (counts are checked across keys; sub-tables of [sensors]).
       } else {
         const double v = rd.number(node, full);
         if (key == "dt") s.dt = v;
@@ -355,6 +431,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
     }
   }
   read_wheels(root, rd, s);
+  read_sensors(root, rd, s);
   // Altitudes are above [mars].radius, whichever order the keys came in.
   if (lmo_alt) s.lmo.radius = s.mars_radius + lmo_altitude;
   if (gmo_alt) s.gmo.radius = s.mars_radius + gmo_altitude;
@@ -443,7 +520,8 @@ std::string did_you_mean(const std::string& key, const std::vector<std::string>&
 std::vector<std::string> scenario_key_paths() {
   std::vector<std::string> paths;
   for (const auto& [section, keys] : kKeys)
-    for (const auto& k : keys) paths.push_back(section + "." + k);
+    for (const auto& k : keys)
+      if (!kKeys.count(section + "." + k)) paths.push_back(section + "." + k);  // not a sub-table's name
   return paths;
 }
 
@@ -457,8 +535,11 @@ bool is_campaign_section(const std::string& section) {
 
 bool is_scenario_key(const std::string& section, const std::string& key) {
   const auto it = kKeys.find(section);
-  return it != kKeys.end() && std::find(it->second.begin(), it->second.end(), key) != it->second.end();
+  return it != kKeys.end() && std::find(it->second.begin(), it->second.end(), key) != it->second.end() &&
+         !kKeys.count(section + "." + key);
 }
+
+bool is_scenario_section(const std::string& section) { return kKeys.count(section) > 0; }
 
 std::string read_scenario_text(const std::string& path) {
   // read_file refuses a folder, FIFO or device before open() could block on it.
@@ -593,6 +674,24 @@ std::string scenario_to_toml(const Scenario& s) {
     os << "\n[momentum]\nstart = " << zero_sign(m.start) << "\nstop = " << zero_sign(m.stop)
        << "\nthruster_torque = " << zero_sign(m.thruster_torque) << "\narm = " << zero_sign(m.arm)
        << "\nisp = " << zero_sign(m.isp) << "\n";
+  }
+  if (s.sensors) {
+    const Sensors& x = *s.sensors;
+    auto unit = [&](double u) { return [&, u](double v) { return in_unit(v, u); }; };
+    os << "\n[sensors]\nseed = " << x.seed << "\n";
+    if (x.run) os << "run = " << x.run << "\n";
+    os << "\n[sensors.gyro]\nrate = " << zero_sign(x.gyro.rate)
+       << "\narw = " << in_unit(x.gyro.arw, kArwUnit) << "\nrrw = " << in_unit(x.gyro.rrw, kRrwUnit) << "\nbias0 = ";
+    v3(x.gyro.bias0, unit(kRadPerSecPerDegPerHour));
+    const StarTrackerModel& st = x.star_tracker;
+    os << "\n\n[sensors.star_tracker]\nrate = " << zero_sign(st.rate) << "\nnoise = ";
+    v3(st.noise, unit(kRadPerArcsec));
+    os << "\nboresight = ";
+    v3(st.boresight_B, zero_sign);
+    os << "\nsun_exclusion = " << degrees(st.sun_exclusion) << "\nmars_exclusion = " << degrees(st.mars_exclusion)
+       << "\n\n[estimation]\nfilter = \"" << (s.estimation.filter == Estimation::Filter::mekf ? "mekf" : "truth")
+       << "\"\nsigma0_deg = " << degrees(s.estimation.sigma0)
+       << "\nbias_sigma0 = " << in_unit(s.estimation.bias_sigma0, kRadPerSecPerDegPerHour) << "\n";
   }
   return os.str();
 }

@@ -91,15 +91,45 @@ std::vector<std::string> wheel_columns(int wheels) {
   return c;
 }
 
+// With an estimator, the last columns (after the wheels'): the estimate, the gyro, the bias
+// [deg/h], the 3-sigma bound and the knowledge error [deg], NEES, tracker availability. Each
+// with the factor from the engine's unit to the file's (0: a 0/1 flag).
+struct EstimateColumn {
+  const char* name;
+  Vec3 EstimateSample::*field;  // null: a scalar
+  double to_file;
+};
+const EstimateColumn kEstimateColumns[] = {
+    {"sigma_BN_hat", &EstimateSample::sigma_BN_hat, 1.0},
+    {"omega_meas_B", &EstimateSample::omega_meas_B, 1.0},
+    {"bias_hat", &EstimateSample::bias_hat, 1.0 / kRadPerSecPerDegPerHour},
+    {"bias", &EstimateSample::bias, 1.0 / kRadPerSecPerDegPerHour},
+    {"att_3sigma", &EstimateSample::sigma3, 1.0 / kDeg},
+    {"knowledge", &EstimateSample::knowledge_B, 1.0 / kDeg},
+};
+constexpr const char* kKnowledgeAngle = "knowledge_deg";
+constexpr const char* kNees = "nees";
+constexpr const char* kStarTracker = "star_tracker";
+
+std::vector<std::string> estimate_columns() {
+  std::vector<std::string> c;
+  for (const EstimateColumn& e : kEstimateColumns)
+    for (int i = 1; i <= 3; ++i) c.push_back(std::string(e.name) + "_" + std::to_string(i));
+  for (const char* name : {kKnowledgeAngle, kNees, kStarTracker}) c.push_back(name);
+  return c;
+}
+
 }  // namespace
 
-std::string trajectory_csv_header(bool saturated_column, int wheels) {
+std::string trajectory_csv_header(bool saturated_column, int wheels, bool estimates) {
   std::string h = "t,mode";
   for (const char* v : kVectors)
     for (int i = 1; i <= 3; ++i) h += std::string(",") + v + "_" + std::to_string(i);
   if (saturated_column || wheels > 0) h += std::string(",") + kSaturated;
   if (wheels > 0)
     for (const std::string& c : wheel_columns(wheels)) h += "," + c;
+  if (estimates)
+    for (const std::string& c : estimate_columns()) h += "," + c;
   return h;
 }
 
@@ -125,13 +155,16 @@ std::string format_double(double v) {
 namespace {
 
 void write_rows(std::ostream& out, const std::vector<Sample>& samples, const std::vector<WheelSample>* wheel_rows,
-                bool saturated_column) {
+                const std::vector<EstimateSample>* estimate_rows, bool saturated_column) {
   const int wheels = wheel_rows && !wheel_rows->empty() ? int(wheel_rows->front().Omega.size()) : 0;
-  if (wheel_rows && !wheel_rows->empty() && wheel_rows->size() != samples.size())
-    throw SimulationError("the trajectory has " + std::to_string(wheel_rows->size()) + " wheel rows for " +
-                          std::to_string(samples.size()) + " samples");
-  out << trajectory_csv_header(saturated_column, wheels) << "\n";
+  const bool estimates = estimate_rows && !estimate_rows->empty();
+  for (size_t rows : {wheels > 0 ? wheel_rows->size() : samples.size(), estimates ? estimate_rows->size() : samples.size()})
+    if (rows != samples.size())
+      throw SimulationError("the trajectory has " + std::to_string(rows) + " wheel or estimate rows for " +
+                            std::to_string(samples.size()) + " samples");
+  out << trajectory_csv_header(saturated_column, wheels, estimates) << "\n";
   const std::vector<std::string> wheel_names = wheel_columns(wheels);
+  const std::vector<std::string> estimate_names = estimate_columns();
   std::string line;
   for (size_t k = 0; k < samples.size(); ++k) {
     const Sample& s = samples[k];
@@ -155,6 +188,16 @@ void write_rows(std::ostream& out, const std::vector<Sample>& samples, const std
       for (int i = 0; i < 3; ++i) append_cell(line, w.h_B[i], s.t, [&] { return wheel_names[2 * wheels + i]; });
       line += w.unloading ? ",1" : ",0";
     }
+    if (estimates) {
+      const EstimateSample& e = (*estimate_rows)[k];
+      int c = 0;
+      for (const EstimateColumn& col : kEstimateColumns)
+        for (int i = 0; i < 3; ++i, ++c)
+          append_cell(line, (e.*col.field)[i] * col.to_file, s.t, [&] { return estimate_names[size_t(c)]; });
+      append_cell(line, e.knowledge_B.norm() / kDeg, s.t, [] { return std::string(kKnowledgeAngle); });
+      append_cell(line, e.nees, s.t, [] { return std::string(kNees); });
+      line += e.star_tracker ? ",1" : ",0";
+    }
     line += '\n';
     out << line;
   }
@@ -163,11 +206,11 @@ void write_rows(std::ostream& out, const std::vector<Sample>& samples, const std
 }  // namespace
 
 void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples, bool saturated_column) {
-  write_rows(out, samples, nullptr, saturated_column);
+  write_rows(out, samples, nullptr, nullptr, saturated_column);
 }
 
 void write_trajectory_csv(std::ostream& out, const Trajectory& tr, bool saturated_column) {
-  write_rows(out, tr.samples, &tr.wheels, saturated_column);
+  write_rows(out, tr.samples, &tr.wheels, &tr.estimates, saturated_column);
 }
 
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events) {
@@ -185,6 +228,8 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source) 
   bool header_seen = false, saturated_column = false;
   size_t wheels = 0;
   std::vector<std::string> wheel_names;  // with wheels: their column names
+  bool estimates = false;
+  const std::vector<std::string> estimate_names = estimate_columns();
   std::vector<std::string> expected = split(trajectory_csv_header());
   for_each_line(text, source, [&](const std::string& line, size_t number) {
     const auto cells = split(line);
@@ -214,12 +259,23 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source) 
           ++next;
         }
       }
+      if (next < cells.size() && cells[next] == estimate_names.front()) {
+        estimates = true;
+        for (const std::string& name : estimate_names) {
+          if (next >= cells.size() || cells[next] != name)
+            fail(source, number, "header column " + std::to_string(next + 1) + " is '" +
+                                     (next < cells.size() ? excerpt(cells[next].substr(0, 40)) : std::string()) +
+                                     "', expected '" + name + "'");
+          ++next;
+        }
+      }
       if (cells.size() > next)
         fail(source, number, "unknown extra column " + quoted_excerpt(cells[next], 40));
       header_seen = true;
       return;
     }
-    const size_t columns = kColumns + saturated_column + (wheels > 0 ? 2 * wheels + 4 : 0);
+    const size_t first_estimate = kColumns + saturated_column + (wheels > 0 ? 2 * wheels + 4 : 0);
+    const size_t columns = first_estimate + (estimates ? estimate_names.size() : 0);
     if (cells.size() != columns)
       fail(source, number, "row has " + std::to_string(cells.size()) + " cells, expected " +
                                std::to_string(columns) + " (truncated file?)");
@@ -254,6 +310,19 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source) 
       if (u != "0" && u != "1")
         fail(source, number, std::string("column '") + kUnloading + "': '" + u.substr(0, 40) + "' must be 0 or 1");
       w.unloading = u == "1";
+    }
+    if (estimates) {
+      EstimateSample& e = tr.estimates.emplace_back();
+      size_t at = first_estimate;
+      for (const EstimateColumn& col : kEstimateColumns)
+        for (int i = 0; i < 3; ++i, ++at)
+          (e.*col.field)[i] = parse_number(cells[at], source, number, estimate_names[at - first_estimate]) / col.to_file;
+      at += 1;  // knowledge_deg: the norm of knowledge_1..3, recomputed when needed
+      e.nees = parse_number(cells[at], source, number, kNees);
+      const std::string& flag = cells[at + 1];
+      if (flag != "0" && flag != "1")
+        fail(source, number, std::string("column '") + kStarTracker + "': '" + flag.substr(0, 40) + "' must be 0 or 1");
+      e.star_tracker = flag == "1";
     }
     if (!samples.empty() && !(s.t > samples.back().t))
       fail(source, number, "column 't': times must increase (" + format_double(s.t) +

@@ -14,7 +14,10 @@ namespace marsadcs {
 
 /// The trajectory header line (no newline); with `,saturated` at the end when asked, and with
 /// wheels > 0 also (after saturated) Omega_1..n [rpm], us_1..n [N m], h_B_1..3 [N m s], unloading.
-std::string trajectory_csv_header(bool saturated_column = false, int wheels = 0);
+/// With estimates the estimator's columns last: sigma_BN_hat_1..3, omega_meas_B_1..3 [rad/s],
+/// bias_hat_1..3 and bias_1..3 [deg/h], att_3sigma_1..3 and knowledge_1..3 [deg], knowledge_deg,
+/// nees, star_tracker (0/1).
+std::string trajectory_csv_header(bool saturated_column = false, int wheels = 0, bool estimates = false);
 
 /// saturated_column: add the `saturated` column (0/1: the actuator limit clipped u_B), written
 /// only for a scenario with a torque limit so that other CSVs stay as they were. A trajectory

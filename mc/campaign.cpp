@@ -338,23 +338,36 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
         c.seed = std::uint64_t(rd.integer(node, "dispersions.seed", 0, std::numeric_limits<std::int64_t>::max()));
         c.has_seed = true;
       } else if (const toml::table* section = node.as_table()) {
-        for (auto&& [kk, sub] : *section) {
-          const std::string path = key + "." + std::string(kk.str());
+        // One dispersed key: [dispersions.SECTION.KEY], or [dispersions.SECTION.SUB.KEY] for a
+        // key of a sub-table such as [sensors.gyro].
+        auto add = [&](const std::string& sec, const std::string& kk, const toml::node& sub) {
+          const std::string path = sec + "." + kk;
           const toml::table* params = sub.as_table();
-          if (!is_scenario_key(key, std::string(kk.str())))
+          if (!is_scenario_key(sec, kk))
             rd.fail(sub, "dispersions." + path + ": no scenario key " + path + did_you_mean(path, paths));
           if (!params) rd.fail(sub, "dispersions." + path + ": must be a table [dispersions." + path + "]");
+          if (path == "sensors.seed" || path == "sensors.run")
+            rd.fail(sub, "dispersions." + path + ": each run draws its sensor noise from its own stream (the "
+                         "campaign's seed and the run index) already; remove this dispersion");
           Dispersion d;
           d.path = path;
-          d.section = key;
-          d.key = std::string(kk.str());
+          d.section = sec;
+          d.key = kk;
           d.line = int(sub.source().begin.line);
-          if (d.key == "altitude" && c.base.at_path(key + ".radius").node())
-            rd.fail(sub, "dispersions." + path + ": the scenario gives " + key + ".radius; disperse " + key + ".radius instead");
-          if (d.key == "radius" && (d.section == "lmo" || d.section == "gmo") && c.base.at_path(key + ".altitude").node())
-            rd.fail(sub, "dispersions." + path + ": the scenario gives " + key + ".altitude; disperse " + key + ".altitude instead");
+          if (d.key == "altitude" && c.base.at_path(sec + ".radius").node())
+            rd.fail(sub, "dispersions." + path + ": the scenario gives " + sec + ".radius; disperse " + sec + ".radius instead");
+          if (d.key == "radius" && (d.section == "lmo" || d.section == "gmo") && c.base.at_path(sec + ".altitude").node())
+            rd.fail(sub, "dispersions." + path + ": the scenario gives " + sec + ".altitude; disperse " + sec + ".altitude instead");
           read_dispersion(c, full, rd, *params, d);
           c.dispersions.push_back(std::move(d));
+        };
+        for (auto&& [kk, sub] : *section) {
+          const std::string inner = key + "." + std::string(kk.str());
+          if (is_scenario_section(inner) && sub.is_table()) {
+            for (auto&& [kkk, subsub] : *sub.as_table()) add(inner, std::string(kkk.str()), subsub);
+          } else {
+            add(key, std::string(kk.str()), sub);
+          }
         }
       } else {
         rd.fail(node, "dispersions." + key + ": unknown key; [dispersions] takes runs, seed and one table per "
@@ -405,10 +418,23 @@ Campaign load_campaign(const std::string& path, bool mission) {
   return parse_campaign(read_scenario_text(path), path, mission);
 }
 
+namespace {
+
+// A run's sensor noise is its own stream: (the campaign's seed, the run index).
+void use_run_noise(Scenario& s, std::uint64_t seed, std::uint64_t run) {
+  if (s.sensors) {
+    s.sensors->seed = seed;
+    s.sensors->run = run;
+  }
+}
+
+}  // namespace
+
 Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
   Draw out;
   if (run == 0) {
     out.scenario = c.nominal;
+    use_run_noise(out.scenario, seed, run);
     for (const Dispersion& d : c.dispersions)
       for (int i = 0; i < d.components; ++i) out.values.push_back(d.nominal[i]);
     return out;
@@ -448,8 +474,16 @@ Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
           } while (v[i] < d.lo[i] || v[i] > d.hi[i]);
         }
       }
-      toml::table* section = t[d.section].as_table();
-      if (!section) section = t.insert_or_assign(d.section, toml::table{}).first->second.as_table();
+      // The key's table, made when the file has none (a sub-table "sensors.gyro" inside its parent).
+      toml::table* section = &t;
+      for (size_t start = 0; start <= d.section.size();) {
+        const size_t dot = std::min(d.section.find('.', start), d.section.size());
+        const std::string name = d.section.substr(start, dot - start);
+        toml::table* next = (*section)[name].as_table();
+        if (!next) next = section->insert_or_assign(name, toml::table{}).first->second.as_table();
+        section = next;
+        start = dot + 1;
+      }
       if (d.components == 1) {
         section->insert_or_assign(d.key, v[0]);
       } else {
@@ -459,6 +493,7 @@ Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
     }
     try {
       out.scenario = scenario_from_table(t, c.source, &c.nominal.plugin);  // the plug-in was loaded with the nominal
+      use_run_noise(out.scenario, seed, run);
       return out;
     } catch (const InputError& e) {
       last_error = e.what();

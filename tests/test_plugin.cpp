@@ -161,7 +161,7 @@ TEST_CASE("A bad plug-in is refused with exit 2 before any work, naming it", "[c
   const Bad cases[] = {
       {(dir / "missing.so").string(), "", "no such file"},
       {faulty("no_control"), "", "does not export marsadcs_control"},
-      {faulty("abi"), "", "marsadcs_control_abi() returned 2, this marsadcs needs 1"},
+      {faulty("abi"), "", "marsadcs_control_abi() returned 3, this marsadcs takes 1 or 2"},
       {faulty("init_null"), "", "marsadcs_control_init returned NULL"},
       {(dir / "law.toml").string(), "", "cannot load the plug-in"},  // a text file, not a library
       {faulty("none"), "plugin_sha256 = '" + sha_zero + "'\n", "not " + sha_zero},

@@ -11,7 +11,7 @@
 
 #define FAULT_NONE 0
 #define FAULT_NO_CONTROL 1 /* marsadcs_control missing */
-#define FAULT_ABI 2        /* marsadcs_control_abi returns 2 */
+#define FAULT_ABI 2        /* marsadcs_control_abi returns 3 (no such version) */
 #define FAULT_INIT_NULL 3  /* marsadcs_control_init returns NULL */
 #define FAULT_RETURN 4     /* marsadcs_control returns 7 from t = 5 s */
 #define FAULT_NAN 5        /* a NaN torque from t = 5 s */
@@ -31,7 +31,7 @@ static void note(const faulty_state* s, const char* what) {
   }
 }
 
-int marsadcs_control_abi(void) { return FAULT == FAULT_ABI ? 2 : MARSADCS_CONTROLLER_ABI; }
+int marsadcs_control_abi(void) { return FAULT == FAULT_ABI ? 3 : MARSADCS_CONTROLLER_ABI; }
 
 void* marsadcs_control_init(const char* params_toml) {
   if (FAULT == FAULT_INIT_NULL) return NULL;

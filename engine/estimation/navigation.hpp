@@ -1,0 +1,66 @@
+#pragma once
+/// The craft's knowledge of its attitude with [sensors]: the gyro, the star tracker and the MEKF
+/// run together at the gyro's rate (README "Sensors and attitude estimation"). The step loop
+/// (engine/simulate.cpp) calls tick() after every gyro period of the truth and hands the control
+/// law control_state() at each control step.
+#include <cstdint>
+
+#include "engine/dynamics.hpp"
+#include "engine/estimation/mekf.hpp"
+#include "engine/sensors/sensors.hpp"
+
+namespace marsadcs {
+
+/// What the estimator logs at one step (Trajectory::estimates, one per sample).
+struct EstimateSample {
+  Vec3 sigma_BN_hat = Vec3::Zero();     // estimated attitude [-]
+  Vec3 omega_meas_B = Vec3::Zero();     // gyro reading at t [rad/s]
+  Vec3 bias_hat = Vec3::Zero();         // estimated gyro bias [rad/s]
+  Vec3 bias = Vec3::Zero();             // true gyro bias [rad/s]
+  Vec3 sigma3 = Vec3::Zero();           // 3-sigma of the attitude error per body axis, 3 sqrt(P_ii) [rad]
+  Vec3 knowledge_B = Vec3::Zero();      // attitude knowledge error dtheta, [BN] = exp(-[dtheta x]) [B^N] [rad]
+  double nees = 0.0;                    // e^T P^-1 e of (dtheta, b - b^) [-]
+  bool star_tracker = false;            // the tracker has a solution at t (not blinded)
+};
+
+class Navigation {
+ public:
+  /// The gyro, tracker and initial-estimate streams of (sensors.seed, sensors.run): the filter
+  /// starts from the truth turned by a draw of N(0, sigma0^2) per axis, bias estimate 0.
+  Navigation(const Sensors& sensors, const Estimation& estimation, double mars_radius);
+
+  /// At t = 0: the first gyro reading and, when the tracker sees stars, its first update.
+  void start(const AttitudeState& x, const Vec3& r_LMO_N);
+  /// After one gyro period h of the truth (now at x, the LMO at r_LMO_N): take the reading of
+  /// the period, propagate with it, and update when a tracker solution is due and available.
+  void tick(const AttitudeState& x, const Vec3& r_LMO_N, double h);
+
+  /// What the control law acts on: the attitude estimate and the gyro rate minus the bias estimate.
+  AttitudeState control_state() const;
+  /// The filter's state for the log, against the truth x.
+  void log(const AttitudeState& x, EstimateSample& out) const;
+
+  const Mekf& filter() const { return mekf_; }
+  const Vec3& omega_meas() const { return omega_meas_; }
+
+ private:
+  // The gyro reading for the mean rate omega_mean, then the tracker at the attitude of x.
+  void observe(const Vec3& omega_mean, const AttitudeState& x, const Vec3& r_LMO_N);
+  // The tracker at the attitude of x: an update when a solution is due and it sees stars.
+  void update(const AttitudeState& x, const Vec3& r_LMO_N);
+
+  Sensors sensors_;
+  Estimation estimation_;
+  double mars_radius_;
+  Gyro gyro_;
+  StarTracker tracker_;
+  Mekf mekf_;
+  long ticks_per_solution_;
+  long tick_ = 0;
+  Vec3 omega_meas_ = Vec3::Zero();
+  Vec3 omega_prev_ = Vec3::Zero();    // the true rate at the last reading
+  Vec3 bias_at_meas_ = Vec3::Zero();  // the true bias of the reading omega_meas_
+  bool tracker_sees_ = false;
+};
+
+}  // namespace marsadcs
