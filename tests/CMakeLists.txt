@@ -25,6 +25,15 @@ foreach(fault ${MARSADCS_FAULTY_PLUGINS})
   set_target_properties(faulty_${fault} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
   add_dependencies(marsadcs_tests faulty_${fault})
 endforeach()
+# The same PD law built for plug-in ABI 1 and ABI 2 (tests/plugins/abi_probe.c).
+foreach(abi 1 2)
+  add_library(abi${abi}_probe MODULE plugins/abi_probe.c)
+  target_compile_definitions(abi${abi}_probe PRIVATE PROBE_ABI=${abi})
+  target_include_directories(abi${abi}_probe PRIVATE ${MARSADCS_ROOT}/include)
+  target_link_libraries(abi${abi}_probe PRIVATE m)
+  set_target_properties(abi${abi}_probe PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  add_dependencies(marsadcs_tests abi${abi}_probe)
+endforeach()
 add_dependencies(marsadcs_tests marsadcs_example_pd marsadcs_example_pid)
 target_compile_definitions(marsadcs_tests PRIVATE
   MARSADCS_EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples/controllers"

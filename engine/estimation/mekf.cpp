@@ -43,7 +43,7 @@ void Mekf::propagate(const Vec3& omega_meas, double dt) {
   Q.bottomLeftCorner<3, 3>().diagonal().setConstant(-0.5 * su2_ * dt * dt);
   Q.bottomRightCorner<3, 3>().diagonal().setConstant(su2_ * dt);
   P_ = Phi * P_ * Phi.transpose() + Q;
-  P_ = 0.5 * (P_ + P_.transpose());
+  P_ = (0.5 * (P_ + P_.transpose())).eval();  // eval: P_ on both sides (Eigen aliasing)
   dcm_BN_hat_ = rotation_dcm(w * dt) * dcm_BN_hat_;
 }
 
@@ -55,7 +55,7 @@ void Mekf::update(const Mat3& dcm_BN_meas, const Mat3& R_B) {
   Mat6 IKH = Mat6::Identity();
   IKH.leftCols<3>() -= K;
   P_ = IKH * P_ * IKH.transpose() + K * R_B * K.transpose();
-  P_ = 0.5 * (P_ + P_.transpose());
+  P_ = (0.5 * (P_ + P_.transpose())).eval();  // eval: P_ on both sides (Eigen aliasing)
   // Reset: the attitude error goes into the global estimate (re-orthonormalised through the MRP).
   dcm_BN_hat_ = mrp_to_dcm(dcm_to_mrp(rotation_dcm(dx.head<3>()) * dcm_BN_hat_));
   bias_hat_ += dx.tail<3>();

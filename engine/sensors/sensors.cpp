@@ -1,6 +1,7 @@
 #include "sensors.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -11,13 +12,19 @@ namespace marsadcs {
 
 namespace {
 
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 [[noreturn]] void bad(const std::string& key, const std::string& what) {
   throw InputError("sensors." + key + ": " + what);
 }
 
 void check_rate(const std::string& key, double rate) {
   if (!std::isfinite(rate) || !(rate > 0.0) || rate > 1e4)
-    bad(key, "must be a sample rate in (0, 10000] Hz, got " + std::to_string(rate));
+    bad(key, "must be a sample rate in (0, 10000] Hz, got " + num(rate));
 }
 
 void check_noise(const std::string& key, double v) {
@@ -53,10 +60,10 @@ void check_sensors(const Sensors& s, double dt) {
     if (!std::isfinite(angle) || angle < 0.0 || angle > 0.5 * kPi) bad(key, "must be an angle in [0, 90] deg");
   if (gyro_ticks_per_star_tracker(s) == 0)
     bad("star_tracker.rate", "must divide sensors.gyro.rate (a star-tracker solution every whole number of gyro "
-                             "samples), e.g. " + std::to_string(s.gyro.rate / 5.0) + " Hz");
+                             "samples), e.g. " + num(s.gyro.rate / 5.0) + " Hz");
   if (gyro_ticks_per_step(s, dt) == 0)
-    bad("gyro.rate", "simulation.dt = " + std::to_string(dt) + " s must be a whole number of gyro periods (1 / " +
-                         std::to_string(s.gyro.rate) + " Hz); choose a rate that is a multiple of 1 / dt");
+    bad("gyro.rate", "simulation.dt = " + num(dt) + " s must be a whole number of gyro periods (1 / " + num(s.gyro.rate) +
+                         " Hz); choose a rate that is a multiple of 1 / dt, or a dt that is a multiple of the period");
 }
 
 Mat3 star_tracker_dcm_SB(const Vec3& boresight_B) {
