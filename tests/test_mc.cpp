@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "cli_util.hpp"
@@ -383,6 +384,178 @@ TEST_CASE("mc: --jobs 1 and --jobs 2 write byte-identical runs.csv and summary.c
   const bool settle_ok = !row[idx.at("settle_s")].empty() && std::stod(row[idx.at("settle_s")]) <= 330.0;
   CHECK(row[idx.at("req_settle_s")] == (settle_ok ? "1" : "0"));
   CHECK(row[idx.at("req_peak_u_Nm")] == (peak <= 0.012 ? "1" : "0"));
+}
+
+namespace {
+
+// P(X >= k) for X ~ Binomial(n, p), summed from its terms (the binomial coefficients are exact
+// in double for the n of these tests).
+double binomial_upper_tail(long k, long n, double p) {
+  double tail = 0.0;
+  for (long j = k; j <= n; ++j) {
+    double c = 1.0;  // C(n, j)
+    for (long i = 1; i <= j; ++i) c = c * double(n - j + i) / double(i);
+    tail += c * std::pow(p, double(j)) * std::pow(1.0 - p, double(n - j));
+  }
+  return tail;
+}
+
+// The one-sided 95 % Clopper-Pearson lower bound by bisection: the p at which
+// P(X >= k | n, p) = 0.05 (the tail grows with p); 0 when k = 0.
+double clopper_pearson_by_bisection(long k, long n) {
+  if (k == 0) return 0.0;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-17; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (binomial_upper_tail(k, n, mid) < 0.05 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+struct CsvTable {
+  std::map<std::string, std::size_t> idx;
+  std::vector<std::vector<std::string>> rows;
+  const std::string& at(std::size_t row, const std::string& col) const { return rows[row][idx.at(col)]; }
+};
+
+CsvTable read_csv_table(const std::string& path) {
+  CsvTable t;
+  std::istringstream lines(slurp(path));
+  std::string line;
+  std::getline(lines, line);
+  t.idx = header_index(line);
+  while (std::getline(lines, line)) t.rows.push_back(split(line));
+  return t;
+}
+
+// 95 % settling time of e over samples [b, e) (README "marsadcs report"): the band is 5 % of the
+// window's largest value; the crossing after the last sample outside it, interpolated linearly,
+// from the window's first sample; nullopt when the last sample is still outside.
+std::optional<double> settling_of(const std::vector<double>& t, const std::vector<double>& e, std::size_t b,
+                                  std::size_t end) {
+  const double band = 0.05 * *std::max_element(e.begin() + long(b), e.begin() + long(end));
+  std::size_t last_out = end;
+  for (std::size_t i = b; i < end; ++i)
+    if (e[i] > band) last_out = i;
+  if (last_out == end) return 0.0;
+  if (last_out + 1 == end) return std::nullopt;
+  const double s = (e[last_out] - band) / (e[last_out] - e[last_out + 1]);
+  return t[last_out] + s * (t[last_out + 1] - t[last_out]) - t[b];
+}
+
+}  // namespace
+
+TEST_CASE("mc: summary.csv's pass fractions and Clopper-Pearson bounds follow from the runs.csv columns", "[mc][cli]") {
+  const std::string dir = scratch_dir("mc_summary_bound");
+  const std::string c = write_campaign(dir);
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --jobs 2 --worst 0 --out '" + dir + "/m'", dir).exit_code == 0);
+  const CsvTable runs = read_csv_table(dir + "/m/runs.csv");
+  const CsvTable summary = read_csv_table(dir + "/m/summary.csv");
+  const long n = long(runs.rows.size());
+  REQUIRE(n == 24);
+  std::map<std::string, std::size_t> summary_row;
+  for (std::size_t r = 0; r < summary.rows.size(); ++r) summary_row[summary.rows[r][0]] = r;
+  int partial = 0;  // rows with some runs passing and some failing: there k and n cannot be swapped
+  for (const char* name : {"req_settle_s", "req_peak_u_Nm", "pass"}) {
+    INFO(name);
+    long k = 0;
+    for (std::size_t r = 0; r < runs.rows.size(); ++r) k += runs.at(r, name) == "1";
+    partial += k > 0 && k < n;
+    REQUIRE(summary_row.count(name) == 1);
+    const std::size_t row = summary_row.at(name);
+    CHECK(summary.at(row, "n") == std::to_string(n));
+    CHECK(std::stod(summary.at(row, "pass_fraction")) == double(k) / double(n));  // shortest round-trip text
+    const double bound = clopper_pearson_by_bisection(k, n);
+    // Measured: 2.2e-16 relative (one ulp) at k = 11 of 24, 0 at k = 24. The bisection ends
+    // within 1e-17 and the tail's terms are good to a few ulp, Boost's inverse incomplete beta
+    // to a few ulp too: 1e-14 allows both and is far below the step to the next k's bound
+    // (about 0.04 at n = 24).
+    CHECK(std::stod(summary.at(row, "pass_lower95")) == Approx(bound).epsilon(1e-14));
+  }
+  REQUIRE(partial > 0);
+}
+
+TEST_CASE("mc: runs.csv's max_rate_deg_s, overshoot_pct, n_switches and worst_slew_settle_s recomputed from each run's trajectory",
+          "[mc][cli]") {
+  // The example campaign (6500 s missions, any orbit phase: 1 to 4 switches), 12 runs. Every
+  // run: its scenario printed by --draw, simulated by `simulate`, the four columns computed here
+  // from the CSV with the README's definitions. The switches are read from the mode column (not
+  // from the events file): a switch is a sample whose mode differs from the one before.
+  const std::string dir = scratch_dir("mc_columns");
+  const std::string c = std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/paper_mc.toml";
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --runs 12 --jobs 2 --worst 0 --out '" + dir + "/m'", dir).exit_code == 0);
+  const CsvTable runs = read_csv_table(dir + "/m/runs.csv");
+  REQUIRE(runs.rows.size() == 12);
+  int several_switches = 0, with_overshoot = 0, settled = 0, unsettled = 0;
+  for (std::size_t r = 0; r < runs.rows.size(); ++r) {
+    const std::string run = runs.at(r, "run");
+    INFO("run " << run);
+    REQUIRE(runs.at(r, "status") == "ok");
+    const auto drawn = run_marsadcs("mc --scenario '" + c + "' --draw " + run, dir);
+    REQUIRE(drawn.exit_code == 0);
+    std::ofstream(dir + "/run.toml") << drawn.out;
+    REQUIRE(run_marsadcs("simulate --scenario '" + dir + "/run.toml' --case mission --out '" + dir + "/run.csv'", dir)
+                .exit_code == 0);
+    const auto samples = read_trajectory_csv(dir + "/run.csv");
+    REQUIRE(samples.size() > 2);
+    std::vector<double> t, e;
+    std::vector<std::size_t> switches;
+    double max_rate = 0.0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const Sample& x = samples[k];
+      t.push_back(x.t);
+      e.push_back(4.0 * std::atan(x.sigma_BR.norm()) * 180.0 / M_PI);
+      max_rate = std::max(max_rate, x.omega_BN_B.norm() * 180.0 / M_PI);
+      if (k > 0 && x.mode != samples[k - 1].mode) switches.push_back(k);
+    }
+    // max_rate_deg_s: the largest |omega_B/N| over the run. Measured: at most 2.2e-16 relative
+    // (the program takes the sqrt of the largest squared norm and divides by a degree): 1e-14.
+    CHECK(std::stod(runs.at(r, "max_rate_deg_s")) == Approx(max_rate).epsilon(1e-14));
+    CHECK(runs.at(r, "n_switches") == std::to_string(switches.size()));
+    several_switches += switches.size() >= 2;
+    // overshoot_pct: over the first acquisition (up to the first switch's step, excluded), per
+    // axis of sigma_B/R the largest excursion of opposite sign to (and after) the axis' largest
+    // one, in % of the window's largest |sigma_B/R|; the largest of the three axes.
+    const std::size_t acq_end = switches.empty() ? samples.size() : switches.front();
+    double sigma_peak = 0.0;
+    for (std::size_t k = 0; k < acq_end; ++k) sigma_peak = std::max(sigma_peak, samples[k].sigma_BR.norm());
+    double overshoot = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      std::size_t a = 0;
+      for (std::size_t k = 0; k < acq_end; ++k)
+        if (std::abs(samples[k].sigma_BR[i]) > std::abs(samples[a].sigma_BR[i])) a = k;
+      const double sign = samples[a].sigma_BR[i] > 0 ? 1.0 : -1.0;
+      for (std::size_t k = a + 1; k < acq_end; ++k) overshoot = std::max(overshoot, -sign * samples[k].sigma_BR[i]);
+    }
+    const double overshoot_pct = 100.0 * overshoot / sigma_peak;
+    // Measured: at most 2.2e-16 relative (where the factor 100 is applied): 1e-14.
+    CHECK(std::stod(runs.at(r, "overshoot_pct")) == Approx(overshoot_pct).epsilon(1e-14));
+    with_overshoot += overshoot_pct > 0.0;
+    // worst_slew_settle_s: the largest 95 % settling time of the slews, each from a switch's step
+    // to the next switch's step (excluded) or the end; empty when a slew does not settle (or
+    // without switches).
+    std::optional<double> worst;
+    for (std::size_t j = 0; j < switches.size(); ++j) {
+      const auto s = settling_of(t, e, switches[j], j + 1 < switches.size() ? switches[j + 1] : samples.size());
+      if (!s) {
+        worst.reset();
+        break;
+      }
+      worst = std::max(worst.value_or(0.0), *s);
+    }
+    const std::string cell = runs.at(r, "worst_slew_settle_s");
+    REQUIRE(cell.empty() == !worst.has_value());
+    (worst ? settled : unsettled) += switches.size() >= 2;
+    // Measured: equal to the last bit (the same interpolation of the same samples); 1e-14
+    // relative allows another order of the operations.
+    if (worst) CHECK(std::stod(cell) == Approx(*worst).epsilon(1e-14));
+  }
+  // The campaign exercises what is checked: runs with several slews (the largest is taken),
+  // settled or not, and overshoots.
+  CHECK(several_switches > 0);
+  CHECK(settled > 0);
+  (void)unsettled;  // none in these 12 runs; the empty cell is checked above whenever one occurs
+  CHECK(with_overshoot > 0);
 }
 
 TEST_CASE("mc: the worst run's folder holds its scenario, trajectory, plots and key frames", "[mc][cli][gl]") {

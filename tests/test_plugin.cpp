@@ -3,6 +3,8 @@
 // one line naming it (exit 2 before any work, exit 1 during the run, nothing written).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -74,6 +76,44 @@ TEST_CASE("examples/controllers/pd.c gives the built-in mission to the last bit"
   const Trajectory other = simulate(with_plugin(example("pd.so"), "P = 0.3\nK = 0.01\n"), Case::single(Mode::sun), 10.0);
   const Trajectory pd = simulate(paper_scenario(), Case::single(Mode::sun), 10.0);
   CHECK(other.samples[0].u_B != pd.samples[0].u_B);
+}
+
+TEST_CASE("A plug-in's torque is clipped by [actuators] max_torque as the built-in law's is", "[engine]") {
+  // The example PD as a plug-in, limits well below the torque of the first acquisition (about
+  // 1e-2 N m on the paper's craft): the logged u_B is the plug-in's torque, computed here from
+  // the logged attitude errors, clamped to +-max_i per axis; the saturated flag says whether any
+  // axis was clamped.
+  const Vec3 max(1e-3, 2e-3, 5e-4);  // [N m]
+  Scenario s = with_plugin(example("pd.so"), "decay_time = 120.0\ndamping = 1.0\n");
+  s.max_torque = max;
+  const PdGains g = scenario_gains(paper_scenario());  // the same design rule (decay 120 s, damping 1)
+  const Trajectory limited = simulate(s, Case::single(Mode::sun), 1200.0);
+  int saturated = 0, free = 0;
+  for (const Sample& x : limited.samples) {
+    INFO("t = " << x.t);
+    const Vec3 raw = -g.K * x.sigma_BR - g.P * x.omega_BR_B;
+    bool clipped = false;
+    for (int i = 0; i < 3; ++i) {
+      const double want = std::clamp(raw[i], -max[i], max[i]);
+      clipped = clipped || want != raw[i];
+      // Measured: equal to the last bit (the plug-in computes the same expression); 1e-17 N m,
+      // ten ulp of a torque of 5e-3 N m, allows another order of the operations.
+      CHECK(std::abs(x.u_B[i] - want) <= 1e-17);
+    }
+    CHECK(x.saturated == clipped);
+    (clipped ? saturated : free) += 1;
+  }
+  CHECK(saturated > 10);  // the limit bites during the acquisition ...
+  CHECK(free > 10);       // ... and not once the craft has settled
+  // The built-in law under the same limit gives the same trajectory to the last bit.
+  Scenario builtin = paper_scenario();
+  builtin.max_torque = max;
+  const Trajectory pd = simulate(builtin, Case::single(Mode::sun), 1200.0);
+  REQUIRE(pd.samples.size() == limited.samples.size());
+  for (std::size_t k = 0; k < pd.samples.size(); ++k) {
+    REQUIRE(pd.samples[k].u_B == limited.samples[k].u_B);
+    REQUIRE(pd.samples[k].sigma_BN == limited.samples[k].sigma_BN);
+  }
 }
 
 TEST_CASE("examples/controllers/pid.c removes the PD's steady-state error under a constant disturbance",
