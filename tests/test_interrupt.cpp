@@ -15,9 +15,12 @@
 #include <fstream>
 #include <thread>
 
-#include "cli_util.hpp"
+#include "process_util.hpp"
 
-extern char** environ;
+using marsadcs::test::file_contains;
+using marsadcs::test::spawn_marsadcs;
+using marsadcs::test::wait_for_event;
+using marsadcs::test::wait_for_exit;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -31,39 +34,6 @@ std::vector<fs::path> temp_folders_beside(const fs::path& target) {
   for (auto& e : fs::directory_iterator(target.parent_path()))
     if (e.path().filename().string().rfind(prefix, 0) == 0) found.push_back(e.path());
   return found;
-}
-
-// Starts MARSADCS_BIN args... with stdout/stderr into files; returns the pid.
-pid_t spawn_marsadcs(std::vector<std::string> args, const fs::path& log_dir) {
-  std::string program = MARSADCS_BIN;
-  std::vector<char*> argv{program.data()};
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, (log_dir / "stdout").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, (log_dir / "stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  REQUIRE(rc == 0);
-  return pid;
-}
-
-// waitpid with a hang guard: the exit status, or -1 after limit (then the child is killed).
-int wait_for(pid_t pid, std::chrono::seconds limit) {
-  const auto t0 = Clock::now();
-  int status = 0;
-  while (waitpid(pid, &status, WNOHANG) == 0) {
-    if (Clock::now() - t0 > limit) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return status;
 }
 
 }  // namespace
@@ -84,31 +54,22 @@ TEST_CASE("Ctrl-C during run removes its temporary folder and keeps the previous
     std::ofstream(out / "scenario.toml") << "";
 
     const pid_t pid = spawn_marsadcs({"run", "--out", out.string()}, log);
-    // Wait until the run is writing into its temporary folder (or has died early).
-    const auto t_start = Clock::now();
+    // Midway: the first plot or render task has finished (its progress line on stderr) while
+    // the videos, minutes of work, are still going. An event decides it, not a sleep.
     int status = 0;
-    bool exited = false;
-    while (temp_folders_beside(out).empty() && Clock::now() - t_start < std::chrono::seconds(120)) {
-      if (waitpid(pid, &status, WNOHANG) == pid) {
-        exited = true;
-        break;
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    const bool midway = wait_for_event(pid, file_contains(log / "stderr", "plots and renders: 1/"),
+                                       "the first finished plot/render task", &status);
     INFO("stderr: " << marsadcs::test::slurp((log / "stderr").string()));
-    REQUIRE_FALSE(exited);
+    REQUIRE(midway);  // else the run ended before its first task finished
     REQUIRE_FALSE(temp_folders_beside(out).empty());
-    std::this_thread::sleep_for(std::chrono::milliseconds(500));  // mid-work
 
     const auto t_signal = Clock::now();
     REQUIRE(kill(pid, sig) == 0);
-    // Hang guard only (not a speed test): the run must stop by itself.
-    status = wait_for(pid, std::chrono::seconds(30));
+    status = wait_for_exit(pid, "the run after the signal");
     const double stop_s = std::chrono::duration<double>(Clock::now() - t_signal).count();
     WARN("run stopped " << stop_s << " s after " << strsignal(sig));
     const std::string err = marsadcs::test::slurp((log / "stderr").string());
     INFO("stderr: " << err);
-    REQUIRE(status != -1);
     CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 128 + sig);
     CHECK(err.find("interrupted") != std::string::npos);
@@ -134,18 +95,16 @@ std::vector<std::string> entries_named(const fs::path& dir, const std::string& p
 }
 
 // Starts marsadcs args, waits until an entry named prefix* appears in dir (the command's
-// temporary output), then sends sig and returns the exit status (-1: hung).
+// temporary output), then sends sig and returns the exit status (a hang fails the test).
 int signal_once_writing(std::vector<std::string> args, const fs::path& dir, const std::string& prefix, int sig,
                         const fs::path& log) {
   const pid_t pid = spawn_marsadcs(std::move(args), log);
-  const auto t0 = Clock::now();
   int status = 0;
-  while (entries_named(dir, prefix).empty() && Clock::now() - t0 < std::chrono::seconds(120)) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return status;  // finished first: the caller sees it
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  if (!wait_for_event(pid, [&] { return !entries_named(dir, prefix).empty(); }, "an entry " + prefix + "* in " + dir.string(),
+                      &status))
+    return status;  // finished first: the caller sees it
   REQUIRE(kill(pid, sig) == 0);
-  return wait_for(pid, std::chrono::seconds(60));
+  return wait_for_exit(pid, "the command after the signal");
 }
 
 }  // namespace
@@ -166,8 +125,7 @@ TEST_CASE("SIGTERM / SIGINT during render or simulate removes every temporary ou
                                             "160x90", "--procedural-mars", "--quiet"},
                                            work, "frames.tmp", SIGTERM, log);
     INFO("stderr: " << marsadcs::test::slurp((log / "stderr").string()));
-    REQUIRE(status != -1);
-    REQUIRE(WIFEXITED(status));
+      REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
     CHECK(marsadcs::test::slurp((log / "stderr").string()).find("interrupted") != std::string::npos);
     CHECK(entries_named(work, "").empty());  // no frames folder, temporary folder or video
@@ -179,8 +137,7 @@ TEST_CASE("SIGTERM / SIGINT during render or simulate removes every temporary ou
                                             "--out", out},
                                            work, "big.csv.tmp", SIGINT, log);
     INFO("stderr: " << marsadcs::test::slurp((log / "stderr").string()));
-    REQUIRE(status != -1);
-    REQUIRE(WIFEXITED(status));
+      REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 128 + SIGINT);
     CHECK(entries_named(work, "").empty());
   }
@@ -196,7 +153,6 @@ TEST_CASE("a run killed with SIGKILL leaves a temporary folder that the next run
   const std::vector<std::string> args{"run", "--scenario", scen.string(), "--out", out.string(), "--size", "160x90",
                                       "--no-frames", "--no-video"};
   const int status = signal_once_writing(args, base, "out.tmp-", SIGKILL, log);
-  REQUIRE(status != -1);
   CHECK(WIFSIGNALED(status));
   // SIGKILL cannot be handled: the folder stays (its tasks die with it, PR_SET_PDEATHSIG).
   const auto left = temp_folders_beside(out);
@@ -226,23 +182,10 @@ fs::path plugin_scenario(const fs::path& dir, const std::string& fault, const fs
   return p;
 }
 
-// Waits until file holds word (an event the program's plug-in writes); fails loudly as a hang.
-void wait_for_word(const fs::path& file, const std::string& word, std::chrono::seconds limit) {
-  const auto t0 = Clock::now();
-  for (;;) {
-    std::ifstream in(file);
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (text.find(word) != std::string::npos) return;
-    if (Clock::now() - t0 > limit) FAIL("HANG: '" << word << "' never appeared in " << file.string());
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-}
-
 // Runs marsadcs args to its end (stdout/stderr into dir) and returns its exit code; a hang or a
 // death by signal fails the test.
 int exit_code_of(const std::vector<std::string>& args, const fs::path& dir) {
-  const int status = wait_for(spawn_marsadcs(args, dir), std::chrono::seconds(120));
-  REQUIRE(status != -1);
+  const int status = wait_for_exit(spawn_marsadcs(args, dir), args[0]);
   REQUIRE(WIFEXITED(status));
   return WEXITSTATUS(status);
 }
@@ -277,15 +220,16 @@ TEST_CASE("Ctrl-C and SIGTERM stop run, simulate and mc while a plug-in never re
     args.push_back(out.string());
     INFO(args[0] << " with signal " << t.sig);
     const pid_t pid = spawn_marsadcs(args, dir);
-    wait_for_word(log, "hang", std::chrono::seconds(120));  // the plug-in is stuck in its call now
+    int status = 0;
+    // The plug-in is stuck in its call once it has logged "hang".
+    REQUIRE(wait_for_event(pid, file_contains(log, "hang"), "the plug-in's call", &status));
     const auto t0 = Clock::now();
     kill(pid, t.sig);
-    // The contract is "about a second"; a wait of 60 s only tells a stop from a hang.
-    const int status = wait_for(pid, std::chrono::seconds(60));
+    // The contract is "about a second"; the guard only tells a stop from a hang.
+    status = wait_for_exit(pid, args[0] + " after the signal");
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     WARN(args[0] << " stopped " << seconds << " s after the signal");
-    REQUIRE(status != -1);
-    const std::string err = slurp_file(dir / "stderr");
+      const std::string err = slurp_file(dir / "stderr");
     INFO(err);
     if (WIFSIGNALED(status)) {
       // simulate installs its handlers only once it has outputs to remove: before, the signal's

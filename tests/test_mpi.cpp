@@ -104,17 +104,16 @@ TEST_CASE("mc under mpirun: a rank that dies, or whose run or worst run fails, f
                          Fault{"MARSADCS_TEST_MPI_FAIL_AFTER=5 MARSADCS_TEST_MPI_FAIL_HOW=throw", 400, "rank 1 failed in its runs "},
                          Fault{"MARSADCS_TEST_MPI_FAIL_AFTER=0 MARSADCS_TEST_MPI_FAIL_HOW=render", 8, "rank 1 failed writing worst run "}}) {
     INFO(f.env);
-    const auto t0 = std::chrono::steady_clock::now();
     const auto r = run_marsadcs_with(mpirun(2, "MARSADCS_TEST_MPI_FAIL_RANK=1 " + f.env), mc_args(c, out, f.runs), dir);
     INFO(r.err);
+    if (r.exit_code == 124) FAIL("hang: mpirun ended by the 120 s hang guard (timeout)");
     CHECK(r.exit_code != 0);
-    CHECK(r.exit_code != 124);  // not ended by the hang guard
     CHECK(r.err.find("marsadcs mc: error: ") != std::string::npos);
     CHECK(r.err.find(f.expected) != std::string::npos);
     if (f.env.find("HOW=") != std::string::npos) CHECK(r.err.find("test fault") != std::string::npos);
-    // "Within seconds": rank 0 does not wait out the other rank's 10 s silence bound (a generous
-    // 60 s here, for a loaded machine: the faults come after about 1 s).
-    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60));
+    // Rank 0 learnt of the fault from the fault itself (its message, or mpirun stopping the
+    // ranks), not by waiting out the other rank's silence bound, which would say so.
+    CHECK(r.err.find("sent nothing for") == std::string::npos);
     CHECK(slurp(out + "/runs.csv") + slurp(out + "/provenance.toml") == before);
     for (const auto& e : fs::directory_iterator(dir))
       CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);

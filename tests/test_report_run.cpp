@@ -7,8 +7,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "cli_util.hpp"
 #include "io/sha256.hpp"
+#include "process_util.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::test;
@@ -81,34 +81,24 @@ TEST_CASE("run interrupted midway by SIGTERM leaves the previous run folder as i
   const std::string dir = scratch_dir("run-interrupt");
   const fs::path out = fs::path(dir) / "out";
   fake_previous_run(out);
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::freopen("/dev/null", "w", stdout);
-    ::freopen((dir + "/stderr.txt").c_str(), "w", stderr);
-    ::execl(MARSADCS_BIN, MARSADCS_BIN, "run", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // Wait until the work is under way (the temporary folder holds the CSVs), then stop it.
-  bool started = false;
-  for (int i = 0; i < 600 && !started; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().filename().string().rfind("out.tmp-", 0) == 0 && fs::exists(e.path() / "mission" / "mission.csv"))
-        started = true;
-  }
-  REQUIRE(started);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const fs::path log = fs::path(dir) / "log";
+  const pid_t pid = spawn_marsadcs({"run", "--out", out.string()}, log);
+  // Midway: the first plot or render task has finished (its progress line on stderr) while the
+  // others (the videos: minutes of work) are still going. No sleep decides it.
   int status = 0;
-  REQUIRE(::waitpid(pid, &status, WNOHANG) == 0);  // still running: the signal lands midway
+  const bool midway = wait_for_event(pid, file_contains(log / "stderr", "plots and renders: 1/"),
+                                     "the first finished plot/render task", &status);
+  INFO("stderr: " << slurp((log / "stderr").string()));
+  REQUIRE(midway);  // else the run ended before its first task finished
+  REQUIRE(slurp((log / "stderr").string()).find("writing the report") == std::string::npos);
   const auto t0 = std::chrono::steady_clock::now();
   ::kill(pid, SIGTERM);
-  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  status = wait_for_exit(pid, "the run after SIGTERM");
   std::printf("run stopped %.3f s after SIGTERM\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
-  CHECK(has(slurp(dir + "/stderr.txt"), "left as it was"));
+  CHECK(has(slurp((log / "stderr").string()), "left as it was"));
   // The previous run untouched, nothing half-written, no temporary folder.
   CHECK(slurp((out / "sentinel.txt").string()) == "from the previous run");
   CHECK(slurp((out / "provenance.toml").string()) == "version = \"previous\"\ncommand = \"marsadcs run\"\n");
