@@ -377,7 +377,7 @@ TEST_CASE("plot render imgdiff report and run refuse bad inputs in one line", "[
       {{"run", "--size", "8x8", "--out", run_dir}, "16..8192"},
       {{"run", "--out", (plain / "run").string()}, plain.string()},
   };
-  // render: the same CSV checks plus --every, --size, --fps; loudly skipped until it exists.
+  // render: the same CSV checks plus --every, --size, --fps.
   const std::vector<Bad> render_bad = {
       {{"render", "--trajectory", (in / "none.csv").string(), "--out", plots}, "none.csv: cannot open"},
       {{"render", "--trajectory", (in / "cut.csv").string(), "--out", plots}, "cut.csv:4: "},
@@ -392,11 +392,7 @@ TEST_CASE("plot render imgdiff report and run refuse bad inputs in one line", "[
       {{"render", "--trajectory", good_csv, "--out", (plain / "frames").string()}, plain.string()},
   };
   std::vector<Bad> all = bad;
-  if (run_marsadcs({"render", "--help"}, log).out.find("--every") != std::string::npos)
-    all.insert(all.end(), render_bad.begin(), render_bad.end());
-  else
-    WARN("SKIPPED: no `render` subcommand in this build: " << render_bad.size()
-                                                           << " render bad-input cases not run");
+  all.insert(all.end(), render_bad.begin(), render_bad.end());
   for (const auto& b : all) {
     std::string cmd;
     for (const auto& a : b.args) cmd += a + " ";

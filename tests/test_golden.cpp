@@ -73,8 +73,13 @@ TEST_CASE("golden proof: a plot series shifted by 0.01 fails", "[golden]") {
   // sigma_1 of sigma_BN moved up by 0.01 (about 1.5 px on this plot; the curve is 2 px wide).
   std::vector<Sample> shifted = mission().samples;
   for (auto& x : shifted) x.sigma_BN[0] += 0.01;
+  int checked = 0;
   for (const auto& [name, image] : render_plots(shifted, "plots_shifted"))
-    if (name == "plot_sigma_BN.png") check_fails_against_golden(name, image, "sigma1_shifted");
+    if (name == "plot_sigma_BN.png") {
+      check_fails_against_golden(name, image, "sigma1_shifted");
+      ++checked;
+    }
+  CHECK(checked == 1);  // the plot is among those rendered: the proof ran
 }
 
 // Child of the tolerance test below (hidden: runs only when named): renders every golden image

@@ -381,10 +381,8 @@ TEST_CASE("render --video fails when ffmpeg exits 0 without a complete video", "
 }
 
 TEST_CASE("a video the real ffmpeg writes passes the completeness check", "[cli][gl]") {
-  if (!ffmpeg_available()) {
-    WARN("ffmpeg not installed: skipped");
-    return;
-  }
+  // scripts/setup.sh installs ffmpeg: without it this is a failure, not a skip.
+  REQUIRE(ffmpeg_available());
   const fs::path base = scratch_dir("ffmpeg_real");
   const fs::path csv = short_trajectory(base);
   const CmdResult r = run_marsadcs({"render", "--trajectory", csv.string(), "--out", (base / "frames").string(),

@@ -44,9 +44,12 @@ TEST_CASE("report opens in headless Chromium: images load, videos play, no error
     CHECK(count(json, id) >= 1);
   const int images = count(json, "\"naturalWidth\"");
   CHECK(images >= 30);
+  // The run made videos (ffmpeg is installed by scripts/setup.sh; without it the run above
+  // fails): one per pointing case, none for the torque-free case.
   const int videos = count(json, "\"readyState\"");
-  const bool rendered = fs::exists(out / "mission" / "mission.mp4");
-  CHECK(videos == (rendered ? 4 + int(fs::exists(out / "free" / "free.mp4")) : 0));
+  for (const char* c : {"sun", "nadir", "gmo", "mission"}) CHECK(fs::exists(out / c / (std::string(c) + ".mp4")));
+  CHECK_FALSE(fs::exists(out / "free" / "free.mp4"));
+  CHECK(videos == 4);
   CHECK(fs::file_size(shot) > 10000);
   std::printf("report screenshot: %s (%d images, %d videos)\n", shot.c_str(), images, videos);
 }
