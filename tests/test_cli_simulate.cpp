@@ -62,11 +62,27 @@ TEST_CASE("simulate: bad usage and bad input exit 2 with one line and no output"
 
 TEST_CASE("every subcommand has --help", "[cli]") {
   const std::string dir = scratch_dir("cli_help");
-  for (const char* sub : {"", "simulate", "bench"}) {
-    const CmdResult r = run_marsadcs(std::string(sub) + " --help", dir);
-    INFO(sub);
+  // The subcommands as the program lists them: the lines after "Subcommands:" in its --help.
+  const CmdResult top = run_marsadcs("--help", dir);
+  REQUIRE(top.exit_code == 0);
+  std::vector<std::string> subs;
+  std::istringstream lines(top.out.substr(top.out.find("Subcommands:")));
+  std::string line;
+  std::getline(lines, line);
+  while (std::getline(lines, line))
+    if (line.size() > 2 && line[0] == ' ' && line[2] != ' ') subs.push_back(line.substr(2, line.find(' ', 2) - 2));
+  INFO(top.out);
+  // The README's 13 (run, simulate, plot, render, report, imgdiff, compare, mc, export, bench,
+  // bench-render, bench-plot, bench-mc): a new one only adds to them.
+  REQUIRE(subs.size() >= 13);
+  for (const std::string& sub : subs) {
+    const CmdResult r = run_marsadcs(sub + " --help", dir);
+    INFO(sub << ": " << r.err);
     CHECK(r.exit_code == 0);
-    CHECK_THAT(r.out, Catch::Contains("Usage") || Catch::Contains("USAGE") || Catch::Contains("Options"));
+    CHECK(r.err.empty());
+    // Its own usage line (not the top-level help) and at least one option besides --help.
+    CHECK_THAT(r.out, Catch::Contains("Usage: ") && Catch::Contains(" " + sub + " [OPTIONS]"));
+    CHECK(count_lines(r.out) >= 3);
   }
 }
 

@@ -40,10 +40,13 @@ TEST_CASE("torque-free motion conserves inertial momentum and energy", "[engine]
     REQUIRE(smp.u_B.norm() == 0.0);
   }
   // RK4's local error per step is ~ (|w| dt)^5 / 120 with |w| ~ 0.05 rad/s, dt = 1 s: ~3e-9
-  // relative; over 6500 steps the bound is ~2e-5. The drift must stay below 1e-5 (and a wrong
-  // sign in Eq. 28, erratum 3, makes energy change by O(1) within seconds).
-  CHECK(worst_H < 1e-5);
-  CHECK(worst_T < 1e-5);
+  // relative, a bound of ~2e-5 over 6500 steps if every step's error added up. Measured: the
+  // inertial momentum drifts by 3.5e-7 relative, the energy by 1.5e-9 (its error terms mostly
+  // cancel over a tumble); the bounds are about five times those. A second-order integrator
+  // ((|w| dt)^3 ~ 1e-4 per step) or a wrong sign in Eq. 28 (erratum 3: O(1) within seconds)
+  // is far above them.
+  CHECK(worst_H < 2e-6);
+  CHECK(worst_T < 1e-8);
   INFO("relative drift H " << worst_H << ", T " << worst_T);
 }
 
@@ -118,8 +121,11 @@ TEST_CASE("gravity-gradient torque: zero with a principal axis at Mars; 3 mu / 2
     CHECK(std::abs(L[i]) < 1e-12 * std::abs(expected));
     CHECK(std::abs(L[j]) < 1e-12 * std::abs(expected));
   }
-  // The paper's craft at 400 km: |L| = 1.5 n^2 (10 - 5) = 5.87 uN m at 45 deg in the b1-b2 plane.
-  CHECK(std::abs(1.5 * n2 * 5.0 - 5.87e-6) < 0.01e-6);
+  // The paper's craft at 400 km, the nadir 45 deg between b1 and b2: the torque is about b3,
+  // of size 1.5 n^2 (10 - 5) = 5.87 uN m (n^2 = mu / r^3 = 7.83e-7 s^-2), from the program.
+  const Vec3 L12 = gravity_gradient_torque(Vec3(c * r, c * r, 0.0), inertia, mu);
+  CHECK(std::abs(std::abs(L12[2]) - 5.87e-6) < 0.005e-6);  // the three digits quoted
+  CHECK(std::abs(L12[0]) + std::abs(L12[1]) < 1e-12 * std::abs(L12[2]));
 }
 
 TEST_CASE("the environment's torque follows the attitude of each RK4 stage", "[engine]") {

@@ -233,7 +233,7 @@ TEST_CASE("engine agrees with an independent implementation at every step", "[en
          s.disturbance_torque = Vec3(2e-5, -1e-5, 3e-5);
        }},
       // The paper's craft feels up to ~6 uN m, K = 1/180 N m: sigma_BR moves by ~1e-3, far
-      // above the 1e-8 agreement, so a wrong sign, axis or stage time shows.
+      // above the 5e-11 agreement, so a wrong sign, axis or stage time shows.
       {"gravity gradient alone", [](Scenario& s) { s.gravity_gradient = true; }},
   };
   for (const auto& v : variants) {
@@ -251,9 +251,11 @@ TEST_CASE("engine agrees with an independent implementation at every step", "[en
         worst = std::max(worst, (tr.samples[k].sigma_BN - expected[k]).norm());
       INFO(v.name << ", case " << case_name(c) << ": worst |d sigma_BN| = " << worst);
       // Same equations, different code paths (Eq. 24 vs Sheppard, AngleAxis vs Eq. 7, central
-      // difference vs analytic omega_Rc): differences are rounding, ~1e-13, kept by the stable
-      // loop. 1e-8 is the agreement the engine issue asks for.
-      CHECK(worst < 1e-8);
+      // difference vs analytic omega_Rc): differences are rounding, kept by the stable loop.
+      // Measured: 1e-16 .. 2e-12 in the single-mode cases, at most 5.6e-12 over the 6500 s
+      // missions (the switches' bisections); 5e-11 is nine times that, and a wrong sign, axis or
+      // stage time moves sigma_BN by 1e-3 or more.
+      CHECK(worst < 5e-11);
     }
   }
 }
@@ -266,9 +268,20 @@ TEST_CASE("samples start at t = 0 with the scenario's initial state", "[engine]"
   CHECK(tr.samples.back().t == 10.5);
   CHECK(tr.samples.front().sigma_BN == s.sigma0_BN);
   CHECK(tr.samples.front().omega_BN_B == s.omega0_BN_B);
-  // The torque logged at a step is the PD law on that step's errors (zero-order hold).
-  const Sample& x = tr.samples[5];
-  CHECK((x.u_B - pd_control(tr.gains, x.sigma_BR, x.omega_BR_B)).norm() < 1e-18);
+  // The torque logged at a step is the PD law (Eq. 29) on that step's errors (zero-order hold),
+  // with the gains of the design rule worked here: P = 2 max I_i / T = 2 x 10 / 120 = 1/6 N m s,
+  // K = P^2 / (xi^2 min I_i) = (1/36) / 5 = 1/180 N m (T = 120 s, xi = 1, I = [10, 5, 7.5]).
+  const double P = 1.0 / 6.0, K = 1.0 / 180.0;
+  CHECK(tr.gains.P == Approx(P).epsilon(1e-15));  // two roundings
+  CHECK(tr.gains.K == Approx(K).epsilon(1e-15));
+  for (int k : {0, 5, 11}) {
+    const Sample& x = tr.samples[std::size_t(k)];
+    INFO("t = " << x.t);
+    // Measured: within 1e-18 N m (an ulp or two of a 5e-3 N m torque: the engine takes its
+    // gains from the rule, not from 1/6 and 1/180 rounded); 1e-17 allows ten ulp.
+    CHECK((x.u_B - (-K * x.sigma_BR - P * x.omega_BR_B)).norm() < 1e-17);
+    CHECK(x.u_B.norm() > 1e-4);  // a torque, not zeros on both sides
+  }
 }
 
 TEST_CASE("a step so large that integration diverges is a SimulationError", "[engine]") {

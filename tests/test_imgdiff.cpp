@@ -320,8 +320,18 @@ double reference_ssim(const Image& a, const Image& b) {
 TEST_CASE("mean_ssim: Wang et al. 2004 on luminance, against a direct computation", "[io]") {
   SECTION("identical images: 1") {
     const Image a = noise_image(40, 30, 7u);
+    // mean_ssim itself (compare_images gives identical images 1 without computing it): every
+    // window's (2 m^2 + C1)(2 v + C2) / ((2 m^2 + C1)(2 v + C2)), 1 to rounding (1e-12).
     CHECK(mean_ssim(a, a) == Approx(1.0).margin(1e-12));
+    CHECK(reference_ssim(a, a) == Approx(1.0).margin(1e-12));
     CHECK(compare_images(a, a, 16).ssim == 1.0);
+    // One pixel inverted: compare_images computes it, below 1, as the direct computation does.
+    Image b = a;
+    for (int c = 0; c < 3; ++c) b.rgba[4 * (15 * 40 + 20) + c] = std::uint8_t(255 - b.rgba[4 * (15 * 40 + 20) + c]);
+    const double one = compare_images(a, b, 16).ssim;
+    CHECK(one < 1.0);
+    CHECK(one > 0.9);
+    CHECK(one == Approx(reference_ssim(a, b)).margin(1e-9));  // as in the noise section below
   }
   SECTION("flat grey 100 against 120: only the luminance term, (2 x y + C1) / (x^2 + y^2 + C1)") {
     // No structure: sigma = 0 in every window, so the contrast-structure factor is C2 / C2.

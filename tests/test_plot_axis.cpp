@@ -12,6 +12,12 @@ using namespace marsadcs;
 
 namespace {
 
+// Axis values and pixel positions are a few double operations (a product, a sum, a log10) on
+// exactly representable inputs. Measured: 38 of the 40 comparisons below exact, the other two
+// (ticks near 1e300, k times 2e298) within 1e-15 relative. 1e-14 allows a few ulp more; Catch's
+// default (1.2e-5) would let a wrong rounding of a tick or a pixel off by a thousandth pass.
+Approx exact_to(double v) { return Approx(v).epsilon(1e-14).margin(0.0); }
+
 // Mantissa of a positive value in [1, 10).
 double mantissa(double v) { return v / std::pow(10.0, std::floor(std::log10(v))); }
 
@@ -49,14 +55,14 @@ void check_ticks(AxisRange r, int target) {
 }  // namespace
 
 TEST_CASE("nice_step picks 1, 2 or 5 x 10^n at or above the raw step", "[plot]") {
-  CHECK(nice_step(1.0) == Approx(1.0));
-  CHECK(nice_step(1.01) == Approx(2.0));
-  CHECK(nice_step(2.0) == Approx(2.0));
-  CHECK(nice_step(2.3) == Approx(5.0));
-  CHECK(nice_step(7.0) == Approx(10.0));
-  CHECK(nice_step(0.0031) == Approx(0.005));
-  CHECK(nice_step(3e-300) == Approx(5e-300));
-  CHECK(nice_step(1.2e250) == Approx(2e250));
+  CHECK(nice_step(1.0) == exact_to(1.0));
+  CHECK(nice_step(1.01) == exact_to(2.0));
+  CHECK(nice_step(2.0) == exact_to(2.0));
+  CHECK(nice_step(2.3) == exact_to(5.0));
+  CHECK(nice_step(7.0) == exact_to(10.0));
+  CHECK(nice_step(0.0031) == exact_to(0.005));
+  CHECK(nice_step(3e-300) == exact_to(5e-300));
+  CHECK(nice_step(1.2e250) == exact_to(2e250));
   // Unusable input falls back to 1 instead of NaN.
   CHECK(nice_step(0.0) == 1.0);
   CHECK(nice_step(-3.0) == 1.0);
@@ -76,10 +82,10 @@ TEST_CASE("known tick sets", "[plot]") {
   const LinearTicks t = linear_ticks({0, 6500}, 6);
   // 6500 / 6 = 1083: step 2000 gives 4 ticks, step 1000 gives 7; 7 is nearer 6.
   REQUIRE(t.values.size() == 7);
-  CHECK(t.step == Approx(1000));
-  CHECK(t.values[6] == Approx(6000));
+  CHECK(t.step == exact_to(1000));
+  CHECK(t.values[6] == exact_to(6000));
   // 1.8 / 8 = 0.225: step 0.5 gives 4 ticks over [-0.9, 0.9], step 0.2 gives 9; 9 is nearer 8.
-  CHECK(linear_ticks({-0.9, 0.9}, 8).step == Approx(0.2));
+  CHECK(linear_ticks({-0.9, 0.9}, 8).step == exact_to(0.2));
   const TickLabels l = linear_tick_labels(linear_ticks({-1, 1}, 6));
   // Step 0.5 (2/6 -> 0.5): -1.0 ... 1.0 with one decimal and an exact "0".
   REQUIRE(l.text.size() == 5);
@@ -106,8 +112,8 @@ TEST_CASE("tick labels: rounding noise hidden, common exponent for tiny and huge
 
 TEST_CASE("zero-width and non-finite ranges still give a usable axis", "[plot]") {
   AxisRange r = linear_range(5, 5);
-  CHECK(r.lo == Approx(4.5));
-  CHECK(r.hi == Approx(5.5));
+  CHECK(r.lo == exact_to(4.5));
+  CHECK(r.hi == exact_to(5.5));
   check_ticks(r, 6);
   r = linear_range(0, 0);
   CHECK(r.lo == -1.0);
@@ -126,22 +132,22 @@ TEST_CASE("zero-width and non-finite ranges still give a usable axis", "[plot]")
   CHECK(t3.values.back() >= 3.0);
   // Margin: 5 % of the span on each side.
   r = linear_range(0, 10, 0.05);
-  CHECK(r.lo == Approx(-0.5));
-  CHECK(r.hi == Approx(10.5));
+  CHECK(r.lo == exact_to(-0.5));
+  CHECK(r.hi == exact_to(10.5));
 }
 
 TEST_CASE("log range and ticks: whole decades, zeros and negatives ignored", "[plot]") {
   AxisRange r = log_range({0.0, -3.0, 2e-3, 45.0, std::nan("")});
-  CHECK(r.lo == Approx(1e-3));
-  CHECK(r.hi == Approx(1e2));
+  CHECK(r.lo == exact_to(1e-3));
+  CHECK(r.hi == exact_to(1e2));
   // At most 4 decades: the top ones are kept.
   r = log_range({1e-12, 5.0}, 4);
-  CHECK(r.lo == Approx(1e-3));
-  CHECK(r.hi == Approx(10));
+  CHECK(r.lo == exact_to(1e-3));
+  CHECK(r.hi == exact_to(10));
   // A single value still spans one decade; no positive value gives [1, 10].
   r = log_range({1.0});
-  CHECK(r.lo == Approx(1.0));
-  CHECK(r.hi == Approx(10.0));
+  CHECK(r.lo == exact_to(1.0));
+  CHECK(r.hi == exact_to(10.0));
   r = log_range({0.0, -1.0});
   CHECK(r.lo == 1.0);
   CHECK(r.hi == 10.0);
@@ -165,30 +171,30 @@ TEST_CASE("log range and ticks: whole decades, zeros and negatives ignored", "[p
 
 TEST_CASE("linear mapping puts lo, hi and interior values where the formula says", "[plot]") {
   const AxisMap m{ScaleKind::linear, {-2, 6}, 100, 500};
-  CHECK(m.to_px(-2) == Approx(100));
-  CHECK(m.to_px(6) == Approx(500));
-  CHECK(m.to_px(0) == Approx(200));  // a quarter of the way: 100 + 400 / 4
-  CHECK(m.from_px(m.to_px(3.7)) == Approx(3.7));
+  CHECK(m.to_px(-2) == exact_to(100));
+  CHECK(m.to_px(6) == exact_to(500));
+  CHECK(m.to_px(0) == exact_to(200));  // a quarter of the way: 100 + 400 / 4
+  CHECK(m.from_px(m.to_px(3.7)) == exact_to(3.7));
   // A vertical axis (pixels grow downwards).
   const AxisMap v{ScaleKind::linear, {0, 1}, 600, 100};
-  CHECK(v.to_px(0.25) == Approx(475));
+  CHECK(v.to_px(0.25) == exact_to(475));
   // Never NaN, never infinite.
-  CHECK(v.to_px(std::nan("")) == Approx(600));
+  CHECK(v.to_px(std::nan("")) == exact_to(600));
   CHECK(std::isfinite(v.to_px(std::numeric_limits<double>::infinity())));
 }
 
 TEST_CASE("log mapping: decades evenly spaced, non-positive values on the lower edge", "[plot]") {
   const AxisMap m{ScaleKind::log10, {1e-2, 1e2}, 700, 100};  // 4 decades over 600 px
-  CHECK(m.to_px(1e-2) == Approx(700));
-  CHECK(m.to_px(1e2) == Approx(100));
-  CHECK(m.to_px(1.0) == Approx(400));
-  CHECK(m.to_px(10.0) == Approx(250));
-  CHECK(m.to_px(std::sqrt(10.0)) == Approx(325));
-  CHECK(m.from_px(m.to_px(0.37)) == Approx(0.37));
+  CHECK(m.to_px(1e-2) == exact_to(700));
+  CHECK(m.to_px(1e2) == exact_to(100));
+  CHECK(m.to_px(1.0) == exact_to(400));
+  CHECK(m.to_px(10.0) == exact_to(250));
+  CHECK(m.to_px(std::sqrt(10.0)) == exact_to(325));
+  CHECK(m.from_px(m.to_px(0.37)) == exact_to(0.37));
   // The stated rule: zero, negatives and NaN sit on the axis minimum.
-  CHECK(m.to_px(0.0) == Approx(700));
-  CHECK(m.to_px(-5.0) == Approx(700));
-  CHECK(m.to_px(std::nan("")) == Approx(700));
+  CHECK(m.to_px(0.0) == exact_to(700));
+  CHECK(m.to_px(-5.0) == exact_to(700));
+  CHECK(m.to_px(std::nan("")) == exact_to(700));
   // Positive values below the range lie below the edge (clipped when drawn), still finite.
   CHECK(m.to_px(1e-300) > 700);
   CHECK(std::isfinite(m.to_px(1e-300)));
@@ -344,9 +350,9 @@ TEST_CASE("extreme constants: known axes", "[plot]") {
   // Near the top: a constant 1e300 gets +-10 %, ticks every 2e298 from 9e299 to 1e300 (the
   // range's 1.1e300 is beyond kAxisLimit, where ticks stop).
   const LinearTicks t = linear_ticks(linear_range(1e300, 1e300), 6);
-  CHECK(t.step == Approx(2e298));
-  CHECK(t.values.front() == Approx(9e299));
-  CHECK(t.values.back() == Approx(1e300));
+  CHECK(t.step == exact_to(2e298));
+  CHECK(t.values.front() == exact_to(9e299));
+  CHECK(t.values.back() == exact_to(1e300));
   // A step below the normal range is still a nice 1, 2 or 5 (scaled by 10^300 and back).
-  CHECK(nice_step(3e-310) == Approx(5e-310));
+  CHECK(nice_step(3e-310) == exact_to(5e-310));
 }
