@@ -534,21 +534,19 @@ TEST_CASE("mc: runs.csv's max_rate_deg_s, overshoot_pct, n_switches and worst_sl
     // worst_slew_settle_s: the largest 95 % settling time of the slews, each from a switch's step
     // to the next switch's step (excluded) or the end; empty when a slew does not settle (or
     // without switches).
-    std::optional<double> worst;
-    for (std::size_t j = 0; j < switches.size(); ++j) {
+    double worst = 0.0;
+    bool all_settled = !switches.empty();
+    for (std::size_t j = 0; j < switches.size() && all_settled; ++j) {
       const auto s = settling_of(t, e, switches[j], j + 1 < switches.size() ? switches[j + 1] : samples.size());
-      if (!s) {
-        worst.reset();
-        break;
-      }
-      worst = std::max(worst.value_or(0.0), *s);
+      all_settled = s.has_value();
+      if (s) worst = std::max(worst, *s);
     }
     const std::string cell = runs.at(r, "worst_slew_settle_s");
-    REQUIRE(cell.empty() == !worst.has_value());
-    (worst ? settled : unsettled) += switches.size() >= 2;
+    REQUIRE(cell.empty() == !all_settled);
+    (all_settled ? settled : unsettled) += switches.size() >= 2;
     // Measured: equal to the last bit (the same interpolation of the same samples); 1e-14
     // relative allows another order of the operations.
-    if (worst) CHECK(std::stod(cell) == Approx(*worst).epsilon(1e-14));
+    if (all_settled) CHECK(std::stod(cell) == Approx(worst).epsilon(1e-14));
   }
   // The campaign exercises what is checked: runs with several slews (the largest is taken),
   // settled or not, and overshoots.
