@@ -1,6 +1,8 @@
 // marsadcs simulate through the real binary: outputs, exit codes, one-line errors.
 #include <catch2/catch.hpp>
+#include <cctype>
 #include <filesystem>
+#include <sstream>
 
 #include "cli_util.hpp"
 #include "io/trajectory_csv.hpp"
@@ -60,9 +62,10 @@ TEST_CASE("simulate: bad usage and bad input exit 2 with one line and no output"
   CHECK(count_lines(r.err) == 1);
 }
 
-TEST_CASE("every subcommand has --help", "[cli]") {
-  const std::string dir = scratch_dir("cli_help");
-  // The subcommands as the program lists them: the lines after "Subcommands:" in its --help.
+namespace {
+
+// The subcommands as the program lists them: the lines after "Subcommands:" in its --help.
+std::vector<std::string> subcommands(const std::string& dir) {
   const CmdResult top = run_marsadcs("--help", dir);
   REQUIRE(top.exit_code == 0);
   std::vector<std::string> subs;
@@ -71,7 +74,24 @@ TEST_CASE("every subcommand has --help", "[cli]") {
   std::getline(lines, line);
   while (std::getline(lines, line))
     if (line.size() > 2 && line[0] == ' ' && line[2] != ' ') subs.push_back(line.substr(2, line.find(' ', 2) - 2));
-  INFO(top.out);
+  return subs;
+}
+
+// Whether text names the option: opt not followed by another letter, digit or dash (so
+// "--frames" is not found in "--frames-only").
+bool mentions(const std::string& text, const std::string& opt) {
+  for (std::size_t p = text.find(opt); p != std::string::npos; p = text.find(opt, p + 1)) {
+    const std::size_t e = p + opt.size();
+    if (e == text.size() || !(std::isalnum(static_cast<unsigned char>(text[e])) || text[e] == '-')) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("every subcommand has --help", "[cli]") {
+  const std::string dir = scratch_dir("cli_help");
+  const std::vector<std::string> subs = subcommands(dir);
   // The README's 13 (run, simulate, plot, render, report, imgdiff, compare, mc, export, bench,
   // bench-render, bench-plot, bench-mc): a new one only adds to them.
   REQUIRE(subs.size() >= 13);
@@ -84,6 +104,36 @@ TEST_CASE("every subcommand has --help", "[cli]") {
     CHECK_THAT(r.out, Catch::Contains("Usage: ") && Catch::Contains(" " + sub + " [OPTIONS]"));
     CHECK(count_lines(r.out) >= 3);
   }
+}
+
+TEST_CASE("every option in a subcommand's --help is in the README", "[cli]") {
+  const std::string dir = scratch_dir("cli_help_readme");
+  const std::string readme = slurp(std::string(MARSADCS_SOURCE_DIR) + "/README.md");
+  int options = 0;
+  for (const std::string& sub : subcommands(dir)) {
+    const CmdResult r = run_marsadcs(sub + " --help", dir);
+    REQUIRE(r.exit_code == 0);
+    std::istringstream lines(r.out);
+    std::string line;
+    while (std::getline(lines, line)) {
+      // Option lines start "  -h,--help", "  --out TEXT", "  --frames,--no-frames{false}"...
+      const auto at = line.find_first_not_of(' ');
+      if (at != 2 || line[2] != '-') continue;
+      std::size_t p = line.find("--");
+      while (p != std::string::npos) {
+        std::size_t e = p + 2;
+        while (e < line.size() && (std::isalnum(static_cast<unsigned char>(line[e])) || line[e] == '-')) ++e;
+        const std::string opt = line.substr(p, e - p);
+        if (opt != "--help") {
+          INFO(sub << ": " << opt);
+          CHECK(mentions(readme, opt));
+          ++options;
+        }
+        p = line.find(",--", e) == e ? e + 1 : std::string::npos;  // the "--x,--no-x" pairs
+      }
+    }
+  }
+  CHECK(options > 40);
 }
 
 TEST_CASE("simulate with a torque limit writes the saturated column; a bad limit exits 2", "[cli]") {
