@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <tuple>
+#include <vector>
 
 #include "io/files.hpp"
 #include "report/css_embedded.hpp"
@@ -99,6 +101,18 @@ std::string signed_num(double x, int decimals) { return (x > 0 ? "+" : "") + num
 
 std::string opt_s(const std::optional<double>& v, int decimals = 1) {
   return v ? num(*v, decimals) : std::string("not settled");
+}
+
+// The header's settling times: "325 / 319 / 284 s" when all settled, "not settled / 319 s /
+// 284 s" when some did not, "not settled" when none did.
+std::string settling_card(const std::vector<std::optional<double>>& times) {
+  bool all = true, none = true;
+  for (const auto& t : times) (t ? none : all) = false;
+  if (none) return "not settled";
+  std::string text;
+  for (const auto& t : times)
+    text += (text.empty() ? "" : " / ") + (t ? num(*t, 0) + (all ? "" : " s") : std::string("not settled"));
+  return all ? text + " s" : text;
 }
 
 std::string vec3(const Vec3& v, int decimals, double scale = 1.0) {
@@ -266,13 +280,14 @@ class Page {
          std::to_string(n.pass) + " / " + std::to_string(n.pass + n.fail),
          (n.fail ? std::to_string(n.fail) + " failed" : std::string("checks passed")) +
              (n.not_applicable ? ", " + std::to_string(n.not_applicable) + " n/a" : ""));
-    std::string settle, names;
+    std::vector<std::optional<double>> times;
+    std::string names;
     for (Mode m : pointing_modes())
       if (auto* k = kase(Case::single(m))) {
-        settle += (settle.empty() ? "" : " / ") + opt_s(k->metrics.settling_time, 0);
+        times.push_back(k->metrics.settling_time);
         names += (names.empty() ? "" : " / ") + std::string(mode_info(m).short_label);
       }
-    card("", "95 % settling, " + names, settle + " s",
+    card("", "95 % settling, " + names, settling_card(times),
          "3 T<sub>max</sub> = " + num(3 * a_.T_max, 0) + " s" +
              (limited() ? "; torque limit " + limit_text() + " mN m" : std::string()),
          true);

@@ -106,6 +106,28 @@ TEST_CASE("run interrupted midway by SIGTERM leaves the previous run folder as i
   CHECK(temp_folders_beside(out) == 0);
 }
 
+TEST_CASE("the report's header says 'not settled' once per case that did not settle", "[cli][report]") {
+  // 20 s cases: nothing settles (the time constants are 60-120 s); 400 s: everything does.
+  const std::string dir = scratch_dir("run-not-settled");
+  auto header_settling = [&](const std::string& seconds) {
+    const std::string scen = dir + "/s" + seconds + ".toml";
+    std::ofstream(scen) << "[simulation]\nmission_duration = " << seconds << "\nmode_duration = " << seconds << "\n";
+    const std::string out = dir + "/out" + seconds;
+    const CmdResult r = run_marsadcs("run --scenario '" + scen + "' --out '" + out + "' --size 160x90 --no-frames --no-video", dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const std::string html = slurp(out + "/index.html");
+    const std::string label = "95 % settling, Sun / Nadir / GMO</span><span class=\"value\">";
+    const auto at = html.find(label);
+    REQUIRE(at != std::string::npos);
+    const auto b = at + label.size();
+    return html.substr(b, html.find('<', b) - b);
+  };
+  CHECK(header_settling("20.0") == "not settled");
+  const std::string settled = header_settling("400.0");
+  CHECK_THAT(settled, Catch::Matches("[0-9]+ / [0-9]+ / [0-9]+ s"));
+}
+
 TEST_CASE("run refuses bad input with one line and touches nothing", "[cli]") {
   const std::string dir = scratch_dir("run-bad");
   // A folder that is not a run folder is never replaced.
