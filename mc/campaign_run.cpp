@@ -26,7 +26,61 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+std::string trimmed(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(" \t\r") - b + 1);
+}
+
+// The table a header line opens ("[dispersions]  # ..." -> "dispersions"), or "" for another line.
+std::string table_of(const std::string& line) {
+  const std::string t = trimmed(line.substr(0, line.find('#')));
+  if (t.size() < 2 || t.front() != '[' || t.back() != ']' || t[1] == '[') return "";
+  return trimmed(t.substr(1, t.size() - 2));
+}
+
+// Whether a line of a table sets key ("runs = 5", "runs=5 # ...").
+bool sets_key(const std::string& line, const std::string& key) {
+  const std::string t = trimmed(line);
+  return t.compare(0, key.size(), key) == 0 && trimmed(t.substr(key.size())).rfind('=', 0) == 0;
+}
+
 }  // namespace
+
+std::string campaign_text_as_run(const Campaign& c, long runs, std::uint64_t seed) {
+  // A seed TOML cannot hold (above 2^63 - 1) stays as the file has it: provenance.toml's command has it.
+  const bool set_runs = !c.has_runs || c.runs != runs;
+  const bool set_seed = (!c.has_seed || c.seed != seed) && seed <= std::uint64_t(std::numeric_limits<std::int64_t>::max());
+  if (!set_runs && !set_seed) return c.text;
+  std::vector<std::string> lines;
+  std::istringstream in(c.text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const std::string runs_line = "runs = " + std::to_string(runs), seed_line = "seed = " + std::to_string(seed);
+  std::string table;
+  std::ptrdiff_t header = -1;
+  bool runs_done = !set_runs, seed_done = !set_seed;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    if (const std::string t = table_of(lines[i]); !t.empty()) {
+      table = t;
+      if (t == "dispersions") header = std::ptrdiff_t(i);
+    } else if (table == "dispersions") {
+      if (set_runs && sets_key(lines[i], "runs")) lines[i] = runs_line, runs_done = true;
+      if (set_seed && sets_key(lines[i], "seed")) lines[i] = seed_line, seed_done = true;
+    }
+  }
+  std::vector<std::string> add;
+  if (!runs_done) add.push_back(runs_line);
+  if (!seed_done) add.push_back(seed_line);
+  if (header >= 0) {
+    lines.insert(lines.begin() + header + 1, add.begin(), add.end());
+  } else if (!add.empty()) {
+    lines.push_back("[dispersions]");
+    lines.insert(lines.end(), add.begin(), add.end());
+  }
+  std::string out;
+  for (const std::string& l : lines) out += l + "\n";
+  return out;
+}
 
 std::string plan_to_text(const McPlan& plan) {
   const toml::table t{{"campaign_text", plan.campaign.text},
@@ -162,7 +216,7 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
   OutputFolder folder(result.out, OutputKind::mc);
   const std::string dir = folder.path();
   in_output_folder(dir, result.out, [&] {
-    write_atomically(dir + "/scenario.toml", [&](std::ostream& o) { o << c.text; });
+    write_atomically(dir + "/scenario.toml", [&](std::ostream& o) { o << campaign_text_as_run(c, plan.runs, plan.seed); });
     write_atomically(dir + "/runs.csv", [&](std::ostream& o) { write_runs_csv(o, c, plan.kase, br.rows); });
     write_atomically(dir + "/summary.csv", [&](std::ostream& o) { write_summary_csv(o, result.summary); });
 

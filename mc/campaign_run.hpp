@@ -45,6 +45,11 @@ struct McResult {
 /// The plan as text for another process (an MPI rank): the campaign file's text and source and
 /// every decided option, as TOML. plan_from_text reads it back; the campaign is parsed from its
 /// text again (every rank needs the parsed tables), never from the command line or the file.
+/// The campaign file's text with [dispersions] runs and seed set to the values the campaign ran
+/// with (--runs and --seed override the file's; an absent key is written), every other line as
+/// the file has it: what the campaign folder's scenario.toml holds.
+std::string campaign_text_as_run(const Campaign& c, long runs, std::uint64_t seed);
+
 std::string plan_to_text(const McPlan& plan);
 McPlan plan_from_text(const std::string& text);
 

@@ -556,6 +556,38 @@ TEST_CASE("mc: runs.csv's max_rate_deg_s, overshoot_pct, n_switches and worst_sl
   CHECK(with_overshoot > 0);
 }
 
+TEST_CASE("a campaign folder's scenario.toml holds the runs and seed it ran with; compare sees a new seed",
+          "[mc][cli]") {
+  // In the file's [dispersions] table (comments and other lines kept), or added to it.
+  const Campaign with = parse_campaign("[dispersions]\nruns = 24   # few\nseed = 3\n[dispersions.lmo.theta0]\n"
+                                       "distribution = 'uniform'\nmin = 0.0\nmax = 10.0\n",
+                                       "c.toml", true);
+  CHECK(campaign_text_as_run(with, 24, 3) == with.text);  // as the file says: unchanged
+  const std::string as_run = campaign_text_as_run(with, 7, 11);
+  CHECK_THAT(as_run, Catch::Contains("[dispersions]\nruns = 7\nseed = 11\n[dispersions.lmo.theta0]\n"));
+  const Campaign back = parse_campaign(as_run, "c.toml", true);
+  CHECK(back.runs == 7);
+  CHECK(back.seed == 11);
+  // No [dispersions] table of its own (only sub-tables): one is added.
+  const Campaign without = parse_campaign("[dispersions.lmo.theta0] # phase\ndistribution = 'uniform'\nmin = 0.0\nmax = 10.0\n",
+                                          "c.toml", true);
+  const Campaign added = parse_campaign(campaign_text_as_run(without, 5, 2), "c.toml", true);
+  CHECK((added.has_runs && added.runs == 5 && added.has_seed && added.seed == 2));
+  CHECK(added.dispersions.size() == 1);
+
+  const std::string dir = scratch_dir("mc_scenario_as_run");
+  const std::string c = write_campaign(dir);  // runs = 24, seed = 3
+  for (const char* seed : {"3", "4"})
+    REQUIRE(run_marsadcs("mc --scenario '" + c + "' --runs 6 --seed " + seed + " --worst 0 --out '" + dir + "/s" + seed + "'", dir)
+                .exit_code == 0);
+  const Campaign s4 = parse_campaign(slurp(dir + "/s4/scenario.toml"), "scenario.toml", true);
+  CHECK(s4.runs == 6);
+  CHECK(s4.seed == 4);
+  const auto cmp = run_marsadcs("compare '" + dir + "/s3' '" + dir + "/s4' --out '" + dir + "/cmp'", dir);
+  CHECK_THAT(cmp.out, Catch::Contains("1 scenario key changed"));
+  CHECK_THAT(slurp(dir + "/cmp/index.html"), Catch::Contains("dispersions.seed"));
+}
+
 TEST_CASE("mc: the worst run's folder holds its scenario, trajectory, plots and key frames", "[mc][cli][gl]") {
   const std::string dir = scratch_dir("mc_worst");
   const std::string c = write_campaign(dir);
