@@ -7,8 +7,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "cli_util.hpp"
 #include "io/sha256.hpp"
+#include "process_util.hpp"
 
 using namespace marsadcs;
 using namespace marsadcs::test;
@@ -81,39 +81,51 @@ TEST_CASE("run interrupted midway by SIGTERM leaves the previous run folder as i
   const std::string dir = scratch_dir("run-interrupt");
   const fs::path out = fs::path(dir) / "out";
   fake_previous_run(out);
-  const pid_t pid = ::fork();
-  REQUIRE(pid >= 0);
-  if (pid == 0) {
-    ::freopen("/dev/null", "w", stdout);
-    ::freopen((dir + "/stderr.txt").c_str(), "w", stderr);
-    ::execl(MARSADCS_BIN, MARSADCS_BIN, "run", "--out", out.c_str(), static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // Wait until the work is under way (the temporary folder holds the CSVs), then stop it.
-  bool started = false;
-  for (int i = 0; i < 600 && !started; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    for (const auto& e : fs::directory_iterator(dir))
-      if (e.path().filename().string().rfind("out.tmp-", 0) == 0 && fs::exists(e.path() / "mission" / "mission.csv"))
-        started = true;
-  }
-  REQUIRE(started);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const fs::path log = fs::path(dir) / "log";
+  const pid_t pid = spawn_marsadcs({"run", "--out", out.string()}, log);
+  // Midway: the first plot or render task has finished (its progress line on stderr) while the
+  // others (the videos: minutes of work) are still going. No sleep decides it.
   int status = 0;
-  REQUIRE(::waitpid(pid, &status, WNOHANG) == 0);  // still running: the signal lands midway
+  const bool midway = wait_for_event(pid, file_contains(log / "stderr", "plots and renders: 1/"),
+                                     "the first finished plot/render task", &status);
+  INFO("stderr: " << slurp((log / "stderr").string()));
+  REQUIRE(midway);  // else the run ended before its first task finished
+  REQUIRE(slurp((log / "stderr").string()).find("writing the report") == std::string::npos);
   const auto t0 = std::chrono::steady_clock::now();
   ::kill(pid, SIGTERM);
-  REQUIRE(::waitpid(pid, &status, 0) == pid);
+  status = wait_for_exit(pid, "the run after SIGTERM");
   std::printf("run stopped %.3f s after SIGTERM\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   REQUIRE(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 128 + SIGTERM);
-  CHECK(has(slurp(dir + "/stderr.txt"), "left as it was"));
+  CHECK(has(slurp((log / "stderr").string()), "left as it was"));
   // The previous run untouched, nothing half-written, no temporary folder.
   CHECK(slurp((out / "sentinel.txt").string()) == "from the previous run");
   CHECK(slurp((out / "provenance.toml").string()) == "version = \"previous\"\ncommand = \"marsadcs run\"\n");
   CHECK(slurp((out / "index.html").string()) == "previous");
   CHECK(temp_folders_beside(out) == 0);
+}
+
+TEST_CASE("the report's header says 'not settled' once per case that did not settle", "[cli][report]") {
+  // 20 s cases: nothing settles (the time constants are 60-120 s); 400 s: everything does.
+  const std::string dir = scratch_dir("run-not-settled");
+  auto header_settling = [&](const std::string& seconds) {
+    const std::string scen = dir + "/s" + seconds + ".toml";
+    std::ofstream(scen) << "[simulation]\nmission_duration = " << seconds << "\nmode_duration = " << seconds << "\n";
+    const std::string out = dir + "/out" + seconds;
+    const CmdResult r = run_marsadcs("run --scenario '" + scen + "' --out '" + out + "' --size 160x90 --no-frames --no-video", dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const std::string html = slurp(out + "/index.html");
+    const std::string label = "95 % settling, Sun / Nadir / GMO</span><span class=\"value\">";
+    const auto at = html.find(label);
+    REQUIRE(at != std::string::npos);
+    const auto b = at + label.size();
+    return html.substr(b, html.find('<', b) - b);
+  };
+  CHECK(header_settling("20.0") == "not settled");
+  const std::string settled = header_settling("400.0");
+  CHECK_THAT(settled, Catch::Matches("[0-9]+ / [0-9]+ / [0-9]+ s"));
 }
 
 TEST_CASE("run refuses bad input with one line and touches nothing", "[cli]") {
