@@ -6,6 +6,7 @@
 #include "analysis/analysis.hpp"
 #include "analysis/metrics.hpp"
 #include "engine/modes.hpp"
+#include "mc/stats.hpp"
 
 namespace marsadcs {
 
@@ -39,6 +40,12 @@ const std::vector<MetricInfo>& metric_table() {
       add(ModeMetric::stability_p99_deg_s, "stability_p99_deg_s", "rate error p99", "deg/s", "time-weighted p99 of |\u03c9_{B/R}|");
       add(ModeMetric::stability_fraction, "stability_fraction", "share within stability", "-", "share of the counted time with the rate error within stability_deg_s");
     }
+    t.push_back({knowledge_metric(KnowledgeMetric::knowledge_p99_deg), "knowledge_p99_deg", "knowledge error p99", "deg",
+                 false, "99th percentile over the samples of the attitude knowledge error |\u03b4\u03b8| (estimate against truth)",
+                 Mode::none, false, true});
+    t.push_back({knowledge_metric(KnowledgeMetric::nees_mean), "nees_mean", "mean NEES", "-", false,
+                 "mean over the samples of the filter's normalised estimation error squared (6 when consistent)",
+                 Mode::none, false, true});
     return t;
   }();
   return full;
@@ -50,15 +57,20 @@ Metric mode_metric(Mode m, ModeMetric k) {
   return Metric(int(Metric::in_spec_fraction) + 1 + int(pos) * kModeMetricCount + int(k));
 }
 
+Metric knowledge_metric(KnowledgeMetric k) {
+  return Metric(int(Metric::in_spec_fraction) + 1 + int(pointing_modes().size()) * kModeMetricCount + int(k));
+}
+
 const MetricInfo& metric_info(Metric m) { return metric_table()[static_cast<int>(m)]; }
 
-std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds) {
+std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds, bool estimator) {
   const bool any = std::any_of(bounds.begin(), bounds.end(), [](const auto& b) { return b.has_value(); });
   std::vector<Metric> out;
   for (const MetricInfo& m : metric_table()) {
     if (m.mission_only && !c.mission) continue;
     if (m.metric == Metric::in_spec_fraction && !any) continue;
     if (m.mode != Mode::none && !bounds[std::size_t(m.mode)]) continue;
+    if (m.estimator && !estimator) continue;
     out.push_back(m.metric);
   }
   return out;
@@ -80,7 +92,7 @@ const char* status_name(RunStatus s) {
 }
 
 RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                       const ModeBoundsSet& bounds) {
+                       const ModeBoundsSet& bounds, const std::vector<EstimateSample>* estimates) {
   RunMetrics r;
   auto set = [&](Metric m, std::optional<double> v) { r.value[static_cast<int>(m)] = v; };
   const CaseMetrics acq = window_metrics(samples, samples.front().t, acquisition_end(c, samples, events));
@@ -94,6 +106,17 @@ RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::ve
   set(Metric::peak_u_Nm, peak_u);
   set(Metric::max_rate_deg_s, std::sqrt(rate2) / kDeg);
   set(Metric::final_error_deg, pointing_error_deg(samples.back()));
+  if (estimates && !estimates->empty()) {
+    std::vector<double> angle;
+    double nees = 0.0;
+    for (const EstimateSample& e : *estimates) {
+      angle.push_back(e.knowledge_B.norm() / kDeg);
+      nees += e.nees;
+    }
+    std::sort(angle.begin(), angle.end());
+    set(knowledge_metric(KnowledgeMetric::knowledge_p99_deg), percentile_sorted(angle, 0.99));
+    set(knowledge_metric(KnowledgeMetric::nees_mean), nees / double(estimates->size()));
+  }
   if (c.mission) {
     set(Metric::n_switches, double(events.size()));
     std::optional<double> worst;

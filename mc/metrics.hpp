@@ -29,15 +29,21 @@ struct MetricInfo {
   std::string description;  // one sentence for the page
   Mode mode = Mode::none;   // a per-mode metric's mode
   bool windowed = false;    // measured over mode windows: defined only when they counted time
+  bool estimator = false;   // defined with an estimator ([sensors]) only
 };
 /// The metrics in column order (index = Metric value).
 const std::vector<MetricInfo>& metric_table();
 const MetricInfo& metric_info(Metric m);
 /// Number of metrics in the table.
 inline int metric_count() { return int(metric_table().size()); }
+/// The estimator's metrics (after the per-mode ones in the table): knowledge_p99_deg, nees_mean.
+enum class KnowledgeMetric : int { knowledge_p99_deg, nees_mean };
+Metric knowledge_metric(KnowledgeMetric k);
+
 /// The metrics of a case (the mission has the two switch metrics too) and, when some mode has
-/// bounds, in_spec_fraction and the per-mode metrics of every mode with bounds.
-std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds = {});
+/// bounds, in_spec_fraction and the per-mode metrics of every mode with bounds; with an
+/// estimator its two metrics last.
+std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds = {}, bool estimator = false);
 /// Metric by name; nullptr when unknown.
 const MetricInfo* find_metric(const std::string& name);
 
@@ -60,7 +66,9 @@ struct RunMetrics {
 /// slew does not settle before the next switch); with bounds, the per-mode metrics of the modes
 /// with bounds (MODE_counted_s 0 and the others nullopt when a mode counted no time) and
 /// in_spec_fraction.
+/// With estimates (an estimator): knowledge_p99_deg, the 99th percentile over the samples of the
+/// knowledge error angle |dtheta|, and nees_mean, the mean NEES over the samples.
 RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                       const ModeBoundsSet& bounds = {});
+                       const ModeBoundsSet& bounds = {}, const std::vector<EstimateSample>* estimates = nullptr);
 
 }  // namespace marsadcs

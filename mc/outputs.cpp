@@ -9,7 +9,7 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
   CampaignSummary s;
   s.runs = rows.size();
   for (const RunRow& r : rows) s.ok += r.metrics.status == RunStatus::ok;
-  for (Metric m : case_metrics_list(kase, c.mode_bounds)) {
+  for (Metric m : case_metrics_list(kase, c.mode_bounds, c.nominal.has_estimator())) {
     std::vector<double> v;
     for (const RunRow& r : rows)
       if (auto x = r.metrics.get(m)) v.push_back(*x);
@@ -37,11 +37,27 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
     s.requirements.push_back(pass_stat("req_" + c.requirements[k].metric, &c.requirements[k],
                                        [k](const RunRow& r) { return r.req[k]; }));
   s.requirements.push_back(pass_stat("pass", nullptr, [](const RunRow& r) { return r.pass; }));
+  if (c.nominal.has_estimator()) {
+    // Filter consistency: N times the mean over the ok runs of their time-averaged NEES against
+    // the two-sided 95 % interval of chi-square with 6 N degrees of freedom.
+    FilterConsistency f;
+    for (const RunRow& r : rows)
+      if (auto v = r.metrics.get(knowledge_metric(KnowledgeMetric::nees_mean)); v && r.metrics.status == RunStatus::ok)
+        f.mean += *v, ++f.runs;
+    if (f.runs > 0) {
+      f.mean /= double(f.runs);
+      const auto [lo, hi] = chi_square_interval(6.0 * double(f.runs), 0.95);
+      f.lo = lo / double(f.runs);
+      f.hi = hi / double(f.runs);
+      f.consistent = f.mean >= f.lo && f.mean <= f.hi;
+      s.filter = f;
+    }
+  }
   return s;
 }
 
 void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows) {
-  const auto metrics = case_metrics_list(kase, c.mode_bounds);
+  const auto metrics = case_metrics_list(kase, c.mode_bounds, c.nominal.has_estimator());
   o << "run,seed";
   for (const auto& col : c.columns()) o << "," << col;
   for (Metric m : metrics) o << "," << metric_info(m).name;
@@ -73,6 +89,10 @@ void write_summary_csv(std::ostream& o, const CampaignSummary& s) {
   for (const NotExercised& ne : s.not_exercised) o << "not_exercised_" << mode_name(ne.mode) << ",,,,,,,,,," << ne.runs << ",,\n";
   for (const PassStat& p : s.requirements)
     o << p.name << ",,,,,,,,,," << p.n << "," << format_double(p.fraction) << "," << format_double(p.lower95) << "\n";
+  // With an estimator: the campaign's mean NEES, the interval in min and max, pass 0/1.
+  if (s.filter)
+    o << "filter_consistency," << format_double(s.filter->mean) << ",," << format_double(s.filter->lo) << ",,,,,,"
+      << format_double(s.filter->hi) << "," << s.filter->runs << "," << (s.filter->consistent ? 1 : 0) << ",\n";
 }
 
 }  // namespace marsadcs

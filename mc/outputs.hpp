@@ -1,6 +1,7 @@
 #pragma once
 /// The campaign's files: runs.csv (one row per run, in run order) and summary.csv (statistics
 /// per metric, pass fractions per requirement), both functions of the rows alone.
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -26,11 +27,20 @@ struct NotExercised {
   std::size_t runs = 0;  // ok runs with MODE_counted_s = 0
 };
 
+/// With an estimator: the runs' time-averaged NEES against chi-square bounds.
+struct FilterConsistency {
+  double mean = 0.0;       // mean over the ok runs of nees_mean
+  double lo = 0.0, hi = 0.0;  // the two-sided 95 % interval of chi2(6 N) / N
+  std::size_t runs = 0;    // N: ok runs
+  bool consistent = false;
+};
+
 struct CampaignSummary {
   std::vector<std::pair<Metric, SummaryStats>> metrics;  // the case's metrics, in table order
   std::vector<NotExercised> not_exercised;               // per mode with bounds, in mode order
   std::vector<PassStat> requirements;                   // per requirement, then "pass"
   std::size_t runs = 0, ok = 0;                          // runs, runs that did not diverge or fail
+  std::optional<FilterConsistency> filter;              // with an estimator only
 };
 
 /// Reduced in run order from the rows.
@@ -43,7 +53,8 @@ void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::ve
 /// summary.csv: metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95. Metric
 /// rows leave the pass cells empty; not_exercised_MODE rows (per mode with bounds) fill only n,
 /// the runs that counted no time in it; requirement rows (req_NAME, pass) fill only n and the
-/// pass cells.
+/// pass cells; with an estimator a last row filter_consistency: mean = the mean NEES, min and
+/// max = the 95 % interval, n = the runs, pass_fraction = 1 when inside, else 0.
 void write_summary_csv(std::ostream& o, const CampaignSummary& s);
 
 }  // namespace marsadcs

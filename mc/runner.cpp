@@ -16,6 +16,7 @@ double campaign_duration(const Campaign& c, Case kase) { return case_duration(c.
 
 RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::vector<Sample>& buffer,
                Envelope* env) {
+  std::vector<EstimateSample> estimates;
   RunRow row;
   row.run = run;
   row.key = run_key(seed, std::uint64_t(run));
@@ -24,8 +25,12 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::
   std::vector<SwitchEvent> events;
   buffer.clear();
   try {
-    simulate_each(d.scenario, kase, std::nullopt, [&](const Sample& x) { buffer.push_back(x); },
-                  kase.mission ? &events : nullptr);
+    simulate_each_log(d.scenario, kase, std::nullopt,
+                      [&](const StepLog& x) {
+                        buffer.push_back(x.sample);
+                        if (x.estimate) estimates.push_back(*x.estimate);
+                      },
+                      kase.mission ? &events : nullptr);
   } catch (const SimulationError& e) {
     row.metrics.status = RunStatus::diverged;
     row.metrics.error = e.what();
@@ -34,7 +39,7 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::
     row.metrics.error = e.what();
   }
   if (row.metrics.status == RunStatus::ok) {
-    row.metrics = measure_run(kase, buffer, events, c.mode_bounds);
+    row.metrics = measure_run(kase, buffer, events, c.mode_bounds, &estimates);
     if (env)
       for (const Sample& x : buffer) env->add_sigma2(x.t, x.sigma_BR.squaredNorm());
   }

@@ -1,6 +1,7 @@
 #include "mc/stats.hpp"
 
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/special_functions/beta.hpp>
 #include <cmath>
 
@@ -109,6 +110,12 @@ double Envelope::quantile(int i, double q) const {
     if (double(cum) >= need) return std::min(upper_edge(j), max(i));
   }
   return max(i);
+}
+
+std::pair<double, double> chi_square_interval(double dof, double probability) {
+  const boost::math::chi_squared chi2(dof);
+  const double tail = 0.5 * (1.0 - probability);
+  return {boost::math::quantile(chi2, tail), boost::math::quantile(chi2, 1.0 - tail)};
 }
 
 }  // namespace marsadcs

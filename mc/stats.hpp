@@ -25,6 +25,9 @@ double percentile_sorted(std::span<const double> sorted, double p);
 
 /// Lower bound L of the pass probability with confidence 95 %: P(X >= k | n, L) = 0.05 (one-sided
 /// Clopper-Pearson, the 5 % quantile of Beta(k, n - k + 1)); 0 when k = 0.
+/// The two-sided interval of chi-square with dof degrees of freedom holding `probability`.
+std::pair<double, double> chi_square_interval(double dof, double probability);
+
 double clopper_pearson_lower(std::size_t k, std::size_t n, double confidence = 0.95);
 
 /// Pointing-error histograms per time bin: time bins of equal width over [0, duration], error
