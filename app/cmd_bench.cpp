@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "engine/simulate.hpp"
 
 namespace marsadcs::app {
@@ -58,14 +59,14 @@ int run_bench(const BenchOptions& opt) {
   Scenario s = paper_scenario();
   s.dt = opt.dt;
   validate(s);
-  std::printf("engine benchmark, mission case, %g s simulated\n", s.mission_duration);
+  std::fprintf(own_stdout(), "engine benchmark, mission case, %g s simulated\n", s.mission_duration);
   long steps = 0;
   double checksum = 0.0;
   const double best_ns = ns_per_step(s, opt.repeats, steps, checksum);
-  std::printf("  dt = %g s: %ld steps, best of %d: %.1f ns/step (orbits, mode, reference, control, RK4)\n",
+  std::fprintf(own_stdout(), "  dt = %g s: %ld steps, best of %d: %.1f ns/step (orbits, mode, reference, control, RK4)\n",
               s.dt, steps, opt.repeats, best_ns);
   const double wheel_ns = ns_per_step(pyramid_scenario(opt.dt), opt.repeats, steps, checksum);
-  std::printf("  dt = %g s: %ld steps, best of %d: %.1f ns/step with four reaction wheels (%.2fx the paper case)\n",
+  std::fprintf(own_stdout(), "  dt = %g s: %ld steps, best of %d: %.1f ns/step with four reaction wheels (%.2fx the paper case)\n",
               s.dt, steps, opt.repeats, wheel_ns, wheel_ns / best_ns);
   // Whole mission at the paper's step, with the Trajectory in memory.
   s.dt = 1.0;
@@ -77,8 +78,8 @@ int run_bench(const BenchOptions& opt) {
     best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(clock::now() - t0).count());
     n = tr.samples.size();
   }
-  std::printf("  dt = 1 s: whole mission (%zu samples, events located) in %.3f ms\n", n, best_ms);
-  std::printf("  (checksum %.6f)\n", checksum);
+  std::fprintf(own_stdout(), "  dt = 1 s: whole mission (%zu samples, events located) in %.3f ms\n", n, best_ms);
+  std::fprintf(own_stdout(), "  (checksum %.6f)\n", checksum);
   return 0;
 }
 

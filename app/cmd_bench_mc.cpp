@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "mc/runner.hpp"
 #include "pipeline/run.hpp"
 #include "paper_mc_embedded.hpp"
@@ -31,7 +32,7 @@ int run_bench_mc(const BenchMcOptions& o) {
                                         : load_campaign(o.scenario, true);
   const int cores = std::max(1, int(std::thread::hardware_concurrency()));
   const int jobs = o.jobs > 0 ? o.jobs : cores;
-  std::printf("campaign benchmark: %s, mission case, dt = %g s, %ld runs, %zu dispersed columns\n", c.source.c_str(),
+  std::fprintf(own_stdout(), "campaign benchmark: %s, mission case, dt = %g s, %ld runs, %zu dispersed columns\n", c.source.c_str(),
               c.nominal.dt, o.runs, c.columns().size());
   // The engine alone: the nominal mission, best of 5.
   double engine = 1e300;
@@ -40,7 +41,7 @@ int run_bench_mc(const BenchMcOptions& o) {
     const Trajectory tr = simulate(c.nominal, Case::full_mission());
     engine = std::min(engine, seconds_since(t0));
   }
-  std::printf("  engine alone: one mission in %.3f ms = %.0f missions/s per core\n", 1e3 * engine, 1.0 / engine);
+  std::fprintf(own_stdout(), "  engine alone: one mission in %.3f ms = %.0f missions/s per core\n", 1e3 * engine, 1.0 / engine);
   double one = 0.0;
   for (int j : {1, jobs}) {
     if (j == 1 && one > 0) continue;
@@ -49,13 +50,13 @@ int run_bench_mc(const BenchMcOptions& o) {
     const BatchResult r = run_batch(b, nullptr);
     const double s = seconds_since(t0);
     if (j == 1) one = s;
-    std::printf("  %d job%s: %ld runs in %.2f s = %.0f missions/s (draw, simulate, metrics, envelope)%s\n", j, j == 1 ? "" : "s",
+    std::fprintf(own_stdout(), "  %d job%s: %ld runs in %.2f s = %.0f missions/s (draw, simulate, metrics, envelope)%s\n", j, j == 1 ? "" : "s",
                 o.runs, s, double(o.runs) / s, j == 1 ? "" : ("; " + std::to_string(one / s).substr(0, 4) + "x one job").c_str());
     if (r.rows.size() != std::size_t(o.runs)) return 1;
   }
   rusage self{};
   ::getrusage(RUSAGE_SELF, &self);
-  std::printf("  peak memory: %.0f MB (rows of %ld runs + per-thread buffers and envelopes)\n", self.ru_maxrss / 1024.0, o.runs);
+  std::fprintf(own_stdout(), "  peak memory: %.0f MB (rows of %ld runs + per-thread buffers and envelopes)\n", self.ru_maxrss / 1024.0, o.runs);
   return 0;
 }
 

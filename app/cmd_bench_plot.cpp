@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "render/plots/plot_draw.hpp"
 #include "render/plots/plots.hpp"
 
@@ -37,11 +38,11 @@ int run_bench_plot(const BenchPlotOptions& opt) {
   po.width = w;
   po.height = h;
   po.title_prefix = "Mission";
-  std::printf("plot benchmark: mission case, %zu samples per series, %zu switch events, %dx%d\n",
+  std::fprintf(own_stdout(), "plot benchmark: mission case, %zu samples per series, %zu switch events, %dx%d\n",
               tr.samples.size(), tr.events.size(), w, h);
   // The machine is shared: wall times include waiting for a core; CPU time is the work done.
   double load[1] = {0};
-  if (getloadavg(load, 1) == 1) std::printf("  load average before: %.2f\n", load[0]);
+  if (getloadavg(load, 1) == 1) std::fprintf(own_stdout(), "  load average before: %.2f\n", load[0]);
 
   // Whole write_plots (GL context, fonts, layout, drawing, read-back, PNG encoding).
   double best = 1e300;
@@ -52,10 +53,10 @@ int run_bench_plot(const BenchPlotOptions& opt) {
     files = write_plots(tr.samples, tr.events, dir, po).size();
     const double ms = ms_since(t0);
     best = std::min(best, ms);
-    std::printf("  run %d: %zu PNGs in %.1f ms wall, %.1f ms CPU (all threads)\n", r + 1, files, ms,
+    std::fprintf(own_stdout(), "  run %d: %zu PNGs in %.1f ms wall, %.1f ms CPU (all threads)\n", r + 1, files, ms,
                 cpu_ms() - cpu0);
   }
-  std::printf("  best of %d: %.1f ms for all %zu plots (target < 1000 ms) -> %s\n", opt.repeats, best, files, dir.c_str());
+  std::fprintf(own_stdout(), "  best of %d: %.1f ms for all %zu plots (target < 1000 ms) -> %s\n", opt.repeats, best, files, dir.c_str());
 
   // Where the time goes, with one renderer kept alive.
   auto t0 = clock::now();
@@ -76,11 +77,11 @@ int run_bench_plot(const BenchPlotOptions& opt) {
     std::snprintf(buf, sizeof buf, " %s %.0f", f.file.c_str(), ms);
     per_figure += buf;
   }
-  std::printf("  parts: GL context + font atlas %.1f ms, layout/decimation %.1f ms, draw + read-back %.1f ms "
+  std::fprintf(own_stdout(), "  parts: GL context + font atlas %.1f ms, layout/decimation %.1f ms, draw + read-back %.1f ms "
               "(PNG encoding overlaps on a second thread)\n",
               setup_ms, layout_ms, draw_ms);
-  std::printf("  draw + read-back per figure [ms]:%s\n", per_figure.c_str());
-  std::printf("  renderer: %s\n", renderer.renderer().c_str());
+  std::fprintf(own_stdout(), "  draw + read-back per figure [ms]:%s\n", per_figure.c_str());
+  std::fprintf(own_stdout(), "  renderer: %s\n", renderer.renderer().c_str());
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "render/frames/frames.hpp"
 
 namespace marsadcs::app {
@@ -45,16 +46,16 @@ int run_bench_render(const BenchRenderOptions& opt) {
   r.frames_dir = (std::filesystem::temp_directory_path() / ("marsadcs-bench-render-" + std::to_string(::getpid()))).string();
   r.video_path = opt.video;
   r.progress = false;
-  std::printf("render benchmark: %d frames %dx%d, %dx MSAA, PNG writing%s included, paper mission\n",
+  std::fprintf(own_stdout(), "render benchmark: %d frames %dx%d, %dx MSAA, PNG writing%s included, paper mission\n",
               opt.frames, w, h, r.msaa, opt.video.empty() ? "" : " and H.264 video");
   const double rss_before = peak_rss_mb();
   const RenderStats st = render_frames(s, tr.samples, tr.events, r);
-  std::printf("  %d frames in %.2f s: %.1f frames/s end to end (context, map, shaders included)\n", st.frames,
+  std::fprintf(own_stdout(), "  %d frames in %.2f s: %.1f frames/s end to end (context, map, shaders included)\n", st.frames,
               st.seconds, st.frames / std::max(st.seconds, 1e-9));
-  std::printf("  peak RSS %.0f MB (%.0f MB before rendering)\n", peak_rss_mb(), rss_before);
-  std::printf("  renderer: %s, Mars map: %s\n", st.renderer.c_str(), st.mars_map.c_str());
+  std::fprintf(own_stdout(), "  peak RSS %.0f MB (%.0f MB before rendering)\n", peak_rss_mb(), rss_before);
+  std::fprintf(own_stdout(), "  renderer: %s, Mars map: %s\n", st.renderer.c_str(), st.mars_map.c_str());
   if (opt.keep)
-    std::printf("  frames kept in %s\n", r.frames_dir.c_str());
+    std::fprintf(own_stdout(), "  frames kept in %s\n", r.frames_dir.c_str());
   else
     std::filesystem::remove_all(r.frames_dir);
   return 0;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "io/files.hpp"
 #include "pipeline/compare.hpp"
 
@@ -29,9 +30,9 @@ void bind(CLI::App* sub, CompareOptions& o) {
 int run_compare_command(const CompareOptions& o) {
   const CompareModel m = run_compare(o.plan);
   if (o.verbose)
-    for (const std::string& line : difference_lines(m)) std::printf("%s\n", line.c_str());
-  std::printf("%s -> %s/index.html\n", compare_summary(m).c_str(), o.plan.out.c_str());
-  std::fflush(stdout);
+    for (const std::string& line : difference_lines(m)) std::fprintf(own_stdout(), "%s\n", line.c_str());
+  std::fprintf(own_stdout(), "%s -> %s/index.html\n", compare_summary(m).c_str(), o.plan.out.c_str());
+  std::fflush(own_stdout());
   return m.differs() ? 1 : 0;
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
 #include "render/gl/imgdiff.hpp"
@@ -92,12 +93,12 @@ int run_imgdiff(const ImgdiffOptions& opt) {
     if (r.status == PairStatus::error)
       std::fprintf(stderr, "%s\n", line.c_str());
     else if (!(opt.quiet && r.status == PairStatus::within))
-      std::printf("%s\n", line.c_str());
+      std::fprintf(own_stdout(), "%s\n", line.c_str());
   }
   if (results.size() > 1 || missing > 0)
-    std::printf("imgdiff: %zu pairs: %d within tolerance, %d different, %d missing, %d errors\n",
+    std::fprintf(own_stdout(), "imgdiff: %zu pairs: %d within tolerance, %d different, %d missing, %d errors\n",
                 results.size(), within, different, missing, errors);
-  std::fflush(stdout);
+  std::fflush(own_stdout());
   return exit_code(results);
 }
 

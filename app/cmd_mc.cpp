@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "io/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "mc/campaign_run.hpp"
@@ -75,7 +76,7 @@ McPlan plan_from(const McOptions& o) {
 // --draw: run I's scenario on stdout.
 int print_draw(const McPlan& plan, long run) {
   const Draw d = draw_run(plan.campaign, plan.seed, std::uint64_t(run));
-  std::printf("# run %ld of campaign %s, seed %llu (marsadcs mc --draw)\n%s", run, plan.campaign.source.c_str(),
+  std::fprintf(own_stdout(), "# run %ld of campaign %s, seed %llu (marsadcs mc --draw)\n%s", run, plan.campaign.source.c_str(),
               static_cast<unsigned long long>(plan.seed), scenario_to_toml(d.scenario).c_str());
   return 0;
 }
@@ -88,13 +89,13 @@ int run_plan(const McPlan& plan, const McParts& parts) {
     const McResult r = run_mc(plan, [&](const std::string& text) { progress.line(text); }, parts);
     progress.done();
     const PassStat& all = r.summary.requirements.back();
-    std::printf("campaign: %s/index.html  (%zu runs, %zu ok", r.out.c_str(), r.summary.runs, r.summary.ok);
+    std::fprintf(own_stdout(), "campaign: %s/index.html  (%zu runs, %zu ok", r.out.c_str(), r.summary.runs, r.summary.ok);
     if (!plan.campaign.requirements.empty())
-      std::printf("; all requirements met by %zu = %.2f %%, at least %.2f %% with 95 %% confidence", all.passed,
+      std::fprintf(own_stdout(), "; all requirements met by %zu = %.2f %%, at least %.2f %% with 95 %% confidence", all.passed,
                   100 * all.fraction, 100 * all.lower95);
-    std::printf(")\nstatistics: %.2f s (%.0f runs/s on %s); total %.2f s\n", r.stats_seconds,
+    std::fprintf(own_stdout(), ")\nstatistics: %.2f s (%.0f runs/s on %s); total %.2f s\n", r.stats_seconds,
                 r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, workers_text(plan).c_str(), r.total_seconds);
-    std::fflush(stdout);
+    std::fflush(own_stdout());
     return 0;
   });
 }

@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "io/run_folder.hpp"
 #include "report/html.hpp"
 
@@ -21,7 +22,7 @@ int run_report(const ReportOptions& o) {
                      "`marsadcs run`");
   const RunAnalysis a = write_report(o.run);
   const std::string index = o.run + "/" + RunLayout::index();
-  std::printf("report: %s  (%s)\n", index.c_str(), tally_text(print_failed_checks(a.checks, o.strict)).c_str());
+  std::fprintf(own_stdout(), "report: %s  (%s)\n", index.c_str(), tally_text(print_failed_checks(a.checks, o.strict)).c_str());
   strict_verdict(a.checks, o.strict, index);
   return 0;
 }

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "io/files.hpp"
 #include "pipeline/run.hpp"
 
@@ -52,14 +53,14 @@ RunPlan plan_from(const RunOptions& o) {
 void print_result(const RunResult& r, int jobs, bool strict) {
   rusage self{};
   ::getrusage(RUSAGE_SELF, &self);
-  std::printf("report: %s/index.html  (%s, %zu switches)\n", r.out.c_str(),
+  std::fprintf(own_stdout(), "report: %s/index.html  (%s, %zu switches)\n", r.out.c_str(),
               tally_text(print_failed_checks(r.checks, strict)).c_str(), r.switches);
-  std::printf("%-34s %9s\n", "stage", "wall [s]");
-  for (const auto& st : r.stages) std::printf("%-34s %9.2f\n", st.name.c_str(), st.seconds);
-  std::printf("%-34s %9.2f  (%d parallel jobs)\n", "plots + renders, wall", r.parallel_wall, jobs);
-  std::printf("%-34s %9.2f\n", "total", r.total_seconds);
-  std::printf("peak memory: run %.0f MB, largest task %.0f MB\n", self.ru_maxrss / 1024.0, r.max_task_rss_kb / 1024.0);
-  std::fflush(stdout);
+  std::fprintf(own_stdout(), "%-34s %9s\n", "stage", "wall [s]");
+  for (const auto& st : r.stages) std::fprintf(own_stdout(), "%-34s %9.2f\n", st.name.c_str(), st.seconds);
+  std::fprintf(own_stdout(), "%-34s %9.2f  (%d parallel jobs)\n", "plots + renders, wall", r.parallel_wall, jobs);
+  std::fprintf(own_stdout(), "%-34s %9.2f\n", "total", r.total_seconds);
+  std::fprintf(own_stdout(), "peak memory: run %.0f MB, largest task %.0f MB\n", self.ru_maxrss / 1024.0, r.max_task_rss_kb / 1024.0);
+  std::fflush(own_stdout());
 }
 
 int run_run(const RunOptions& o) {

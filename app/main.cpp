@@ -6,11 +6,14 @@
 
 #include "io/build_info.hpp"
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
 
 int main(int argc, char** argv) {
   using namespace marsadcs;
+  // Before any user code can run: a plug-in's stdout goes to stderr, marsadcs' own to stdout.
+  app::separate_stdout();
   CLI::App root{
       "marsadcs: attitude dynamics and control of a nanosatellite in low Mars orbit "
       "(simulate, render, plot, report), headless"};

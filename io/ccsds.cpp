@@ -20,6 +20,8 @@ namespace marsadcs {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / kPi;
+// Largest body rate an AEM data line may give [deg/s].
+constexpr double kMaxAemRateDegS = 1e6;
 
 // Days from 2000-01-01 to the civil date (proleptic Gregorian; H. Hinnant's algorithm).
 std::int64_t days_from_civil(std::int64_t y, unsigned m, unsigned d) {
@@ -314,8 +316,9 @@ class Kvn {
   double number(const std::string& text, int line, const std::string& what) const {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
-    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v))
-      fail(line, what + ": " + quoted_excerpt(text) + " is not a finite number");
+    // strtod also reads hexadecimal floats, which KVN does not allow.
+    if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || text.find_first_of("xX") != std::string::npos)
+      fail(line, what + ": " + quoted_excerpt(text) + " is not a finite decimal number");
     return v;
   }
   CcsdsTime time(const std::string& text, int line, const std::string& what) const {
@@ -534,6 +537,13 @@ Aem parse_aem(const std::string& text, const std::string& source) {
         rec.omega_BN_B = 2.0 * Vec3(-b1 * d0 + b0 * d1 + b3 * d2 - b2 * d3, -b2 * d0 - b3 * d1 + b0 * d2 + b1 * d3,
                                     -b3 * d0 + b2 * d1 - b1 * d2 + b0 * d3);
       }
+      // A rate beyond any craft's (1e6 deg/s is 2800 turns a second) is a broken file, and
+      // squares of a rate near 1e308 overflow to inf and NaN in the HUD and the plots.
+      const double rate_deg_s = rates ? Vec3(v[4], v[5], v[6]).cwiseAbs().maxCoeff()  // as the file gives it
+                                      : rec.omega_BN_B ? rec.omega_BN_B->cwiseAbs().maxCoeff() * kRadToDeg : 0.0;
+      if (!(rate_deg_s <= kMaxAemRateDegS))
+        in.fail(in.line(), std::string(rates ? "angular velocity" : "quaternion derivative") + " gives a rate of " +
+                               number_text(rate_deg_s) + " deg/s, beyond " + number_text(kMaxAemRateDegS) + " deg/s");
       if (++records > kMaxCcsdsRecords) too_many_records(in, "AEM");
       seg.records.push_back(rec);
     }
@@ -560,6 +570,7 @@ Oem parse_oem(const std::string& text, const std::string& source) {
                                               "USEABLE_STOP_TIME", "STOP_TIME", "INTERPOLATION",
                                               "INTERPOLATION_DEGREE"};
   std::optional<CcsdsTime> origin;
+  std::map<std::pair<std::string, std::string>, double> last_state;  // (OBJECT_ID, OBJECT_NAME) -> t
   in.expect_segment("OEM");
   while (!in.done()) {
     int meta_line = 0;
@@ -586,9 +597,9 @@ Oem parse_oem(const std::string& text, const std::string& source) {
     seg.start = st.start;
     seg.stop = st.stop;
     // Each object's states increase in time; the objects' segments may cover the same span.
+    const auto last = last_state.find({seg.object_id, seg.object_name});
     std::optional<double> previous;
-    for (const OemSegment& o : oem.segments)
-      if (o.object_id == seg.object_id && o.object_name == seg.object_name) previous = o.records.back().t;
+    if (last != last_state.end()) previous = last->second;
     for (in.skip_comments(); !in.done() && in.text() != "META_START"; in.next()) {
       if (in.text() == "COVARIANCE_START") {
         while (!in.done() && in.text() != "COVARIANCE_STOP") in.next();
@@ -608,6 +619,7 @@ Oem parse_oem(const std::string& text, const std::string& source) {
       seg.records.push_back({t, Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5])});
     }
     if (seg.records.empty()) in.fail(in.line(), "segment without data lines");
+    last_state[{seg.object_id, seg.object_name}] = seg.records.back().t;
     oem.segments.push_back(std::move(seg));
   }
   oem.origin = *origin;
@@ -722,12 +734,24 @@ std::vector<Sample> ccsds_samples(const Aem& aem, const Oem* oem, const Scenario
       if (!gmo && o.object_id != lmo->object_id) gmo = &o;
   }
   const Vec3 lmo_fixed = Orbit(s.lmo, s.mu).r_N(0.0), gmo_fixed = Orbit(s.gmo, s.mu).r_N(0.0);
-  const auto where = [&](const OemSegment* seg, double t, const Vec3& fixed) {
-    if (!seg) return fixed;
-    // The object's segment covering t (an object may have several).
-    for (const OemSegment& o : oem->segments)
-      if (o.object_id == seg->object_id && o.object_name == seg->object_name)
-        if (auto r = oem_position_at(o, t + offset)) return *r;
+  // Each object's segments, in message order. The parser keeps an object's states increasing
+  // through the message (a segment may start at the previous one's last epoch), so the first
+  // segment whose last state is not before t is the first that can hold t: found by bisection
+  // (a message of many one-line segments stays fast).
+  const auto segments_of = [&](const OemSegment* seg) {
+    std::vector<const OemSegment*> list;
+    if (seg)
+      for (const OemSegment& o : oem->segments)
+        if (o.object_id == seg->object_id && o.object_name == seg->object_name) list.push_back(&o);
+    return list;
+  };
+  const std::vector<const OemSegment*> lmo_segments = segments_of(lmo), gmo_segments = segments_of(gmo);
+  const auto where = [&](const std::vector<const OemSegment*>& segs, double t, const Vec3& fixed) {
+    const double u = t + offset;
+    const auto it = std::lower_bound(segs.begin(), segs.end(), u,
+                                     [](const OemSegment* o, double v) { return o->records.back().t < v; });
+    if (it != segs.end())
+      if (auto r = oem_position_at(**it, u)) return *r;
     return fixed;
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -743,8 +767,8 @@ std::vector<Sample> ccsds_samples(const Aem& aem, const Oem* oem, const Scenario
     x.sigma_BR = x.sigma_BN;
     x.omega_BR_B = x.omega_BN_B;
     x.u_B = Vec3::Zero();
-    x.r_LMO_N = where(lmo, t, lmo_fixed);
-    x.r_GMO_N = where(gmo, t, gmo_fixed);
+    x.r_LMO_N = where(lmo_segments, t, lmo_fixed);
+    x.r_GMO_N = where(gmo_segments, t, gmo_fixed);
     out.push_back(x);
   }
   return out;

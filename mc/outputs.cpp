@@ -1,6 +1,7 @@
 #include "mc/outputs.hpp"
 
 #include "engine/modes.hpp"
+#include "io/summary_csv.hpp"
 #include "io/trajectory_csv.hpp"
 
 namespace marsadcs {
@@ -60,7 +61,7 @@ void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::ve
 }
 
 void write_summary_csv(std::ostream& o, const CampaignSummary& s) {
-  o << "metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95\n";
+  o << summary_csv_header() << "\n";
   for (const auto& [m, st] : s.metrics) {
     o << metric_info(m).name;
     if (st.n == 0) {

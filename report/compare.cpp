@@ -9,6 +9,7 @@
 
 #include "engine/types.hpp"
 #include "io/files.hpp"
+#include "io/summary_csv.hpp"
 #include "report/html.hpp"
 
 namespace fs = std::filesystem;
@@ -217,53 +218,15 @@ std::vector<NamedMetric> run_metrics(const ReportModel& m) {
   return out;
 }
 
-namespace {
-
-std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
-}  // namespace
-
 std::vector<NamedMetric> campaign_metrics(const std::string& summary_csv) {
-  static const std::vector<std::string> header = {"metric", "mean", "std", "min", "p01", "p05", "p50", "p95",
-                                                  "p99", "max", "n", "pass_fraction", "pass_lower95"};
-  const std::string body = read_file(summary_csv, "campaign summary");
-  std::istringstream in(body);
-  std::string line;
   std::vector<NamedMetric> out;
-  for (int no = 1; std::getline(in, line); ++no) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::string where = summary_csv + ":" + std::to_string(no);
-    const std::vector<std::string> cells = split_csv(line);
-    if (no == 1) {
-      if (cells != header) {
-        std::string want;
-        for (const auto& h : header) want += (want.empty() ? "" : ",") + h;
-        throw InputError(where + ": header must be " + want);
+  for (const SummaryRow& r : read_summary_csv(summary_csv))
+    for (std::size_t i = 1; i < kSummaryCsvColumns.size(); ++i)
+      if (const std::optional<double> v = r.cells[i - 1]) {
+        const std::string column = kSummaryCsvColumns[i];
+        const std::string kind = i == kSummaryCsvN ? "n" : i >= kSummaryCsvPassFraction ? "pass_fraction" : r.name;
+        out.push_back({r.name + "." + column, kind, number(*v)});
       }
-      continue;
-    }
-    if (line.empty()) continue;
-    if (cells.size() != header.size())
-      throw InputError(where + ": " + std::to_string(cells.size()) + " cells, expected " + std::to_string(header.size()));
-    if (cells[0].empty()) throw InputError(where + ": empty metric name");
-    for (std::size_t i = 1; i < cells.size(); ++i) {
-      if (cells[i].empty()) continue;  // a statistic that does not apply to this row
-      char* end = nullptr;
-      const double v = std::strtod(cells[i].c_str(), &end);
-      if (end != cells[i].c_str() + cells[i].size())
-        throw InputError(where + ": " + header[i] + ": '" + cells[i] + "' is not a number");
-      const std::string kind = header[i] == "n" ? "n" : header[i].rfind("pass_", 0) == 0 ? "pass_fraction" : cells[0];
-      out.push_back({cells[0] + "." + header[i], kind, number(v)});
-    }
-  }
-  if (out.empty() && body.empty()) throw InputError(summary_csv + ":1: empty file; rerun the campaign");
   return out;
 }
 

@@ -81,7 +81,7 @@ std::vector<NamedMetric> run_metrics(const ReportModel& m);
 /// Every number of a campaign's summary.csv (header
 /// metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95): "ROW.COLUMN",
 /// kind ROW for the statistics, "n" for the count, "pass_fraction" for the two pass columns.
-/// InputError naming FILE:LINE for a wrong header, a short row or text in a number.
+/// InputError naming FILE:LINE as read_summary_csv (io/summary_csv.hpp) refuses.
 std::vector<NamedMetric> campaign_metrics(const std::string& summary_csv);
 
 struct MetricDelta {

@@ -16,7 +16,7 @@ target_compile_definitions(marsadcs_tests PRIVATE
 # [report], [browser]) select a slice: build/tests/marsadcs_tests "[golden]".
 catch_discover_tests(marsadcs_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT 600)
 # Plug-ins for the tests: the examples, and one faulty library per failure (tests/plugins/faulty.c).
-set(MARSADCS_FAULTY_PLUGINS none no_control abi init_null return nan hang exit)
+set(MARSADCS_FAULTY_PLUGINS none no_control abi init_null return nan hang exit print huge)
 foreach(fault ${MARSADCS_FAULTY_PLUGINS})
   add_library(faulty_${fault} MODULE plugins/faulty.c)
   string(TOUPPER ${fault} FAULT)

@@ -17,6 +17,8 @@
 #define FAULT_NAN 5        /* a NaN torque from t = 5 s */
 #define FAULT_HANG 6       /* from t = 5 s never returns (logs "hang" first), whatever signals come */
 #define FAULT_EXIT 7       /* calls exit(0) at t = 5 s */
+#define FAULT_PRINT 8      /* prints on stdout (printf, puts, write(1)) in init, in calls before t = 3 s and in free */
+#define FAULT_HUGE 9       /* a torque of 1e30 N m (finite) from t = 5 s */
 
 typedef struct {
   char log[512];
@@ -44,6 +46,11 @@ void* marsadcs_control_init(const char* params_toml) {
     if (n < sizeof s->log) memcpy(s->log, p, n);
   }
   if (s) note(s, "init");
+  if (FAULT == FAULT_PRINT) {
+    printf("PLUGIN-STDOUT init\n");
+    fflush(stdout);
+    if (write(1, "PLUGIN-STDOUT write\n", 20) < 0) return NULL;
+  }
   return s;
 }
 
@@ -58,11 +65,14 @@ int marsadcs_control(const marsadcs_control_in* in, double u_B[3], void* state) 
     for (;;) sleep(1); /* a signal handler's return lands back here */
   }
   if (in->t >= 5.0 && FAULT == FAULT_EXIT) exit(0);
+  if (in->t < 3.0 && FAULT == FAULT_PRINT) printf("PLUGIN-STDOUT t = %g\n", in->t);
+  if (in->t >= 5.0 && FAULT == FAULT_HUGE) u_B[2] = 1e30;
   return 0;
 }
 #endif
 
 void marsadcs_control_free(void* state) {
   note(state, "free");
+  if (FAULT == FAULT_PRINT) puts("PLUGIN-STDOUT free");
   free(state);
 }
