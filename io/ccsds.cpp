@@ -115,6 +115,8 @@ void write_segment_times(std::ostream& out, const CcsdsTime& e, const std::vecto
       << "STOP_TIME = " << format_ccsds_time(e, samples.back().t) << "\n";
 }
 
+void check_times_read_back(const CcsdsTime& e, const std::vector<Sample>& samples);
+
 }  // namespace
 
 CcsdsTime parse_ccsds_time(const std::string& text) {
@@ -185,11 +187,47 @@ std::string format_ccsds_time(const CcsdsTime& epoch, double t) {
   return head + s;
 }
 
+namespace {
+
+// Write only what reads back: every sample's time, as written, must parse (four-digit years:
+// 0000 .. 9999) and come out later than the one before (the readers refuse a data line not
+// later than the previous one). InputError naming the sample otherwise, before anything is written.
+void check_times_read_back(const CcsdsTime& e, const std::vector<Sample>& samples) {
+  const auto read_back = [&](double t) {
+    // Beyond 1e12 s (31 700 years) no epoch keeps the year within four digits; the day count
+    // of format_ccsds_time stays far from overflow.
+    const std::string text = std::abs(t) < 1e12 ? format_ccsds_time(e, t) : "";
+    try {
+      return parse_ccsds_time(text);
+    } catch (const InputError&) {
+      throw InputError("the sample at t = " + number_text(t) + " s would be written as a time" +
+                       (text.empty() ? std::string() : " " + quoted_excerpt(text, 40)) +
+                       " outside the years 0000 .. 9999 a CCSDS message can hold; give an earlier epoch "
+                       "(--epoch or [simulation] epoch) or a shorter trajectory");
+    }
+  };
+  const CcsdsTime origin = read_back(samples.front().t);
+  double previous = -1.0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const double t = seconds_between(origin, read_back(samples[i].t));
+    if (i > 0 && !(t > previous))
+      throw InputError("the samples at t = " + number_text(samples[i - 1].t) + " s and t = " + number_text(samples[i].t) +
+                       " s would be written as the same time " + format_ccsds_time(e, samples[i].t) +
+                       " (a CCSDS time from this epoch resolves about " +
+                       number_text(std::nextafter(e.second + samples[i].t, 1e300) - (e.second + samples[i].t)) +
+                       " s here); resample the trajectory with samples further apart");
+    previous = t;
+  }
+}
+
+}  // namespace
+
 std::string scenario_epoch(const Scenario& s) { return s.epoch ? *s.epoch : std::string(kDefaultEpoch); }
 
 void write_aem(std::ostream& out, const std::vector<Sample>& samples, const std::string& epoch) {
   if (samples.empty()) throw InputError("the trajectory has no samples");
   const CcsdsTime e = parse_ccsds_time(epoch);
+  check_times_read_back(e, samples);
   write_header(out, "CCSDS_AEM_VERS");
   out << "\nMETA_START\n"
       << "COMMENT attitude of the nanosat body frame B relative to N (MCI); quaternion scalar last,\n"
@@ -211,6 +249,7 @@ void write_aem(std::ostream& out, const std::vector<Sample>& samples, const std:
 void write_oem(std::ostream& out, const Scenario& s, const std::vector<Sample>& samples, const std::string& epoch) {
   if (samples.empty()) throw InputError("the trajectory has no samples");
   const CcsdsTime e = parse_ccsds_time(epoch);
+  check_times_read_back(e, samples);
   write_header(out, "CCSDS_OEM_VERS");
   const Orbit lmo(s.lmo, s.mu), gmo(s.gmo, s.mu);
   struct Craft {

@@ -344,6 +344,11 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
           if (!is_scenario_key(key, std::string(kk.str())))
             rd.fail(sub, "dispersions." + path + ": no scenario key " + path + did_you_mean(path, paths));
           if (!params) rd.fail(sub, "dispersions." + path + ": must be a table [dispersions." + path + "]");
+          // The runs share one time axis (the envelope's bins, the plots): a dispersed length
+          // would pile every later sample into the last bin.
+          if (path == "simulation.mission_duration" || path == "simulation.mode_duration")
+            rd.fail(sub, "dispersions." + path + ": the length of the runs is not dispersed (every run shares the "
+                         "campaign's time axis); set " + path + " to the longest time you need");
           Dispersion d;
           d.path = path;
           d.section = key;

@@ -3,6 +3,7 @@
 // names the cause.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -13,6 +14,7 @@
 #include "io/ccsds.hpp"
 #include "engine/types.hpp"
 #include "io/summary_csv.hpp"
+#include "io/trajectory_csv.hpp"
 #include "mc/outputs.hpp"
 
 using namespace marsadcs;
@@ -242,4 +244,69 @@ TEST_CASE("ccsds: AEM rates beyond 1e6 deg/s and hexadecimal numbers refused at 
   CHECK(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 1e5 0 0\n")) == "(accepted)");
   CHECK(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 0x1p0 0 0 0\n")) ==
         "r.aem:17: field 5: '0x1p0' is not a finite decimal number");
+}
+
+namespace {
+
+// Samples at the given times, at rest in N (the writers need only t, sigma, omega and r).
+std::vector<Sample> at_times(const std::vector<double>& ts) {
+  std::vector<Sample> out;
+  for (double t : ts) {
+    Sample x{};
+    x.t = t;
+    x.mode = Mode::none;
+    out.push_back(x);
+  }
+  return out;
+}
+
+std::string aem_text(const std::vector<Sample>& s, const std::string& epoch) {
+  std::ostringstream o;
+  write_aem(o, s, epoch);
+  return o.str();
+}
+
+}  // namespace
+
+TEST_CASE("export writes only AEM/OEM times its reader reads back", "[io][cli]") {
+  // The last hour of year 9999: 3599 s after 23:00 still reads back, 3600 s is year 10000.
+  const Aem last = parse_aem(aem_text(at_times({0.0, 1800.0, 3599.0}), "9999-12-31T23:00:00"), "last.aem");
+  REQUIRE(last.segments[0].records.size() == 3);
+  CHECK(last.segments[0].records[2].t == 3599.0);  // exact: whole seconds print exactly
+  CHECK_THROWS_WITH(aem_text(at_times({0.0, 3600.0}), "9999-12-31T23:00:00"),
+                    Catch::StartsWith("the sample at t = 3600 s would be written as a time '10000-01-01T00:00:00.0' outside the years"));
+  CHECK_THROWS_WITH(aem_text(at_times({0.0, 1e15}), kDefaultEpoch),
+                    Catch::StartsWith("the sample at t = 1E+15 s would be written as a time outside the years"));
+  std::ostringstream oem;
+  CHECK_THROWS_WITH(write_oem(oem, paper_scenario(), at_times({0.0, 1e15}), kDefaultEpoch), Catch::Contains("outside the years"));
+  CHECK(oem.str().empty());  // refused before the first byte
+  // Near t = 1000 s after a noon epoch a time resolves 7.3e-12 s (the ulp of 44200 s): samples
+  // 1e-12 s apart would print as one time; 1e-9 s apart they read back distinct and in order.
+  CHECK_THROWS_WITH(aem_text(at_times({1000.0, 1000.0 + 1e-12}), kDefaultEpoch),
+                    Catch::StartsWith("the samples at t = 1000 s and t = 1000.000000000001 s would be written as the same time"));
+  const Aem close = parse_aem(aem_text(at_times({1000.0, 1000.0 + 1e-9, 1000.0 + 2e-9}), kDefaultEpoch), "close.aem");
+  REQUIRE(close.segments[0].records.size() == 3);
+  CHECK(close.segments[0].records[1].t > close.segments[0].records[0].t);
+  CHECK(close.segments[0].records[2].t > close.segments[0].records[1].t);
+  // Through the command: exit 2, one line, neither file written.
+  const std::string dir = scratch_dir("harden3-export");
+  { std::ofstream(dir + "/t.csv") << [] { std::ostringstream o; write_trajectory_csv(o, at_times({0.0, 5.0})); return o.str(); }(); }
+  const CliResult r = run_marsadcs({"export", "--trajectory", dir + "/t.csv", "--aem", dir + "/t.aem", "--epoch", "9999-12-31T23:59:58"}, dir);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("the sample at t = 5 s would be written as a time '10000-01-01T00:00:03.0'"));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(dir + "/t.aem"));
+}
+
+TEST_CASE("mc refuses to disperse the length of the runs at FILE:LINE", "[mc][cli]") {
+  const std::string dir = scratch_dir("harden3-duration");
+  for (const char* key : {"mission_duration", "mode_duration"}) {
+    std::ofstream(dir + "/c.toml") << "[dispersions]\nruns = 3\n[dispersions.simulation." << key
+                                   << "]\ndistribution = \"uniform\"\nmin = 100.0\nmax = 200.0\n";
+    const CliResult r = run_marsadcs({"mc", "--scenario", dir + "/c.toml", "--out", dir + "/camp"}, dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(dir + "/c.toml:3: dispersions.simulation." + key + ": the length of the runs is not dispersed"));
+    CHECK_FALSE(fs::exists(dir + "/camp"));
+  }
 }
