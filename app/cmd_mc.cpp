@@ -20,7 +20,7 @@ struct McOptions {
   std::optional<long> runs, draw;
   std::optional<std::uint64_t> seed;
   int jobs = 0, worst = 3;
-  bool frames = true;
+  bool frames = true, strict = false;
 };
 
 void bind(CLI::App* sub, McOptions& o) {
@@ -49,6 +49,8 @@ void bind(CLI::App* sub, McOptions& o) {
   add_size_option(sub, o.size, "Worst runs' frame size WIDTHxHEIGHT [px]");
   sub->add_option("--draw", o.draw, "Print the scenario of run I (0: nominal) as TOML on stdout and exit")
       ->check(CLI::Range(0L, kMaxRuns));
+  sub->add_flag("--strict", o.strict,
+                "Exit 1 when a run fails a requirement or does not end ok (after writing the campaign; for CI)");
 }
 
 McPlan plan_from(const McOptions& o) {
@@ -70,6 +72,7 @@ McPlan plan_from(const McOptions& o) {
                   " --out " + o.out;
   plan.command += " --jobs " + std::to_string(plan.jobs) + " --worst " + std::to_string(plan.worst) + " --size " + o.size;
   if (!o.frames) plan.command += " --no-frames";
+  if (o.strict) plan.command += " --strict";
   return plan;
 }
 
@@ -82,7 +85,7 @@ int print_draw(const McPlan& plan, long run) {
 }
 
 // The campaign with its two parts done by parts; prints progress and the result.
-int run_plan(const McPlan& plan, const McParts& parts) {
+int run_plan(const McPlan& plan, const McParts& parts, bool strict) {
   if (plan.campaign.dispersions.empty())
     std::fprintf(stderr, "marsadcs mc: note: nothing is dispersed (no [dispersions.SECTION.KEY] table): every run is the nominal scenario\n");
   return run_with_progress("mc", plan.out, [&](Progress& progress) {
@@ -96,6 +99,16 @@ int run_plan(const McPlan& plan, const McParts& parts) {
     std::fprintf(own_stdout(), ")\nstatistics: %.2f s (%.0f runs/s on %s); total %.2f s\n", r.stats_seconds,
                 r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, workers_text(plan).c_str(), r.total_seconds);
     std::fflush(own_stdout());
+    if (strict && all.passed < all.n) {
+      // --strict: one line naming what failed; the campaign folder is written and stays.
+      std::string failed;
+      for (const PassStat& p : r.summary.requirements)
+        if (p.name != "pass" && p.passed < p.n) failed += (failed.empty() ? "" : ", ") + p.name + " " + std::to_string(p.n - p.passed);
+      const std::size_t not_ok = r.summary.runs - r.summary.ok;
+      if (not_ok) failed += (failed.empty() ? "" : ", ") + std::string("not ok ") + std::to_string(not_ok);
+      throw std::runtime_error("--strict: " + std::to_string(all.n - all.passed) + " of " + std::to_string(all.n) +
+                               " runs fail (" + failed + "); see " + r.out + "/index.html");
+    }
     return 0;
   });
 }
@@ -112,7 +125,10 @@ int run_mc_mpi(const McOptions& o) {
   if (mpi.rank() == 0) {
     try {
       plan = plan_from(o);
-      if (!o.draw) check_mc_plan(*plan);
+      if (!o.draw) {
+        check_mc_plan(*plan);
+        simulate_nominal(*plan);  // a failing run 0 stops every rank before any run
+      }
       text = plan_to_text(*plan);
     } catch (...) {
       error = std::current_exception();
@@ -146,7 +162,7 @@ int run_mc_mpi(const McOptions& o) {
     return mpi.renders(p, std::move(local), jobs, say);
   };
   plan->ranks = mpi.size();
-  const int rc = run_plan(*plan, parts);
+  const int rc = run_plan(*plan, parts, o.strict);
   if (rc == 0) std::fprintf(stderr, "marsadcs mc: envelope reduced over %d ranks in %.2f ms (%zu bytes per rank)\n", mpi.size(),
                1e3 * mpi.reduce_seconds(), Envelope(1.0, plan_batch(*plan).time_bins).bytes());
   return rc;
@@ -166,7 +182,11 @@ int run_mc_command(const McOptions& o) {
   }
   const McPlan plan = plan_from(o);
   if (o.draw) return print_draw(plan, *o.draw);
-  return run_plan(plan, McParts{});
+  if (slurm_without_launcher())
+    std::fprintf(stderr, "marsadcs mc: note: inside Slurm job %s but not started by srun: one process with %d thread%s on "
+                         "this node; use `srun marsadcs mc ...` (or mpirun) to spread the runs over the allocation's ranks\n",
+                 std::getenv("SLURM_JOB_ID"), plan.jobs, plan.jobs == 1 ? "" : "s");
+  return run_plan(plan, McParts{}, o.strict);
 }
 
 const RegisterCommand reg{84, "mc", "Monte Carlo campaign: draw dispersed scenarios, run them, write runs.csv, summary.csv, plots, worst runs and DIR/index.html.",

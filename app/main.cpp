@@ -9,6 +9,7 @@
 #include "app/own_stdout.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
+#include "mc/mpi_campaign.hpp"
 
 int main(int argc, char** argv) {
   using namespace marsadcs;
@@ -41,7 +42,10 @@ int main(int argc, char** argv) {
   // is required" or "arguments were not expected".
   const std::string first = argc > 1 ? argv[1] : "";
   const bool known = std::any_of(subs.begin(), subs.end(), [&](CLI::App* s) { return s->get_name() == first; });
+  // Under mpirun / srun every rank parses the same command line: only rank 0 speaks of it.
+  const bool quiet_rank = launcher_rank() > 0;
   if (argc < 2 || (!known && (first.empty() || first[0] != '-'))) {
+    if (quiet_rank) return 2;
     std::fprintf(stderr, "marsadcs: error: %s; one of: %s (see marsadcs --help)\n",
                  argc < 2 ? "a subcommand is required" : ("unknown subcommand '" + first + "'").c_str(),
                  names.c_str());
@@ -50,6 +54,7 @@ int main(int argc, char** argv) {
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (quiet_rank) return e.get_exit_code() == 0 ? 0 : 2;
     const int rc = root.exit(e);
     return rc == 0 ? 0 : 2;
   }

@@ -182,13 +182,13 @@ std::string format_time(double t) {
   return buf;
 }
 
-[[noreturn]] void non_finite(double t, const char* quantity, double dt) {
+[[noreturn]] void non_finite(double t, const char* quantity, double dt, const std::string& advice = "") {
   char msg[256];
   std::snprintf(msg, sizeof msg,
                 "integration diverged: %s became non-finite in the step ending at t = %.6g s "
-                "(dt = %g s); use a smaller simulation.dt",
+                "(dt = %g s); ",
                 quantity, t, dt);
-  throw SimulationError(msg);
+  throw SimulationError(msg + (advice.empty() ? std::string("use a smaller simulation.dt") : advice));
 }
 
 }  // namespace
@@ -208,6 +208,55 @@ void check_step_for_rate(double omega, double dt) {
 }
 
 namespace {
+
+// When a torque alone turns the craft by more than RK4 can follow within one step (half its
+// angular acceleration times h^2 above kMaxRotationPerStep), no sensible dt helps; nor when an
+// environment torque alone spins the craft up to half the rate it reached by then (acceleration
+// times t): a smaller dt only delays the failure. The advice then names the largest such torque
+// (the control law's u_B, environment.torque, the gravity gradient at the step's start) instead
+// of "use a smaller simulation.dt". "" otherwise. Only on the way to an error.
+std::string torque_advice(const Scenario& s, const StepModel& model, const Sample& at, double h) {
+  struct Source {
+    std::string name, fix;
+    Vec3 L;
+    bool environment = true;
+  };
+  std::vector<Source> sources{{s.plugin.path.empty() ? "the control torque u_B" : "the control torque u_B of the plug-in " + s.plugin.path,
+                               s.plugin.path.empty() ? "check the [control] gains and max_torque" : "check the plug-in",
+                               at.u_B, false}};
+  if (model.has_environment()) {
+    if (s.disturbance_torque) sources.push_back({"environment.torque", "check environment.torque", *s.disturbance_torque});
+    if (s.gravity_gradient) {
+      const StepEnvironment env = model.environment(at.t, h);
+      sources.push_back({"the gravity-gradient torque", "check [mars] mu and radius, the orbits and the inertia",
+                         gravity_gradient_torque(mrp_to_dcm(at.sigma_BN) * env.r_N[0], s.inertia, env.mu)});
+    }
+  }
+  const Source* worst = nullptr;
+  double worst_turn = kMaxRotationPerStep, worst_alpha = 0.0;
+  const double omega = at.omega_BN_B.norm();
+  for (const Source& src : sources) {
+    const double alpha = src.L.cwiseAbs().cwiseQuotient(s.inertia).maxCoeff();
+    const double turn = 0.5 * alpha * h * h;
+    const bool spins_up = src.environment && at.t > 0 && alpha * at.t >= 0.5 * omega && !(alpha <= worst_alpha);
+    if (!(turn <= worst_turn) || (spins_up && !worst)) {  // NaN or inf counts too
+      worst = &src;
+      worst_turn = std::max(worst_turn, turn);
+      worst_alpha = alpha;
+    }
+  }
+  if (!worst) return "";
+  if (!(0.5 * worst_alpha * h * h > kMaxRotationPerStep)) {
+    char msg[200];
+    std::snprintf(msg, sizeof msg, " (|L| = %.3g N m) alone spins the craft up to %.3g deg/s by t = %.6g s",
+                  worst->L.norm(), worst_alpha * at.t / kDeg, at.t);
+    return "the cause is " + worst->name + msg + ": a smaller dt only delays the failure; " + worst->fix;
+  }
+  char msg[200];
+  std::snprintf(msg, sizeof msg, " (|L| = %.3g N m at t = %.6g s), which alone turns the craft by %.3g rad in one step (limit %g rad)",
+                worst->L.norm(), at.t, worst_turn, kMaxRotationPerStep);
+  return "the cause is " + worst->name + msg + ": a torque, not the step size; " + worst->fix;
+}
 
 // The step loop; kWheels: the wheel speeds are states (a separate instantiation, so that the
 // paper's loop is compiled as it was without wheels).
@@ -251,9 +300,13 @@ void step_loop(const Scenario& s, Case c, double T, const std::function<void(con
     const double t_next = std::min((k + 1) * s.dt, T);
     // |omega| h > limit, compared squared: no sqrt per step.
     const double h = t_next - t;
-    if (x.omega_BN_B.squaredNorm() * h * h > kMaxRotationPerStep * kMaxRotationPerStep)
+    if (x.omega_BN_B.squaredNorm() * h * h > kMaxRotationPerStep * kMaxRotationPerStep) {
+      const std::string advice = torque_advice(s, model, sample, h);
+      const std::string text = coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt");
+      // A named torque replaces the text's closing "; use simulation.dt <= ..." advice.
       throw SimulationError("integration step too coarse at t = " + format_time(t) + " s: " +
-                            coarse_step_text("omega_BN_B", x.omega_BN_B.norm(), h, "simulation.dt"));
+                            (advice.empty() ? text : text.substr(0, text.rfind("; use ")) + "; " + advice));
+    }
     if constexpr (kWheels) {
       const Vec3 L_B = sample.unloading ? unloading_couple(*momentum, sample.h_B) : Vec3::Zero();
       const std::optional<StepEnvironment> env =
@@ -268,9 +321,9 @@ void step_loop(const Scenario& s, Case c, double T, const std::function<void(con
                                   : rk4_step(x, s.inertia, sample.u_B, t_next - t);
     }
     t_prev = t;
-    if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt);
+    if (!x.sigma_BN.allFinite()) non_finite(t_next, "sigma_BN", s.dt, torque_advice(s, model, sample, h));
     if (!x.omega_BN_B.allFinite() || x.omega_BN_B.squaredNorm() > 1e12)  // |omega| > 1e6 rad/s
-      non_finite(t_next, "omega_BN_B", s.dt);
+      non_finite(t_next, "omega_BN_B", s.dt, torque_advice(s, model, sample, h));
     t = t_next;
   }
 }

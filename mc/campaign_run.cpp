@@ -95,6 +95,17 @@ void check_mc_plan(const McPlan& plan) {
                              "for worst runs without frames and videos");
 }
 
+Trajectory simulate_nominal(const McPlan& plan) {
+  const std::string what = "run 0 (the nominal scenario, simulated before the dispersed runs): ";
+  try {
+    return simulate(plan.campaign.nominal, plan.kase);
+  } catch (const SimulationError& e) {
+    throw SimulationError(what + e.what() + "; no dispersed run was computed");
+  } catch (const InputError& e) {
+    throw InputError(what + e.what() + "; no dispersed run was computed");
+  }
+}
+
 RunBatch plan_batch(const McPlan& plan) { return RunBatch{&plan.campaign, plan.kase, plan.seed, 1, plan.runs, plan.jobs}; }
 
 void write_worst_run(const McPlan& plan, const WorstJob& job) {
@@ -145,6 +156,7 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
   McResult result;
   result.out = fs::path(plan.out).lexically_normal().string();
   check_mc_plan(plan);
+  const Trajectory nominal = simulate_nominal(plan);
 
   // The statistics part, on threads or ranks (threads joined before anything forks).
   const Campaign& c = plan.campaign;
@@ -157,7 +169,6 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
   result.stats_seconds = seconds_since(ts);
   result.summary = summarize_campaign(c, plan.kase, br.rows);
   result.worst = worst_runs(br.rows, plan.worst);
-  const Trajectory nominal = simulate(c.nominal, plan.kase);
 
   OutputFolder folder(result.out, OutputKind::mc);
   const std::string dir = folder.path();

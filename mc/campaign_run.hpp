@@ -60,6 +60,11 @@ std::vector<long> worst_runs(const std::vector<RunRow>& rows, int k);
 /// ffmpeg is there when videos are asked for. InputError / std::runtime_error otherwise.
 void check_mc_plan(const McPlan& plan);
 
+/// Run 0, the nominal scenario, simulated before any dispersed run: its failure (divergence, a
+/// plug-in error) fails the campaign at once, naming run 0 (the same exception type, so the same
+/// exit code).
+Trajectory simulate_nominal(const McPlan& plan);
+
 /// The statistics part: every run's row (in run order) and the envelope of a batch. run_batch
 /// (threads in this process) or the MPI ranks' (mc/mpi_campaign.hpp): both give the same result.
 using CampaignStats = std::function<BatchResult(const RunBatch&, const RunsProgress&)>;

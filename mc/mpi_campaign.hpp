@@ -34,6 +34,21 @@ inline int launcher_world_size() {
   return 0;
 }
 
+/// This process's rank in the launcher's job (OMPI_COMM_WORLD_RANK, PMI_RANK, PMIX_RANK,
+/// SLURM_PROCID under srun); 0 when no launcher started it.
+inline int launcher_rank() {
+  if (launcher_world_size() <= 0) return 0;
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK", "SLURM_PROCID"})
+    if (const char* v = std::getenv(name)) return std::atoi(v);
+  return 0;
+}
+
+/// Inside a Slurm allocation (salloc, sbatch: SLURM_JOB_ID set) but not started by srun (no
+/// SLURM_PROCID) nor mpirun: the allocation's ranks are not used.
+inline bool slurm_without_launcher() {
+  return launcher_world_size() == 0 && std::getenv("SLURM_JOB_ID") && !std::getenv("SLURM_PROCID");
+}
+
 #if MARSADCS_HAVE_MPI
 
 /// One MPI job for one campaign: MPI_Init on construction (only on the mc path), MPI_Finalize on

@@ -310,3 +310,94 @@ TEST_CASE("mc refuses to disperse the length of the runs at FILE:LINE", "[mc][cl
     CHECK_FALSE(fs::exists(dir + "/camp"));
   }
 }
+
+TEST_CASE("A torque too large for any step is named, not 'use a smaller simulation.dt'", "[engine][cli]") {
+  const std::string dir = scratch_dir("harden3-torque");
+  const std::string sim = "[simulation]\nmission_duration = 20.0\nmode_duration = 20.0\n";
+  struct Case {
+    std::string toml, cause;
+  };
+  // Inertia (10, 5, 7.5) kg m^2 (the paper's): 1e6 N m about b3 alone turns the craft by
+  // 0.5 1e6 / 7.5 = 6.7e4 rad in a 1 s step; mu = 1e15 km^3/s^2 gives a gravity gradient of
+  // 3 mu / R^3 (I_i - I_j) ~ 1e5 N m; the plug-in's 1e30 N m from t = 5 s.
+  for (const Case& c : {Case{"[environment]\ntorque = [0, 0, 1e6]\n", "the cause is environment.torque (|L| = 1e+06 N m"},
+                        Case{"[mars]\nmu = 1e15\n[environment]\ngravity_gradient = true\n", "the cause is the gravity-gradient torque"},
+                        Case{"[control]\nplugin = '" + faulty_plugin("huge") + "'\n",
+                             "the cause is the control torque u_B of the plug-in " + faulty_plugin("huge") + " (|L| = 1e+30 N m at t = 5 s)"},
+                        // 1 N m about b2: 0.2 rad/s^2, too little for one step, but it alone spins
+                        // the craft past what any step follows within seconds.
+                        Case{"[environment]\ntorque = [0, 1.0, 0]\n", "alone spins the craft up to"}}) {
+    std::ofstream(dir + "/s.toml") << c.toml << sim;
+    const CliResult r = run_marsadcs({"simulate", "--case", "sun", "--scenario", dir + "/s.toml", "--out", dir + "/s.csv"}, dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains(c.cause));
+    CHECK(r.err.find("use a smaller simulation.dt") == std::string::npos);
+    CHECK(r.err.find("use simulation.dt <=") == std::string::npos);
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(fs::exists(dir + "/s.csv"));
+  }
+  // A rate too high for dt with ordinary torques keeps its dt advice.
+  std::ofstream(dir + "/w.toml") << "[spacecraft]\nomega0 = [0, 0, 40]\n" << sim;
+  const CliResult r = run_marsadcs({"simulate", "--case", "free", "--scenario", dir + "/w.toml", "--out", dir + "/w.csv"}, dir);
+  CHECK_THAT(r.err, Catch::Contains("use dt <= "));
+  CHECK(r.err.find("the cause is") == std::string::npos);
+}
+
+TEST_CASE("mc: a diverging run 0 fails at once naming it; --strict; a Slurm shell without srun is noted", "[mc][cli]") {
+  const std::string dir = scratch_dir("harden3-mc");
+  const std::string disp = "[dispersions]\nruns = 6\n[dispersions.spacecraft.omega0]\ndistribution = \"normal\"\nsigma = 0.1\n";
+  {
+    std::ofstream(dir + "/div.toml") << "[environment]\ntorque = [0, 0, 1e6]\n[simulation]\nmission_duration = 20.0\n" << disp;
+    const CliResult r = run_marsadcs({"mc", "--scenario", dir + "/div.toml", "--worst", "0", "--out", dir + "/d"}, dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("marsadcs mc: error: run 0 (the nominal scenario"));
+    CHECK_THAT(r.err, Catch::Contains("no dispersed run was computed"));
+    CHECK(r.err.find(" runs (") == std::string::npos);  // no progress line of the dispersed runs
+    CHECK_FALSE(fs::exists(dir + "/d"));
+  }
+  // settle_s <= 1 s: no run settles that fast, so every run fails the requirement.
+  std::ofstream(dir + "/s.toml") << "[simulation]\nmode_duration = 400.0\n" << disp << "[requirements]\nsettle_s = 1.0\n";
+  const std::vector<std::string> args{"mc", "--scenario", dir + "/s.toml", "--case", "sun", "--worst", "0", "--out", dir + "/s"};
+  {
+    const CliResult r = run_marsadcs(args, dir);
+    CHECK(r.exit_code == 0);  // without --strict a failed requirement is a result, not an error
+  }
+  {
+    std::vector<std::string> strict = args;
+    strict.push_back("--strict");
+    const CliResult r = run_marsadcs(strict, dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Catch::Contains("marsadcs mc: error: --strict: 6 of 6 runs fail (req_settle_s 6); see "));
+    CHECK(fs::exists(dir + "/s/index.html"));  // written before the verdict
+    CHECK_THAT(slurp(dir + "/s/provenance.toml"), Catch::Contains("--strict"));
+  }
+  {
+    std::vector<std::string> strict = args;
+    strict.push_back("--strict");
+    std::ofstream(dir + "/ok.toml") << "[simulation]\nmode_duration = 400.0\n" << disp << "[requirements]\nsettle_s = 1000.0\n";
+    strict[2] = dir + "/ok.toml";
+    CHECK(run_marsadcs(strict, dir).exit_code == 0);
+  }
+  {
+    const CliResult r = run_marsadcs_with("SLURM_JOB_ID=4242", "mc --scenario '" + dir + "/ok.toml' --case sun --worst 0 --runs 2 --out '" +
+                                              dir + "/slurm'", dir);
+    CHECK(r.exit_code == 0);
+    CHECK(occurrences(r.err, "inside Slurm job 4242 but not started by srun") == 1);
+  }
+}
+
+#if MARSADCS_HAVE_MPI
+TEST_CASE("mc under mpirun: a bad option and --help are printed once, by rank 0", "[mpi][cli]") {
+  const std::string dir = scratch_dir("harden3-mpirun");
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 timeout 120 mpirun -n 3 --oversubscribe ";
+  const CliResult bad = run_marsadcs_with(mpirun, "mc --no-such-option", dir);
+  CHECK(bad.exit_code != 0);
+  CHECK(occurrences(bad.err + bad.out, "--no-such-option") == 1);
+  const CliResult help = run_marsadcs_with(mpirun, "mc --help", dir);
+  CHECK(help.exit_code == 0);
+  CHECK(occurrences(help.out, "--strict") == 1);
+}
+#endif
