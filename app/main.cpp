@@ -11,6 +11,22 @@
 #include "io/files.hpp"
 #include "mc/mpi_campaign.hpp"
 
+namespace {
+
+// --help without CLI11's flag values: "--frames,--no-frames" rather than
+// "--frames,--no-frames{false}" (the negation is plain from the name).
+class HelpFormatter : public CLI::Formatter {
+ public:
+  std::string make_option_name(const CLI::Option* opt, bool is_positional) const override {
+    std::string name = CLI::Formatter::make_option_name(opt, is_positional);
+    for (const char* value : {"{false}", "{true}"})
+      for (std::size_t p; (p = name.find(value)) != std::string::npos;) name.erase(p, std::string(value).size());
+    return name;
+  }
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace marsadcs;
   // Before any user code can run: a plug-in's stdout goes to stderr, marsadcs' own to stdout.
@@ -18,6 +34,7 @@ int main(int argc, char** argv) {
   CLI::App root{
       "marsadcs: attitude dynamics and control of a nanosatellite in low Mars orbit "
       "(simulate, render, plot, report), headless"};
+  root.formatter(std::make_shared<HelpFormatter>());
   root.require_subcommand(1);
   root.failure_message([](const CLI::App*, const CLI::Error& e) {
     // CLI11 says "--a excludes --b"; say what to do about it too.

@@ -476,7 +476,7 @@ class Page {
       if (info && info->every > 0)
         o_ << ": one frame every " << num(info->every, 0) << " s of simulated time, " << info->frames << " frames";
       o_ << ".</figcaption></figure>\n";
-    } else {
+    } else if (!c.is_free()) {  // the torque-free case never has a video: no note for it
       o_ << "<p class=\"note\">No video in this run folder.</p>\n";
     }
     if (k) {

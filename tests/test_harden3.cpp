@@ -401,3 +401,26 @@ TEST_CASE("mc under mpirun: a bad option and --help are printed once, by rank 0"
   CHECK(occurrences(help.out, "--strict") == 1);
 }
 #endif
+
+TEST_CASE("Round-2 leftovers: help without {false}, imgdiff names a bad file once, no video note for torque-free", "[cli][report]") {
+  const std::string dir = scratch_dir("harden3-leftovers");
+  for (const char* cmd : {"run", "mc", "render"}) {
+    const CliResult h = run_marsadcs(std::vector<std::string>{cmd, "--help"}, dir);
+    CHECK(h.exit_code == 0);
+    CHECK(h.out.find("{false}") == std::string::npos);
+    CHECK(h.out.find("{true}") == std::string::npos);
+  }
+  CHECK_THAT(run_marsadcs(std::vector<std::string>{"run", "--help"}, dir).out, Catch::Contains("--frames,--no-frames "));
+  { std::ofstream(dir + "/bad.png") << "not a png"; }
+  const CliResult d = run_marsadcs({"imgdiff", dir + "/bad.png", dir + "/bad.png"}, dir);
+  CHECK(d.exit_code == 2);
+  CHECK(occurrences(d.out + d.err, dir + "/bad.png") == 1);
+  // A short run without videos: every pointing case and the mission say there is none; the
+  // torque-free case, which never has one, does not.
+  std::ofstream(dir + "/s.toml") << "[simulation]\nmission_duration = 300.0\nmode_duration = 60.0\n";
+  const CliResult r = run_marsadcs({"run", "--scenario", dir + "/s.toml", "--out", dir + "/out", "--no-video", "--no-frames",
+                                    "--size", "160x90"}, dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(occurrences(slurp(dir + "/out/index.html"), "No video in this run folder") == pointing_modes().size() + 1);
+}

@@ -36,6 +36,12 @@ std::string last_line_of(const std::string& path) {
   return last;
 }
 
+// The log's last line, or what an empty log means (ffmpeg killed before it said anything).
+std::string last_words_of(const std::string& path) {
+  const std::string last = last_line_of(path);
+  return last.empty() ? "it ended without a word in its log (killed, or out of memory?)" : last;
+}
+
 // The first line of ffmpeg's log that reports an error (it exits 0 after some, e.g. "Error
 // writing trailer of x.mp4: No space left on device"), or "".
 std::string error_line_of(const std::string& path) {
@@ -142,7 +148,7 @@ void VideoEncoder::add(const Image& frame) {
     throw std::runtime_error("video frame size differs from the first frame");
   if (std::fwrite(frame.rgba.data(), 1, frame.rgba.size(), pipe_) != frame.rgba.size()) {
     throw_if_stopped();  // Ctrl-C reached ffmpeg too
-    throw std::runtime_error(path_ + ": ffmpeg stopped accepting frames: " + last_line_of(log_));
+    throw std::runtime_error(path_ + ": ffmpeg stopped accepting frames: " + last_words_of(log_));
   }
   ++frames_;
 }
@@ -153,7 +159,7 @@ void VideoEncoder::finish() {
   // ffmpeg's exit status is not enough: it exits 0 after failing to write the trailer.
   std::string why;
   if (status != 0)
-    why = "ffmpeg failed (status " + std::to_string(status) + "): " + replace_all(last_line_of(log_), tmp_, path_);
+    why = "ffmpeg failed (status " + std::to_string(status) + "): " + replace_all(last_words_of(log_), tmp_, path_);
   else if (const std::string line = error_line_of(log_); !line.empty())
     why = "ffmpeg reported an error: " + replace_all(line, tmp_, path_);
   else if (const std::string problem = mp4_problem(tmp_); !problem.empty())

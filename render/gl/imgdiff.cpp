@@ -302,7 +302,9 @@ std::string format_result(const PairResult& r, const DiffTolerance& tol) {
     case PairStatus::missing_expected: return "MISSING " + r.name + ": only in actual, not in expected";
     case PairStatus::error: break;
   }
-  return "ERROR   " + r.name + ": " + r.message;
+  // The reader's message names the file already when it is the pair's name (two files given).
+  const std::string prefix = r.name + ": ";
+  return "ERROR   " + r.name + ": " + (r.message.rfind(prefix, 0) == 0 ? r.message.substr(prefix.size()) : r.message);
 }
 
 int exit_code(const std::vector<PairResult>& results) {
