@@ -26,13 +26,19 @@ namespace {
 const std::string kHeader = "metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95\n";
 const std::string kRow = "settle_s,320.5,12.25,290,291,295,320,341,350,352,100,,\n";
 
-std::string refusal(const std::string& text) {
+// The InputError message of parse(), or "(accepted)".
+template <class F>
+std::string message_of(F&& parse) {
   try {
-    parse_summary_csv(text, "s.csv");
+    parse();
   } catch (const InputError& e) {
     return e.what();
   }
   return "(accepted)";
+}
+
+std::string refusal(const std::string& text) {
+  return message_of([&] { parse_summary_csv(text, "s.csv"); });
 }
 
 }  // namespace
@@ -187,12 +193,7 @@ std::string aem_with(const std::string& data, int stop_s = 100) {
 }
 
 std::string aem_refusal(const std::string& text) {
-  try {
-    parse_aem(text, "r.aem");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(accepted)";
+  return message_of([&] { parse_aem(text, "r.aem"); });
 }
 
 }  // namespace
