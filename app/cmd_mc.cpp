@@ -1,6 +1,7 @@
 // marsadcs mc: a Monte Carlo campaign. Options become an McPlan; mc/campaign_run.hpp does the
 // work; this file prints its progress and its result. --draw I prints run I's scenario.
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <thread>
@@ -150,7 +151,11 @@ int run_mc_mpi(const McOptions& o) {
       mpi.work(plan_batch(*plan));
       mpi.render_jobs(*plan);
     } catch (const Interrupted& e) {
-      return 128 + e.signal;  // mpirun ended the job: rank 0 or mpirun says why
+      // mpirun ended the job: rank 0 or mpirun says why. mpirun kills every rank as soon as one
+      // exits non-zero: hold back so that rank 0 (its stop deadline is 0.5 s) removes the
+      // campaign's temporary folder first.
+      std::this_thread::sleep_for(std::chrono::milliseconds(700));
+      return 128 + e.signal;
     } catch (const std::exception& e) {
       throw std::runtime_error("rank " + std::to_string(mpi.rank()) + ": " + e.what());
     }

@@ -9,7 +9,7 @@
 #include "app/own_stdout.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
-#include "mc/mpi_campaign.hpp"
+#include "io/launcher.hpp"
 
 namespace {
 

@@ -24,6 +24,7 @@
 
 #include "engine/process_guard.hpp"
 #include "engine/types.hpp"
+#include "io/launcher.hpp"
 
 namespace fs = std::filesystem;
 
@@ -59,21 +60,27 @@ void kill_children_and_remove_temporaries() {
 // After a stop signal the work winds down by itself (it checks the flag between steps, blocks and
 // frames, and cleans up on its way out). A call into a plug-in that has not returned 0.8 s after
 // the signal will not: the process ends here then. Anything else gets 10 s (a last resort: the
-// ordinary path also finishes ffmpeg and removes what only it knows of).
+// ordinary path also finishes ffmpeg and removes what only it knows of), or under an MPI
+// launcher 0.5 s on rank 0, which owns the output (mpirun sends SIGKILL 1 s after the SIGTERM
+// it forwards, or as soon as a rank exits: a rank 0 killed so would leave its temporary output),
+// and 0.9 s on the others, which wait for rank 0 (mc's ranks hold back their exit 0.7 s).
 void stop_watchdog() {
   while (::sem_wait(&g_stop_sem) != 0) {
   }
   const auto signalled = std::chrono::steady_clock::now();
+  const double last_resort = launcher_world_size() > 0 ? (launcher_rank() == 0 ? 0.5 : 0.9) : 10.0;
   std::string call;
   for (;;) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - signalled).count();
     call = plugin_call_in_progress();
-    if ((!call.empty() && waited >= 0.8) || waited >= 10.0) break;
+    if ((!call.empty() && waited >= 0.8) || waited >= last_resort) break;
   }
   const int sig = g_stop;
+  char within[64];
+  std::snprintf(within, sizeof within, "the work did not stop within %g s", last_resort);
   exit_now(128 + sig, std::string("marsadcs: interrupted by ") + ::strsignal(sig) + "; " +
-                          (call.empty() ? "the work did not stop within 10 s" : call + ", which had not returned") +
+                          (call.empty() ? std::string(within) : call + ", which had not returned") +
                           ": stopped at once, temporary output removed");
 }
 

@@ -425,3 +425,29 @@ TEST_CASE("Round-2 leftovers: help without {false}, imgdiff names a bad file onc
   REQUIRE(r.exit_code == 0);
   CHECK(occurrences(slurp(dir + "/out/index.html"), "No video in this run folder") == pointing_modes().size() + 1);
 }
+
+#if MARSADCS_HAVE_MPI
+TEST_CASE("SIGTERM to mpirun -n 2 mc while the worst runs render: temporary folder removed, one marsadcs line", "[mpi][mc][cli]") {
+  // mpirun forwards SIGTERM and sends SIGKILL 1 s later, or as soon as a rank has exited: rank 0
+  // must have removed OUT.tmp-PID-0 by then. Three tries, each signalled once the worst runs
+  // are being rendered.
+  const std::string dir = scratch_dir("harden3-mpi-term");
+  std::ofstream(dir + "/c.toml") << "[simulation]\nmission_duration = 2500.0\n"
+                                 << slurp(std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/paper_mc.toml");
+  std::ofstream(dir + "/term.sh") << "cd '" << dir << "'\nexport OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1\n"
+                                  << "timeout 120 mpirun -n 2 --oversubscribe '" << MARSADCS_BIN
+                                  << "' mc --scenario c.toml --runs 24 --worst 2 --size 320x180 --out camp >out.txt 2>err.txt &\n"
+                                     "P=$!\nfor i in $(seq 1 600); do sleep 0.05; grep -q 'plots and worst runs' err.txt && break; done\n"
+                                     "sleep 0.3\nkill -TERM $P\nwait $P\necho $? > rc.txt\n";
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    INFO("attempt " << attempt);
+    REQUIRE(std::system(("bash '" + dir + "/term.sh'").c_str()) == 0);
+    const std::string err = slurp(dir + "/err.txt");
+    INFO(err);
+    CHECK(err.find("marsadcs mc: ") != std::string::npos);
+    for (const auto& e : fs::directory_iterator(dir))
+      CHECK(e.path().filename().string().find("camp.tmp-") == std::string::npos);
+    CHECK_FALSE(fs::exists(dir + "/camp"));  // nothing published
+  }
+}
+#endif
