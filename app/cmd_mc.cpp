@@ -1,11 +1,13 @@
 // marsadcs mc: a Monte Carlo campaign. Options become an McPlan; mc/campaign_run.hpp does the
 // work; this file prints its progress and its result. --draw I prints run I's scenario.
 #include <charconv>
+#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <thread>
 
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "io/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "mc/campaign_run.hpp"
@@ -19,7 +21,7 @@ struct McOptions {
   std::optional<long> runs, draw;
   std::optional<std::uint64_t> seed;
   int jobs = 0, worst = 3;
-  bool frames = true;
+  bool frames = true, strict = false;
 };
 
 void bind(CLI::App* sub, McOptions& o) {
@@ -48,6 +50,8 @@ void bind(CLI::App* sub, McOptions& o) {
   add_size_option(sub, o.size, "Worst runs' frame size WIDTHxHEIGHT [px]");
   sub->add_option("--draw", o.draw, "Print the scenario of run I (0: nominal) as TOML on stdout and exit")
       ->check(CLI::Range(0L, kMaxRuns));
+  sub->add_flag("--strict", o.strict,
+                "Exit 1 when a run fails a requirement or does not end ok (after writing the campaign; for CI)");
 }
 
 McPlan plan_from(const McOptions& o) {
@@ -69,32 +73,43 @@ McPlan plan_from(const McOptions& o) {
                   " --out " + o.out;
   plan.command += " --jobs " + std::to_string(plan.jobs) + " --worst " + std::to_string(plan.worst) + " --size " + o.size;
   if (!o.frames) plan.command += " --no-frames";
+  if (o.strict) plan.command += " --strict";
   return plan;
 }
 
 // --draw: run I's scenario on stdout.
 int print_draw(const McPlan& plan, long run) {
   const Draw d = draw_run(plan.campaign, plan.seed, std::uint64_t(run));
-  std::printf("# run %ld of campaign %s, seed %llu (marsadcs mc --draw)\n%s", run, plan.campaign.source.c_str(),
+  std::fprintf(own_stdout(), "# run %ld of campaign %s, seed %llu (marsadcs mc --draw)\n%s", run, plan.campaign.source.c_str(),
               static_cast<unsigned long long>(plan.seed), scenario_to_toml(d.scenario).c_str());
   return 0;
 }
 
 // The campaign with its two parts done by parts; prints progress and the result.
-int run_plan(const McPlan& plan, const McParts& parts) {
+int run_plan(const McPlan& plan, const McParts& parts, bool strict) {
   if (plan.campaign.dispersions.empty())
     std::fprintf(stderr, "marsadcs mc: note: nothing is dispersed (no [dispersions.SECTION.KEY] table): every run is the nominal scenario\n");
   return run_with_progress("mc", plan.out, [&](Progress& progress) {
     const McResult r = run_mc(plan, [&](const std::string& text) { progress.line(text); }, parts);
     progress.done();
     const PassStat& all = r.summary.requirements.back();
-    std::printf("campaign: %s/index.html  (%zu runs, %zu ok", r.out.c_str(), r.summary.runs, r.summary.ok);
+    std::fprintf(own_stdout(), "campaign: %s/index.html  (%zu runs, %zu ok", r.out.c_str(), r.summary.runs, r.summary.ok);
     if (!plan.campaign.requirements.empty())
-      std::printf("; all requirements met by %zu = %.2f %%, at least %.2f %% with 95 %% confidence", all.passed,
+      std::fprintf(own_stdout(), "; all requirements met by %zu = %.2f %%, at least %.2f %% with 95 %% confidence", all.passed,
                   100 * all.fraction, 100 * all.lower95);
-    std::printf(")\nstatistics: %.2f s (%.0f runs/s on %s); total %.2f s\n", r.stats_seconds,
+    std::fprintf(own_stdout(), ")\nstatistics: %.2f s (%.0f runs/s on %s); total %.2f s\n", r.stats_seconds,
                 r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, workers_text(plan).c_str(), r.total_seconds);
-    std::fflush(stdout);
+    std::fflush(own_stdout());
+    if (strict && all.passed < all.n) {
+      // --strict: one line naming what failed; the campaign folder is written and stays.
+      std::string failed;
+      for (const PassStat& p : r.summary.requirements)
+        if (p.name != "pass" && p.passed < p.n) failed += (failed.empty() ? "" : ", ") + p.name + " " + std::to_string(p.n - p.passed);
+      const std::size_t not_ok = r.summary.runs - r.summary.ok;
+      if (not_ok) failed += (failed.empty() ? "" : ", ") + std::string("not ok ") + std::to_string(not_ok);
+      throw std::runtime_error("--strict: " + std::to_string(all.n - all.passed) + " of " + std::to_string(all.n) +
+                               " runs fail (" + failed + "); see " + r.out + "/index.html");
+    }
     return 0;
   });
 }
@@ -111,7 +126,10 @@ int run_mc_mpi(const McOptions& o) {
   if (mpi.rank() == 0) {
     try {
       plan = plan_from(o);
-      if (!o.draw) check_mc_plan(*plan);
+      if (!o.draw) {
+        check_mc_plan(*plan);
+        simulate_nominal(*plan);  // a failing run 0 stops every rank before any run
+      }
       text = plan_to_text(*plan);
     } catch (...) {
       error = std::current_exception();
@@ -133,7 +151,11 @@ int run_mc_mpi(const McOptions& o) {
       mpi.work(plan_batch(*plan));
       mpi.render_jobs(*plan);
     } catch (const Interrupted& e) {
-      return 128 + e.signal;  // mpirun ended the job: rank 0 or mpirun says why
+      // mpirun ended the job: rank 0 or mpirun says why. mpirun kills every rank as soon as one
+      // exits non-zero: hold back so that rank 0 (its stop deadline is 0.5 s) removes the
+      // campaign's temporary folder first.
+      std::this_thread::sleep_for(std::chrono::milliseconds(700));
+      return 128 + e.signal;
     } catch (const std::exception& e) {
       throw std::runtime_error("rank " + std::to_string(mpi.rank()) + ": " + e.what());
     }
@@ -145,7 +167,7 @@ int run_mc_mpi(const McOptions& o) {
     return mpi.renders(p, std::move(local), jobs, say);
   };
   plan->ranks = mpi.size();
-  const int rc = run_plan(*plan, parts);
+  const int rc = run_plan(*plan, parts, o.strict);
   if (rc == 0) std::fprintf(stderr, "marsadcs mc: envelope reduced over %d ranks in %.2f ms (%zu bytes per rank)\n", mpi.size(),
                1e3 * mpi.reduce_seconds(), Envelope(1.0, plan_batch(*plan).time_bins).bytes());
   return rc;
@@ -165,7 +187,11 @@ int run_mc_command(const McOptions& o) {
   }
   const McPlan plan = plan_from(o);
   if (o.draw) return print_draw(plan, *o.draw);
-  return run_plan(plan, McParts{});
+  if (slurm_without_launcher())
+    std::fprintf(stderr, "marsadcs mc: note: inside Slurm job %s but not started by srun: one process with %d thread%s on "
+                         "this node; use `srun marsadcs mc ...` (or mpirun) to spread the runs over the allocation's ranks\n",
+                 std::getenv("SLURM_JOB_ID"), plan.jobs, plan.jobs == 1 ? "" : "s");
+  return run_plan(plan, McParts{}, o.strict);
 }
 
 const RegisterCommand reg{84, "mc", "Monte Carlo campaign: draw dispersed scenarios, run them, write runs.csv, summary.csv, plots, worst runs and DIR/index.html.",

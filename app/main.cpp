@@ -6,14 +6,35 @@
 
 #include "io/build_info.hpp"
 #include "app/command.hpp"
+#include "app/own_stdout.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
+#include "io/launcher.hpp"
+
+namespace {
+
+// --help without CLI11's flag values: "--frames,--no-frames" rather than
+// "--frames,--no-frames{false}" (the negation is plain from the name).
+class HelpFormatter : public CLI::Formatter {
+ public:
+  std::string make_option_name(const CLI::Option* opt, bool is_positional) const override {
+    std::string name = CLI::Formatter::make_option_name(opt, is_positional);
+    for (const char* value : {"{false}", "{true}"})
+      for (std::size_t p; (p = name.find(value)) != std::string::npos;) name.erase(p, std::string(value).size());
+    return name;
+  }
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace marsadcs;
+  // Before any user code can run: a plug-in's stdout goes to stderr, marsadcs' own to stdout.
+  app::separate_stdout();
   CLI::App root{
       "marsadcs: attitude dynamics and control of a nanosatellite in low Mars orbit "
       "(simulate, render, plot, report), headless"};
+  root.formatter(std::make_shared<HelpFormatter>());
   root.require_subcommand(1);
   root.failure_message([](const CLI::App*, const CLI::Error& e) {
     // CLI11 says "--a excludes --b"; say what to do about it too.
@@ -38,7 +59,10 @@ int main(int argc, char** argv) {
   // is required" or "arguments were not expected".
   const std::string first = argc > 1 ? argv[1] : "";
   const bool known = std::any_of(subs.begin(), subs.end(), [&](CLI::App* s) { return s->get_name() == first; });
+  // Under mpirun / srun every rank parses the same command line: only rank 0 speaks of it.
+  const bool quiet_rank = launcher_rank() > 0;
   if (argc < 2 || (!known && (first.empty() || first[0] != '-'))) {
+    if (quiet_rank) return 2;
     std::fprintf(stderr, "marsadcs: error: %s; one of: %s (see marsadcs --help)\n",
                  argc < 2 ? "a subcommand is required" : ("unknown subcommand '" + first + "'").c_str(),
                  names.c_str());
@@ -47,6 +71,7 @@ int main(int argc, char** argv) {
   try {
     root.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    if (quiet_rank) return e.get_exit_code() == 0 ? 0 : 2;
     const int rc = root.exit(e);
     return rc == 0 ? 0 : 2;
   }

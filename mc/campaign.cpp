@@ -349,6 +349,11 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
           if (path == "sensors.seed" || path == "sensors.run")
             rd.fail(sub, "dispersions." + path + ": each run draws its sensor noise from its own stream (the "
                          "campaign's seed and the run index) already; remove this dispersion");
+          // The runs share one time axis (the envelope's bins, the plots): a dispersed length
+          // would pile every later sample into the last bin.
+          if (path == "simulation.mission_duration" || path == "simulation.mode_duration")
+            rd.fail(sub, "dispersions." + path + ": the length of the runs is not dispersed (every run shares the "
+                         "campaign's time axis); set " + path + " to the longest time you need");
           Dispersion d;
           d.path = path;
           d.section = sec;
