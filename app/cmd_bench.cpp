@@ -55,6 +55,26 @@ Scenario pyramid_scenario(double dt) {
   return s;
 }
 
+// The paper's mission with the sensors of assets/scenarios/sensors_mekf.toml and the MEKF; the
+// gyro at 10 Hz (or once per step when dt is not a whole number of 0.1 s).
+Scenario mekf_scenario(double dt) {
+  Scenario s = paper_scenario();
+  Sensors x;
+  x.gyro.rate = std::abs(dt * 10.0 - std::round(dt * 10.0)) < 1e-9 && dt >= 0.1 ? 10.0 : 1.0 / dt;
+  x.gyro.arw = 0.15 * kArwUnit;
+  x.gyro.rrw = 0.5 * kRrwUnit;
+  x.gyro.bias0 = Vec3(3, -2, 1) * kRadPerSecPerDegPerHour;
+  x.star_tracker.rate = x.gyro.rate / std::max(1.0, std::round(x.gyro.rate / 2.0));
+  x.star_tracker.noise = Vec3(10, 10, 60) * kRadPerArcsec;
+  x.star_tracker.boresight_B = Vec3(-1, 0, 0);
+  x.star_tracker.sun_exclusion = 30 * kDeg;
+  x.star_tracker.mars_exclusion = 15 * kDeg;
+  s.sensors = x;
+  s.dt = dt;
+  validate(s);
+  return s;
+}
+
 int run_bench(const BenchOptions& opt) {
   Scenario s = paper_scenario();
   s.dt = opt.dt;
@@ -68,6 +88,13 @@ int run_bench(const BenchOptions& opt) {
   const double wheel_ns = ns_per_step(pyramid_scenario(opt.dt), opt.repeats, steps, checksum);
   std::fprintf(own_stdout(), "  dt = %g s: %ld steps, best of %d: %.1f ns/step with four reaction wheels (%.2fx the paper case)\n",
               s.dt, steps, opt.repeats, wheel_ns, wheel_ns / best_ns);
+  const Scenario mekf = mekf_scenario(opt.dt);
+  const double mekf_ns = ns_per_step(mekf, opt.repeats, steps, checksum);
+  const long ticks = gyro_ticks_per_step(*mekf.sensors, mekf.dt);
+  std::fprintf(own_stdout(),
+               "  dt = %g s: %ld steps, best of %d: %.1f ns/step with gyro, star tracker and MEKF (%ld gyro samples a "
+               "step: %.1f ns per gyro sample beyond the paper case; %.2fx the paper case)\n",
+               s.dt, steps, opt.repeats, mekf_ns, ticks, (mekf_ns - best_ns) / double(ticks), mekf_ns / best_ns);
   // Whole mission at the paper's step, with the Trajectory in memory.
   s.dt = 1.0;
   double best_ms = 1e300;
