@@ -71,7 +71,7 @@ Figure envelope_figure(const CampaignFigureInput& in) {
 Figure histogram_figure(const CampaignFigureInput& in) {
   Figure f;
   f.cols = 2;
-  const auto metrics = case_metrics_list(in.kase, in.campaign->mode_bounds, in.campaign->nominal.has_estimator());
+  const auto metrics = case_metrics_list(in.kase, in.campaign->mode_bounds, metric_scope(in.campaign->nominal));
   f.width = in.width;
   f.height = int(in.height * 0.55 * ((metrics.size() + 1) / 2));
   f.title = "Metric histograms (" + std::to_string(in.rows->size()) + " runs)";

@@ -40,12 +40,19 @@ const std::vector<MetricInfo>& metric_table() {
       add(ModeMetric::stability_p99_deg_s, "stability_p99_deg_s", "rate error p99", "deg/s", "time-weighted p99 of |\u03c9_{B/R}|");
       add(ModeMetric::stability_fraction, "stability_fraction", "share within stability", "-", "share of the counted time with the rate error within stability_deg_s");
     }
-    t.push_back({knowledge_metric(KnowledgeMetric::knowledge_p99_deg), "knowledge_p99_deg", "knowledge error p99", "deg",
+    using N = MetricInfo::Needs;
+    t.push_back({model_metric(ModelMetric::knowledge_p99_deg), "knowledge_p99_deg", "knowledge error p99", "deg",
                  false, "99th percentile over the samples of the attitude knowledge error |\u03b4\u03b8| (estimate against truth)",
-                 Mode::none, false, true});
-    t.push_back({knowledge_metric(KnowledgeMetric::nees_mean), "nees_mean", "mean NEES", "-", false,
+                 Mode::none, false, N::estimator});
+    t.push_back({model_metric(ModelMetric::nees_mean), "nees_mean", "mean NEES", "-", false,
                  "mean over the samples of the filter's normalised estimation error squared (6 when consistent)",
-                 Mode::none, false, true});
+                 Mode::none, false, N::estimator});
+    t.push_back({model_metric(ModelMetric::peak_wheel_speed_pct), "peak_wheel_speed_pct", "peak wheel speed", "%", false,
+                 "largest |\u03a9_i| over the run, in % of wheels.max_speed", Mode::none, false, N::wheels});
+    t.push_back({model_metric(ModelMetric::unloads), "unloads", "unloading phases", "-", false,
+                 "number of momentum-unloading phases begun", Mode::none, false, N::momentum});
+    t.push_back({model_metric(ModelMetric::propellant_g), "propellant_g", "propellant", "g", false,
+                 "propellant the unloading thrusters used over the run", Mode::none, false, N::momentum});
     return t;
   }();
   return full;
@@ -57,20 +64,27 @@ Metric mode_metric(Mode m, ModeMetric k) {
   return Metric(int(Metric::in_spec_fraction) + 1 + int(pos) * kModeMetricCount + int(k));
 }
 
-Metric knowledge_metric(KnowledgeMetric k) {
+MetricScope metric_scope(const Scenario& s) {
+  return {s.has_estimator(), s.wheels.has_value(), s.momentum.has_value()};
+}
+
+Metric model_metric(ModelMetric k) {
   return Metric(int(Metric::in_spec_fraction) + 1 + int(pointing_modes().size()) * kModeMetricCount + int(k));
 }
 
 const MetricInfo& metric_info(Metric m) { return metric_table()[static_cast<int>(m)]; }
 
-std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds, bool estimator) {
+std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds, const MetricScope& scope) {
   const bool any = std::any_of(bounds.begin(), bounds.end(), [](const auto& b) { return b.has_value(); });
   std::vector<Metric> out;
   for (const MetricInfo& m : metric_table()) {
     if (m.mission_only && !c.mission) continue;
     if (m.metric == Metric::in_spec_fraction && !any) continue;
     if (m.mode != Mode::none && !bounds[std::size_t(m.mode)]) continue;
-    if (m.estimator && !estimator) continue;
+    using N = MetricInfo::Needs;
+    if ((m.needs == N::estimator && !scope.estimator) || (m.needs == N::wheels && !scope.wheels) ||
+        (m.needs == N::momentum && !scope.momentum))
+      continue;
     out.push_back(m.metric);
   }
   return out;
@@ -91,8 +105,9 @@ const char* status_name(RunStatus s) {
   return "";
 }
 
-RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                       const ModeBoundsSet& bounds, const std::vector<EstimateSample>* estimates) {
+RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const ModeBoundsSet& bounds) {
+  const std::vector<Sample>& samples = tr.samples;
+  const std::vector<SwitchEvent>& events = tr.events;
   RunMetrics r;
   auto set = [&](Metric m, std::optional<double> v) { r.value[static_cast<int>(m)] = v; };
   const CaseMetrics acq = window_metrics(samples, samples.front().t, acquisition_end(c, samples, events));
@@ -106,16 +121,34 @@ RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::ve
   set(Metric::peak_u_Nm, peak_u);
   set(Metric::max_rate_deg_s, std::sqrt(rate2) / kDeg);
   set(Metric::final_error_deg, pointing_error_deg(samples.back()));
-  if (estimates && !estimates->empty()) {
+  if (!tr.estimates.empty()) {
     std::vector<double> angle;
     double nees = 0.0;
-    for (const EstimateSample& e : *estimates) {
+    for (const EstimateSample& e : tr.estimates) {
       angle.push_back(e.knowledge_B.norm() / kDeg);
       nees += e.nees;
     }
     std::sort(angle.begin(), angle.end());
-    set(knowledge_metric(KnowledgeMetric::knowledge_p99_deg), percentile_sorted(angle, 0.99));
-    set(knowledge_metric(KnowledgeMetric::nees_mean), nees / double(estimates->size()));
+    set(model_metric(ModelMetric::knowledge_p99_deg), percentile_sorted(angle, 0.99));
+    set(model_metric(ModelMetric::nees_mean), nees / double(tr.estimates.size()));
+  }
+  if (s.wheels && tr.wheels.size() == samples.size()) {
+    double peak = 0.0, propellant = 0.0;
+    int unloads = 0;
+    for (size_t k = 0; k < tr.wheels.size(); ++k) {
+      const WheelSample& w = tr.wheels[k];
+      peak = std::max(peak, w.Omega.cwiseAbs().maxCoeff());
+      if (s.momentum && w.unloading) {
+        unloads += k == 0 || !tr.wheels[k - 1].unloading;
+        if (k + 1 < samples.size())  // the couple is held over the step that follows
+          propellant += propellant_rate(*s.momentum, unloading_couple(*s.momentum, w.h_B)) * (samples[k + 1].t - samples[k].t);
+      }
+    }
+    set(model_metric(ModelMetric::peak_wheel_speed_pct), 100.0 * peak / s.wheels->max_speed);
+    if (s.momentum) {
+      set(model_metric(ModelMetric::unloads), double(unloads));
+      set(model_metric(ModelMetric::propellant_g), 1000.0 * propellant);
+    }
   }
   if (c.mission) {
     set(Metric::n_switches, double(events.size()));

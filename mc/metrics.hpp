@@ -29,21 +29,32 @@ struct MetricInfo {
   std::string description;  // one sentence for the page
   Mode mode = Mode::none;   // a per-mode metric's mode
   bool windowed = false;    // measured over mode windows: defined only when they counted time
-  bool estimator = false;   // defined with an estimator ([sensors]) only
+  /// What the scenario must have for the metric to be defined.
+  enum class Needs { nothing, estimator, wheels, momentum } needs = Needs::nothing;
 };
+
+/// The optional models of a campaign's scenario that add metrics.
+struct MetricScope {
+  bool estimator = false;  // [sensors] with the MEKF
+  bool wheels = false;     // [wheels]
+  bool momentum = false;   // [momentum]
+};
+MetricScope metric_scope(const Scenario& s);
 /// The metrics in column order (index = Metric value).
 const std::vector<MetricInfo>& metric_table();
 const MetricInfo& metric_info(Metric m);
 /// Number of metrics in the table.
 inline int metric_count() { return int(metric_table().size()); }
-/// The estimator's metrics (after the per-mode ones in the table): knowledge_p99_deg, nees_mean.
-enum class KnowledgeMetric : int { knowledge_p99_deg, nees_mean };
-Metric knowledge_metric(KnowledgeMetric k);
+/// The optional models' metrics, after the per-mode ones in the table: the estimator's
+/// knowledge_p99_deg and nees_mean; the wheels' peak_wheel_speed_pct; the unloading's unloads
+/// and propellant_g.
+enum class ModelMetric : int { knowledge_p99_deg, nees_mean, peak_wheel_speed_pct, unloads, propellant_g };
+Metric model_metric(ModelMetric k);
 
 /// The metrics of a case (the mission has the two switch metrics too) and, when some mode has
-/// bounds, in_spec_fraction and the per-mode metrics of every mode with bounds; with an
-/// estimator its two metrics last.
-std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds = {}, bool estimator = false);
+/// bounds, in_spec_fraction and the per-mode metrics of every mode with bounds; then those of
+/// the optional models in scope.
+std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds = {}, const MetricScope& scope = {});
 /// Metric by name; nullptr when unknown.
 const MetricInfo* find_metric(const std::string& name);
 
@@ -67,8 +78,10 @@ struct RunMetrics {
 /// with bounds (MODE_counted_s 0 and the others nullopt when a mode counted no time) and
 /// in_spec_fraction.
 /// With estimates (an estimator): knowledge_p99_deg, the 99th percentile over the samples of the
-/// knowledge error angle |dtheta|, and nees_mean, the mean NEES over the samples.
-RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                       const ModeBoundsSet& bounds = {}, const std::vector<EstimateSample>* estimates = nullptr);
+/// knowledge error angle |dtheta|, and nees_mean, the mean NEES over the samples. With wheels:
+/// peak_wheel_speed_pct = 100 max |Omega_i| / max_speed; with unloading (s.momentum): unloads,
+/// the unloading phases begun, and propellant_g = 1000 sum over the unloading steps of
+/// propellant_rate(couple) h [g].
+RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const ModeBoundsSet& bounds = {});
 
 }  // namespace marsadcs

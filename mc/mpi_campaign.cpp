@@ -301,7 +301,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
         s += (s.empty() ? "" : ", ") + ("rank " + std::to_string(r) + " held " + runs_text(h.first, h.last));
     return s.empty() ? std::string("no rank held runs") : s;
   };
-  std::vector<Sample> buffer;
+  Trajectory buffer;
   auto last_progress = Clock::now();
   try {
     while (active > 0 || next <= b.last) {
@@ -356,7 +356,7 @@ void MpiCampaign::work(const RunBatch& b) {
   Envelope env(campaign_duration(*b.campaign, b.kase), b.time_bins);
   const Fault fault = fault_of(rank_);
   long ran = 0;
-  std::vector<Sample> buffer;
+  Trajectory buffer;
   std::vector<char> msg = chunk_header(1, 0);
   finalize_ = false;
   for (;;) {

@@ -10,7 +10,7 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
   CampaignSummary s;
   s.runs = rows.size();
   for (const RunRow& r : rows) s.ok += r.metrics.status == RunStatus::ok;
-  for (Metric m : case_metrics_list(kase, c.mode_bounds, c.nominal.has_estimator())) {
+  for (Metric m : case_metrics_list(kase, c.mode_bounds, metric_scope(c.nominal))) {
     std::vector<double> v;
     for (const RunRow& r : rows)
       if (auto x = r.metrics.get(m)) v.push_back(*x);
@@ -43,7 +43,7 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
     // the two-sided 95 % interval of chi-square with 6 N degrees of freedom.
     FilterConsistency f;
     for (const RunRow& r : rows)
-      if (auto v = r.metrics.get(knowledge_metric(KnowledgeMetric::nees_mean)); v && r.metrics.status == RunStatus::ok)
+      if (auto v = r.metrics.get(model_metric(ModelMetric::nees_mean)); v && r.metrics.status == RunStatus::ok)
         f.mean += *v, ++f.runs;
     if (f.runs > 0) {
       f.mean /= double(f.runs);
@@ -58,7 +58,7 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
 }
 
 void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows) {
-  const auto metrics = case_metrics_list(kase, c.mode_bounds, c.nominal.has_estimator());
+  const auto metrics = case_metrics_list(kase, c.mode_bounds, metric_scope(c.nominal));
   o << "run,seed";
   for (const auto& col : c.columns()) o << "," << col;
   for (Metric m : metrics) o << "," << metric_info(m).name;

@@ -14,23 +14,24 @@ namespace marsadcs {
 
 double campaign_duration(const Campaign& c, Case kase) { return case_duration(c.nominal, kase); }
 
-RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::vector<Sample>& buffer,
-               Envelope* env) {
-  std::vector<EstimateSample> estimates;
+RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Trajectory& buffer, Envelope* env) {
   RunRow row;
   row.run = run;
   row.key = run_key(seed, std::uint64_t(run));
   Draw d = draw_run(c, seed, std::uint64_t(run));
   row.values = std::move(d.values);
-  std::vector<SwitchEvent> events;
-  buffer.clear();
+  buffer.samples.clear();
+  buffer.events.clear();
+  buffer.wheels.clear();
+  buffer.estimates.clear();
   try {
     simulate_each_log(d.scenario, kase, std::nullopt,
                       [&](const StepLog& x) {
-                        buffer.push_back(x.sample);
-                        if (x.estimate) estimates.push_back(*x.estimate);
+                        buffer.samples.push_back(x.sample);
+                        if (x.wheels) buffer.wheels.push_back(*x.wheels);
+                        if (x.estimate) buffer.estimates.push_back(*x.estimate);
                       },
-                      kase.mission ? &events : nullptr);
+                      kase.mission ? &buffer.events : nullptr);
   } catch (const SimulationError& e) {
     row.metrics.status = RunStatus::diverged;
     row.metrics.error = e.what();
@@ -39,9 +40,9 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::
     row.metrics.error = e.what();
   }
   if (row.metrics.status == RunStatus::ok) {
-    row.metrics = measure_run(kase, buffer, events, c.mode_bounds, &estimates);
+    row.metrics = measure_run(kase, buffer, d.scenario, c.mode_bounds);
     if (env)
-      for (const Sample& x : buffer) env->add_sigma2(x.t, x.sigma_BR.squaredNorm());
+      for (const Sample& x : buffer.samples) env->add_sigma2(x.t, x.sigma_BR.squaredNorm());
   }
   row.pass = row.metrics.status == RunStatus::ok;
   for (const Requirement& r : c.requirements) {
@@ -66,7 +67,7 @@ BatchResult run_batch(const RunBatch& b, const RunsProgress& progress) {
   std::mutex error_mutex;
   constexpr long kChunk = 4;  // runs taken at a time
   auto worker = [&](int w) {
-    std::vector<Sample> buffer;
+    Trajectory buffer;
     try {
       for (;;) {
         const long i0 = next.fetch_add(kChunk);

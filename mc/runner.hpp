@@ -46,7 +46,7 @@ double campaign_duration(const Campaign& c, Case kase);
 /// Draws, simulates and measures one run, adding its errors to env (when not null). Never
 /// throws for the run's own failure: a diverged run is a row with status diverged. InputError
 /// when the draw itself fails (100 invalid draws in a row).
-RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, std::vector<Sample>& buffer,
+RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Trajectory& buffer,
                Envelope* env);
 
 /// Progress: runs done, runs total.

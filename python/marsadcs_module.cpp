@@ -513,7 +513,7 @@ py::dict runs_dict(const PyCampaignResult& r) {
     for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].values[c];
     d[py::str(columns[c])] = a;
   }
-  for (Metric m : case_metrics_list(r.kase, r.campaign->mode_bounds, r.campaign->nominal.has_estimator())) {  // the columns of write_runs_csv
+  for (Metric m : case_metrics_list(r.kase, r.campaign->mode_bounds, metric_scope(r.campaign->nominal))) {  // the columns of write_runs_csv
     py::array_t<double> a(py::ssize_t(rows.size()));
     for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].metrics.get(m).value_or(NAN);
     d[py::str(metric_info(m).name)] = a;

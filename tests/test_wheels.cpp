@@ -12,6 +12,7 @@
 #include "engine/simulate.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
+#include "mc/metrics.hpp"
 
 using namespace marsadcs;
 
@@ -330,4 +331,39 @@ TEST_CASE("wheels: the trajectory CSV carries the wheel columns and reads them b
   std::string bad = text;
   bad.replace(bad.find("us_1,us_2"), 9, "us_2,us_1");
   CHECK_THROWS_WITH(parse_trajectory_csv(bad, "w.csv"), Catch::Contains("w.csv:1: header column") && Catch::Contains("expected 'us_1'"));
+}
+
+TEST_CASE("wheels: the campaign metrics peak wheel speed, unloads and propellant follow from the trajectory", "[engine]") {
+  // Recomputed here from the logged wheel rows: the peak speed over all wheels in % of
+  // max_speed; the unloading phases as rising edges of the unloading flag; the propellant as
+  // the thrusters' couple (thruster_torque on every body axis whose wheel momentum is non-zero)
+  // over arm isp g0, held over each unloading step.
+  Scenario s = wheel_scenario(1.0);
+  s.wheels->speed0.setConstant(4, 5000 * kRadPerSecPerRpm);  // 83 % of max: unloading at once
+  s.momentum = MomentumUnloading{0.8, 0.2, 5e-3, 0.15, 70};
+  validate(s);
+  const Trajectory tr = simulate(s, Case::full_mission());
+  const RunMetrics m = measure_run(Case::full_mission(), tr, s);
+  double peak = 0.0, grams = 0.0;
+  int phases = 0;
+  for (size_t k = 0; k < tr.wheels.size(); ++k) {
+    const WheelSample& w = tr.wheels[k];
+    for (int i = 0; i < w.Omega.size(); ++i) peak = std::max(peak, std::abs(w.Omega[i]));
+    if (!w.unloading) continue;
+    phases += k == 0 || !tr.wheels[k - 1].unloading;
+    int axes = 0;
+    for (int i = 0; i < 3; ++i) axes += w.h_B[i] != 0.0;
+    if (k + 1 < tr.samples.size())
+      grams += 1000.0 * axes * 5e-3 / (0.15 * 70 * 9.80665) * (tr.samples[k + 1].t - tr.samples[k].t);
+  }
+  REQUIRE(phases >= 1);
+  REQUIRE(grams > 0.0);
+  CHECK(*m.get(model_metric(ModelMetric::peak_wheel_speed_pct)) == Approx(100.0 * peak / s.wheels->max_speed).epsilon(1e-14));
+  CHECK(*m.get(model_metric(ModelMetric::unloads)) == phases);
+  // Summed in another order and grouping: within 1e-12 relative.
+  CHECK(*m.get(model_metric(ModelMetric::propellant_g)) == Approx(grams).epsilon(1e-12));
+  // The metrics are listed only for a scenario with the models.
+  const auto paper = case_metrics_list(Case::full_mission(), {}, metric_scope(paper_scenario()));
+  const auto with = case_metrics_list(Case::full_mission(), {}, metric_scope(s));
+  CHECK(with.size() == paper.size() + 3);
 }
