@@ -269,6 +269,30 @@ py::array_t<T> gather(const std::vector<Sample>& samples, F&& f) {
 
 bool has_saturated_column(const PyTrajectory& t) { return t.scenario->s.max_torque.has_value(); }
 
+// The estimator's rows as a dict of read-only views (N x 3 over EstimateSample's vectors, engine
+// units: rad, rad/s) and copies (nees, star_tracker); None without an estimator.
+py::object estimates_dict(const py::object& self) {
+  const auto& rows = self.cast<const PyTrajectory&>().tr.estimates;
+  if (rows.empty()) return py::none();
+  py::dict d;
+  const std::pair<const char*, Vec3 EstimateSample::*> vectors[] = {
+      {"sigma_BN_hat", &EstimateSample::sigma_BN_hat}, {"omega_meas_B", &EstimateSample::omega_meas_B},
+      {"bias_hat", &EstimateSample::bias_hat},         {"bias", &EstimateSample::bias},
+      {"att_3sigma", &EstimateSample::sigma3},         {"knowledge_B", &EstimateSample::knowledge_B}};
+  for (const auto& [name, field] : vectors) {
+    py::array a(py::dtype::of<double>(), {py::ssize_t(rows.size()), py::ssize_t(3)},
+                {py::ssize_t(sizeof(EstimateSample)), py::ssize_t(sizeof(double))}, &(rows.front().*field)[0], self);
+    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+    d[name] = a;
+  }
+  py::array_t<double> nees(py::ssize_t(rows.size()));
+  py::array_t<bool> seen(py::ssize_t(rows.size()));
+  for (std::size_t k = 0; k < rows.size(); ++k) nees.mutable_data()[k] = rows[k].nees, seen.mutable_data()[k] = rows[k].star_tracker;
+  d["nees"] = nees;
+  d["star_tracker"] = seen;
+  return d;
+}
+
 py::dict trajectory_dict(const py::object& self) {
   const auto& t = self.cast<const PyTrajectory&>();
   py::dict d;
@@ -744,6 +768,10 @@ and r_GMO_N are N x 3 views. Units: t [s], omega [rad/s], u [N m], r [km].)");
       .def_property_readonly("case", [](const PyTrajectory& t) { return case_name(t.kase); }, "The case simulated.")
       .def_property_readonly("scenario", [](const PyTrajectory& t) { return std::make_shared<PyScenario>(*t.scenario); },
                              "The scenario it was simulated with (dt and duration overrides included).")
+      .def_property_readonly("estimates", &estimates_dict,
+                             "With [sensors] and the MEKF: dict of sigma_BN_hat, omega_meas_B [rad/s], bias_hat and "
+                             "bias [rad/s], att_3sigma and knowledge_B [rad] (N x 3 read-only views), nees and "
+                             "star_tracker (arrays); None without an estimator.")
       .def_property_readonly("columns", [](const PyTrajectory& t) {
             std::vector<std::string> out{"t", "mode"};
             for (std::size_t i = 1; i < numeric_columns().size(); ++i) out.push_back(numeric_columns()[i].name);

@@ -89,3 +89,21 @@ def test_to_pandas_or_a_clear_import_error(mission):
     else:
         df = mission.to_pandas()
         assert list(df.columns) == mission.columns
+
+
+def test_estimates_equal_the_cli_csv_columns(tmp_path):
+    """With [sensors] the estimator's columns, in engine units, are the CSV's (deg/h and deg there)."""
+    from conftest import ROOT
+    scenario = ROOT / "assets" / "scenarios" / "sensors_mekf.toml"
+    out = tmp_path / "nadir.csv"
+    cli("simulate", "--scenario", scenario, "--case", "nadir", "--duration", "60", "--out", out)
+    want = read_csv(out)
+    tr = marsadcs.simulate(marsadcs.Scenario.load(str(scenario)), case="nadir", duration=60.0)
+    e = tr.estimates
+    assert e["knowledge_B"].shape == (len(tr), 3) and not e["knowledge_B"].flags.writeable
+    assert np.array_equal(bits(e["sigma_BN_hat"][:, 0]), bits([float(c) for c in want["sigma_BN_hat_1"]]))
+    assert list(e["nees"]) == [float(c) for c in want["nees"]]
+    assert list(e["star_tracker"]) == [c == "1" for c in want["star_tracker"]]
+    # deg in the file: within 2 ulps of the radians times 180/pi.
+    np.testing.assert_allclose(np.degrees(e["att_3sigma"][:, 2]), [float(c) for c in want["att_3sigma_3"]], rtol=1e-15)
+    assert marsadcs.simulate(marsadcs.Scenario.paper(), case="nadir", duration=10.0).estimates is None
