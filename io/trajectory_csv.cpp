@@ -245,29 +245,27 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source) 
       saturated_column = cells.size() > expected.size() && cells[expected.size()] == kSaturated;
       // Wheel columns follow `saturated`: as many Omega_i as wheels, then the rest in order.
       size_t next = expected.size() + saturated_column;
+      // A group of optional columns, in order from `next` on.
+      auto expect_columns = [&](const std::vector<std::string>& names) {
+        for (const std::string& name : names) {
+          if (next >= cells.size() || cells[next] != name)
+            fail(source, number, "header column " + std::to_string(next + 1) + " is '" +
+                                     (next < cells.size() ? excerpt(cells[next].substr(0, 40)) : std::string()) +
+                                     "', expected '" + name + "'");
+          ++next;
+        }
+      };
       for (size_t i = next; i < cells.size() && cells[i].rfind("Omega_", 0) == 0; ++i) ++wheels;
       if (wheels > 0) {
         if (!saturated_column) fail(source, number, "the wheel columns must follow the 'saturated' column");
         if (wheels > kMaxWheels)
           fail(source, number, std::to_string(wheels) + " Omega_ columns; at most " + std::to_string(kMaxWheels) + " wheels");
         wheel_names = wheel_columns(int(wheels));
-        for (const std::string& name : wheel_names) {
-          if (next >= cells.size() || cells[next] != name)
-            fail(source, number, "header column " + std::to_string(next + 1) + " is '" +
-                                     (next < cells.size() ? excerpt(cells[next].substr(0, 40)) : std::string()) +
-                                     "', expected '" + name + "'");
-          ++next;
-        }
+        expect_columns(wheel_names);
       }
       if (next < cells.size() && cells[next] == estimate_names.front()) {
         estimates = true;
-        for (const std::string& name : estimate_names) {
-          if (next >= cells.size() || cells[next] != name)
-            fail(source, number, "header column " + std::to_string(next + 1) + " is '" +
-                                     (next < cells.size() ? excerpt(cells[next].substr(0, 40)) : std::string()) +
-                                     "', expected '" + name + "'");
-          ++next;
-        }
+        expect_columns(estimate_names);
       }
       if (cells.size() > next)
         fail(source, number, "unknown extra column " + quoted_excerpt(cells[next], 40));
