@@ -100,7 +100,10 @@ class StepModel {
 
   /// h: the length of the step that follows (the plug-in's dt).
   /// The logged errors are the truth's; the torque comes from what the law is given (law).
-  void evaluate(double t, double h, const AttitudeState& x, Sample& out, const LawInputs& law = {}) {
+  /// kKnown: the law acts on law.known (an estimator); a separate instantiation keeps the
+  /// paper's step as it was.
+  template <bool kKnown>
+  void evaluate(double t, double h, const AttitudeState& x, Sample& out, const LawInputs& law) {
     // The GMO's frame and velocity are needed in comm mode only; its position always (mode rule).
     const OrbitPoint p_lmo = lmo_.at(t);
     out.t = t;
@@ -121,7 +124,7 @@ class StepModel {
     const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
     out.sigma_BR = dcm_to_mrp(dcm_BN * ref.dcm_RN.transpose());
     out.omega_BR_B = x.omega_BN_B - dcm_BN * ref.omega_RN_N;
-    if (law.known) {
+    if constexpr (kKnown) {
       // The same errors from what the craft knows: the law acts on these.
       const Mat3 dcm_BN_hat = mrp_to_dcm(law.known->sigma_BN);
       const Vec3 omega_RN_B_hat = dcm_BN_hat * ref.omega_RN_N;
@@ -372,7 +375,7 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
       law.plant = &*plant;
       law.Omega = &Omega;
     }
-    model.evaluate(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample, law);
+    model.template evaluate<kEstimate>(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample, law);
     if constexpr (kWheels)
       drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, unloading, sample,
                    wheel_sample);
