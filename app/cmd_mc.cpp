@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/command.hpp"
+#include "engine/modes.hpp"
 #include "app/own_stdout.hpp"
 #include "io/files.hpp"
 #include "io/scenario_toml.hpp"
@@ -40,8 +41,15 @@ void bind(CLI::App* sub, McOptions& o) {
       },
       "0..2^64-1");
   sub->add_option("--seed", o.seed, "Campaign seed 0..2^64-1 (default: [dispersions] seed, else 1)")->check(seed_range);
-  add_defaulted(sub, "--case", o.kase, "mission | sun | nadir | gmo")
-      ->check(CLI::IsMember({"mission", "sun", "nadir", "gmo"}));
+  // Every case but the torque-free one (nothing to control), from the mode table.
+  static const std::vector<std::string> mc_cases = [] {
+    std::vector<std::string> out{"mission"};
+    for (Mode m : pointing_modes()) out.push_back(mode_name(m));
+    return out;
+  }();
+  std::string case_list;
+  for (const std::string& c : mc_cases) case_list += (case_list.empty() ? "" : " | ") + c;
+  add_defaulted(sub, "--case", o.kase, case_list)->check(CLI::IsMember(mc_cases));
   add_defaulted(sub, "--out", o.out, "Campaign folder to write (replaced only when the campaign succeeds)");
   sub->add_option("--jobs", o.jobs, "Threads for the runs, processes for plots and renders (default: min(2, cores))")
       ->check(CLI::Range(1, 256));
