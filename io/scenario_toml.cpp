@@ -35,6 +35,56 @@ std::string toml_text(const toml::table& t) {
   return os.str();
 }
 
+// A double as TOML in its shortest round-trip digits (".0" added to an integral value).
+std::string float_text(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  std::string t(buf, r.ptr);
+  if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+  return t;
+}
+
+// A value's TOML text with floats in their shortest round-trip digits; "" for a table inside.
+std::string value_text(const toml::node& v) {
+  if (v.is_floating_point()) return float_text(*v.value<double>());
+  if (const toml::array* a = v.as_array()) {
+    std::string out = "[";
+    for (size_t i = 0; i < a->size(); ++i) {
+      const std::string e = value_text(*a->get(i));
+      if (e.empty()) return "";
+      out += (i ? ", " : "") + e;
+    }
+    return out + "]";
+  }
+  if (v.is_table()) return "";
+  std::ostringstream os;
+  v.visit([&](auto&& x) { os << toml::toml_formatter(x); });
+  return os.str();
+}
+
+// [control.params] as the plug-in gets it and the writer writes it: the keys in the file's order,
+// numbers as typed (shortest round-trip digits: 2e-5 stays 2e-05, not 2.0000000000000002e-05).
+// A table with sub-tables keeps the TOML library's text (keys sorted, [a.b] headers).
+std::string params_text(const toml::table& t) {
+  std::vector<std::pair<std::string, const toml::node*>> entries;
+  for (auto&& [k, v] : t) {
+    // The key as TOML writes it (quoted when needed): from a one-key table.
+    std::string line = toml_text(toml::table{{k, 0}});
+    const size_t eq = line.rfind(" = ");
+    const std::string value = value_text(v);
+    if (eq == std::string::npos || value.empty()) return toml_text(t);
+    entries.emplace_back(line.substr(0, eq) + " = " + value + "\n", &v);
+  }
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    return a.second->source().begin.line < b.second->source().begin.line;
+  });
+  std::string out;
+  for (const auto& e : entries) out += e.first;
+  return out;
+}
+
 // Allowed keys per table, in file order, for "unknown key" messages and suggestions.
 const std::map<std::string, std::vector<std::string>> kKeys = {
     {"mars", {"mu", "radius"}},
@@ -392,7 +442,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
         const toml::table* params = node.as_table();
         if (!params)
           rd.fail(node.source(), full + ": must be a table written [control.params], got " + rd.type_name(node));
-        s.plugin.params = toml_text(*params);
+        s.plugin.params = params_text(*params);
       } else if (section == "control") {
         const double v = rd.number(node, full);
         if (key == "decay_time") s.control.decay_time = v;
@@ -624,8 +674,17 @@ std::string scenario_to_toml(const Scenario& s) {
     if (s.plugin.step_timeout > 0.0) os << "step_timeout = " << zero_sign(s.plugin.step_timeout) << "\n";
   }
   if (!s.plugin.params.empty()) {
-    toml::table wrapped{{"control", toml::table{{"params", toml::parse(s.plugin.params)}}}};
-    os << "\n" << toml_text(wrapped) << "\n";
+    // Flat params as params_text made them (file order, typed digits); with sub-tables the TOML
+    // library's text under [control.params].
+    const toml::table params = toml::parse(s.plugin.params);
+    bool flat = true;
+    for (auto&& [k, v] : params) flat = flat && !v.is_table() && !v.is_array_of_tables();
+    if (flat) {
+      os << "\n[control.params]\n" << s.plugin.params;
+    } else {
+      toml::table wrapped{{"control", toml::table{{"params", params}}}};
+      os << "\n" << toml_text(wrapped) << "\n";
+    }
   }
   os << "\n[modes]\ncomm_angle = " << degrees(s.modes.comm_angle) << "\ngmo_secondary_axis = \""
      << axis_name(s.modes.gmo_secondary_axis) << "\"\n";

@@ -170,16 +170,23 @@ void set_key(PyScenario& p, const std::string& path, const py::handle& value) {
   if (!is_key(path)) unknown_key(path);
   const auto parts = split_path(path);
   toml::table root = p.table;
-  toml::table* section = root[parts[0]].as_table();
-  if (!section) section = root.insert_or_assign(parts[0], toml::table{}).first->second.as_table();
+  // The key's table (a sub-table such as [sensors.gyro] inside its parent), made when missing.
+  std::vector<toml::table*> tables{&root};
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::table* next = (*tables.back())[parts[i]].as_table();
+    if (!next) next = tables.back()->insert_or_assign(parts[i], toml::table{}).first->second.as_table();
+    tables.push_back(next);
+  }
+  toml::table* section = tables.back();
+  const std::string& key = parts.back();
   // radius and altitude of an orbit are two spellings of one number: the new one replaces the other.
-  if (parts[1] == "altitude") section->erase("radius");
-  if (parts[1] == "radius" && parts[0] != "mars") section->erase("altitude");
+  if (key == "altitude") section->erase("radius");
+  if (key == "radius" && parts[0] != "mars") section->erase("altitude");
   if (value.is_none())
-    section->erase(parts[1]);
+    section->erase(key);
   else
-    section->insert_or_assign(parts[1], std::move(*to_toml_node(value, path)));
-  if (section->empty()) root.erase(parts[0]);
+    section->insert_or_assign(key, std::move(*to_toml_node(value, path)));
+  for (std::size_t i = tables.size() - 1; i > 0 && tables[i]->empty(); --i) tables[i - 1]->erase(parts[i - 1]);
   for (const auto& [k, v] : p.campaign) root.insert(k, v);
   Scenario s = scenario_from_table(root, p.source, &p.s.plugin);
   p = PyScenario(std::move(s), p.source, p.campaign);
@@ -189,6 +196,7 @@ void set_key(PyScenario& p, const std::string& path, const py::handle& value) {
 struct SectionView {
   std::shared_ptr<PyScenario> owner;
   std::string name;
+  /// The keys of this section (a sub-section's keys as "sub.key").
   std::vector<std::string> keys() const {
     std::vector<std::string> out;
     for (const auto& k : key_paths())
@@ -356,6 +364,45 @@ const std::vector<ControlField>& control_input_fields() {
        [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.omega_RN_B); }},
       {"inertia", "principal inertia [kg m^2]",
        [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.inertia); }},
+      // ABI 2: the estimator and the wheels (zeros without them).
+      {"estimated", "1 when the attitude fields are the estimator's ([sensors]), 0: the truth",
+       [](const marsadcs_control_in& i) -> py::object { return py::int_(i.estimated); }},
+      {"omega_meas_B", "gyro reading, in B [rad/s]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.omega_meas_B); }},
+      {"bias_hat", "estimated gyro bias [rad/s]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.bias_hat); }},
+      {"P", "MEKF covariance, 6 x 6 (dtheta [rad], bias [rad/s])",
+       [](const marsadcs_control_in& i) -> py::object {
+         py::array_t<double> a({6, 6});
+         std::memcpy(a.mutable_data(), i.P, sizeof i.P);
+         return a;
+       }},
+      {"n_wheels", "number of reaction wheels (0: ideal torque)",
+       [](const marsadcs_control_in& i) -> py::object { return py::int_(i.n_wheels); }},
+      {"Omega", "wheel speeds relative to the body [rad/s], n_wheels values",
+       [](const marsadcs_control_in& i) -> py::object {
+         py::array_t<double> a(i.n_wheels);
+         std::memcpy(a.mutable_data(), i.Omega, sizeof(double) * std::size_t(i.n_wheels));
+         return a;
+       }},
+      {"G_s", "unit spin axes in B, n_wheels x 3",
+       [](const marsadcs_control_in& i) -> py::object {
+         py::array_t<double> a({py::ssize_t(i.n_wheels), py::ssize_t(3)});
+         std::memcpy(a.mutable_data(), i.G_s, sizeof(double) * 3 * std::size_t(i.n_wheels));
+         return a;
+       }},
+      {"J_s", "wheel spin inertias [kg m^2], n_wheels values",
+       [](const marsadcs_control_in& i) -> py::object {
+         py::array_t<double> a(i.n_wheels);
+         std::memcpy(a.mutable_data(), i.J_s, sizeof(double) * std::size_t(i.n_wheels));
+         return a;
+       }},
+      {"wheel_max_torque", "motor torque limit [N m]",
+       [](const marsadcs_control_in& i) -> py::object { return py::float_(i.wheel_max_torque); }},
+      {"wheel_max_speed", "wheel speed limit [rad/s]",
+       [](const marsadcs_control_in& i) -> py::object { return py::float_(i.wheel_max_speed); }},
+      {"h_B", "the wheels' momentum in B [N m s]",
+       [](const marsadcs_control_in& i) -> py::object { return vec3_array(i.h_B); }},
   };
   return fields;
 }
@@ -685,7 +732,10 @@ See the README's "Python" section for every call.)";
 
   py::class_<SectionView>(m, "Section", "One section of a scenario ([control], [lmo], ...): its keys as attributes.")
       .def("__getattr__",
-           [](const SectionView& v, const std::string& key) { return get_key(*v.owner, v.name + "." + key); })
+           [](const SectionView& v, const std::string& key) -> py::object {
+             if (is_section(v.name + "." + key)) return py::cast(SectionView{v.owner, v.name + "." + key});
+             return get_key(*v.owner, v.name + "." + key);
+           })
       .def("__setattr__", [](SectionView& v, const std::string& key,
                              py::object value) { set_key(*v.owner, v.name + "." + key, value); })
       .def("__dir__", &SectionView::keys)

@@ -184,8 +184,9 @@ TEST_CASE("[control] plugin and [control.params] read back from scenario_to_toml
   CHECK(back.plugin.path == s.plugin.path);
   CHECK(back.plugin.sha256 == s.plugin.sha256);
   CHECK(back.plugin.params == s.plugin.params);
-  // The params reach init as TOML that reads back to the same doubles.
-  CHECK(s.plugin.params.find("third = 0.33333333333333331") != std::string::npos);
+  // The params reach init as TOML in the file's order with the shortest digits that read back
+  // to the same doubles (as typed here).
+  CHECK(s.plugin.params == "decay_time = 120.0\nthird = 0.3333333333333333\n");
   // Without a plug-in nothing new is written (the paper's run folder stays byte-identical).
   const std::string paper = scenario_to_toml(paper_scenario());
   CHECK(paper.find("plugin") == std::string::npos);

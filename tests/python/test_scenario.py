@@ -48,5 +48,8 @@ def test_keys_cover_the_key_table(paper):
     keys = paper.keys()
     assert "control.decay_time" in keys and "simulation.dt" in keys
     for k in keys:
-        section, key = k.split(".")
-        assert key in dir(getattr(paper, section))
+        *sections, key = k.split(".")
+        view = paper
+        for name in sections:  # [sensors.gyro]: paper.sensors.gyro
+            view = getattr(view, name)
+        assert key in dir(view)
