@@ -8,6 +8,14 @@
 
 namespace marsadcs {
 
+double percentile_sorted(std::span<const double> sorted, double p) {
+  if (sorted.empty()) return 0.0;
+  const double h = (double(sorted.size()) - 1.0) * p;
+  const std::size_t lo = std::size_t(std::floor(h));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (h - double(lo)) * (sorted[hi] - sorted[lo]);
+}
+
 double pointing_error_deg(const Sample& x) { return mrp_angle(x.sigma_BR) / kDeg; }
 
 double rate_error_deg_s(const Sample& x) { return x.omega_BR_B.norm() / kDeg; }

@@ -21,6 +21,10 @@
 
 namespace marsadcs {
 
+/// Percentile p in [0, 1] of sorted values (Hyndman & Fan type 7: h = (n - 1) p, interpolated
+/// between order statistics, the default of R and NumPy); 0 for no values.
+double percentile_sorted(std::span<const double> sorted, double p);
+
 /// 4 atan |sigma_BR| in degrees.
 double pointing_error_deg(const Sample& x);
 /// |omega_BR_B| in deg/s.

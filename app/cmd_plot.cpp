@@ -48,7 +48,7 @@ int run_plot(const PlotCmdOptions& opt) {
   po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.in.primary()).stem().string()) : opt.title;
   install_stop_handlers();
   OutputFolder folder(opt.out, OutputKind::plot);
-  const auto names = write_plots(samples, events, folder.path(), po);
+  const auto names = write_plots(samples, events, folder.path(), po, tr.estimates);
   throw_if_stopped();  // Ctrl-C while drawing: the temporary folder goes, exit 128 + signal
   folder.commit();
 

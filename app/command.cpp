@@ -136,7 +136,9 @@ LoadedTrajectory TrajectoryInput::load(const Scenario& s, double every) const {
     }
     return out;
   }
-  out.samples = read_trajectory_csv(trajectory);
+  Trajectory tr = read_trajectory(trajectory);
+  out.samples = std::move(tr.samples);
+  out.estimates = std::move(tr.estimates);
   out.events_path = events;
   if (out.events_path.empty() && std::filesystem::exists(events_path_for(trajectory)))
     out.events_path = events_path_for(trajectory);

@@ -90,6 +90,7 @@ struct LoadedTrajectory {
   std::vector<Sample> samples;
   std::vector<SwitchEvent> events;
   std::string events_path;  // empty when no events file was read
+  std::vector<EstimateSample> estimates;  // a trajectory CSV with the estimator's columns: one per sample
 };
 
 /// The input of plot and render: --trajectory FILE (and --events FILE), or --aem FILE (and

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis/analysis.hpp"
+#include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
 #include "engine/modes.hpp"
 #include "mc/stats.hpp"
@@ -107,15 +108,9 @@ RunMetrics measure_run(Case c, const std::vector<Sample>& samples, const std::ve
   set(Metric::max_rate_deg_s, std::sqrt(rate2) / kDeg);
   set(Metric::final_error_deg, pointing_error_deg(samples.back()));
   if (estimates && !estimates->empty()) {
-    std::vector<double> angle;
-    double nees = 0.0;
-    for (const EstimateSample& e : *estimates) {
-      angle.push_back(e.knowledge_B.norm() / kDeg);
-      nees += e.nees;
-    }
-    std::sort(angle.begin(), angle.end());
-    set(knowledge_metric(KnowledgeMetric::knowledge_p99_deg), percentile_sorted(angle, 0.99));
-    set(knowledge_metric(KnowledgeMetric::nees_mean), nees / double(estimates->size()));
+    const EstimationMetrics em = estimation_metrics(samples, *estimates);
+    set(knowledge_metric(KnowledgeMetric::knowledge_p99_deg), em.knowledge_p99_deg);
+    set(knowledge_metric(KnowledgeMetric::nees_mean), em.nees_mean);
   }
   if (c.mission) {
     set(Metric::n_switches, double(events.size()));

@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "analysis/metrics.hpp"  // percentile_sorted
+
 namespace marsadcs {
 
 /// Statistics of the defined values of a metric (in run order).
@@ -20,8 +22,6 @@ struct SummaryStats {
 /// n = 0 gives all zeros; std is the sample standard deviation (n - 1), 0 for n = 1.
 SummaryStats summarize(std::span<const double> values);
 
-/// Percentile p in [0, 1] of sorted values (type 7: h = (n - 1) p, interpolated).
-double percentile_sorted(std::span<const double> sorted, double p);
 
 /// Lower bound L of the pass probability with confidence 95 %: P(X >= k | n, L) = 0.05 (one-sided
 /// Clopper-Pearson, the 5 % quantile of Beta(k, n - k + 1)); 0 when k = 0.

@@ -74,7 +74,7 @@ void plot_case(const RunLayout& L, const Scenario& s, Case c, const Trajectory& 
   PlotOptions po;
   po.title_prefix = case_title(c);
   po.torque_limit = s.max_torque;
-  const auto files = write_plots(tr.samples, tr.events, L.path(RunLayout::plots_dir(c)), po);
+  const auto files = write_plots(tr.samples, tr.events, L.path(RunLayout::plots_dir(c)), po, tr.estimates);
   write_lines(L.path(RunLayout::plots_list(c)), files);
 }
 

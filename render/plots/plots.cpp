@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "analysis/estimation_metrics.hpp"
 #include "engine/mrp.hpp"
 #include "engine/scenario.hpp"
 #include "render/gl/palette.hpp"
@@ -18,6 +19,9 @@ namespace marsadcs {
 namespace {
 
 Rgba rgba(Rgb c, std::uint8_t a = 255) { return {c.r, c.g, c.b, a}; }
+
+// The shading of a star-tracker outage on the estimation plots.
+constexpr Rgba kOutageShade{220, 60, 40, 45};
 
 // Seconds or minutes, by the run's length, from t0 (offset) when the run starts late.
 struct TimeAxis {
@@ -153,6 +157,83 @@ Panel mode_timeline_panel(const CaseContext& c) {
   return p;
 }
 
+// The star tracker's outages as shaded bands (the only shading of the estimation panels).
+void shade_outages(Panel& p, const CaseContext& c, const std::vector<Outage>& outages) {
+  p.bands.clear();
+  for (const Outage& o : outages) p.bands.push_back({c.ta.at(o.t0), c.ta.at(o.t1), kOutageShade, "star tracker blinded"});
+}
+
+// Knowledge error per body axis with its +-3 sigma bounds, one panel per axis. The y range is
+// that of the bounds from the first star-tracker solution on (before it the filter holds its
+// initial uncertainty, degrees wide, which would flatten the rest; the error of that start runs
+// off the scale), in arcsec while those bounds stay under kArcsecBelow, else in deg.
+std::vector<Panel> knowledge_panels(const CaseContext& c, const std::vector<EstimateSample>& est,
+                                    const std::vector<Outage>& outages) {
+  double top = 0.0;
+  bool seen = false;
+  for (const EstimateSample& e : est) {
+    seen |= e.star_tracker;
+    if (seen && std::isfinite(e.sigma3.maxCoeff())) top = std::max(top, e.sigma3.maxCoeff());
+  }
+  if (!seen)  // never a solution: the whole run
+    for (const EstimateSample& e : est)
+      if (std::isfinite(e.sigma3.maxCoeff())) top = std::max(top, e.sigma3.maxCoeff());
+  const bool arcsec = top / kDeg < kArcsecBelow;
+  const double scale = arcsec ? 3600.0 / kDeg : 1.0 / kDeg;
+  const std::string unit = arcsec ? "arcsec" : "deg";
+  std::vector<Panel> out;
+  for (int i = 0; i < 3; ++i) {
+    const std::string axis = std::to_string(i + 1);
+    Panel p = time_panel(c, "Knowledge error \u03b4\u03b8_{" + axis + "} and \u00b13\u03c3", "\u03b4\u03b8_{" + axis + "} [" + unit + "]");
+    shade_outages(p, c, outages);
+    if (top > 0.0) p.y.range = linear_range(-top * scale, top * scale, 0.08);
+    for (double sign : {1.0, -1.0}) {
+      Series b;
+      if (sign > 0) b.label = "\u00b13\u03c3";
+      b.color = {120, 120, 120, 255};
+      b.width = 1.5f;
+      b.x = c.t;
+      for (const EstimateSample& e : est) b.y.push_back(sign * e.sigma3[i] * scale);
+      p.series.push_back(std::move(b));
+    }
+    Series s;
+    s.label = "\u03b4\u03b8_{" + axis + "}";
+    s.color = rgba(axis_color(i));
+    s.x = c.t;
+    for (const EstimateSample& e : est) s.y.push_back(e.knowledge_B[i] * scale);
+    p.series.push_back(std::move(s));
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// The gyro bias estimate against the true bias per body axis [deg/h].
+std::vector<Panel> bias_panels(const CaseContext& c, const std::vector<EstimateSample>& est,
+                               const std::vector<Outage>& outages) {
+  const double deg_h = 3600.0 / kDeg;
+  std::vector<Panel> out;
+  for (int i = 0; i < 3; ++i) {
+    const std::string axis = std::to_string(i + 1);
+    Panel p = time_panel(c, "Gyro bias b_{" + axis + "}: estimate and truth", "b_{" + axis + "} [deg/h]");
+    shade_outages(p, c, outages);
+    Series truth, hat;
+    truth.label = "true b_{" + axis + "}";
+    truth.color = {25, 25, 25, 255};
+    truth.width = 1.5f;
+    hat.label = "estimated b_{" + axis + "}";
+    hat.color = rgba(axis_color(i));
+    truth.x = hat.x = c.t;
+    for (const EstimateSample& e : est) {
+      truth.y.push_back(e.bias[i] * deg_h);
+      hat.y.push_back(e.bias_hat[i] * deg_h);
+    }
+    p.series.push_back(std::move(hat));
+    p.series.push_back(std::move(truth));
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
 // Smaller type for small panels (cells under 850 x 420 px), so plots keep their area.
 PlotStyle style_for(double cell_w, double cell_h) {
   PlotStyle st;
@@ -163,6 +244,17 @@ PlotStyle style_for(double cell_w, double cell_h) {
     st.tick_length = 5;
   }
   return st;
+}
+
+// A figure of panels stacked in one column (each panel keeps the single plot's height share).
+Figure stacked_figure(const PlotOptions& opt, std::string title, std::vector<Panel> panels) {
+  Figure f;
+  f.width = opt.width;
+  f.height = opt.height * 3 / 2;
+  f.title = std::move(title);
+  f.style = style_for(f.width, f.height / double(panels.size()));
+  f.panels = std::move(panels);
+  return f;
 }
 
 // The summary's shared legend: the modes present and the switch marker (taken off the panels).
@@ -189,8 +281,11 @@ std::string titled(const PlotOptions& opt, const std::string& title) {
 
 std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const std::vector<SwitchEvent>& events,
-                                      const PlotOptions& opt) {
+                                      const PlotOptions& opt, const std::vector<EstimateSample>& estimates) {
   if (samples.empty()) throw InputError("empty trajectory: nothing to plot");
+  if (!estimates.empty() && estimates.size() != samples.size())
+    throw InputError(std::to_string(estimates.size()) + " estimates for " + std::to_string(samples.size()) +
+                     " samples: the estimator logs one per sample");
   CaseContext c;
   c.ta = time_axis(samples);
   for (const Sample& s : samples) c.t.push_back(c.ta.at(s.t));
@@ -232,6 +327,13 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
     f.panels.push_back(std::move(n.panel));
     out.push_back({n.file, std::move(f), time});
   }
+  if (!estimates.empty()) {
+    const std::vector<Outage> outages = tracker_outages(samples, estimates);
+    out.push_back({"knowledge_error.png", stacked_figure(opt, titled(opt, "Attitude knowledge error (estimate vs truth)"),
+                                                         knowledge_panels(c, estimates, outages)), time});
+    out.push_back({"gyro_bias.png", stacked_figure(opt, titled(opt, "Gyro bias: estimate and truth"),
+                                                   bias_panels(c, estimates, outages)), time});
+  }
   if (c.modes_vary) {
     Figure f;
     f.width = opt.width;
@@ -248,8 +350,9 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
 
 std::vector<std::string> write_plots(const std::vector<Sample>& samples,
                                      const std::vector<SwitchEvent>& events,
-                                     const std::string& out_dir, const PlotOptions& opt) {
-  return write_figures(case_figures(samples, events, opt), out_dir);
+                                     const std::string& out_dir, const PlotOptions& opt,
+                                     const std::vector<EstimateSample>& estimates) {
+  return write_figures(case_figures(samples, events, opt, estimates), out_dir);
 }
 
 namespace {

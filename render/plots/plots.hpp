@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/estimation/navigation.hpp"
 #include "engine/simulate.hpp"
 #include "render/plots/plot_model.hpp"
 #include "render/plots/plot_scene.hpp"
@@ -26,12 +27,21 @@ struct PlotOptions {
 
 /// Writes every plot PNG of one case into out_dir (created when missing), with stable names:
 /// sigma_BN.png, omega_BN.png, sigma_BR.png, omega_BR.png, u.png, pointing_error.png,
+/// then with estimates (Trajectory::estimates of a run with [sensors], one per sample)
+/// knowledge_error.png (the knowledge error dtheta per body axis with its +-3 sigma bounds,
+/// arcsec or deg) and gyro_bias.png (estimated against true bias per axis [deg/h]), both with
+/// the star tracker's outages shaded, then
 /// mode_timeline.png (only when the mode varies or events exist) and summary.png. Returns the
 /// file names written (no folder part), in display order; each PNG has its axes geometry
 /// beside it (NAME.json, see figure_geometry_json). InputError for an empty trajectory.
 std::vector<std::string> write_plots(const std::vector<Sample>& samples,
                                      const std::vector<SwitchEvent>& events,
-                                     const std::string& out_dir, const PlotOptions& opt);
+                                     const std::string& out_dir, const PlotOptions& opt,
+                                     const std::vector<EstimateSample>& estimates = {});
+
+/// The knowledge-error plot is in arcsec while its 3-sigma bounds (from the first star-tracker
+/// solution on) stay under this [deg], else in deg.
+inline constexpr double kArcsecBelow = 0.1;
 
 /// Runs longer than this [s] get a time axis in minutes.
 inline constexpr double kMinutesAbove = 3.0 * 3600.0;
@@ -68,7 +78,7 @@ std::string geometry_file_for(const std::string& png_file);
 /// InputError "empty trajectory: nothing to plot" when samples is empty.
 std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const std::vector<SwitchEvent>& events,
-                                      const PlotOptions& opt);
+                                      const PlotOptions& opt, const std::vector<EstimateSample>& estimates = {});
 
 /// Draws figures into out_dir (created when missing) as PNGs named by NamedFigure::file, each
 /// with its geometry file beside it (figure_geometry_json); returns the PNG names in order. Needs no GL context (it makes its own): call it in a child process.

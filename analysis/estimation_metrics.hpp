@@ -1,0 +1,43 @@
+#pragma once
+/// Numbers of a run with an estimator ([sensors]): the knowledge error, the star tracker's
+/// outages and the filter's consistency (NEES against its chi-square bounds), from the samples
+/// and their estimates (Trajectory::estimates, one per sample). For the report and the plots.
+#include <vector>
+
+#include "engine/estimation/navigation.hpp"
+#include "engine/simulate.hpp"
+
+namespace marsadcs {
+
+/// The 95 % interval of a chi-square variable with 6 degrees of freedom (the MEKF's 3 attitude
+/// and 3 bias error states): P(X < lo) = P(X > hi) = 2.5 %.
+inline constexpr double kNeesLo = 1.237, kNeesHi = 14.449;
+/// The filter is called consistent when at least this share of the samples has its NEES inside
+/// [kNeesLo, kNeesHi] (a consistent filter has about 95 %).
+inline constexpr double kConsistentShare = 0.90;
+
+/// A star-tracker outage: from the first sample without a solution to the next sample with one
+/// (or to the last sample, when the run ends blinded) [s].
+struct Outage {
+  double t0 = 0.0, t1 = 0.0;
+  double duration() const { return t1 - t0; }
+};
+
+/// The outages of the star tracker (EstimateSample::star_tracker) in time order. samples and
+/// estimates have the same length (one estimate per sample); empty when estimates is empty.
+std::vector<Outage> tracker_outages(const std::vector<Sample>& samples, const std::vector<EstimateSample>& estimates);
+
+struct EstimationMetrics {
+  double knowledge_mean_deg = 0.0;  // mean over the samples of |dtheta| [deg]
+  double knowledge_p99_deg = 0.0;   // 99th percentile (percentile_sorted, as mc) of |dtheta| [deg]
+  int outages = 0;                  // number of star-tracker outages
+  double outage_longest_s = 0.0, outage_total_s = 0.0;  // [s]
+  double nees_mean = 0.0;           // mean NEES over the samples [-]
+  double nees_inside = 0.0;         // share of the samples with NEES in [kNeesLo, kNeesHi] [-]
+  bool consistent() const { return nees_inside >= kConsistentShare; }
+};
+
+/// The metrics of one case; samples and estimates of the same length, estimates not empty.
+EstimationMetrics estimation_metrics(const std::vector<Sample>& samples, const std::vector<EstimateSample>& estimates);
+
+}  // namespace marsadcs
