@@ -67,7 +67,7 @@ std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
 }
 
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
-                    std::vector<SwitchEvent> events) {
+                    std::vector<SwitchEvent> events, std::map<Case, std::vector<EstimateSample>> estimates) {
   RunAnalysis a;
   a.scenario = s;
   a.gains = scenario_gains(s);
@@ -92,6 +92,13 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
                                 c.is_free() ? DisturbanceModel{} : disturbance);
     ca.key_frames = key_frames(c, ca.samples, c.mission ? a.events
                                                                  : std::vector<SwitchEvent>{});
+    if (auto e = estimates.find(c); e != estimates.end() && !e->second.empty()) {
+      if (e->second.size() != ca.samples.size())
+        throw InputError(std::string(case_name(c)) + ": " + std::to_string(e->second.size()) + " estimates for " +
+                         std::to_string(ca.samples.size()) + " samples");
+      ca.estimates = std::move(e->second);
+      ca.estimation = estimation_metrics(ca.samples, ca.estimates);
+    }
     a.cases.emplace(c, std::move(ca));
   }
   if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events, disturbance);
@@ -122,8 +129,13 @@ RunAnalysis analyse_run(const std::string& dir) {
   const RunLayout L{dir};
   const Scenario s = load_recorded_scenario(L.path(RunLayout::scenario()));  // runs no plug-in
   std::map<Case, std::vector<Sample>> trajectories;
-  for (Case c : all_cases()) trajectories[c] = read_trajectory_csv(L.path(RunLayout::csv(c)));
-  RunAnalysis a = analyse(s, std::move(trajectories), read_events_csv(L.path(RunLayout::events())));
+  std::map<Case, std::vector<EstimateSample>> estimates;
+  for (Case c : all_cases()) {
+    Trajectory tr = read_trajectory(L.path(RunLayout::csv(c)));
+    trajectories[c] = std::move(tr.samples);
+    estimates[c] = std::move(tr.estimates);
+  }
+  RunAnalysis a = analyse(s, std::move(trajectories), read_events_csv(L.path(RunLayout::events())), std::move(estimates));
   a.dir = dir;
   return a;
 }

@@ -10,6 +10,7 @@
 #include "engine/control.hpp"
 #include "engine/scenario.hpp"
 #include "analysis/checks.hpp"
+#include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
 #include "io/run_folder.hpp"
 
@@ -39,6 +40,8 @@ struct CaseAnalysis {
   std::vector<Sample> samples;
   CaseMetrics metrics;                 // single-mode: whole run; mission: until the first switch
   std::vector<KeyFrame> key_frames;
+  std::vector<EstimateSample> estimates;      // with an estimator ([sensors]): one per sample; else empty
+  std::optional<EstimationMetrics> estimation;  // of estimates, when there are any
 };
 
 struct RunAnalysis {
@@ -63,7 +66,8 @@ struct RunAnalysis {
 RunAnalysis analyse_run(const std::string& dir);
 
 /// Analysis of trajectories already in memory (same results as from their files).
+/// estimates: the estimator's log of the cases that have one (one per sample).
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
-                    std::vector<SwitchEvent> events);
+                    std::vector<SwitchEvent> events, std::map<Case, std::vector<EstimateSample>> estimates = {});
 
 }  // namespace marsadcs

@@ -169,6 +169,11 @@ PlotText plot_text(Case c, const std::string& file) {
        "pointing error 4 atan|sigma_B/R| [deg] vs time, log axis"},
       {"summary.png", "Summary of the six panels (click for full size)",
        "six panels vs time: sigma_B/N, omega_B/N, sigma_B/R, omega_B/R, torque u_B and the pointing error"},
+      {"knowledge_error.png", "Attitude knowledge error &delta;&theta; per body axis with &plusmn;3&sigma; (star-tracker outages shaded)",
+       "attitude knowledge error dtheta (estimate vs truth), one panel per body axis, with the filter's +-3 sigma "
+       "bounds [arcsec or deg] vs time, star-tracker outages shaded"},
+      {"gyro_bias.png", "Gyro bias: estimate b&#770; against the true b (star-tracker outages shaded)",
+       "gyro bias estimate and true bias, one panel per body axis [deg/h] vs time, star-tracker outages shaded"},
       {"mode_timeline.png", "Mode timeline",
        "mode timeline: when Sun, nadir and GMO pointing are active, each switch marked with its time"}};
   const std::string prefix = std::string(case_title(c)) + ": ";
@@ -519,6 +524,49 @@ class Page {
     o_ << "</p>\n";
   }
 
+  // One plot of a case as a linked figure with its caption (the summary grid full width).
+  static std::string plot_figure(Case c, const std::string& f) {
+    const std::string rel = RunLayout::plots_dir(c) + "/" + f;
+    const PlotText text = plot_text(c, f);
+    return "<figure" + std::string(f == "summary.png" ? " class=\"wide\"" : "") + "><a href=\"" + rel +
+           "\"><img src=\"" + rel + "\" alt=\"" + html_escape(text.alt) + "\" loading=\"lazy\"></a><figcaption>" +
+           text.caption + "</figcaption></figure>\n";
+  }
+
+  // The estimation part's plots: the knowledge error beside the control error, then the bias.
+  static constexpr const char* kEstimationPlots[] = {"knowledge_error.png", "sigma_BR.png", "gyro_bias.png"};
+
+  // What the estimator knew of a case (with [sensors]): knowledge error, star-tracker outages and
+  // the filter's consistency, then the knowledge error beside the control error and the bias.
+  void estimation_section(Case c) {
+    const auto* k = kase(c);
+    if (!k || !k->estimation) return;
+    const EstimationMetrics& e = *k->estimation;
+    o_ << "<h3>Attitude knowledge (estimator)</h3>\n<p>The control law acts on the filter's estimate; the knowledge "
+          "error &delta;&theta; is the small rotation from the true to the estimated attitude, "
+          "[B&#770;N] = exp(&minus;[&delta;&theta;&times;]) [BN], its angle |&delta;&theta;| taken over every sample. "
+          "An outage runs from the first sample without a star-tracker solution to the next sample with one. "
+          "NEES = e<sup>T</sup> P<sup>&minus;1</sup> e of the 6 error states (attitude and gyro bias): for a "
+          "consistent filter it follows &chi;<sup>2</sup>(6), inside its 95 % interval ["
+       << num(kNeesLo, 3) << ", " << num(kNeesHi, 3) << "] for about 95 % of the samples; called consistent from "
+       << num(100 * kConsistentShare, 0) << " %.</p>\n";
+    Table t{{"Metric", "Value", "Unit"}};
+    t.rows = {{"Knowledge error |&delta;&theta;|, mean / 99th percentile",
+               num(e.knowledge_mean_deg, 4) + " / " + num(e.knowledge_p99_deg, 4), "deg"},
+              {"Star-tracker outages: count / longest / total",
+               std::to_string(e.outages) + " / " + num(e.outage_longest_s, 1) + " / " + num(e.outage_total_s, 1), "s"},
+              {"Filter consistency: mean NEES; samples with NEES in [" + num(kNeesLo, 3) + ", " + num(kNeesHi, 3) + "]",
+               num(e.nees_mean, 2) + "; " + num(100 * e.nees_inside, 1) + " % " +
+                   (e.consistent() ? "<span class=\"badge pass\">consistent</span>"
+                                   : "<span class=\"badge fail\">not consistent</span>"),
+               "-; %"}};
+    o_ << t.html();
+    std::string figs;
+    for (const char* f : kEstimationPlots)
+      if (exists(RunLayout::plots_dir(c) + "/" + f)) figs += plot_figure(c, f);
+    if (!figs.empty()) o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
+  }
+
   // Plot images of a case in the plotter's display order (skip: shown elsewhere).
   void plots(Case c, const std::string& skip) {
     const auto listed = m_.plots.find(c);
@@ -526,15 +574,12 @@ class Page {
     const std::vector<std::string>& files = listed->second;
     // The summary grid full width first, then the single plots two by two.
     std::string summary, figs;
+    const bool estimated = kase(c) && kase(c)->estimation;
     for (const auto& f : files) {
-      const std::string rel = RunLayout::plots_dir(c) + "/" + f;
-      if (f == skip || !exists(rel)) continue;
-      const PlotText text = plot_text(c, f);
-      const std::string fig = "<figure" + std::string(f == "summary.png" ? " class=\"wide\"" : "") +
-                              "><a href=\"" + rel + "\"><img src=\"" + rel + "\" alt=\"" +
-                              html_escape(text.alt) + "\" loading=\"lazy\"></a><figcaption>" +
-                              text.caption + "</figcaption></figure>\n";
-      (f == "summary.png" ? summary : figs) += fig;
+      if (f == skip || !exists(RunLayout::plots_dir(c) + "/" + f)) continue;
+      // With an estimator its plots are in the estimation part already (sigma_BR.png stays here too).
+      if (estimated && (f == kEstimationPlots[0] || f == kEstimationPlots[2])) continue;
+      (f == "summary.png" ? summary : figs) += plot_figure(c, f);
     }
     if (summary.empty() && figs.empty()) return;
     o_ << "<h3>Plots</h3>\n" << summary;
@@ -552,6 +597,7 @@ class Page {
     o_ << "<section id=\"" << case_name(c) << "\"><h2>" << case_title(c) << "</h2>\n<p>Tracks "
        << subscripts(m.frame) << ": " << subscripts(m.description) << " from t = 0 for " << num(k->samples.back().t, 0) << " s, starting from Eq. 2.</p>\n";
     metrics_table(k->metrics);
+    estimation_section(c);
     media(c);
     o_ << "</section>\n";
   }
@@ -603,6 +649,7 @@ class Page {
     const Sample& last = k->samples.back();
     o_ << "<p>At the end (t = " << num(last.t, 0) << " s, mode " << mode_label(last.mode) << "): pointing error "
        << num(pointing_error_deg(last), 4) << " deg, rate error " << num(rate_error_deg_s(last), 5) << " deg/s.</p>\n";
+    estimation_section(Case::full_mission());
     media(Case::full_mission());
     o_ << "</section>\n";
   }

@@ -149,6 +149,7 @@ TEST_CASE("report from a fixture run folder: sections, values, links", "[report]
   SECTION("every section is there") {
     for (const char* id : {"scenario", "gains", "glance", "sun", "nadir", "gmo", "mission", "verification", "provenance"})
       CHECK(has(html, std::string("<section id=\"") + id + "\">"));
+    CHECK_FALSE(has(html, "Attitude knowledge"));  // no [sensors]: no estimator lines
   }
   SECTION("tables show the paper's values at fixed precision") {
     // Table 1 and Eq. 31-33, independent of the program: a, T_i = 2 I_i / P, xi_i = P / sqrt(K I_i).
