@@ -668,6 +668,7 @@ class Page {
             "&omega;: "
          << num(a_.conservation.momentum_drift, 2) << "; of the kinetic energy: "
          << num(a_.conservation.energy_drift, 2) << ".</p>\n";
+      estimation_section(Case::free());
       media(Case::free());
       o_ << "</details>\n";
     }

@@ -205,8 +205,8 @@ TEST_CASE("estimation report: knowledge, outages and NEES lines recomputed from 
 
   // The plots of the estimation part are linked only when they exist (no plots in this folder).
   CHECK(mission.find("knowledge_error.png") == std::string::npos);
-  // Every single-mode case with [sensors] gets its own lines.
-  for (const char* id : {"sun", "nadir", "gmo"}) {
+  // Every other case with [sensors] gets its own lines (the torque-free one in the verification).
+  for (const char* id : {"sun", "nadir", "gmo", "verification"}) {
     const auto at = html.find(std::string("<section id=\"") + id + "\">");
     REQUIRE(at != std::string::npos);
     CHECK(html.find("<h3>Attitude knowledge (estimator)</h3>", at) < html.find("</section>", at));
