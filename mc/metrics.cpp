@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis/analysis.hpp"
+#include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
 #include "engine/modes.hpp"
 #include "mc/stats.hpp"
@@ -122,15 +123,9 @@ RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const Mo
   set(Metric::max_rate_deg_s, std::sqrt(rate2) / kDeg);
   set(Metric::final_error_deg, pointing_error_deg(samples.back()));
   if (!tr.estimates.empty()) {
-    std::vector<double> angle;
-    double nees = 0.0;
-    for (const EstimateSample& e : tr.estimates) {
-      angle.push_back(e.knowledge_B.norm() / kDeg);
-      nees += e.nees;
-    }
-    std::sort(angle.begin(), angle.end());
-    set(model_metric(ModelMetric::knowledge_p99_deg), percentile_sorted(angle, 0.99));
-    set(model_metric(ModelMetric::nees_mean), nees / double(tr.estimates.size()));
+    const EstimationMetrics em = estimation_metrics(samples, tr.estimates);
+    set(model_metric(ModelMetric::knowledge_p99_deg), em.knowledge_p99_deg);
+    set(model_metric(ModelMetric::nees_mean), em.nees_mean);
   }
   if (s.wheels && tr.wheels.size() == samples.size()) {
     double peak = 0.0, propellant = 0.0;
