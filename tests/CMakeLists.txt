@@ -15,6 +15,12 @@ target_compile_definitions(marsadcs_tests PRIVATE
 # Each TEST_CASE is one ctest test; Catch tags ([engine], [io], [cli], [gl], [plot], [golden],
 # [report], [browser]) select a slice: build/tests/marsadcs_tests "[golden]".
 catch_discover_tests(marsadcs_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT 600)
+# The MPI SIGTERM test races mpirun's own 1 s SIGKILL: alone, never beside other tests.
+if(MPI_C_FOUND)
+  add_test(NAME "SIGTERM to mpirun -n 2 mc (run alone)" COMMAND marsadcs_tests "[mpi_serial]"
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties("SIGTERM to mpirun -n 2 mc (run alone)" PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
+endif()
 # Plug-ins for the tests: the examples, and one faulty library per failure (tests/plugins/faulty.c).
 set(MARSADCS_FAULTY_PLUGINS none no_control abi init_null return nan hang exit print huge)
 foreach(fault ${MARSADCS_FAULTY_PLUGINS})

@@ -59,9 +59,9 @@ CmdResult bench(const std::string& args, const std::string& dir) {
 TEST_CASE("bench: the engine's figures are finite and positive", "[cli][bench]") {
   const std::string dir = scratch_dir("bench_engine");
   const CmdResult r = bench("bench --dt 0.1 --repeats 1", dir);
-  check_figures(r.out, "ns/step", 2);  // the paper case and with reaction wheels
+  check_figures(r.out, "ns/step", 3);  // the paper case, with reaction wheels, with the MEKF
   check_figures(r.out, "ms", 1);       // the whole mission at dt = 1 s
-  check_figures(r.out, "steps,", 2);
+  check_figures(r.out, "steps,", 3);
 }
 
 TEST_CASE("bench-mc: the campaign's figures are finite and positive", "[cli][bench][mc]") {

@@ -427,10 +427,12 @@ TEST_CASE("Round-2 leftovers: help without {false}, imgdiff names a bad file onc
 }
 
 #if MARSADCS_HAVE_MPI
-TEST_CASE("SIGTERM to mpirun -n 2 mc while the worst runs render: temporary folder removed, one marsadcs line", "[mpi][mc][cli]") {
+TEST_CASE("SIGTERM to mpirun -n 2 mc while the worst runs render: temporary folder removed, one marsadcs line",
+          "[.][mpi_serial]") {
   // mpirun forwards SIGTERM and sends SIGKILL 1 s later, or as soon as a rank has exited: rank 0
   // must have removed OUT.tmp-PID-0 by then. Three tries, each signalled once the worst runs
-  // are being rendered.
+  // are being rendered. Hidden from the parallel ctest run: tests/CMakeLists.txt runs it alone
+  // (RUN_SERIAL), since the 1 s that mpirun allows is a real-time bound other tests' load eats.
   const std::string dir = scratch_dir("harden3-mpi-term");
   std::ofstream(dir + "/c.toml") << "[simulation]\nmission_duration = 2500.0\n"
                                  << slurp(std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/paper_mc.toml");
