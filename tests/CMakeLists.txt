@@ -16,7 +16,8 @@ target_compile_definitions(marsadcs_tests PRIVATE
 # [report], [browser]) select a slice: build/tests/marsadcs_tests "[golden]".
 catch_discover_tests(marsadcs_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT 600)
 # The MPI SIGTERM test races mpirun's own 1 s SIGKILL: alone, never beside other tests.
-if(MPI_C_FOUND)
+get_target_property(MARSADCS_MC_DEFS marsadcs_mc INTERFACE_COMPILE_DEFINITIONS)
+if("MARSADCS_HAVE_MPI=1" IN_LIST MARSADCS_MC_DEFS)
   add_test(NAME "SIGTERM to mpirun -n 2 mc (run alone)" COMMAND marsadcs_tests "[mpi_serial]"
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("SIGTERM to mpirun -n 2 mc (run alone)" PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)
