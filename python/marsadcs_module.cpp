@@ -333,11 +333,14 @@ struct ControlInput {
   marsadcs_control_in in;
 };
 
-py::array_t<double> vec3_array(const double* v) {
-  py::array_t<double> a(3);
-  std::memcpy(a.mutable_data(), v, 3 * sizeof(double));
+// A copy of n doubles (rows x 3 when rows > 0).
+py::array_t<double> doubles(const double* v, py::ssize_t n, py::ssize_t rows = 0) {
+  py::array_t<double> a = rows > 0 ? py::array_t<double>({rows, py::ssize_t(3)}) : py::array_t<double>(n);
+  std::memcpy(a.mutable_data(), v, std::size_t(n) * sizeof(double));
   return a;
 }
+
+py::array_t<double> vec3_array(const double* v) { return doubles(v, 3); }
 
 struct ControlField {
   const char* name;
@@ -380,23 +383,11 @@ const std::vector<ControlField>& control_input_fields() {
       {"n_wheels", "number of reaction wheels (0: ideal torque)",
        [](const marsadcs_control_in& i) -> py::object { return py::int_(i.n_wheels); }},
       {"Omega", "wheel speeds relative to the body [rad/s], n_wheels values",
-       [](const marsadcs_control_in& i) -> py::object {
-         py::array_t<double> a(i.n_wheels);
-         std::memcpy(a.mutable_data(), i.Omega, sizeof(double) * std::size_t(i.n_wheels));
-         return a;
-       }},
+       [](const marsadcs_control_in& i) -> py::object { return doubles(i.Omega, i.n_wheels); }},
       {"G_s", "unit spin axes in B, n_wheels x 3",
-       [](const marsadcs_control_in& i) -> py::object {
-         py::array_t<double> a({py::ssize_t(i.n_wheels), py::ssize_t(3)});
-         std::memcpy(a.mutable_data(), i.G_s, sizeof(double) * 3 * std::size_t(i.n_wheels));
-         return a;
-       }},
+       [](const marsadcs_control_in& i) -> py::object { return doubles(&i.G_s[0][0], 3 * i.n_wheels, i.n_wheels); }},
       {"J_s", "wheel spin inertias [kg m^2], n_wheels values",
-       [](const marsadcs_control_in& i) -> py::object {
-         py::array_t<double> a(i.n_wheels);
-         std::memcpy(a.mutable_data(), i.J_s, sizeof(double) * std::size_t(i.n_wheels));
-         return a;
-       }},
+       [](const marsadcs_control_in& i) -> py::object { return doubles(i.J_s, i.n_wheels); }},
       {"wheel_max_torque", "motor torque limit [N m]",
        [](const marsadcs_control_in& i) -> py::object { return py::float_(i.wheel_max_torque); }},
       {"wheel_max_speed", "wheel speed limit [rad/s]",
