@@ -29,10 +29,11 @@ void separate_stdout() {
     return;
   }
   g_own = own;  // flushed by exit() like every open stream
-  // std::cout passes every byte straight to the FILE (its buffer, its error state); it lives as
-  // long as the process, so output written at exit still has somewhere to go.
-  static __gnu_cxx::stdio_sync_filebuf<char> buf(own);
-  std::cout.rdbuf(&buf);
+  // std::cout passes every byte straight to the FILE (its buffer, its error state). The buffer is
+  // never destroyed: std::ios_base::Init's destructor flushes std::cout after every static is
+  // gone, so a static buffer would be flushed after its destruction (ASan: SEGV at exit).
+  static auto* const buf = new __gnu_cxx::stdio_sync_filebuf<char>(own);
+  std::cout.rdbuf(buf);
 }
 
 std::FILE* own_stdout() { return g_own ? g_own : stdout; }
