@@ -234,10 +234,19 @@ async function campaignStates(sessionId) {
   await mouse('mouseMoved', target.x, target.y);
   await settle();
   lines.push(['hover', target.run, await evaluate(`document.querySelector('.mc-tip').hidden ? '(hidden)' : document.querySelector('.mc-tip').textContent`)].join('\t'));
-  await click(target);
-  await settle();
-  const pick = await evaluate(`(() => { const p = document.querySelector('.mc-pick'); const a = p.querySelector('a.mc-folder');
-    return { text: p.textContent, command: p.querySelector('code')?.textContent ?? '', folder: a ? a.getAttribute('href') : '-' }; })()`);
+  // The pick box appears after the click's handler ran: poll for it (a loaded machine may be
+  // slower than settle()), clicking again after 2 s without it, three clicks at most.
+  let pick = null;
+  for (let attempt = 0; attempt < 3 && !pick; ++attempt) {
+    await click(target);
+    await settle();
+    for (let i = 0; i < 20 && !pick; ++i) {
+      pick = await evaluate(`(() => { const p = document.querySelector('.mc-pick'); if (!p) return null; const a = p.querySelector('a.mc-folder');
+        return { text: p.textContent, command: p.querySelector('code')?.textContent ?? '', folder: a ? a.getAttribute('href') : '-' }; })()`);
+      if (!pick) await sleep(100);
+    }
+  }
+  if (!pick) throw new Error('no .mc-pick box after three clicks on the scatter point');
   lines.push(['pick', pick.text].join('\t'), ['command', pick.command].join('\t'), ['folder', pick.folder].join('\t'));
   return lines;
 }
