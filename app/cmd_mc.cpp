@@ -176,8 +176,8 @@ int run_mc_mpi(const McOptions& o) {
   };
   plan->ranks = mpi.size();
   const int rc = run_plan(*plan, parts, o.strict);
-  if (rc == 0) std::fprintf(stderr, "marsadcs mc: envelope reduced over %d ranks in %.2f ms (%zu bytes per rank)\n", mpi.size(),
-               1e3 * mpi.reduce_seconds(), Envelope(1.0, plan_batch(*plan).time_bins).bytes());
+  if (rc == 0) std::fprintf(stderr, "marsadcs mc: envelopes reduced over %d ranks in %.2f ms (%zu bytes per rank)\n", mpi.size(),
+               1e3 * mpi.reduce_seconds(), campaign_envelopes(plan_batch(*plan)).bytes());
   return rc;
 }
 #endif

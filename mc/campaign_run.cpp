@@ -232,7 +232,7 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
     write_atomically(dir + "/summary.csv", [&](std::ostream& o) { write_summary_csv(o, result.summary); });
 
     // Figures and worst runs in forked children (each its own GL context).
-    const CampaignFigureInput fin{&c, plan.kase, &br.rows, &br.envelope, &nominal.samples, plan.plot_width, plan.plot_height};
+    const CampaignFigureInput fin{&c, plan.kase, &br.rows, &br.envelopes, &nominal.samples, plan.plot_width, plan.plot_height};
     const std::vector<NamedFigure> figs = campaign_figures(fin, result.summary);
     std::vector<std::string> plot_files;
     for (const auto& f : figs) plot_files.push_back(f.file);

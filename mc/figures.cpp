@@ -18,19 +18,14 @@ std::string axis_label(const MetricInfo& m) {
   return std::string(m.label) + (std::string(m.unit) == "-" ? "" : std::string(" [") + m.unit + "]");
 }
 
-Figure envelope_figure(const CampaignFigureInput& in) {
-  const Envelope& e = *in.envelope;
-  Panel p;
-  p.title = "Pointing error over " + std::to_string(in.rows->size()) + " runs";
-  p.x.label = "t [s]";
-  p.x.range = AxisRange{0.0, e.duration()};
+// The bands of an envelope over [0, t_max] in one panel: min..max, 99 %, 90 % per time bin
+// and the median line, on a log y axis in whole decades; with `strip` (a decade fraction) the
+// y range reaches that far above the decades, for a mode strip the bands never cover.
+void envelope_bands(Panel& p, const Envelope& e, double strip_decades, double* top_decade) {
   p.y.label = "pointing error \u03a6 [deg]";
   p.y.scale = ScaleKind::log10;
   const Rgba full{40, 70, 140, 50}, b99{40, 70, 140, 90}, b90{40, 70, 140, 150};
   const double floor = Envelope::kMinDeg;
-  // The y range in whole decades over what the bars show, and above it a strip of a third of a
-  // decade with the nominal run's modes, which the bands never cover (the shading behind the
-  // bands stays as well).
   double lo = 0.0, hi = 0.0;
   for (int i = 0; i < e.time_bins(); ++i)
     if (e.count(i)) {
@@ -40,13 +35,9 @@ Figure envelope_figure(const CampaignFigureInput& in) {
     }
   if (hi > 0.0) {
     const double y0 = std::pow(10.0, std::floor(std::log10(lo))), y1 = std::pow(10.0, std::ceil(std::log10(hi) + 1e-9));
-    const double strip = y1 * std::pow(10.0, 1.0 / 3.0);
-    p.y.range = AxisRange{y0, strip};
-    for (const ModeSpan& s : mode_spans(*in.nominal))
-      p.bars.push_back({s.t0, s.t1, y1 * std::pow(10.0, 0.05), strip, rgba(mode_color(s.mode), 220), ""});
+    p.y.range = AxisRange{y0, y1 * std::pow(10.0, strip_decades)};
+    if (top_decade) *top_decade = y1;
   }
-  for (const ModeSpan& s : mode_spans(*in.nominal))
-    p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), std::string(mode_name(s.mode)) + " (nominal)"});
   Series median{"median", {}, {}, {10, 20, 60, 255}, 2.0f};
   for (int i = 0; i < e.time_bins(); ++i) {
     if (e.count(i) == 0) continue;
@@ -61,10 +52,59 @@ Figure envelope_figure(const CampaignFigureInput& in) {
     median.y.push_back(std::max(e.quantile(i, 0.5), floor));
   }
   p.series.push_back(std::move(median));
+}
+
+Figure envelope_figure(const CampaignFigureInput& in) {
+  const Envelope& e = in.envelopes->time;
+  Panel p;
+  p.title = "Pointing error over " + std::to_string(in.rows->size()) + " runs";
+  p.x.label = "t [s]";
+  p.x.range = AxisRange{0.0, e.duration()};
+  // Above the bands' decades a strip of a third of a decade with the nominal run's modes, which
+  // the bands never cover (the shading behind the bands stays as well).
+  double y1 = 0.0;
+  envelope_bands(p, e, 1.0 / 3.0, &y1);
+  const double strip = y1 * std::pow(10.0, 1.0 / 3.0);
+  std::vector<Bar> strip_bars;
+  if (y1 > 0.0)
+    for (const ModeSpan& s : mode_spans(*in.nominal))
+      strip_bars.push_back({s.t0, s.t1, y1 * std::pow(10.0, 0.05), strip, rgba(mode_color(s.mode), 220), ""});
+  p.bars.insert(p.bars.begin(), strip_bars.begin(), strip_bars.end());
+  for (const ModeSpan& s : mode_spans(*in.nominal))
+    p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), std::string(mode_name(s.mode)) + " (nominal)"});
   Figure f;
   f.width = in.width;
   f.height = in.height;
   f.panels.push_back(std::move(p));
+  return f;
+}
+
+// Per pointing mode the envelope over the time since each switch into it (the mission only),
+// up to the longest window any run had: one panel per mode some run entered.
+Figure mode_envelope_figure(const CampaignFigureInput& in) {
+  Figure f;
+  f.width = in.width;
+  f.title = "Pointing error per mode window (" + std::to_string(in.rows->size()) + " runs)";
+  for (Mode m : pointing_modes()) {
+    const Envelope& e = in.envelopes->by_mode[std::size_t(m)];
+    int last = -1;
+    for (int i = 0; i < e.time_bins(); ++i)
+      if (e.count(i)) last = i;
+    if (last < 0) continue;
+    Panel p;
+    p.title = std::string(mode_info(m).label) + ": every window of every run";
+    p.x.label = "time since the switch into the mode [s]";
+    p.x.range = AxisRange{0.0, e.bin_t1(last)};
+    envelope_bands(p, e, 0.0, nullptr);
+    p.bands.push_back({0.0, e.bin_t1(last), rgba(mode_color(m), 30), ""});
+    if (const auto& b = in.campaign->mode_bounds[std::size_t(m)]) {
+      p.markers.push_back({b->settle_allowance_s, "settle allowance " + reader_number(b->settle_allowance_s, 0) + " s",
+                           {200, 40, 40, 230}});
+      p.marker_legend = "requirement";
+    }
+    f.panels.push_back(std::move(p));
+  }
+  f.height = int(in.height * 0.5 * std::max<std::size_t>(1, f.panels.size()));
   return f;
 }
 
@@ -175,10 +215,14 @@ Metric deciding_metric(const CampaignSummary& s) {
 
 std::vector<NamedFigure> campaign_figures(const CampaignFigureInput& in, const CampaignSummary& s) {
   std::vector<NamedFigure> out;
-  out.push_back({"envelope.png", envelope_figure(in)});
-  out.push_back({"histograms.png", histogram_figure(in)});
+  out.push_back({"envelope.png", envelope_figure(in), std::nullopt});
+  if (!in.envelopes->by_mode.empty()) {
+    Figure modes = mode_envelope_figure(in);
+    if (!modes.panels.empty()) out.push_back({"envelope_modes.png", std::move(modes), std::nullopt});
+  }
+  out.push_back({"histograms.png", histogram_figure(in), std::nullopt});
   if (!in.campaign->dispersions.empty())
-    out.push_back({"scatter.png", scatter_figure(in, deciding_metric(s))});
+    out.push_back({"scatter.png", scatter_figure(in, deciding_metric(s)), std::nullopt});
   return out;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// The campaign's figures as plot models (no GL): the pointing-error envelope over time
 /// (median line, 90 %, 99 % and full-range bands per time bin, log axis, the nominal run's modes
-/// shaded and as a strip above the bands), one histogram per metric (log x when its positive
+/// shaded and as a strip above the bands), for the mission the same per mode over the time since
+/// each switch into it, one histogram per metric (log x when its positive
 /// values span more than two decades) with its requirement line and value, and scatter plots of the
 /// deciding metric against every dispersed parameter (passing runs green, failing red).
 #include <vector>
@@ -15,7 +16,7 @@ struct CampaignFigureInput {
   const Campaign* campaign = nullptr;
   Case kase = Case::full_mission();
   const std::vector<RunRow>* rows = nullptr;
-  const Envelope* envelope = nullptr;
+  const Envelopes* envelopes = nullptr;
   const std::vector<Sample>* nominal = nullptr;  // run 0, for the mode shading
   int width = 1200, height = 700;                // [px] of the envelope plot
 };
@@ -27,7 +28,8 @@ Metric deciding_metric(const CampaignSummary& s);
 /// most 5000 per colour (pass, fail), every k-th of a colour when there are more.
 std::vector<std::size_t> scatter_rows(const std::vector<RunRow>& rows, Metric m);
 
-/// envelope.png, histograms.png and (when something is dispersed) scatter.png.
+/// envelope.png, for the mission envelope_modes.png (per mode window), histograms.png and (when
+/// something is dispersed) scatter.png.
 std::vector<NamedFigure> campaign_figures(const CampaignFigureInput& in, const CampaignSummary& s);
 
 }  // namespace marsadcs

@@ -163,16 +163,20 @@ void send_bytes(const std::vector<char>& buf, int tag) {
     throw std::runtime_error("rank 0 took nothing for " + std::to_string(int(kRootSilenceSeconds)) + " s");
 }
 
-// The envelope reduction, bounded: counts add, maxima take the larger.
-bool reduce_envelope(Envelope& env, int rank, double seconds) {
-  auto counts = env.counts_data();
-  auto maxima = env.max_data();
-  MPI_Request rq[2];
-  MPI_Ireduce(rank == 0 ? MPI_IN_PLACE : counts.data(), counts.data(), int(counts.size()), MPI_UINT64_T, MPI_SUM, 0,
-              MPI_COMM_WORLD, &rq[0]);
-  MPI_Ireduce(rank == 0 ? MPI_IN_PLACE : maxima.data(), maxima.data(), int(maxima.size()), MPI_DOUBLE, MPI_MAX, 0,
-              MPI_COMM_WORLD, &rq[1]);
-  return wait_bounded(rq, 2, seconds);
+// The envelope reductions, bounded: counts add, maxima take the larger (every rank has the same
+// envelopes, in the same order).
+bool reduce_envelopes(Envelopes& envs, int rank, double seconds) {
+  std::vector<MPI_Request> rq;
+  for (Envelope* env : envs.all()) {
+    auto counts = env->counts_data();
+    auto maxima = env->max_data();
+    rq.resize(rq.size() + 2);
+    MPI_Ireduce(rank == 0 ? MPI_IN_PLACE : counts.data(), counts.data(), int(counts.size()), MPI_UINT64_T, MPI_SUM, 0,
+                MPI_COMM_WORLD, &rq[rq.size() - 2]);
+    MPI_Ireduce(rank == 0 ? MPI_IN_PLACE : maxima.data(), maxima.data(), int(maxima.size()), MPI_DOUBLE, MPI_MAX, 0,
+                MPI_COMM_WORLD, &rq[rq.size() - 1]);
+  }
+  return wait_bounded(rq.data(), int(rq.size()), seconds);
 }
 
 // Test-only faults: MARSADCS_TEST_MPI_FAIL_RANK=R and MARSADCS_TEST_MPI_FAIL_AFTER=N make rank R
@@ -260,7 +264,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
   const RowLayout L = layout_of(b);
   BatchResult out;
   out.rows.resize(std::size_t(std::max(0L, n)));
-  Envelope env(campaign_duration(*b.campaign, b.kase), b.time_bins);
+  Envelopes env = campaign_envelopes(b);
   // Chunks: about 8 per rank (dynamic: a slow rank takes fewer), at most 256 runs.
   // Guided chunks: a rank asking gets 1/(4 P) of the runs left, at most 256 (so rows flow back
   // steadily) and at least 1: large while much is left, single runs at the end, so no rank
@@ -337,7 +341,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
       }
     }
     const auto t_reduce = Clock::now();
-    if (!reduce_envelope(env, 0, kSilenceSeconds))
+    if (!reduce_envelopes(env, 0, kSilenceSeconds))
       throw std::runtime_error("the envelope reduction did not end within " + std::to_string(int(kSilenceSeconds)) + " s");
     reduce_seconds_ = seconds_since(t_reduce);
   } catch (const Interrupted& e) {
@@ -347,13 +351,13 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
   }
   finalize_ = true;
   if (progress) progress(n, n);
-  out.envelope = std::move(env);
+  out.envelopes = std::move(env);
   return out;
 }
 
 void MpiCampaign::work(const RunBatch& b) {
   const RowLayout L = layout_of(b);
-  Envelope env(campaign_duration(*b.campaign, b.kase), b.time_bins);
+  Envelopes env = campaign_envelopes(b);
   const Fault fault = fault_of(rank_);
   long ran = 0;
   Trajectory buffer;
@@ -385,7 +389,7 @@ void MpiCampaign::work(const RunBatch& b) {
     }
     msg.insert(msg.end(), errors.begin(), errors.end());
   }
-  if (!reduce_envelope(env, rank_, kRootSilenceSeconds))
+  if (!reduce_envelopes(env, rank_, kRootSilenceSeconds))
     throw std::runtime_error("rank 0 did not take the envelope within " + std::to_string(int(kRootSilenceSeconds)) + " s");
   finalize_ = true;
 }

@@ -16,6 +16,20 @@ namespace marsadcs {
 
 namespace {
 
+// The caption (and alt text) of a campaign figure, by its file name.
+std::string figure_caption(const std::string& f) {
+  if (f == "envelope.png")
+    return "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, "
+           "nominal modes shaded and as a strip along the top";
+  if (f == "envelope_modes.png")
+    return "Pointing error envelope per mode window: for each pointing mode, every window of every run over the time "
+           "since the switch into the mode, so the slews line up (median, 90 % and 99 % bands, full range, log axis)";
+  if (f == "histograms.png")
+    return "Histogram of every metric over the runs (log x when its values span more than two decades), with the "
+           "requirement as a red dashed line labelled with its value";
+  return "Scatter plots of the deciding metric against each dispersed parameter, passing runs green, failing red";
+}
+
 std::string num(double x, int decimals = 3) { return reader_number(x, decimals); }
 
 // A JSON number (shortest round-trip; null when not finite).
@@ -192,9 +206,7 @@ std::string campaign_html(const McPageInput& in) {
   // Plots.
   o << "<section id=\"plots\"><h2>Plots</h2>\n";
   for (const std::string& f : in.plots) {
-    std::string alt = f == "envelope.png" ? "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, nominal modes shaded and as a strip along the top"
-                      : f == "histograms.png" ? "Histogram of every metric over the runs (log x when its values span more than two decades), with the requirement as a red dashed line labelled with its value"
-                                              : "Scatter plots of the deciding metric against each dispersed parameter, passing runs green, failing red";
+    const std::string alt = figure_caption(f);
     o << "<figure class=\"wide\"><a href=\"plots/" << f << "\"><img src=\"plots/" << f << "\" alt=\"" << html_escape(alt)
       << "\" loading=\"lazy\"></a><figcaption>" << html_escape(alt) << "</figcaption></figure>\n";
   }

@@ -14,7 +14,11 @@ namespace marsadcs {
 
 double campaign_duration(const Campaign& c, Case kase) { return case_duration(c.nominal, kase); }
 
-RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Trajectory& buffer, Envelope* env) {
+Envelopes campaign_envelopes(const RunBatch& b) {
+  return Envelopes(campaign_duration(*b.campaign, b.kase), b.time_bins, b.kase.mission);
+}
+
+RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Trajectory& buffer, Envelopes* env) {
   RunRow row;
   row.run = run;
   row.key = run_key(seed, std::uint64_t(run));
@@ -41,8 +45,7 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Traje
   }
   if (row.metrics.status == RunStatus::ok) {
     row.metrics = measure_run(kase, buffer, d.scenario, c.mode_bounds);
-    if (env)
-      for (const Sample& x : buffer.samples) env->add_sigma2(x.t, x.sigma_BR.squaredNorm());
+    if (env) env->add_run(buffer.samples);
   }
   row.pass = row.metrics.status == RunStatus::ok;
   for (const Requirement& r : c.requirements) {
@@ -59,8 +62,7 @@ BatchResult run_batch(const RunBatch& b, const RunsProgress& progress) {
   BatchResult out;
   out.rows.resize(std::size_t(std::max(0L, n)));
   const int jobs = int(std::max(1L, std::min<long>(b.jobs, n)));
-  const double duration = campaign_duration(*b.campaign, b.kase);
-  std::vector<Envelope> envs(std::size_t(jobs), Envelope(duration, b.time_bins));
+  std::vector<Envelopes> envs(std::size_t(jobs), campaign_envelopes(b));
   std::atomic<long> next{0}, done{0};
   std::atomic<bool> failed{false};
   std::exception_ptr error;
@@ -98,8 +100,8 @@ BatchResult run_batch(const RunBatch& b, const RunsProgress& progress) {
   if (error) std::rethrow_exception(error);
   throw_if_stopped();
   if (progress) progress(n, n);
-  out.envelope = Envelope(duration, b.time_bins);
-  for (const Envelope& e : envs) out.envelope.merge(e);
+  out.envelopes = campaign_envelopes(b);
+  for (const Envelopes& e : envs) out.envelopes.merge(e);
   return out;
 }
 

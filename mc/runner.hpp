@@ -37,17 +37,20 @@ struct RunBatch {
 
 struct BatchResult {
   std::vector<RunRow> rows;     // runs first..last in order
-  Envelope envelope;
+  Envelopes envelopes;
 };
 
 /// Envelope time span of a case of a campaign [s] (the nominal duration).
 double campaign_duration(const Campaign& c, Case kase);
 
+/// The empty envelopes of a batch: over time, and per mode for the mission.
+Envelopes campaign_envelopes(const RunBatch& b);
+
 /// Draws, simulates and measures one run, adding its errors to env (when not null). Never
 /// throws for the run's own failure: a diverged run is a row with status diverged. InputError
 /// when the draw itself fails (100 invalid draws in a row).
 RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Trajectory& buffer,
-               Envelope* env);
+               Envelopes* env);
 
 /// Progress: runs done, runs total.
 using RunsProgress = std::function<void(long done, long total)>;

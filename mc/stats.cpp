@@ -5,6 +5,8 @@
 #include <boost/math/special_functions/beta.hpp>
 #include <cmath>
 
+#include "engine/modes.hpp"
+
 namespace marsadcs {
 
 SummaryStats summarize(std::span<const double> values) {
@@ -102,6 +104,43 @@ double Envelope::quantile(int i, double q) const {
     if (double(cum) >= need) return std::min(upper_edge(j), max(i));
   }
   return max(i);
+}
+
+Envelopes::Envelopes(double duration, int time_bins, bool per_mode) : time(duration, time_bins) {
+  if (!per_mode) return;
+  by_mode.resize(mode_table().size());
+  for (Mode m : pointing_modes()) by_mode[std::size_t(m)] = Envelope(duration, time_bins);
+}
+
+void Envelopes::add_run(const std::vector<Sample>& samples) {
+  double t_switch = 0.0;
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const Sample& x = samples[k];
+    const double s2 = x.sigma_BR.squaredNorm();
+    time.add_sigma2(x.t, s2);
+    if (by_mode.empty()) continue;
+    if (k == 0 || x.mode != samples[k - 1].mode) t_switch = x.t;
+    if (x.mode != Mode::none) by_mode[std::size_t(x.mode)].add_sigma2(x.t - t_switch, s2);
+  }
+}
+
+void Envelopes::merge(const Envelopes& o) {
+  time.merge(o.time);
+  if (by_mode.size() < o.by_mode.size()) by_mode.resize(o.by_mode.size());
+  for (std::size_t i = 0; i < o.by_mode.size(); ++i) by_mode[i].merge(o.by_mode[i]);
+}
+
+std::vector<Envelope*> Envelopes::all() {
+  std::vector<Envelope*> out{&time};
+  for (Envelope& e : by_mode)
+    if (e.time_bins() > 0) out.push_back(&e);
+  return out;
+}
+
+std::size_t Envelopes::bytes() const {
+  std::size_t n = time.bytes();
+  for (const Envelope& e : by_mode) n += e.bytes();
+  return n;
 }
 
 std::pair<double, double> chi_square_interval(double dof, double probability) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/metrics.hpp"  // percentile_sorted
+#include "engine/simulate.hpp"   // Sample
 
 namespace marsadcs {
 
@@ -73,6 +74,24 @@ class Envelope {
   std::vector<std::uint64_t> counts_;  // time_bins x kErrorBins
   std::vector<double> max_;    // largest |sigma_BR|^2 per time bin
   int last_bin_ = 0;           // error bin of the previous sample: the search starts there
+};
+
+/// A campaign's pointing-error envelopes: over the case's time and, for the mission, one per
+/// pointing mode over the time since each switch into it (the time since the start of the run
+/// for the first window), so the slews of runs whose switch times differ line up. Each mode
+/// envelope spans the case's duration, the longest a window can be.
+struct Envelopes {
+  Envelope time;
+  std::vector<Envelope> by_mode;  // index = Mode value (none's stays empty); empty without per_mode
+  Envelopes() = default;
+  Envelopes(double duration, int time_bins, bool per_mode);
+  /// Adds every sample of one run (in increasing time).
+  void add_run(const std::vector<Sample>& samples);
+  void merge(const Envelopes& other);
+  /// Every envelope, time first: what a reduction across processes walks.
+  std::vector<Envelope*> all();
+  /// Bytes a reduction moves.
+  std::size_t bytes() const;
 };
 
 }  // namespace marsadcs

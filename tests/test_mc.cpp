@@ -256,6 +256,48 @@ TEST_CASE("campaign statistics: percentiles, Clopper-Pearson bound and mergeable
   CHECK(all.quantile(9, 0.5) <= median_true * std::pow(10.0, 1.0 / 20) * 1.001);
 }
 
+TEST_CASE("the per-mode envelope counts each sample at its time since the switch into its mode", "[mc]") {
+  // A constructed run, samples every 1 s: sun on [0, 100), nadir on [100, 150), sun again on
+  // [150, 250]. The error in each window is a known function of the time since its switch, so
+  // the sun envelope's bin at tau holds the two sun windows' samples at tau (one for tau > 100,
+  // where only the second window reaches), and the nadir envelope nothing past 50 s.
+  auto error_rad = [](Mode m, double tau) { return (m == Mode::sun ? 1.0 : 0.5) * kDeg * std::exp(-tau / 30.0); };
+  std::vector<Sample> run;
+  for (int k = 0; k <= 250; ++k) {
+    Sample x{};
+    x.t = k;
+    x.mode = k < 100 ? Mode::sun : k < 150 ? Mode::nadir : Mode::sun;
+    const double t_switch = k < 100 ? 0.0 : k < 150 ? 100.0 : 150.0;
+    x.sigma_BR = Vec3(std::tan(error_rad(x.mode, k - t_switch) / 4.0), 0.0, 0.0);
+    run.push_back(x);
+  }
+  Envelopes e(250.0, 25, true);  // 10 s bins
+  e.add_run(run);
+  const Envelope& sun = e.by_mode[std::size_t(Mode::sun)];
+  const Envelope& nadir = e.by_mode[std::size_t(Mode::nadir)];
+  CHECK(sun.count(0) == 20);   // tau = 0..9 s of both sun windows
+  CHECK(sun.count(9) == 20);   // tau = 90..99 s: the first window ends at 99 s, the second at 100 s
+  CHECK(sun.count(10) == 1);   // tau = 100 s: only the second window (150 + 100 = 250 s)
+  CHECK(sun.count(11) == 0);
+  CHECK(nadir.count(4) == 10);  // tau = 40..49 s
+  CHECK(nadir.count(5) == 0);
+  CHECK(e.by_mode[std::size_t(Mode::gmo)].count(0) == 0);  // never entered
+  // The largest error of a bin is the error at its first tau (the error decays), to rounding.
+  CHECK(sun.max(3) == Approx(error_rad(Mode::sun, 30.0) / kDeg).epsilon(1e-12));
+  CHECK(nadir.max(2) == Approx(error_rad(Mode::nadir, 20.0) / kDeg).epsilon(1e-12));
+  // The time envelope has every sample once at its own time.
+  std::uint64_t n = 0;
+  for (int i = 0; i < e.time.time_bins(); ++i) n += e.time.count(i);
+  CHECK(n == run.size());
+  // Merging halves of the run's windows gives the same counts as one pass (integer counts).
+  Envelopes a(250.0, 25, true), b(250.0, 25, true);
+  a.add_run(std::vector<Sample>(run.begin(), run.begin() + 150));
+  b.add_run(std::vector<Sample>(run.begin() + 150, run.end()));
+  a.merge(b);
+  CHECK(a.by_mode[std::size_t(Mode::sun)] == sun);
+  CHECK(a.by_mode[std::size_t(Mode::nadir)] == nadir);
+}
+
 namespace {
 
 const char* kSmallCampaign = R"([simulation]
@@ -350,8 +392,10 @@ TEST_CASE("mc: --jobs 1 and --jobs 2 write byte-identical runs.csv and summary.c
   CHECK(runs == slurp(dir + "/b/runs.csv"));
   CHECK(slurp(dir + "/a/summary.csv") == slurp(dir + "/b/summary.csv"));
   for (const char* f : {"index.html", "report.css", "scenario.toml", "provenance.toml", "plots/envelope.png",
-                        "plots/histograms.png", "plots/scatter.png"})
+                        "plots/envelope_modes.png", "plots/histograms.png", "plots/scatter.png"})
     CHECK(std::filesystem::exists(dir + "/a/" + f));
+  // The per-mode envelopes, merged from two jobs' histograms, draw the same figure as one job's.
+  CHECK(slurp(dir + "/a/plots/envelope_modes.png") == slurp(dir + "/b/plots/envelope_modes.png"));
   // The same campaign again replaces its own folder; a folder that is not a campaign is refused.
   CHECK(run_marsadcs("mc --scenario '" + c + "' --jobs 2 --worst 0 --runs 4 --out '" + dir + "/a'", dir).exit_code == 0);
   std::filesystem::create_directories(dir + "/mine");

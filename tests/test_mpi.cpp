@@ -73,6 +73,7 @@ TEST_CASE("mc under mpirun -n 2, 3 and 8 writes the files of mc --jobs 1", "[mpi
     CHECK(slurp(out + "/runs.csv") == runs);
     CHECK(slurp(out + "/summary.csv") == slurp(dir + "/one/summary.csv"));
     CHECK(slurp(out + "/plots/envelope.png") == slurp(dir + "/one/plots/envelope.png"));
+    CHECK(slurp(out + "/plots/envelope_modes.png") == slurp(dir + "/one/plots/envelope_modes.png"));
     // The worst runs, drawn and simulated again by whichever rank took them, are the same runs
     // with the same trajectories as in one process; provenance says who wrote them, and a rank
     // other than 0 wrote at least one.
