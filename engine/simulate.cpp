@@ -220,15 +220,14 @@ class StepModel {
 void drive_wheels(const WheelPlant& plant, const MomentumUnloading* momentum, const WheelState& x,
                   bool& unloading, Sample& out, WheelSample& wheels) {
   wheels.Omega = x.Omega;
-  wheels.h_B = plant.momentum_B(x);
   if (momentum) unloading = unloading_active(*momentum, plant.wheels().max_speed, x.Omega, unloading);
   wheels.unloading = unloading;
-  if (out.mode == Mode::none) {
-    wheels.u_s.setZero(x.Omega.size());
-  } else {
-    wheels.u_s = plant.motor_torques(out.u_B, x.Omega, out.saturated);
-  }
-  out.u_B = plant.body_torque(wheels.u_s, x.Omega);
+  const bool idle = out.mode == Mode::none;
+  const WheelDrive d = plant.drive(x, out.u_B, idle);
+  wheels.h_B = d.h_B;
+  wheels.u_s = d.u_s;
+  if (!idle) out.saturated = d.saturated;
+  out.u_B = d.u_B;
 }
 
 std::string format_time(double t) {

@@ -118,19 +118,58 @@ WheelPlant::WheelPlant(const Wheels& w, const Vec3& inertia)
   J_inv_ = w.J_s.cwiseInverse();
 }
 
-WheelVec WheelPlant::motor_torques(const Vec3& u_B, const WheelVec& Omega, bool& saturated) const {
-  WheelVec u_s = -(G_pinv_ * u_B);
-  saturated = false;
-  for (int i = 0; i < u_s.size(); ++i) {
-    const double u = std::clamp(u_s[i], -w_.max_torque, w_.max_torque);
-    saturated = saturated || u != u_s[i];
-    u_s[i] = u;
-    if (std::abs(Omega[i]) >= w_.max_speed && u * Omega[i] > 0.0) {
-      u_s[i] = 0.0;
-      saturated = true;
+namespace {
+
+// The drive's arithmetic with the wheel count N fixed at compile time (or Eigen::Dynamic): the
+// maps view the plant's G_s (3 x n) and G_s^+ (n x 3), stored column-major with n rows.
+template <int N>
+struct DriveMath {
+  using VecN = Eigen::Matrix<double, N, 1, 0, N == Eigen::Dynamic ? kMaxWheels : N, 1>;
+  Eigen::Map<const Eigen::Matrix<double, 3, N>> G;
+  Eigen::Map<const Eigen::Matrix<double, N, 3>> G_pinv;
+  const Wheels& w;
+
+  DriveMath(const Wheels& wheels, const WheelPinv& pinv)
+      : G(wheels.G_s.data(), 3, wheels.count()), G_pinv(pinv.data(), wheels.count(), 3), w(wheels) {}
+
+  VecN motor_torques(const Vec3& u_B, const VecN& Omega, bool& saturated) const {
+    VecN u_s = -(G_pinv * u_B);
+    saturated = false;
+    for (int i = 0; i < u_s.size(); ++i) {
+      const double u = std::clamp(u_s[i], -w.max_torque, w.max_torque);
+      saturated = saturated || u != u_s[i];
+      u_s[i] = u;
+      if (std::abs(Omega[i]) >= w.max_speed && u * Omega[i] > 0.0) {
+        u_s[i] = 0.0;
+        saturated = true;
+      }
     }
+    return u_s;
   }
-  return u_s;
+
+  Vec3 body_torque(const VecN& u_s, const VecN& Omega) const {
+    VecN net = u_s;
+    if (w.coulomb_friction != 0.0 || w.viscous_friction != 0.0)
+      for (int i = 0; i < net.size(); ++i) net[i] -= axial_friction(w, Omega[i]);
+    return -(G * net);
+  }
+
+  WheelDrive drive(const WheelState& x, const Vec3& u_B, bool idle) const {
+    const VecN Omega = x.Omega;
+    const VecN J = w.J_s;
+    WheelDrive d;
+    d.h_B = G * J.cwiseProduct(G.transpose() * x.omega_BN_B + Omega);
+    const VecN u_s = idle ? VecN(VecN::Zero(Omega.size())) : motor_torques(u_B, Omega, d.saturated);
+    d.u_B = body_torque(u_s, Omega);
+    d.u_s = u_s;
+    return d;
+  }
+};
+
+}  // namespace
+
+WheelVec WheelPlant::motor_torques(const Vec3& u_B, const WheelVec& Omega, bool& saturated) const {
+  return DriveMath<Eigen::Dynamic>(w_, G_pinv_).motor_torques(u_B, Omega, saturated);
 }
 
 WheelVec WheelPlant::friction(const WheelVec& Omega) const {
@@ -140,7 +179,17 @@ WheelVec WheelPlant::friction(const WheelVec& Omega) const {
 }
 
 Vec3 WheelPlant::body_torque(const WheelVec& u_s, const WheelVec& Omega) const {
-  return -(w_.G_s * (u_s - friction(Omega)));
+  return DriveMath<Eigen::Dynamic>(w_, G_pinv_).body_torque(u_s, Omega);
+}
+
+WheelDrive WheelPlant::drive(const WheelState& x, const Vec3& u_B, bool idle) const {
+  switch (w_.count()) {
+    case 3: return DriveMath<3>(w_, G_pinv_).drive(x, u_B, idle);
+    case 4: return DriveMath<4>(w_, G_pinv_).drive(x, u_B, idle);
+    case 5: return DriveMath<5>(w_, G_pinv_).drive(x, u_B, idle);
+    case 6: return DriveMath<6>(w_, G_pinv_).drive(x, u_B, idle);
+    default: return DriveMath<Eigen::Dynamic>(w_, G_pinv_).drive(x, u_B, idle);
+  }
 }
 
 namespace {
@@ -196,10 +245,10 @@ struct FixedWheels {
 };
 
 template <int N>
-FixedWheels<N> fixed(const Wheels& w, const Vec3& inertia, const Mat3& I_RW_inv) {
+FixedWheels<N> fixed(const Wheels& w, const WheelVec& J_inv, const Vec3& inertia, const Mat3& I_RW_inv) {
   return {Eigen::Map<const Eigen::Matrix<double, 3, N>>(w.G_s.data(), 3, w.count()),
           w.J_s,
-          w.J_s.cwiseInverse(),
+          J_inv,
           w,
           w.coulomb_friction != 0.0 || w.viscous_friction != 0.0,
           inertia,
@@ -207,9 +256,10 @@ FixedWheels<N> fixed(const Wheels& w, const Vec3& inertia, const Mat3& I_RW_inv)
 }
 
 template <int N>
-WheelState fixed_step(const Wheels& w, const Vec3& inertia, const Mat3& I_RW_inv, const WheelState& x,
-                      const WheelVec& u_s, const Vec3& L_B, const StepEnvironment* env, double dt) {
-  const FixedWheels<N> f = fixed<N>(w, inertia, I_RW_inv);
+WheelState fixed_step(const Wheels& w, const WheelVec& J_inv, const Vec3& inertia, const Mat3& I_RW_inv,
+                      const WheelState& x, const WheelVec& u_s, const Vec3& L_B, const StepEnvironment* env,
+                      double dt) {
+  const FixedWheels<N> f = fixed<N>(w, J_inv, inertia, I_RW_inv);
   if (!env) return f.rk4(x, u_s, dt, [&](int, const Vec3&) -> const Vec3& { return L_B; });
   return f.rk4(x, u_s, dt, [&](int stage, const Vec3& sigma) -> Vec3 { return L_B + env->at(stage, sigma, inertia); });
 }
@@ -217,7 +267,7 @@ WheelState fixed_step(const Wheels& w, const Vec3& inertia, const Mat3& I_RW_inv
 }  // namespace
 
 WheelState WheelPlant::rate(const WheelState& x, const WheelVec& u_s, const Vec3& L_B) const {
-  const auto f = fixed<Eigen::Dynamic>(w_, inertia_, I_RW_inv_);
+  const auto f = fixed<Eigen::Dynamic>(w_, J_inv_, inertia_, I_RW_inv_);
   const auto d = f.rate({x.sigma_BN, x.omega_BN_B, x.Omega}, u_s, L_B);
   return {d.sigma, d.omega, d.Omega};
 }
@@ -225,11 +275,11 @@ WheelState WheelPlant::rate(const WheelState& x, const WheelVec& u_s, const Vec3
 WheelState WheelPlant::rk4_step(const WheelState& x, const WheelVec& u_s, const Vec3& L_B,
                                 const StepEnvironment* env, double dt) const {
   switch (w_.count()) {
-    case 3: return fixed_step<3>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
-    case 4: return fixed_step<4>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
-    case 5: return fixed_step<5>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
-    case 6: return fixed_step<6>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
-    default: return fixed_step<Eigen::Dynamic>(w_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    case 3: return fixed_step<3>(w_, J_inv_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    case 4: return fixed_step<4>(w_, J_inv_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    case 5: return fixed_step<5>(w_, J_inv_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    case 6: return fixed_step<6>(w_, J_inv_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
+    default: return fixed_step<Eigen::Dynamic>(w_, J_inv_, inertia_, I_RW_inv_, x, u_s, L_B, env, dt);
   }
 }
 

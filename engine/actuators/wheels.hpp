@@ -66,6 +66,14 @@ struct WheelState {
   WheelVec Omega;   // wheel speeds relative to the body [rad/s]
 };
 
+/// The wheels at the start of a step: what they do with the law's torque.
+struct WheelDrive {
+  WheelVec u_s;                // motor torques [N m]
+  Vec3 h_B = Vec3::Zero();     // the wheels' momentum in B [N m s]
+  Vec3 u_B = Vec3::Zero();     // the torque they apply to the body, -G_s (u_s - friction) [N m]
+  bool saturated = false;      // a motor limit (torque or speed) clipped u_s
+};
+
 /// What a step needs of the wheels, computed once per run.
 class WheelPlant {
  public:
@@ -82,6 +90,11 @@ class WheelPlant {
   WheelVec friction(const WheelVec& Omega) const;
   /// The torque the wheels apply to the body at the speeds Omega: -G_s (u_s - friction) [N m].
   Vec3 body_torque(const WheelVec& u_s, const WheelVec& Omega) const;
+
+  /// One step's drive at the state x: h_B, and the motor torques for the law's torque u_B (zero
+  /// with idle, as in the torque-free case) with the body torque they make; the same arithmetic
+  /// as momentum_B, motor_torques and body_torque, with the wheel count fixed at compile time.
+  WheelDrive drive(const WheelState& x, const Vec3& u_B, bool idle) const;
 
   /// X_dot with the motor torques u_s and the external torque L_B.
   WheelState rate(const WheelState& x, const WheelVec& u_s, const Vec3& L_B) const;
