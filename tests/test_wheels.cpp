@@ -189,6 +189,54 @@ TEST_CASE("wheels: the torque-free case with spinning wheels keeps H_N and energ
   CHECK(drift_T[1] < 1e-8);
 }
 
+TEST_CASE("wheels: viscous friction dissipates c Omega^2 and keeps H_N, for 3 and for 7 wheels", "[engine]") {
+  // Torque-free, no motor torque, wheels spinning against viscous friction c: the friction is
+  // internal (H_N constant) and the energy falls by the dissipated power sum_i c Omega_i^2 (the
+  // friction torque times the relative speed), integrated here by the trapezoid rule over the
+  // samples. 3 wheels take the step's fixed-size path, 7 the one sized at run time.
+  for (int n : {3, 7}) {
+    INFO("wheels: " << n);
+    Scenario s = paper_scenario();
+    Wheels w;
+    w.G_s.resize(3, n);
+    for (int i = 0; i < n; ++i) {
+      const double a = 2.0 * kPi * i / n;  // a cone of half-angle 45 deg about b3
+      w.G_s.col(i) = Vec3(std::cos(a), std::sin(a), 1.0).normalized();
+    }
+    w.J_s.setConstant(n, 0.01);
+    w.max_torque = 0.05;
+    w.max_speed = 6000.0 * kRadPerSecPerRpm;
+    w.speed0.setZero(n);
+    for (int i = 0; i < n; ++i) w.speed0[i] = (1000.0 + 300.0 * i) * kRadPerSecPerRpm;
+    w.viscous_friction = 2e-4;  // time constant J / c = 50 s
+    s.wheels = w;
+    const WheelPlant plant(*s.wheels, s.inertia);
+    double drift[2];
+    for (int j = 0; j < 2; ++j) {
+      s.dt = j == 0 ? 0.05 : 0.025;
+      validate(s);
+      const Trajectory tr = simulate(s, Case::free(), 200.0);
+      double dissipated = 0.0;
+      for (size_t k = 0; k + 1 < tr.samples.size(); ++k) {
+        const double h = tr.samples[k + 1].t - tr.samples[k].t;
+        dissipated += 0.5 * h * w.viscous_friction * (tr.wheels[k].Omega.squaredNorm() + tr.wheels[k + 1].Omega.squaredNorm());
+      }
+      const WheelState a = state_of(tr, 0), b = state_of(tr, tr.samples.size() - 1);
+      const double dT = plant.kinetic_energy(b) - plant.kinetic_energy(a);
+      REQUIRE(dissipated > 0.5 * plant.kinetic_energy(a));  // most of the energy went: the test can fail
+      // Trapezoid error of a decay with a 50 s time constant at h <= 0.05 s: (h / tau)^2 / 12 of
+      // the integral, 8e-8 relative; 1e-6 leaves room for RK4's own error.
+      CHECK(std::abs(dT + dissipated) <= 1e-6 * dissipated);
+      drift[j] = (plant.total_momentum_N(b) - plant.total_momentum_N(a)).norm() / plant.total_momentum_N(a).norm();
+      std::printf("wheels: %d wheels with viscous friction, dt = %g s: relative drift of H_N %.3g\n", n, s.dt, drift[j]);
+    }
+    // Friction is internal: H_N drifts only by RK4's error, which falls as dt^4 (16x per
+    // halving; > 10x asserted) and stays small (the body nutates fast under 7 spinning wheels).
+    CHECK(drift[1] < drift[0] / 10);
+    CHECK(drift[1] < 1e-7);
+  }
+}
+
 TEST_CASE("wheels: unloading keeps the wheels below start and spends propellant", "[engine]") {
   Scenario s = wheel_scenario(1.0);
   s.wheels->speed0.setConstant(4, 5000 * kRadPerSecPerRpm);  // 83% of max: unloading at once
