@@ -42,8 +42,13 @@ int run_render(const RenderCliOptions& opt) {
   const auto [w, h] = parse_size(opt.size);
   const Scenario s = scenario_or_paper(opt.scenario);
   const LoadedTrajectory tr = opt.in.load(s, opt.every);
+  const std::string scenario_name = opt.scenario.empty() ? "the paper's scenario" : opt.scenario;
   if (opt.in.aem.empty())  // an AEM's positions come from its OEM, not from the scenario's orbits
-    check_trajectory_orbits(s, tr.samples, opt.in.trajectory, opt.scenario.empty() ? "the paper's scenario" : opt.scenario);
+    check_trajectory_orbits(s, tr.samples, opt.in.trajectory, scenario_name);
+  if (s.wheels && !tr.wheels.empty() && tr.wheels.front().Omega.size() != s.wheels->count())
+    throw InputError(opt.in.trajectory + ": has " + std::to_string(tr.wheels.front().Omega.size()) +
+                     " wheel columns but " + scenario_name + " has " + std::to_string(s.wheels->count()) +
+                     " wheels: give the scenario the trajectory was simulated with (--scenario)");
   std::vector<std::string> inputs = opt.in.paths(tr);
   inputs.insert(inputs.end(), {opt.scenario, opt.texture});
   check_output_folder(opt.out, OutputKind::render, inputs, "--out");
@@ -65,7 +70,9 @@ int run_render(const RenderCliOptions& opt) {
   r.procedural_mars = opt.procedural;
   r.progress = !opt.quiet;
   if (!opt.in.aem.empty()) r.banner = "ATTITUDE FROM AEM (angles from N)";
-  const RenderStats st = render_frames(s, tr.samples, tr.events, r);
+  // The wheel and estimator columns are drawn when the scenario has their models ([wheels],
+  // [sensors]); without them the frames are those of the samples alone.
+  const RenderStats st = render_frames(s, tr.samples, tr.events, r, {&tr.wheels, &tr.estimates});
   folder.commit();
   std::fprintf(stderr, "%s: %d frames %dx%d in %.1f s (%.1f frames/s), Mars map: %s, renderer: %s\n",
                opt.out.c_str(), st.frames, w, h, st.seconds, st.frames / std::max(st.seconds, 1e-9),

@@ -139,6 +139,7 @@ LoadedTrajectory TrajectoryInput::load(const Scenario& s, double every) const {
   Trajectory tr = read_trajectory(trajectory);
   out.samples = std::move(tr.samples);
   out.estimates = std::move(tr.estimates);
+  out.wheels = std::move(tr.wheels);
   out.events_path = events;
   if (out.events_path.empty() && std::filesystem::exists(events_path_for(trajectory)))
     out.events_path = events_path_for(trajectory);

@@ -90,7 +90,7 @@ void render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajecto
   std::vector<std::pair<double, std::string>> shots;
   for (const KeyFrame& k : key_frames(c, tr.samples, tr.events))
     shots.emplace_back(k.t, L.path(RunLayout::stills_dir(c) + "/" + k.file));
-  render_stills(plan.scenario, tr.samples, tr.events, shots, ro);
+  render_stills(plan.scenario, tr.samples, tr.events, shots, ro, frame_rows(tr));
   RenderInfo info{0, 0.0, "", false, ro.every, ro.width, ro.height, ""};
   if (plan.frames || plan.videos) {
     if (plan.videos) ro.video_path = L.path(RunLayout::video(c));
@@ -98,7 +98,7 @@ void render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajecto
       ro.frames_dir = L.path(RunLayout::frames_dir(c));
       fs::create_directories(ro.frames_dir);
     }
-    const RenderStats st = render_frames(plan.scenario, tr.samples, tr.events, ro);
+    const RenderStats st = render_frames(plan.scenario, tr.samples, tr.events, ro, frame_rows(tr));
     info = {st.frames, st.seconds, st.renderer, st.video_written, ro.every, ro.width, ro.height, st.mars_map};
   }
   write_render_info(L.path(RunLayout::render_info(c)), info);

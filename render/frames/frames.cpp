@@ -30,10 +30,10 @@ namespace {
 class FrameRenderer {
  public:
   FrameRenderer(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                const RenderOptions& opt, const MarsMap& map)
+                const RenderOptions& opt, const MarsMap& map, FrameRows rows)
       : gl_(opt.width, opt.height, opt.msaa),
         drawer_(map.image),
-        builder_(s, samples),
+        builder_(s, samples, rows),
         spans_(mode_spans(samples)),
         samples_(samples),
         events_(events),
@@ -47,7 +47,8 @@ class FrameRenderer {
     const FrameScenes f = builder_.build(i, width_, height_);
     drawer_.draw(f.overview, width_, height_);
     drawer_.draw(f.closeup, width_, height_);
-    const HudInput in{&samples_[i], samples_.front().t, samples_.back().t, &spans_, &events_};
+    const HudInput in{&samples_[i], samples_.front().t, samples_.back().t, &spans_, &events_,
+                      builder_.estimate(i), builder_.wheels(i), builder_.wheel_model(), builder_.momentum()};
     draw_hud(ui_, f, in, width_, height_, banner_);
   }
 
@@ -152,7 +153,7 @@ std::vector<std::size_t> frame_sample_indices(const std::vector<Sample>& samples
 }
 
 RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
-                          const std::vector<SwitchEvent>& events, const RenderOptions& opt) {
+                          const std::vector<SwitchEvent>& events, const RenderOptions& opt, FrameRows rows) {
   const auto start = std::chrono::steady_clock::now();
   validate_render_options(opt);
   check_samples(samples);
@@ -181,7 +182,7 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
                            "(install ffmpeg; frames are still written)\n", opt.video_path.c_str());
   }
 
-  FrameRenderer renderer(s, samples, events, opt, map);
+  FrameRenderer renderer(s, samples, events, opt, map, rows);
   RenderStats stats;
   stats.renderer = renderer.renderer();
   stats.mars_map = map.source;
@@ -238,19 +239,21 @@ namespace {
 // The stills' common part: checks, the map and one renderer, then shoot(renderer).
 template <class F>
 void with_still_renderer(const Scenario& s, const std::vector<Sample>& samples,
-                         const std::vector<SwitchEvent>& events, const RenderOptions& opt, F&& shoot) {
+                         const std::vector<SwitchEvent>& events, const RenderOptions& opt, FrameRows rows,
+                         F&& shoot) {
   validate_render_options(opt);
   check_samples(samples);
   const MarsMap map = choose_mars_map(opt.mars_texture, opt.procedural_mars);
-  FrameRenderer renderer(s, samples, events, opt, map);
+  FrameRenderer renderer(s, samples, events, opt, map, rows);
   shoot(renderer);
 }
 
 }  // namespace
 
 void render_stills(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                   const std::vector<std::pair<double, std::string>>& shots, const RenderOptions& opt) {
-  with_still_renderer(s, samples, events, opt, [&](FrameRenderer& renderer) {
+                   const std::vector<std::pair<double, std::string>>& shots, const RenderOptions& opt,
+                   FrameRows rows) {
+  with_still_renderer(s, samples, events, opt, rows, [&](FrameRenderer& renderer) {
     Image img;
     for (const auto& [t, path] : shots) {
       renderer.render(nearest_index(samples, t), img);
@@ -260,16 +263,16 @@ void render_stills(const Scenario& s, const std::vector<Sample>& samples, const 
 }
 
 Image render_image(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                   double t, const RenderOptions& opt) {
+                   double t, const RenderOptions& opt, FrameRows rows) {
   Image img;
-  with_still_renderer(s, samples, events, opt,
+  with_still_renderer(s, samples, events, opt, rows,
                       [&](FrameRenderer& renderer) { renderer.render(nearest_index(samples, t), img); });
   return img;
 }
 
 void render_still(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
-                  double t, const std::string& png_path, const RenderOptions& opt) {
-  render_stills(s, samples, events, {{t, png_path}}, opt);
+                  double t, const std::string& png_path, const RenderOptions& opt, FrameRows rows) {
+  render_stills(s, samples, events, {{t, png_path}}, opt, rows);
 }
 
 }  // namespace marsadcs

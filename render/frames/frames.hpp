@@ -10,6 +10,7 @@
 
 #include "engine/scenario.hpp"
 #include "engine/simulate.hpp"
+#include "render/frames/scene.hpp"
 #include "render/gl/image.hpp"
 
 namespace marsadcs {
@@ -49,22 +50,26 @@ inline constexpr std::size_t kMaxFrames = 100000;
 std::vector<std::size_t> frame_sample_indices(const std::vector<Sample>& samples, double every);
 
 /// Renders frames (and a video). ffmpeg missing: a message on stderr, frames still written,
-/// video_written = false.
+/// video_written = false. rows: the run's wheel and estimator rows (frame_rows(trajectory)),
+/// drawn when the scenario has their models; none (the default): the frames of the samples alone.
 RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
-                          const std::vector<SwitchEvent>& events, const RenderOptions& opt);
+                          const std::vector<SwitchEvent>& events, const RenderOptions& opt,
+                          FrameRows rows = {});
 
 /// One still at the sample nearest time t (key frames for the report), written atomically.
 void render_still(const Scenario& s, const std::vector<Sample>& samples,
                   const std::vector<SwitchEvent>& events, double t, const std::string& png_path,
-                  const RenderOptions& opt);
+                  const RenderOptions& opt, FrameRows rows = {});
 
 /// The still of render_still in memory (the same pixels its PNG holds), without a file.
 Image render_image(const Scenario& s, const std::vector<Sample>& samples,
-                   const std::vector<SwitchEvent>& events, double t, const RenderOptions& opt);
+                   const std::vector<SwitchEvent>& events, double t, const RenderOptions& opt,
+                   FrameRows rows = {});
 
 /// Several stills with one context and one map upload: (t [s], png path) pairs.
 void render_stills(const Scenario& s, const std::vector<Sample>& samples,
                    const std::vector<SwitchEvent>& events,
-                   const std::vector<std::pair<double, std::string>>& shots, const RenderOptions& opt);
+                   const std::vector<std::pair<double, std::string>>& shots, const RenderOptions& opt,
+                   FrameRows rows = {});
 
 }  // namespace marsadcs

@@ -102,12 +102,18 @@ void draw_timeline(ImDrawList* dl, ImGuiHeadless& ui, const HudInput& in, int wi
                         IM_COL32(255, 255, 255, 255));
 }
 
-// Top-left panel: time, mode label, the three figures.
-void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, const std::string& banner, float k) {
+constexpr float kPanelX = 16, kPanelY = 14, kPanelW = 330;  // top-left panel at 1280x720 [px]
+constexpr float kRow = 24;                                   // a figure row [px]
+
+// Top-left panel: time, mode label, the three figures (and the filter's three with an estimate).
+// Returns the panel's bottom edge [px].
+float draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, const EstimateSample* est,
+                 const std::string& banner, float k) {
   const Face big = face(ui, 24 * k);
   const Face mid = face(ui, 18 * k);
-  const float px = 16 * k, py = 14 * k, w = 330 * k;
-  dl->AddRectFilled(ImVec2(px - 8 * k, py - 6 * k), ImVec2(px + w, py + 168 * k), IM_COL32(0, 0, 0, 150), 8 * k);
+  const float px = kPanelX * k, py = kPanelY * k, w = kPanelW * k;
+  const float bottom = py + (168 + (est ? 3 * kRow : 0)) * k;
+  dl->AddRectFilled(ImVec2(px - 8 * k, py - 6 * k), ImVec2(px + w, bottom), IM_COL32(0, 0, 0, 150), 8 * k);
   char buf[96];
   std::snprintf(buf, sizeof buf, "t = %.0f s  (%02d:%02d min)", x.t, int(x.t) / 60, int(x.t) % 60);
   text(dl, big, ImVec2(px, py), IM_COL32(255, 255, 255, 255), buf);
@@ -126,10 +132,67 @@ void draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, const std::s
   std::snprintf(values[2], sizeof values[2], "%.2e N m", f.u_Nm);
   if (!has_attitude(x))
     for (auto& v : values) std::snprintf(v, sizeof v, "no attitude");
-  for (int i = 0; i < 3; ++i) {
-    const float y = ly + 40 * k + i * 24 * k;
-    text(dl, mid, ImVec2(px, y), IM_COL32(200, 200, 200, 255), names[i]);
-    text(dl, mid, ImVec2(px + 150 * k, y), IM_COL32(255, 255, 255, 255), values[i]);
+  const auto row = [&](int i, const char* name, const char* value, ImU32 c) {
+    const float y = ly + 40 * k + i * kRow * k;
+    text(dl, mid, ImVec2(px, y), IM_COL32(200, 200, 200, 255), name);
+    if (value) text(dl, mid, ImVec2(px + 150 * k, y), c, value);
+  };
+  for (int i = 0; i < 3; ++i) row(i, names[i], values[i], IM_COL32(255, 255, 255, 255));
+  if (est) {
+    // Knowledge error and the filter's 3-sigma bound, 3 significant digits.
+    const HudEstimateFigures e = hud_estimate_figures(*est);
+    char knowledge[48], bound[48];
+    std::snprintf(knowledge, sizeof knowledge, "%.3g deg", e.knowledge_deg);
+    std::snprintf(bound, sizeof bound, "%.3g deg", e.sigma3_deg);
+    row(3, "knowledge error", knowledge, IM_COL32(255, 255, 255, 255));
+    row(4, "MEKF 3\xCF\x83 bound", bound, IM_COL32(255, 255, 255, 255));  // sigma
+    const float y = ly + 40 * k + 5 * kRow * k;
+    text(dl, mid, ImVec2(px, y), IM_COL32(200, 200, 200, 255), "MEKF  tracker:");
+    text(dl, mid, ImVec2(px + text_size(mid, "MEKF  tracker: ").x, y),
+         e.tracker ? col(palette::star_tracker) : col(palette::blinded), e.tracker ? "ok" : "blind");
+  }
+  return bottom;
+}
+
+// Wheel panel below the top-left one: per wheel a speed bar from -max_speed to +max_speed (like
+// a flight display: centre at 0, ticks at +-the unloading start), its rpm, and UNLOADING while the
+// thrusters unload.
+void draw_wheel_panel(ImDrawList* dl, ImGuiHeadless& ui, const HudInput& in, float top, float k) {
+  const Face mid = face(ui, 16 * k), small = face(ui, 14 * k);
+  const float px = kPanelX * k, w = kPanelW * k, rh = 20 * k;
+  const std::vector<HudWheelBar> bars = hud_wheel_bars(*in.wheels, *in.wheel_model, in.momentum);
+  const float y0 = top + 10 * k, bottom = y0 + (30 + 20 * float(bars.size())) * k;
+  dl->AddRectFilled(ImVec2(px - 8 * k, y0), ImVec2(px + w, bottom), IM_COL32(0, 0, 0, 150), 8 * k);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "wheels [rpm]  limit \xC2\xB1%.0f", in.wheel_model->max_speed / kRadPerSecPerRpm);
+  text(dl, small, ImVec2(px, y0 + 6 * k), IM_COL32(210, 210, 210, 255), buf);
+  if (in.wheels->unloading) {
+    const char* tag = "UNLOADING";
+    const ImVec2 sz = text_size(small, tag);
+    const ImVec2 a(px + w - sz.x - 18 * k, y0 + 4 * k);
+    dl->AddRectFilled(a, ImVec2(a.x + sz.x + 10 * k, a.y + sz.y + 4 * k), col(palette::lmo_orbit), 4 * k);
+    dl->AddText(small.font, small.size, ImVec2(a.x + 5 * k, a.y + 2 * k), IM_COL32(10, 10, 14, 255), tag);
+  }
+  const float bx0 = px + 40 * k, bx1 = px + w - 86 * k, bc = 0.5f * (bx0 + bx1), half = 0.5f * (bx1 - bx0);
+  for (std::size_t i = 0; i < bars.size(); ++i) {
+    const HudWheelBar& b = bars[i];
+    const float y = y0 + 28 * k + float(i) * rh, by0 = y + 4 * k, by1 = y + 14 * k;
+    std::snprintf(buf, sizeof buf, "w%zu", i + 1);
+    text(dl, mid, ImVec2(px, y), col(palette::wheels[i % palette::wheels.size()]), buf);
+    dl->AddRectFilled(ImVec2(bx0, by0), ImVec2(bx1, by1), IM_COL32(60, 60, 66, 220));
+    const float xf = bc + half * float(b.fraction);
+    dl->AddRectFilled(ImVec2(std::min(bc, xf), by0), ImVec2(std::max(bc, xf), by1),
+                      b.alarm ? col(palette::blinded) : col(palette::wheel_ok));
+    if (in.momentum)
+      for (float sgn : {-1.0f, 1.0f}) {
+        const float xs = bc + sgn * half * float(in.momentum->start);
+        dl->AddLine(ImVec2(xs, by0 - 2 * k), ImVec2(xs, by1 + 2 * k), IM_COL32(255, 214, 102, 230), 1.5f * k);
+      }
+    dl->AddLine(ImVec2(bc, by0 - 3 * k), ImVec2(bc, by1 + 3 * k), IM_COL32(230, 230, 230, 255), 1.5f * k);
+    dl->AddRect(ImVec2(bx0, by0), ImVec2(bx1, by1), IM_COL32(200, 200, 200, 160));
+    std::snprintf(buf, sizeof buf, "%.0f", b.rpm);
+    const ImVec2 sz = text_size(mid, buf);
+    text(dl, mid, ImVec2(px + w - 12 * k - sz.x, y), b.alarm ? col(palette::blinded) : IM_COL32(255, 255, 255, 255), buf);
   }
 }
 
@@ -160,6 +223,21 @@ HudFigures hud_figures(const Sample& x) {
   return {mrp_angle(x.sigma_BR) * kRadToDeg, x.omega_BR_B.norm() * kRadToDeg, x.u_B.norm()};
 }
 
+HudEstimateFigures hud_estimate_figures(const EstimateSample& e) {
+  return {e.knowledge_B.norm() * kRadToDeg, e.sigma3.norm() * kRadToDeg, e.star_tracker};
+}
+
+std::vector<HudWheelBar> hud_wheel_bars(const WheelSample& w, const Wheels& model, const MomentumUnloading* momentum) {
+  std::vector<HudWheelBar> bars;
+  for (int i = 0; i < w.Omega.size(); ++i) {
+    // The engine's comparisons (unloading_active): |Omega_i| >= start max_speed, in rad/s.
+    const double a = std::abs(w.Omega[i]);
+    const bool alarm = a >= model.max_speed || (momentum && a >= momentum->start * model.max_speed);
+    bars.push_back({w.Omega[i] / kRadPerSecPerRpm, std::clamp(w.Omega[i] / model.max_speed, -1.0, 1.0), alarm});
+  }
+  return bars;
+}
+
 void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, int width, int height,
               const std::string& banner) {
   // Layout designed at 1280x720 and scaled with the frame, but never below 0.6 (text of 8.4 px
@@ -179,7 +257,8 @@ void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, 
   if (text_size(small, cap).x > float(v.w) - 12 * k) cap = "close-up:  b solid,  r dashed";
   dl->AddRectFilled(ImVec2(v.x, v.y + v.h - 20 * k), ImVec2(v.x + v.w, v.y + v.h), IM_COL32(0, 0, 0, 150));
   text(dl, small, ImVec2(v.x + 6 * k, v.y + v.h - 18 * k), IM_COL32(230, 230, 230, 255), cap);
-  draw_panel(dl, ui, *in.sample, banner, k);
+  const float panel_bottom = draw_panel(dl, ui, *in.sample, in.estimate, banner, k);
+  if (in.wheels && in.wheel_model) draw_wheel_panel(dl, ui, in, panel_bottom, k);
   draw_legend(dl, ui, width, height, k);
   draw_timeline(dl, ui, in, width, height, k);
   ui.end_and_draw();

@@ -2,7 +2,8 @@
 /// The HUD of a frame, drawn with Dear ImGui over both views: time, the mode as a coloured
 /// label, pointing error 4 atan|sigma_BR| [deg], |omega_B/R| [deg/s], |u| [N m], the mode
 /// timeline strip with the current time, the scene labels (projected world points), the inset
-/// frame and a legend. Colours from render/gl/palette.hpp.
+/// frame and a legend. Colours from render/gl/palette.hpp. With an estimator: the knowledge
+/// error and the filter's state; with reaction wheels: a wheel panel (one speed bar a wheel).
 #include <string>
 #include <vector>
 
@@ -17,7 +18,28 @@ struct HudInput {
   double t_begin = 0.0, t_end = 0.0;    // timeline range [s]
   const std::vector<ModeSpan>* spans = nullptr;
   const std::vector<SwitchEvent>* events = nullptr;
+  const EstimateSample* estimate = nullptr;       // the sample's estimate (with an estimator)
+  const WheelSample* wheels = nullptr;            // the sample's wheel states (with wheels)
+  const Wheels* wheel_model = nullptr;            // the scenario's [wheels] (with wheels)
+  const MomentumUnloading* momentum = nullptr;    // the scenario's [momentum], if any
 };
+
+/// The filter's figures the HUD prints for an estimate.
+struct HudEstimateFigures {
+  double knowledge_deg;  // |dtheta|, the estimate's angle from the truth [deg]
+  double sigma3_deg;     // 3 sqrt(tr P_theta): the root-sum-square of the per-axis 3-sigma [deg]
+  bool tracker;          // the star tracker has a solution
+};
+HudEstimateFigures hud_estimate_figures(const EstimateSample& e);
+
+/// A wheel bar's state: red (`alarm`) at or above the unloading start fraction of max_speed
+/// (when [momentum] is set) or at the speed limit.
+struct HudWheelBar {
+  double rpm;       // Omega_i [rpm]
+  double fraction;  // Omega_i / max_speed, in [-1, 1] (clamped) [-]
+  bool alarm;
+};
+std::vector<HudWheelBar> hud_wheel_bars(const WheelSample& w, const Wheels& model, const MomentumUnloading* momentum);
 
 /// The figures the HUD prints for a sample.
 struct HudFigures {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -74,8 +75,20 @@ std::vector<std::pair<bool, std::vector<glm::vec3>>> split_by_sunlight(const std
 }
 
 void add_mesh(Scene& sc, MeshKind kind, const glm::vec3& pos, const glm::mat3& axes,
-              const glm::vec3& scale, const glm::vec4& color, Material m = Material::lit) {
-  sc.meshes.push_back({kind, placed(pos, axes, scale), color, m});
+              const glm::vec3& scale, const glm::vec4& color, Material m = Material::lit,
+              MeshRole role = MeshRole::other) {
+  sc.meshes.push_back({kind, placed(pos, axes, scale), color, m, role});
+}
+
+// A translucent unlit cone with its apex at apex, opening along the unit vector dir with the
+// given half-angle [rad] (0..pi/2), of slant length `slant` (so a 90 deg cone is a disc of that
+// radius, never infinite).
+void add_view_cone(Scene& sc, const glm::vec3& apex, const glm::vec3& dir, float half_angle, float slant,
+                   const glm::vec4& color, MeshRole role) {
+  const float height = slant * std::cos(half_angle), radius = slant * std::sin(half_angle);
+  // The unit cone's base is at z = 0 and its apex at z = 1: base at apex + height dir, +z along -dir.
+  add_mesh(sc, MeshKind::cone, apex + height * dir, axes_along(-dir),
+           glm::vec3(radius, radius, std::max(height, 1e-4f * slant)), color, Material::unlit, role);
 }
 
 void add_arrow(Scene& sc, ArrowRole role, int axis, const glm::vec3& origin, const glm::vec3& tip,
@@ -128,6 +141,10 @@ std::array<glm::vec3, 3> SceneBuilder::body_axes_N(const Sample& x) {
           to_glm(dcm_BN.row(2).transpose())};
 }
 
+glm::vec3 SceneBuilder::body_vector_N(const Sample& x, const Vec3& v_B) {
+  return glm::normalize(to_glm(mrp_to_dcm(x.sigma_BN).transpose() * v_B));
+}
+
 std::array<glm::vec3, 3> SceneBuilder::reference_axes_N(const Sample& x) {
   // [RN] = [RB][BN] = [BR]^T [BN].
   const Mat3 dcm_RN = mrp_to_dcm(x.sigma_BR).transpose() * mrp_to_dcm(x.sigma_BN);
@@ -135,13 +152,42 @@ std::array<glm::vec3, 3> SceneBuilder::reference_axes_N(const Sample& x) {
           to_glm(dcm_RN.row(2).transpose())};
 }
 
-SceneBuilder::SceneBuilder(const Scenario& s, const std::vector<Sample>& samples)
+SceneBuilder::SceneBuilder(const Scenario& s, const std::vector<Sample>& samples, FrameRows rows)
     : samples_(samples),
       mars_radius_(float(s.mars_radius / kWorldUnitKm)),
       lmo_orbit_(orbit_curve(s.lmo, s.mu)),
       gmo_orbit_(orbit_curve(s.gmo, s.mu)),
       lmo_normal_(to_glm(Orbit(s.lmo, s.mu).dcm_ON(0.0).row(2).transpose())),
-      gmo_radius_(s.gmo.radius / kWorldUnitKm) {}
+      gmo_radius_(s.gmo.radius / kWorldUnitKm) {
+  const auto one_per_sample = [&](std::size_t n, const char* what) {
+    if (n != samples.size())
+      throw std::invalid_argument(std::string("frames: ") + std::to_string(n) + " " + what + " rows for " +
+                                  std::to_string(samples.size()) + " samples (one per sample expected)");
+  };
+  if (rows.estimates && !rows.estimates->empty() && s.sensors) {
+    one_per_sample(rows.estimates->size(), "estimate");
+    estimates_ = rows.estimates;
+    tracker_ = s.sensors->star_tracker;
+  }
+  if (rows.wheels && !rows.wheels->empty() && s.wheels) {
+    one_per_sample(rows.wheels->size(), "wheel");
+    for (const WheelSample& w : *rows.wheels)
+      if (w.Omega.size() != s.wheels->count())
+        throw std::invalid_argument("frames: wheel rows of " + std::to_string(w.Omega.size()) +
+                                    " wheels for a scenario with " + std::to_string(s.wheels->count()));
+    wheels_ = rows.wheels;
+    wheel_model_ = s.wheels;
+    momentum_ = s.momentum;
+  }
+}
+
+const EstimateSample* SceneBuilder::estimate(std::size_t i) const {
+  return estimates_ ? &(*estimates_)[std::min(i, estimates_->size() - 1)] : nullptr;
+}
+
+const WheelSample* SceneBuilder::wheels(std::size_t i) const {
+  return wheels_ ? &(*wheels_)[std::min(i, wheels_->size() - 1)] : nullptr;
+}
 
 Viewport SceneBuilder::closeup_viewport(int width, int height) {
   // Upper right, 38 % of the width, 16:10; a margin of 1.2 % of the height.
@@ -277,12 +323,48 @@ void SceneBuilder::add_closeup(Scene& sc, std::size_t i) const {
     sc.lines.push_back({{r_lmo, ground}, {rgba(mode_color(Mode::nadir))}, 3.0f, 0.0f, true});
     sc.labels.push_back({r_lmo - 4.2f * s * glm::normalize(r_lmo), "nadir", rgba(mode_color(Mode::nadir)), 14});
   }
+  if (has_attitude(x)) {
+    add_star_tracker(sc, i);
+    add_wheel_axes(sc, i);
+  }
   // Camera in the Hill frame: above, behind and beside the craft, radial up.
   const glm::vec3 i_r = glm::normalize(r_lmo);
   const glm::vec3 i_h = lmo_normal_;
   const glm::vec3 i_t = glm::cross(i_h, i_r);
   sc.camera = look_from(r_lmo, 0.32f * i_r - 0.62f * i_t + 0.72f * i_h, 12.5f * s, i_r, 0.62f, 0.1f * s,
                         4.0f * mars_radius_);
+}
+
+void SceneBuilder::add_star_tracker(Scene& sc, std::size_t i) const {
+  const EstimateSample* e = estimate(i);
+  if (!e) return;
+  const Sample& x = samples_[i];
+  const float s = craft_scale_closeup();
+  const glm::vec3 r_lmo = to_world(x.r_LMO_N), bore = body_vector_N(x, tracker_->boresight_B);
+  // Blinded (no solution at this sample): both cones red.
+  const bool blind = !e->star_tracker;
+  const glm::vec4 fov = blind ? rgba(palette::blinded, 0.45f) : rgba(palette::star_tracker, 0.30f);
+  const glm::vec4 excl = blind ? rgba(palette::blinded, 0.22f) : rgba(palette::sunlight, 0.13f);
+  add_arrow(sc, ArrowRole::star_tracker, -1, r_lmo, r_lmo + 3.3f * s * bore, rgba(palette::star_tracker),
+            0.035f * s, false);
+  add_view_cone(sc, r_lmo, bore, kTrackerFovHalfDeg * float(kPi / 180), 3.0f * s, fov, MeshRole::tracker_fov);
+  if (tracker_->sun_exclusion > 0)
+    add_view_cone(sc, r_lmo, bore, float(tracker_->sun_exclusion), 2.0f * s, excl, MeshRole::sun_exclusion);
+  sc.labels.push_back({r_lmo + 3.55f * s * bore, "ST", rgba(palette::star_tracker), 14});
+}
+
+void SceneBuilder::add_wheel_axes(Scene& sc, std::size_t i) const {
+  if (!wheels(i)) return;
+  const Sample& x = samples_[i];
+  const float s = craft_scale_closeup();
+  const glm::vec3 r_lmo = to_world(x.r_LMO_N);
+  const Wheels& w = *wheel_model_;
+  for (int k = 0; k < w.count(); ++k) {
+    const glm::vec3 g = body_vector_N(x, w.G_s.col(k));
+    const glm::vec4 c = rgba(palette::wheels[std::size_t(k) % palette::wheels.size()]);
+    add_arrow(sc, ArrowRole::wheel, k, r_lmo, r_lmo + 2.0f * s * g, c, 0.03f * s, false);
+    sc.labels.push_back({r_lmo + 2.2f * s * g, "w" + std::to_string(k + 1), c, 13});
+  }
 }
 
 FrameScenes SceneBuilder::build(std::size_t i, int width, int height) const {

@@ -3,7 +3,8 @@
 /// camera made from one Sample, with no GL, so what is drawn can be tested without a context.
 /// World units are Mm (1000 km) in N components (n2 = Sun, n3 = Mars pole). The body triad is
 /// drawn along the rows of [BN] (= columns of [NB]) at r_LMO_N; the reference triad along the
-/// rows of [RN], [RN] = [BR]^T [BN] from sigma_BR and sigma_BN of the same sample.
+/// rows of [RN], [RN] = [BR]^T [BN] from sigma_BR and sigma_BN of the same sample. A vector v_B
+/// of the craft (star-tracker boresight, wheel spin axis g_i) is drawn along [BN]^T v_B.
 #include <array>
 #include <cstddef>
 #include <optional>
@@ -27,11 +28,15 @@ enum class MeshKind { sphere, box, cylinder, cone };
 /// glow: unlit, additive (markers, halos).
 enum class Material { mars, lit, unlit, glow };
 
+/// What a mesh stands for when a test or the HUD must find it (most are `other`).
+enum class MeshRole { other, tracker_fov, sun_exclusion };
+
 struct MeshItem {
   MeshKind kind;
   glm::mat4 model;   // unit mesh -> world
   glm::vec4 color;   // linear RGBA in [0, 1]; alpha < 1 is drawn translucent after opaque items
   Material material;
+  MeshRole role = MeshRole::other;
 };
 
 /// A polyline drawn width_px pixels wide; dashed when dash_period > 0 (world units along it).
@@ -44,13 +49,13 @@ struct LineItem {
 };
 
 /// What an arrow stands for (so tests and the HUD can find it).
-enum class ArrowRole { body, reference, sun, other };
+enum class ArrowRole { body, reference, sun, star_tracker, wheel, other };
 
 /// An arrow from origin to tip. Solid arrows are drawn as lit 3D shafts with cones; dashed ones
 /// (the reference triad) as dashed lines with translucent cones.
 struct ArrowItem {
   ArrowRole role;
-  int axis;           // 0, 1, 2 for b1/b2/b3 or r1/r2/r3; -1 otherwise
+  int axis;           // 0, 1, 2 for b1/b2/b3 or r1/r2/r3; i for wheel i + 1; -1 otherwise
   glm::vec3 origin, tip;
   glm::vec4 color;
   float radius;       // shaft radius [world units] (solid) or line width [px] (dashed)
@@ -116,6 +121,18 @@ bool hidden_by_mars(const Scene& s, const glm::vec3& p);
 /// an imported AEM): its frame shows no nanosat and no axes.
 bool has_attitude(const Sample& x);
 
+/// The rows a run carries beside its samples (Trajectory::wheels, Trajectory::estimates), read in
+/// place, never copied: each null or empty (the run has none) or one row per sample.
+struct FrameRows {
+  const std::vector<WheelSample>* wheels = nullptr;
+  const std::vector<EstimateSample>* estimates = nullptr;
+};
+inline FrameRows frame_rows(const Trajectory& tr) { return {&tr.wheels, &tr.estimates}; }
+
+/// Display choice: the drawn half-angle of the star tracker's field of view [deg] (a tracker's
+/// field is some 8 to 20 deg across; the scenario has no key for it).
+inline constexpr float kTrackerFovHalfDeg = 8.0f;
+
 /// The two views of one frame.
 struct FrameScenes {
   Scene overview;  // inertial: Mars, both orbits, both craft, fills the frame
@@ -124,10 +141,25 @@ struct FrameScenes {
 
 /// Geometry constant over a run (orbit curves, timeline) computed once; build() makes the scenes
 /// of one sample. Scales: the nanosat is drawn enlarged (craft_scale world units per model unit).
+/// With estimator rows and the scenario's [sensors] the close-up shows the star tracker (boresight,
+/// field of view and Sun exclusion cones, red at samples without a solution); with wheel rows and
+/// the scenario's [wheels] each wheel's spin axis. Rows not of the samples' length (or wheel rows
+/// of another wheel count than the scenario's): std::invalid_argument.
 class SceneBuilder {
  public:
-  SceneBuilder(const Scenario& s, const std::vector<Sample>& samples);
+  SceneBuilder(const Scenario& s, const std::vector<Sample>& samples, FrameRows rows = {});
   FrameScenes build(std::size_t sample_index, int width, int height) const;
+
+  /// The rows drawn at sample i (null when the run has none, or the scenario has no model for them).
+  const EstimateSample* estimate(std::size_t i) const;
+  const WheelSample* wheels(std::size_t i) const;
+  /// The scenario's models of the drawn rows (null when not drawn).
+  const Wheels* wheel_model() const { return wheels_ ? &*wheel_model_ : nullptr; }
+  const MomentumUnloading* momentum() const { return wheels_ && momentum_ ? &*momentum_ : nullptr; }
+  const StarTrackerModel* star_tracker() const { return estimates_ && tracker_ ? &*tracker_ : nullptr; }
+
+  /// Unit vector [BN]^T v_B (a craft vector in N components) at sample x.
+  static glm::vec3 body_vector_N(const Sample& x, const Vec3& v_B);
 
   /// Unit vectors b1, b2, b3 (rows of [BN]) and r1, r2, r3 (rows of [RN]) in N components.
   static std::array<glm::vec3, 3> body_axes_N(const Sample& x);
@@ -147,12 +179,19 @@ class SceneBuilder {
   void add_nanosat(Scene& sc, const Sample& x, float scale) const;
   void add_overview(Scene& sc, std::size_t i) const;
   void add_closeup(Scene& sc, std::size_t i) const;
+  void add_star_tracker(Scene& sc, std::size_t i) const;
+  void add_wheel_axes(Scene& sc, std::size_t i) const;
 
   const std::vector<Sample>& samples_;
   float mars_radius_;                       // [world units]
   std::vector<glm::vec3> lmo_orbit_, gmo_orbit_;  // closed curves, first point not repeated
   glm::vec3 lmo_normal_;                    // LMO orbit normal i_h in N
   double gmo_radius_;                      // [world units]
+  const std::vector<EstimateSample>* estimates_ = nullptr;  // drawn rows, else null
+  const std::vector<WheelSample>* wheels_ = nullptr;
+  std::optional<StarTrackerModel> tracker_;
+  std::optional<Wheels> wheel_model_;
+  std::optional<MomentumUnloading> momentum_;
 };
 
 }  // namespace marsadcs

@@ -24,6 +24,18 @@ constexpr Rgb axis3{60, 120, 240};   // blue:  b3, r3, component 3
 constexpr Rgb lmo_orbit{255, 214, 102};  // LMO orbit curve
 constexpr Rgb gmo_orbit{150, 200, 255};  // GMO orbit curve
 constexpr Rgb sunlight{255, 236, 160};   // Sun direction arrow
+constexpr Rgb star_tracker{120, 235, 225};  // star-tracker boresight and field of view (solution)
+constexpr Rgb blinded{255, 25, 25};      // star tracker without a solution (exclusion cones)
+constexpr Rgb wheel_ok{70, 200, 110};    // wheel speed bar below the unloading start
+/// Reaction wheels' spin axes w1, w2, ... (cycled beyond eight), apart from the axis colours.
+constexpr std::array<Rgb, 8> wheels{{{255, 150, 40},
+                                     {230, 90, 230},
+                                     {90, 220, 255},
+                                     {250, 240, 90},
+                                     {255, 255, 255},
+                                     {170, 255, 90},
+                                     {255, 140, 170},
+                                     {190, 150, 255}}};
 }  // namespace palette
 
 /// Colour of a pointing mode, from the mode table.
