@@ -12,6 +12,8 @@
 #include "render/frames/frames.hpp"
 #include "render/frames/hud.hpp"
 #include "render/frames/scene.hpp"
+#include "render/gl/gl_context.hpp"
+#include "render/gl/imgui_headless.hpp"
 #include "render/gl/palette.hpp"
 
 using namespace marsadcs;
@@ -184,4 +186,118 @@ TEST_CASE("frames: HUD wheel bars red at the unloading start fraction or at the 
   // Without [momentum] only the limit is red.
   const auto plain = hud_wheel_bars(x, w, nullptr);
   for (int i = 0; i < 5; ++i) CHECK(plain[i].alarm == (i == 4));
+}
+
+namespace {
+
+bool reddish(const std::uint8_t* q) { return q[0] > 90 && q[0] > 2 * std::max(q[1], q[2]); }
+
+}  // namespace
+
+TEST_CASE("frames: the rendered tracker cones are red while blinded and not otherwise", "[frames][gl]") {
+  // One sample rendered twice: with its estimate blinded and with the same estimate seeing
+  // stars. Only the two cones' colours (and the HUD's state word, outside the inset) differ, so
+  // the pixels of the inset that differ are the cones' pixels.
+  const Scenario s = example_scenario("sensors_mekf.toml");
+  const Trajectory& tr = sensor_run();
+  const std::size_t i = 900;  // t = 900 s: blinded, the cones seen from the side (checked below)
+  REQUIRE_FALSE(tr.estimates[i].star_tracker);
+  std::vector<EstimateSample> seeing = tr.estimates;
+  seeing[i].star_tracker = true;
+  RenderOptions opt;
+  opt.width = 640;
+  opt.height = 360;
+  opt.procedural_mars = true;
+  opt.progress = false;
+  const double t = tr.samples[i].t;
+  const Image blind = render_image(s, tr.samples, tr.events, t, opt, frame_rows(tr));
+  const Image ok = render_image(s, tr.samples, tr.events, t, opt, {&tr.wheels, &seeing});
+  // The cones' screen region: the bounding box of their projected apex and base rims (+2 px for
+  // the MSAA edge blend).
+  const FrameScenes f = SceneBuilder(s, tr.samples, frame_rows(tr)).build(i, opt.width, opt.height);
+  const Viewport v = f.closeup.viewport;
+  float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
+  for (const MeshItem& m : f.closeup.meshes) {
+    if (m.role == MeshRole::other) continue;
+    for (int a = 0; a <= 36; ++a) {
+      const float u = float(a) * 2 * float(kPi) / 36;
+      const glm::vec4 local = a == 36 ? glm::vec4(0, 0, 1, 1) : glm::vec4(std::cos(u), std::sin(u), 0, 1);
+      const auto p = project_to_frame(f.closeup, glm::vec3(m.model * local));
+      REQUIRE(p);
+      x0 = std::min(x0, p->x - 2), y0 = std::min(y0, p->y - 2), x1 = std::max(x1, p->x + 2), y1 = std::max(y1, p->y + 2);
+    }
+  }
+  int differ = 0, red_blind = 0, red_ok = 0, outside_box = 0;
+  for (int y = v.y; y < v.y + v.h; ++y)
+    for (int x = v.x; x < v.x + v.w; ++x) {
+      const std::uint8_t *b = blind.pixel(x, y), *o = ok.pixel(x, y);
+      // 12 of 255 in a channel: well above llvmpipe's zero run-to-run noise (same process, same
+      // scene: identical pixels) and below the change of even the faintest cone (alpha 0.13).
+      if (std::abs(b[0] - o[0]) + std::abs(b[1] - o[1]) + std::abs(b[2] - o[2]) <= 12) continue;
+      ++differ;
+      red_blind += reddish(b);
+      red_ok += reddish(o);
+      outside_box += x < x0 || x > x1 || y < y0 || y > y1;
+    }
+  CAPTURE(differ, red_blind, red_ok, outside_box, x0, y0, x1, y1);
+  // The cones cover hundreds of pixels of the 243x151 inset at this attitude (an 8 deg cone of
+  // 3 craft units is ~55 px long; the 30 deg Sun cone ~20 px in radius).
+  CHECK(differ > 300);
+  // Nothing else changed: every differing pixel lies in the cones' region.
+  CHECK(outside_box == 0);
+  // Blinded: red dominates (red over the dark sky, Mars or the bus: r > 2 max(g, b)) in most of
+  // the region; the translucent red at alpha 0.45 over the sunlit blue panels is the exception
+  // the 80 % allows. Seeing stars: the cyan and pale yellow cones are nowhere red over the sky
+  // and rarely over Mars' orange (at most 5 %).
+  CHECK(red_blind > 0.8 * differ);
+  CHECK(red_ok < 0.05 * differ);
+}
+
+TEST_CASE("frames: overview labels keep clear of each other on a huge orbit, and move nowhere in the paper's", "[frames][gl]") {
+  // Text boxes need the HUD's font: a context and the headless ImGui of the frames.
+  GlContext gl(64, 64, 0);
+  ImGuiHeadless ui;
+  const int w = 1280, h = 720;
+  const float k = hud_scale(w, h);
+  const auto boxes_of = [&](const FrameScenes& f) { return place_labels(ui, f.overview, k, &f.closeup.viewport); };
+  const auto count_intersections = [](const std::vector<std::optional<LabelBox>>& b) {
+    int n = 0;
+    for (std::size_t a = 0; a < b.size(); ++a)
+      for (std::size_t c = a + 1; c < b.size(); ++c) n += b[a] && b[c] && b[a]->intersects(*b[c]);
+    return n;
+  };
+  // A GMO orbit of 400 000 km: the overview camera backs off with it, Mars is a few pixels wide
+  // and "Mars", "to Sun (n2)" and "LMO" fall on one spot (they overprinted before).
+  Scenario huge = paper_scenario();
+  huge.gmo.radius = 400000.0;
+  const Trajectory th = simulate(huge, Case::full_mission(), 600.0);
+  const SceneBuilder bh(huge, th.samples);
+  for (std::size_t i = 0; i < th.samples.size(); i += 50) {
+    const FrameScenes f = bh.build(i, w, h);
+    const auto boxes = boxes_of(f);
+    int drawn = 0;
+    for (const auto& b : boxes) drawn += b.has_value();
+    CHECK(drawn >= 3);
+    CHECK(count_intersections(boxes) == 0);
+    // Without the placement they do overprint (what the test would miss otherwise).
+    FrameScenes g = f;
+    for (Label& l : g.overview.labels) l.keep_clear = false;
+    CHECK(count_intersections(boxes_of(g)) > 0);
+  }
+  // The paper's mission, every 5 s: no overview label moves (each box is the one above-right of
+  // its point), so its frames are as before the placement.
+  const Trajectory& tp = [] () -> const Trajectory& {
+    static const Trajectory tr = simulate(paper_scenario(), Case::full_mission());
+    return tr;
+  }();
+  const SceneBuilder bp(paper_scenario(), tp.samples);
+  int moved = 0;
+  for (std::size_t i = 0; i < tp.samples.size(); i += 5) {
+    FrameScenes f = bp.build(i, w, h);
+    const auto placed = boxes_of(f);
+    for (Label& l : f.overview.labels) l.keep_clear = false;
+    const auto unmoved = boxes_of(f);
+    for (std::size_t j = 0; j < placed.size(); ++j) moved += placed[j].has_value() && placed[j]->y != unmoved[j]->y;
+  }
+  CHECK(moved == 0);
 }

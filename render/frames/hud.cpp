@@ -42,16 +42,14 @@ bool inside(const Viewport& v, const glm::vec2& p) {
   return p.x >= v.x && p.x < v.x + v.w && p.y >= v.y && p.y < v.y + v.h;
 }
 
-// Scene labels at their projected points; clip tells which ones to drop.
+// Scene labels where place_labels puts them.
 void draw_labels(ImDrawList* dl, ImGuiHeadless& ui, const Scene& s, float k, const Viewport* hide) {
-  for (const Label& l : s.labels) {
-    const auto p = project_to_frame(s, l.pos);
-    if (!p || !inside(s.viewport, *p) || (hide && inside(*hide, *p)) || hidden_by_mars(s, l.pos)) continue;
-    const Face f = face(ui, float(l.px) * k);
-    const ImVec2 at = l.below ? ImVec2(p->x - text_size(f, l.text.c_str()).x - 4 * k, p->y + 2 * k)
-                              : ImVec2(p->x + 6 * k, p->y - f.size - 2 * k);
-    text(dl, f, at, col(l.color), l.text.c_str());
-  }
+  const auto boxes = place_labels(ui, s, k, hide);
+  for (std::size_t i = 0; i < boxes.size(); ++i)
+    if (boxes[i]) {
+      const Label& l = s.labels[i];
+      text(dl, face(ui, float(l.px) * k), ImVec2(boxes[i]->x, boxes[i]->y), col(l.color), l.text.c_str());
+    }
 }
 
 // Rings around the craft positions.
@@ -219,6 +217,35 @@ void draw_legend(ImDrawList* dl, ImGuiHeadless& ui, int width, int height, float
 
 }  // namespace
 
+std::vector<std::optional<LabelBox>> place_labels(ImGuiHeadless& ui, const Scene& s, float k, const Viewport* hide) {
+  std::vector<std::optional<LabelBox>> out(s.labels.size());
+  std::vector<LabelBox> clear;  // keep_clear boxes placed so far
+  const auto free = [&](const LabelBox& b) {
+    return std::none_of(clear.begin(), clear.end(), [&](const LabelBox& c) { return b.intersects(c); });
+  };
+  for (std::size_t i = 0; i < s.labels.size(); ++i) {
+    const Label& l = s.labels[i];
+    const auto p = project_to_frame(s, l.pos);
+    if (!p || !inside(s.viewport, *p) || (hide && inside(*hide, *p)) || hidden_by_mars(s, l.pos)) continue;
+    const Face f = face(ui, float(l.px) * k);
+    const ImVec2 sz = text_size(f, l.text.c_str());
+    LabelBox b = l.below ? LabelBox{p->x - sz.x - 4 * k, p->y + 2 * k, sz.x, sz.y}
+                         : LabelBox{p->x + 6 * k, p->y - f.size - 2 * k, sz.x, sz.y};
+    if (l.keep_clear) {
+      const float y0 = b.y;
+      for (int n = 1; n <= 8 && !free(b); ++n) b.y = y0 + float(n % 2 ? (n + 1) / 2 : -(n / 2)) * sz.y;
+      if (!free(b)) b.y = y0;  // nowhere clear: where it was
+      clear.push_back(b);
+    }
+    out[i] = b;
+  }
+  return out;
+}
+
+float hud_scale(int width, int height) {
+  return std::max(0.6f, std::min(float(height) / 720.0f, float(width) / 1280.0f));
+}
+
 HudFigures hud_figures(const Sample& x) {
   return {mrp_angle(x.sigma_BR) * kRadToDeg, x.omega_BR_B.norm() * kRadToDeg, x.u_B.norm()};
 }
@@ -242,7 +269,7 @@ void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, 
               const std::string& banner) {
   // Layout designed at 1280x720 and scaled with the frame, but never below 0.6 (text of 8.4 px
   // and more): smaller frames get a relatively larger HUD rather than unreadable text.
-  const float k = std::max(0.6f, std::min(float(height) / 720.0f, float(width) / 1280.0f));
+  const float k = hud_scale(width, height);
   ui.begin(width, height);
   ImDrawList* dl = ImGui::GetForegroundDrawList();
   draw_markers(dl, scenes.overview, k, &scenes.closeup.viewport);

@@ -4,6 +4,7 @@
 /// timeline strip with the current time, the scene labels (projected world points), the inset
 /// frame and a legend. Colours from render/gl/palette.hpp. With an estimator: the knowledge
 /// error and the filter's state; with reaction wheels: a wheel panel (one speed bar a wheel).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,22 @@ struct HudFigures {
   double u_Nm;                // |u| [N m]
 };
 HudFigures hud_figures(const Sample& x);
+
+/// The HUD's scale: the layout is designed at 1280x720 and scaled with the frame, never below 0.6.
+float hud_scale(int width, int height);
+
+/// A scene label's text box on the frame [px]: top left (x, y), size w x h.
+struct LabelBox {
+  float x, y, w, h;
+  bool intersects(const LabelBox& o) const { return x < o.x + o.w && o.x < x + w && y < o.y + o.h && o.y < y + h; }
+};
+
+/// Where the HUD draws the labels of a scene at HUD scale k: one entry per label, none when it is
+/// not drawn (behind the camera, outside the scene's viewport or inside `hide`, behind Mars).
+/// Above-right of its point (below-left when `below`); a `keep_clear` label whose box would
+/// intersect the box of a keep_clear label placed before it moves by whole box heights (down,
+/// up, 2 down, 2 up, ... up to 8 times) to the first place clear of them all.
+std::vector<std::optional<LabelBox>> place_labels(ImGuiHeadless& ui, const Scene& s, float k, const Viewport* hide);
 
 /// Draws the HUD into the bound framebuffer (ImGui frame begin .. end_and_draw inside); banner
 /// replaces the mode table's label of the sample's mode when not empty.

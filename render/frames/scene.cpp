@@ -259,7 +259,7 @@ void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
   // Sun direction from Mars' sunlit pole of light (+n2).
   add_arrow(sc, ArrowRole::sun, -1, glm::vec3(0, mars_radius_ * 1.25f, 0),
             glm::vec3(0, mars_radius_ * 2.6f, 0), rgba(palette::sunlight), 0.09f, false);
-  sc.labels.push_back({glm::vec3(0, mars_radius_ * 2.75f, 0), "to Sun (n2)", rgba(palette::sunlight), 18});
+  sc.labels.push_back({glm::vec3(0, mars_radius_ * 2.75f, 0), "to Sun (n2)", rgba(palette::sunlight), 18, false, true});
   // Pointing cues: LMO -> GMO line of sight (comm) or the nadir line.
   if (x.mode == Mode::gmo)
     sc.lines.push_back({{r_lmo, r_gmo}, {rgba(mode_color(Mode::gmo))}, 2.5f, 0.0f, true});
@@ -273,7 +273,7 @@ void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
     for (int k = 0; k < 3; ++k)
       add_arrow(sc, ArrowRole::body, k, r_lmo, r_lmo + 3.2f * s * b[k], rgba(axis_color(k)), 0.07f * s, false);
   }
-  sc.labels.push_back({r_lmo, "LMO", rgba(palette::lmo_orbit), 18});
+  sc.labels.push_back({r_lmo, "LMO", rgba(palette::lmo_orbit), 18, false, true});
   sc.markers.push_back({r_lmo, rgba(mode_color(x.mode)), 11.0f, "LMO"});
   // GMO craft: a small bus with panels along its orbit normal, and a glow marker.
   const glm::vec3 g_r = glm::normalize(r_gmo);
@@ -282,9 +282,9 @@ void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
   add_mesh(sc, MeshKind::box, r_gmo, g_axes, glm::vec3(0.12f, 2.6f, 0.45f), {0.15f, 0.22f, 0.6f, 1});
   add_mesh(sc, MeshKind::sphere, r_gmo, glm::mat3(1), glm::vec3(0.9f), rgba(palette::gmo_orbit, 0.3f),
            Material::glow);
-  sc.labels.push_back({r_gmo, "GMO", rgba(palette::gmo_orbit), 18});
+  sc.labels.push_back({r_gmo, "GMO", rgba(palette::gmo_orbit), 18, false, true});
   sc.markers.push_back({r_gmo, rgba(palette::gmo_orbit), 11.0f, "GMO"});
-  sc.labels.push_back({glm::vec3(0, 0, -1.45f * mars_radius_), "Mars", {0.95f, 0.75f, 0.6f, 1}, 18});
+  sc.labels.push_back({glm::vec3(0, 0, -1.45f * mars_radius_), "Mars", {0.95f, 0.75f, 0.6f, 1}, 18, false, true});
 }
 
 void SceneBuilder::add_closeup(Scene& sc, std::size_t i) const {

@@ -69,6 +69,9 @@ struct Label {
   glm::vec4 color;
   int px = 18;
   bool below = false;  // text below-left of the point instead of above-right
+  /// Moved off the labels placed before it when their text boxes would intersect (the overview's
+  /// labels: on a huge orbit Mars shrinks and "Mars", "to Sun (n2)" and "LMO" meet).
+  bool keep_clear = false;
 };
 
 /// A screen-space ring around a craft's position, drawn by the HUD in its colour.
