@@ -3,10 +3,13 @@
 // abstract scene (no GL), against directions computed here, and one rendered pixel check.
 #include <catch2/catch.hpp>
 
+#include <fstream>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
 
+#include "cli_util.hpp"
 #include "engine/simulate.hpp"
 #include "io/scenario_toml.hpp"
 #include "render/frames/frames.hpp"
@@ -300,4 +303,28 @@ TEST_CASE("frames: overview labels keep clear of each other on a huge orbit, and
     for (std::size_t j = 0; j < placed.size(); ++j) moved += placed[j].has_value() && placed[j]->y != unmoved[j]->y;
   }
   CHECK(moved == 0);
+}
+
+TEST_CASE("render: a trajectory's wheel columns are drawn with its scenario, another wheel count refused", "[frames][cli]") {
+  const std::string dir = test::scratch_dir("frames_render_wheels");
+  const std::string pyramid = std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/wheels_pyramid.toml";
+  const auto sim = test::run_marsadcs("simulate --scenario '" + pyramid + "' --case mission --duration 20 --out '" + dir + "/w.csv'", dir);
+  REQUIRE(sim.exit_code == 0);
+  // The same scenario with three wheels (the orbits unchanged, so only the wheel count differs).
+  std::string text = test::slurp(pyramid);
+  const auto axes = text.find("axes = "), axes_end = text.find("\n", text.find("]]", axes));
+  text.replace(axes, axes_end - axes, "axes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]");
+  const auto speed0 = text.find("speed0 = "), speed0_end = text.find("\n", speed0);
+  text.replace(speed0, speed0_end - speed0, "speed0 = [0, 0, 0]");
+  std::ofstream(dir + "/three.toml") << text;
+  const auto bad = test::run_marsadcs("render --trajectory '" + dir + "/w.csv' --scenario '" + dir +
+                                      "/three.toml' --out '" + dir + "/f3' --every 10 --size 160x90 --procedural-mars --quiet", dir);
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("has 4 wheel columns but") != std::string::npos);
+  CHECK(bad.err.find("has 3 wheels") != std::string::npos);
+  CHECK_FALSE(std::filesystem::exists(dir + "/f3"));
+  const auto good = test::run_marsadcs("render --trajectory '" + dir + "/w.csv' --scenario '" + pyramid +
+                                       "' --out '" + dir + "/f4' --every 10 --size 160x90 --procedural-mars --quiet", dir);
+  CHECK(good.exit_code == 0);
+  CHECK(std::filesystem::exists(dir + "/f4/frame_00002.png"));
 }
