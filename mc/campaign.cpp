@@ -102,6 +102,33 @@ std::vector<double> nominal_value(const Campaign& c, const toml::table& full, co
   rd.fail(where, "dispersions." + d.path + ": " + d.path + " has no nominal value; set it in the scenario to disperse it");
 }
 
+// [dispersions.wheels.axes]: a normal of sigma on every component of each unit spin axis, then
+// re-normalised (an axis is a direction: only its misalignment is drawn, never its length).
+void read_axes_dispersion(const Campaign& c, const CampaignReader& rd, const toml::table& tbl, const std::string& kind,
+                          Dispersion& d) {
+  const std::string name = "dispersions." + d.path;
+  if (!c.nominal.wheels) rd.fail(tbl, name + ": the scenario has no [wheels]; give them to disperse their spin axes");
+  if (kind != "normal")
+    rd.fail(*tbl.get("distribution"), name + ": the spin axes take distribution = \"normal\" with sigma (on each "
+                                             "component of the unit axis, then re-normalised)");
+  for (auto&& [k, node] : tbl) {
+    const std::string key(k.str());
+    if (key != "distribution" && key != "sigma")
+      rd.fail(node, name + ": unknown key '" + key + "' for the spin axes; allowed: distribution, sigma");
+  }
+  const toml::node* sigma = tbl.get("sigma");
+  if (!sigma) rd.fail(tbl, name + ": needs sigma, the 1-sigma of each component of a unit axis (0.01: about 0.6 deg)");
+  const double v = rd.number(*sigma, name + ".sigma");
+  if (!(v >= 0.0 && v <= 0.5)) rd.fail(*sigma, name + ".sigma: must be in [0, 0.5] (a misalignment, not a new axis)");
+  d.distribution = Distribution::misaligned_axes;
+  d.sigma.fill(v);
+  const Wheels& w = *c.nominal.wheels;
+  d.components = w.count();
+  for (int i = 0; i < w.count(); ++i) d.axes.push_back(w.G_s.col(i));
+  d.requested = "normal, sigma " + number_text(v) + " on each component of every unit spin axis, re-normalised "
+                "(columns: the angle from the nominal axis, deg)";
+}
+
 void read_dispersion(Campaign& c, const toml::table& full, const CampaignReader& rd, const toml::table& tbl,
                      Dispersion& d) {
   const std::string name = "dispersions." + d.path;
@@ -109,6 +136,7 @@ void read_dispersion(Campaign& c, const toml::table& full, const CampaignReader&
   if (!dist || !dist->is_string())
     rd.fail(tbl, name + ": needs distribution = \"normal\", \"uniform\" or \"uniform_attitude\"");
   const std::string kind = *dist->value<std::string>();
+  if (d.path == "wheels.axes") return read_axes_dispersion(c, rd, tbl, kind, d);
   std::vector<std::string> allowed;
   if (kind == "normal") {
     d.distribution = Distribution::normal;
@@ -441,7 +469,8 @@ Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
     out.scenario = c.nominal;
     use_run_noise(out.scenario, seed, run);
     for (const Dispersion& d : c.dispersions)
-      for (int i = 0; i < d.components; ++i) out.values.push_back(d.nominal[i]);
+      for (int i = 0; i < d.components; ++i)
+        out.values.push_back(d.distribution == Distribution::misaligned_axes ? 0.0 : d.nominal[i]);
     return out;
   }
   std::vector<RunStream> streams;
@@ -453,6 +482,27 @@ Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
     for (std::size_t k = 0; k < c.dispersions.size(); ++k) {
       const Dispersion& d = c.dispersions[k];
       RunStream& r = streams[k];
+      // The key's table, made when the file has none (a sub-table "sensors.gyro" inside its parent).
+      toml::table* section = &t;
+      for (size_t start = 0; start <= d.section.size();) {
+        const size_t dot = std::min(d.section.find('.', start), d.section.size());
+        const std::string name = d.section.substr(start, dot - start);
+        toml::table* next = (*section)[name].as_table();
+        if (!next) next = section->insert_or_assign(name, toml::table{}).first->second.as_table();
+        section = next;
+        start = dot + 1;
+      }
+      if (d.distribution == Distribution::misaligned_axes) {
+        toml::array rows;
+        for (const Vec3& g0 : d.axes) {
+          const Vec3 z(r.normal(), r.normal(), r.normal());
+          const Vec3 g = (g0 + d.sigma[0] * z).normalized();  // a zero sum is refused by the reader: redrawn
+          out.values.push_back(std::acos(std::clamp(g.dot(g0), -1.0, 1.0)) / kDeg);
+          rows.push_back(toml::array{g[0], g[1], g[2]});
+        }
+        section->insert_or_assign(d.key, std::move(rows));
+        continue;
+      }
       std::array<double, 3> v{};
       if (d.distribution == Distribution::uniform_attitude) {
         Vec3 sigma;
@@ -478,16 +528,6 @@ Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
             v[i] = d.mean[i] + d.sigma[i] * r.normal();
           } while (v[i] < d.lo[i] || v[i] > d.hi[i]);
         }
-      }
-      // The key's table, made when the file has none (a sub-table "sensors.gyro" inside its parent).
-      toml::table* section = &t;
-      for (size_t start = 0; start <= d.section.size();) {
-        const size_t dot = std::min(d.section.find('.', start), d.section.size());
-        const std::string name = d.section.substr(start, dot - start);
-        toml::table* next = (*section)[name].as_table();
-        if (!next) next = section->insert_or_assign(name, toml::table{}).first->second.as_table();
-        section = next;
-        start = dot + 1;
       }
       if (d.components == 1) {
         section->insert_or_assign(d.key, v[0]);

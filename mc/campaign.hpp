@@ -16,11 +16,13 @@
 
 namespace marsadcs {
 
-enum class Distribution { normal, uniform, uniform_attitude };
+enum class Distribution { normal, uniform, uniform_attitude, misaligned_axes };
 
 /// One dispersed key. Per component i: normal draws mean[i] + sigma[i] z, re-drawn while outside
 /// [lo[i], hi[i]]; uniform draws lo[i] + (hi[i] - lo[i]) u. uniform_attitude (sigma0 only) draws
 /// a rotation uniformly over SO(3) (Shoemake 1992), or uniformly within max_angle of the nominal.
+/// misaligned_axes (wheels.axes only): each wheel's unit spin axis plus a normal of sigma[0] on
+/// every component, re-normalised; its columns are the angles from the nominal axes [deg].
 struct Dispersion {
   std::string path;                 // "spacecraft.inertia"
   std::string section, key;
@@ -29,6 +31,7 @@ struct Dispersion {
   int components = 1;               // 1 (scalar key) or 3 (vector key)
   std::array<double, 3> nominal{}, mean{}, sigma{}, lo{}, hi{};
   double max_angle_deg = 180.0;     // uniform_attitude: cone half-angle about the nominal [deg]
+  std::vector<Vec3> axes;           // misaligned_axes: the nominal unit spin axes in B
   /// runs.csv column of component i: "lmo.theta0", "spacecraft.inertia_1".
   std::string column(int i) const;
   /// As requested, for the page: "normal, relative sigma 0.05 about [10, 5, 7.5]".

@@ -176,6 +176,63 @@ min = [0.0, -10.0, -10.0]
   CHECK(std::abs(std_of(cols[2]) - 2.0) < 4 * 2.0 / std::sqrt(2.0 * n));
 }
 
+TEST_CASE("campaign dispersions: wheel spin axes misaligned by a normal per component, re-normalised", "[mc]") {
+  const std::string wheels = R"([wheels]
+axes = [[0.57735, 0.57735, 0.57735], [-0.57735, 0.57735, 0.57735],
+        [-0.57735, -0.57735, 0.57735], [0.57735, -0.57735, 0.57735]]
+inertia = 6e-4
+max_torque = 0.01
+max_speed = 6000
+speed0 = [0, 0, 0, 0]
+)";
+  const Campaign c = parse_campaign(wheels + R"([dispersions.wheels.axes]
+distribution = "normal"
+sigma = 0.01
+)", "c.toml", true);
+  REQUIRE(c.columns() == std::vector<std::string>{"wheels.axes_1", "wheels.axes_2", "wheels.axes_3", "wheels.axes_4"});
+  // Run 0 is the nominal: no misalignment.
+  const Draw d0 = draw_run(c, 5, 0);
+  CHECK(d0.values == std::vector<double>(4, 0.0));
+  // For a small sigma the misalignment angle is sigma |z_perp| (z_perp: the draw's part across
+  // the axis, 2-D standard normal): a Rayleigh of scale sigma, mean sigma sqrt(pi / 2). 200 runs x
+  // 4 wheels: the mean's standard error is 0.655 sigma / sqrt(800) = 1.8 % of the mean; 8 %
+  // allowed (4.4 standard errors; the re-normalisation's O(sigma^2) bias is 1e-4 relative).
+  double sum = 0.0;
+  int count = 0;
+  for (long run = 1; run <= 200; ++run) {
+    const Draw d = draw_run(c, 5, run);
+    const Wheels& w = *d.scenario.wheels;
+    REQUIRE(w.count() == 4);
+    for (int i = 0; i < 4; ++i) {
+      const Vec3 g = w.G_s.col(i), g0 = c.nominal.wheels->G_s.col(i);
+      CHECK(std::abs(g.norm() - 1.0) < 1e-12);  // re-normalised
+      // The column is the drawn axis's angle from the nominal one, recomputed here.
+      CHECK(d.values[std::size_t(i)] == Approx(std::acos(std::min(1.0, g.dot(g0))) / kDeg).margin(1e-6));
+      sum += d.values[std::size_t(i)];
+      ++count;
+    }
+  }
+  const double mean_deg = sum / count, expected_deg = 0.01 * std::sqrt(kPi / 2.0) / kDeg;
+  CHECK(std::abs(mean_deg - expected_deg) < 0.08 * expected_deg);
+  // Refusals: no wheels, another distribution, a key the axes do not take.
+  CHECK_THAT(error_of("[dispersions.wheels.axes]\ndistribution = \"normal\"\nsigma = 0.01\n"),
+             Catch::Contains("c.toml:1") && Catch::Contains("has no [wheels]"));
+  auto with_wheels = [&](const std::string& t) {
+    try {
+      parse_campaign(wheels + t, "c.toml", true);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(with_wheels("[dispersions.wheels.axes]\ndistribution = \"uniform\"\nmin = 0\n"),
+             Catch::Contains("c.toml:9") && Catch::Contains("take distribution = \"normal\" with sigma"));
+  CHECK_THAT(with_wheels("[dispersions.wheels.axes]\ndistribution = \"normal\"\nsigma = 0.01\nmean = 1\n"),
+             Catch::Contains("unknown key 'mean'"));
+  CHECK_THAT(with_wheels("[dispersions.wheels.axes]\ndistribution = \"normal\"\nsigma = 2\n"),
+             Catch::Contains("must be in [0, 0.5]"));
+}
+
 TEST_CASE("campaign files: bad dispersions and requirements are refused with file:line", "[mc]") {
   auto err = [](const std::string& t) { return error_of(t); };
   CHECK_THAT(err("[dispersions.spacecraft.inertai]\ndistribution = \"normal\"\nsigma = 1.0\n"),

@@ -210,28 +210,15 @@ struct FixedWheels {
   Vec3 inertia;
   Mat3 I_RW_inv;
 
-  // The motor side of X_dot: G u_net and u_net / J. Without friction they hold over the step
-  // (u_s is held), so rk4 forms them once instead of at every stage.
-  struct Drive {
-    Vec3 G_u;
-    VecN u_J;
-  };
-  Drive drive_at(const VecN& u_s, const VecN& Omega) const {
-    VecN u_net = u_s;
-    if (has_friction)
-      for (int i = 0; i < u_net.size(); ++i) u_net[i] -= axial_friction(w, Omega[i]);
-    return {G * u_net, u_net.cwiseProduct(J_inv)};
-  }
-
   // X_dot: [I_RW] omega_dot = L - omega x H_B - G u_net, H_B = [I] omega + G (J Omega) (the same
   // as [I_RW] omega + G h_s, since [I] = [I_RW] + G J G^T), Omega_dot = u_net / J - G^T omega_dot.
-  [[gnu::always_inline]] State rate(const State& x, const Drive& d, const Vec3& L_B) const {
-    const Vec3 H_B = inertia.cwiseProduct(x.omega) + G * J.cwiseProduct(x.Omega);
-    const Vec3 omega_dot = I_RW_inv * (L_B - x.omega.cross(H_B) - d.G_u);
-    return {mrp_rate(x.sigma, x.omega), omega_dot, d.u_J - G.transpose() * omega_dot};
-  }
   [[gnu::always_inline]] State rate(const State& x, const VecN& u_s, const Vec3& L_B) const {
-    return rate(x, drive_at(u_s, x.Omega), L_B);
+    VecN u_net = u_s;
+    if (has_friction)
+      for (int i = 0; i < u_net.size(); ++i) u_net[i] -= axial_friction(w, x.Omega[i]);
+    const Vec3 H_B = inertia.cwiseProduct(x.omega) + G * J.cwiseProduct(x.Omega);
+    const Vec3 omega_dot = I_RW_inv * (L_B - x.omega.cross(H_B) - G * u_net);
+    return {mrp_rate(x.sigma, x.omega), omega_dot, u_net.cwiseProduct(J_inv) - G.transpose() * omega_dot};
   }
 
   template <class Torque>
@@ -241,17 +228,13 @@ struct FixedWheels {
     auto shifted = [](const State& a, const State& k, double h) {
       return State{a.sigma + h * k.sigma, a.omega + h * k.omega, a.Omega + h * k.Omega};
     };
-    const Drive held = drive_at(u_s, x.Omega);  // every stage's, without friction
-    auto stage = [&](const State& xs, int at) {
-      return has_friction ? rate(xs, u_s, L(at, xs.sigma)) : rate(xs, held, L(at, xs.sigma));
-    };
-    const State k1 = stage(x, 0);
+    const State k1 = rate(x, u_s, L(0, x.sigma));
     const State x2 = shifted(x, k1, 0.5 * dt);
-    const State k2 = stage(x2, 1);
+    const State k2 = rate(x2, u_s, L(1, x2.sigma));
     const State x3 = shifted(x, k2, 0.5 * dt);
-    const State k3 = stage(x3, 1);
+    const State k3 = rate(x3, u_s, L(1, x3.sigma));
     const State x4 = shifted(x, k3, dt);
-    const State k4 = stage(x4, 2);
+    const State k4 = rate(x4, u_s, L(2, x4.sigma));
     const double h6 = dt / 6.0;
     WheelState next{x.sigma + h6 * (k1.sigma + 2.0 * k2.sigma + 2.0 * k3.sigma + k4.sigma),
                     x.omega + h6 * (k1.omega + 2.0 * k2.omega + 2.0 * k3.omega + k4.omega),
