@@ -1,10 +1,30 @@
 #include "analysis/estimation_metrics.hpp"
 
 #include <algorithm>
+#include <tuple>
+#include <utility>
 
 #include "analysis/metrics.hpp"
+#include "engine/mrp.hpp"
 
 namespace marsadcs {
+
+namespace {
+
+// Mean and 99th percentile of values (sorted here).
+std::pair<double, double> mean_p99(std::vector<double>& values) {
+  double sum = 0.0;
+  for (double v : values) sum += v;
+  std::sort(values.begin(), values.end());
+  return {sum / double(values.size()), percentile_sorted(values, 0.99)};
+}
+
+}  // namespace
+
+double control_error_deg(const Sample& x, const EstimateSample& e) {
+  const Mat3 dcm_BhatR = mrp_to_dcm(e.sigma_BN_hat) * mrp_to_dcm(x.sigma_BN).transpose() * mrp_to_dcm(x.sigma_BR);
+  return mrp_angle(dcm_to_mrp(dcm_BhatR)) / kDeg;
+}
 
 std::vector<Outage> tracker_outages(const std::vector<Sample>& samples, const std::vector<EstimateSample>& estimates) {
   std::vector<Outage> out;
@@ -21,21 +41,26 @@ std::vector<Outage> tracker_outages(const std::vector<Sample>& samples, const st
 
 EstimationMetrics estimation_metrics(const std::vector<Sample>& samples, const std::vector<EstimateSample>& estimates) {
   EstimationMetrics m;
-  if (estimates.empty()) return m;
-  std::vector<double> angle;
-  angle.reserve(estimates.size());
-  double sum = 0.0, nees = 0.0;
+  const std::size_t count = std::min(samples.size(), estimates.size());
+  if (count == 0) return m;
+  std::vector<double> knowledge, pointing, control;
+  knowledge.reserve(count);
+  pointing.reserve(count);
+  control.reserve(count);
+  double nees = 0.0;
   std::size_t inside = 0;
-  for (const EstimateSample& e : estimates) {
-    angle.push_back(e.knowledge_B.norm() / kDeg);
-    sum += angle.back();
+  for (std::size_t i = 0; i < count; ++i) {
+    const EstimateSample& e = estimates[i];
+    knowledge.push_back(e.knowledge_B.norm() / kDeg);
+    pointing.push_back(pointing_error_deg(samples[i]));
+    control.push_back(control_error_deg(samples[i], e));
     nees += e.nees;
     inside += e.nees >= kNeesLo && e.nees <= kNeesHi;
   }
-  const double n = double(estimates.size());
-  std::sort(angle.begin(), angle.end());
-  m.knowledge_mean_deg = sum / n;
-  m.knowledge_p99_deg = percentile_sorted(angle, 0.99);
+  const double n = double(count);
+  std::tie(m.knowledge_mean_deg, m.knowledge_p99_deg) = mean_p99(knowledge);
+  std::tie(m.pointing_mean_deg, m.pointing_p99_deg) = mean_p99(pointing);
+  std::tie(m.control_mean_deg, m.control_p99_deg) = mean_p99(control);
   m.nees_mean = nees / n;
   m.nees_inside = double(inside) / n;
   for (const Outage& o : tracker_outages(samples, estimates)) {

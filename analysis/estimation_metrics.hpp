@@ -27,9 +27,21 @@ struct Outage {
 /// estimates have the same length (one estimate per sample); empty when estimates is empty.
 std::vector<Outage> tracker_outages(const std::vector<Sample>& samples, const std::vector<EstimateSample>& estimates);
 
+/// The control error of one sample: the angle of the rotation from the reference R to the
+/// estimated body frame B^, [B^R] = [B^N] [BN]^T [BR] (what the control law saw) [deg].
+double control_error_deg(const Sample& x, const EstimateSample& e);
+
+/// The pointing error split into its knowledge and control parts. The true error [BR] is the
+/// composition of the two rotations, [BR] = [BB^] [B^R], so at each sample its angle is at most
+/// the sum of theirs, |Phi| <= |dtheta| + |Phi^| (the triangle inequality of rotation angles),
+/// and so is its mean; percentiles need not add up so.
 struct EstimationMetrics {
   double knowledge_mean_deg = 0.0;  // mean over the samples of |dtheta| [deg]
   double knowledge_p99_deg = 0.0;   // 99th percentile (percentile_sorted, as mc) of |dtheta| [deg]
+  double pointing_mean_deg = 0.0;   // the true pointing error, 4 atan |sigma_BR| (truth vs reference) [deg]
+  double pointing_p99_deg = 0.0;
+  double control_mean_deg = 0.0;    // the control error, control_error_deg (estimate vs reference) [deg]
+  double control_p99_deg = 0.0;
   int outages = 0;                  // number of star-tracker outages
   double outage_longest_s = 0.0, outage_total_s = 0.0;  // [s]
   double nees_mean = 0.0;           // mean NEES over the samples [-]

@@ -545,14 +545,22 @@ class Page {
     o_ << "<h3>Attitude knowledge (estimator)</h3>\n<p>The control law acts on the filter's estimate; the knowledge "
           "error &delta;&theta; is the small rotation from the true to the estimated attitude, "
           "[B&#770;N] = exp(&minus;[&delta;&theta;&times;]) [BN], its angle |&delta;&theta;| taken over every sample. "
+          "The pointing error splits into a knowledge part and a control part: the true error &Phi; (truth vs "
+          "reference, [BR]) is the composition of the knowledge error and of the control error &Phi;&#770; (estimate vs "
+          "reference, [B&#770;R], what the control law saw), [BR] = [BB&#770;] [B&#770;R], so at each sample, and in the "
+          "mean, it is at most their sum. "
           "An outage runs from the first sample without a star-tracker solution to the next sample with one. "
           "NEES = e<sup>T</sup> P<sup>&minus;1</sup> e of the 6 error states (attitude and gyro bias): for a "
           "consistent filter it follows &chi;<sup>2</sup>(6), inside its 95 % interval ["
        << num(kNeesLo, 3) << ", " << num(kNeesHi, 3) << "] for about 95 % of the samples; called consistent from "
        << num(100 * kConsistentShare, 0) << " %.</p>\n";
     Table t{{"Metric", "Value", "Unit"}};
-    t.rows = {{"Knowledge error |&delta;&theta;|, mean / 99th percentile",
+    t.rows = {{"Pointing error |&Phi;| (truth vs reference), mean / 99th percentile",
+               num(e.pointing_mean_deg, 4) + " / " + num(e.pointing_p99_deg, 4), "deg"},
+              {"Knowledge error |&delta;&theta;|, mean / 99th percentile",
                num(e.knowledge_mean_deg, 4) + " / " + num(e.knowledge_p99_deg, 4), "deg"},
+              {"Control error |&Phi;&#770;| (estimate vs reference), mean / 99th percentile",
+               num(e.control_mean_deg, 4) + " / " + num(e.control_p99_deg, 4), "deg"},
               {"Star-tracker outages: count / longest / total",
                std::to_string(e.outages) + " / " + num(e.outage_longest_s, 1) + " / " + num(e.outage_total_s, 1), "s"},
               {"Filter consistency: mean NEES; samples with NEES in [" + num(kNeesLo, 3) + ", " + num(kNeesHi, 3) + "]",

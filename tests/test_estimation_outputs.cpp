@@ -9,6 +9,10 @@
 #include <map>
 #include <regex>
 #include <sstream>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Dense>
 
 #include "cli_util.hpp"
 #include "io/files.hpp"
@@ -58,10 +62,35 @@ std::vector<double> row_numbers(const std::string& html, const std::string& labe
   const auto td = html.find("<td>", at), end = html.find("</td>", td);
   const std::string cell = html.substr(td + 4, end - td - 4);
   std::vector<double> v;
-  const std::regex number(R"([0-9]+(\.[0-9]+)?)");
+  const std::regex number(R"([0-9]+(\.[0-9]+)?(e[-+][0-9]+)?)");
   for (auto it = std::sregex_iterator(cell.begin(), cell.end(), number); it != std::sregex_iterator(); ++it)
     v.push_back(std::stod(it->str()));
   return v;
+}
+
+// Mean and 99th percentile (type 7: interpolated between order statistics) of values.
+std::pair<double, double> mean_p99(std::vector<double> values) {
+  double mean = 0.0;
+  for (double v : values) mean += v / double(values.size());
+  std::sort(values.begin(), values.end());
+  const double h = 0.99 * double(values.size() - 1);
+  const std::size_t lo = std::size_t(h);
+  return {mean, values[lo] + (h - double(lo)) * (values[std::min(lo + 1, values.size() - 1)] - values[lo])};
+}
+
+// [AB] of the MRP sigma_AB (Schaub & Junkins Eq. 3.152), from the CSV's three columns NAME_1..3 at row k.
+Eigen::Matrix3d csv_dcm(const std::map<std::string, std::vector<double>>& cols, const std::string& name, std::size_t k) {
+  const Eigen::Vector3d s(cols.at(name + "_1")[k], cols.at(name + "_2")[k], cols.at(name + "_3")[k]);
+  Eigen::Matrix3d S;
+  S << 0, -s.z(), s.y(), s.z(), 0, -s.x(), -s.y(), s.x(), 0;
+  const double s2 = s.squaredNorm();
+  return Eigen::Matrix3d::Identity() + (8 * S * S - 4 * (1 - s2) * S) / ((1 + s2) * (1 + s2));
+}
+
+// The principal angle of a DCM [deg], from its trace and its skew part (atan2: accurate at every angle).
+double dcm_angle_deg(const Eigen::Matrix3d& c) {
+  const Eigen::Vector3d v(c(2, 1) - c(1, 2), c(0, 2) - c(2, 0), c(1, 0) - c(0, 1));
+  return std::atan2(0.5 * v.norm(), 0.5 * (c.trace() - 1)) * 180 / M_PI;
 }
 
 }  // namespace
@@ -172,20 +201,40 @@ TEST_CASE("estimation report: knowledge, outages and NEES lines recomputed from 
   CHECK(outage[1] == Approx(longest).margin(0.05));  // shown with one decimal
   CHECK(outage[2] == Approx(total).margin(0.05));
 
-  // Knowledge error mean and p99 (type 7: interpolated between order statistics).
-  std::vector<double> sorted = know;
-  std::sort(sorted.begin(), sorted.end());
-  double mean = 0.0;
-  for (double v : know) mean += v / double(know.size());
-  const double h = 0.99 * double(sorted.size() - 1);
-  const std::size_t lo = std::size_t(h);
-  const double p99 = sorted[lo] + (h - double(lo)) * (sorted[std::min(lo + 1, sorted.size() - 1)] - sorted[lo]);
+  // Knowledge error mean and p99.
+  const auto [mean, p99] = mean_p99(know);
   const auto knowledge = row_numbers(mission, "Knowledge error |&delta;&theta;|");
   REQUIRE(knowledge.size() >= 2);
   // Shown with 4 decimals (or 3 significant digits); the CSV's knowledge_deg and the per-axis
   // columns the report reads agree to round-off: 0.5 % covers the display rounding.
   CHECK(knowledge[0] == Approx(mean).epsilon(5e-3).margin(5e-5));
   CHECK(knowledge[1] == Approx(p99).epsilon(5e-3).margin(5e-5));
+
+  // The pointing error split: the true error [BR] from sigma_BR, the control error [B^R] =
+  // [B^N] [BN]^T [BR] from sigma_BN_hat, sigma_BN and sigma_BR, angles from the trace here.
+  std::vector<double> pointing, control;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const Eigen::Matrix3d BR = csv_dcm(cols, "sigma_BR", k);
+    pointing.push_back(dcm_angle_deg(BR));
+    control.push_back(dcm_angle_deg(csv_dcm(cols, "sigma_BN_hat", k) * csv_dcm(cols, "sigma_BN", k).transpose() * BR));
+    // [BR] = [BB^] [B^R]: its angle is at most the sum (triangle inequality on rotations); 1e-9
+    // deg covers the round-off of three products of round-trip doubles.
+    INFO("t = " << t[k]);
+    CHECK(pointing[k] <= know[k] + control[k] + 1e-9);
+  }
+  const auto [pointing_mean, pointing_p99] = mean_p99(pointing);
+  const auto [control_mean, control_p99] = mean_p99(control);
+  CHECK(pointing_mean <= mean + control_mean);
+  CHECK(pointing_p99 > 10 * p99);  // the mission slews: its pointing error is mostly control
+  const auto shown_pointing = row_numbers(mission, "Pointing error |&Phi;|");
+  const auto shown_control = row_numbers(mission, "Control error |&Phi;&#770;|");
+  REQUIRE(shown_pointing.size() == 2);
+  REQUIRE(shown_control.size() == 2);
+  // Display rounding as above.
+  CHECK(shown_pointing[0] == Approx(pointing_mean).epsilon(5e-3).margin(5e-5));
+  CHECK(shown_pointing[1] == Approx(pointing_p99).epsilon(5e-3).margin(5e-5));
+  CHECK(shown_control[0] == Approx(control_mean).epsilon(5e-3).margin(5e-5));
+  CHECK(shown_control[1] == Approx(control_p99).epsilon(5e-3).margin(5e-5));
 
   // NEES: mean and the share inside the chi-square(6) 95 % interval [1.237, 14.449].
   double nees_mean = 0.0;
