@@ -88,7 +88,9 @@
       this.readout = el('dl', { class: 'tl-readout', title: `values of the CSV sample at or before the time, ${DIGITS} significant digits` });
       this.fields = {};
       for (const [key, label] of [['t', 't [s]'], ['mode', 'mode'], ['phi', 'pointing error \u03A6 [deg]'],
-        ['wbr', '|\u03C9B/R| [deg/s]'], ['wbn', '\u03C9B/N [deg/s]'], ['u', 'uB [mN m]']]) {
+        ['wbr', '|\u03C9B/R| [deg/s]'], ['wbn', '\u03C9B/N [deg/s]'], ['u', 'uB [mN m]'],
+        // With an estimator: the knowledge error |\u03B4\u03B8| and whether the star tracker has a solution.
+        ...(this.d.knowledge_col !== undefined ? [['know', 'knowledge error |\u03B4\u03B8| [deg]'], ['st', 'star tracker']] : [])]) {
         this.fields[key] = el('dd', { class: `tl-v-${key}` });
         this.readout.append(el('div', {}, el('dt', { text: label }), this.fields[key]));
       }
@@ -238,6 +240,11 @@
       f.wbr.textContent = fmt(norm(r[8], r[9], r[10]) * DEG);
       f.wbn.textContent = [r[5], r[6], r[7]].map((w) => fmt(w * DEG)).join(' / ');
       f.u.textContent = [r[11], r[12], r[13]].map((u) => fmt(u * 1e3)).join(' / ');
+      if (f.know) {
+        const k = this.d.knowledge_col;
+        f.know.textContent = fmt(r[k]);
+        f.st.textContent = r[k + 1] ? 'solution' : 'blinded';
+      }
     }
 
     toggle() { this.playing ? this.pause() : this.start(); }

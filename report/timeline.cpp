@@ -81,23 +81,36 @@ std::string timeline_script(const ReportModel& m, Case c, std::size_t budget) {
     throw InputError(std::string("no trajectory for the ") + case_name(c) + " case: no timeline");
   const CaseAnalysis& k = it->second;
   const std::vector<Sample>& s = k.samples;
+  // With an estimator the rows end with knowledge_deg and star_tracker (0/1), as in the CSV, at
+  // the index "knowledge_col" names.
+  const bool estimated = k.estimates.size() == s.size() && !s.empty();
+  constexpr int kKnowledgeCol = 14;
   const std::string head = "// The time control's data of the " + case_name(c) +
                            " case (marsadcs report): rows t, mode (index into modes), sigma_BR_1..3, "
-                           "omega_BN_B_1..3, omega_BR_B_1..3, u_B_1..3, every stride-th CSV sample.\n"
+                           "omega_BN_B_1..3, omega_BR_B_1..3, u_B_1..3" +
+                           (estimated ? ", knowledge_deg, star_tracker" : "") +
+                           ", every stride-th CSV sample.\n"
                            "window.marsadcsTimeline = window.marsadcsTimeline || {};\n"
-                           "window.marsadcsTimeline[" + json_string(case_name(c)) + "] = {" + frame_fields(m, c, k);
+                           "window.marsadcsTimeline[" + json_string(case_name(c)) + "] = {" + frame_fields(m, c, k) +
+                           (estimated ? ",\"knowledge_col\":" + std::to_string(kKnowledgeCol) : "");
   // One row's text; the rows at stride k, estimated from the full set, then confirmed.
-  auto row = [&](const Sample& x) {
+  auto row = [&](std::size_t i) {
+    const Sample& x = s[i];
     std::string o = "[" + format_double(x.t) + "," + std::to_string(mode_index(x.mode));
     vec(o, x.sigma_BR);
     vec(o, x.omega_BN_B);
     vec(o, x.omega_BR_B);
     vec(o, x.u_B);
+    if (estimated) {
+      o += ',';
+      o += format_double(k.estimates[i].knowledge_B.norm() / kDeg);
+      o += k.estimates[i].star_tracker ? ",1" : ",0";
+    }
     return o + "]";
   };
   auto script = [&](std::size_t stride) {
     std::string o = head + ",\"stride\":" + std::to_string(stride) + ",\"rows\":[";
-    for (std::size_t i = 0; i < s.size(); i += stride) o += (i ? "," : "") + row(s[i]);
+    for (std::size_t i = 0; i < s.size(); i += stride) o += (i ? "," : "") + row(i);
     return o + "]};\n";
   };
   const std::string one = script(s.size());  // the frame and a single row

@@ -2,9 +2,9 @@
 /// The data of a case's time control in the run report: a script CASE/CASE_timeline.js that
 /// assigns window.marsadcsTimeline[CASE] (a script, not a JSON file, because a page opened from
 /// disk may not fetch() files beside it), read by assets/report.js. It holds the trajectory rows
-/// the readout shows (t, mode, sigma_B/R, omega_B/N, omega_B/R, u_B, each number as the CSV writes
-/// it), every kept row being a CSV sample, decimated by time (every k-th sample) until the file
-/// fits the budget; the mode switches; the video or PNG frames and the key frames; and the axes
+/// the readout shows (t, mode, sigma_B/R, omega_B/N, omega_B/R, u_B, and with an estimator
+/// knowledge_deg and star_tracker; each number as the CSV writes it), every kept row being a CSV
+/// sample, decimated by time (every k-th sample) until the file fits the budget; the mode switches; the video or PNG frames and the key frames; and the axes
 /// geometry of each plot of the case (render/plots/plots.hpp).
 #include <cstddef>
 #include <string>

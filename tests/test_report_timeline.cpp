@@ -3,14 +3,17 @@
 // (tests/browser/check_page.mjs --timeline), the slider, a click on a plot, a switch link and the
 // URL fragment move the video, every plot cursor and the readout together: the video within one
 // frame, each cursor within 1 px of the x that the plot's geometry file gives for the time, the
-// readout equal to the CSV's sample at or before that time. With JavaScript off the page's text is
-// that of the page without its scripts.
+// readout equal to the CSV's sample at or before that time (the knowledge error and the star
+// tracker's state too: the run has the example's sensors); play runs at the chosen speed and pause
+// stops it. With JavaScript off the page's text is that of the page without its scripts.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include "browser_util.hpp"
@@ -97,6 +100,48 @@ std::vector<std::string> triple(const std::string& text) {
   return out;
 }
 
+// The report of a short mission with the example's sensors and MEKF (the star tracker blinded
+// for part of it, so the readout shows both tracker states), run once for this file's browser
+// tests; its scratch folder (the report in out/).
+const std::string& sensor_run() {
+  static const std::string dir = [] {
+    const std::string d = scratch_dir("report-timeline");
+    std::string toml = slurp(std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/sensors_mekf.toml");
+    const std::string sim = "[simulation]\n";
+    const std::size_t at = toml.find(sim);
+    REQUIRE(at != std::string::npos);
+    toml.insert(at + sim.size(), "mission_duration = 2200.0\nmode_duration = 200.0\n");
+    std::ofstream(d + "/short.toml") << toml;
+    const CmdResult run = run_marsadcs("run --scenario '" + d + "/short.toml' --size 320x180 --out '" + d + "/out'", d);
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    REQUIRE(fs::exists(d + "/out/mission/mission.mp4"));
+    return d;
+  }();
+  return dir;
+}
+
+// The mission video's timing: `every` (simulated seconds per frame, from render.toml) and the
+// frame rate as ffprobe reads it from the file.
+struct VideoTiming {
+  double every = 0, fps = 0;
+};
+VideoTiming video_timing(const fs::path& out, const std::string& scratch) {
+  VideoTiming v;
+  std::smatch m;
+  const std::string render_toml = slurp((out / "mission" / "render.toml").string());
+  REQUIRE(std::regex_search(render_toml, m, std::regex("every = ([0-9.]+)")));
+  v.every = std::stod(m[1]);
+  const std::string rate_file = scratch + "/rate.txt";
+  const std::string ffprobe = "ffprobe -v error -select_streams v -show_entries stream=r_frame_rate -of csv=p=0 '" +
+                              (out / "mission" / "mission.mp4").string() + "' >'" + rate_file + "'";
+  REQUIRE(std::system(ffprobe.c_str()) == 0);
+  const std::string rate = slurp(rate_file);
+  REQUIRE(std::regex_search(rate, m, std::regex("([0-9]+)/([0-9]+)")));
+  v.fps = std::stod(m[1]) / std::stod(m[2]);
+  return v;
+}
+
 }  // namespace
 
 TEST_CASE("timeline data: the paper mission's rows fit 2 MB; a small budget keeps every k-th CSV sample", "[report]") {
@@ -147,23 +192,53 @@ TEST_CASE("timeline data: the paper mission's rows fit 2 MB; a small budget keep
   // With stride - 1 the rows would not have fitted (the stride is the smallest that fits): the
   // full script's rows are about (full size / stride) bytes per stride step.
   CHECK(double(full.size()) / (stride - 1) > 300'000 * 0.98);
+  CHECK(full.find("knowledge_col") == std::string::npos);  // no estimator: no knowledge columns
   CHECK_THROWS_AS(timeline_script(m, Case::full_mission(), 100), InputError);
   CHECK_THROWS_AS(timeline_script(m, Case::single(Mode::sun)), InputError);
 }
 
+TEST_CASE("timeline data: with an estimator each row ends with the knowledge error [deg] and the tracker flag", "[report]") {
+  ReportModel m;
+  CaseAnalysis k;
+  for (int i = 0; i < 3; ++i) {
+    Sample s{};
+    s.t = i;
+    s.mode = Mode::sun;
+    s.sigma_BN = s.sigma_BR = s.omega_BN_B = s.omega_BR_B = s.u_B = s.r_LMO_N = s.r_GMO_N = Vec3::Zero();
+    k.samples.push_back(s);
+    EstimateSample e;
+    e.knowledge_B = Vec3(3e-3, 4e-3, 0.0) * (i + 1);  // |dtheta| = 5e-3 (i + 1) rad
+    e.star_tracker = i != 1;
+    k.estimates.push_back(e);
+  }
+  m.analysis.cases[Case::single(Mode::sun)] = k;
+  const std::string text = timeline_script(m, Case::single(Mode::sun));
+  std::smatch sm;
+  REQUIRE(std::regex_search(text, sm, std::regex("\"knowledge_col\":([0-9]+)")));
+  const std::size_t col = std::stoul(sm[1]);
+  const std::size_t rows = text.find("\"rows\":[");
+  REQUIRE(rows != std::string::npos);
+  const std::regex row("\\[([^\\[\\]]*)\\]");
+  int i = 0;
+  for (auto it = std::sregex_iterator(text.begin() + long(rows), text.end(), row); it != std::sregex_iterator(); ++it, ++i) {
+    const auto cells = split((*it)[1], ',');
+    REQUIRE(cells.size() == col + 2);
+    // 0.005 (i + 1) rad in degrees: the one rounding of the conversion (1e-15 relative).
+    CHECK(std::stod(cells[col]) == Approx(0.005 * (i + 1) * 180 / M_PI).epsilon(1e-15));
+    CHECK(cells[col + 1] == (i != 1 ? "1" : "0"));
+  }
+  CHECK(i == 3);
+}
+
 TEST_CASE("report time control in headless Chromium: slider, plot click, switch link and URL fragment agree", "[browser]") {
-  const std::string dir = scratch_dir("report-timeline");
-  std::ofstream(dir + "/short.toml") << "[simulation]\nmission_duration = 2200.0\nmode_duration = 200.0\n";
+  const std::string& dir = sensor_run();
   const fs::path out = fs::path(dir) / "out";
-  const CmdResult run =
-      run_marsadcs("run --scenario '" + dir + "/short.toml' --size 320x180 --out '" + out.string() + "'", dir);
-  INFO(run.err);
-  REQUIRE(run.exit_code == 0);
-  REQUIRE(fs::exists(out / "mission" / "mission.mp4"));
-  const double at = 1234.5;  // between two samples: the readout shows t = 1234
+  // Between two samples (the readout shows t = 2100), after the star tracker's long outage
+  // (476 .. 2001 s), which holds the other actions' times: the readout shows both tracker states.
+  const double at = 2100.5;
   const std::string states_file = dir + "/states.tsv";
   const PageCheck page = check_page((out / "index.html").string(), dir + "/shot.png",
-                                    "--timeline mission --at 1234.5 --states '" + states_file + "'", dir);
+                                    "--timeline mission --at 2100.5 --states '" + states_file + "'", dir);
   INFO(page.json.substr(0, 3000));
   INFO(page.err);
   REQUIRE(page.exit_code == 0);
@@ -176,29 +251,25 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
   const Csv events = read_csv((out / "mission" / "mission_events.csv").string());
   REQUIRE(!events.rows.empty());
   const double t0 = csv.num(0, "t"), t1 = csv.num(csv.rows.size() - 1, "t");
-  // Video: frame k at t0 + k every, shown from k / fps; fps as ffprobe reads it from the file.
-  std::smatch m;
-  const std::string render_toml = slurp((out / "mission" / "render.toml").string());
-  REQUIRE(std::regex_search(render_toml, m, std::regex("every = ([0-9.]+)")));
-  const double every = std::stod(m[1]);
-  const std::string rate_file = dir + "/rate.txt";
-  const std::string ffprobe = "ffprobe -v error -select_streams v -show_entries stream=r_frame_rate -of csv=p=0 '" +
-                              (out / "mission" / "mission.mp4").string() + "' >'" + rate_file + "'";
-  REQUIRE(std::system(ffprobe.c_str()) == 0);
-  const std::string rate = slurp(rate_file);
-  REQUIRE(std::regex_search(rate, m, std::regex("([0-9]+)/([0-9]+)")));
-  const double fps = std::stod(m[1]) / std::stod(m[2]);
-  // Geometry of every plot of the mission on the page (plots.txt lists them).
+  // Video: frame k at t0 + k every, shown from k / fps.
+  const auto [every, fps] = video_timing(out, dir);
+  // Geometry of every plot of the mission (plots.txt lists them), and its panels on the page: a
+  // cursor per panel of each image (with an estimator sigma_BR.png is shown twice: in the
+  // estimation part beside the knowledge error, and with the other plots).
+  const std::string page_html = slurp((out / "index.html").string());
   std::map<std::string, std::pair<GeoTime, std::vector<GeoPanel>>> geo;
   std::size_t panels = 0;
   for (const auto& f : split(slurp((out / "mission" / "plots" / "plots.txt").string()), '\n')) {
     if (f.empty()) continue;
     const std::string json = slurp((out / "mission" / "plots" / fs::path(f).replace_extension(".json")).string());
     geo["mission/plots/" + f] = {geo_time(json), geo_panels(json)};
-    panels += geo["mission/plots/" + f].second.size();
+    const std::string img = "<img src=\"mission/plots/" + f + "\"";
+    for (std::size_t p = page_html.find(img); p != std::string::npos; p = page_html.find(img, p + 1))
+      panels += geo["mission/plots/" + f].second.size();
   }
   REQUIRE(panels >= 13);  // the summary's 6, the 6 single plots and the mode timeline
 
+  std::set<std::string> tracker_states;  // the star-tracker states the readout showed
   auto check_state = [&](const std::string& name, const State& s) {
     INFO("action: " << name << ", t = " << s.t);
     CHECK(s.t >= t0);
@@ -237,6 +308,12 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
       CHECK(printed_4(wbn[i], csv.num(r, "omega_BN_B_" + std::to_string(i + 1)) * 180 / M_PI));
       CHECK(printed_4(u[i], csv.num(r, "u_B_" + std::to_string(i + 1)) * 1e3));
     }
+    // With the estimator: the knowledge error and the star tracker's state of the same sample.
+    REQUIRE(ro.count("know") == 1);
+    REQUIRE(ro.count("st") == 1);
+    CHECK(printed_4(ro.at("know"), csv.num(r, "knowledge_deg")));
+    CHECK(ro.at("st") == (csv.at(r, "star_tracker") == "1" ? "solution" : "blinded"));
+    tracker_states.insert(ro.at("st"));
     return r;
   };
 
@@ -274,7 +351,8 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
   const State& frag = states.at("fragment");
   const std::size_t row = check_state("fragment", frag);
   CHECK(frag.t == at);
-  CHECK(csv.num(row, "t") == 1234.0);
+  CHECK(csv.num(row, "t") == 2100.0);
+  CHECK(tracker_states.size() == 2);  // both "solution" and "blinded" were read out and checked
   REQUIRE(extra.count("scrolled") == 1);
   const double top = std::stod(split(extra.at("scrolled"), '\t').at(2));
   CHECK(top >= 0.0);  // the mission's control scrolled into the 900 px view
@@ -296,4 +374,66 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
   };
   CHECK(text(off.json).size() > 2000);
   CHECK(text(off.json) == text(plain.json));
+}
+
+// Play, pause and speed with real input (tests/browser/check_page.mjs --play): the speed menu set
+// with the arrow keys to 0.25x, then to 2x, the play button clicked, the control's time sampled
+// in the page every 100 ms for 1.2 s, then the button clicked again to pause. (The short
+// mission's video lasts about 4.6 s at 1x: 0.3 s of it at 0.25x, then 2.4 s at 2x, stay inside it.)
+TEST_CASE("report time control in headless Chromium: play advances at the chosen speed, pause stops it", "[browser]") {
+  const std::string& dir = sensor_run();
+  const fs::path out = fs::path(dir) / "out";
+  const std::string states_file = dir + "/play.tsv";
+  const PageCheck page = check_page((out / "index.html").string(), dir + "/play.png",
+                                    "--play mission --states '" + states_file + "'", dir);
+  INFO(page.json.substr(0, 2000));
+  INFO(page.err);
+  REQUIRE(page.exit_code == 0);
+  CHECK(page.json.find("\"errors\":[]") != std::string::npos);
+  const std::string text = slurp(states_file);
+  INFO(text.substr(0, 3000));
+  const auto [every, fps] = video_timing(out, dir);
+  std::map<std::string, double> rate;
+  for (const auto& [name, speed] : {std::pair<std::string, double>{"slow", 0.25}, {"fast", 2.0}}) {
+    INFO("run " << name);
+    std::vector<std::array<double, 3>> samples;  // wall [ms], t [s], playing
+    std::vector<std::string> paused;
+    std::string menu;
+    for (const auto& line : split(text, '\n')) {
+      const auto f = split(line, '\t');
+      if (f.size() < 2 || f[1] != name) continue;
+      if (f[0] == "speed") menu = f.at(2);
+      if (f[0] == "play") samples.push_back({std::stod(f.at(2)), std::stod(f.at(3)), std::stod(f.at(4))});
+      if (f[0] == "paused") paused = f;
+    }
+    CHECK(std::stod(menu) == speed);  // the arrow keys moved the menu
+    // While playing the time never goes back, and it moves: from the last sample still at the
+    // start (the video's play() resolves after the click) to the last one playing.
+    std::size_t i0 = 0, i1 = 0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      if (samples[k][2] != 1.0) break;
+      if (k > 0) CHECK(samples[k][1] >= samples[k - 1][1]);
+      if (samples[k][1] == samples[0][1]) i0 = k;
+      i1 = k;
+    }
+    REQUIRE(i1 >= i0 + 4);  // at least 0.4 s of motion to measure
+    CHECK(samples[i1][1] > samples[i0][1]);
+    rate[name] = (samples[i1][1] - samples[i0][1]) / ((samples[i1][0] - samples[i0][0]) / 1000);
+    // The time comes from the video's currentTime, which runs at speed x fps frames per second of
+    // wall clock, each frame `every` simulated seconds. The band is loose on purpose: in a loaded
+    // headless browser the media clock can stall while the decoder catches up (slower, so 0.3 x
+    // at the low end), and the page's time is refreshed per animation frame, so each end of the
+    // >= 0.4 s window may be up to a frame or two (~0.1 s under load) stale (1.3 x at the top).
+    const double expected = speed * fps * every;
+    CHECK(rate[name] >= 0.3 * expected);
+    CHECK(rate[name] <= 1.3 * expected);
+    // Paused: the time stays put 700 ms later, the video is paused and the button offers Play.
+    REQUIRE(paused.size() == 6);
+    CHECK(paused[2] == paused[3]);
+    CHECK(std::stod(paused[2]) >= samples[i1][1]);
+    CHECK(paused[4] == "true");
+    CHECK(paused[5] == "Play");
+  }
+  // The speed menu changes the rate: 8 x between 0.25 x and 2 x (at least 1.8 x within the bands).
+  CHECK(rate["fast"] > 1.8 * rate["slow"]);
 }
