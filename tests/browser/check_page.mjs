@@ -5,12 +5,15 @@
 // screenshot. Prints one JSON line with the findings; exit 0 when all checks pass, 1 when one
 // fails, 2 on bad usage or when the browser cannot be driven.
 //   node check_page.mjs INDEX.html SCREENSHOT.png [--chromium PATH] [--width PX] [--dark]
-//        [--timeline CASE --at T --states FILE] [--campaign --states FILE] [--no-js] [--text] [--timing]
+//        [--timeline CASE --at T --states FILE] [--play CASE --states FILE] [--campaign --states FILE]
+//        [--no-js] [--text] [--timing]
 //        [--shot-height PX] [--shot-scale F] [--shot-from SELECTOR]
 // (--width 390 shows the phone layout, --dark the prefers-color-scheme: dark colours).
 // --timeline drives the run report's time control of CASE with real input (drags the slider,
 // clicks a plot, follows the first switch link, then opens INDEX.html#CASE&t=T afresh) and writes
 // what the page then shows to FILE, one tab-separated line per item (see timelineStates);
+// --play presses the time control's play button of CASE at two speeds chosen with the keyboard
+// and pauses it, writing the time seen while playing to FILE (see playStates);
 // --campaign hovers and clicks a point of the campaign page's scatter plot (see campaignStates).
 // --no-js opens the page with JavaScript disabled; --text adds the page's text (innerText);
 // --timing adds loadMs, from the navigation to the load event with every time control built.
@@ -22,7 +25,7 @@ import { pathToFileURL } from 'node:url';
 
 const args = process.argv.slice(2);
 const opt = { chromium: '/usr/bin/chromium', width: 1280, dark: false, flip: false, shotHeight: 0, shotScale: 1,
-  timeline: '', at: 0, states: '', campaign: false, noJs: false, text: false, timing: false, shotFrom: '' };
+  timeline: '', play: '', at: 0, states: '', campaign: false, noJs: false, text: false, timing: false, shotFrom: '' };
 const pos = [];
 for (let i = 0; i < args.length; ++i) {
   if (args[i] === '--chromium') opt.chromium = args[++i];
@@ -33,6 +36,7 @@ for (let i = 0; i < args.length; ++i) {
   else if (args[i] === '--shot-scale') opt.shotScale = Number(args[++i]);
   else if (args[i] === '--timeline') opt.timeline = args[++i];
   else if (args[i] === '--at') opt.at = Number(args[++i]);
+  else if (args[i] === '--play') opt.play = args[++i];
   else if (args[i] === '--states') opt.states = args[++i];
   else if (args[i] === '--campaign') opt.campaign = true;
   else if (args[i] === '--no-js') opt.noJs = true;
@@ -128,12 +132,16 @@ const pageTools = (sessionId) => {
   const mouse = async (type, x, y, buttons = 0) =>
     send('Input.dispatchMouseEvent', { type, x, y, button: type === 'mouseMoved' && !buttons ? 'none' : 'left', buttons, clickCount: 1 }, sessionId);
   const click = async ({ x, y }) => { await mouse('mouseMoved', x, y); await mouse('mousePressed', x, y, 1); await mouse('mouseReleased', x, y); };
+  const key = async (k, code, vk, text) => {
+    await send('Input.dispatchKeyEvent', { type: 'keyDown', key: k, code, windowsVirtualKeyCode: vk, ...(text ? { text } : {}) }, sessionId);
+    await send('Input.dispatchKeyEvent', { type: 'keyUp', key: k, code, windowsVirtualKeyCode: vk }, sessionId);
+  };
   // Waits for every image (lazy ones made eager) and until no video of the page is seeking, then
   // two animation frames.
   const settle = () => evaluate(`(async () => { const imgs = [...document.images]; imgs.forEach((i) => { i.loading = 'eager'; });
     await Promise.all(imgs.map((i) => i.decode().catch(() => {}))); for (let i = 0; i < 200 && [...document.querySelectorAll('video')].some((v) => v.seeking); ++i)
     await new Promise((r) => setTimeout(r, 20)); await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))); return true; })()`);
-  return { evaluate, mouse, click, settle };
+  return { evaluate, mouse, click, key, settle };
 };
 
 // What the time control of case C shows, as tab-separated lines tagged with the action's name:
@@ -144,7 +152,7 @@ const pageTools = (sessionId) => {
 // and: clicked click SRC IMAGE_X (where the plot was clicked), followed switch T (the link's time),
 // scrolled fragment TOP (the control's top in the view right after the page opened at #C&t=T).
 async function timelineStates(sessionId, C, at, page) {
-  const { evaluate, mouse, click, settle } = pageTools(sessionId);
+  const { evaluate, mouse, click, key, settle } = pageTools(sessionId);
   const lines = [];
   const record = async (name) => {
     await settle();
@@ -196,10 +204,6 @@ async function timelineStates(sessionId, C, at, page) {
   }
   // Keyboard only: the slider focused, one ArrowRight (a slider step), then '.' (one frame).
   await evaluate(`(() => { document.querySelector('.tl[data-case="${C}"] .tl-slider').focus(); return true; })()`);
-  const key = async (k, code, vk, text) => {
-    await send('Input.dispatchKeyEvent', { type: 'keyDown', key: k, code, windowsVirtualKeyCode: vk, ...(text ? { text } : {}) }, sessionId);
-    await send('Input.dispatchKeyEvent', { type: 'keyUp', key: k, code, windowsVirtualKeyCode: vk }, sessionId);
-  };
   await key('ArrowRight', 'ArrowRight', 39);
   await key('.', 'Period', 190, '.');
   await record('keys');
@@ -216,6 +220,55 @@ async function timelineStates(sessionId, C, at, page) {
   lines.push(['scrolled', 'fragment', await evaluate(`document.querySelector('.tl[data-case="${C}"]').getBoundingClientRect().top`)].join('\t'));
   await evaluate(`(() => { document.querySelectorAll('details').forEach((d) => { d.open = true; }); return true; })()`);
   await record('fragment');
+  return lines;
+}
+
+// Play and pause of case C's time control with real input: the speed menu focused and moved with
+// the arrow keys (from 1x: two up to 0.25x, then three down to 2x), the play button clicked with
+// the mouse. Lines:
+//   speed NAME VALUE                 (the menu's value after the keys)
+//   play NAME WALL_MS TIME PLAYING   (sampled in the page every 100 ms for 1.2 s after the click)
+//   paused NAME TIME_AT_PAUSE TIME_700MS_LATER VIDEO_PAUSED BUTTON_LABEL
+async function playStates(sessionId, C) {
+  const { evaluate, click, key, settle } = pageTools(sessionId);
+  const lines = [];
+  const tl = `document.querySelector('.tl[data-case="${C}"]')`;
+  await evaluate(`(() => { document.querySelectorAll('details').forEach((d) => { d.open = true; }); return true; })()`);
+  // Clicks the play button until its label turns to `after` (images still loading above it may
+  // move it between the look-up and the click): three clicks at most.
+  const press = async (after) => {
+    for (let attempt = 0; attempt < 3; ++attempt) {
+      await settle();
+      const at = await evaluate(`(async () => { const b = ${tl}.querySelector('.tl-play');
+        b.scrollIntoView({ block: 'center', behavior: 'instant' });
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+        const r = b.getBoundingClientRect(); return { x: r.left + r.width / 2, y: r.top + r.height / 2 }; })()`);
+      await click(at);
+      if (await evaluate(`${tl}.querySelector('.tl-play').getAttribute('aria-label')`) === after) return;
+    }
+    throw new Error(`the play button did not turn to ${after} after three clicks`);
+  };
+  const run = async (name, arrow, presses) => {
+    await evaluate(`(() => { ${tl}.querySelector('.tl-speed').focus(); return true; })()`);
+    for (let i = 0; i < presses; ++i) await key(arrow, arrow, arrow === 'ArrowUp' ? 38 : 40);
+    lines.push(['speed', name, await evaluate(`${tl}.querySelector('.tl-speed').value`)].join('\t'));
+    await press('Pause');
+    const samples = await evaluate(`(async () => { const root = ${tl}, out = [];
+      for (let i = 0; i <= 12; ++i) {
+        out.push([performance.now(), Number(root.dataset.t), root.querySelector('.tl-play').getAttribute('aria-label') === 'Pause' ? 1 : 0]);
+        await new Promise((r) => setTimeout(r, 100));
+      }
+      return out; })()`);
+    for (const [ms, t, playing] of samples) lines.push(['play', name, ms, t, playing].join('\t'));
+    await press('Play');
+    const t1 = await evaluate(`${tl}.dataset.t`);
+    await sleep(700);
+    const after = await evaluate(`(() => { const v = document.querySelector('video source[src="${C}/${C}.mp4"]')?.closest('video');
+      return { t: ${tl}.dataset.t, paused: v ? v.paused : 'none', label: ${tl}.querySelector('.tl-play').getAttribute('aria-label') }; })()`);
+    lines.push(['paused', name, t1, after.t, after.paused, after.label].join('\t'));
+  };
+  await run('slow', 'ArrowUp', 2);
+  await run('fast', 'ArrowDown', 3);
   return lines;
 }
 
@@ -325,6 +378,7 @@ try {
   if (opt.text) found.text = (await send('Runtime.evaluate', { expression: 'document.body.innerText', returnByValue: true }, sessionId)).result.value;
   if (opt.flip) Object.assign(found, await checkFlips(sessionId));
   if (opt.timeline) writeFileSync(opt.states, (await timelineStates(sessionId, opt.timeline, opt.at, page)).join('\n') + '\n');
+  if (opt.play) writeFileSync(opt.states, (await playStates(sessionId, opt.play)).join('\n') + '\n');
   if (opt.campaign) writeFileSync(opt.states, (await campaignStates(sessionId)).join('\n') + '\n');
   // Full-page screenshot at the page's own height.
   await send('Emulation.setDeviceMetricsOverride', { width: opt.width, height: Math.min(found.height, 16000), deviceScaleFactor: 1, mobile }, sessionId);
