@@ -1,9 +1,15 @@
 // marsadcs plot through the real binary: outputs, default events file, --size, bad input.
 #include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 #include "cli_util.hpp"
+#include "geometry_util.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/gl/png_io.hpp"
 
@@ -73,4 +79,66 @@ TEST_CASE("plot: bad input exits 2 with one clear line and writes nothing", "[cl
   // Missing required options are usage errors.
   CHECK(run_marsadcs("plot --out '" + dir + "/o2'", dir).exit_code == 2);
   CHECK(run_marsadcs("plot --help", dir).exit_code == 0);
+}
+
+// A diverging run's rates of ~1e300 rad/s (up to 5.8e301 deg/s here, beyond the former
+// axis limit of 1e300): the omega_BN plot's y range covers them and their curves are drawn.
+TEST_CASE("plot of a CSV whose rates reach 1e300 rad/s draws their curves", "[cli][plot]") {
+  const std::string dir = scratch_dir("cli_plot_huge");
+  REQUIRE(run_marsadcs("simulate --case sun --duration 100 --out '" + dir + "/sun.csv'", dir).exit_code == 0);
+  // omega_BN_B_i of row k times 1e300 (1 + k): edited as text here, the other columns untouched.
+  std::istringstream in(slurp(dir + "/sun.csv"));
+  std::string line;
+  std::getline(in, line);
+  std::string out = line + "\n";
+  std::vector<std::string> head;
+  for (std::istringstream h(line); std::getline(h, line, ',');) head.push_back(line);
+  double lo = 0, hi = 0;  // min and max omega [deg/s]
+  for (int k = 0; std::getline(in, line); ++k) {
+    std::istringstream r(line);
+    std::string cell, row;
+    for (std::size_t i = 0; std::getline(r, cell, ','); ++i) {
+      if (head.at(i).rfind("omega_BN_B_", 0) == 0) {
+        const double w = std::stod(cell) * 1e300 * (1 + k);
+        lo = std::min(lo, w * 180 / M_PI);
+        hi = std::max(hi, w * 180 / M_PI);
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", w);
+        cell = buf;
+      }
+      row += (i ? "," : "") + cell;
+    }
+    out += row + "\n";
+  }
+  REQUIRE(hi > 1e301);
+  REQUIRE(lo < -1e301);  // the sun case's rates change sign
+  std::ofstream(dir + "/huge.csv") << out;
+  const CmdResult r = run_marsadcs("plot --trajectory '" + dir + "/huge.csv' --out '" + dir + "/plots' --size 640x400", dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::string json = slurp(dir + "/plots/omega_BN.json");
+  INFO(json);
+  const auto panels = geo_panels(json);
+  REQUIRE(panels.size() == 1);
+  const GeoPanel& p = panels[0];
+  // The range covers the data (1e-12: the JSON's shortest round-trip numbers are exact, the
+  // degree conversion here and in the program may differ by an ulp).
+  CHECK(p.y.lo <= lo * (1 - 1e-12));
+  CHECK(p.y.hi >= hi * (1 - 1e-12));
+  CHECK(std::isfinite(p.y.hi - p.y.lo));
+  // Pixels of each component's colour (axis 1, 2, 3: red, green, blue) inside the plot area:
+  // a 2 px line over the panel's 500-odd px has hundreds; 100 allows for where they cross.
+  const Image img = read_png(dir + "/plots/omega_BN.png");
+  const int colors[3][3] = {{230, 57, 70}, {60, 190, 90}, {60, 120, 240}};
+  for (int c = 0; c < 3; ++c) {
+    int n = 0;
+    for (int y = int(p.y0) + 1; y < int(p.y1); ++y)
+      for (int x = int(p.x0) + 1; x < int(p.x1); ++x) {
+        const std::uint8_t* q = img.pixel(x, y);
+        // 12 per channel: the line's core, not its antialiased edge blended with the grid.
+        n += std::abs(q[0] - colors[c][0]) <= 12 && std::abs(q[1] - colors[c][1]) <= 12 && std::abs(q[2] - colors[c][2]) <= 12;
+      }
+    INFO("component " << c + 1);
+    CHECK(n >= 100);
+  }
 }

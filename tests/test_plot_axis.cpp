@@ -347,12 +347,22 @@ TEST_CASE("extreme constants: known axes", "[plot]") {
   CHECK((r.lo < 1e-310 && r.hi > 1e-310));
   const TickLabels l = linear_tick_labels(linear_ticks(r, 6));
   CHECK(l.exponent == -301);
-  // Near the top: a constant 1e300 gets +-10 %, ticks every 2e298 from 9e299 to 1e300 (the
-  // range's 1.1e300 is beyond kAxisLimit, where ticks stop).
+  // Near the top: a constant 1e300 gets +-10 %, [9e299, 1.1e300]: 2e299 / 6 = 3.3e298, of the
+  // nice steps 5e298 (5 ticks) and 2e298 (11) the first is nearer 6 ticks.
   const LinearTicks t = linear_ticks(linear_range(1e300, 1e300), 6);
-  CHECK(t.step == exact_to(2e298));
+  CHECK(t.step == exact_to(5e298));
   CHECK(t.values.front() == exact_to(9e299));
-  CHECK(t.values.back() == exact_to(1e300));
+  CHECK(t.values.back() == exact_to(1.1e300));
+  // At the limit: a constant 4e307 gets +-10 %, [3.6e307, 4.4e307], finite; its ticks stop at the
+  // limit (every 1e306 from 3.6e307 to 4e307), all finite.
+  const AxisRange top = linear_range(kAxisLimit, kAxisLimit);
+  CHECK(top.lo == exact_to(0.9 * kAxisLimit));
+  CHECK(top.hi == exact_to(1.1 * kAxisLimit));
+  const LinearTicks tt = linear_ticks(top, 6);
+  CHECK(tt.step == exact_to(1e306));
+  CHECK(tt.values.front() == exact_to(3.6e307));
+  CHECK(tt.values.back() == exact_to(kAxisLimit));
+  for (double v : tt.values) CHECK(std::isfinite(v));
   // A step below the normal range is still a nice 1, 2 or 5 (scaled by 10^300 and back).
   CHECK(nice_step(3e-310) == exact_to(5e-310));
 }

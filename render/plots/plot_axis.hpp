@@ -20,8 +20,11 @@ struct AxisRange {
 };
 
 /// Largest magnitude accepted for axis limits; larger (or infinite) data are clamped to it so
-/// that differences of limits never overflow.
-inline constexpr double kAxisLimit = 1e300;
+/// that differences of limits never overflow: a range inside +-kAxisLimit with its margins (a
+/// span up to 8.8e307 for the usual 5 %) and a tick step stay below the largest double, 1.8e308.
+/// A curve of values up to it is drawn (rates of ~1e300 rad/s of a diverging run, say); values
+/// beyond it lie outside the plot area.
+inline constexpr double kAxisLimit = 4e307;
 /// Narrowest span a linear axis resolves. A narrower range (a constant series of denormal-small
 /// values, say) is widened to this span about its centre, so that steps, ticks and labels stay
 /// normal doubles: a step below ~1e-308 loses its digits and can underflow to zero.
