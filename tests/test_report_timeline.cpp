@@ -121,6 +121,19 @@ const std::string& sensor_run() {
   return dir;
 }
 
+// Opens the sensor run's report in headless Chromium with check_page.mjs ARGS, which write what
+// the page showed to dir/NAME.tsv: the page opened without errors; returns that file's path.
+std::string drive_report(const std::string& args, const std::string& name) {
+  const std::string& dir = sensor_run();
+  const std::string states = dir + "/" + name + ".tsv";
+  const PageCheck page = check_page(dir + "/out/index.html", dir + "/" + name + ".png", args + " --states '" + states + "'", dir);
+  INFO(page.json.substr(0, 3000));
+  INFO(page.err);
+  REQUIRE(page.exit_code == 0);
+  CHECK(page.json.find("\"errors\":[]") != std::string::npos);
+  return states;
+}
+
 // The mission video's timing: `every` (simulated seconds per frame, from render.toml) and the
 // frame rate as ffprobe reads it from the file.
 struct VideoTiming {
@@ -236,13 +249,7 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
   // Between two samples (the readout shows t = 2100), after the star tracker's long outage
   // (476 .. 2001 s), which holds the other actions' times: the readout shows both tracker states.
   const double at = 2100.5;
-  const std::string states_file = dir + "/states.tsv";
-  const PageCheck page = check_page((out / "index.html").string(), dir + "/shot.png",
-                                    "--timeline mission --at 2100.5 --states '" + states_file + "'", dir);
-  INFO(page.json.substr(0, 3000));
-  INFO(page.err);
-  REQUIRE(page.exit_code == 0);
-  CHECK(page.json.find("\"errors\":[]") != std::string::npos);
+  const std::string states_file = drive_report("--timeline mission --at 2100.5", "states");
   std::map<std::string, std::string> extra;
   const auto states = read_states(states_file, extra);
   INFO(slurp(states_file).substr(0, 3000));
@@ -383,14 +390,7 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
 TEST_CASE("report time control in headless Chromium: play advances at the chosen speed, pause stops it", "[browser]") {
   const std::string& dir = sensor_run();
   const fs::path out = fs::path(dir) / "out";
-  const std::string states_file = dir + "/play.tsv";
-  const PageCheck page = check_page((out / "index.html").string(), dir + "/play.png",
-                                    "--play mission --states '" + states_file + "'", dir);
-  INFO(page.json.substr(0, 2000));
-  INFO(page.err);
-  REQUIRE(page.exit_code == 0);
-  CHECK(page.json.find("\"errors\":[]") != std::string::npos);
-  const std::string text = slurp(states_file);
+  const std::string text = slurp(drive_report("--play mission", "play"));
   INFO(text.substr(0, 3000));
   const auto [every, fps] = video_timing(out, dir);
   std::map<std::string, double> rate;
