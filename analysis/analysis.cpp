@@ -33,7 +33,13 @@ std::vector<std::pair<std::string, double>> derived_values(const RunAnalysis& a)
                        {what + " peak disturbance torque", m.peak_disturbance.maxCoeff()},
                        {what + " steady-state error", m.steady_error_deg.value_or(0.0)}});
   };
-  for (const auto& [c, ca] : a.cases) add_metrics(case_name(c), ca.metrics);
+  for (const auto& [c, ca] : a.cases) {
+    add_metrics(case_name(c), ca.metrics);
+    if (ca.wheel)
+      v.insert(v.end(), {{std::string(case_name(c)) + " peak wheel speed", ca.wheel->peak_speed_pct},
+                         {std::string(case_name(c)) + " time saturated", ca.wheel->saturated_s},
+                         {std::string(case_name(c)) + " propellant", ca.wheel->propellant_g}});
+  }
   for (std::size_t k = 0; k < a.slews.size(); ++k) add_metrics("slew " + std::to_string(k + 1), a.slews[k].metrics);
   return v;
 }
@@ -67,7 +73,8 @@ std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
 }
 
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
-                    std::vector<SwitchEvent> events, std::map<Case, std::vector<EstimateSample>> estimates) {
+                    std::vector<SwitchEvent> events, std::map<Case, std::vector<EstimateSample>> estimates,
+                    std::map<Case, std::vector<WheelSample>> wheels) {
   RunAnalysis a;
   a.scenario = s;
   a.gains = scenario_gains(s);
@@ -99,6 +106,12 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
       ca.estimates = std::move(e->second);
       ca.estimation = estimation_metrics(ca.samples, ca.estimates);
     }
+    if (auto w = wheels.find(c); s.wheels && w != wheels.end() && !w->second.empty()) {
+      // The torque-free case never unloads (its couple would be external).
+      ca.wheel = wheel_metrics(ca.samples, w->second, *s.wheels, s.momentum && !c.is_free() ? &*s.momentum : nullptr);
+      ca.wheels = std::move(w->second);
+      ca.unloading = unloading_phases(ca.samples, ca.wheels);
+    }
     a.cases.emplace(c, std::move(ca));
   }
   if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events, disturbance);
@@ -112,7 +125,9 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
   if (auto it = a.cases.find(Case::full_mission()); it != a.cases.end())
     a.checks.push_back(check_switch_times(a.events, a.paper_orbits, a.paper, it->second.samples.back().t));
   if (a.cases.count(Case::free())) {
-    a.conservation = conservation_drift(a.cases[Case::free()].samples, s.inertia);
+    const CaseAnalysis& free = a.cases[Case::free()];
+    a.conservation = free.wheel ? conservation_drift(free.samples, free.wheels, *s.wheels, s.inertia)
+                                : conservation_drift(free.samples, s.inertia);
     for (Check& c : check_conservation(a.conservation, kConservationTolerance)) a.checks.push_back(c);
   }
   std::vector<std::pair<std::string, const std::vector<Sample>*>> all;
@@ -130,12 +145,15 @@ RunAnalysis analyse_run(const std::string& dir) {
   const Scenario s = load_recorded_scenario(L.path(RunLayout::scenario()));  // runs no plug-in
   std::map<Case, std::vector<Sample>> trajectories;
   std::map<Case, std::vector<EstimateSample>> estimates;
+  std::map<Case, std::vector<WheelSample>> wheels;
   for (Case c : all_cases()) {
     Trajectory tr = read_trajectory(L.path(RunLayout::csv(c)));
     trajectories[c] = std::move(tr.samples);
     estimates[c] = std::move(tr.estimates);
+    wheels[c] = std::move(tr.wheels);
   }
-  RunAnalysis a = analyse(s, std::move(trajectories), read_events_csv(L.path(RunLayout::events())), std::move(estimates));
+  RunAnalysis a = analyse(s, std::move(trajectories), read_events_csv(L.path(RunLayout::events())), std::move(estimates),
+                          std::move(wheels));
   a.dir = dir;
   return a;
 }

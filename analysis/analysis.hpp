@@ -12,6 +12,8 @@
 #include "analysis/checks.hpp"
 #include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
+#include "analysis/wheel_metrics.hpp"
+#include "io/trajectory_csv.hpp"
 #include "io/run_folder.hpp"
 
 namespace marsadcs {
@@ -42,6 +44,9 @@ struct CaseAnalysis {
   std::vector<KeyFrame> key_frames;
   std::vector<EstimateSample> estimates;      // with an estimator ([sensors]): one per sample; else empty
   std::optional<EstimationMetrics> estimation;  // of estimates, when there are any
+  std::vector<WheelSample> wheels;             // with [wheels]: one per sample; else empty
+  std::optional<WheelMetrics> wheel;           // of wheels, when there are any
+  std::vector<UnloadingPhase> unloading;       // the unloading phases of wheels
 };
 
 struct RunAnalysis {
@@ -67,7 +72,9 @@ RunAnalysis analyse_run(const std::string& dir);
 
 /// Analysis of trajectories already in memory (same results as from their files).
 /// estimates: the estimator's log of the cases that have one (one per sample).
+/// wheels: the wheel rows of the cases of a scenario with [wheels] (one per sample).
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
-                    std::vector<SwitchEvent> events, std::map<Case, std::vector<EstimateSample>> estimates = {});
+                    std::vector<SwitchEvent> events, std::map<Case, std::vector<EstimateSample>> estimates = {},
+                    std::map<Case, std::vector<WheelSample>> wheels = {});
 
 }  // namespace marsadcs

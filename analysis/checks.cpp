@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/actuators/wheels.hpp"
 #include "engine/dynamics.hpp"
 #include "analysis/number_format.hpp"
 
@@ -128,31 +129,59 @@ Check check_switch_times(const std::vector<SwitchEvent>& events, bool applies,
   return c;
 }
 
-Conservation conservation_drift(const std::vector<Sample>& free_samples, const Vec3& inertia) {
+namespace {
+
+// The largest relative drifts of momentum(k) and energy(k) over samples 0..n-1 from sample 0.
+template <class Momentum, class Energy>
+Conservation drift_of(std::size_t n, const Momentum& momentum, const Energy& energy) {
   Conservation c;
-  if (free_samples.empty()) return c;
-  auto state = [](const Sample& x) { return AttitudeState{x.sigma_BN, x.omega_BN_B}; };
+  if (n == 0) return c;
   // Relative to the initial values; a craft at rest (H0 = T0 = 0) has nothing to drift from,
   // so the smallest normal double stands in for them instead of 0/0 = NaN.
   constexpr double tiny = std::numeric_limits<double>::min();
-  const Vec3 H0 = angular_momentum_N(state(free_samples.front()), inertia);
-  const double T0 = kinetic_energy(state(free_samples.front()), inertia);
+  const Vec3 H0 = momentum(0);
+  const double T0 = energy(0);
   const double H0_norm = std::max(H0.norm(), tiny), T0_ref = std::max(T0, tiny);
-  for (const Sample& x : free_samples) {
-    c.momentum_drift = std::max(
-        c.momentum_drift, (angular_momentum_N(state(x), inertia) - H0).norm() / H0_norm);
-    c.energy_drift =
-        std::max(c.energy_drift, std::abs(kinetic_energy(state(x), inertia) - T0) / T0_ref);
+  for (std::size_t k = 0; k < n; ++k) {
+    c.momentum_drift = std::max(c.momentum_drift, (momentum(k) - H0).norm() / H0_norm);
+    c.energy_drift = std::max(c.energy_drift, std::abs(energy(k) - T0) / T0_ref);
   }
+  return c;
+}
+
+}  // namespace
+
+Conservation conservation_drift(const std::vector<Sample>& free_samples, const Vec3& inertia) {
+  auto state = [&](std::size_t k) { return AttitudeState{free_samples[k].sigma_BN, free_samples[k].omega_BN_B}; };
+  return drift_of(
+      free_samples.size(), [&](std::size_t k) { return angular_momentum_N(state(k), inertia); },
+      [&](std::size_t k) { return kinetic_energy(state(k), inertia); });
+}
+
+Conservation conservation_drift(const std::vector<Sample>& free_samples, const std::vector<WheelSample>& wheels,
+                                const Wheels& w, const Vec3& inertia) {
+  const WheelPlant plant(w, inertia);
+  auto state = [&](std::size_t k) { return WheelState{free_samples[k].sigma_BN, free_samples[k].omega_BN_B, wheels[k].Omega}; };
+  Conservation c = drift_of(
+      std::min(free_samples.size(), wheels.size()), [&](std::size_t k) { return plant.total_momentum_N(state(k)); },
+      [&](std::size_t k) { return plant.kinetic_energy(state(k)); });
+  c.with_wheels = true;
+  c.friction = w.coulomb_friction > 0.0 || w.viscous_friction > 0.0;
   return c;
 }
 
 std::vector<Check> check_conservation(const Conservation& c, double tolerance) {
   const std::string req = "largest relative drift over the run <= " + num(tolerance, 0);
-  return {{"Torque-free angular momentum H_N conserved", req, num(c.momentum_drift, 2),
+  if (!c.with_wheels)
+    return {{"Torque-free angular momentum H_N conserved", req, num(c.momentum_drift, 2),
+             pass_if(c.momentum_drift <= tolerance)},
+            {"Torque-free kinetic energy T conserved", req, num(c.energy_drift, 2),
+             pass_if(c.energy_drift <= tolerance)}};
+  return {{"Torque-free total angular momentum H_N (body + wheels) conserved", req, num(c.momentum_drift, 2),
            pass_if(c.momentum_drift <= tolerance)},
-          {"Torque-free kinetic energy T conserved", req, num(c.energy_drift, 2),
-           pass_if(c.energy_drift <= tolerance)}};
+          {"Torque-free kinetic energy T (body + wheels) conserved",
+           c.friction ? "none: the wheels' friction dissipates energy" : req, num(c.energy_drift, 2),
+           c.friction ? CheckStatus::not_applicable : pass_if(c.energy_drift <= tolerance)}};
 }
 
 Check check_finite(const std::vector<std::pair<std::string, const std::vector<Sample>*>>& cases,

@@ -55,8 +55,15 @@ Check check_switch_times(const std::vector<SwitchEvent>& events, bool applies,
 struct Conservation {
   double momentum_drift = 0.0;  // [-]
   double energy_drift = 0.0;    // [-]
+  bool with_wheels = false;     // H_N and T of body and wheels
+  bool friction = false;        // with wheel friction (T is not conserved: no energy check)
 };
 Conservation conservation_drift(const std::vector<Sample>& free_samples, const Vec3& inertia);
+/// With wheels (one row per sample): H_N = [NB] ([I_RW] omega + [G_s] h_s) and the kinetic
+/// energy of body and wheels (WheelPlant::total_momentum_N, kinetic_energy).
+Conservation conservation_drift(const std::vector<Sample>& free_samples, const std::vector<WheelSample>& wheels,
+                                const Wheels& w, const Vec3& inertia);
+/// Both checks; with wheels and friction the energy check is n/a.
 std::vector<Check> check_conservation(const Conservation& c, double tolerance);
 
 /// Every number of every trajectory, and every derived value shown in the report (name, value),

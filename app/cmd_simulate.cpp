@@ -63,7 +63,7 @@ int run_simulate(const SimulateOptions& opt) {
   std::vector<std::pair<std::string, FileWriter>> files;
   const FileWriter trajectory = [&](std::ostream& o) { write_trajectory_csv(o, tr, csv_saturated_column(s)); };
   if (!opt.out.empty()) files.emplace_back(opt.out, trajectory);
-  if (!events.empty()) files.emplace_back(events, [&](std::ostream& o) { write_events_csv(o, tr.events); });
+  if (!events.empty()) files.emplace_back(events, [&](std::ostream& o) { write_events_csv(o, tr.events, unloading_phases(tr)); });
   write_all_atomically(files);  // both files or neither
   if (opt.out.empty()) {
     trajectory(std::cout);

@@ -88,7 +88,8 @@
       this.readout = el('dl', { class: 'tl-readout', title: `values of the CSV sample at or before the time, ${DIGITS} significant digits` });
       this.fields = {};
       for (const [key, label] of [['t', 't [s]'], ['mode', 'mode'], ['phi', 'pointing error \u03A6 [deg]'],
-        ['wbr', '|\u03C9B/R| [deg/s]'], ['wbn', '\u03C9B/N [deg/s]'], ['u', 'uB [mN m]']]) {
+        ['wbr', '|\u03C9B/R| [deg/s]'], ['wbn', '\u03C9B/N [deg/s]'], ['u', 'uB [mN m]'],
+        ...(this.d.wheels ? [['wheels', `wheel speeds \u03A9 1..${this.d.wheels} [rpm]`]] : [])]) {
         this.fields[key] = el('dd', { class: `tl-v-${key}` });
         this.readout.append(el('div', {}, el('dt', { text: label }), this.fields[key]));
       }
@@ -238,6 +239,7 @@
       f.wbr.textContent = fmt(norm(r[8], r[9], r[10]) * DEG);
       f.wbn.textContent = [r[5], r[6], r[7]].map((w) => fmt(w * DEG)).join(' / ');
       f.u.textContent = [r[11], r[12], r[13]].map((u) => fmt(u * 1e3)).join(' / ');
+      if (this.d.wheels) f.wheels.textContent = r.slice(14, 14 + this.d.wheels).map(fmt).join(' / ');
     }
 
     toggle() { this.playing ? this.pause() : this.start(); }

@@ -1,5 +1,6 @@
 #include "trajectory_csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -214,10 +215,43 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& tr, bool saturate
 }
 
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events) {
+  write_events_csv(out, events, {});
+}
+
+std::vector<UnloadingPhase> unloading_phases(const std::vector<Sample>& samples, const std::vector<WheelSample>& wheels) {
+  std::vector<UnloadingPhase> out;
+  const size_t n = std::min(samples.size(), wheels.size());
+  for (size_t k = 0; k < n; ++k) {
+    const bool was = k > 0 && wheels[k - 1].unloading;
+    if (wheels[k].unloading && !was) out.push_back({samples[k].t, std::nullopt});
+    if (!wheels[k].unloading && was) out.back().t_stop = samples[k].t;
+  }
+  return out;
+}
+
+void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events,
+                      const std::vector<UnloadingPhase>& phases) {
   out << "t_located_s,t_step_s,from,to\n";
-  for (const auto& e : events)
-    out << format_double(e.t_located) << "," << format_double(e.t_step) << ","
-        << mode_name(e.from) << "," << mode_name(e.to) << "\n";
+  auto row = [&](double t_located, double t_step, const char* from, const char* to) {
+    out << format_double(t_located) << "," << format_double(t_step) << "," << from << "," << to << "\n";
+  };
+  // The unloading rows (time, start?) in time order, merged with the switches.
+  std::vector<std::pair<double, bool>> marks;
+  for (const UnloadingPhase& p : phases) {
+    marks.emplace_back(p.t_start, true);
+    if (p.t_stop) marks.emplace_back(*p.t_stop, false);
+  }
+  size_t m = 0;
+  auto marks_until = [&](double t) {
+    for (; m < marks.size() && marks[m].first < t; ++m)
+      marks[m].second ? row(marks[m].first, marks[m].first, kWheelsPhase, kUnloadingPhase)
+                      : row(marks[m].first, marks[m].first, kUnloadingPhase, kWheelsPhase);
+  };
+  for (const auto& e : events) {
+    marks_until(e.t_located);
+    row(e.t_located, e.t_step, mode_name(e.from), mode_name(e.to));
+  }
+  marks_until(HUGE_VAL);
 }
 
 Trajectory parse_trajectory(const std::string& text, const std::string& source) {
@@ -369,9 +403,11 @@ void check_events_match_modes(const std::vector<SwitchEvent>& events, const std:
 
 }  // namespace
 
-std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source,
-                                          const std::vector<Sample>* trajectory) {
-  std::vector<SwitchEvent> events;
+EventsFile parse_events_file(const std::string& text, const std::string& source,
+                             const std::vector<Sample>* trajectory) {
+  EventsFile file;
+  std::vector<SwitchEvent>& events = file.switches;
+  std::vector<UnloadingPhase>& phases = file.unloading;
   std::vector<size_t> lines;
   bool header_seen = false;
   for_each_line(text, source, [&](const std::string& line, size_t number) {
@@ -383,6 +419,21 @@ std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::st
       return;
     }
     if (cells.size() != 4) fail(source, number, "row must have 4 cells");
+    const bool starts = cells[2] == kWheelsPhase && cells[3] == kUnloadingPhase;
+    if (starts || (cells[2] == kUnloadingPhase && cells[3] == kWheelsPhase)) {
+      const double t = parse_number(cells[0], source, number, "t_located_s");
+      if (parse_number(cells[1], source, number, "t_step_s") != t)
+        fail(source, number, "an unloading row has t_step_s = t_located_s (the sample at which it starts or stops)");
+      const bool open = !phases.empty() && !phases.back().t_stop;
+      if (starts == open)
+        fail(source, number, starts ? "unloading starts again before it stopped" : "unloading stops before it started");
+      const double last = phases.empty() ? -HUGE_VAL : phases.back().t_stop.value_or(phases.back().t_start);
+      if (!(t > last))
+        fail(source, number, "unloading rows must be in time order: " + format_double(t) + " s after " + format_double(last) + " s");
+      if (starts) phases.push_back({t, std::nullopt});
+      else phases.back().t_stop = t;
+      return;
+    }
     SwitchEvent e{};
     e.t_located = parse_number(cells[0], source, number, "t_located_s");
     e.t_step = parse_number(cells[1], source, number, "t_step_s");
@@ -412,11 +463,20 @@ std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::st
   });
   if (!header_seen) throw InputError(source + ": empty events file");
   if (trajectory && !trajectory->empty()) check_events_match_modes(events, lines, *trajectory, source);
-  return events;
+  return file;
+}
+
+std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source,
+                                          const std::vector<Sample>* trajectory) {
+  return std::move(parse_events_file(text, source, trajectory).switches);
+}
+
+EventsFile read_events_file(const std::string& path, const std::vector<Sample>* trajectory) {
+  return parse_events_file(read_file(path, "switch events CSV", kMaxEventsCsvBytes), path, trajectory);
 }
 
 std::vector<SwitchEvent> read_events_csv(const std::string& path, const std::vector<Sample>* trajectory) {
-  return parse_events_csv(read_file(path, "switch events CSV", kMaxEventsCsvBytes), path, trajectory);
+  return std::move(read_events_file(path, trajectory).switches);
 }
 
 std::string events_path_for(const std::string& csv_path) {

@@ -2,8 +2,10 @@
 /// Trajectory CSV (columns in the README's "Outputs" section): header
 ///   t,mode,sigma_BN_1..3,omega_BN_B_1..3,sigma_BR_1..3,omega_BR_B_1..3,u_B_1..3,r_LMO_N_1..3,r_GMO_N_1..3
 /// units t [s], omega [rad/s], u [N m], r [km]; numbers in shortest round-trip form.
-/// Switch events file (mission): header t_located_s,t_step_s,from,to.
+/// Switch events file (mission): header t_located_s,t_step_s,from,to; with [momentum] also the
+/// unloading phases (see write_events_csv).
 #include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -30,6 +32,31 @@ void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
 inline bool csv_saturated_column(const Scenario& s) { return s.max_torque.has_value() || s.wheels.has_value(); }
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events);
 
+/// The phase names of the events file's unloading rows: a start row goes from kWheelsPhase to
+/// kUnloadingPhase, a stop row back.
+inline constexpr const char* kWheelsPhase = "wheels";
+inline constexpr const char* kUnloadingPhase = "unloading";
+
+/// One momentum-unloading phase: from the first sample whose `unloading` flag is 1 to the next
+/// sample whose flag is 0 (none when the run ends unloading) [s].
+struct UnloadingPhase {
+  double t_start = 0.0;
+  std::optional<double> t_stop;
+  double end(double t_last) const { return t_stop.value_or(t_last); }
+};
+
+/// The unloading phases of a trajectory with wheels (Trajectory::wheels, one per sample), in
+/// time order; empty without wheels.
+std::vector<UnloadingPhase> unloading_phases(const std::vector<Sample>& samples, const std::vector<WheelSample>& wheels);
+inline std::vector<UnloadingPhase> unloading_phases(const Trajectory& tr) { return unloading_phases(tr.samples, tr.wheels); }
+
+/// The events file with unloading phases: the switch rows and, for each phase, a start row
+/// `t,t,wheels,unloading` and a stop row `t,t,unloading,wheels` (t_located_s = t_step_s = the
+/// sample time; no stop row for a phase still running at the end), all in time order (a switch
+/// before an unloading row at the same time). Without phases, exactly write_events_csv's bytes.
+void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events,
+                      const std::vector<UnloadingPhase>& phases);
+
 /// Parses a trajectory CSV, with or without the `saturated` column (without: saturated = false)
 /// and the wheel columns (into Trajectory::wheels, Omega read back in rad/s; read_trajectory).
 /// InputError "FILE:LINE: ..." on a missing/unknown column, a short row, a non-numeric or
@@ -46,14 +73,26 @@ std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::str
 /// of at most 24 characters, a mode name and the commas; with 8 wheels 19 more numbers and two
 /// flags: 1061).
 inline constexpr std::uint64_t kMaxTrajectoryCsvBytes = (kMaxSteps + 2) * 1100;
-/// Largest events CSV read: at most one switch per step, 64 bytes a row.
-inline constexpr std::uint64_t kMaxEventsCsvBytes = (kMaxSteps + 2) * 64;
+/// Largest events CSV read: at most one switch and one unloading row per step, 72 bytes a row
+/// (two times of at most 24 characters, "unloading,wheels" and the commas).
+inline constexpr std::uint64_t kMaxEventsCsvBytes = (kMaxSteps + 2) * 2 * 72;
 
 /// Parses a switch events CSV. InputError "FILE:LINE: ..." besides the trajectory's cases: a
 /// switch from a mode to itself, t_step before t_located, switches out of time order or not
 /// leaving the mode the previous switch entered. With the trajectory: a switch time outside its
 /// span, or a mode column that disagrees with the switches (before the first switch its `from`,
 /// from each t_step on its `to`).
+/// The unloading rows are read into their phases (EventsFile); besides the checks above, an
+/// unloading row must have t_step_s = t_located_s, start and stop rows must alternate (a start
+/// first), in time order.
+struct EventsFile {
+  std::vector<SwitchEvent> switches;
+  std::vector<UnloadingPhase> unloading;
+};
+EventsFile read_events_file(const std::string& path, const std::vector<Sample>* trajectory = nullptr);
+EventsFile parse_events_file(const std::string& text, const std::string& source,
+                             const std::vector<Sample>* trajectory = nullptr);
+/// The switches alone of read_events_file / parse_events_file.
 std::vector<SwitchEvent> read_events_csv(const std::string& path,
                                          const std::vector<Sample>* trajectory = nullptr);
 std::vector<SwitchEvent> parse_events_csv(const std::string& text, const std::string& source,

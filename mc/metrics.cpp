@@ -6,6 +6,7 @@
 #include "analysis/analysis.hpp"
 #include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
+#include "analysis/wheel_metrics.hpp"
 #include "engine/modes.hpp"
 #include "mc/stats.hpp"
 
@@ -128,21 +129,11 @@ RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const Mo
     set(model_metric(ModelMetric::nees_mean), em.nees_mean);
   }
   if (s.wheels && tr.wheels.size() == samples.size()) {
-    double peak = 0.0, propellant = 0.0;
-    int unloads = 0;
-    for (size_t k = 0; k < tr.wheels.size(); ++k) {
-      const WheelSample& w = tr.wheels[k];
-      peak = std::max(peak, w.Omega.cwiseAbs().maxCoeff());
-      if (s.momentum && w.unloading) {
-        unloads += k == 0 || !tr.wheels[k - 1].unloading;
-        if (k + 1 < samples.size())  // the couple is held over the step that follows
-          propellant += propellant_rate(*s.momentum, unloading_couple(*s.momentum, w.h_B)) * (samples[k + 1].t - samples[k].t);
-      }
-    }
-    set(model_metric(ModelMetric::peak_wheel_speed_pct), 100.0 * peak / s.wheels->max_speed);
+    const WheelMetrics wm = wheel_metrics(samples, tr.wheels, *s.wheels, s.momentum ? &*s.momentum : nullptr);
+    set(model_metric(ModelMetric::peak_wheel_speed_pct), wm.peak_speed_pct);
     if (s.momentum) {
-      set(model_metric(ModelMetric::unloads), double(unloads));
-      set(model_metric(ModelMetric::propellant_g), 1000.0 * propellant);
+      set(model_metric(ModelMetric::unloads), double(wm.unloads));
+      set(model_metric(ModelMetric::propellant_g), wm.propellant_g);
     }
   }
   if (c.mission) {

@@ -64,7 +64,7 @@ void write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Ca
     write_atomically(L.path(RunLayout::aem(c)), [&](std::ostream& o) { write_aem(o, tr.samples, scenario_epoch(s)); });
     write_atomically(L.path(RunLayout::oem(c)), [&](std::ostream& o) { write_oem(o, s, tr.samples, scenario_epoch(s)); });
     if (c.mission)
-      write_atomically(L.path(RunLayout::events()), [&](std::ostream& o) { write_events_csv(o, tr.events); });
+      write_atomically(L.path(RunLayout::events()), [&](std::ostream& o) { write_events_csv(o, tr.events, unloading_phases(tr)); });
     throw_if_stopped();
   }
 }
@@ -74,7 +74,9 @@ void plot_case(const RunLayout& L, const Scenario& s, Case c, const Trajectory& 
   PlotOptions po;
   po.title_prefix = case_title(c);
   po.torque_limit = s.max_torque;
-  const auto files = write_plots(tr.samples, tr.events, L.path(RunLayout::plots_dir(c)), po, tr.estimates);
+  po.wheels = s.wheels;
+  po.momentum = s.momentum;
+  const auto files = write_plots(tr.samples, tr.events, L.path(RunLayout::plots_dir(c)), po, tr.estimates, tr.wheels);
   write_lines(L.path(RunLayout::plots_list(c)), files);
 }
 

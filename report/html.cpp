@@ -174,6 +174,13 @@ PlotText plot_text(Case c, const std::string& file) {
        "bounds [arcsec or deg] vs time, star-tracker outages shaded"},
       {"gyro_bias.png", "Gyro bias: estimate b&#770; against the true b (star-tracker outages shaded)",
        "gyro bias estimate and true bias, one panel per body axis [deg/h] vs time, star-tracker outages shaded"},
+      {"wheel_speeds.png", "Wheel speeds &Omega;<sub>i</sub> with &plusmn;max_speed (unloading shaded)",
+       "reaction wheel speeds Omega_i relative to the body [rpm] vs time, grey lines at +-max_speed, unloading phases shaded"},
+      {"wheel_torques.png", "Wheel motor torques u<sub>s,i</sub> with &plusmn;max_torque (unloading shaded)",
+       "reaction wheel motor torques u_s,i [mN m] vs time, grey lines at +-max_torque, unloading phases shaded"},
+      {"wheel_momentum.png", "Wheel momentum |h<sub>B</sub>| with the unloading thresholds (unloading shaded)",
+       "magnitude of the wheels' momentum h_B [mN m s] vs time, with the unloading start and stop thresholds "
+       "(J_s x fraction x max_speed of the largest wheel), unloading phases shaded"},
       {"mode_timeline.png", "Mode timeline",
        "mode timeline: when Sun, nadir and GMO pointing are active, each switch marked with its time"}};
   const std::string prefix = std::string(case_title(c)) + ": ";
@@ -567,6 +574,41 @@ class Page {
     if (!figs.empty()) o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
   }
 
+  // The wheel part's plots.
+  static constexpr const char* kWheelPlots[] = {"wheel_speeds.png", "wheel_torques.png", "wheel_momentum.png"};
+
+  // The reaction wheels of a case (with [wheels]): peak speed, saturation, unloading and
+  // propellant, then the wheel plots.
+  void wheels_section(Case c) {
+    const auto* k = kase(c);
+    if (!k || !k->wheel || !a_.scenario.wheels) return;
+    const WheelMetrics& w = *k->wheel;
+    const Wheels& set = *a_.scenario.wheels;
+    const bool unloads = a_.scenario.momentum && !c.is_free();
+    o_ << "<h3>Reaction wheels</h3>\n<p>" << set.count() << " wheels, max_speed "
+       << num(set.max_speed / kRadPerSecPerRpm, 0) << " rpm, max_torque " << num(1e3 * set.max_torque, 1)
+       << " mN m. A wheel is saturated at a sample where its |&Omega;<sub>i</sub>| &ge; max_speed (each sample counts "
+          "until the next); an unload is a phase of the trajectory's <code>unloading</code> flag.</p>\n";
+    Table t{{"Metric", "Value", "Unit"}};
+    t.rows = {{"Peak wheel speed max |&Omega;<sub>i</sub>| (of max_speed)",
+               num(w.peak_speed / kRadPerSecPerRpm, 0) + " (" + num(w.peak_speed_pct, 1) + " %)",
+               "rpm (%)"},
+              {"Time to the first saturation", w.first_saturation_s ? num(*w.first_saturation_s, 1) : "never", "s"},
+              {"Time saturated", num(w.saturated_s, 1), "s"}};
+    if (unloads) {
+      t.rows.push_back({"Unloads (phases begun)", std::to_string(w.unloads), "-"});
+      t.rows.push_back({"Propellant used", num(w.propellant_g, 3), "g"});
+    } else {
+      const std::string why = a_.scenario.momentum ? "the torque-free case never unloads" : "no [momentum]";
+      t.rows.push_back({"Unloads / propellant used", "&mdash; (" + why + ")", "-"});
+    }
+    o_ << t.html();
+    std::string figs;
+    for (const char* f : kWheelPlots)
+      if (exists(RunLayout::plots_dir(c) + "/" + f)) figs += plot_figure(c, f);
+    if (!figs.empty()) o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
+  }
+
   // Plot images of a case in the plotter's display order (skip: shown elsewhere).
   void plots(Case c, const std::string& skip) {
     const auto listed = m_.plots.find(c);
@@ -579,6 +621,9 @@ class Page {
       if (f == skip || !exists(RunLayout::plots_dir(c) + "/" + f)) continue;
       // With an estimator its plots are in the estimation part already (sigma_BR.png stays here too).
       if (estimated && (f == kEstimationPlots[0] || f == kEstimationPlots[2])) continue;
+      // With wheels their plots are in the wheel part.
+      if (kase(c) && kase(c)->wheel && std::find(std::begin(kWheelPlots), std::end(kWheelPlots), f) != std::end(kWheelPlots))
+        continue;
       (f == "summary.png" ? summary : figs) += plot_figure(c, f);
     }
     if (summary.empty() && figs.empty()) return;
@@ -598,6 +643,7 @@ class Page {
        << subscripts(m.frame) << ": " << subscripts(m.description) << " from t = 0 for " << num(k->samples.back().t, 0) << " s, starting from Eq. 2.</p>\n";
     metrics_table(k->metrics);
     estimation_section(c);
+    wheels_section(c);
     media(c);
     o_ << "</section>\n";
   }
@@ -650,6 +696,7 @@ class Page {
     o_ << "<p>At the end (t = " << num(last.t, 0) << " s, mode " << mode_label(last.mode) << "): pointing error "
        << num(pointing_error_deg(last), 4) << " deg, rate error " << num(rate_error_deg_s(last), 5) << " deg/s.</p>\n";
     estimation_section(Case::full_mission());
+    wheels_section(Case::full_mission());
     media(Case::full_mission());
     o_ << "</section>\n";
   }
@@ -664,11 +711,16 @@ class Page {
     if (const auto* k = kase(Case::free())) {
       o_ << "<details><summary>Torque-free case (momentum and energy check)</summary>\n"
          << "<p>No control torque for " << num(k->samples.back().t, 0)
-         << " s from Eq. 2. Largest relative drift of the inertial angular momentum H<sub>N</sub> = [NB] I "
-            "&omega;: "
-         << num(a_.conservation.momentum_drift, 2) << "; of the kinetic energy: "
+         << " s from Eq. 2. Largest relative drift of the inertial angular momentum "
+         << (a_.conservation.with_wheels
+                 ? "of body and wheels H<sub>N</sub> = [NB] ([I<sub>RW</sub>] &omega; + [G<sub>s</sub>] h<sub>s</sub>) "
+                   "(the wheels spinning at speed0, no motor torque"
+                       + std::string(a_.conservation.friction ? "; their friction is internal" : "") + ")"
+                 : "H<sub>N</sub> = [NB] I &omega;")
+         << ": " << num(a_.conservation.momentum_drift, 2) << "; of the kinetic energy: "
          << num(a_.conservation.energy_drift, 2) << ".</p>\n";
       estimation_section(Case::free());
+      wheels_section(Case::free());
       media(Case::free());
       o_ << "</details>\n";
     }

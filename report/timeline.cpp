@@ -81,23 +81,30 @@ std::string timeline_script(const ReportModel& m, Case c, std::size_t budget) {
     throw InputError(std::string("no trajectory for the ") + case_name(c) + " case: no timeline");
   const CaseAnalysis& k = it->second;
   const std::vector<Sample>& s = k.samples;
+  // With wheels (one row per sample) each row ends with their speeds Omega_1..n in rpm, as the CSV.
+  const int wheels = k.wheels.size() == s.size() && !s.empty() ? int(k.wheels.front().Omega.size()) : 0;
   const std::string head = "// The time control's data of the " + case_name(c) +
                            " case (marsadcs report): rows t, mode (index into modes), sigma_BR_1..3, "
-                           "omega_BN_B_1..3, omega_BR_B_1..3, u_B_1..3, every stride-th CSV sample.\n"
+                           "omega_BN_B_1..3, omega_BR_B_1..3, u_B_1..3" +
+                           std::string(wheels ? ", Omega_1..n [rpm] (n = wheels)" : "") +
+                           ", every stride-th CSV sample.\n"
                            "window.marsadcsTimeline = window.marsadcsTimeline || {};\n"
-                           "window.marsadcsTimeline[" + json_string(case_name(c)) + "] = {" + frame_fields(m, c, k);
+                           "window.marsadcsTimeline[" + json_string(case_name(c)) + "] = {" + frame_fields(m, c, k) +
+                           (wheels ? ",\"wheels\":" + std::to_string(wheels) : "");
   // One row's text; the rows at stride k, estimated from the full set, then confirmed.
-  auto row = [&](const Sample& x) {
+  auto row = [&](std::size_t i) {
+    const Sample& x = s[i];
     std::string o = "[" + format_double(x.t) + "," + std::to_string(mode_index(x.mode));
     vec(o, x.sigma_BR);
     vec(o, x.omega_BN_B);
     vec(o, x.omega_BR_B);
     vec(o, x.u_B);
+    for (int w = 0; w < wheels; ++w) o += "," + format_double(k.wheels[i].Omega[w] / kRadPerSecPerRpm);
     return o + "]";
   };
   auto script = [&](std::size_t stride) {
     std::string o = head + ",\"stride\":" + std::to_string(stride) + ",\"rows\":[";
-    for (std::size_t i = 0; i < s.size(); i += stride) o += (i ? "," : "") + row(s[i]);
+    for (std::size_t i = 0; i < s.size(); i += stride) o += (i ? "," : "") + row(i);
     return o + "]};\n";
   };
   const std::string one = script(s.size());  // the frame and a single row

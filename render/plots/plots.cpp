@@ -13,6 +13,7 @@
 #include "render/plots/plot_draw.hpp"
 #include "render/gl/png_io.hpp"
 #include "io/files.hpp"
+#include "io/trajectory_csv.hpp"
 
 namespace marsadcs {
 
@@ -22,6 +23,12 @@ Rgba rgba(Rgb c, std::uint8_t a = 255) { return {c.r, c.g, c.b, a}; }
 
 // The shading of a star-tracker outage on the estimation plots.
 constexpr Rgba kOutageShade{220, 60, 40, 45};
+// The shading of an unloading phase on the wheel plots.
+constexpr Rgba kUnloadingShade{240, 150, 30, 50};
+// Wheel i's curve: the body-axis colours for the first three, then distinct others (up to kMaxWheels).
+constexpr Rgb kWheelColors[kMaxWheels] = {axis_color(0), axis_color(1), axis_color(2), {235, 140, 20},
+                                          {150, 80, 200}, {20, 170, 170}, {140, 90, 50}, {220, 60, 170}};
+constexpr Rgba kLimitColor{120, 120, 120, 255};
 
 // Seconds or minutes, by the run's length, from t0 (offset) when the run starts late.
 struct TimeAxis {
@@ -167,8 +174,12 @@ void shade_outages(Panel& p, const CaseContext& c, const std::vector<Outage>& ou
 // that of the bounds from the first star-tracker solution on (before it the filter holds its
 // initial uncertainty, degrees wide, which would flatten the rest; the error of that start runs
 // off the scale), in arcsec while those bounds stay under kArcsecBelow, else in deg.
-std::vector<Panel> knowledge_panels(const CaseContext& c, const std::vector<EstimateSample>& est,
-                                    const std::vector<Outage>& outages) {
+struct KnowledgeScale {
+  double top = 0.0;    // [rad] the largest 3-sigma bound shown
+  double scale = 1.0;  // axis units per rad
+  std::string unit;
+};
+KnowledgeScale knowledge_scale(const std::vector<EstimateSample>& est) {
   double top = 0.0;
   bool seen = false;
   for (const EstimateSample& e : est) {
@@ -179,8 +190,12 @@ std::vector<Panel> knowledge_panels(const CaseContext& c, const std::vector<Esti
     for (const EstimateSample& e : est)
       if (std::isfinite(e.sigma3.maxCoeff())) top = std::max(top, e.sigma3.maxCoeff());
   const bool arcsec = top / kDeg < kArcsecBelow;
-  const double scale = arcsec ? 3600.0 / kDeg : 1.0 / kDeg;
-  const std::string unit = arcsec ? "arcsec" : "deg";
+  return {top, arcsec ? 3600.0 / kDeg : 1.0 / kDeg, arcsec ? "arcsec" : "deg"};
+}
+
+std::vector<Panel> knowledge_panels(const CaseContext& c, const std::vector<EstimateSample>& est,
+                                    const std::vector<Outage>& outages) {
+  const auto [top, scale, unit] = knowledge_scale(est);
   std::vector<Panel> out;
   for (int i = 0; i < 3; ++i) {
     const std::string axis = std::to_string(i + 1);
@@ -234,6 +249,125 @@ std::vector<Panel> bias_panels(const CaseContext& c, const std::vector<EstimateS
   return out;
 }
 
+// The summary's knowledge panel: the three components of the knowledge error (in the unit and
+// range of knowledge_error.png).
+Panel knowledge_summary_panel(const CaseContext& c, const std::vector<EstimateSample>& est,
+                              const std::vector<Outage>& outages) {
+  const auto [top, scale, unit] = knowledge_scale(est);
+  Panel p = time_panel(c, "Knowledge error \u03b4\u03b8", "\u03b4\u03b8 [" + unit + "]");
+  shade_outages(p, c, outages);
+  if (top > 0.0) p.y.range = linear_range(-top * scale, top * scale, 0.08);
+  for (int i = 0; i < 3; ++i) {
+    Series s;
+    s.label = "\u03b4\u03b8_{" + std::to_string(i + 1) + "}";
+    s.color = rgba(axis_color(i));
+    s.x = c.t;
+    for (const EstimateSample& e : est) s.y.push_back(e.knowledge_B[i] * scale);
+    p.series.push_back(std::move(s));
+  }
+  return p;
+}
+
+// The summary's bias panel: the three estimates and, thin and dark, the three true biases [deg/h].
+Panel bias_summary_panel(const CaseContext& c, const std::vector<EstimateSample>& est,
+                         const std::vector<Outage>& outages) {
+  const double deg_h = 3600.0 / kDeg;
+  Panel p = time_panel(c, "Gyro bias: estimate and truth", "b [deg/h]");
+  shade_outages(p, c, outages);
+  for (int i = 0; i < 3; ++i) {
+    Series hat, truth;
+    hat.label = "b\u0302_{" + std::to_string(i + 1) + "}";
+    hat.color = rgba(axis_color(i));
+    if (i == 0) truth.label = "true b";
+    truth.color = {25, 25, 25, 255};
+    truth.width = 1.0f;
+    hat.x = truth.x = c.t;
+    for (const EstimateSample& e : est) {
+      hat.y.push_back(e.bias_hat[i] * deg_h);
+      truth.y.push_back(e.bias[i] * deg_h);
+    }
+    p.series.push_back(std::move(hat));
+    p.series.push_back(std::move(truth));
+  }
+  return p;
+}
+
+// The unloading phases as shaded bands (the only shading of the wheel panels).
+void shade_unloading(Panel& p, const CaseContext& c, const std::vector<UnloadingPhase>& phases, double t_last) {
+  p.bands.clear();
+  for (const UnloadingPhase& u : phases) p.bands.push_back({c.ta.at(u.t_start), c.ta.at(u.end(t_last)), kUnloadingShade, "unloading"});
+}
+
+// Grey horizontal lines at each value across the run, the first one labelled.
+void add_levels(Panel& p, const CaseContext& c, const std::vector<double>& levels, const std::string& label,
+                Rgba color = kLimitColor) {
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    Series s;
+    if (k == 0) s.label = label;
+    s.color = color;
+    s.width = 1.5f;
+    s.x = {c.t.front(), c.t.back()};
+    s.y = {levels[k], levels[k]};
+    p.series.push_back(std::move(s));
+  }
+}
+
+std::string limit_text(const char* what, double v, const char* unit) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%s \u00b1%g %s", what, v, unit);
+  return text;
+}
+
+// One series per wheel of a per-wheel quantity (WheelSample::*field, scaled).
+Panel per_wheel_panel(const CaseContext& c, const std::vector<WheelSample>& wheels, WheelVec WheelSample::*field,
+                      double scale, std::string title, std::string y_label, const std::string& symbol) {
+  Panel p = time_panel(c, std::move(title), std::move(y_label));
+  const int n = static_cast<int>((wheels.front().*field).size());
+  for (int i = 0; i < n; ++i) {
+    Series s;
+    s.label = symbol + "_{" + std::to_string(i + 1) + "}";
+    s.color = rgba(kWheelColors[i]);
+    s.x = c.t;
+    s.y.reserve(wheels.size());
+    for (const WheelSample& w : wheels) s.y.push_back((w.*field)[i] * scale);
+    p.series.push_back(std::move(s));
+  }
+  return p;
+}
+
+// The three wheel panels (speeds, motor torques, momentum magnitude), unloading shaded.
+std::vector<Panel> wheel_panels(const CaseContext& c, const std::vector<Sample>& samples,
+                                const std::vector<WheelSample>& wheels, const Wheels& w,
+                                const std::optional<MomentumUnloading>& momentum) {
+  const std::vector<UnloadingPhase> phases = unloading_phases(samples, wheels);
+  const double t_last = samples.back().t;
+  const double rpm = 1.0 / kRadPerSecPerRpm, max_rpm = w.max_speed * rpm;
+  std::vector<Panel> out;
+  out.push_back(per_wheel_panel(c, wheels, &WheelSample::Omega, rpm, "Wheel speeds \u03a9_{i}", "\u03a9 [rpm]", "\u03a9"));
+  add_levels(out.back(), c, {max_rpm, -max_rpm}, limit_text("max_speed", max_rpm, "rpm"));
+  out.push_back(per_wheel_panel(c, wheels, &WheelSample::u_s, 1e3, "Wheel motor torques u_{s,i}", "u_{s} [mN m]", "u_{s}"));
+  add_levels(out.back(), c, {1e3 * w.max_torque, -1e3 * w.max_torque}, limit_text("max_torque", 1e3 * w.max_torque, "mN m"));
+  Panel h = time_panel(c, "Wheel momentum |h_{B}|", "|h_{B}| [mN m s]");
+  Series s;
+  s.label = "|h_{B}|";
+  s.color = {25, 25, 25, 255};
+  s.x = c.t;
+  for (const WheelSample& x : wheels) s.y.push_back(1e3 * x.h_B.norm());
+  h.series.push_back(std::move(s));
+  if (momentum) {
+    // A wheel at fraction x max_speed holds J_s x fraction x max_speed: the largest wheel's.
+    const double h_max = 1e3 * w.J_s.maxCoeff() * w.max_speed;
+    char text[80];
+    std::snprintf(text, sizeof text, "unloading start (%g max_speed)", momentum->start);
+    add_levels(h, c, {momentum->start * h_max}, text, {200, 90, 20, 255});
+    std::snprintf(text, sizeof text, "unloading stop (%g max_speed)", momentum->stop);
+    add_levels(h, c, {momentum->stop * h_max}, text, {40, 120, 200, 255});
+  }
+  out.push_back(std::move(h));
+  for (Panel& p : out) shade_unloading(p, c, phases, t_last);
+  return out;
+}
+
 // Smaller type for small panels (cells under 850 x 420 px), so plots keep their area.
 PlotStyle style_for(double cell_w, double cell_h) {
   PlotStyle st;
@@ -277,15 +411,30 @@ std::string titled(const PlotOptions& opt, const std::string& title) {
   return opt.title_prefix.empty() ? title : opt.title_prefix + ": " + title;
 }
 
+// A figure of one panel at the single plot's size, its title prefixed.
+Figure single_figure(const PlotOptions& opt, Panel panel) {
+  Figure f;
+  f.width = opt.width;
+  f.height = opt.height;
+  f.style = style_for(f.width, f.height);
+  panel.title = titled(opt, panel.title);
+  f.panels.push_back(std::move(panel));
+  return f;
+}
+
 }  // namespace
 
 std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const std::vector<SwitchEvent>& events,
-                                      const PlotOptions& opt, const std::vector<EstimateSample>& estimates) {
+                                      const PlotOptions& opt, const std::vector<EstimateSample>& estimates,
+                                      const std::vector<WheelSample>& wheels) {
   if (samples.empty()) throw InputError("empty trajectory: nothing to plot");
   if (!estimates.empty() && estimates.size() != samples.size())
     throw InputError(std::to_string(estimates.size()) + " estimates for " + std::to_string(samples.size()) +
                      " samples: the estimator logs one per sample");
+  if (!wheels.empty() && wheels.size() != samples.size())
+    throw InputError(std::to_string(wheels.size()) + " wheel rows for " + std::to_string(samples.size()) +
+                     " samples: the simulation logs one per sample");
   CaseContext c;
   c.ta = time_axis(samples);
   for (const Sample& s : samples) c.t.push_back(c.ta.at(s.t));
@@ -312,28 +461,37 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   std::vector<NamedFigure> out;
   const TimeScale time{c.ta.offset, c.ta.per_second};
   Figure summary;
+  std::vector<Outage> outages;
+  if (!estimates.empty()) outages = tracker_outages(samples, estimates);
+  std::vector<Panel> extra;  // the summary's panels after the six
+  if (!estimates.empty()) {
+    extra.push_back(knowledge_summary_panel(c, estimates, outages));
+    extra.push_back(bias_summary_panel(c, estimates, outages));
+  }
+  std::vector<Panel> wheel;
+  if (!wheels.empty() && opt.wheels) {
+    wheel = wheel_panels(c, samples, wheels, *opt.wheels, opt.momentum);
+    extra.insert(extra.end(), wheel.begin(), wheel.end());
+  }
+  const int rows = int(panels.size() + extra.size() + 1) / 2;
   summary.width = opt.width * 3 / 2;
-  summary.height = opt.height * 2;
+  summary.height = opt.height * 2 * rows / 3;
   summary.cols = 2;
   summary.title = opt.title_prefix.empty() ? "Attitude control time histories" : opt.title_prefix;
-  summary.style = style_for(summary.width / 2.0, summary.height / 3.0);
+  summary.style = style_for(summary.width / 2.0, summary.height / double(rows));
   for (auto& n : panels) {
     summary.panels.push_back(n.panel);
-    Figure f;
-    f.width = opt.width;
-    f.height = opt.height;
-    f.style = style_for(f.width, f.height);
-    n.panel.title = titled(opt, n.panel.title);
-    f.panels.push_back(std::move(n.panel));
-    out.push_back({n.file, std::move(f), time});
+    out.push_back({n.file, single_figure(opt, std::move(n.panel)), time});
   }
+  for (Panel& p : extra) summary.panels.push_back(std::move(p));
   if (!estimates.empty()) {
-    const std::vector<Outage> outages = tracker_outages(samples, estimates);
     out.push_back({"knowledge_error.png", stacked_figure(opt, titled(opt, "Attitude knowledge error (estimate vs truth)"),
                                                          knowledge_panels(c, estimates, outages)), time});
     out.push_back({"gyro_bias.png", stacked_figure(opt, titled(opt, "Gyro bias: estimate and truth"),
                                                    bias_panels(c, estimates, outages)), time});
   }
+  const char* const wheel_files[] = {"wheel_speeds.png", "wheel_torques.png", "wheel_momentum.png"};
+  for (std::size_t i = 0; i < wheel.size(); ++i) out.push_back({wheel_files[i], single_figure(opt, std::move(wheel[i])), time});
   if (c.modes_vary) {
     Figure f;
     f.width = opt.width;
@@ -351,8 +509,9 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
 std::vector<std::string> write_plots(const std::vector<Sample>& samples,
                                      const std::vector<SwitchEvent>& events,
                                      const std::string& out_dir, const PlotOptions& opt,
-                                     const std::vector<EstimateSample>& estimates) {
-  return write_figures(case_figures(samples, events, opt, estimates), out_dir);
+                                     const std::vector<EstimateSample>& estimates,
+                                     const std::vector<WheelSample>& wheels) {
+  return write_figures(case_figures(samples, events, opt, estimates, wheels), out_dir);
 }
 
 namespace {

@@ -23,6 +23,8 @@ struct PlotOptions {
   int width = 1200, height = 700;  // [px] of each single plot; the summary is 1.5 W x 2 H
   std::string title_prefix;        // e.g. "Mission"; titles read "Mission: Attitude ..."
   std::optional<Vec3> torque_limit;  // [N m] per axis ([actuators] max_torque): grey lines at +-limit on u
+  std::optional<Wheels> wheels;      // [wheels]: their limits on the wheel plots
+  std::optional<MomentumUnloading> momentum;  // [momentum]: its thresholds on the momentum plot
 };
 
 /// Writes every plot PNG of one case into out_dir (created when missing), with stable names:
@@ -30,14 +32,20 @@ struct PlotOptions {
 /// then with estimates (Trajectory::estimates of a run with [sensors], one per sample)
 /// knowledge_error.png (the knowledge error dtheta per body axis with its +-3 sigma bounds,
 /// arcsec or deg) and gyro_bias.png (estimated against true bias per axis [deg/h]), both with
-/// the star tracker's outages shaded, then
-/// mode_timeline.png (only when the mode varies or events exist) and summary.png. Returns the
+/// the star tracker's outages shaded, then with wheel rows (Trajectory::wheels, one per sample)
+/// and opt.wheels wheel_speeds.png (Omega_i [rpm] with +-max_speed), wheel_torques.png (u_s,i
+/// [mN m] with +-max_torque) and wheel_momentum.png (|h_B| [mN m s] with the unloading start and
+/// stop thresholds of opt.momentum, as momentum: max_i J_s,i x fraction x max_speed), each with
+/// the unloading phases shaded, then
+/// mode_timeline.png (only when the mode varies or events exist) and summary.png (the six panels, then one panel each of the
+/// knowledge error, the gyro bias and the three wheel plots when they exist). Returns the
 /// file names written (no folder part), in display order; each PNG has its axes geometry
 /// beside it (NAME.json, see figure_geometry_json). InputError for an empty trajectory.
 std::vector<std::string> write_plots(const std::vector<Sample>& samples,
                                      const std::vector<SwitchEvent>& events,
                                      const std::string& out_dir, const PlotOptions& opt,
-                                     const std::vector<EstimateSample>& estimates = {});
+                                     const std::vector<EstimateSample>& estimates = {},
+                                     const std::vector<WheelSample>& wheels = {});
 
 /// The knowledge-error plot is in arcsec while its 3-sigma bounds (from the first star-tracker
 /// solution on) stay under this [deg], else in deg.
@@ -78,7 +86,8 @@ std::string geometry_file_for(const std::string& png_file);
 /// InputError "empty trajectory: nothing to plot" when samples is empty.
 std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const std::vector<SwitchEvent>& events,
-                                      const PlotOptions& opt, const std::vector<EstimateSample>& estimates = {});
+                                      const PlotOptions& opt, const std::vector<EstimateSample>& estimates = {},
+                                      const std::vector<WheelSample>& wheels = {});
 
 /// Draws figures into out_dir (created when missing) as PNGs named by NamedFigure::file, each
 /// with its geometry file beside it (figure_geometry_json); returns the PNG names in order. Needs no GL context (it makes its own): call it in a child process.
