@@ -153,7 +153,10 @@ TEST_CASE("timeline data: the paper mission's rows fit 2 MB; a small budget keep
 
 TEST_CASE("report time control in headless Chromium: slider, plot click, switch link and URL fragment agree", "[browser]") {
   const std::string dir = scratch_dir("report-timeline");
-  std::ofstream(dir + "/short.toml") << "[simulation]\nmission_duration = 2200.0\nmode_duration = 200.0\n";
+  // With reaction wheels (which change no switch time), so that the readout has their speeds.
+  std::ofstream(dir + "/short.toml") << "[simulation]\nmission_duration = 2200.0\nmode_duration = 200.0\n"
+                                        "[wheels]\naxes = [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0.57735, 0.57735, 0.57735]]\n"
+                                        "inertia = 6e-4\nmax_torque = 0.01\nmax_speed = 6000\nspeed0 = [100, -200, 300, 0]\n";
   const fs::path out = fs::path(dir) / "out";
   const CmdResult run =
       run_marsadcs("run --scenario '" + dir + "/short.toml' --size 320x180 --out '" + out.string() + "'", dir);
@@ -197,7 +200,7 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
     geo["mission/plots/" + f] = {geo_time(json), geo_panels(json)};
     panels += geo["mission/plots/" + f].second.size();
   }
-  REQUIRE(panels >= 13);  // the summary's 6, the 6 single plots and the mode timeline
+  REQUIRE(panels >= 13 + 6);  // the summary's 6 + 3, the 6 + 3 single plots and the mode timeline
 
   auto check_state = [&](const std::string& name, const State& s) {
     INFO("action: " << name << ", t = " << s.t);
@@ -237,6 +240,11 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
       CHECK(printed_4(wbn[i], csv.num(r, "omega_BN_B_" + std::to_string(i + 1)) * 180 / M_PI));
       CHECK(printed_4(u[i], csv.num(r, "u_B_" + std::to_string(i + 1)) * 1e3));
     }
+    // The wheel speeds [rpm], as the CSV's Omega_1..4 (to the same 4 digits).
+    REQUIRE(ro.count("wheels") == 1);
+    const auto omega = split(ro.at("wheels"), '/');
+    REQUIRE(omega.size() == 4);
+    for (int i = 0; i < 4; ++i) CHECK(printed_4(omega[i], csv.num(r, "Omega_" + std::to_string(i + 1))));
     return r;
   };
 
