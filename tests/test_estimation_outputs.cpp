@@ -80,6 +80,10 @@ TEST_CASE("estimation plots: knowledge error and gyro bias only with estimates, 
   CHECK_FALSE(has_file(without, "knowledge_error.png"));
   CHECK_FALSE(has_file(without, "gyro_bias.png"));
   CHECK(with.size() == without.size() + 2);
+  // The summary grid: the six panels, then the knowledge error and the gyro bias.
+  CHECK(with.back().file == "summary.png");
+  CHECK(with.back().figure.panels.size() == 8);
+  CHECK(without.back().figure.panels.size() == 6);
   // The paper's run (no [sensors]) has no estimates and so no estimation plots.
   const Trajectory paper = simulate(paper_scenario(), Case::single(Mode::sun), 60.0);
   CHECK(paper.estimates.empty());

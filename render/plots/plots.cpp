@@ -222,28 +222,34 @@ std::vector<Panel> knowledge_panels(const CaseContext& c, const std::vector<Esti
   return out;
 }
 
+// The estimated (axis colour) and the true (dark) gyro bias of body axis i [deg/h] on a panel.
+void add_bias_series(Panel& p, const CaseContext& c, const std::vector<EstimateSample>& est, int i,
+                     std::string hat_label, std::string truth_label, float truth_width) {
+  const double deg_h = 3600.0 / kDeg;
+  Series truth, hat;
+  truth.label = std::move(truth_label);
+  truth.color = {25, 25, 25, 255};
+  truth.width = truth_width;
+  hat.label = std::move(hat_label);
+  hat.color = rgba(axis_color(i));
+  truth.x = hat.x = c.t;
+  for (const EstimateSample& e : est) {
+    truth.y.push_back(e.bias[i] * deg_h);
+    hat.y.push_back(e.bias_hat[i] * deg_h);
+  }
+  p.series.push_back(std::move(hat));
+  p.series.push_back(std::move(truth));
+}
+
 // The gyro bias estimate against the true bias per body axis [deg/h].
 std::vector<Panel> bias_panels(const CaseContext& c, const std::vector<EstimateSample>& est,
                                const std::vector<Outage>& outages) {
-  const double deg_h = 3600.0 / kDeg;
   std::vector<Panel> out;
   for (int i = 0; i < 3; ++i) {
     const std::string axis = std::to_string(i + 1);
     Panel p = time_panel(c, "Gyro bias b_{" + axis + "}: estimate and truth", "b_{" + axis + "} [deg/h]");
     shade_outages(p, c, outages);
-    Series truth, hat;
-    truth.label = "true b_{" + axis + "}";
-    truth.color = {25, 25, 25, 255};
-    truth.width = 1.5f;
-    hat.label = "estimated b_{" + axis + "}";
-    hat.color = rgba(axis_color(i));
-    truth.x = hat.x = c.t;
-    for (const EstimateSample& e : est) {
-      truth.y.push_back(e.bias[i] * deg_h);
-      hat.y.push_back(e.bias_hat[i] * deg_h);
-    }
-    p.series.push_back(std::move(hat));
-    p.series.push_back(std::move(truth));
+    add_bias_series(p, c, est, i, "estimated b_{" + axis + "}", "true b_{" + axis + "}", 1.5f);
     out.push_back(std::move(p));
   }
   return out;
@@ -271,24 +277,9 @@ Panel knowledge_summary_panel(const CaseContext& c, const std::vector<EstimateSa
 // The summary's bias panel: the three estimates and, thin and dark, the three true biases [deg/h].
 Panel bias_summary_panel(const CaseContext& c, const std::vector<EstimateSample>& est,
                          const std::vector<Outage>& outages) {
-  const double deg_h = 3600.0 / kDeg;
   Panel p = time_panel(c, "Gyro bias: estimate and truth", "b [deg/h]");
   shade_outages(p, c, outages);
-  for (int i = 0; i < 3; ++i) {
-    Series hat, truth;
-    hat.label = "b\u0302_{" + std::to_string(i + 1) + "}";
-    hat.color = rgba(axis_color(i));
-    if (i == 0) truth.label = "true b";
-    truth.color = {25, 25, 25, 255};
-    truth.width = 1.0f;
-    hat.x = truth.x = c.t;
-    for (const EstimateSample& e : est) {
-      hat.y.push_back(e.bias_hat[i] * deg_h);
-      truth.y.push_back(e.bias[i] * deg_h);
-    }
-    p.series.push_back(std::move(hat));
-    p.series.push_back(std::move(truth));
-  }
+  for (int i = 0; i < 3; ++i) add_bias_series(p, c, est, i, "b\u0302_{" + std::to_string(i + 1) + "}", i == 0 ? "true b" : "", 1.0f);
   return p;
 }
 
