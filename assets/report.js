@@ -90,7 +90,8 @@
       for (const [key, label] of [['t', 't [s]'], ['mode', 'mode'], ['phi', 'pointing error \u03A6 [deg]'],
         ['wbr', '|\u03C9B/R| [deg/s]'], ['wbn', '\u03C9B/N [deg/s]'], ['u', 'uB [mN m]'],
         // With an estimator: the knowledge error |\u03B4\u03B8| and whether the star tracker has a solution.
-        ...(this.d.knowledge_col !== undefined ? [['know', 'knowledge error |\u03B4\u03B8| [deg]'], ['st', 'star tracker']] : [])]) {
+        ...(this.d.knowledge_col !== undefined ? [['know', 'knowledge error |\u03B4\u03B8| [deg]'], ['st', 'star tracker']] : []),
+        ...(this.d.wheels ? [['wheels', `wheel speeds \u03A9 1..${this.d.wheels} [rpm]`]] : [])]) {
         this.fields[key] = el('dd', { class: `tl-v-${key}` });
         this.readout.append(el('div', {}, el('dt', { text: label }), this.fields[key]));
       }
@@ -245,6 +246,7 @@
         f.know.textContent = fmt(r[k]);
         f.st.textContent = r[k + 1] ? 'solution' : 'blinded';
       }
+      if (this.d.wheels) f.wheels.textContent = r.slice(this.d.wheels_col, this.d.wheels_col + this.d.wheels).map(fmt).join(' / ');
     }
 
     toggle() { this.playing ? this.pause() : this.start(); }

@@ -81,18 +81,23 @@ std::string timeline_script(const ReportModel& m, Case c, std::size_t budget) {
     throw InputError(std::string("no trajectory for the ") + case_name(c) + " case: no timeline");
   const CaseAnalysis& k = it->second;
   const std::vector<Sample>& s = k.samples;
-  // With an estimator the rows end with knowledge_deg and star_tracker (0/1), as in the CSV, at
-  // the index "knowledge_col" names.
+  // With an estimator the rows go on with knowledge_deg and star_tracker (0/1), at the index
+  // "knowledge_col" names; with wheels (one row per sample) with their speeds Omega_1..n [rpm], at
+  // "wheels_col"; both as in the CSV.
   const bool estimated = k.estimates.size() == s.size() && !s.empty();
+  const int wheels = k.wheels.size() == s.size() && !s.empty() ? int(k.wheels.front().Omega.size()) : 0;
   constexpr int kKnowledgeCol = 14;
+  const int wheels_col = kKnowledgeCol + (estimated ? 2 : 0);
   const std::string head = "// The time control's data of the " + case_name(c) +
                            " case (marsadcs report): rows t, mode (index into modes), sigma_BR_1..3, "
                            "omega_BN_B_1..3, omega_BR_B_1..3, u_B_1..3" +
                            (estimated ? ", knowledge_deg, star_tracker" : "") +
+                           std::string(wheels ? ", Omega_1..n [rpm] (n = wheels)" : "") +
                            ", every stride-th CSV sample.\n"
                            "window.marsadcsTimeline = window.marsadcsTimeline || {};\n"
                            "window.marsadcsTimeline[" + json_string(case_name(c)) + "] = {" + frame_fields(m, c, k) +
-                           (estimated ? ",\"knowledge_col\":" + std::to_string(kKnowledgeCol) : "");
+                           (estimated ? ",\"knowledge_col\":" + std::to_string(kKnowledgeCol) : "") +
+                           (wheels ? ",\"wheels\":" + std::to_string(wheels) + ",\"wheels_col\":" + std::to_string(wheels_col) : "");
   // One row's text; the rows at stride k, estimated from the full set, then confirmed.
   auto row = [&](std::size_t i) {
     const Sample& x = s[i];
@@ -106,6 +111,7 @@ std::string timeline_script(const ReportModel& m, Case c, std::size_t budget) {
       o += format_double(k.estimates[i].knowledge_B.norm() / kDeg);
       o += k.estimates[i].star_tracker ? ",1" : ",0";
     }
+    for (int w = 0; w < wheels; ++w) o += "," + format_double(k.wheels[i].Omega[w] / kRadPerSecPerRpm);
     return o + "]";
   };
   auto script = [&](std::size_t stride) {

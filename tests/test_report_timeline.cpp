@@ -111,6 +111,9 @@ const std::string& sensor_run() {
     const std::size_t at = toml.find(sim);
     REQUIRE(at != std::string::npos);
     toml.insert(at + sim.size(), "mission_duration = 2200.0\nmode_duration = 200.0\n");
+    // With reaction wheels too (they change no switch time), so that the readout has their speeds.
+    toml += "\n[wheels]\naxes = [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0.57735, 0.57735, 0.57735]]\n"
+            "inertia = 6e-4\nmax_torque = 0.01\nmax_speed = 6000\nspeed0 = [100, -200, 300, 0]\n";
     std::ofstream(d + "/short.toml") << toml;
     const CmdResult run = run_marsadcs("run --scenario '" + d + "/short.toml' --size 320x180 --out '" + d + "/out'", d);
     INFO(run.err);
@@ -274,7 +277,7 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
     for (std::size_t p = page_html.find(img); p != std::string::npos; p = page_html.find(img, p + 1))
       panels += geo["mission/plots/" + f].second.size();
   }
-  REQUIRE(panels >= 13);  // the summary's 6, the 6 single plots and the mode timeline
+  REQUIRE(panels >= 13 + 6);  // the summary's 6 + 3, the 6 + 3 single plots and the mode timeline
 
   std::set<std::string> tracker_states;  // the star-tracker states the readout showed
   auto check_state = [&](const std::string& name, const State& s) {
@@ -321,6 +324,11 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
     CHECK(printed_4(ro.at("know"), csv.num(r, "knowledge_deg")));
     CHECK(ro.at("st") == (csv.at(r, "star_tracker") == "1" ? "solution" : "blinded"));
     tracker_states.insert(ro.at("st"));
+    // The wheel speeds [rpm], as the CSV's Omega_1..4 (to the same 4 digits).
+    REQUIRE(ro.count("wheels") == 1);
+    const auto omega = split(ro.at("wheels"), '/');
+    REQUIRE(omega.size() == 4);
+    for (int i = 0; i < 4; ++i) CHECK(printed_4(omega[i], csv.num(r, "Omega_" + std::to_string(i + 1))));
     return r;
   };
 
