@@ -642,7 +642,7 @@ py::array_t<std::uint8_t> render_frame_py(const PyScenario& sc, const PyTrajecto
   Image img;
   {
     py::gil_scoped_release release;
-    img = render_image(sc.s, t.tr.samples, t.tr.events, time, ro);
+    img = render_image(sc.s, t.tr.samples, t.tr.events, time, ro, frame_rows(t.tr));
   }
   return rgb_array(img);
 }
