@@ -301,6 +301,11 @@ void check_output_folder(const std::string& dir, OutputKind kind, const std::vec
                      (kind == OutputKind::run ? "no valid provenance.toml, index.html and scenario.toml"
                                               : "no " + marker_name(kind) + " file") +
                      "); choose another folder or empty it");
+  // An existing folder the user may not write (someone else's, or read-only) is not theirs to
+  // replace: moving the result onto it would swap in a folder of another owner and mode.
+  if (fs::exists(st) && ::access(dir.c_str(), W_OK) != 0)
+    throw InputError(what + ": exists and is not writable by you (its owner or mode); give a folder you may "
+                            "write or a new name");
   // The nearest existing parent must take the temporary folder beside dir.
   fs::path parent = fs::absolute(dir, ec).lexically_normal();
   if (parent.filename().empty()) parent = parent.parent_path();

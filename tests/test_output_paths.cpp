@@ -258,6 +258,36 @@ TEST_CASE("plot and render follow the same folder rule as run", "[cli]") {
   CHECK(fs::exists(base / "plots" / "summary.png"));
 }
 
+TEST_CASE("an existing output folder the user may not write is refused, never replaced", "[cli]") {
+  const fs::path base = scratch_dir("locked_out");
+  const fs::path csv = short_trajectory(base);
+  // A folder of the user's (so a rename inside it would succeed) holding an empty folder that the
+  // user may not write: replacing it would give it a new owner and mode.
+  const fs::path parent = base / "user", locked = parent / "locked";
+  fs::create_directories(locked);
+  std::string prefix;
+  if (::geteuid() == 0) {
+    // Root may write any folder: the command runs as nobody, the parent is nobody's and the
+    // locked folder stays root's.
+    REQUIRE(::chown(parent.c_str(), 65534, 65534) == 0);
+    prefix = "setpriv --reuid=65534 --regid=65534 --clear-groups";
+  }
+  ::chmod(locked.c_str(), 0555);
+  struct stat before {}, after {};
+  REQUIRE(::stat(locked.c_str(), &before) == 0);
+  const CmdResult r = run_marsadcs_with(
+      prefix, "plot --trajectory '" + csv.string() + "' --size 160x90 --out '" + locked.string() + "'", base.string());
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(has(r.err, "is not writable by you"));
+  REQUIRE(::stat(locked.c_str(), &after) == 0);
+  CHECK(after.st_ino == before.st_ino);  // the same folder, not one moved onto its name
+  CHECK(after.st_uid == before.st_uid);
+  CHECK((after.st_mode & 07777) == 0555);
+  CHECK(fs::is_empty(locked));
+  ::chmod(locked.c_str(), 0755);  // so the scratch folder can be cleared
+}
+
 TEST_CASE("imgdiff never writes its diff onto or into an input", "[cli]") {
   const fs::path base = scratch_dir("imgdiff_paths");
   const fs::path a = base / "a", b = base / "b";

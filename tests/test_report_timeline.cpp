@@ -101,11 +101,14 @@ std::vector<std::string> triple(const std::string& text) {
 }
 
 // The report of a short mission with the example's sensors and MEKF (the star tracker blinded
-// for part of it, so the readout shows both tracker states), run once for this file's browser
-// tests; its scratch folder (the report in out/).
-const std::string& sensor_run() {
-  static const std::string dir = [] {
-    const std::string d = scratch_dir("report-timeline");
+// for part of it, so the readout shows both tracker states), run once per test case that asks
+// with its own tag (ctest runs the cases as parallel processes: a folder shared by two would be
+// written by both at once); its scratch folder (the report in out/).
+std::string sensor_run(const std::string& tag) {
+  static std::map<std::string, std::string> runs;
+  if (auto it = runs.find(tag); it != runs.end()) return it->second;
+  const std::string dir = [&] {
+    const std::string d = scratch_dir("report-timeline-" + tag);
     std::string toml = slurp(std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/sensors_mekf.toml");
     const std::string sim = "[simulation]\n";
     const std::size_t at = toml.find(sim);
@@ -121,13 +124,13 @@ const std::string& sensor_run() {
     REQUIRE(fs::exists(d + "/out/mission/mission.mp4"));
     return d;
   }();
-  return dir;
+  return runs[tag] = dir;
 }
 
 // Opens the sensor run's report in headless Chromium with check_page.mjs ARGS, which write what
 // the page showed to dir/NAME.tsv: the page opened without errors; returns that file's path.
 std::string drive_report(const std::string& args, const std::string& name) {
-  const std::string& dir = sensor_run();
+  const std::string dir = sensor_run(name);
   const std::string states = dir + "/" + name + ".tsv";
   const PageCheck page = check_page(dir + "/out/index.html", dir + "/" + name + ".png", args + " --states '" + states + "'", dir);
   INFO(page.json.substr(0, 3000));
@@ -247,7 +250,7 @@ TEST_CASE("timeline data: with an estimator each row ends with the knowledge err
 }
 
 TEST_CASE("report time control in headless Chromium: slider, plot click, switch link and URL fragment agree", "[browser]") {
-  const std::string& dir = sensor_run();
+  const std::string dir = sensor_run("states");
   const fs::path out = fs::path(dir) / "out";
   // Between two samples (the readout shows t = 2100), after the star tracker's long outage
   // (476 .. 2001 s), which holds the other actions' times: the readout shows both tracker states.
@@ -396,7 +399,7 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
 // in the page every 100 ms for 1.2 s, then the button clicked again to pause. (The short
 // mission's video lasts about 4.6 s at 1x: 0.3 s of it at 0.25x, then 2.4 s at 2x, stay inside it.)
 TEST_CASE("report time control in headless Chromium: play advances at the chosen speed, pause stops it", "[browser]") {
-  const std::string& dir = sensor_run();
+  const std::string dir = sensor_run("play");
   const fs::path out = fs::path(dir) / "out";
   const std::string text = slurp(drive_report("--play mission", "play"));
   INFO(text.substr(0, 3000));

@@ -212,22 +212,34 @@ struct FixedWheels {
 
   // X_dot: [I_RW] omega_dot = L - omega x H_B - G u_net, H_B = [I] omega + G (J Omega) (the same
   // as [I_RW] omega + G h_s, since [I] = [I_RW] + G J G^T), Omega_dot = u_net / J - G^T omega_dot.
+  // The 3 x N products are written out per wheel: as Eigen expressions GCC kept some of them
+  // (G^T omega_dot, [I_RW]^-1 v) as out-of-line calls per coefficient, a third of the step.
   [[gnu::always_inline]] State rate(const State& x, const VecN& u_s, const Vec3& L_B) const {
+    const int n = int(u_s.size());
     VecN u_net = u_s;
     if (has_friction)
-      for (int i = 0; i < u_net.size(); ++i) u_net[i] -= axial_friction(w, x.Omega[i]);
-    const Vec3 H_B = inertia.cwiseProduct(x.omega) + G * J.cwiseProduct(x.Omega);
-    const Vec3 omega_dot = I_RW_inv * (L_B - x.omega.cross(H_B) - G * u_net);
-    return {mrp_rate(x.sigma, x.omega), omega_dot, u_net.cwiseProduct(J_inv) - G.transpose() * omega_dot};
+      for (int i = 0; i < n; ++i) u_net[i] -= axial_friction(w, x.Omega[i]);
+    Vec3 H_B = inertia.cwiseProduct(x.omega), G_u = Vec3::Zero();
+    for (int i = 0; i < n; ++i) {
+      H_B += (J[i] * x.Omega[i]) * G.col(i);
+      G_u += u_net[i] * G.col(i);
+    }
+    const Vec3 v = L_B - x.omega.cross(H_B) - G_u;
+    const Vec3 omega_dot = I_RW_inv.col(0) * v[0] + I_RW_inv.col(1) * v[1] + I_RW_inv.col(2) * v[2];
+    State d{mrp_rate(x.sigma, x.omega), omega_dot, VecN(n)};
+    for (int i = 0; i < n; ++i)
+      d.Omega[i] = u_net[i] * J_inv[i] - (G(0, i) * omega_dot[0] + G(1, i) * omega_dot[1] + G(2, i) * omega_dot[2]);
+    return d;
+  }
+
+  [[gnu::always_inline]] static State shifted(const State& a, const State& k, double h) {
+    return State{a.sigma + h * k.sigma, a.omega + h * k.omega, a.Omega + h * k.Omega};
   }
 
   template <class Torque>
   WheelState rk4(const WheelState& x0, const WheelVec& u_s_dyn, double dt, Torque&& L) const {
     const State x{x0.sigma_BN, x0.omega_BN_B, x0.Omega};
     const VecN u_s = u_s_dyn;
-    auto shifted = [](const State& a, const State& k, double h) {
-      return State{a.sigma + h * k.sigma, a.omega + h * k.omega, a.Omega + h * k.Omega};
-    };
     const State k1 = rate(x, u_s, L(0, x.sigma));
     const State x2 = shifted(x, k1, 0.5 * dt);
     const State k2 = rate(x2, u_s, L(1, x2.sigma));
