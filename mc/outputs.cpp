@@ -57,22 +57,40 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
   return s;
 }
 
+std::vector<RunsColumn> runs_columns(const Campaign& c, Case kase) {
+  std::vector<RunsColumn> out{{RunsColumn::Kind::run, "run"}, {RunsColumn::Kind::seed, "seed"}};
+  const auto values = c.columns();
+  for (std::size_t i = 0; i < values.size(); ++i) out.push_back({RunsColumn::Kind::value, values[i], i});
+  for (Metric m : case_metrics_list(kase, c.mode_bounds, metric_scope(c.nominal)))
+    out.push_back({RunsColumn::Kind::metric, metric_info(m).name, 0, m});
+  for (std::size_t q = 0; q < c.requirements.size(); ++q)
+    out.push_back({RunsColumn::Kind::requirement, "req_" + c.requirements[q].metric, q});
+  out.push_back({RunsColumn::Kind::pass, "pass"});
+  out.push_back({RunsColumn::Kind::status, "status"});
+  return out;
+}
+
 void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows) {
-  const auto metrics = case_metrics_list(kase, c.mode_bounds, metric_scope(c.nominal));
-  o << "run,seed";
-  for (const auto& col : c.columns()) o << "," << col;
-  for (Metric m : metrics) o << "," << metric_info(m).name;
-  for (const Requirement& r : c.requirements) o << ",req_" << r.metric;
-  o << ",pass,status\n";
+  const std::vector<RunsColumn> columns = runs_columns(c, kase);
+  for (std::size_t k = 0; k < columns.size(); ++k) o << (k ? "," : "") << columns[k].name;
+  o << "\n";
   for (const RunRow& r : rows) {
-    o << r.run << "," << r.key;
-    for (double v : r.values) o << "," << format_double(v);
-    for (Metric m : metrics) {
-      o << ",";
-      if (auto v = r.metrics.get(m)) o << format_double(*v);
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      const RunsColumn& col = columns[k];
+      if (k) o << ",";
+      switch (col.kind) {
+        case RunsColumn::Kind::run: o << r.run; break;
+        case RunsColumn::Kind::seed: o << r.key; break;
+        case RunsColumn::Kind::value: o << format_double(r.values[col.index]); break;
+        case RunsColumn::Kind::metric:
+          if (auto v = r.metrics.get(col.metric)) o << format_double(*v);
+          break;
+        case RunsColumn::Kind::requirement: o << (r.req[col.index] ? 1 : 0); break;
+        case RunsColumn::Kind::pass: o << (r.pass ? 1 : 0); break;
+        case RunsColumn::Kind::status: o << status_name(r.metrics.status); break;
+      }
     }
-    for (bool b : r.req) o << "," << (b ? 1 : 0);
-    o << "," << (r.pass ? 1 : 0) << "," << status_name(r.metrics.status) << "\n";
+    o << "\n";
   }
 }
 

@@ -46,8 +46,19 @@ struct CampaignSummary {
 /// Reduced in run order from the rows.
 CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vector<RunRow>& rows);
 
-/// runs.csv: run,seed,<dispersed columns>,<metrics>,req_<name>...,pass,status. Shortest
-/// round-trip numbers; an undefined metric (not settled, run not ok) is an empty cell.
+/// One column of runs.csv, the one list of them (the CSV writer and the Python module's runs
+/// dictionary both walk it): its name and what of a row it holds.
+struct RunsColumn {
+  enum class Kind { run, seed, value, metric, requirement, pass, status } kind;
+  std::string name;
+  std::size_t index = 0;  // value: the dispersed column; requirement: the requirement
+  Metric metric{};        // metric
+};
+/// run, seed, the dispersed columns, the case's metrics, req_<name>..., pass, status.
+std::vector<RunsColumn> runs_columns(const Campaign& c, Case kase);
+
+/// runs.csv: the columns of runs_columns. Shortest round-trip numbers; an undefined metric (not
+/// settled, run not ok) is an empty cell.
 void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows);
 
 /// summary.csv: metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95. Metric

@@ -563,34 +563,30 @@ std::shared_ptr<PyCampaignResult> mc_py(const py::object& what, const std::strin
 
 py::dict runs_dict(const PyCampaignResult& r) {
   const auto& rows = r.rows;
+  const py::ssize_t n = py::ssize_t(rows.size());
   py::dict d;
-  py::array_t<long> run(py::ssize_t(rows.size()));
-  py::array_t<std::uint64_t> key(py::ssize_t(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) run.mutable_data()[i] = rows[i].run, key.mutable_data()[i] = rows[i].key;
-  d["run"] = run;
-  d["seed"] = key;
-  const auto columns = r.campaign->columns();
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    py::array_t<double> a(py::ssize_t(rows.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].values[c];
-    d[py::str(columns[c])] = a;
+  for (const RunsColumn& col : runs_columns(*r.campaign, r.kase)) {  // the columns of runs.csv, in its order
+    auto fill = [&](auto array, auto get) {
+      for (std::size_t i = 0; i < rows.size(); ++i) array.mutable_data()[i] = get(rows[i]);
+      d[py::str(col.name)] = array;
+    };
+    switch (col.kind) {
+      case RunsColumn::Kind::run: fill(py::array_t<long>(n), [](const RunRow& x) { return x.run; }); break;
+      case RunsColumn::Kind::seed: fill(py::array_t<std::uint64_t>(n), [](const RunRow& x) { return x.key; }); break;
+      case RunsColumn::Kind::value: fill(py::array_t<double>(n), [&](const RunRow& x) { return x.values[col.index]; }); break;
+      case RunsColumn::Kind::metric:
+        fill(py::array_t<double>(n), [&](const RunRow& x) { return x.metrics.get(col.metric).value_or(NAN); });
+        break;
+      case RunsColumn::Kind::requirement: fill(py::array_t<bool>(n), [&](const RunRow& x) { return bool(x.req[col.index]); }); break;
+      case RunsColumn::Kind::pass: fill(py::array_t<bool>(n), [](const RunRow& x) { return x.pass; }); break;
+      case RunsColumn::Kind::status: {
+        py::list status;
+        for (const auto& row : rows) status.append(status_name(row.metrics.status));
+        d[py::str(col.name)] = py::module_::import("numpy").attr("array")(status);
+        break;
+      }
+    }
   }
-  for (Metric m : case_metrics_list(r.kase, r.campaign->mode_bounds, metric_scope(r.campaign->nominal))) {  // the columns of write_runs_csv
-    py::array_t<double> a(py::ssize_t(rows.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].metrics.get(m).value_or(NAN);
-    d[py::str(metric_info(m).name)] = a;
-  }
-  for (std::size_t q = 0; q < r.campaign->requirements.size(); ++q) {
-    py::array_t<bool> a(py::ssize_t(rows.size()));
-    for (std::size_t i = 0; i < rows.size(); ++i) a.mutable_data()[i] = rows[i].req[q];
-    d[py::str("req_" + r.campaign->requirements[q].metric)] = a;
-  }
-  py::array_t<bool> pass(py::ssize_t(rows.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i) pass.mutable_data()[i] = rows[i].pass;
-  d["pass"] = pass;
-  py::list status;
-  for (const auto& row : rows) status.append(status_name(row.metrics.status));
-  d["status"] = py::module_::import("numpy").attr("array")(status);
   return d;
 }
 
