@@ -172,12 +172,6 @@ WheelVec WheelPlant::motor_torques(const Vec3& u_B, const WheelVec& Omega, bool&
   return DriveMath<Eigen::Dynamic>(w_, G_pinv_).motor_torques(u_B, Omega, saturated);
 }
 
-WheelVec WheelPlant::friction(const WheelVec& Omega) const {
-  WheelVec f(Omega.size());
-  for (int i = 0; i < Omega.size(); ++i) f[i] = axial_friction(w_, Omega[i]);
-  return f;
-}
-
 Vec3 WheelPlant::body_torque(const WheelVec& u_s, const WheelVec& Omega) const {
   return DriveMath<Eigen::Dynamic>(w_, G_pinv_).body_torque(u_s, Omega);
 }

@@ -86,8 +86,6 @@ class WheelPlant {
   /// +-max_speed gets no torque that would spin it faster (set to 0). saturated: any of the two.
   WheelVec motor_torques(const Vec3& u_B, const WheelVec& Omega, bool& saturated) const;
 
-  /// Axial friction torque: coulomb sign(Omega) + viscous Omega [N m].
-  WheelVec friction(const WheelVec& Omega) const;
   /// The torque the wheels apply to the body at the speeds Omega: -G_s (u_s - friction) [N m].
   Vec3 body_torque(const WheelVec& u_s, const WheelVec& Omega) const;
 
