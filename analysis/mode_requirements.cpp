@@ -71,7 +71,7 @@ struct Counted {
 
 ModeRequirementMetrics mode_requirement_metrics(const std::vector<Sample>& samples, const ModeBoundsSet& bounds) {
   ModeRequirementMetrics out;
-  std::array<Counted, 4> per_mode;
+  std::array<Counted, kModeCount> per_mode;
   double in_spec = 0.0, total = 0.0;
   std::size_t k = 0;  // the first sample of the span
   for (const ModeSpan& span : mode_spans(samples)) {

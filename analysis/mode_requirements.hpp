@@ -31,7 +31,7 @@ struct ModeBounds {
 ModeBounds default_mode_bounds(Mode m);
 
 /// Bounds per mode, indexed by the Mode value; a mode without bounds is not judged.
-using ModeBoundsSet = std::array<std::optional<ModeBounds>, 4>;
+using ModeBoundsSet = std::array<std::optional<ModeBounds>, kModeCount>;
 
 /// Time-weighted numbers of some counted time. Everything but counted_s is nullopt when no time
 /// was counted.
@@ -54,7 +54,7 @@ struct ModeWindow {
 
 struct ModeRequirementMetrics {
   std::vector<ModeWindow> windows;          // every window of a mode with bounds, in time order
-  std::array<PointingStats, 4> modes;       // per mode (by Mode value), over all its windows
+  std::array<PointingStats, kModeCount> modes;       // per mode (by Mode value), over all its windows
   std::optional<double> in_spec_fraction;   // over the counted time of every mode with bounds
 };
 

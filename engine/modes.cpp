@@ -5,7 +5,13 @@
 #include "scenario.hpp"
 
 namespace marsadcs {
-namespace {
+
+// The rows' reference-frame functions (each row names its own).
+#define MARSADCS_MODE_ROW(id, number, name, label, short_label, banner, legend, frame, description, red, green, \
+                          blue, reference, cue, cue_label)                                                      \
+  Reference reference(const ReferenceContext& ctx, const OrbitPoint& lmo_t, double t);
+#include "marsadcs/modes.def"
+#undef MARSADCS_MODE_ROW
 
 Reference sun_row(const ReferenceContext&, const OrbitPoint&, double) { return sun_reference(); }
 
@@ -17,18 +23,25 @@ Reference gmo_row(const ReferenceContext& ctx, const OrbitPoint& lmo_t, double t
   return gmo_reference(lmo_t, ctx.gmo.at(t), ctx.s.modes.gmo_secondary_axis, t);
 }
 
+// The row of Mode::none names this function; the table holds nullptr for it (no reference).
+Reference no_reference(const ReferenceContext&, const OrbitPoint&, double) {
+  MARSADCS_DEMAND(false, "no_reference is never called: its row's reference is nullptr");
+  return {};
+}
+
+namespace {
+using ReferenceFunction = Reference (*)(const ReferenceContext&, const OrbitPoint&, double);
+ReferenceFunction reference_or_null(ReferenceFunction f) { return f == &no_reference ? nullptr : f; }
 }  // namespace
 
 const std::vector<ModeInfo>& mode_table() {
   static const std::vector<ModeInfo> table{
-      {Mode::sun, "sun", "Sun pointing", "Sun", "SUN POINTING", "sun", "R_s",
-       "b3 (solar array normal) towards the Sun +n2, b1 along -n1", {240, 160, 32}, sun_row},
-      {Mode::nadir, "nadir", "Nadir pointing", "Nadir", "NADIR POINTING", "nadir", "R_n",
-       "b1 (sensors) towards nadir, b2 along the velocity", {32, 156, 196}, nadir_row},
-      {Mode::gmo, "gmo", "GMO pointing", "GMO", "GMO COMM POINTING", "gmo (comm)", "R_c",
-       "-b1 (antenna) towards the GMO craft", {196, 72, 200}, gmo_row},
-      {Mode::none, "none", "Torque-free", "none", "NO CONTROL (torque-free)", "none", "N",
-       "no reference (N itself) and no control torque", {140, 140, 140}, nullptr},
+#define MARSADCS_MODE_ROW(id, number, name, label, short_label, banner, legend, frame, description, red, green, \
+                          blue, reference, cue, cue_label)                                                      \
+  {Mode::id, name, label, short_label, banner, legend, frame, description, {red, green, blue},                  \
+   reference_or_null(reference), PointingCue::cue, cue_label},
+#include "marsadcs/modes.def"
+#undef MARSADCS_MODE_ROW
   };
   return table;
 }

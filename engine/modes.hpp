@@ -1,9 +1,10 @@
 #pragma once
 /// The one table of pointing modes. Every layer (engine, CSV, plots, frames, HUD, report, command
-/// line) reads a mode's spelling, labels, colour and reference frame from this table, so adding a
-/// pointing mode means: an enum value, its row in mode_table() (engine/modes.cpp), and its reference-frame function
-/// (see the README's "Layout" section). The mission's switching logic (Table 2 of the paper) is
-/// the one place that chooses among the modes by rule.
+/// line, the plug-in header) reads a mode's number, spelling, labels, colour, reference frame and
+/// pointing cue from its row in include/marsadcs/modes.def, so adding a pointing mode means: its
+/// row there and its reference-frame function (see the README's "Adding a pointing mode"). The
+/// mission's switching logic (Table 2 of the paper, select_mode) is the one place that chooses
+/// among the modes by rule.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -23,6 +24,14 @@ struct ReferenceContext {
   const Orbit& gmo;
 };
 
+/// What the 3D frames draw from the craft while a mode is active (the engine draws nothing: the
+/// renderer reads this).
+enum class PointingCue {
+  none,           // nothing beyond the body and reference axes
+  line_to_gmo,    // the line of sight to the GMO craft
+  line_to_nadir,  // the line from the craft down to the ground
+};
+
 /// One row of the mode table. Strings are plain UTF-8 (no markup).
 struct ModeInfo {
   Mode mode;
@@ -37,6 +46,8 @@ struct ModeInfo {
   /// The reference frame at time t [s] with the LMO craft at lmo_t; nullptr for Mode::none
   /// (no reference: the torque-free case tracks N and commands no torque).
   Reference (*reference)(const ReferenceContext& ctx, const OrbitPoint& lmo_t, double t);
+  PointingCue cue;        // what the frames draw from the craft
+  const char* cue_label;  // the cue's label in the close-up ("" for none)
 };
 
 /// Every mode, pointing modes first in report order, none last.

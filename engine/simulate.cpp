@@ -75,8 +75,6 @@ std::vector<SwitchEvent> locate_switches(const Scenario& s, double t0, double t1
 
 namespace {
 
-// The plug-in ABI's mode numbers are the enum's.
-static_assert(int(Mode::none) == 0 && int(Mode::sun) == 1 && int(Mode::nadir) == 2 && int(Mode::gmo) == 3);
 
 // What the control law is given beyond the truth: with an estimator the state it acts on, and
 // for a plug-in of ABI 2 the filter and the wheels (each null when the scenario has none).

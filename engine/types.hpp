@@ -7,6 +7,7 @@
 /// Names: sigma_BN is the MRP of B relative to N; omega_BN_B is B's rate relative to N in B
 /// components; dcm_BN is [BN], which maps N components to B components; r_LMO_N is a position in N.
 /// Units inside the engine: km, s, rad, rad/s, kg m^2, N m.
+#include <cstddef>
 #include <Eigen/Dense>
 #include <stdexcept>
 #include <string>
@@ -20,8 +21,19 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
 /// Pointing mode of the LMO craft (Table 2 of the paper). None: no reference (torque-free case).
-/// Each value has one row in the mode table (engine/modes.hpp): spelling, labels, colour, frame.
-enum class Mode { none = 0, sun = 1, nadir = 2, gmo = 3 };
+/// One value per row of the mode table (include/marsadcs/modes.def, read by engine/modes.hpp),
+/// numbered as the plug-in header's enum marsadcs_mode (ControlInput.mode) from the same rows.
+#define MARSADCS_MODE_ROW(id, number, ...) id = number,
+enum class Mode {
+#include "marsadcs/modes.def"
+};
+#undef MARSADCS_MODE_ROW
+/// How many modes the table has (the Mode values are 0 .. kModeCount - 1).
+#define MARSADCS_MODE_ROW(...) +1
+constexpr std::size_t kModeCount = 0
+#include "marsadcs/modes.def"
+    ;
+#undef MARSADCS_MODE_ROW
 
 /// The mode's CSV spelling from the mode table ("sun", ..., "none").
 const char* mode_name(Mode m);

@@ -304,7 +304,7 @@ void read_mode_bounds(Campaign& c, const CampaignReader& rd, const std::string& 
 
 // The two requirements of every mode with bounds, in mode table order: the shares within the
 // accuracy and the stability bound, each at least accuracy_fraction.
-void add_mode_requirements(Campaign& c, const std::array<int, 4>& lines) {
+void add_mode_requirements(Campaign& c, const std::array<int, kModeCount>& lines) {
   for (Mode m : pointing_modes())
     if (const auto& b = c.mode_bounds[std::size_t(m)])
       for (ModeMetric k : {ModeMetric::accuracy_fraction, ModeMetric::stability_fraction})
@@ -414,7 +414,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
     std::vector<std::string> names;
     for (const MetricInfo& m : metric_table())
       if ((mission || !m.mission_only) && m.mode == Mode::none && !m.windowed) names.push_back(m.name);
-    std::array<int, 4> mode_lines{};
+    std::array<int, kModeCount> mode_lines{};
     const toml::node* mission_table = nullptr;
     for (auto&& [k, node] : *t) {
       const std::string key(k.str());

@@ -256,7 +256,7 @@ py::array vector_view(const py::object& self, Vec3 Sample::*field) {
 // The mode column as NumPy unicode strings, filled in C++ (one pass, no Python object per sample).
 py::array mode_column(const std::vector<Sample>& samples) {
   std::size_t width = 1;
-  for (Mode m : {Mode::none, Mode::sun, Mode::nadir, Mode::gmo}) width = std::max(width, std::strlen(mode_name(m)));
+  for (const ModeInfo& row : mode_table()) width = std::max(width, std::strlen(row.name));
   py::array a(py::dtype("<U" + std::to_string(width)), std::vector<py::ssize_t>{py::ssize_t(samples.size())});
   auto* out = static_cast<char32_t*>(a.mutable_data());
   std::memset(out, 0, samples.size() * width * sizeof(char32_t));

@@ -45,3 +45,16 @@ add_dependencies(marsadcs_tests marsadcs_example_pd marsadcs_example_pid)
 target_compile_definitions(marsadcs_tests PRIVATE
   MARSADCS_EXAMPLES_DIR="${CMAKE_BINARY_DIR}/examples/controllers"
   MARSADCS_TEST_PLUGINS_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins")
+# A fifth pointing mode (inertial hold) added in a test build through exactly its two places: its
+# row (tests/modes/inertial_hold.def, read after the paper's rows of include/marsadcs/modes.def)
+# and its reference function (tests/modes/inertial_hold.cpp). The engine is compiled a second
+# time for it, so the whole program sees one Mode enum.
+get_target_property(MARSADCS_ENGINE_SOURCES marsadcs_engine SOURCES)
+add_library(marsadcs_engine_fifth_mode STATIC ${MARSADCS_ENGINE_SOURCES} modes/inertial_hold.cpp)
+target_include_directories(marsadcs_engine_fifth_mode PUBLIC ${MARSADCS_ROOT} ${MARSADCS_ROOT}/include)
+target_link_libraries(marsadcs_engine_fifth_mode PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_compile_definitions(marsadcs_engine_fifth_mode PUBLIC
+  MARSADCS_EXTRA_MODE_ROWS="${CMAKE_CURRENT_SOURCE_DIR}/modes/inertial_hold.def")
+add_executable(marsadcs_fifth_mode_tests modes/test_fifth_mode.cpp)
+target_link_libraries(marsadcs_fifth_mode_tests PRIVATE marsadcs_engine_fifth_mode Catch2::Catch2WithMain)
+catch_discover_tests(marsadcs_fifth_mode_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPERTIES TIMEOUT 600)

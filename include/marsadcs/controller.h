@@ -33,12 +33,20 @@ extern "C" {
 #define MARSADCS_CONTROLLER_ABI 2
 #define MARSADCS_MAX_WHEELS 8
 
+/* The pointing modes, as numbered in ControlInput.mode: one constant per row of marsadcs/modes.def
+ * (MARSADCS_MODE_none, MARSADCS_MODE_sun, ...). */
+#define MARSADCS_MODE_ROW(id, number, ...) MARSADCS_MODE_##id = number,
+enum marsadcs_mode {
+#include "modes.def"
+};
+#undef MARSADCS_MODE_ROW
+
 typedef struct {
   /* ABI 1. With [sensors] (an estimator) the attitude and rates here are what the craft knows:
    * sigma_BN the MEKF's estimate, omega_BN_B the gyro reading minus the estimated bias, and the
    * errors computed from those; without, the truth (the paper's controller). */
   double t, dt;                      /* s: time of this step, step length */
-  int mode;                          /* 0 none, 1 sun, 2 nadir, 3 gmo */
+  int mode;                          /* enum marsadcs_mode (MARSADCS_MODE_sun, ...) */
   double sigma_BN[3], omega_BN_B[3]; /* MRP; rad/s in B */
   double sigma_BR[3], omega_BR_B[3]; /* errors to the active reference */
   double omega_RN_B[3];              /* reference rate, in B */

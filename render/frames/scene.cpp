@@ -260,11 +260,17 @@ void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
   add_arrow(sc, ArrowRole::sun, -1, glm::vec3(0, mars_radius_ * 1.25f, 0),
             glm::vec3(0, mars_radius_ * 2.6f, 0), rgba(palette::sunlight), 0.09f, false);
   sc.labels.push_back({glm::vec3(0, mars_radius_ * 2.75f, 0), "to Sun (n2)", rgba(palette::sunlight), 18, false, true});
-  // Pointing cues: LMO -> GMO line of sight (comm) or the nadir line.
-  if (x.mode == Mode::gmo)
-    sc.lines.push_back({{r_lmo, r_gmo}, {rgba(mode_color(Mode::gmo))}, 2.5f, 0.0f, true});
-  if (x.mode == Mode::nadir)
-    sc.lines.push_back({{r_lmo, glm::normalize(r_lmo) * mars_radius_}, {rgba(mode_color(Mode::nadir))}, 3.0f, 0.0f, true});
+  // The active mode's pointing cue (its row in the mode table): the whole LMO -> GMO line of
+  // sight, or the nadir line down to the ground.
+  switch (mode_info(x.mode).cue) {
+    case PointingCue::none: break;
+    case PointingCue::line_to_gmo:
+      sc.lines.push_back({{r_lmo, r_gmo}, {rgba(mode_color(x.mode))}, 2.5f, 0.0f, true});
+      break;
+    case PointingCue::line_to_nadir:
+      sc.lines.push_back({{r_lmo, glm::normalize(r_lmo) * mars_radius_}, {rgba(mode_color(x.mode))}, 3.0f, 0.0f, true});
+      break;
+  }
   // The nanosat (enlarged), its marker and body triad (none in a gap of an imported attitude).
   const float s = craft_scale_overview();
   if (has_attitude(x)) {
@@ -302,7 +308,7 @@ void SceneBuilder::add_closeup(Scene& sc, std::size_t i) const {
   for (int k = 0; k < 3 && has_attitude(x); ++k) {
     add_arrow(sc, ArrowRole::body, k, r_lmo, r_lmo + len * b[k], rgba(axis_color(k)), 0.05f * s, false);
     sc.labels.push_back({r_lmo + (len + 0.35f * s) * b[k], std::string{'b', char('1' + k)}, rgba(axis_color(k)), 18});
-    if (x.mode != Mode::none) {
+    if (mode_info(x.mode).reference) {
       const Rgb c = axis_color(k);
       const glm::vec4 light(glm::mix(glm::vec3(rgba(c)), glm::vec3(1), 0.35f), 0.6f);
       add_arrow(sc, ArrowRole::reference, k, r_lmo, r_lmo + len * r[k], light, 3.0f, true);
@@ -313,15 +319,22 @@ void SceneBuilder::add_closeup(Scene& sc, std::size_t i) const {
   const glm::vec3 sun_tip = r_lmo + 3.6f * s * sc.sun_dir;
   sc.lines.push_back({{r_lmo, sun_tip}, {rgba(palette::sunlight, 0.9f)}, 2.0f, 0.25f * s, true});
   sc.labels.push_back({sun_tip, "Sun", rgba(palette::sunlight), 14});
-  if (x.mode == Mode::gmo) {
-    const glm::vec3 tip = r_lmo + 4.2f * s * glm::normalize(r_gmo - r_lmo);
-    sc.lines.push_back({{r_lmo, tip}, {rgba(mode_color(Mode::gmo))}, 3.0f, 0.0f, true});
-    sc.labels.push_back({tip, "to GMO", rgba(mode_color(Mode::gmo)), 14});
-  }
-  if (x.mode == Mode::nadir) {
-    const glm::vec3 ground = glm::normalize(r_lmo) * mars_radius_;
-    sc.lines.push_back({{r_lmo, ground}, {rgba(mode_color(Mode::nadir))}, 3.0f, 0.0f, true});
-    sc.labels.push_back({r_lmo - 4.2f * s * glm::normalize(r_lmo), "nadir", rgba(mode_color(Mode::nadir)), 14});
+  const ModeInfo& row = mode_info(x.mode);
+  const glm::vec4 cue_color = rgba(mode_color(x.mode));
+  switch (row.cue) {
+    case PointingCue::none: break;
+    case PointingCue::line_to_gmo: {
+      const glm::vec3 tip = r_lmo + 4.2f * s * glm::normalize(r_gmo - r_lmo);
+      sc.lines.push_back({{r_lmo, tip}, {cue_color}, 3.0f, 0.0f, true});
+      sc.labels.push_back({tip, row.cue_label, cue_color, 14});
+      break;
+    }
+    case PointingCue::line_to_nadir: {
+      const glm::vec3 ground = glm::normalize(r_lmo) * mars_radius_;
+      sc.lines.push_back({{r_lmo, ground}, {cue_color}, 3.0f, 0.0f, true});
+      sc.labels.push_back({r_lmo - 4.2f * s * glm::normalize(r_lmo), row.cue_label, cue_color, 14});
+      break;
+    }
   }
   if (has_attitude(x)) {
     add_star_tracker(sc, i);
