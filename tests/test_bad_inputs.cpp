@@ -17,11 +17,7 @@
 
 namespace fs = std::filesystem;
 using namespace marsadcs;
-using marsadcs::test::CliResult;
-using marsadcs::test::entries_in;
-using marsadcs::test::fresh_dir;
-using marsadcs::test::run_marsadcs;
-using marsadcs::test::slurp;
+using namespace marsadcs::test;
 
 namespace {
 

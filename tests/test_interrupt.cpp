@@ -17,10 +17,7 @@
 
 #include "process_util.hpp"
 
-using marsadcs::test::file_contains;
-using marsadcs::test::spawn_marsadcs;
-using marsadcs::test::wait_for_event;
-using marsadcs::test::wait_for_exit;
+using namespace marsadcs::test;
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

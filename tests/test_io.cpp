@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <sstream>
 
+#include "refusal_util.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 
@@ -34,12 +35,7 @@ void check_same(const Scenario& a, const Scenario& b) {
 }
 
 std::string error_of(const std::string& toml) {
-  try {
-    parse_scenario(toml, "test.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return test::refusal_of([&] { parse_scenario(toml, "test.toml"); });
 }
 }  // namespace
 
@@ -117,14 +113,7 @@ TEST_CASE("trajectory CSV errors name the line and column", "[io]") {
   const std::string header = trajectory_csv_header() + "\n";
   std::string good = "0,sun";
   for (int i = 0; i < 21; ++i) good += ",0.5";
-  auto err = [](const std::string& text) {
-    try {
-      parse_trajectory_csv(text, "x.csv");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
+  auto err = [](const std::string& text) { return test::refusal_of([&] { parse_trajectory_csv(text, "x.csv"); }); };
   CHECK(err(header + good + "\n") == "(no error)");
   CHECK_THAT(err(""), Catch::Contains("empty"));
   CHECK_THAT(err(header), Catch::Contains("no data rows"));

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "refusal_util.hpp"
 #include "engine/actuators/wheels.hpp"
 #include "engine/scenario.hpp"
 #include "engine/simulate.hpp"
@@ -108,6 +109,15 @@ Scenario wheel_scenario(double dt) {
   Scenario s = paper_scenario();
   s.wheels = pyramid();
   s.dt = dt;
+  validate(s);
+  return s;
+}
+
+// The pyramid at 5000 rpm (83 % of max_speed) with thrusters: unloading begins at once.
+Scenario unloading_scenario() {
+  Scenario s = wheel_scenario(1.0);
+  s.wheels->speed0.setConstant(4, 5000 * kRadPerSecPerRpm);
+  s.momentum = MomentumUnloading{0.8, 0.2, 5e-3, 0.15, 70};
   validate(s);
   return s;
 }
@@ -238,10 +248,7 @@ TEST_CASE("wheels: viscous friction dissipates c Omega^2 and keeps H_N, for 3 an
 }
 
 TEST_CASE("wheels: unloading keeps the wheels below start and spends propellant", "[engine]") {
-  Scenario s = wheel_scenario(1.0);
-  s.wheels->speed0.setConstant(4, 5000 * kRadPerSecPerRpm);  // 83% of max: unloading at once
-  s.momentum = MomentumUnloading{0.8, 0.2, 5e-3, 0.15, 70};
-  validate(s);
+  const Scenario s = unloading_scenario();
   const Trajectory tr = simulate(s, Case::full_mission());
   REQUIRE(tr.wheels.size() == tr.samples.size());
   REQUIRE(tr.wheels.front().unloading);
@@ -274,14 +281,9 @@ max_speed = 6000
 speed0 = [0, 100, -100, 0]
 )";
 
-// The error message of parsing text, "" when it parses.
+// The error message of parsing text, "(no error)" when it parses.
 std::string refusal(const std::string& text) {
-  try {
-    parse_scenario(text, "w.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return test::refusal_of([&] { parse_scenario(text, "w.toml"); });
 }
 
 }  // namespace
@@ -386,10 +388,7 @@ TEST_CASE("wheels: the campaign metrics peak wheel speed, unloads and propellant
   // max_speed; the unloading phases as rising edges of the unloading flag; the propellant as
   // the thrusters' couple (thruster_torque on every body axis whose wheel momentum is non-zero)
   // over arm isp g0, held over each unloading step.
-  Scenario s = wheel_scenario(1.0);
-  s.wheels->speed0.setConstant(4, 5000 * kRadPerSecPerRpm);  // 83 % of max: unloading at once
-  s.momentum = MomentumUnloading{0.8, 0.2, 5e-3, 0.15, 70};
-  validate(s);
+  const Scenario s = unloading_scenario();
   const Trajectory tr = simulate(s, Case::full_mission());
   const RunMetrics m = measure_run(Case::full_mission(), tr, s);
   double peak = 0.0, grams = 0.0;
