@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "refusal_util.hpp"
 #include "cli_run.hpp"
 #include "engine/modes.hpp"
 #include "engine/orbit.hpp"
@@ -26,19 +27,9 @@ namespace {
 const std::string kHeader = "metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95\n";
 const std::string kRow = "settle_s,320.5,12.25,290,291,295,320,341,350,352,100,,\n";
 
-// The InputError message of parse(), or "(accepted)".
-template <class F>
-std::string message_of(F&& parse) {
-  try {
-    parse();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
 
 std::string refusal(const std::string& text) {
-  return message_of([&] { parse_summary_csv(text, "s.csv"); });
+  return test::refusal_of([&] { parse_summary_csv(text, "s.csv"); });
 }
 
 }  // namespace
@@ -193,7 +184,7 @@ std::string aem_with(const std::string& data, int stop_s = 100) {
 }
 
 std::string aem_refusal(const std::string& text) {
-  return message_of([&] { parse_aem(text, "r.aem"); });
+  return test::refusal_of([&] { parse_aem(text, "r.aem"); });
 }
 
 }  // namespace
@@ -242,7 +233,7 @@ TEST_CASE("ccsds: AEM rates beyond 1e6 deg/s and hexadecimal numbers refused at 
   const std::string deriv = "COMMENT DERIV\n2030-01-01T00:00:00 0 0 0 1 0 0 0 0\n2030-01-01T00:01:40 0 0 0 1 1e308 0 0 0\n";
   CHECK_THAT(aem_refusal(aem_with(deriv)), Catch::StartsWith("r.aem:18: quaternion derivative gives a rate of"));
   // A rate within the bound is read (1e5 deg/s), a hexadecimal quaternion component is not.
-  CHECK(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 1e5 0 0\n")) == "(accepted)");
+  CHECK(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 1e5 0 0\n")) == "(no error)");
   CHECK(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 0x1p0 0 0 0\n")) ==
         "r.aem:17: field 5: '0x1p0' is not a finite decimal number");
 }
