@@ -1,6 +1,6 @@
 #pragma once
 /// Scenario files as TOML tables, for readers that change a scenario before it is read (a
-/// campaign disperses any numeric key, io/campaign_toml.hpp). The text -> table -> Scenario path
+/// campaign disperses any numeric key, mc/campaign.hpp). The text -> table -> Scenario path
 /// is the one load_scenario takes, so a changed table gets the same checks and messages.
 #include <string>
 #include <string_view>
@@ -8,6 +8,7 @@
 #include <toml++/toml.h>
 
 #include "engine/scenario.hpp"
+#include "io/scenario_keys.hpp"
 
 namespace marsadcs {
 
@@ -18,8 +19,20 @@ toml::table parse_scenario_toml(std::string_view text, const std::string& source
 /// The campaign sections ([dispersions], [requirements]) are skipped. With checked_plugin, the
 /// table's [control] plug-in is that one, read and loaded already (a campaign's draws change
 /// numbers only): it is not read, hashed or loaded again.
+/// With draft, also the draft it came from (for scenario_from_draft).
 Scenario scenario_from_table(const toml::table& root, const std::string& source,
-                             const ControlPlugin* checked_plugin = nullptr);
+                             const ControlPlugin* checked_plugin = nullptr, ScenarioDraft* draft = nullptr);
+
+/// Sets the key of row on the draft to values in the file's units (the numbers of a number,
+/// [x, y, z] or per-wheel list; an axes value 3 a row), with the row's own checks: what a
+/// campaign's draw changes. A message has no line (the value is not in a file).
+void set_scenario_key(ScenarioDraft& d, const ScenarioKey& row, const std::vector<double>& file_values,
+                      const std::string& source);
+
+/// The scenario of a draft from scenario_from_table whose values changed through
+/// set_scenario_key: the values derived across keys, then every physical check of the reader
+/// (the plug-in taken as checked already); InputError "SOURCE: key: ...".
+Scenario scenario_from_draft(ScenarioDraft d, const std::string& source);
 
 /// True for the sections only `marsadcs mc` reads.
 bool is_campaign_section(const std::string& section);

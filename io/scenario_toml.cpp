@@ -9,15 +9,16 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <set>
+#include <functional>
 #include <sstream>
 #include <toml++/toml.h>
 #include <vector>
 
 #include "io/files.hpp"
 #include "io/sha256.hpp"
-#include "io/ccsds.hpp"
+#include "io/scenario_keys.hpp"
+#include "engine/actuators/wheels.hpp"
+#include "engine/estimation/mekf.hpp"
 
 namespace marsadcs {
 
@@ -85,27 +86,27 @@ std::string params_text(const toml::table& t) {
   return out;
 }
 
-// Allowed keys per table, in file order, for "unknown key" messages and suggestions.
-const std::map<std::string, std::vector<std::string>> kKeys = {
-    {"mars", {"mu", "radius"}},
-    {"lmo", {"radius", "altitude", "inclination", "raan", "theta0"}},
-    {"gmo", {"radius", "altitude", "inclination", "raan", "theta0"}},
-    {"spacecraft", {"inertia", "sigma0", "omega0"}},
-    {"control", {"decay_time", "damping", "K", "P", "plugin", "plugin_sha256", "params", "step_timeout"}},
-    {"modes", {"comm_angle", "gmo_secondary_axis"}},
-    {"simulation", {"dt", "mission_duration", "mode_duration", "epoch"}},
-    {"actuators", {"max_torque"}},
-    {"environment", {"gravity_gradient", "torque"}},
-    {"wheels", {"axes", "inertia", "max_torque", "max_speed", "speed0", "coulomb_friction", "viscous_friction"}},
-    {"momentum", {"start", "stop", "thruster_torque", "arm", "isp"}},
-    {"sensors", {"seed", "run", "gyro", "star_tracker"}},
-    {"sensors.gyro", {"rate", "arw", "rrw", "bias0"}},
-    {"sensors.star_tracker", {"rate", "noise", "boresight", "sun_exclusion", "mars_exclusion"}},
-    {"estimation", {"filter", "sigma0_deg", "bias_sigma0"}},
-};
+// The keys of [section] in the table's order, then its sub-tables' names ([sensors] gyro).
+std::vector<std::string> allowed_keys(const std::string& section) {
+  std::vector<std::string> keys;
+  for (const ScenarioKey& k : scenario_keys())
+    if (k.section == section) keys.emplace_back(k.key);
+  for (const ScenarioSection& sub : scenario_sections())
+    if (sub.name.size() > section.size() && sub.name.substr(0, section.size() + 1) == section + ".")
+      keys.emplace_back(sub.name.substr(section.size() + 1));
+  return keys;
+}
 
-// Sections that sit inside another ([sensors.gyro] in [sensors]): read by read_sensors.
-bool is_sub_section(const std::string& section) { return section.find('.') != std::string::npos; }
+// Every section name, sorted (the order of the messages' lists); top: only [a], not [a.b].
+std::vector<std::string> sections_in_order(bool top = false) {
+  std::vector<std::string> names;
+  for (const ScenarioSection& sec : scenario_sections())
+    if (!top || sec.name.find('.') == std::string_view::npos) names.emplace_back(sec.name);
+  std::sort(names.begin(), names.end());
+  return names;
+}
+std::vector<std::string> top_sections() { return sections_in_order(true); }
+
 
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> d(b.size() + 1);
@@ -218,280 +219,150 @@ class Reader {
 
 namespace {
 
-// [wheels] and [momentum] into the scenario: every count against the axes' at the key's line,
-// each non-zero axis normalised, rpm converted to rad/s (here only, and back in the writer).
-void read_wheels(const toml::table& root, const Reader& rd, Scenario& s) {
-  if (const toml::node* m = root.get("momentum"); m && m->is_table()) {
-    const toml::table& t = *m->as_table();
-    for (const char* key : {"thruster_torque", "arm", "isp"})
-      if (!t.contains(key))
-        rd.fail(t.source(), std::string("momentum: missing key '") + key +
-                                "' (give start, stop, thruster_torque [N m], arm [m] and isp [s])");
-    MomentumUnloading u;
-    auto get = [&](const char* key, double& out) {
-      if (const toml::node* n = t.get(key)) out = rd.number(*n, std::string("momentum.") + key);
-    };
-    get("start", u.start);
-    get("stop", u.stop);
-    get("thruster_torque", u.thruster_torque);
-    get("arm", u.arm);
-    get("isp", u.isp);
-    s.momentum = u;
+// The value of a row's key as the file gives it, numbers in engine units (the file's times the
+// row's scale); lines gets the line of each row of an axes value.
+KeyValue read_value(const ScenarioKey& row, const toml::node& n, const Reader& rd, const std::string& full,
+                    std::vector<int>& lines) {
+  KeyValue v;
+  auto scaled = [&](double x) { return x * row.scale; };
+  switch (row.type) {
+    case KeyType::number: v.numbers = {scaled(rd.number(n, full))}; break;
+    case KeyType::vec3: {
+      const Vec3 x = rd.vec3(n, full) * row.scale;
+      v.numbers = {x[0], x[1], x[2]};
+      break;
+    }
+    case KeyType::numbers:
+      for (double x : rd.numbers(n, full)) v.numbers.push_back(scaled(x));
+      break;
+    case KeyType::axes: {
+      const toml::array* rows = n.as_array();
+      if (!rows || rows->empty() || !rows->get(0)->is_array())
+        rd.fail(n.source(), full + ": must be an array of spin axes, one [x, y, z] row a wheel, got " + rd.type_name(n));
+      if (rows->size() < 3 || rows->size() > size_t(kMaxWheels))
+        rd.fail(n.source(), full + ": give 3 to " + std::to_string(kMaxWheels) + " wheels (one row a wheel), got " +
+                                std::to_string(rows->size()));
+      for (size_t i = 0; i < rows->size(); ++i) {
+        const toml::node& r = *rows->get(i);
+        const Vec3 g = rd.vec3(r, full + "[" + std::to_string(i) + "]") * row.scale;
+        v.numbers.insert(v.numbers.end(), {g[0], g[1], g[2]});
+        lines.push_back(int(r.source().begin.line));
+      }
+      break;
+    }
+    case KeyType::whole: {
+      const double x = rd.number(n, full);
+      if (!n.is_integer() || x < 0 || x > 9007199254740992.0)
+        rd.fail(n.source(), full + ": must be a whole number in [0, 2^53]");
+      v.whole = std::uint64_t(x);
+      break;
+    }
+    case KeyType::boolean: v.flag = rd.boolean(n, full); break;
+    case KeyType::string:
+    case KeyType::path: v.text = rd.string(n, full); break;
+    case KeyType::table: {
+      const toml::table* t = n.as_table();
+      if (!t) rd.fail(n.source(), full + ": must be a table written [" + full + "], got " + rd.type_name(n));
+      v.text = params_text(*t);
+      break;
+    }
   }
-  const toml::node* node = root.get("wheels");
-  if (!node || !node->is_table()) return;
-  const toml::table& t = *node->as_table();
-  for (const char* key : {"axes", "inertia", "max_torque", "max_speed"})
-    if (!t.contains(key))
-      rd.fail(t.source(), std::string("wheels: missing key '") + key +
-                              "' (give axes, inertia [kg m^2], max_torque [N m] and max_speed [rpm])");
-  Wheels w;
-  const toml::node& axes = *t.get("axes");
-  const toml::array* rows = axes.as_array();
-  if (!rows || rows->empty() || !rows->get(0)->is_array())
-    rd.fail(axes.source(), "wheels.axes: must be an array of spin axes, one [x, y, z] row a wheel, got " +
-                               rd.type_name(axes));
-  if (rows->size() < 3 || rows->size() > size_t(kMaxWheels))
-    rd.fail(axes.source(), "wheels.axes: give 3 to " + std::to_string(kMaxWheels) + " wheels (one row a wheel), got " +
-                               std::to_string(rows->size()));
-  const int n = int(rows->size());
-  w.G_s.resize(3, n);
-  for (int i = 0; i < n; ++i) {
-    const std::string key = "wheels.axes[" + std::to_string(i) + "]";
-    const toml::node& row = *rows->get(size_t(i));
-    const Vec3 g = rd.vec3(row, key);
-    const double len = g.stableNorm();
-    if (!(len > 1e-9))
-      rd.fail(row.source(), key + ": the spin axis of wheel " + std::to_string(i + 1) + " has zero length; give its direction in B");
-    w.G_s.col(i) = g / len;
-  }
-  auto per_wheel = [&](const char* key, WheelVec& out, double scale, double fill) {
-    const std::string full = std::string("wheels.") + key;
-    const toml::node* v = t.get(key);
-    out.setConstant(n, fill);
-    if (!v) return;
-    const std::vector<double> values = rd.numbers(*v, full);
-    if (values.size() != 1 && int(values.size()) != n)
-      rd.fail(v->source(), full + ": gives " + std::to_string(values.size()) + " values for " + std::to_string(n) +
-                               " wheels (wheels.axes has " + std::to_string(n) + " rows); give one value or " +
-                               std::to_string(n));
-    for (int i = 0; i < n; ++i) out[i] = values[values.size() == 1 ? 0 : size_t(i)] * scale;
-  };
-  per_wheel("inertia", w.J_s, 1.0, 0.0);
-  per_wheel("speed0", w.speed0, kRadPerSecPerRpm, 0.0);
-  auto get = [&](const char* key, double& out, double scale) {
-    if (const toml::node* v = t.get(key)) out = rd.number(*v, std::string("wheels.") + key) * scale;
-  };
-  get("max_torque", w.max_torque, 1.0);
-  get("max_speed", w.max_speed, kRadPerSecPerRpm);
-  get("coulomb_friction", w.coulomb_friction, 1.0);
-  get("viscous_friction", w.viscous_friction, 1.0);
-  s.wheels = w;
+  return v;
 }
 
-// [sensors] with its sub-tables [sensors.gyro] and [sensors.star_tracker], and [estimation]: the
-// files' units (deg/h, arcsec, deg) converted to the engine's here only (and back in the writer).
-void read_sensors(const toml::table& root, const Reader& rd, Scenario& s) {
-  // Every key of a table known, with its line.
-  auto known_keys = [&](const toml::table& t, const std::string& section) {
-    const std::vector<std::string>& allowed = kKeys.at(section);
-    for (auto&& [k, node] : t) {
-      const std::string key(k.str());
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        rd.fail(node.source(), "unknown key '" + key + "' in [" + section + "]" + suggestion(key, allowed) +
-                                   "; allowed: " + join(allowed));
-    }
-  };
-  auto table = [&](const toml::table& parent, const char* key, const std::string& section) -> const toml::table* {
+// A scenario being read from a TOML table: each key through its row, with the file's lines.
+class TableReader {
+ public:
+  TableReader(const std::string& source, ScenarioDraft& d) : rd_(source), source_(source), d_(d) {}
+  const Reader& rd() const { return rd_; }
+
+  // Every key of t a key of [section] (or a sub-table's name).
+  void known_keys(const toml::table& t, const std::string& section) const {
+    for (auto&& [k, node] : t) check_key(section, std::string(k.str()), node);
+  }
+  void check_key(const std::string& section, const std::string& key, const toml::node& node) const {
+    const std::vector<std::string> allowed = allowed_keys(section);
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      rd_.fail(node.source(), "unknown key '" + key + "' in [" + section + "]" + suggestion(key, allowed) +
+                                  "; allowed: " + join(allowed));
+  }
+  // The key of row read from n onto the draft.
+  void read(const ScenarioKey& row, const toml::node& n) const {
+    KeyContext ctx{source_, int(n.source().begin.line), {}, row.path()};
+    const KeyValue v = read_value(row, n, rd_, ctx.key, ctx.lines);
+    row.set(d_, v, ctx);
+  }
+  // Every key of [section] given in t, in the table's order.
+  void read_section(const toml::table& t, const std::string& section) const {
+    for (const ScenarioKey& row : scenario_keys())
+      if (row.section == section)
+        if (const toml::node* n = t.get(row.key)) read(row, *n);
+  }
+  // [section] as a table, or nullptr when absent.
+  const toml::table* table(const toml::table& parent, const std::string& key, const std::string& section) const {
     const toml::node* n = parent.get(key);
     if (!n) return nullptr;
-    if (!n->is_table()) rd.fail(n->source(), section + ": must be a table written [" + section + "], got " + rd.type_name(*n));
+    if (!n->is_table()) rd_.fail(n->source(), section + ": must be a table written [" + section + "], got " + rd_.type_name(*n));
     known_keys(*n->as_table(), section);
     return n->as_table();
-  };
-  auto number = [&](const toml::table& t, const std::string& section, const char* key, double& out, double unit) {
-    if (const toml::node* n = t.get(key)) out = rd.number(*n, section + "." + key) * unit;
-  };
-  auto vector = [&](const toml::table& t, const std::string& section, const char* key, Vec3& out, double unit) {
-    if (const toml::node* n = t.get(key)) out = rd.vec3(*n, section + "." + key) * unit;
-  };
-  const toml::table* sensors = table(root, "sensors", "sensors");
-  const toml::table* estimation = table(root, "estimation", "estimation");
-  if (estimation) {
-    if (const toml::node* f = estimation->get("filter")) {
-      const std::string name = rd.string(*f, "estimation.filter");
-      if (name == "mekf") s.estimation.filter = Estimation::Filter::mekf;
-      else if (name == "truth") s.estimation.filter = Estimation::Filter::truth;
-      else rd.fail(f->source(), "estimation.filter: unknown filter '" + excerpt(name.substr(0, 40)) + "' (allowed: \"mekf\", \"truth\")");
-    }
-    number(*estimation, "estimation", "sigma0_deg", s.estimation.sigma0, kDeg);
-    number(*estimation, "estimation", "bias_sigma0", s.estimation.bias_sigma0, kRadPerSecPerDegPerHour);
-    if (!sensors && s.estimation.filter == Estimation::Filter::mekf)
-      rd.fail(estimation->source(), "estimation: the \"mekf\" filter needs [sensors] (a gyro and a star tracker); "
-                                    "give [sensors], or filter = \"truth\"");
   }
-  if (!sensors) return;
-  Sensors x;
-  for (auto [key, out] : {std::pair<const char*, std::uint64_t*>{"seed", &x.seed}, {"run", &x.run}})
-    if (const toml::node* n = sensors->get(key)) {
-      const double v = rd.number(*n, std::string("sensors.") + key);
-      if (!n->is_integer() || v < 0 || v > 9007199254740992.0)
-        rd.fail(n->source(), std::string("sensors.") + key + ": must be a whole number in [0, 2^53]");
-      *out = std::uint64_t(v);
-    }
-  const toml::table* gyro = table(*sensors, "gyro", "sensors.gyro");
-  const toml::table* tracker = table(*sensors, "star_tracker", "sensors.star_tracker");
-  if (!gyro || !tracker)
-    rd.fail(sensors->source(), std::string("sensors: missing table [sensors.") + (gyro ? "star_tracker" : "gyro") +
-                                   "] (the estimator needs a gyro and a star tracker)");
-  number(*gyro, "sensors.gyro", "rate", x.gyro.rate, 1.0);
-  number(*gyro, "sensors.gyro", "arw", x.gyro.arw, kArwUnit);
-  number(*gyro, "sensors.gyro", "rrw", x.gyro.rrw, kRrwUnit);
-  vector(*gyro, "sensors.gyro", "bias0", x.gyro.bias0, kRadPerSecPerDegPerHour);
-  StarTrackerModel& st = x.star_tracker;
-  number(*tracker, "sensors.star_tracker", "rate", st.rate, 1.0);
-  vector(*tracker, "sensors.star_tracker", "noise", st.noise, kRadPerArcsec);
-  vector(*tracker, "sensors.star_tracker", "boresight", st.boresight_B, 1.0);
-  number(*tracker, "sensors.star_tracker", "sun_exclusion", st.sun_exclusion, kDeg);
-  number(*tracker, "sensors.star_tracker", "mars_exclusion", st.mars_exclusion, kDeg);
-  s.sensors = x;
+  void require(const toml::table& t, const char* section, std::initializer_list<const char*> keys, const char* give) const {
+    for (const char* key : keys)
+      if (!t.contains(key))
+        rd_.fail(t.source(), std::string(section) + ": missing key '" + key + "' (" + give + ")");
+  }
+
+ private:
+  Reader rd_;
+  std::string source_;
+  ScenarioDraft& d_;
+};
+
+// The sections read as a whole after the others (their keys are checked across each other:
+// counts against wheels.axes, [sensors] sub-tables), in this order.
+bool read_last(const std::string& section) {
+  return section == "wheels" || section == "momentum" || section == "sensors" || section == "estimation";
 }
 
-// recorded: a finished folder's scenario.toml, read by report/compare: the plug-in is taken as
-// written (its path and plugin_sha256, as text) and never read, loaded or run.
-Scenario parse(const toml::table& root, const std::string& source, bool require_keys,
-               const ControlPlugin* checked_plugin = nullptr, bool recorded = false) {
-  Reader rd(source);
-  Scenario s = paper_scenario();
-  std::string plugin_sha256;  // [control] plugin_sha256, when given
-  double lmo_altitude = 0.0, gmo_altitude = 0.0;
-  bool lmo_alt = false, gmo_alt = false;
-
-  // A file without a single key is almost surely the wrong file, not "use every default".
-  if (require_keys && root.empty())
-    throw InputError(source + ": scenario file has no keys; give at least one [section] with a "
-                              "key (see assets/scenarios/paper.toml)");
-  std::vector<std::string> section_names;
-  for (auto& kv : kKeys)
-    if (!is_sub_section(kv.first)) section_names.push_back(kv.first);
-
-  for (auto&& [section_key, section_node] : root) {
-    const std::string section(section_key.str());
-    if (is_campaign_section(section)) continue;  // read by `marsadcs mc` (io/scenario_table.hpp)
-    auto it = kKeys.find(section);
-    const toml::table* tbl = section_node.as_table();
-    // A bare key above every [section] header.
-    if (it == kKeys.end() && !tbl && !section_node.is_array_of_tables()) {
-      std::string home;
-      for (auto& kv : kKeys)
-        if (std::find(kv.second.begin(), kv.second.end(), section) != kv.second.end())
-          home += (home.empty() ? "" : " or ") + ("[" + kv.first + "]");
-      rd.fail(section_node.source(),
-              section + ": keys must sit inside a section" +
-                  (home.empty() ? "; allowed sections: " + join(section_names)
-                                : " (put it under " + home + ")"));
-    }
-    if (it == kKeys.end())
-      rd.fail(section_node.source(), "unknown section [" + section + "]" +
-                                         suggestion(section, section_names) +
-                                         "; allowed: " + join(section_names));
-    if (!tbl)
-      rd.fail(section_node.source(),
-              section + ": must be a table written [" + section + "], got " + rd.type_name(section_node));
-    for (auto&& [k, node] : *tbl) {
-      const std::string key(k.str());
-      const std::string full = section + "." + key;
-      const auto& allowed = it->second;
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
-        rd.fail(node.source(), "unknown key '" + key + "' in [" + section + "]" +
-                                   suggestion(key, allowed) + "; allowed: " + join(allowed));
-      const toml::node& value = node;  // clang < 16 cannot capture a structured binding
-      auto deg = [&](double& out) { out = rd.number(value, full) * kDeg; };
-      if (section == "mars") {
-        (key == "mu" ? s.mu : s.mars_radius) = rd.number(node, full);
-      } else if (section == "lmo" || section == "gmo") {
-        const bool is_lmo = section == "lmo";
-        CircularOrbit& o = is_lmo ? s.lmo : s.gmo;
-        if (key == "radius") {
-          o.radius = rd.number(node, full);
-        } else if (key == "altitude") {
-          (is_lmo ? lmo_altitude : gmo_altitude) = rd.number(node, full);
-          (is_lmo ? lmo_alt : gmo_alt) = true;
-        } else if (key == "inclination") deg(o.inclination);
-        else if (key == "raan") deg(o.raan);
-        else deg(o.theta0);
-        if (tbl->contains("radius") && tbl->contains("altitude"))
-          rd.fail(node.source(), full + ": give either radius or altitude in [" + section +
-                                     "], not both");
-      } else if (section == "spacecraft") {
-        const Vec3 v = rd.vec3(node, full);
-        if (key == "inertia") s.inertia = v;
-        else if (key == "sigma0") s.sigma0_BN = v;
-        else s.omega0_BN_B = v * kDeg;
-      } else if (section == "control" && key == "plugin") {
-        // Relative to the scenario file's folder, stored resolved.
-        const std::string given = rd.string(node, full);
-        if (given.empty()) rd.fail(node.source(), full + ": must name a shared library, got \"\"");
-        s.plugin.path = fs::absolute(fs::path(source).parent_path() / given).lexically_normal().string();
-      } else if (section == "control" && key == "plugin_sha256") {
-        plugin_sha256 = rd.string(node, full);
-        // Hex digits in either case name the same digest.
-        std::transform(plugin_sha256.begin(), plugin_sha256.end(), plugin_sha256.begin(),
-                       [](unsigned char c) { return char(std::tolower(c)); });
-      } else if (section == "control" && key == "params") {
-        const toml::table* params = node.as_table();
-        if (!params)
-          rd.fail(node.source(), full + ": must be a table written [control.params], got " + rd.type_name(node));
-        s.plugin.params = params_text(*params);
-      } else if (section == "control") {
-        const double v = rd.number(node, full);
-        if (key == "decay_time") s.control.decay_time = v;
-        else if (key == "damping") s.control.damping = v;
-        else if (key == "K") s.control.K = v;
-        else if (key == "step_timeout") s.plugin.step_timeout = v;
-        else s.control.P = v;
-      } else if (section == "modes") {
-        if (key == "comm_angle") deg(s.modes.comm_angle);
-        else {
-          const std::string a = rd.string(node, full);
-          if (a == "n2") s.modes.gmo_secondary_axis = SecondaryAxis::n2;
-          else if (a == "n3") s.modes.gmo_secondary_axis = SecondaryAxis::n3;
-          else rd.fail(node.source(), full + ": unknown axis '" + a + "' (allowed: \"n2\", \"n3\")");
-        }
-      } else if (key == "epoch") {
-        s.epoch = rd.string(node, full);
-        try {
-          parse_ccsds_time(*s.epoch);
-        } catch (const InputError& e) {
-          rd.fail(node.source(), full + ": " + e.what());
-        }
-      } else if (section == "actuators") {
-        s.max_torque = rd.vec3(node, full);
-      } else if (section == "environment") {
-        if (key == "gravity_gradient") s.gravity_gradient = rd.boolean(node, full);
-        else s.disturbance_torque = rd.vec3(node, full);
-      } else if (section == "wheels" || section == "momentum" || section == "sensors" || section == "estimation") {
-        // Read as a whole below (counts are checked across keys; sub-tables of [sensors]).
-      } else {
-        const double v = rd.number(node, full);
-        if (key == "dt") s.dt = v;
-        else if (key == "mission_duration") s.mission_duration = v;
-        else s.mode_duration = v;
-      }
-    }
+void read_wheels_and_sensors(const toml::table& root, const TableReader& tr, ScenarioDraft& d) {
+  if (const toml::table* m = root["momentum"].as_table()) {
+    tr.require(*m, "momentum", {"thruster_torque", "arm", "isp"}, "give start, stop, thruster_torque [N m], arm [m] and isp [s]");
+    d.s.momentum.emplace();
+    tr.read_section(*m, "momentum");
   }
-  read_wheels(root, rd, s);
-  read_sensors(root, rd, s);
-  // Altitudes are above [mars].radius, whichever order the keys came in.
-  if (lmo_alt) s.lmo.radius = s.mars_radius + lmo_altitude;
-  if (gmo_alt) s.gmo.radius = s.mars_radius + gmo_altitude;
-  // The caller's checked plug-in stands for this one only when it is the same file and params.
-  const bool plugin_checked =
-      checked_plugin && s.plugin.path == checked_plugin->path && s.plugin.params == checked_plugin->params;
+  if (const toml::table* w = root["wheels"].as_table()) {
+    tr.require(*w, "wheels", {"axes", "inertia", "max_torque", "max_speed"},
+               "give axes, inertia [kg m^2], max_torque [N m] and max_speed [rpm]");
+    d.s.wheels.emplace();
+    tr.read_section(*w, "wheels");
+  }
+  const toml::table* sensors = root["sensors"].as_table();
+  if (const toml::table* estimation = root["estimation"].as_table()) {
+    tr.read_section(*estimation, "estimation");
+    if (!sensors && d.s.estimation.filter == Estimation::Filter::mekf)
+      tr.rd().fail(estimation->source(), "estimation: the \"mekf\" filter needs [sensors] (a gyro and a star tracker); "
+                                         "give [sensors], or filter = \"truth\"");
+  }
+  if (!sensors) return;
+  d.s.sensors.emplace();
+  tr.read_section(*sensors, "sensors");
+  const toml::table* gyro = tr.table(*sensors, "gyro", "sensors.gyro");
+  const toml::table* tracker = tr.table(*sensors, "star_tracker", "sensors.star_tracker");
+  if (!gyro || !tracker)
+    tr.rd().fail(sensors->source(), std::string("sensors: missing table [sensors.") + (gyro ? "star_tracker" : "gyro") +
+                                        "] (the estimator needs a gyro and a star tracker)");
+  tr.read_section(*gyro, "sensors.gyro");
+  tr.read_section(*tracker, "sensors.star_tracker");
+}
+
+// The control-law plug-in: its file read and hashed against plugin_sha256 (recorded: taken as
+// written; checked: the caller's, already loaded).
+void read_plugin(const toml::table& root, const Reader& rd, ScenarioDraft& d, bool recorded, const ControlPlugin* checked) {
+  Scenario& s = d.s;
   if (recorded) {
-    s.plugin.sha256 = plugin_sha256;
-  } else if (plugin_checked) {
-    s.plugin.sha256 = checked_plugin->sha256;
+    s.plugin.sha256 = d.plugin_sha256;
+  } else if (checked) {
+    s.plugin.sha256 = checked->sha256;
   } else if (!s.plugin.path.empty()) {
     const toml::source_region where = root.at_path("control.plugin").node()->source();
     std::error_code ec;
@@ -510,18 +381,22 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
     bytes << in.rdbuf();
     if (!in) rd.fail(where, "control.plugin: " + path + ": cannot read the file (is it readable?)");
     s.plugin.sha256 = sha256_hex(bytes.str());
-    if (!plugin_sha256.empty() && plugin_sha256 != s.plugin.sha256)
+    if (!d.plugin_sha256.empty() && d.plugin_sha256 != s.plugin.sha256)
       rd.fail(root.at_path("control.plugin_sha256").node()->source(),
-              "control.plugin_sha256: " + path + " has SHA-256 " + s.plugin.sha256 + ", not " + plugin_sha256 +
+              "control.plugin_sha256: " + path + " has SHA-256 " + s.plugin.sha256 + ", not " + d.plugin_sha256 +
                   " (the plug-in changed; rebuild the old one or remove plugin_sha256)");
-  } else if (!plugin_sha256.empty()) {
+  } else if (!d.plugin_sha256.empty()) {
     rd.fail(root.at_path("control.plugin_sha256").node()->source(),
             "control.plugin_sha256: pins the file of control.plugin; give control.plugin too");
   }
+}
 
-  // Physical checks, reported at the line of the offending key when it is in the file.
+// The physical checks of engine/scenario.hpp, a message at the line of the first key of its
+// paths that the file gives (line_of: 0 when not in the file).
+void check_values(const ScenarioDraft& d, bool plugin_checked, const std::string& source,
+                  const std::function<toml::source_region(const std::string&)>& where_of) {
   try {
-    plugin_checked || recorded ? validate_values(s) : validate(s);
+    plugin_checked ? validate_values(d.s) : validate(d.s);
   } catch (const InputError& e) {
     const std::string msg = e.what();
     const std::string key = msg.substr(0, msg.find(':'));
@@ -533,8 +408,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
     else if (key == "gmo")
       paths = {"gmo", "lmo"};
     else if (key == "control")
-      paths = {"control.decay_time", "control.damping", "control.K", "control.P",
-               "spacecraft.inertia", "control"};
+      paths = {"control.decay_time", "control.damping", "control.K", "control.P", "spacecraft.inertia", "control"};
     else if (key == "simulation.dt")
       paths = {key, "simulation.mission_duration", "simulation.mode_duration"};
     else if (key == "wheels.inertia")
@@ -542,13 +416,70 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
     if (dot != std::string::npos) paths.push_back(key.substr(0, dot));
     toml::source_region where{};
     for (const auto& p : paths)
-      if (auto* node = root.at_path(p).node(); node && node->source().begin.line > 0) {
-        where = node->source();
+      if (const toml::source_region r = where_of(p); r.begin.line > 0) {
+        where = r;
         break;
       }
-    rd.fail(where, msg);
+    Reader(source).fail(where, msg);
   }
-  return s;
+}
+
+// recorded: a finished folder's scenario.toml, read by report/compare: the plug-in is taken as
+// written (its path and plugin_sha256, as text) and never read, loaded or run.
+Scenario parse(const toml::table& root, const std::string& source, bool require_keys,
+               const ControlPlugin* checked_plugin = nullptr, bool recorded = false, ScenarioDraft* draft = nullptr) {
+  ScenarioDraft d;
+  const TableReader tr(source, d);
+  const Reader& rd = tr.rd();
+
+  // A file without a single key is almost surely the wrong file, not "use every default".
+  if (require_keys && root.empty())
+    throw InputError(source + ": scenario file has no keys; give at least one [section] with a "
+                              "key (see assets/scenarios/paper.toml)");
+  const std::vector<std::string> section_names = top_sections();
+
+  for (auto&& [section_key, section_node] : root) {
+    const std::string section(section_key.str());
+    if (is_campaign_section(section)) continue;  // read by `marsadcs mc` (io/scenario_table.hpp)
+    const bool known = std::find(section_names.begin(), section_names.end(), section) != section_names.end();
+    const toml::table* tbl = section_node.as_table();
+    // A bare key above every [section] header.
+    if (!known && !tbl && !section_node.is_array_of_tables()) {
+      std::string home;
+      for (const std::string& sec : sections_in_order())
+        if (const std::vector<std::string> keys = allowed_keys(sec); std::find(keys.begin(), keys.end(), section) != keys.end())
+          home += (home.empty() ? "" : " or ") + ("[" + sec + "]");
+      rd.fail(section_node.source(),
+              section + ": keys must sit inside a section" +
+                  (home.empty() ? "; allowed sections: " + join(section_names) : " (put it under " + home + ")"));
+    }
+    if (!known)
+      rd.fail(section_node.source(),
+              "unknown section [" + section + "]" + suggestion(section, section_names) + "; allowed: " + join(section_names));
+    if (!tbl)
+      rd.fail(section_node.source(), section + ": must be a table written [" + section + "], got " + rd.type_name(section_node));
+    for (auto&& [k, node] : *tbl) {
+      const std::string key(k.str());
+      tr.check_key(section, key, node);
+      if (read_last(section)) continue;
+      tr.read(*find_scenario_key(section, key), node);
+      if ((section == "lmo" || section == "gmo") && tbl->contains("radius") && tbl->contains("altitude"))
+        rd.fail(node.source(), section + "." + key + ": give either radius or altitude in [" + section + "], not both");
+    }
+  }
+  read_wheels_and_sensors(root, tr, d);
+  resolve_altitudes(d);
+  // The caller's checked plug-in stands for this one only when it is the same file and params.
+  const bool plugin_checked =
+      checked_plugin && d.s.plugin.path == checked_plugin->path && d.s.plugin.params == checked_plugin->params;
+  read_plugin(root, rd, d, recorded, plugin_checked ? checked_plugin : nullptr);
+  // Physical checks, reported at the line of the offending key when it is in the file.
+  check_values(d, plugin_checked || recorded, source, [&](const std::string& p) {
+    const toml::node* n = root.at_path(p).node();
+    return n ? n->source() : toml::source_region{};
+  });
+  if (draft) *draft = d;
+  return d.s;
 }
 
 }  // namespace
@@ -569,14 +500,15 @@ std::string did_you_mean(const std::string& key, const std::vector<std::string>&
 
 std::vector<std::string> scenario_key_paths() {
   std::vector<std::string> paths;
-  for (const auto& [section, keys] : kKeys)
-    for (const auto& k : keys)
-      if (!kKeys.count(section + "." + k)) paths.push_back(section + "." + k);  // not a sub-table's name
+  for (const std::string& section : sections_in_order())
+    for (const ScenarioKey& k : scenario_keys())
+      if (k.section == section) paths.push_back(k.path());
   return paths;
 }
 
-Scenario scenario_from_table(const toml::table& root, const std::string& source, const ControlPlugin* checked_plugin) {
-  return parse(root, source, false, checked_plugin);
+Scenario scenario_from_table(const toml::table& root, const std::string& source, const ControlPlugin* checked_plugin,
+                             ScenarioDraft* draft) {
+  return parse(root, source, false, checked_plugin, false, draft);
 }
 
 bool is_campaign_section(const std::string& section) {
@@ -584,12 +516,27 @@ bool is_campaign_section(const std::string& section) {
 }
 
 bool is_scenario_key(const std::string& section, const std::string& key) {
-  const auto it = kKeys.find(section);
-  return it != kKeys.end() && std::find(it->second.begin(), it->second.end(), key) != it->second.end() &&
-         !kKeys.count(section + "." + key);
+  return find_scenario_key(section, key) != nullptr;
 }
 
-bool is_scenario_section(const std::string& section) { return kKeys.count(section) > 0; }
+bool is_scenario_section(const std::string& section) {
+  const std::vector<std::string> names = sections_in_order();
+  return std::find(names.begin(), names.end(), section) != names.end();
+}
+
+void set_scenario_key(ScenarioDraft& d, const ScenarioKey& row, const std::vector<double>& file_values,
+                      const std::string& source) {
+  KeyValue v;
+  for (double x : file_values) v.numbers.push_back(x * row.scale);
+  row.set(d, v, KeyContext{source, 0, {}, row.path()});
+}
+
+Scenario scenario_from_draft(ScenarioDraft d, const std::string& source) {
+  resolve_altitudes(d);
+  check_values(d, true, source, [](const std::string&) { return toml::source_region{}; });
+  return d.s;
+}
+
 
 std::string read_scenario_text(const std::string& path) {
   // read_file refuses a folder, FIFO or device before open() could block on it.
@@ -628,6 +575,7 @@ std::string scenario_to_toml(const Scenario& s) {
   // 29.999999999999996). Candidates: value / unit rounded to 1..17 digits, then its neighbouring
   // doubles; value / unit itself when none maps back exactly.
   auto in_unit = [&](double value, double unit) {
+    if (unit == 1.0) return zero_sign(value);
     const double typed = value / unit;
     char buf[64];
     for (int digits = 1; digits <= 17; ++digits) {
@@ -645,112 +593,59 @@ std::string scenario_to_toml(const Scenario& s) {
     }
     return zero_sign(typed);
   };
-  auto degrees = [&](double rad) { return in_unit(rad, kDeg); };
-  auto rpm = [&](double rad_s) { return in_unit(rad_s, kRadPerSecPerRpm); };
-  std::ostringstream os;
-  auto v3 = [&](const Vec3& v, auto&& text) {
-    os << "[" << text(v[0]) << ", " << text(v[1]) << ", " << text(v[2]) << "]";
+  auto list = [&](const double* v, size_t n, double unit) {
+    std::string out = "[";
+    for (size_t i = 0; i < n; ++i) out += (i ? ", " : "") + in_unit(v[i], unit);
+    return out + "]";
   };
-  auto orbit = [&](const char* name, const CircularOrbit& o) {
-    os << "\n[" << name << "]\nradius = " << zero_sign(o.radius) << "\ninclination = " << degrees(o.inclination)
-       << "\nraan = " << degrees(o.raan) << "\ntheta0 = " << degrees(o.theta0) << "\n";
-  };
-  os << "[mars]\nmu = " << zero_sign(s.mu) << "\nradius = " << zero_sign(s.mars_radius) << "\n";
-  orbit("lmo", s.lmo);
-  orbit("gmo", s.gmo);
-  os << "\n[spacecraft]\ninertia = ";
-  v3(s.inertia, zero_sign);
-  os << "\nsigma0 = ";
-  v3(s.sigma0_BN, zero_sign);
-  os << "\nomega0 = ";
-  v3(s.omega0_BN_B, degrees);
-  os << "\n\n[control]\ndecay_time = " << zero_sign(s.control.decay_time) << "\ndamping = " << zero_sign(s.control.damping)
-     << "\n";
-  if (s.control.K) os << "K = " << zero_sign(*s.control.K) << "\n";
-  if (s.control.P) os << "P = " << zero_sign(*s.control.P) << "\n";
-  if (!s.plugin.path.empty()) {
-    os << "plugin = " << toml::value<std::string>(s.plugin.path) << "\n";
-    if (!s.plugin.sha256.empty()) os << "plugin_sha256 = \"" << s.plugin.sha256 << "\"\n";
-    if (s.plugin.step_timeout > 0.0) os << "step_timeout = " << zero_sign(s.plugin.step_timeout) << "\n";
-  }
-  if (!s.plugin.params.empty()) {
-    // Flat params as params_text made them (file order, typed digits); with sub-tables the TOML
-    // library's text under [control.params].
-    const toml::table params = toml::parse(s.plugin.params);
-    bool flat = true;
-    for (auto&& [k, v] : params) flat = flat && !v.is_table() && !v.is_array_of_tables();
-    if (flat) {
-      os << "\n[control.params]\n" << s.plugin.params;
-    } else {
-      toml::table wrapped{{"control", toml::table{{"params", params}}}};
-      os << "\n" << toml_text(wrapped) << "\n";
-    }
-  }
-  os << "\n[modes]\ncomm_angle = " << degrees(s.modes.comm_angle) << "\ngmo_secondary_axis = \""
-     << axis_name(s.modes.gmo_secondary_axis) << "\"\n";
-  os << "\n[simulation]\ndt = " << zero_sign(s.dt) << "\nmission_duration = " << zero_sign(s.mission_duration)
-     << "\nmode_duration = " << zero_sign(s.mode_duration) << "\n";
-  if (s.epoch) os << "epoch = \"" << *s.epoch << "\"\n";
-  // Beyond the paper: written only when set, so the paper's scenario.toml stays as it was.
-  if (s.max_torque) {
-    os << "\n[actuators]\nmax_torque = ";
-    v3(*s.max_torque, zero_sign);
-    os << "\n";
-  }
-  if (s.has_environment()) os << "\n[environment]\n";
-  if (s.gravity_gradient) os << "gravity_gradient = true\n";
-  if (s.disturbance_torque) {
-    os << "torque = ";
-    v3(*s.disturbance_torque, zero_sign);
-    os << "\n";
-  }
-  if (s.wheels) {
-    const Wheels& w = *s.wheels;
-    // One number when every wheel has the same value (so that `mc` can disperse it).
-    auto list = [&](const WheelVec& v, auto&& text) {
-      if ((v.array() == v[0]).all()) {
-        os << text(v[0]);
-        return;
+  auto text = [&](const ScenarioKey& row, const KeyValue& v) -> std::string {
+    const std::vector<double>& x = v.numbers;
+    switch (row.type) {
+      case KeyType::number: return in_unit(x[0], row.scale);
+      case KeyType::vec3: return list(x.data(), 3, row.scale);
+      case KeyType::numbers:  // one number when every wheel has the same value (so that `mc` can disperse it)
+        return std::all_of(x.begin(), x.end(), [&](double e) { return e == x[0]; }) ? in_unit(x[0], row.scale)
+                                                                                    : list(x.data(), x.size(), row.scale);
+      case KeyType::axes: {
+        std::string out = "[";
+        for (size_t i = 0; i < x.size(); i += 3) out += (i ? ", " : "") + list(&x[i], 3, row.scale);
+        return out + "]";
       }
-      os << "[";
-      for (int i = 0; i < v.size(); ++i) os << (i ? ", " : "") << text(v[i]);
-      os << "]";
-    };
-    os << "\n[wheels]\naxes = [";
-    for (int i = 0; i < w.count(); ++i) {
-      os << (i ? ", " : "");
-      v3(w.G_s.col(i), zero_sign);
+      case KeyType::whole: return std::to_string(v.whole);
+      case KeyType::boolean: return v.flag ? "true" : "false";
+      case KeyType::string: return "\"" + v.text + "\"";
+      case KeyType::path: {
+        std::ostringstream os;
+        os << toml::value<std::string>(v.text);
+        return os.str();
+      }
+      case KeyType::table: break;
     }
-    os << "]\ninertia = ";
-    list(w.J_s, zero_sign);
-    os << "\nmax_torque = " << zero_sign(w.max_torque) << "\nmax_speed = " << rpm(w.max_speed) << "\nspeed0 = ";
-    list(w.speed0, rpm);
-    os << "\ncoulomb_friction = " << zero_sign(w.coulomb_friction)
-       << "\nviscous_friction = " << zero_sign(w.viscous_friction) << "\n";
-  }
-  if (s.momentum) {
-    const MomentumUnloading& m = *s.momentum;
-    os << "\n[momentum]\nstart = " << zero_sign(m.start) << "\nstop = " << zero_sign(m.stop)
-       << "\nthruster_torque = " << zero_sign(m.thruster_torque) << "\narm = " << zero_sign(m.arm)
-       << "\nisp = " << zero_sign(m.isp) << "\n";
-  }
-  if (s.sensors) {
-    const Sensors& x = *s.sensors;
-    auto unit = [&](double u) { return [&, u](double v) { return in_unit(v, u); }; };
-    os << "\n[sensors]\nseed = " << x.seed << "\n";
-    if (x.run) os << "run = " << x.run << "\n";
-    os << "\n[sensors.gyro]\nrate = " << zero_sign(x.gyro.rate)
-       << "\narw = " << in_unit(x.gyro.arw, kArwUnit) << "\nrrw = " << in_unit(x.gyro.rrw, kRrwUnit) << "\nbias0 = ";
-    v3(x.gyro.bias0, unit(kRadPerSecPerDegPerHour));
-    const StarTrackerModel& st = x.star_tracker;
-    os << "\n\n[sensors.star_tracker]\nrate = " << zero_sign(st.rate) << "\nnoise = ";
-    v3(st.noise, unit(kRadPerArcsec));
-    os << "\nboresight = ";
-    v3(st.boresight_B, zero_sign);
-    os << "\nsun_exclusion = " << degrees(st.sun_exclusion) << "\nmars_exclusion = " << degrees(st.mars_exclusion)
-       << "\n\n[estimation]\nfilter = \"" << (s.estimation.filter == Estimation::Filter::mekf ? "mekf" : "truth")
-       << "\"\nsigma0_deg = " << degrees(s.estimation.sigma0)
-       << "\nbias_sigma0 = " << in_unit(s.estimation.bias_sigma0, kRadPerSecPerDegPerHour) << "\n";
+    return "";
+  };
+  std::ostringstream os;
+  for (const ScenarioSection& section : scenario_sections()) {
+    if (!section.present(s)) continue;
+    os << (os.tellp() > 0 ? "\n" : "") << "[" << section.name << "]\n";
+    std::string sub_table;  // a key written as a table ([control.params]) comes after the others
+    for (const ScenarioKey& row : scenario_keys()) {
+      if (row.section != section.name) continue;
+      const std::optional<KeyValue> v = row.get(s);
+      if (!v) continue;
+      if (row.type != KeyType::table) {
+        os << row.key << " = " << text(row, *v) << "\n";
+        continue;
+      }
+      // Flat params as params_text made them (file order, typed digits); with sub-tables the
+      // TOML library's text under [control.params].
+      const toml::table params = toml::parse(v->text);
+      bool flat = true;
+      for (auto&& [k, e] : params) flat = flat && !e.is_table() && !e.is_array_of_tables();
+      const std::string name(section.name);
+      sub_table += flat ? "\n[" + row.path() + "]\n" + v->text
+                        : "\n" + toml_text(toml::table{{name, toml::table{{std::string(row.key), params}}}}) + "\n";
+    }
+    os << sub_table;
   }
   return os.str();
 }
