@@ -348,7 +348,7 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
   c.text = text;
   const CampaignReader rd(source);
   toml::table root = parse_scenario_toml(text, source);
-  c.nominal = scenario_from_table(root, source);  // every scenario check first
+  c.nominal = scenario_from_table(root, source, nullptr, &c.draft);  // every scenario check first
   for (auto&& [k, node] : root)
     if (!is_campaign_section(std::string(k.str()))) c.base.insert(k, node);
   const toml::table full = parse_scenario_toml(scenario_to_toml(c.nominal), "nominal");
@@ -477,30 +477,19 @@ Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
   for (const Dispersion& d : c.dispersions) streams.emplace_back(seed, run, d.path);
   std::string last_error;
   for (int attempt = 0; attempt < kMaxRedraws; ++attempt) {
-    toml::table t = c.base;
     out.values.clear();
+    std::vector<std::vector<double>> drawn;  // per dispersion, in the file's units
     for (std::size_t k = 0; k < c.dispersions.size(); ++k) {
       const Dispersion& d = c.dispersions[k];
       RunStream& r = streams[k];
-      // The key's table, made when the file has none (a sub-table "sensors.gyro" inside its parent).
-      toml::table* section = &t;
-      for (size_t start = 0; start <= d.section.size();) {
-        const size_t dot = std::min(d.section.find('.', start), d.section.size());
-        const std::string name = d.section.substr(start, dot - start);
-        toml::table* next = (*section)[name].as_table();
-        if (!next) next = section->insert_or_assign(name, toml::table{}).first->second.as_table();
-        section = next;
-        start = dot + 1;
-      }
+      std::vector<double>& values = drawn.emplace_back();
       if (d.distribution == Distribution::misaligned_axes) {
-        toml::array rows;
         for (const Vec3& g0 : d.axes) {
           const Vec3 z(r.normal(), r.normal(), r.normal());
-          const Vec3 g = (g0 + d.sigma[0] * z).normalized();  // a zero sum is refused by the reader: redrawn
+          const Vec3 g = (g0 + d.sigma[0] * z).normalized();  // a zero sum is refused by the key's row: redrawn
           out.values.push_back(std::acos(std::clamp(g.dot(g0), -1.0, 1.0)) / kDeg);
-          rows.push_back(toml::array{g[0], g[1], g[2]});
+          values.insert(values.end(), {g[0], g[1], g[2]});
         }
-        section->insert_or_assign(d.key, std::move(rows));
         continue;
       }
       std::array<double, 3> v{};
@@ -529,15 +518,16 @@ Draw draw_run(const Campaign& c, std::uint64_t seed, std::uint64_t run) {
           } while (v[i] < d.lo[i] || v[i] > d.hi[i]);
         }
       }
-      if (d.components == 1) {
-        section->insert_or_assign(d.key, v[0]);
-      } else {
-        section->insert_or_assign(d.key, toml::array{v[0], v[1], v[2]});
-      }
-      for (int i = 0; i < d.components; ++i) out.values.push_back(v[i]);
+      values.assign(v.begin(), v.begin() + d.components);
+      out.values.insert(out.values.end(), values.begin(), values.end());
     }
+    // The drawn values set on the nominal through the key table, then the reader's checks (the
+    // plug-in was loaded with the nominal).
     try {
-      out.scenario = scenario_from_table(t, c.source, &c.nominal.plugin);  // the plug-in was loaded with the nominal
+      ScenarioDraft draft = c.draft;
+      for (std::size_t k = 0; k < c.dispersions.size(); ++k)
+        set_scenario_key(draft, *find_scenario_key(c.dispersions[k].section, c.dispersions[k].key), drawn[k], c.source);
+      out.scenario = scenario_from_draft(std::move(draft), c.source);
       use_run_noise(out.scenario, seed, run);
       return out;
     } catch (const InputError& e) {

@@ -13,6 +13,7 @@
 
 #include "analysis/mode_requirements.hpp"
 #include "engine/scenario.hpp"
+#include "io/scenario_keys.hpp"
 
 namespace marsadcs {
 
@@ -51,8 +52,9 @@ struct Requirement {
 struct Campaign {
   std::string source;               // the file, for messages
   std::string text;                 // its bytes (provenance, scenario.toml of the campaign folder)
-  toml::table base;                 // the scenario table without [dispersions] and [requirements]
+  toml::table base;                 // the scenario table without [dispersions] and [requirements] (what the file gives)
   Scenario nominal;
+  ScenarioDraft draft;              // the nominal as read: each run's draw sets its keys on a copy
   long runs = 0;                    // [dispersions] runs (0: not given)
   std::uint64_t seed = 0;
   bool has_runs = false, has_seed = false;
