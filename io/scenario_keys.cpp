@@ -104,7 +104,9 @@ template <CircularOrbit Scenario::*O, std::optional<double> ScenarioDraft::*A>
 std::vector<ScenarioKey> orbit_rows(std::string_view sec, const std::array<std::string_view, 5>& defaults) {
   using C = CircularOrbit;
   constexpr KeyType num = KeyType::number;
-  return {row<O, &C::radius>(sec, "radius", num, 1.0, "km", defaults[0], "> Mars radius; give radius or altitude, not both"),
+  ScenarioKey radius = row<O, &C::radius>(sec, "radius", num, 1.0, "km", defaults[0], "> Mars radius; give radius or altitude, not both");
+  radius.located_by = {sec == "lmo" ? "lmo.altitude" : "gmo.altitude", "mars.radius"};
+  return {radius,
           {sec, "altitude", num, 1.0, "km", defaults[1], "radius = Mars radius + altitude",
            [](const Scenario&) -> std::optional<KeyValue> { return std::nullopt; },  // the radius is written
            [](ScenarioDraft& d, const KeyValue& v, const KeyContext&) { d.*A = v.numbers[0]; }},
@@ -296,6 +298,12 @@ std::vector<ScenarioKey> make_keys() {
                                                     "> 0: initial bias uncertainty, 1-sigma per axis"),
   };
   k.insert(k.end(), rest.begin(), rest.end());
+  auto located = [&](std::string_view path, std::vector<std::string_view> by) {
+    for (ScenarioKey& r : k)
+      if (r.path() == path) r.located_by = std::move(by);
+  };
+  located("simulation.dt", {"simulation.mission_duration", "simulation.mode_duration"});  // steps = duration / dt
+  located("wheels.inertia", {"spacecraft.inertia"});                                     // [I_RW] = [I] - J_s g g^T
   return k;
 }
 

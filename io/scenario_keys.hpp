@@ -63,6 +63,9 @@ struct ScenarioKey {
   /// Sets the value (engine units) on the draft; refuses what the key alone cannot hold
   /// (a wrong count of wheels, an unknown name) with ctx.fail.
   void (*set)(ScenarioDraft& d, const KeyValue& v, const KeyContext& ctx);
+  /// Keys that also make this one (a check of lmo.radius is about lmo.altitude and mars.radius
+  /// too): a message about it is placed at the first of itself and these that the file gives.
+  std::vector<std::string_view> located_by = {};
   std::string path() const;  // "lmo.altitude"
 };
 

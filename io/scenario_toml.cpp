@@ -403,17 +403,16 @@ void check_values(const ScenarioDraft& d, bool plugin_checked, const std::string
     const size_t dot = key.find('.');
     // The first of these paths present in the file locates the message.
     std::vector<std::string> paths = {key};
-    if (key == "lmo.radius" || key == "gmo.radius")
-      paths = {key, key.substr(0, 4) + "altitude", "mars.radius"};
-    else if (key == "gmo")
+    if (dot != std::string::npos) {
+      const size_t last = key.rfind('.');
+      if (const ScenarioKey* row = find_scenario_key(key.substr(0, last), key.substr(last + 1)))
+        paths.insert(paths.end(), row->located_by.begin(), row->located_by.end());
+      paths.push_back(key.substr(0, dot));
+    } else if (key == "gmo") {  // the two orbits too close
       paths = {"gmo", "lmo"};
-    else if (key == "control")
+    } else if (key == "control") {  // the gains the design rule gives from the inertia
       paths = {"control.decay_time", "control.damping", "control.K", "control.P", "spacecraft.inertia", "control"};
-    else if (key == "simulation.dt")
-      paths = {key, "simulation.mission_duration", "simulation.mode_duration"};
-    else if (key == "wheels.inertia")
-      paths = {key, "spacecraft.inertia"};
-    if (dot != std::string::npos) paths.push_back(key.substr(0, dot));
+    }
     toml::source_region where{};
     for (const auto& p : paths)
       if (const toml::source_region r = where_of(p); r.begin.line > 0) {
