@@ -292,11 +292,13 @@ class TableReader {
     const KeyValue v = read_value(row, n, rd_, ctx.key, ctx.lines);
     row.set(d_, v, ctx);
   }
-  // Every key of [section] given in t, in the table's order.
+  // Every key of [section] given in t, in the table's order, the spin axes and the per-wheel
+  // lists (counted against the axes) first.
   void read_section(const toml::table& t, const std::string& section) const {
-    for (const ScenarioKey& row : scenario_keys())
-      if (row.section == section)
-        if (const toml::node* n = t.get(row.key)) read(row, *n);
+    for (bool lists : {true, false})
+      for (const ScenarioKey& row : scenario_keys())
+        if (row.section == section && (row.type == KeyType::axes || row.type == KeyType::numbers) == lists)
+          if (const toml::node* n = t.get(row.key)) read(row, *n);
   }
   // [section] as a table, or nullptr when absent.
   const toml::table* table(const toml::table& parent, const std::string& key, const std::string& section) const {
