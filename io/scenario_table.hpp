@@ -1,7 +1,9 @@
 #pragma once
-/// Scenario files as TOML tables, for readers that change a scenario before it is read (a
-/// campaign disperses any numeric key, mc/campaign.hpp). The text -> table -> Scenario path
-/// is the one load_scenario takes, so a changed table gets the same checks and messages.
+/// Scenario files as TOML tables, for readers that look into a file's table (a campaign's
+/// [dispersions], mc/campaign.hpp) or change one before it is read (the Python module's keys).
+/// The text -> table -> Scenario path is the one load_scenario takes, so a changed table gets
+/// the same checks and messages. A campaign's draws change the scenario through the key table
+/// instead (set_scenario_key, scenario_from_draft).
 #include <string>
 #include <string_view>
 #include <vector>
