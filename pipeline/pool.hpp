@@ -4,18 +4,41 @@
 /// memory (no re-parsing, no argv). Each child runs in its own process group and dies with the
 /// parent; stopping kills the child and whatever it started. The parent must not have started a
 /// GL context or threads before run_tasks (the run pipeline simulates, then forks).
+#include <concepts>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "io/files.hpp"  // Interrupted, install_stop_handlers, throw_if_stopped
 
 namespace marsadcs {
 
+/// What a task runs in its child: a callable returning nothing, or the bytes (std::string) it
+/// hands back to the parent as TaskResult::output (sent over a pipe when the child ends).
+class TaskBody {
+ public:
+  TaskBody() = default;
+  template <class F>
+    requires std::invocable<F&> && (!std::same_as<std::remove_cvref_t<F>, TaskBody>)
+  TaskBody(F f) {  // NOLINT: implicit, so that a lambda is a Task's body
+    if constexpr (std::is_void_v<std::invoke_result_t<F&>>)
+      f_ = [f = std::move(f)]() mutable { f(); return std::string(); };
+    else
+      f_ = std::move(f);
+  }
+  std::string operator()() const { return f_(); }
+
+ private:
+  std::function<std::string()> f_;
+};
+
 struct Task {
   std::string name;           // for progress, timings and errors, e.g. "render mission"
-  std::function<void()> run;  // runs in the child; an exception fails the task (its message on stderr)
+  TaskBody run;               // runs in the child; an exception fails the task (its message on stderr)
   double weight = 1.0;        // expected cost: heavier tasks start first
 };
 
@@ -23,10 +46,16 @@ struct TaskResult {
   std::string name;
   double seconds = 0.0;       // wall time [s]
   long max_rss_kb = 0;        // peak resident memory of the child [kB]
+  std::string output;         // what the task's body returned (empty for a body returning nothing)
 };
 
 /// Progress: tasks done, tasks total, names of the running tasks.
 using TaskProgress = std::function<void(int done, int total, const std::vector<std::string>& running)>;
+
+/// A list of strings as one string (each as its length, a newline and its bytes), for a task's
+/// output; unpack_strings reverses it (std::runtime_error on text pack_strings did not write).
+std::string pack_strings(const std::vector<std::string>& parts);
+std::vector<std::string> unpack_strings(std::string_view packed);
 
 /// Runs every task in a child process, at most parallel at a time; results in completion order.
 /// On a failed task, or when the stop flag rises, stops the running children (SIGTERM to their

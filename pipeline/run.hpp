@@ -9,11 +9,13 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/simulate.hpp"
 #include "io/run_folder.hpp"
 #include "render/frames/frames.hpp"
+#include "render/plots/plots.hpp"
 #include "analysis/checks.hpp"
 
 namespace marsadcs {
@@ -77,13 +79,33 @@ void in_output_folder(const std::string& tmp, const std::string& target, const s
 /// Simulates every case of the plan.
 std::map<Case, Trajectory> simulate_cases(const Scenario& s, const std::vector<Case>& cases);
 
-/// scenario.toml, every CASE/CASE.csv and mission/mission_events.csv.
-void write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Case, Trajectory>& traj);
+/// scenario.toml, every CASE/CASE.csv (+ .aem, .oem) and mission/mission_events.csv. Returns
+/// the paths written (folders too), relative to L.dir.
+std::vector<std::string> write_trajectories(const RunLayout& L, const Scenario& s, const std::map<Case, Trajectory>& traj);
 
-/// CASE/plots/*.png and CASE/plots/plots.txt (u.png with the scenario's torque limits, if any).
-void plot_case(const RunLayout& L, const Scenario& s, Case c, const Trajectory& tr);
+/// What a case's plot task wrote.
+struct CasePlots {
+  std::vector<PlotFile> plots;       // in display order, each with its axes geometry
+  std::vector<std::string> written;  // every path written (folders too), relative to the run folder
+};
+
+/// CASE/plots/*.png (each with its NAME.json) and CASE/plots/plots.txt (u.png with the
+/// scenario's torque limits, if any).
+CasePlots plot_case(const RunLayout& L, const Scenario& s, Case c, const Trajectory& tr);
+
+/// What a case's render task wrote.
+struct CaseRender {
+  RenderInfo info;                   // as in CASE/render.toml
+  std::vector<std::string> written;  // every path written (folders too), relative to the run folder
+};
 
 /// CASE/stills/*.png, CASE/frames/*.png, CASE/CASE.mp4 (as the plan says) and CASE/render.toml.
-void render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajectory& tr);
+CaseRender render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajectory& tr);
+
+/// The two above as a task's output (pipeline/pool.hpp) and back, for tasks in child processes.
+std::string to_task_output(const CasePlots& p);
+std::string to_task_output(const CaseRender& r);
+CasePlots case_plots_from(std::string_view task_output);
+CaseRender case_render_from(std::string_view task_output);
 
 }  // namespace marsadcs

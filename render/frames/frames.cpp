@@ -152,6 +152,12 @@ std::vector<std::size_t> frame_sample_indices(const std::vector<Sample>& samples
   return out;
 }
 
+std::string frame_file_name(std::size_t k) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%05zu.png", k);
+  return name;
+}
+
 RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
                           const std::vector<SwitchEvent>& events, const RenderOptions& opt, FrameRows rows) {
   const auto start = std::chrono::steady_clock::now();
@@ -196,11 +202,7 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
       Image img;
       renderer.gl().read_end(img);
       if (video) video->add(img);
-      if (!tmp.path.empty()) {
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%05zu.png", delivered);
-        queue.push((tmp.path / name).string(), std::move(img));
-      }
+      if (!tmp.path.empty()) queue.push((tmp.path / frame_file_name(delivered)).string(), std::move(img));
       ++delivered;
     };
     for (std::size_t n = 0; n < indices.size(); ++n) {

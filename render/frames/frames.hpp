@@ -43,6 +43,9 @@ void validate_render_options(const RenderOptions& opt);
 /// measured 28 frames/s (1280x720) that is about an hour of rendering and some 50 GB of PNGs.
 inline constexpr std::size_t kMaxFrames = 100000;
 
+/// The name of frame k in RenderOptions::frames_dir: frame_00000.png ...
+std::string frame_file_name(std::size_t k);
+
 /// Indices of the samples drawn: the sample nearest t0 + k * every for k = 0, 1, ... while
 /// k * every <= t_last - t0 (t0, t_last: first and last sample times). InputError naming the
 /// count and the limit when that is more than kMaxFrames frames (checked before allocating),

@@ -544,23 +544,29 @@ std::string figure_geometry_json(const NamedFigure& f, const PlotScene& scene) {
 }
 
 std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, const std::string& out_dir) {
+  std::vector<std::string> names;
+  for (PlotFile& f : write_plot_files(figs, out_dir)) names.push_back(std::move(f.file));
+  return names;
+}
+
+std::vector<PlotFile> write_plot_files(const std::vector<NamedFigure>& figs, const std::string& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw InputError(out_dir + ": cannot create the plot folder (" + ec.message() + ")");
   // Draw each figure; PNG encoding overlaps with drawing the next one.
   PlotRenderer renderer;
   PngWriteQueue queue(2);
-  std::vector<std::string> names;
+  std::vector<PlotFile> written;
   for (const auto& f : figs) {
     const PlotScene scene = renderer.layout(f.figure);
-    const std::string json = figure_geometry_json(f, scene);
+    std::string json = figure_geometry_json(f, scene);
     write_atomically((std::filesystem::path(out_dir) / geometry_file_for(f.file)).string(),
                      [&](std::ostream& o) { o << json; });
     queue.push((std::filesystem::path(out_dir) / f.file).string(), renderer.draw(scene));
-    names.push_back(f.file);
+    written.push_back({f.file, std::move(json)});
   }
   queue.finish();
-  return names;
+  return written;
 }
 
 }  // namespace marsadcs

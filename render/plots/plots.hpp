@@ -89,8 +89,17 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const PlotOptions& opt, const std::vector<EstimateSample>& estimates = {},
                                       const std::vector<WheelSample>& wheels = {});
 
+/// One plot written by write_plot_files: its PNG name (no folder part) and its axes geometry,
+/// the text of the NAME.json written beside it.
+struct PlotFile {
+  std::string file, geometry_json;
+};
+
 /// Draws figures into out_dir (created when missing) as PNGs named by NamedFigure::file, each
-/// with its geometry file beside it (figure_geometry_json); returns the PNG names in order. Needs no GL context (it makes its own): call it in a child process.
+/// with its geometry file beside it (figure_geometry_json); returns them in order. Needs no GL
+/// context (it makes its own): call it in a child process.
+std::vector<PlotFile> write_plot_files(const std::vector<NamedFigure>& figs, const std::string& out_dir);
+/// The PNG names of write_plot_files.
 std::vector<std::string> write_figures(const std::vector<NamedFigure>& figs, const std::string& out_dir);
 
 }  // namespace marsadcs
