@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli_util.hpp"
+#include "csv_util.hpp"
 #include "engine/mrp.hpp"
 #include "io/trajectory_csv.hpp"
 #include "mc/campaign.hpp"
@@ -382,23 +383,6 @@ std::string write_campaign(const std::string& dir) {
   return path;
 }
 
-// Column index by name in a CSV header.
-std::map<std::string, std::size_t> header_index(const std::string& header) {
-  std::map<std::string, std::size_t> idx;
-  std::stringstream ss(header);
-  std::string col;
-  for (std::size_t i = 0; std::getline(ss, col, ','); ++i) idx[col] = i;
-  return idx;
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string f;
-  while (std::getline(ss, f, ',')) out.push_back(f);
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
 
 }  // namespace
 
@@ -511,22 +495,6 @@ double clopper_pearson_by_bisection(long k, long n) {
     (binomial_upper_tail(k, n, mid) < 0.05 ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
-}
-
-struct CsvTable {
-  std::map<std::string, std::size_t> idx;
-  std::vector<std::vector<std::string>> rows;
-  const std::string& at(std::size_t row, const std::string& col) const { return rows[row][idx.at(col)]; }
-};
-
-CsvTable read_csv_table(const std::string& path) {
-  CsvTable t;
-  std::istringstream lines(slurp(path));
-  std::string line;
-  std::getline(lines, line);
-  t.idx = header_index(line);
-  while (std::getline(lines, line)) t.rows.push_back(split(line));
-  return t;
 }
 
 // 95 % settling time of e over samples [b, e) (README "marsadcs report"): the band is 5 % of the
