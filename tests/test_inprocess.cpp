@@ -17,6 +17,7 @@
 #include "mc/campaign.hpp"
 #include "mc/campaign_run.hpp"
 #include "pipeline/compare.hpp"
+#include "pipeline/pool.hpp"
 #include "pipeline/run.hpp"
 #include "report/html.hpp"
 #include "report/model.hpp"
@@ -262,4 +263,25 @@ TEST_CASE("run_compare: a run folder against itself differs in nothing, against 
     }
   CHECK(exceeded == std::vector<std::string>{"mission.switch1.t_located_s"});
   CHECK(d.scenario.empty());
+}
+
+TEST_CASE("run_tasks hands back what each child returned, also more than a pipe holds", "[inprocess]") {
+  // 1 MiB: sixteen times a Linux pipe's default buffer (64 KiB), so the child can end only when
+  // its parent reads while it writes.
+  const std::string big(1 << 20, 'x');
+  const std::vector<std::string> parts{"a\nb", "", "12\n", big};
+  std::vector<Task> tasks;
+  tasks.push_back({"nothing", [] {}, 1.0});
+  tasks.push_back({"parts", [&parts] { return pack_strings(parts); }, 2.0});
+  const std::vector<TaskResult> done = run_tasks(std::move(tasks), 2, {});
+  REQUIRE(done.size() == 2);
+  for (const TaskResult& r : done) {
+    INFO(r.name);
+    if (r.name == "nothing") CHECK(r.output.empty());
+    else CHECK(unpack_strings(r.output) == parts);
+  }
+  // Text pack_strings never writes is refused, not read past its end.
+  CHECK_THROWS_AS(unpack_strings("5\nabc"), std::runtime_error);
+  CHECK_THROWS_AS(unpack_strings("x\nabc"), std::runtime_error);
+  CHECK(unpack_strings(pack_strings({})).empty());
 }
