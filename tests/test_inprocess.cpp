@@ -5,12 +5,15 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <optional>
+#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "cli_util.hpp"
 #include "csv_util.hpp"
+#include "mc_util.hpp"
 #include "io/run_folder.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
@@ -147,23 +150,11 @@ TEST_CASE("run_pipeline runs the cases of its plan only", "[inprocess]") {
 TEST_CASE("run_mc: the pass counts are those of runs.csv, the worst run's folder parses", "[inprocess]") {
   const std::string dir = scratch_dir("inprocess_mc");
   McPlan plan;
-  plan.kase = Case::single(Mode::sun);
-  // Six runs of the Sun case (600 s: it settles in about 3 T_max = 360 s); dispersed inertia and
-  // initial rate, so that some runs settle within the bound and some do not (checked below: the
-  // recount must see both kinds).
-  plan.campaign = parse_campaign(R"([dispersions]
-runs = 6
-seed = 11
-[dispersions.spacecraft.inertia]
-distribution = "normal"
-relative_sigma = 0.2
-[dispersions.spacecraft.omega0]
-distribution = "normal"
-sigma = 1.0
-[requirements]
-settle_s = 360.0
-)",
-                                 "inprocess campaign", false);
+  plan.kase = Case::full_mission();
+  // 24 mission runs of 2500 s with dispersed inertia, initial rate and orbit phase, and bounds on
+  // the settling time and the peak torque that some runs meet and some do not (checked below:
+  // the recount must see both kinds).
+  plan.campaign = parse_campaign(kSmallCampaign, "small campaign", true);
   plan.runs = plan.campaign.runs;
   plan.seed = plan.campaign.seed;
   plan.out = dir + "/mc";
@@ -178,8 +169,8 @@ settle_s = 360.0
   const McResult r = run_mc(plan, {});
 
   const CsvTable runs = read_csv_table(plan.out + "/runs.csv");
-  REQUIRE(runs.rows.size() == 6);
-  CHECK(r.summary.runs == 6);
+  REQUIRE(runs.rows.size() == 24);
+  CHECK(r.summary.runs == 24);
   std::size_t checked = 0;
   for (const PassStat& p : r.summary.requirements) {
     INFO(p.name);
@@ -194,21 +185,23 @@ settle_s = 360.0
     if (p.name == "pass") CHECK((passed > 0 && passed < n));  // both kinds of run, else the recount proves little
     ++checked;
   }
-  CHECK(checked == 2);  // req_settle_s and pass
-  // The worst run: the run with the longest settling time of runs.csv, its folder complete.
+  CHECK(checked == 3);  // req_settle_s, req_peak_u_Nm and pass
+  // The worst run by the README's rule, from runs.csv: of the ok runs, failing ones first, then
+  // the longest settling time (none: not settled, the longest), ties by the lower run.
   REQUIRE(r.worst.size() == 1);
-  double longest = -1.0;
-  long worst = 0;
-  for (std::size_t i = 0; i < runs.rows.size(); ++i) {
+  auto key = [&](std::size_t i) {
     const std::string& s = runs.at(i, "settle_s");
-    const double v = s.empty() ? INFINITY : std::stod(s);
-    if (v > longest) longest = v, worst = std::stol(runs.at(i, "run"));
-  }
-  CHECK(r.worst[0] == worst);
+    return std::make_pair(runs.at(i, "pass") == "0", s.empty() ? INFINITY : std::stod(s));
+  };
+  std::optional<std::size_t> worst;
+  for (std::size_t i = 0; i < runs.rows.size(); ++i)
+    if (runs.at(i, "status") == "ok" && (!worst || key(i) > key(*worst))) worst = i;
+  REQUIRE(worst);
+  CHECK(r.worst[0] == std::stol(runs.at(*worst, "run")));
   bool found = false;
   for (const auto& e : fs::directory_iterator(plan.out + "/worst")) {
     const Trajectory tr = read_trajectory((e.path() / RunLayout::csv(plan.kase)).string());
-    CHECK(tr.samples.back().t == 600.0);  // the paper's single-mode duration, whole steps
+    CHECK(tr.samples.back().t == 2500.0);  // the campaign's mission duration, whole steps
     CHECK(fs::exists(e.path() / RunLayout::stills_dir(plan.kase) / "settled.png"));
     found = true;
   }

@@ -12,6 +12,7 @@
 
 #include "cli_util.hpp"
 #include "csv_util.hpp"
+#include "mc_util.hpp"
 #include "engine/mrp.hpp"
 #include "io/trajectory_csv.hpp"
 #include "mc/campaign.hpp"
@@ -357,25 +358,6 @@ TEST_CASE("the per-mode envelope counts each sample at its time since the switch
 }
 
 namespace {
-
-const char* kSmallCampaign = R"([simulation]
-mission_duration = 2500.0
-[dispersions]
-runs = 24
-seed = 3
-[dispersions.spacecraft.inertia]
-distribution = "normal"
-relative_sigma = 0.1
-[dispersions.spacecraft.omega0]
-distribution = "normal"
-sigma = 0.5
-[dispersions.lmo.theta0]
-distribution = "uniform"
-relative_half_width = 0.2
-[requirements]
-settle_s = 330.0
-peak_u_Nm = 0.012
-)";
 
 std::string write_campaign(const std::string& dir) {
   const std::string path = dir + "/c.toml";
