@@ -1,6 +1,6 @@
 #pragma once
-/// Everything the report says about a run, computed from the files of a run folder (the
-/// trajectories and events, never pixels): per-case metrics, the mission's slews and switch
+/// Everything the report says about a run, computed from its trajectories and events (in memory,
+/// or from the files of a run folder; never pixels): per-case metrics, the mission's slews and switch
 /// comparison, the gains and Eq. 31 per-axis response, and the verification checks.
 #include <map>
 #include <optional>

@@ -65,7 +65,6 @@ ReportModel model_in_memory(const std::string& dir, const Scenario& s, std::map<
   }
   for (const auto& [c, cp] : plots) {
     m.files.insert(cp.written.begin(), cp.written.end());
-    if (cp.plots.empty()) continue;
     for (const PlotFile& f : cp.plots) {
       m.plots[c].push_back(f.file);
       m.plot_geometry[RunLayout::plots_dir(c) + "/" + f.file] = f.geometry_json;

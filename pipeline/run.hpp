@@ -2,7 +2,9 @@
 /// The main job as one pipeline in memory: a plain-data RunPlan goes in, a plain-data RunResult
 /// comes out. Stages are functions of plain values (Scenario, Trajectory); plots and renders run
 /// in forked child processes (llvmpipe's parallelism across cores) that inherit the plan and the
-/// trajectories in memory, so a child never re-reads the scenario, a CSV or its own argv. All of it
+/// trajectories in memory, so a child never re-reads the scenario, a CSV or its own argv; each
+/// hands back what it made through the pool (TaskResult::output), and the report is built from
+/// the trajectories in memory and those outputs: nothing written is read back. All of it
 /// is written into a temporary folder beside the output folder and moved into place only when
 /// every stage succeeded (OutputFolder, io/run_folder.hpp).
 #include <chrono>

@@ -1,6 +1,7 @@
 #pragma once
-/// The report model: everything the HTML page shows, read from a run folder by one loader, so
-/// that the page itself (report_html) is a pure function of plain data and never reads the disk.
+/// The report model: everything the HTML page shows, built by `run` from what it holds in memory
+/// (pipeline/run.cpp) or read from a run folder by one loader (`marsadcs report`), so that the
+/// page itself (report_html) is a pure function of plain data and never reads the disk.
 #include <map>
 #include <set>
 #include <string>
@@ -15,7 +16,7 @@ struct ReportModel {
   Provenance provenance;                           // provenance.toml
   std::map<Case, RenderInfo> render;               // CASE/render.toml of each rendered case
   std::map<Case, std::vector<std::string>> plots;  // plot file names in display order
-  std::set<std::string> files;                     // every path in the folder, relative ("sun/sun.mp4")
+  std::set<std::string> files;                     // every path in the folder (folders too), relative ("sun/sun.mp4")
   std::string scenario_sha256;                     // of scenario.toml, "" when absent
   // The axes geometry beside each listed plot ("sun/plots/u.png" -> the text of sun/plots/u.json,
   // render/plots/plots.hpp), for the page's time cursors; plots without one get no cursor.
