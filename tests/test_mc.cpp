@@ -11,6 +11,8 @@
 #include <sstream>
 
 #include "cli_util.hpp"
+#include "csv_util.hpp"
+#include "mc_util.hpp"
 #include "engine/mrp.hpp"
 #include "io/trajectory_csv.hpp"
 #include "mc/campaign.hpp"
@@ -357,48 +359,12 @@ TEST_CASE("the per-mode envelope counts each sample at its time since the switch
 
 namespace {
 
-const char* kSmallCampaign = R"([simulation]
-mission_duration = 2500.0
-[dispersions]
-runs = 24
-seed = 3
-[dispersions.spacecraft.inertia]
-distribution = "normal"
-relative_sigma = 0.1
-[dispersions.spacecraft.omega0]
-distribution = "normal"
-sigma = 0.5
-[dispersions.lmo.theta0]
-distribution = "uniform"
-relative_half_width = 0.2
-[requirements]
-settle_s = 330.0
-peak_u_Nm = 0.012
-)";
-
 std::string write_campaign(const std::string& dir) {
   const std::string path = dir + "/c.toml";
   std::ofstream(path) << kSmallCampaign;
   return path;
 }
 
-// Column index by name in a CSV header.
-std::map<std::string, std::size_t> header_index(const std::string& header) {
-  std::map<std::string, std::size_t> idx;
-  std::stringstream ss(header);
-  std::string col;
-  for (std::size_t i = 0; std::getline(ss, col, ','); ++i) idx[col] = i;
-  return idx;
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::stringstream ss(line);
-  std::string f;
-  while (std::getline(ss, f, ',')) out.push_back(f);
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
 
 }  // namespace
 
@@ -511,22 +477,6 @@ double clopper_pearson_by_bisection(long k, long n) {
     (binomial_upper_tail(k, n, mid) < 0.05 ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
-}
-
-struct CsvTable {
-  std::map<std::string, std::size_t> idx;
-  std::vector<std::vector<std::string>> rows;
-  const std::string& at(std::size_t row, const std::string& col) const { return rows[row][idx.at(col)]; }
-};
-
-CsvTable read_csv_table(const std::string& path) {
-  CsvTable t;
-  std::istringstream lines(slurp(path));
-  std::string line;
-  std::getline(lines, line);
-  t.idx = header_index(line);
-  while (std::getline(lines, line)) t.rows.push_back(split(line));
-  return t;
 }
 
 // 95 % settling time of e over samples [b, e) (README "marsadcs report"): the band is 5 % of the
