@@ -1,10 +1,17 @@
 # The thin front end: one cmd_*.cpp per subcommand, each registering itself (app/command.hpp).
+# The subcommands are compiled once as objects (each cmd_*.cpp registers itself from a static
+# initialiser, so they are linked as objects, not from an archive): main.cpp and them make the
+# marsadcs binary; with the tests, main.cpp, them and tests/faults/ (MPI fault injection) make the
+# test executable marsadcs_faultable.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(marsadcs ${APP_SOURCES})
-target_link_libraries(marsadcs PRIVATE marsadcs_mc marsadcs_pipeline marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
+list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(marsadcs_cli OBJECT ${APP_SOURCES})
+target_link_libraries(marsadcs_cli PUBLIC marsadcs_mc marsadcs_pipeline marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
 # CLI11 is header-only and every cmd_*.cpp includes it (with Eigen, through app/command.hpp):
 # parsed once instead of per file (it was 20-40 s per file under the sanitizers).
-target_precompile_headers(marsadcs PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <functional> <string> <vector>)
+target_precompile_headers(marsadcs_cli PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <functional> <string> <vector>)
+add_executable(marsadcs ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+target_link_libraries(marsadcs PRIVATE marsadcs_cli)
 # The binary lives at build/marsadcs (the README's commands use that path).
 set_target_properties(marsadcs PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # The example campaign, built in for bench-mc (runs from any folder).
@@ -13,4 +20,4 @@ file(READ ${PAPER_MC_FILE} PAPER_MC_BODY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PAPER_MC_FILE})
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_mc_embedded.hpp
      CONTENT "// Generated from assets/scenarios/paper_mc.toml by app/CMakeLists.txt: do not edit.\n#pragma once\ninline constexpr const char* kPaperMcToml = R\"toml(${PAPER_MC_BODY})toml\";\n" @ONLY)
-target_include_directories(marsadcs PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(marsadcs_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -179,21 +179,9 @@ bool reduce_envelopes(Envelopes& envs, int rank, double seconds) {
   return wait_bounded(rq.data(), int(rq.size()), seconds);
 }
 
-// Test-only faults: MARSADCS_TEST_MPI_FAIL_RANK=R and MARSADCS_TEST_MPI_FAIL_AFTER=N make rank R
-// fail before its run N + 1: with MARSADCS_TEST_MPI_FAIL_HOW unset or "exit" it _exit(3)s, as a
-// rank that crashes or is killed; "throw" makes that run throw, as a run whose draw fails;
-// "render" makes its first worst run throw instead.
-struct Fault {
-  long after = -1;  // runs before the fault (-1: none)
-  std::string how;
-};
-Fault fault_of(int rank) {
-  const char* r = std::getenv("MARSADCS_TEST_MPI_FAIL_RANK");
-  const char* n = std::getenv("MARSADCS_TEST_MPI_FAIL_AFTER");
-  const char* how = std::getenv("MARSADCS_TEST_MPI_FAIL_HOW");
-  if (!r || !n || std::atoi(r) != rank) return {};
-  return {std::atol(n), how ? how : "exit"};
-}
+// The fault a test build injects (set_mpi_fault_hook): none unless a hook is set.
+MpiFault (*g_fault_hook)(int rank) = nullptr;
+MpiFault fault_of(int rank) { return g_fault_hook ? g_fault_hook(rank) : MpiFault{}; }
 
 // A rank > 0 whose work failed: tells rank 0 (which says it in one line and ends the job), then
 // waits for that, bounded; the caller rethrows.
@@ -214,6 +202,8 @@ std::vector<char> recv_bounded(int source, int tag, double seconds) {
   }
 }
 }  // namespace
+
+void set_mpi_fault_hook(MpiFault (*hook)(int rank)) { g_fault_hook = hook; }
 
 MpiCampaign::MpiCampaign() {
   MPI_Init(nullptr, nullptr);
@@ -358,7 +348,7 @@ BatchResult MpiCampaign::stats(const RunBatch& b, const RunsProgress& progress) 
 void MpiCampaign::work(const RunBatch& b) {
   const RowLayout L = layout_of(b);
   Envelopes env = campaign_envelopes(b);
-  const Fault fault = fault_of(rank_);
+  const MpiFault fault = fault_of(rank_);
   long ran = 0;
   Trajectory buffer;
   std::vector<char> msg = chunk_header(1, 0);
@@ -372,10 +362,10 @@ void MpiCampaign::work(const RunBatch& b) {
     msg = chunk_header(long(a[0]), long(a[1]));
     std::string errors;
     for (long i = long(a[0]); i <= long(a[1]); ++i) {
-      if (ran == fault.after && fault.how == "exit") ::_exit(3);
+      if (ran == fault.after && fault.how == MpiFault::How::exit) ::_exit(3);
       RunRow r;
       try {
-        if (ran == fault.after && fault.how == "throw") throw std::runtime_error("test fault (MARSADCS_TEST_MPI_FAIL_HOW)");
+        if (ran == fault.after && fault.how == MpiFault::How::throw_run) throw std::runtime_error("test fault");
         r = run_one(*b.campaign, b.kase, b.seed, i, buffer, &env);
       } catch (const Interrupted&) {
         throw;
@@ -501,7 +491,7 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
 }
 
 void MpiCampaign::render_jobs(const McPlan& plan) {
-  const Fault fault = fault_of(rank_);
+  const MpiFault fault = fault_of(rank_);
   std::int64_t done_run = -1;
   double done_seconds = 0.0;
   finalize_ = false;
@@ -517,8 +507,8 @@ void MpiCampaign::render_jobs(const McPlan& plan) {
     const auto t0 = Clock::now();
     auto alive = Clock::now();
     try {
-      if (fault.after >= 0 && fault.how == "render")  // as the pool says a failed task: "NAME: why"
-        throw std::runtime_error("worst run " + std::to_string(job.run) + ": test fault (MARSADCS_TEST_MPI_FAIL_HOW)");
+      if (fault.after >= 0 && fault.how == MpiFault::How::throw_render)  // as the pool says a failed task: "NAME: why"
+        throw std::runtime_error("worst run " + std::to_string(job.run) + ": test fault");
       bool taken = false;
       run_tasks([&]() -> std::optional<Task> {
                   if (taken) return std::nullopt;

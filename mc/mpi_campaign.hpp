@@ -26,6 +26,19 @@ namespace marsadcs {
 
 #if MARSADCS_HAVE_MPI
 
+/// A fault injected into one rank, for the fault tests only: rank fails before its run after + 1
+/// (exit: it _exit(3)s, as a rank that crashes or is killed; throw_run: that run throws, as a run
+/// whose draw fails), or its first worst run throws (throw_render). Only the test executable
+/// marsadcs_faultable (tests/faults/, built with the tests) sets a hook; the marsadcs binary
+/// has none, so it injects nothing and reads no fault variables.
+struct MpiFault {
+  enum class How { exit, throw_run, throw_render };
+  long after = -1;  // runs before the fault (-1: none)
+  How how = How::exit;
+};
+/// Sets the hook asked once per rank (with its rank number) for its fault; null: none.
+void set_mpi_fault_hook(MpiFault (*hook)(int rank));
+
 /// One MPI job for one campaign: MPI_Init on construction (only on the mc path), MPI_Finalize on
 /// destruction when no rank can still be busy; otherwise (a rank lost, or rank 0 failing while
 /// runs are out) the process exits without it and mpirun ends the job: no wait on a dead or

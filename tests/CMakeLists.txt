@@ -18,6 +18,11 @@ catch_discover_tests(marsadcs_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} PROPER
 # The MPI SIGTERM test races mpirun's own 1 s SIGKILL: alone, never beside other tests.
 get_target_property(MARSADCS_MC_DEFS marsadcs_mc INTERFACE_COMPILE_DEFINITIONS)
 if("MARSADCS_HAVE_MPI=1" IN_LIST MARSADCS_MC_DEFS)
+  # marsadcs with MPI fault injection (tests/faults/): the fault tests of tests/test_mpi.cpp run it.
+  add_executable(marsadcs_faultable ${MARSADCS_ROOT}/app/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/faults/mpi_fault_env.cpp)
+  target_link_libraries(marsadcs_faultable PRIVATE marsadcs_cli)
+  add_dependencies(marsadcs_tests marsadcs_faultable)
+  target_compile_definitions(marsadcs_tests PRIVATE MARSADCS_FAULTABLE_BIN="$<TARGET_FILE:marsadcs_faultable>")
   add_test(NAME "SIGTERM to mpirun -n 2 mc (run alone)" COMMAND marsadcs_tests "[mpi_serial]"
            WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
   set_tests_properties("SIGTERM to mpirun -n 2 mc (run alone)" PROPERTIES RUN_SERIAL TRUE TIMEOUT 600)

@@ -30,11 +30,12 @@ inline std::string scratch_dir(const std::string& name) {
   return dir;
 }
 
-/// Runs `PREFIX marsadcs ARGS` in /bin/sh (PREFIX e.g. "PATH=/x" or "ulimit -f 20; exec";
+/// Runs `PREFIX BINARY ARGS` in /bin/sh (PREFIX e.g. "PATH=/x" or "ulimit -f 20; exec";
 /// ARGS already shell-quoted by the caller), capturing both streams.
-inline CmdResult run_marsadcs_with(const std::string& prefix, const std::string& args, const std::string& scratch) {
+inline CmdResult run_binary_with(const std::string& binary, const std::string& prefix, const std::string& args,
+                                 const std::string& scratch) {
   const std::string out = scratch + "/.stdout", err = scratch + "/.stderr";
-  const std::string cmd = prefix + " '" + MARSADCS_BIN + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
+  const std::string cmd = prefix + " '" + binary + "' " + args + " >'" + out + "' 2>'" + err + "' </dev/null";
   const int status = std::system(cmd.c_str());
   CmdResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
@@ -43,6 +44,11 @@ inline CmdResult run_marsadcs_with(const std::string& prefix, const std::string&
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+/// Runs `PREFIX marsadcs ARGS` (see run_binary_with).
+inline CmdResult run_marsadcs_with(const std::string& prefix, const std::string& args, const std::string& scratch) {
+  return run_binary_with(MARSADCS_BIN, prefix, args, scratch);
 }
 
 /// Runs `marsadcs ARGS` (ARGS already shell-quoted by the caller), capturing both streams.

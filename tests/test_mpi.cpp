@@ -97,7 +97,7 @@ TEST_CASE("mc under mpirun: a rank that dies, or whose run or worst run fails, f
   REQUIRE(run_marsadcs(mc_args(c, out, 8) + " --jobs 1", dir).exit_code == 0);
   const std::string before = slurp(out + "/runs.csv") + slurp(out + "/provenance.toml");
   struct Fault {
-    std::string env;       // test-only variables read by mc/mpi_campaign.cpp
+    std::string env;       // variables read by tests/faults/mpi_fault_env.cpp (marsadcs_faultable only)
     int runs;              // enough that the campaign is still going when the fault comes
     std::string expected;  // in rank 0's one line
   };
@@ -105,7 +105,8 @@ TEST_CASE("mc under mpirun: a rank that dies, or whose run or worst run fails, f
                          Fault{"MARSADCS_TEST_MPI_FAIL_AFTER=5 MARSADCS_TEST_MPI_FAIL_HOW=throw", 400, "rank 1 failed in its runs "},
                          Fault{"MARSADCS_TEST_MPI_FAIL_AFTER=0 MARSADCS_TEST_MPI_FAIL_HOW=render", 8, "rank 1 failed writing worst run "}}) {
     INFO(f.env);
-    const auto r = run_marsadcs_with(mpirun(2, "MARSADCS_TEST_MPI_FAIL_RANK=1 " + f.env), mc_args(c, out, f.runs), dir);
+    const auto r = run_binary_with(MARSADCS_FAULTABLE_BIN, mpirun(2, "MARSADCS_TEST_MPI_FAIL_RANK=1 " + f.env),
+                                   mc_args(c, out, f.runs), dir);
     INFO(r.err);
     if (r.exit_code == 124) FAIL("hang: mpirun ended by the 120 s hang guard (timeout)");
     CHECK(r.exit_code != 0);
@@ -119,6 +120,19 @@ TEST_CASE("mc under mpirun: a rank that dies, or whose run or worst run fails, f
     for (const auto& e : fs::directory_iterator(dir))
       CHECK(e.path().filename().string().find(".tmp-") == std::string::npos);
   }
+}
+
+TEST_CASE("the marsadcs binary injects no MPI fault: the fault variables change nothing", "[mpi][mc][cli]") {
+  // The faults are linked only into the test executable marsadcs_faultable (tests/faults/).
+  const std::string dir = scratch_dir("mpi_no_fault");
+  const std::string c = write_small_campaign(dir);
+  REQUIRE(run_marsadcs(mc_args(c, dir + "/one", 8) + " --jobs 1", dir).exit_code == 0);
+  const auto r = run_marsadcs_with(
+      mpirun(2, "MARSADCS_TEST_MPI_FAIL_RANK=1 MARSADCS_TEST_MPI_FAIL_AFTER=0 MARSADCS_TEST_MPI_FAIL_HOW=render"),
+      mc_args(c, dir + "/mc", 8), dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(slurp(dir + "/mc/runs.csv") == slurp(dir + "/one/runs.csv"));
 }
 
 #else
