@@ -280,6 +280,7 @@ std::optional<OutputKind> output_kind_of(const std::string& dir) {
 }
 
 std::string output_kind_name(OutputKind kind) { return kind_name(kind); }
+std::string output_marker_name(OutputKind kind) { return marker_name(kind); }
 
 void check_output_folder(const std::string& dir, OutputKind kind, const std::vector<std::string>& inputs,
                          const std::string& option) {

@@ -101,6 +101,7 @@ bool replaceable_output_dir(const std::string& dir, OutputKind kind);
 /// Which command wrote dir, by the same proof (a run's files, the others' marker), or none.
 std::optional<OutputKind> output_kind_of(const std::string& dir);
 std::string output_kind_name(OutputKind kind);  // "run", "plot", "render", "imgdiff", "mc", "compare"
+std::string output_marker_name(OutputKind kind);  // ".marsadcs-plot", ... (run folders have none)
 
 /// Applies that rule before any work, with the other refusals (InputError naming option, e.g.
 /// "--out"): an empty path, a symbolic link, a file, the current folder or one that holds it, a

@@ -31,25 +31,22 @@ FolderKind folder_kind(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a folder; give a run folder (from `marsadcs run`) or a campaign folder (from `marsadcs mc`)");
   const fs::path d(dir);
-  if (!regular(d / RunLayout::provenance()))
-    throw InputError(dir + ": no provenance.toml: not a run or campaign folder (give a folder written by `marsadcs run` or `marsadcs mc`)");
-  const std::string command = read_provenance((d / RunLayout::provenance()).string()).command;
-  const auto need = [&](const std::string& file, const char* kind) {
-    if (!regular(d / file))
-      throw InputError(dir + ": a " + kind + " folder without " + file + "; give a complete folder (rerun the command that wrote it)");
-  };
-  if (command.rfind("marsadcs run", 0) == 0) {
-    need(RunLayout::index(), "run");
-    need(RunLayout::scenario(), "run");
-    return FolderKind::run;
-  }
-  if (command.rfind("marsadcs mc", 0) == 0) {
-    need("summary.csv", "campaign");
-    need(RunLayout::scenario(), "campaign");
+  const std::optional<OutputKind> kind = output_kind_of(dir);
+  if (kind == OutputKind::run) return FolderKind::run;  // its provenance.toml, index.html and scenario.toml
+  if (kind == OutputKind::mc) {
+    for (const std::string& file : {std::string("summary.csv"), RunLayout::scenario()})
+      if (!regular(d / file))
+        throw InputError(dir + ": a campaign folder without " + file + "; give a complete folder (rerun the command that wrote it)");
     return FolderKind::campaign;
   }
-  throw InputError(dir + ": provenance.toml names the command '" + command +
-                   "', not `marsadcs run` or `marsadcs mc`: not a run or campaign folder");
+  if (kind)
+    throw InputError(dir + ": a marsadcs " + output_kind_name(*kind) +
+                     " folder, not a run or campaign folder (give a folder written by `marsadcs run` or `marsadcs mc`)");
+  if (!regular(d / RunLayout::provenance()))
+    throw InputError(dir + ": no provenance.toml: not a run or campaign folder (give a folder written by `marsadcs run` or `marsadcs mc`)");
+  throw InputError(dir + ": not a complete run or campaign folder (a run folder holds the provenance.toml, index.html and "
+                   "scenario.toml of `marsadcs run`, a campaign folder the " + output_marker_name(OutputKind::mc) +
+                   " marker of `marsadcs mc`); give a folder written by one of them");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -19,9 +19,10 @@ namespace marsadcs {
 enum class FolderKind { run, campaign };
 const char* folder_kind_name(FolderKind k);  // "run", "campaign"
 
-/// A run folder: provenance.toml whose command starts with "marsadcs run", index.html and
-/// scenario.toml. A campaign folder: provenance.toml whose command starts with "marsadcs mc",
-/// summary.csv and scenario.toml. InputError (naming what is missing) for anything else.
+/// The kind of dir by output_kind_of (io/run_folder.hpp): a run folder (what proves one: its
+/// provenance.toml, index.html and scenario.toml), or a campaign folder (the `.marsadcs-mc`
+/// marker `marsadcs mc` writes) holding summary.csv and scenario.toml. InputError (naming what
+/// is missing or what the folder is) for anything else.
 FolderKind folder_kind(const std::string& dir);
 
 /// A metric agrees when |new - base| <= abs + rel * |base| (both finite), or when both are the

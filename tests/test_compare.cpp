@@ -38,9 +38,16 @@ void write(const fs::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
-// A campaign folder as `marsadcs mc` writes it (the files compare reads), by hand: provenance,
-// the campaign scenario, summary.csv with the given pass fraction of req_settle, one plot.
+// The marker file a command writes into its output folder (what tells its kind), as it writes it.
+void write_marker(const fs::path& dir, const std::string& kind) {
+  write(dir / (".marsadcs-" + kind),
+        "written by marsadcs " + kind + "; the next `marsadcs " + kind + "` into this folder replaces it\n");
+}
+
+// A campaign folder as `marsadcs mc` writes it (the files compare reads), by hand: its marker,
+// provenance, the campaign scenario, summary.csv with the given pass fraction of req_settle, one plot.
 void fake_campaign(const fs::path& dir, const std::string& command, double req_pass, const Image& plot) {
+  write_marker(dir, "mc");
   write(dir / "provenance.toml", "version = \"test\"\ncommand = \"" + command + "\"\n");
   write(dir / "scenario.toml",
         "[control]\ndecay_time = 120.0\n[dispersions]\n\"control.decay_time\" = { sigma = 5.0 }\n"
@@ -325,12 +332,17 @@ TEST_CASE("marsadcs compare: bad input exits 2 with one line", "[cli]") {
   write(dir + "/run/scenario.toml", "");
   fs::create_directories(dir + "/empty");
   write(dir + "/plot/provenance.toml", "command = \"marsadcs plot\"\n");
+  write_marker(dir + "/plot", "plot");
+  // A campaign's files without the marker `marsadcs mc` writes: not taken for a campaign.
+  fake_campaign(dir + "/unmarked", "marsadcs mc x.toml", 0.5, make_image(8, 8));
+  fs::remove(dir + "/unmarked/.marsadcs-mc");
   write(dir + "/tol.toml", "[metrics]\nsettle_s = { abs = -1.0 }\n");
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{dir + "/run", dir + "/camp"}, "is a run folder and " + dir + "/camp a campaign folder: compare two runs or two campaigns"},
       {{dir + "/camp", dir + "/empty"}, dir + "/empty: no provenance.toml: not a run or campaign folder"},
       {{dir + "/missing", dir + "/camp"}, dir + "/missing: not a folder"},
-      {{dir + "/plot", dir + "/camp"}, "names the command 'marsadcs plot', not `marsadcs run` or `marsadcs mc`"},
+      {{dir + "/plot", dir + "/camp"}, dir + "/plot: a marsadcs plot folder, not a run or campaign folder"},
+      {{dir + "/camp", dir + "/unmarked"}, dir + "/unmarked: not a complete run or campaign folder"},
       {{dir + "/camp", dir + "/camp", "--out", dir + "/camp/cmp"}, "lies inside the input"},
       {{dir + "/camp", dir + "/camp", "--out", dir + "/empty/../run"}, "is not a marsadcs compare folder"},
       {{dir + "/camp", dir + "/camp", "--tolerances", dir + "/tol.toml"}, dir + "/tol.toml:2: metrics.settle_s.abs"},
