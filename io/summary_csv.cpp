@@ -15,6 +15,19 @@ std::string summary_csv_header() {
   return h;
 }
 
+SummaryCsvLine& SummaryCsvLine::set(std::string_view column, std::string text) {
+  const std::size_t i = summary_csv_column(column);
+  if (i == 0) throw std::out_of_range("summary.csv: the metric column is the row's name");
+  cells_[i - 1] = std::move(text);
+  return *this;
+}
+
+std::string SummaryCsvLine::str() const {
+  std::string line = name_;
+  for (const std::string& c : cells_) line += "," + c;
+  return line + "\n";
+}
+
 namespace {
 
 std::vector<std::string_view> split_cells(std::string_view line) {

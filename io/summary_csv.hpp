@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,11 +16,32 @@ namespace marsadcs {
 
 inline constexpr std::array<const char*, 13> kSummaryCsvColumns = {
     "metric", "mean", "std", "min", "p01", "p05", "p50", "p95", "p99", "max", "n", "pass_fraction", "pass_lower95"};
+/// Index in kSummaryCsvColumns of the column named name (not a constant expression, hence a
+/// compile error where one is needed, for a name not in the list; std::out_of_range otherwise).
+constexpr std::size_t summary_csv_column(std::string_view name) {
+  for (std::size_t i = 0; i < kSummaryCsvColumns.size(); ++i)
+    if (name == kSummaryCsvColumns[i]) return i;
+  throw std::out_of_range("summary.csv has no column " + std::string(name));
+}
 /// Index of n and of the first pass column in kSummaryCsvColumns.
-inline constexpr std::size_t kSummaryCsvN = 10, kSummaryCsvPassFraction = 11;
+inline constexpr std::size_t kSummaryCsvN = summary_csv_column("n"),
+                             kSummaryCsvPassFraction = summary_csv_column("pass_fraction");
 
 /// The header line (no newline).
 std::string summary_csv_header();
+
+/// One row as the writer (mc/outputs.cpp) makes it: the row's name, then each cell by its column
+/// name; cells not set stay empty (a statistic that does not apply).
+class SummaryCsvLine {
+ public:
+  explicit SummaryCsvLine(std::string name) : name_(std::move(name)) {}
+  SummaryCsvLine& set(std::string_view column, std::string text);
+  std::string str() const;  // "name,cell,...,cell\n"
+
+ private:
+  std::string name_;
+  std::array<std::string, kSummaryCsvColumns.size() - 1> cells_;  // columns 1..
+};
 
 /// Most rows read. The writer writes at most one row per metric of the campaign table (8
 /// whole-run metrics and 5 per pointing mode: 23), one per mode with bounds (3), one per

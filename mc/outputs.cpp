@@ -96,22 +96,33 @@ void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::ve
 
 void write_summary_csv(std::ostream& o, const CampaignSummary& s) {
   o << summary_csv_header() << "\n";
+  const auto count = [](std::size_t n) { return std::to_string(n); };
   for (const auto& [m, st] : s.metrics) {
-    o << metric_info(m).name;
-    if (st.n == 0) {
-      o << ",,,,,,,,,,0,,\n";
-      continue;
-    }
-    for (double v : {st.mean, st.std, st.min, st.p01, st.p05, st.p50, st.p95, st.p99, st.max}) o << "," << format_double(v);
-    o << "," << st.n << ",,\n";
+    SummaryCsvLine line(metric_info(m).name);
+    const std::pair<const char*, double> stats[] = {{"mean", st.mean}, {"std", st.std}, {"min", st.min},
+                                                    {"p01", st.p01},   {"p05", st.p05}, {"p50", st.p50},
+                                                    {"p95", st.p95},   {"p99", st.p99}, {"max", st.max}};
+    if (st.n > 0)
+      for (const auto& [column, v] : stats) line.set(column, format_double(v));
+    o << line.set("n", count(st.n)).str();
   }
-  for (const NotExercised& ne : s.not_exercised) o << "not_exercised_" << mode_name(ne.mode) << ",,,,,,,,,," << ne.runs << ",,\n";
+  for (const NotExercised& ne : s.not_exercised)
+    o << SummaryCsvLine(std::string("not_exercised_") + mode_name(ne.mode)).set("n", count(ne.runs)).str();
   for (const PassStat& p : s.requirements)
-    o << p.name << ",,,,,,,,,," << p.n << "," << format_double(p.fraction) << "," << format_double(p.lower95) << "\n";
+    o << SummaryCsvLine(p.name)
+             .set("n", count(p.n))
+             .set("pass_fraction", format_double(p.fraction))
+             .set("pass_lower95", format_double(p.lower95))
+             .str();
   // With an estimator: the campaign's mean NEES, the interval in min and max, pass 0/1.
   if (s.filter)
-    o << "filter_consistency," << format_double(s.filter->mean) << ",," << format_double(s.filter->lo) << ",,,,,,"
-      << format_double(s.filter->hi) << "," << s.filter->runs << "," << (s.filter->consistent ? 1 : 0) << ",\n";
+    o << SummaryCsvLine("filter_consistency")
+             .set("mean", format_double(s.filter->mean))
+             .set("min", format_double(s.filter->lo))
+             .set("max", format_double(s.filter->hi))
+             .set("n", count(s.filter->runs))
+             .set("pass_fraction", s.filter->consistent ? "1" : "0")
+             .str();
 }
 
 }  // namespace marsadcs
