@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "io/files.hpp"
+#include "io/toml_fields.hpp"
 
 namespace fs = std::filesystem;
 
@@ -40,62 +41,63 @@ void write_toml(const std::string& path, const toml::table& t) {
 
 }  // namespace
 
-void write_provenance(const std::string& path, const Provenance& p) {
-  toml::array stages;
-  for (const StageTime& s : p.stages) stages.push_back(toml::table{{"name", s.name}, {"seconds", s.seconds}});
-  write_toml(path, toml::table{{"version", p.version},
-                               {"git_commit", p.git_commit},
-                               {"scenario_source", p.scenario_source},
-                               {"scenario_sha256", p.scenario_sha256},
-                               {"date_utc", p.date_utc},
-                               {"command", p.command},
-                               {"run_seconds", p.run_seconds},
-                               {"cpu_cores", p.cpu_cores},
-                               {"stages", stages}});
+namespace {
+
+// The one field list of each file, walked by its writer and its reader (io/toml_fields.hpp).
+const auto kStageFields = std::tuple{TomlField{"name", [](auto& s) -> auto& { return s.name; }},
+                                     TomlField{"seconds", [](auto& s) -> auto& { return s.seconds; }}};
+
+const auto kProvenanceFields = std::tuple{
+    TomlField{"version", [](auto& p) -> auto& { return p.version; }},
+    TomlField{"git_commit", [](auto& p) -> auto& { return p.git_commit; }},
+    TomlField{"scenario_source", [](auto& p) -> auto& { return p.scenario_source; }},
+    TomlField{"scenario_sha256", [](auto& p) -> auto& { return p.scenario_sha256; }},
+    TomlField{"date_utc", [](auto& p) -> auto& { return p.date_utc; }},
+    TomlField{"command", [](auto& p) -> auto& { return p.command; }},
+    TomlField{"run_seconds", [](auto& p) -> auto& { return p.run_seconds; }},
+    TomlField{"cpu_cores", [](auto& p) -> auto& { return p.cpu_cores; }},
+    TomlField{"stages", [](auto& p) -> auto& { return p.stages; }}};
+
+const auto kRenderInfoFields = std::tuple{
+    TomlField{"frames", [](auto& r) -> auto& { return r.frames; }},
+    TomlField{"seconds", [](auto& r) -> auto& { return r.seconds; }},
+    TomlField{"renderer", [](auto& r) -> auto& { return r.renderer; }},
+    TomlField{"video_written", [](auto& r) -> auto& { return r.video_written; }},
+    TomlField{"every", [](auto& r) -> auto& { return r.every; }},
+    TomlField{"width", [](auto& r) -> auto& { return r.width; }},
+    TomlField{"height", [](auto& r) -> auto& { return r.height; }},
+    TomlField{"mars_map", [](auto& r) -> auto& { return r.mars_map; }}};
+
+}  // namespace
+
+// Provenance's stages: an array of tables (the non-tables in it skipped). Beside StageTime in
+// namespace marsadcs (not the anonymous one) for the field walk's argument-dependent lookup.
+static toml::array to_toml_value(const std::vector<StageTime>& stages) {
+  toml::array a;
+  for (const StageTime& s : stages) a.push_back(fields_to_toml(s, kStageFields));
+  return a;
+}
+static void from_toml_value(const toml::node& n, std::vector<StageTime>& stages) {
+  if (const toml::array* a = n.as_array())
+    for (const toml::node& e : *a)
+      if (const toml::table* t = e.as_table()) fields_from_toml(*t, stages.emplace_back(), kStageFields);
 }
 
+void write_provenance(const std::string& path, const Provenance& p) { write_toml(path, fields_to_toml(p, kProvenanceFields)); }
+
 Provenance read_provenance(const std::string& path) {
-  const toml::table t = parse_toml_file(path, "provenance");
   Provenance p;
-  p.version = t["version"].value_or(std::string());
-  p.git_commit = t["git_commit"].value_or(std::string());
-  p.scenario_source = t["scenario_source"].value_or(std::string());
-  p.scenario_sha256 = t["scenario_sha256"].value_or(std::string());
-  p.date_utc = t["date_utc"].value_or(std::string());
-  p.command = t["command"].value_or(std::string());
-  p.run_seconds = t["run_seconds"].value_or(0.0);
-  p.cpu_cores = static_cast<int>(t["cpu_cores"].value_or(std::int64_t{0}));
-  if (const toml::array* a = t["stages"].as_array())
-    for (const toml::node& n : *a)
-      if (const toml::table* s = n.as_table())
-        p.stages.push_back({(*s)["name"].value_or(std::string()), (*s)["seconds"].value_or(0.0)});
+  fields_from_toml(parse_toml_file(path, "provenance"), p, kProvenanceFields);
   return p;
 }
 
-void write_render_info(const std::string& path, const RenderInfo& r) {
-  write_toml(path, toml::table{{"frames", r.frames},
-                               {"seconds", r.seconds},
-                               {"renderer", r.renderer},
-                               {"video_written", r.video_written},
-                               {"every", r.every},
-                               {"width", r.width},
-                               {"height", r.height},
-                               {"mars_map", r.mars_map}});
-}
+void write_render_info(const std::string& path, const RenderInfo& r) { write_toml(path, fields_to_toml(r, kRenderInfoFields)); }
 
 std::optional<RenderInfo> read_render_info(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
-  const toml::table t = parse_toml_file(path, "render info");
   RenderInfo r;
-  r.frames = static_cast<int>(t["frames"].value_or(std::int64_t{0}));
-  r.seconds = t["seconds"].value_or(0.0);
-  r.renderer = t["renderer"].value_or(std::string());
-  r.video_written = t["video_written"].value_or(false);
-  r.every = t["every"].value_or(0.0);
-  r.width = static_cast<int>(t["width"].value_or(std::int64_t{0}));
-  r.height = static_cast<int>(t["height"].value_or(std::int64_t{0}));
-  r.mars_map = t["mars_map"].value_or(std::string());
+  fields_from_toml(parse_toml_file(path, "render info"), r, kRenderInfoFields);
   return r;
 }
 

@@ -41,6 +41,7 @@ struct RunLayout {
 struct StageTime {
   std::string name;
   double seconds = 0.0;  // wall time [s]
+  bool operator==(const StageTime&) const = default;
 };
 
 /// Who made the run, from what, when.
@@ -53,6 +54,7 @@ struct Provenance {
   double run_seconds = 0.0;          // wall time of the whole run [s]
   int cpu_cores = 0;
   std::vector<StageTime> stages;
+  bool operator==(const Provenance&) const = default;
 };
 void write_provenance(const std::string& path, const Provenance& p);
 Provenance read_provenance(const std::string& path);  // InputError when missing or malformed
@@ -66,6 +68,7 @@ struct RenderInfo {
   double every = 0.0;     // simulated seconds per frame
   int width = 0, height = 0;
   std::string mars_map;   // "procedural" or the texture file used
+  bool operator==(const RenderInfo&) const = default;
 };
 void write_render_info(const std::string& path, const RenderInfo& r);
 std::optional<RenderInfo> read_render_info(const std::string& path);  // nullopt when absent

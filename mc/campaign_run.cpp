@@ -13,6 +13,7 @@
 #include "io/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/sha256.hpp"
+#include "io/toml_fields.hpp"
 #include "mc/figures.hpp"
 #include "mc/page.hpp"
 #include "render/frames/video.hpp"
@@ -82,44 +83,51 @@ std::string campaign_text_as_run(const Campaign& c, long runs, std::uint64_t see
   return out;
 }
 
+// A plan's case by its name ("mission", "sun", ...). Beside Case in namespace marsadcs (not the
+// anonymous one) for the field walk's argument-dependent lookup.
+static std::string to_toml_value(const Case& c) { return case_name(c); }
+static void from_toml_value(const toml::node& n, Case& c) { c = case_from_name(n.value_or(std::string())); }
+
+namespace {
+
+// The plan's one field list, walked by plan_to_text and plan_from_text (io/toml_fields.hpp). The
+// campaign travels as its file's text and source and is parsed again from them.
+const auto kPlanFields = std::tuple{
+    TomlField{"campaign_text", [](auto& p) -> auto& { return p.campaign.text; }},
+    TomlField{"campaign_source", [](auto& p) -> auto& { return p.campaign.source; }},
+    TomlField{"case", [](auto& p) -> auto& { return p.kase; }},
+    TomlField{"runs", [](auto& p) -> auto& { return p.runs; }},
+    TomlField{"seed", [](auto& p) -> auto& { return p.seed; }},
+    TomlField{"out", [](auto& p) -> auto& { return p.out; }},
+    TomlField{"jobs", [](auto& p) -> auto& { return p.jobs; }},
+    TomlField{"ranks", [](auto& p) -> auto& { return p.ranks; }},
+    TomlField{"worst", [](auto& p) -> auto& { return p.worst; }},
+    TomlField{"frames", [](auto& p) -> auto& { return p.frames; }},
+    TomlField{"width", [](auto& p) -> auto& { return p.width; }},
+    TomlField{"height", [](auto& p) -> auto& { return p.height; }},
+    TomlField{"plot_width", [](auto& p) -> auto& { return p.plot_width; }},
+    TomlField{"plot_height", [](auto& p) -> auto& { return p.plot_height; }},
+    TomlField{"video_every_single", [](auto& p) -> auto& { return p.video.every_single; }},
+    TomlField{"video_every_mission", [](auto& p) -> auto& { return p.video.every_mission; }},
+    TomlField{"video_fps_single", [](auto& p) -> auto& { return p.video.fps_single; }},
+    TomlField{"video_fps_mission", [](auto& p) -> auto& { return p.video.fps_mission; }},
+    TomlField{"command", [](auto& p) -> auto& { return p.command; }}};
+
+}  // namespace
+
 std::string plan_to_text(const McPlan& plan) {
-  const toml::table t{{"campaign_text", plan.campaign.text},
-                      {"campaign_source", plan.campaign.source},
-                      {"case", case_name(plan.kase)},
-                      {"runs", std::int64_t(plan.runs)},
-                      {"seed", std::to_string(plan.seed)},  // uint64: TOML integers are signed
-                      {"out", plan.out},
-                      {"jobs", plan.jobs},
-                      {"worst", plan.worst},
-                      {"frames", plan.frames},
-                      {"width", plan.width},
-                      {"height", plan.height},
-                      {"command", plan.command}};
   std::ostringstream o;
-  o << t;
+  o << fields_to_toml(plan, kPlanFields);
   return o.str();
 }
 
 McPlan plan_from_text(const std::string& text) {
   const toml::table t = toml::parse(std::string_view(text), std::string_view("campaign plan"));
-  auto need = [&](const char* key) -> const toml::node& {
-    const toml::node* n = t.get(key);
-    if (!n) throw std::runtime_error(std::string("the campaign plan from rank 0 has no ") + key);
-    return *n;
-  };
   McPlan plan;
-  plan.kase = case_from_name(need("case").value_or(std::string()));
-  plan.campaign = parse_campaign(need("campaign_text").value_or(std::string()),
-                                 need("campaign_source").value_or(std::string()), plan.kase.mission);
-  plan.runs = long(need("runs").value_or(std::int64_t(0)));
-  plan.seed = std::stoull(need("seed").value_or(std::string("0")));
-  plan.out = need("out").value_or(std::string());
-  plan.jobs = need("jobs").value_or(1);
-  plan.worst = need("worst").value_or(0);
-  plan.frames = need("frames").value_or(false);
-  plan.width = need("width").value_or(0);
-  plan.height = need("height").value_or(0);
-  plan.command = need("command").value_or(std::string());
+  fields_from_toml(t, plan, kPlanFields, [](const char* key) {
+    throw std::runtime_error(std::string("the campaign plan from rank 0 has no ") + key);
+  });
+  plan.campaign = parse_campaign(plan.campaign.text, plan.campaign.source, plan.kase.mission);
   return plan;
 }
 

@@ -42,9 +42,10 @@ struct McResult {
   double total_seconds = 0.0;
 };
 
-/// The plan as text for another process (an MPI rank): the campaign file's text and source and
-/// every decided option, as TOML. plan_from_text reads it back; the campaign is parsed from its
-/// text again (every rank needs the parsed tables), never from the command line or the file.
+/// The plan as text for another process (an MPI rank): every field of McPlan as TOML, from one
+/// field list that plan_from_text walks too; the campaign as its file's text and source, parsed
+/// from that text again (every rank needs the parsed tables), never from the command line or the
+/// file. plan_from_text throws std::runtime_error naming a field the text lacks.
 /// The campaign file's text with [dispersions] runs and seed set to the values the campaign ran
 /// with (--runs and --seed override the file's; an absent key is written), every other line as
 /// the file has it: what the campaign folder's scenario.toml holds.
