@@ -30,16 +30,15 @@ int run_bench_plot(const BenchPlotOptions& opt) {
   auto ms_since = [](clock::time_point t) {
     return std::chrono::duration<double, std::milli>(clock::now() - t).count();
   };
-  const auto [w, h] = parse_size(opt.size);
+  const FrameSize size = parse_size(opt.size);
   const Scenario s = paper_scenario();
   const Trajectory tr = simulate(s, Case::full_mission());
   const std::string dir = opt.out.empty() ? (fs::temp_directory_path() / "marsadcs-bench-plot").string() : opt.out;
   PlotOptions po;
-  po.width = w;
-  po.height = h;
+  po.size = size;
   po.title_prefix = "Mission";
   std::fprintf(own_stdout(), "plot benchmark: mission case, %zu samples per series, %zu switch events, %dx%d\n",
-              tr.samples.size(), tr.events.size(), w, h);
+              tr.samples.size(), tr.events.size(), size.width, size.height);
   // The machine is shared: wall times include waiting for a core; CPU time is the work done.
   double load[1] = {0};
   if (getloadavg(load, 1) == 1) std::fprintf(own_stdout(), "  load average before: %.2f\n", load[0]);

@@ -34,20 +34,19 @@ double peak_rss_mb() {
 }
 
 int run_bench_render(const BenchRenderOptions& opt) {
-  const auto [w, h] = parse_size(opt.size);
+  const FrameSize size = parse_size(opt.size);
   // The paper's mission, sampled so that exactly opt.frames frames span it.
   const Scenario s = paper_scenario();
   const Trajectory tr = simulate(s, Case::full_mission());
   RenderOptions r;
-  r.width = w;
-  r.height = h;
+  r.size = size;
   r.msaa = opt.msaa;
   r.every = (tr.samples.back().t - tr.samples.front().t) / std::max(1, opt.frames - 1);
   r.frames_dir = (std::filesystem::temp_directory_path() / ("marsadcs-bench-render-" + std::to_string(::getpid()))).string();
   r.video_path = opt.video;
   r.progress = false;
   std::fprintf(own_stdout(), "render benchmark: %d frames %dx%d, %dx MSAA, PNG writing%s included, paper mission\n",
-              opt.frames, w, h, r.msaa, opt.video.empty() ? "" : " and H.264 video");
+              opt.frames, size.width, size.height, r.msaa, opt.video.empty() ? "" : " and H.264 video");
   const double rss_before = peak_rss_mb();
   const RenderStats st = render_frames(s, tr.samples, tr.events, r);
   std::fprintf(own_stdout(), "  %d frames in %.2f s: %.1f frames/s end to end (context, map, shaders included)\n", st.frames,

@@ -74,7 +74,7 @@ McPlan plan_from(const McOptions& o) {
   plan.jobs = o.jobs > 0 ? o.jobs : std::max(1, std::min(2, int(std::thread::hardware_concurrency())));
   plan.worst = o.worst;
   plan.frames = o.frames;
-  std::tie(plan.width, plan.height) = parse_size(o.size);
+  plan.frame = parse_size(o.size);
   plan.command = "marsadcs mc";
   if (!o.scenario.empty()) plan.command += " --scenario " + o.scenario;
   plan.command += " --runs " + std::to_string(plan.runs) + " --seed " + std::to_string(plan.seed) + " --case " + o.kase +

@@ -35,7 +35,7 @@ int run_plot(const PlotCmdOptions& opt) {
   namespace fs = std::filesystem;
   const auto t0 = std::chrono::steady_clock::now();
   // Read and check every input before anything is written.
-  const auto [w, h] = parse_size(opt.size);
+  const FrameSize size = parse_size(opt.size);
   const LoadedTrajectory tr = opt.in.load(paper_scenario());
   const std::vector<Sample>& samples = tr.samples;
   const std::vector<SwitchEvent>& events = tr.events;
@@ -43,8 +43,7 @@ int run_plot(const PlotCmdOptions& opt) {
   check_output_folder(opt.out, OutputKind::plot, opt.in.paths(tr), "--out");
 
   PlotOptions po;
-  po.width = w;
-  po.height = h;
+  po.size = size;
   po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.in.primary()).stem().string()) : opt.title;
   install_stop_handlers();
   OutputFolder folder(opt.out, OutputKind::plot);
@@ -54,7 +53,7 @@ int run_plot(const PlotCmdOptions& opt) {
 
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::fprintf(stderr, "%s: %zu plots (%dx%d) from %zu samples%s in %.2f s:", opt.out.c_str(),
-               names.size(), w, h, samples.size(),
+               names.size(), size.width, size.height, samples.size(),
                events_path.empty() ? "" : (", " + std::to_string(events.size()) + " switch events").c_str(), s);
   for (const auto& n : names) std::fprintf(stderr, " %s", n.c_str());
   std::fprintf(stderr, "\n");

@@ -39,7 +39,7 @@ CLI::Validator fps_range() {
 
 int run_render(const RenderCliOptions& opt) {
   // Everything the user gives is checked before anything is written.
-  const auto [w, h] = parse_size(opt.size);
+  const FrameSize size = parse_size(opt.size);
   const Scenario s = scenario_or_paper(opt.scenario);
   const LoadedTrajectory tr = opt.in.load(s, opt.every);
   const std::string scenario_name = opt.scenario.empty() ? "the paper's scenario" : opt.scenario;
@@ -60,8 +60,7 @@ int run_render(const RenderCliOptions& opt) {
   const std::string video = folder.redirect(opt.video);  // a video inside --out is written with the frames
   if (!video.empty()) check_output_file(video, inputs, "--video");
   RenderOptions r;
-  r.width = w;
-  r.height = h;
+  r.size = size;
   r.every = opt.every;
   r.fps = opt.fps;
   r.frames_dir = folder.path();
@@ -75,7 +74,7 @@ int run_render(const RenderCliOptions& opt) {
   const RenderStats st = render_frames(s, tr.samples, tr.events, r, {&tr.wheels, &tr.estimates});
   folder.commit();
   std::fprintf(stderr, "%s: %d frames %dx%d in %.1f s (%.1f frames/s), Mars map: %s, renderer: %s\n",
-               opt.out.c_str(), st.frames, w, h, st.seconds, st.frames / std::max(st.seconds, 1e-9),
+               opt.out.c_str(), st.frames, size.width, size.height, st.seconds, st.frames / std::max(st.seconds, 1e-9),
                st.mars_map.c_str(), st.renderer.c_str());
   if (!opt.video.empty()) std::fprintf(stderr, "video: %s\n", opt.video.c_str());
   return 0;

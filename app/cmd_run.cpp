@@ -36,7 +36,7 @@ RunPlan plan_from(const RunOptions& o) {
   plan.scenario = scenario_or_paper(o.scenario);  // checked by the reader
   plan.scenario_source = o.scenario;
   if (!o.scenario.empty()) plan.scenario_source_text = read_file(o.scenario, "scenario");
-  std::tie(plan.width, plan.height) = parse_size(o.size);
+  plan.frame = parse_size(o.size);
   plan.frames = o.frames;
   plan.videos = o.video;
   plan.out = o.out;

@@ -51,13 +51,9 @@ CLI::Option* add_output_folder_option(CLI::App* sub, std::string& out, const std
       ->required();
 }
 
-namespace {
-std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
-}  // namespace
+std::string default_frame_size() { return size_text(FrameSize{}); }
 
-std::string default_frame_size() { return size_text(RenderOptions{}.width, RenderOptions{}.height); }
-
-std::string default_plot_size() { return size_text(PlotOptions{}.width, PlotOptions{}.height); }
+std::string default_plot_size() { return size_text(PlotOptions{}.size); }
 
 void refuse_empty_values(CLI::App* sub) {
   static const CLI::Validator non_empty(
@@ -81,7 +77,7 @@ CLI::Option* add_case_option(CLI::App* sub, std::string& target) {
       ->check(CLI::IsMember(names));
 }
 
-std::pair<int, int> parse_size(const std::string& text) {
+FrameSize parse_size(const std::string& text) {
   int w = 0, h = 0;
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))

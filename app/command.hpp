@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/simulate.hpp"
+#include "io/frame_size.hpp"
 
 #include "analysis/checks.hpp"
 
@@ -80,8 +81,8 @@ void refuse_empty_values(CLI::App* sub);
 /// --case NAME, one of the cases of the mode table (sun, nadir, gmo, ...), mission or free.
 CLI::Option* add_case_option(CLI::App* sub, std::string& target);
 
-/// "WxH" -> (w, h) with 16 <= w, h <= 8192; throws InputError otherwise.
-std::pair<int, int> parse_size(const std::string& text);
+/// "WxH" -> FrameSize with 16 <= width, height <= 8192 (the one parser of a size); throws InputError otherwise.
+FrameSize parse_size(const std::string& text);
 
 /// The scenario at path, or the built-in (paper) scenario when path is empty.
 Scenario scenario_or_paper(const std::string& path);

@@ -64,8 +64,8 @@ const auto kRenderInfoFields = std::tuple{
     TomlField{"renderer", [](auto& r) -> auto& { return r.renderer; }},
     TomlField{"video_written", [](auto& r) -> auto& { return r.video_written; }},
     TomlField{"every", [](auto& r) -> auto& { return r.every; }},
-    TomlField{"width", [](auto& r) -> auto& { return r.width; }},
-    TomlField{"height", [](auto& r) -> auto& { return r.height; }},
+    TomlField{"width", [](auto& r) -> auto& { return r.size.width; }},
+    TomlField{"height", [](auto& r) -> auto& { return r.size.height; }},
     TomlField{"mars_map", [](auto& r) -> auto& { return r.mars_map; }}};
 
 }  // namespace

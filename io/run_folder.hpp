@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/simulate.hpp"
+#include "io/frame_size.hpp"
 
 namespace marsadcs {
 
@@ -66,7 +67,7 @@ struct RenderInfo {
   std::string renderer;  // GL_RENDERER / GL_VERSION
   bool video_written = false;
   double every = 0.0;     // simulated seconds per frame
-  int width = 0, height = 0;
+  FrameSize size{0, 0};   // the frames' [px]
   std::string mars_map;   // "procedural" or the texture file used
   bool operator==(const RenderInfo&) const = default;
 };

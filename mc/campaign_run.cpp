@@ -103,10 +103,10 @@ const auto kPlanFields = std::tuple{
     TomlField{"ranks", [](auto& p) -> auto& { return p.ranks; }},
     TomlField{"worst", [](auto& p) -> auto& { return p.worst; }},
     TomlField{"frames", [](auto& p) -> auto& { return p.frames; }},
-    TomlField{"width", [](auto& p) -> auto& { return p.width; }},
-    TomlField{"height", [](auto& p) -> auto& { return p.height; }},
-    TomlField{"plot_width", [](auto& p) -> auto& { return p.plot_width; }},
-    TomlField{"plot_height", [](auto& p) -> auto& { return p.plot_height; }},
+    TomlField{"width", [](auto& p) -> auto& { return p.frame.width; }},
+    TomlField{"height", [](auto& p) -> auto& { return p.frame.height; }},
+    TomlField{"plot_width", [](auto& p) -> auto& { return p.plot.width; }},
+    TomlField{"plot_height", [](auto& p) -> auto& { return p.plot.height; }},
     TomlField{"video_every_single", [](auto& p) -> auto& { return p.video.every_single; }},
     TomlField{"video_every_mission", [](auto& p) -> auto& { return p.video.every_mission; }},
     TomlField{"video_fps_single", [](auto& p) -> auto& { return p.video.fps_single; }},
@@ -174,8 +174,7 @@ void write_worst_run(const McPlan& plan, const WorstJob& job) {
   RunPlan rp;
   rp.scenario = draw_run(plan.campaign, plan.seed, std::uint64_t(job.run)).scenario;
   rp.cases = {plan.kase};
-  rp.width = plan.width;
-  rp.height = plan.height;
+  rp.frame = plan.frame;
   rp.video = plan.video;
   rp.frames = plan.frames;
   rp.videos = plan.frames;
@@ -240,7 +239,7 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
     write_atomically(dir + "/summary.csv", [&](std::ostream& o) { write_summary_csv(o, result.summary); });
 
     // Figures and worst runs in forked children (each its own GL context).
-    const CampaignFigureInput fin{&c, plan.kase, &br.rows, &br.envelopes, &nominal.samples, plan.plot_width, plan.plot_height};
+    const CampaignFigureInput fin{&c, plan.kase, &br.rows, &br.envelopes, &nominal.samples, plan.plot};
     const std::vector<NamedFigure> figs = campaign_figures(fin, result.summary);
     std::vector<std::string> plot_files;
     for (const auto& f : figs) plot_files.push_back(f.file);

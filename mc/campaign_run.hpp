@@ -15,6 +15,7 @@
 #include "mc/outputs.hpp"
 #include "pipeline/pool.hpp"
 #include "pipeline/run.hpp"
+#include "render/plots/plots.hpp"
 
 namespace marsadcs {
 
@@ -28,8 +29,8 @@ struct McPlan {
   int ranks = 0;                        // MPI ranks doing the runs (0: not under MPI; then jobs threads)
   int worst = 3;                        // worst runs rendered (0: none)
   bool frames = true;                   // worst runs: frames and video (false: key frames only)
-  int width = 1280, height = 720;       // worst runs' frames [px]
-  int plot_width = 1200, plot_height = 700;
+  FrameSize frame;                      // worst runs' frames [px]
+  FrameSize plot = PlotOptions{}.size;  // the campaign plots [px]
   VideoPlan video;
   std::string command;
 };

@@ -73,8 +73,8 @@ Figure envelope_figure(const CampaignFigureInput& in) {
   for (const ModeSpan& s : mode_spans(*in.nominal))
     p.bands.push_back({s.t0, s.t1, rgba(mode_color(s.mode), 40), std::string(mode_name(s.mode)) + " (nominal)"});
   Figure f;
-  f.width = in.width;
-  f.height = in.height;
+  f.width = in.size.width;
+  f.height = in.size.height;
   f.panels.push_back(std::move(p));
   return f;
 }
@@ -83,7 +83,7 @@ Figure envelope_figure(const CampaignFigureInput& in) {
 // up to the longest window any run had: one panel per mode some run entered.
 Figure mode_envelope_figure(const CampaignFigureInput& in) {
   Figure f;
-  f.width = in.width;
+  f.width = in.size.width;
   f.title = "Pointing error per mode window (" + std::to_string(in.rows->size()) + " runs)";
   for (Mode m : pointing_modes()) {
     const Envelope& e = in.envelopes->by_mode[std::size_t(m)];
@@ -104,7 +104,7 @@ Figure mode_envelope_figure(const CampaignFigureInput& in) {
     }
     f.panels.push_back(std::move(p));
   }
-  f.height = int(in.height * 0.5 * std::max<std::size_t>(1, f.panels.size()));
+  f.height = int(in.size.height * 0.5 * std::max<std::size_t>(1, f.panels.size()));
   return f;
 }
 
@@ -112,8 +112,8 @@ Figure histogram_figure(const CampaignFigureInput& in) {
   Figure f;
   f.cols = 2;
   const auto metrics = case_metrics_list(in.kase, in.campaign->mode_bounds, metric_scope(in.campaign->nominal));
-  f.width = in.width;
-  f.height = int(in.height * 0.55 * ((metrics.size() + 1) / 2));
+  f.width = in.size.width;
+  f.height = int(in.size.height * 0.55 * ((metrics.size() + 1) / 2));
   f.title = "Metric histograms (" + std::to_string(in.rows->size()) + " runs)";
   for (Metric m : metrics) {
     const MetricInfo& mi = metric_info(m);
@@ -164,8 +164,8 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
   Figure f;
   const auto cols = in.campaign->columns();
   f.cols = cols.size() > 1 ? 2 : 1;
-  f.width = in.width;
-  f.height = int(in.height * 0.55 * ((cols.size() + f.cols - 1) / f.cols));
+  f.width = in.size.width;
+  f.height = int(in.size.height * 0.55 * ((cols.size() + f.cols - 1) / f.cols));
   const MetricInfo& mi = metric_info(m);
   f.title = std::string(mi.label) + " against each dispersed parameter";
   f.legend = {{LegendItem::patch, rgba(palette::axis2), "pass"}, {LegendItem::patch, rgba(palette::axis1), "fail"}};

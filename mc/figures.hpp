@@ -18,7 +18,7 @@ struct CampaignFigureInput {
   const std::vector<RunRow>* rows = nullptr;
   const Envelopes* envelopes = nullptr;
   const std::vector<Sample>* nominal = nullptr;  // run 0, for the mode shading
-  int width = 1200, height = 700;                // [px] of the envelope plot
+  FrameSize size = PlotOptions{}.size;           // [px] of the envelope plot
 };
 
 /// The metric the scatter plots show: the requirement with the lowest pass fraction, else settle_s.

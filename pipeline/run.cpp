@@ -82,8 +82,7 @@ void plot_case(const RunLayout& L, const Scenario& s, Case c, const Trajectory& 
 
 void render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajectory& tr) {
   RenderOptions ro;
-  ro.width = plan.width;
-  ro.height = plan.height;
+  ro.size = plan.frame;
   ro.every = plan.video.every(c);
   ro.fps = plan.video.fps(c);
   ro.progress = false;
@@ -93,7 +92,7 @@ void render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajecto
   for (const KeyFrame& k : key_frames(c, tr.samples, tr.events))
     shots.emplace_back(k.t, L.path(RunLayout::stills_dir(c) + "/" + k.file));
   render_stills(plan.scenario, tr.samples, tr.events, shots, ro, frame_rows(tr));
-  RenderInfo info{0, 0.0, "", false, ro.every, ro.width, ro.height, ""};
+  RenderInfo info{0, 0.0, "", false, ro.every, ro.size, ""};
   if (plan.frames || plan.videos) {
     if (plan.videos) ro.video_path = L.path(RunLayout::video(c));
     if (plan.frames) {
@@ -101,7 +100,7 @@ void render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajecto
       fs::create_directories(ro.frames_dir);
     }
     const RenderStats st = render_frames(plan.scenario, tr.samples, tr.events, ro, frame_rows(tr));
-    info = {st.frames, st.seconds, st.renderer, st.video_written, ro.every, ro.width, ro.height, st.mars_map};
+    info = {st.frames, st.seconds, st.renderer, st.video_written, ro.every, ro.size, st.mars_map};
   }
   write_render_info(L.path(RunLayout::render_info(c)), info);
 }

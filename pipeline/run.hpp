@@ -35,8 +35,7 @@ struct RunPlan {
   std::string scenario_source;            // the file given, or "" for the built-in scenario
   std::string scenario_source_text;       // its bytes (for the provenance hash), "" when built-in
   std::vector<Case> cases = all_cases();  // report order
-  int width = RenderOptions{}.width;      // frames and key frames [px]
-  int height = RenderOptions{}.height;
+  FrameSize frame;                        // frames and key frames [px]
   VideoPlan video;
   bool frames = true;                     // keep the animation frames as PNG files
   bool videos = true;                     // encode one MP4 per pointing case (needs ffmpeg)

@@ -614,10 +614,13 @@ py::dict summary_dict(const PyCampaignResult& r) {
 // ---------------------------------------------------------------------------------------------
 // Pictures and the main job
 
-std::pair<int, int> size_arg(const std::pair<int, int>& size) {
+FrameSize size_arg(const std::pair<int, int>& size) {
   if (size.first < 1 || size.second < 1) throw InputError("size: width and height must be >= 1 px");
-  return size;
+  return {size.first, size.second};
 }
+
+// The default size argument: the default frame size as (width, height).
+std::pair<int, int> default_size_arg() { return {FrameSize{}.width, FrameSize{}.height}; }
 
 // An RGBA image as H x W x 3 uint8 (alpha dropped), one copy in C++.
 py::array_t<std::uint8_t> rgb_array(const Image& img) {
@@ -632,7 +635,7 @@ py::array_t<std::uint8_t> rgb_array(const Image& img) {
 py::array_t<std::uint8_t> render_frame_py(const PyScenario& sc, const PyTrajectory& t, double time,
                                           std::pair<int, int> size, bool procedural_mars) {
   RenderOptions ro;
-  std::tie(ro.width, ro.height) = size_arg(size);
+  ro.size = size_arg(size);
   ro.progress = false;
   ro.procedural_mars = procedural_mars;
   Image img;
@@ -659,7 +662,7 @@ py::dict run_py(const PyScenario& sc, const std::string& out_dir, int jobs, bool
   plan.scenario = sc.s;
   plan.scenario_source = sc.source == "scenario" ? "" : sc.source + " (from Python)";
   plan.scenario_source_text = sc.to_toml();
-  std::tie(plan.width, plan.height) = size_arg(size);
+  plan.frame = size_arg(size);
   plan.frames = frames;
   plan.videos = videos;
   plan.out = out_dir;
@@ -892,7 +895,7 @@ statistics of summary.csv as dicts) and draw(i), run i's scenario.)");
                                                 r.campaign->source);
           }, py::arg("i"), "Run i's scenario (0: the nominal), as `marsadcs mc --draw i`.");
   m.def("render_frame", &render_frame_py, py::arg("scenario"), py::arg("trajectory"), py::arg("t"),
-        py::arg("size") = std::pair<int, int>{1280, 720}, py::arg("procedural_mars") = false,
+        py::arg("size") = default_size_arg(), py::arg("procedural_mars") = false,
         R"(The frame `marsadcs render` draws for the sample nearest time t [s] (overview, close-up and
 HUD), as RGB pixels: the same pixels as its PNG. procedural_mars: the built-in Mars map
 instead of the texture.)");
@@ -900,7 +903,7 @@ instead of the texture.)");
         R"(Writes the case's plots (sigma_BN, omega_BN, sigma_BR, omega_BR, u, pointing_error,
 mode_timeline when the mode varies, summary) into out_dir, as `marsadcs plot` does.)");
   m.def("run", &run_py, py::arg("scenario"), py::arg("out_dir"), py::arg("jobs") = 2, py::arg("frames") = true,
-        py::arg("videos") = true, py::arg("size") = std::pair<int, int>{1280, 720},
+        py::arg("videos") = true, py::arg("size") = default_size_arg(),
         R"(The main job, as `marsadcs run`: every case simulated, CSVs, plots, renders, videos and the
 HTML report in out_dir (written beside and moved into place when complete). Returns out,
 total_seconds, switches and the report's checks.)");

@@ -44,8 +44,7 @@ std::size_t sample_at(double t) {
 
 RenderOptions frame_options() {
   RenderOptions opt;
-  opt.width = 480;
-  opt.height = 270;
+  opt.size = {480, 270};
   opt.procedural_mars = true;
   opt.progress = false;
   return opt;
@@ -74,7 +73,7 @@ NamedImages render_frames_at(const std::vector<Sample>& samples,
 
 NamedImages render_plots(const std::vector<Sample>& samples, const std::string& folder) {
   // Small, yet large enough that the summary grid stays legible.
-  const PlotOptions opt{640, 400, "Mission", std::nullopt};
+  const PlotOptions opt{{640, 400}, "Mission", std::nullopt};
   const std::string dir = marsadcs::test::scratch_dir("golden_work/" + folder);
   NamedImages images;
   for (const auto& file : write_plots(samples, mission().events, dir, opt))

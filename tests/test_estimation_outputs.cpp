@@ -100,8 +100,7 @@ TEST_CASE("estimation plots: knowledge error and gyro bias only with estimates, 
   const Trajectory tr = simulate(s, Case::full_mission());
   REQUIRE(tr.estimates.size() == tr.samples.size());
   PlotOptions opt;
-  opt.width = 640;
-  opt.height = 400;
+  opt.size = {640, 400};
   const auto with = case_figures(tr.samples, tr.events, opt, tr.estimates);
   const auto without = case_figures(tr.samples, tr.events, opt);
   CHECK(has_file(with, "knowledge_error.png"));

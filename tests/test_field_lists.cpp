@@ -65,8 +65,7 @@ TEST_CASE("render.toml: every field round-trips", "[io]") {
   r.renderer = "llvmpipe / 4.5 (Core Profile)";
   r.video_written = true;
   r.every = 6.0;
-  r.width = 640;
-  r.height = 360;
+  r.size = {640, 360};
   r.mars_map = "maps/mars.png";
   REQUIRE_FALSE(r == RenderInfo{});
   write_render_info(dir + "/render.toml", r);
@@ -77,8 +76,8 @@ TEST_CASE("render.toml: every field round-trips", "[io]") {
   CHECK(q->renderer == r.renderer);
   CHECK(q->video_written == r.video_written);
   CHECK(q->every == r.every);
-  CHECK(q->width == r.width);
-  CHECK(q->height == r.height);
+  CHECK(q->size.width == r.size.width);
+  CHECK(q->size.height == r.size.height);
   CHECK(q->mars_map == r.mars_map);
   CHECK(*q == r);
   CHECK_FALSE(read_render_info(dir + "/absent.toml"));
@@ -97,17 +96,15 @@ TEST_CASE("the campaign plan sent to MPI ranks: every field round-trips", "[mc]"
   p.ranks = 3;
   p.worst = 4;
   p.frames = false;
-  p.width = 333;
-  p.height = 222;
-  p.plot_width = 444;
-  p.plot_height = 555;
+  p.frame = {333, 222};
+  p.plot = {444, 555};
   p.video = {1.5, 2.5, 3.5, 4.5};
   p.command = "marsadcs mc --runs 77";
   const McPlan d;  // none of the values above is a default
   REQUIRE(p.kase != d.kase);
   REQUIRE((p.runs != d.runs && p.seed != d.seed && p.out != d.out && p.jobs != d.jobs && p.ranks != d.ranks &&
-           p.worst != d.worst && p.frames != d.frames && p.width != d.width && p.height != d.height &&
-           p.plot_width != d.plot_width && p.plot_height != d.plot_height && p.command != d.command));
+           p.worst != d.worst && p.frames != d.frames && p.frame.width != d.frame.width && p.frame.height != d.frame.height &&
+           p.plot.width != d.plot.width && p.plot.height != d.plot.height && p.command != d.command));
   REQUIRE((p.video.every_single != d.video.every_single && p.video.every_mission != d.video.every_mission &&
            p.video.fps_single != d.video.fps_single && p.video.fps_mission != d.video.fps_mission));
 
@@ -124,10 +121,10 @@ TEST_CASE("the campaign plan sent to MPI ranks: every field round-trips", "[mc]"
   CHECK(q.ranks == p.ranks);
   CHECK(q.worst == p.worst);
   CHECK(q.frames == p.frames);
-  CHECK(q.width == p.width);
-  CHECK(q.height == p.height);
-  CHECK(q.plot_width == p.plot_width);
-  CHECK(q.plot_height == p.plot_height);
+  CHECK(q.frame.width == p.frame.width);
+  CHECK(q.frame.height == p.frame.height);
+  CHECK(q.plot.width == p.plot.width);
+  CHECK(q.plot.height == p.plot.height);
   CHECK(q.video.every_single == p.video.every_single);
   CHECK(q.video.every_mission == p.video.every_mission);
   CHECK(q.video.fps_single == p.video.fps_single);

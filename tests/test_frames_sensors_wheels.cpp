@@ -208,8 +208,7 @@ TEST_CASE("frames: the rendered tracker cones are red while blinded and not othe
   std::vector<EstimateSample> seeing = tr.estimates;
   seeing[i].star_tracker = true;
   RenderOptions opt;
-  opt.width = 640;
-  opt.height = 360;
+  opt.size = {640, 360};
   opt.procedural_mars = true;
   opt.progress = false;
   const double t = tr.samples[i].t;
@@ -217,7 +216,7 @@ TEST_CASE("frames: the rendered tracker cones are red while blinded and not othe
   const Image ok = render_image(s, tr.samples, tr.events, t, opt, {&tr.wheels, &seeing});
   // The cones' screen region: the bounding box of their projected apex and base rims (+2 px for
   // the MSAA edge blend).
-  const FrameScenes f = SceneBuilder(s, tr.samples, frame_rows(tr)).build(i, opt.width, opt.height);
+  const FrameScenes f = SceneBuilder(s, tr.samples, frame_rows(tr)).build(i, opt.size.width, opt.size.height);
   const Viewport v = f.closeup.viewport;
   float x0 = 1e9f, y0 = 1e9f, x1 = -1e9f, y1 = -1e9f;
   for (const MeshItem& m : f.closeup.meshes) {

@@ -24,18 +24,18 @@ namespace {
 Image render_edited_frame(std::size_t sample_index, const std::function<void(FrameScenes&)>& edit) {
   const RenderOptions opt = frame_options();
   const auto& samples = mission().samples;
-  GlContext gl(opt.width, opt.height, opt.msaa);
+  GlContext gl(opt.size.width, opt.size.height, opt.msaa);
   ImGuiHeadless ui;
   GlDrawer drawer(choose_mars_map("", opt.procedural_mars).image);
   const SceneBuilder builder(paper_scenario(), samples);
   const std::vector<ModeSpan> spans = mode_spans(samples);
   gl.bind();
-  FrameScenes scenes = builder.build(sample_index, opt.width, opt.height);
+  FrameScenes scenes = builder.build(sample_index, opt.size.width, opt.size.height);
   edit(scenes);
-  drawer.draw(scenes.overview, opt.width, opt.height);
-  drawer.draw(scenes.closeup, opt.width, opt.height);
+  drawer.draw(scenes.overview, opt.size.width, opt.size.height);
+  drawer.draw(scenes.closeup, opt.size.width, opt.size.height);
   const HudInput in{&samples[sample_index], samples.front().t, samples.back().t, &spans, &mission().events};
-  draw_hud(ui, scenes, in, opt.width, opt.height);
+  draw_hud(ui, scenes, in, opt.size.width, opt.size.height);
   return gl.read();
 }
 

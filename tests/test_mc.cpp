@@ -402,34 +402,15 @@ std::vector<std::string> split(const std::string& line) {
 
 }  // namespace
 
-TEST_CASE("campaign plan: the text rank 0 sends gives every rank the same plan", "[mc]") {
+TEST_CASE("campaign plan: the text rank 0 sends gives every rank the same draws", "[mc]") {
+  // Every field of the plan round-trips: tests/test_field_lists.cpp.
   McPlan plan;
   plan.kase = Case::single(Mode::nadir);
   plan.campaign = parse_campaign(slurp(std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/paper_mc.toml"),
                                  "assets/scenarios/paper_mc.toml", false);
-  plan.runs = 123;
   plan.seed = 18446744073709551557ull;  // above 2^63: TOML integers are signed
-  plan.out = "some dir/with 'quotes'";
-  plan.jobs = 3;
-  plan.worst = 7;
-  plan.frames = false;
-  plan.width = 320;
-  plan.height = 180;
-  plan.command = "marsadcs mc --runs 123";
   const McPlan back = plan_from_text(plan_to_text(plan));
-  CHECK(back.kase == plan.kase);
-  CHECK(back.campaign.text == plan.campaign.text);
-  CHECK(back.campaign.source == plan.campaign.source);
   CHECK(back.campaign.dispersions.size() == plan.campaign.dispersions.size());
-  CHECK(back.runs == 123);
-  CHECK(back.seed == plan.seed);
-  CHECK(back.out == plan.out);
-  CHECK(back.jobs == 3);
-  CHECK(back.worst == 7);
-  CHECK_FALSE(back.frames);
-  CHECK(back.width == 320);
-  CHECK(back.height == 180);
-  CHECK(back.command == plan.command);
   // The same draws from the re-parsed campaign: what each rank computes is rank 0's.
   for (std::uint64_t run : {1u, 17u, 123u})
     CHECK(scenario_to_toml(draw_run(back.campaign, back.seed, run).scenario) ==

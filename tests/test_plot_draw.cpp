@@ -117,8 +117,7 @@ TEST_CASE("write_plots writes every named PNG at the requested size", "[plot]") 
   const std::string dir = std::string(MARSADCS_TEST_OUT) + "/write_plots";
   std::filesystem::remove_all(dir);
   PlotOptions opt;
-  opt.width = 640;
-  opt.height = 400;
+  opt.size = {640, 400};
   const auto names = write_plots(samples, {{119.6, 120, Mode::sun, Mode::gmo}}, dir, opt);
   REQUIRE(names.size() == 8);
   for (const auto& n : names) {

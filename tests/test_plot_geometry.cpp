@@ -102,8 +102,7 @@ TEST_CASE("plot geometry JSON: every time-history plot says its time scale, one 
   }
   const std::string dir = marsadcs::test::scratch_dir("plot_geometry_case");
   PlotOptions opt;
-  opt.width = 480;
-  opt.height = 300;
+  opt.size = {480, 300};
   const auto names = write_plots(samples, {{749.5, 750, Mode::sun, Mode::nadir}}, dir, opt);
   for (const auto& n : names) {
     INFO(n);

@@ -44,8 +44,7 @@ int count_near(const Image& img, int x0, int y0, int x1, int y1, std::array<int,
 // no progress line.
 RenderOptions quiet_procedural(int width, int height) {
   RenderOptions opt;
-  opt.width = width;
-  opt.height = height;
+  opt.size = {width, height};
   opt.procedural_mars = true;
   opt.progress = false;
   return opt;

@@ -139,8 +139,7 @@ TEST_CASE("wheel plots: speeds, motor torques and momentum only with wheels, lim
   const Trajectory tr = simulate(s, Case::single(Mode::sun));
   REQUIRE(tr.wheels.size() == tr.samples.size());
   PlotOptions opt;
-  opt.width = 640;
-  opt.height = 400;
+  opt.size = {640, 400};
   const auto plain = case_figures(tr.samples, tr.events, opt);  // no wheel rows, no limits
   opt.wheels = s.wheels;
   opt.momentum = s.momentum;

@@ -31,14 +31,14 @@ class FrameRenderer {
  public:
   FrameRenderer(const Scenario& s, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
                 const RenderOptions& opt, const MarsMap& map, FrameRows rows)
-      : gl_(opt.width, opt.height, opt.msaa),
+      : gl_(opt.size.width, opt.size.height, opt.msaa),
         drawer_(map.image),
         builder_(s, samples, rows),
         spans_(mode_spans(samples)),
         samples_(samples),
         events_(events),
-        width_(opt.width),
-        height_(opt.height),
+        width_(opt.size.width),
+        height_(opt.size.height),
         banner_(opt.banner) {}
 
   // Draws frame i into the context's target (not read back yet).
@@ -118,8 +118,8 @@ struct TempDir {
 }  // namespace
 
 void validate_render_options(const RenderOptions& opt) {
-  if (opt.width < 16 || opt.height < 16 || opt.width > 8192 || opt.height > 8192)
-    throw InputError("frame size " + std::to_string(opt.width) + "x" + std::to_string(opt.height) +
+  if (opt.size.width < 16 || opt.size.height < 16 || opt.size.width > 8192 || opt.size.height > 8192)
+    throw InputError("frame size " + size_text(opt.size) +
                      ": width and height must lie in 16..8192 pixels");
   if (!std::isfinite(opt.every) || opt.every <= 0)
     throw InputError("--every must be a finite time > 0 s");
@@ -176,7 +176,7 @@ RenderStats render_frames(const Scenario& s, const std::vector<Sample>& samples,
   std::optional<VideoEncoder> video;
   if (!opt.video_path.empty()) {
     if (ffmpeg_available())
-      video.emplace(opt.video_path, opt.width, opt.height, opt.fps);
+      video.emplace(opt.video_path, opt.size.width, opt.size.height, opt.fps);
     else
       std::fprintf(stderr, "marsadcs render: ffmpeg not found on PATH: video %s not written "
                            "(install ffmpeg; frames are still written)\n", opt.video_path.c_str());

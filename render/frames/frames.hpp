@@ -10,13 +10,14 @@
 
 #include "engine/scenario.hpp"
 #include "engine/simulate.hpp"
+#include "io/frame_size.hpp"
 #include "render/frames/scene.hpp"
 #include "render/gl/image.hpp"
 
 namespace marsadcs {
 
 struct RenderOptions {
-  int width = 1280, height = 720;
+  FrameSize size;                  // [px]
   double every = 10.0;             // s of simulated time between frames
   std::string frames_dir;          // frame_00000.png ... ; empty = no PNG frames
   std::string video_path;          // .mp4 (H.264, yuv420p, via ffmpeg pipe); empty = no video

@@ -374,8 +374,8 @@ PlotStyle style_for(double cell_w, double cell_h) {
 // A figure of panels stacked in one column (each panel keeps the single plot's height share).
 Figure stacked_figure(const PlotOptions& opt, std::string title, std::vector<Panel> panels) {
   Figure f;
-  f.width = opt.width;
-  f.height = opt.height * 3 / 2;
+  f.width = opt.size.width;
+  f.height = opt.size.height * 3 / 2;
   f.title = std::move(title);
   f.style = style_for(f.width, f.height / double(panels.size()));
   f.panels = std::move(panels);
@@ -405,8 +405,8 @@ std::string titled(const PlotOptions& opt, const std::string& title) {
 // A figure of one panel at the single plot's size, its title prefixed.
 Figure single_figure(const PlotOptions& opt, Panel panel) {
   Figure f;
-  f.width = opt.width;
-  f.height = opt.height;
+  f.width = opt.size.width;
+  f.height = opt.size.height;
   f.style = style_for(f.width, f.height);
   panel.title = titled(opt, panel.title);
   f.panels.push_back(std::move(panel));
@@ -465,8 +465,8 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
     extra.insert(extra.end(), wheel.begin(), wheel.end());
   }
   const int rows = int(panels.size() + extra.size() + 1) / 2;
-  summary.width = opt.width * 3 / 2;
-  summary.height = opt.height * 2 * rows / 3;
+  summary.width = opt.size.width * 3 / 2;
+  summary.height = opt.size.height * 2 * rows / 3;
   summary.cols = 2;
   summary.title = opt.title_prefix.empty() ? "Attitude control time histories" : opt.title_prefix;
   summary.style = style_for(summary.width / 2.0, summary.height / double(rows));
@@ -485,9 +485,9 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   for (std::size_t i = 0; i < wheel.size(); ++i) out.push_back({wheel_files[i], single_figure(opt, std::move(wheel[i])), time});
   if (c.modes_vary) {
     Figure f;
-    f.width = opt.width;
-    f.height = std::max(240, opt.height * 45 / 100);
-    f.style = style_for(f.width, opt.height);
+    f.width = opt.size.width;
+    f.height = std::max(240, opt.size.height * 45 / 100);
+    f.style = style_for(f.width, opt.size.height);
     f.panels.push_back(mode_timeline_panel(c));
     f.panels.back().title = titled(opt, f.panels.back().title);
     out.push_back({"mode_timeline.png", std::move(f), time});

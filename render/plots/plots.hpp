@@ -14,13 +14,14 @@
 
 #include "engine/estimation/navigation.hpp"
 #include "engine/simulate.hpp"
+#include "io/frame_size.hpp"
 #include "render/plots/plot_model.hpp"
 #include "render/plots/plot_scene.hpp"
 
 namespace marsadcs {
 
 struct PlotOptions {
-  int width = 1200, height = 700;  // [px] of each single plot; the summary is 1.5 W x 2 H
+  FrameSize size{1200, 700};       // [px] of each single plot; the summary is 1.5 W x 2 H
   std::string title_prefix;        // e.g. "Mission"; titles read "Mission: Attitude ..."
   std::optional<Vec3> torque_limit;  // [N m] per axis ([actuators] max_torque): grey lines at +-limit on u
   std::optional<Wheels> wheels;      // [wheels]: their limits on the wheel plots
