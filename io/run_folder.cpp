@@ -44,29 +44,18 @@ void write_toml(const std::string& path, const toml::table& t) {
 namespace {
 
 // The one field list of each file, walked by its writer and its reader (io/toml_fields.hpp).
-const auto kStageFields = std::tuple{TomlField{"name", [](auto& s) -> auto& { return s.name; }},
-                                     TomlField{"seconds", [](auto& s) -> auto& { return s.seconds; }}};
-
+using Pv = Provenance;
+using Ri = RenderInfo;
+const auto kStageFields = std::tuple{TomlField{"name", &StageTime::name}, TomlField{"seconds", &StageTime::seconds}};
 const auto kProvenanceFields = std::tuple{
-    TomlField{"version", [](auto& p) -> auto& { return p.version; }},
-    TomlField{"git_commit", [](auto& p) -> auto& { return p.git_commit; }},
-    TomlField{"scenario_source", [](auto& p) -> auto& { return p.scenario_source; }},
-    TomlField{"scenario_sha256", [](auto& p) -> auto& { return p.scenario_sha256; }},
-    TomlField{"date_utc", [](auto& p) -> auto& { return p.date_utc; }},
-    TomlField{"command", [](auto& p) -> auto& { return p.command; }},
-    TomlField{"run_seconds", [](auto& p) -> auto& { return p.run_seconds; }},
-    TomlField{"cpu_cores", [](auto& p) -> auto& { return p.cpu_cores; }},
-    TomlField{"stages", [](auto& p) -> auto& { return p.stages; }}};
-
+    TomlField{"version", &Pv::version}, TomlField{"git_commit", &Pv::git_commit},
+    TomlField{"scenario_source", &Pv::scenario_source}, TomlField{"scenario_sha256", &Pv::scenario_sha256},
+    TomlField{"date_utc", &Pv::date_utc}, TomlField{"command", &Pv::command}, TomlField{"run_seconds", &Pv::run_seconds},
+    TomlField{"cpu_cores", &Pv::cpu_cores}, TomlField{"stages", &Pv::stages}};
 const auto kRenderInfoFields = std::tuple{
-    TomlField{"frames", [](auto& r) -> auto& { return r.frames; }},
-    TomlField{"seconds", [](auto& r) -> auto& { return r.seconds; }},
-    TomlField{"renderer", [](auto& r) -> auto& { return r.renderer; }},
-    TomlField{"video_written", [](auto& r) -> auto& { return r.video_written; }},
-    TomlField{"every", [](auto& r) -> auto& { return r.every; }},
-    TomlField{"width", [](auto& r) -> auto& { return r.size.width; }},
-    TomlField{"height", [](auto& r) -> auto& { return r.size.height; }},
-    TomlField{"mars_map", [](auto& r) -> auto& { return r.mars_map; }}};
+    TomlField{"frames", &Ri::frames}, TomlField{"seconds", &Ri::seconds}, TomlField{"renderer", &Ri::renderer},
+    TomlField{"video_written", &Ri::video_written}, TomlField{"every", &Ri::every}, TomlField{"mars_map", &Ri::mars_map},
+    TomlField{"width", nested(&Ri::size, &FrameSize::width)}, TomlField{"height", nested(&Ri::size, &FrameSize::height)}};
 
 }  // namespace
 

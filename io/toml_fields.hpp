@@ -1,17 +1,19 @@
 #pragma once
 /// A struct written to and read from a TOML table by ONE field list, which the writer and the
 /// reader both walk (so no field is written and forgotten by the reader, or the reverse): a
-/// tuple of TomlField {key, member}, member a generic lambda giving that member of a struct, const
-/// or not. Values: std::string, double, int, long, bool, std::uint64_t (as a decimal string: TOML
+/// tuple of TomlField {key, member}, member a pointer to a data member, or nested(...) for a
+/// member of a member. Values: std::string, double, int, long, bool, std::uint64_t (as a decimal string: TOML
 /// integers are signed) and, for other types, the overloads to_toml_value / from_toml_value found
 /// by argument-dependent lookup beside the type.
 ///
-///   inline const auto kFields = std::tuple{TomlField{"width", [](auto& r) -> auto& { return r.width; }}, ...};
+///   const auto kFields = std::tuple{TomlField{"frames", &RenderInfo::frames},
+///                                   TomlField{"width", nested(&RenderInfo::size, &FrameSize::width)}, ...};
 ///   toml::table t = fields_to_toml(r, kFields);
 ///   fields_from_toml(t, r, kFields);
 ///
 /// The table's keys come out in key order whatever the list's order (toml::table is ordered).
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <toml++/toml.h>
 #include <tuple>
@@ -22,7 +24,7 @@ namespace marsadcs {
 template <class Member>
 struct TomlField {
   const char* key;
-  Member member;  // [](auto& s) -> auto& { return s.x; }
+  Member member;  // &S::x or nested(&S::x, &X::y): std::invoke(member, s) is the member
 };
 template <class Member>
 TomlField(const char*, Member) -> TomlField<Member>;
@@ -33,6 +35,12 @@ inline std::int64_t to_toml_value(int v) { return v; }
 inline std::int64_t to_toml_value(long v) { return v; }
 inline bool to_toml_value(bool v) { return v; }
 inline std::string to_toml_value(std::uint64_t v) { return std::to_string(v); }
+
+/// The member inner of the member outer (pointers to data members): nested(&S::size, &FrameSize::width).
+template <class Outer, class Inner>
+constexpr auto nested(Outer outer, Inner inner) {
+  return [outer, inner](auto& s) -> auto& { return std::invoke(inner, std::invoke(outer, s)); };
+}
 
 /// A node of another type leaves v as it was.
 inline void from_toml_value(const toml::node& n, std::string& v) { v = n.value<std::string>().value_or(v); }
@@ -55,7 +63,7 @@ inline void from_toml_value(const toml::node& n, std::uint64_t& v) {
 template <class S, class... Fields>
 toml::table fields_to_toml(const S& s, const std::tuple<Fields...>& fields) {
   toml::table t;
-  std::apply([&](const auto&... f) { (t.insert(f.key, to_toml_value(f.member(s))), ...); }, fields);
+  std::apply([&](const auto&... f) { (t.insert(f.key, to_toml_value(std::invoke(f.member, s))), ...); }, fields);
   return t;
 }
 
@@ -67,7 +75,7 @@ void fields_from_toml(const toml::table& t, S& s, const std::tuple<Fields...>& f
         (
             [&] {
               if (const toml::node* n = t.get(f.key))
-                from_toml_value(*n, f.member(s));
+                from_toml_value(*n, std::invoke(f.member, s));
               else
                 missing(f.key);
             }(),

@@ -92,26 +92,20 @@ namespace {
 
 // The plan's one field list, walked by plan_to_text and plan_from_text (io/toml_fields.hpp). The
 // campaign travels as its file's text and source and is parsed again from them.
+using M = McPlan;
 const auto kPlanFields = std::tuple{
-    TomlField{"campaign_text", [](auto& p) -> auto& { return p.campaign.text; }},
-    TomlField{"campaign_source", [](auto& p) -> auto& { return p.campaign.source; }},
-    TomlField{"case", [](auto& p) -> auto& { return p.kase; }},
-    TomlField{"runs", [](auto& p) -> auto& { return p.runs; }},
-    TomlField{"seed", [](auto& p) -> auto& { return p.seed; }},
-    TomlField{"out", [](auto& p) -> auto& { return p.out; }},
-    TomlField{"jobs", [](auto& p) -> auto& { return p.jobs; }},
-    TomlField{"ranks", [](auto& p) -> auto& { return p.ranks; }},
-    TomlField{"worst", [](auto& p) -> auto& { return p.worst; }},
-    TomlField{"frames", [](auto& p) -> auto& { return p.frames; }},
-    TomlField{"width", [](auto& p) -> auto& { return p.frame.width; }},
-    TomlField{"height", [](auto& p) -> auto& { return p.frame.height; }},
-    TomlField{"plot_width", [](auto& p) -> auto& { return p.plot.width; }},
-    TomlField{"plot_height", [](auto& p) -> auto& { return p.plot.height; }},
-    TomlField{"video_every_single", [](auto& p) -> auto& { return p.video.every_single; }},
-    TomlField{"video_every_mission", [](auto& p) -> auto& { return p.video.every_mission; }},
-    TomlField{"video_fps_single", [](auto& p) -> auto& { return p.video.fps_single; }},
-    TomlField{"video_fps_mission", [](auto& p) -> auto& { return p.video.fps_mission; }},
-    TomlField{"command", [](auto& p) -> auto& { return p.command; }}};
+    TomlField{"campaign_text", nested(&M::campaign, &Campaign::text)},
+    TomlField{"campaign_source", nested(&M::campaign, &Campaign::source)},
+    TomlField{"case", &M::kase}, TomlField{"runs", &M::runs}, TomlField{"seed", &M::seed}, TomlField{"out", &M::out},
+    TomlField{"jobs", &M::jobs}, TomlField{"ranks", &M::ranks}, TomlField{"worst", &M::worst},
+    TomlField{"frames", &M::frames}, TomlField{"command", &M::command},
+    TomlField{"width", nested(&M::frame, &FrameSize::width)}, TomlField{"height", nested(&M::frame, &FrameSize::height)},
+    TomlField{"plot_width", nested(&M::plot, &FrameSize::width)},
+    TomlField{"plot_height", nested(&M::plot, &FrameSize::height)},
+    TomlField{"video_every_single", nested(&M::video, &VideoPlan::every_single)},
+    TomlField{"video_every_mission", nested(&M::video, &VideoPlan::every_mission)},
+    TomlField{"video_fps_single", nested(&M::video, &VideoPlan::fps_single)},
+    TomlField{"video_fps_mission", nested(&M::video, &VideoPlan::fps_mission)}};
 
 }  // namespace
 

@@ -28,14 +28,10 @@ TEST_CASE("provenance.toml: every field round-trips", "[io]") {
   REQUIRE_FALSE(p == Provenance{});
   write_provenance(dir + "/provenance.toml", p);
   const Provenance q = read_provenance(dir + "/provenance.toml");
-  CHECK(q.version == p.version);
-  CHECK(q.git_commit == p.git_commit);
-  CHECK(q.scenario_source == p.scenario_source);
-  CHECK(q.scenario_sha256 == p.scenario_sha256);
-  CHECK(q.date_utc == p.date_utc);
-  CHECK(q.command == p.command);
-  CHECK(q.run_seconds == p.run_seconds);
-  CHECK(q.cpu_cores == p.cpu_cores);
+  CHECK(q.version == p.version); CHECK(q.git_commit == p.git_commit);
+  CHECK(q.scenario_source == p.scenario_source); CHECK(q.scenario_sha256 == p.scenario_sha256);
+  CHECK(q.date_utc == p.date_utc); CHECK(q.command == p.command);
+  CHECK(q.run_seconds == p.run_seconds); CHECK(q.cpu_cores == p.cpu_cores);
   REQUIRE(q.stages.size() == 2);
   CHECK(q.stages[0].name == "simulate sun");
   CHECK(q.stages[0].seconds == 0.5);
@@ -71,14 +67,9 @@ TEST_CASE("render.toml: every field round-trips", "[io]") {
   write_render_info(dir + "/render.toml", r);
   const std::optional<RenderInfo> q = read_render_info(dir + "/render.toml");
   REQUIRE(q);
-  CHECK(q->frames == r.frames);
-  CHECK(q->seconds == r.seconds);
-  CHECK(q->renderer == r.renderer);
-  CHECK(q->video_written == r.video_written);
-  CHECK(q->every == r.every);
-  CHECK(q->size.width == r.size.width);
-  CHECK(q->size.height == r.size.height);
-  CHECK(q->mars_map == r.mars_map);
+  CHECK(q->frames == r.frames); CHECK(q->seconds == r.seconds); CHECK(q->renderer == r.renderer);
+  CHECK(q->video_written == r.video_written); CHECK(q->every == r.every); CHECK(q->mars_map == r.mars_map);
+  CHECK(q->size.width == r.size.width); CHECK(q->size.height == r.size.height);
   CHECK(*q == r);
   CHECK_FALSE(read_render_info(dir + "/absent.toml"));
 }
@@ -113,22 +104,12 @@ TEST_CASE("the campaign plan sent to MPI ranks: every field round-trips", "[mc]"
   CHECK(q.campaign.text == campaign);
   CHECK(q.campaign.source == "assets/scenarios/paper_mc.toml");
   CHECK(q.campaign.columns() == p.campaign.columns());  // parsed again from the text
-  CHECK(q.kase == p.kase);
-  CHECK(q.runs == p.runs);
-  CHECK(q.seed == p.seed);
-  CHECK(q.out == p.out);
-  CHECK(q.jobs == p.jobs);
-  CHECK(q.ranks == p.ranks);
-  CHECK(q.worst == p.worst);
-  CHECK(q.frames == p.frames);
-  CHECK(q.frame.width == p.frame.width);
-  CHECK(q.frame.height == p.frame.height);
-  CHECK(q.plot.width == p.plot.width);
-  CHECK(q.plot.height == p.plot.height);
-  CHECK(q.video.every_single == p.video.every_single);
-  CHECK(q.video.every_mission == p.video.every_mission);
-  CHECK(q.video.fps_single == p.video.fps_single);
-  CHECK(q.video.fps_mission == p.video.fps_mission);
+  CHECK(q.kase == p.kase); CHECK(q.runs == p.runs); CHECK(q.seed == p.seed); CHECK(q.out == p.out);
+  CHECK(q.jobs == p.jobs); CHECK(q.ranks == p.ranks); CHECK(q.worst == p.worst); CHECK(q.frames == p.frames);
+  CHECK(q.frame.width == p.frame.width); CHECK(q.frame.height == p.frame.height);
+  CHECK(q.plot.width == p.plot.width); CHECK(q.plot.height == p.plot.height);
+  CHECK(q.video.every_single == p.video.every_single); CHECK(q.video.every_mission == p.video.every_mission);
+  CHECK(q.video.fps_single == p.video.fps_single); CHECK(q.video.fps_mission == p.video.fps_mission);
   CHECK(q.command == p.command);
 
   // A field the text lacks is named.
