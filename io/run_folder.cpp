@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "io/files.hpp"
+#include "io/toml_fields.hpp"
 
 namespace fs = std::filesystem;
 
@@ -23,80 +24,74 @@ namespace marsadcs {
 
 namespace {
 
-toml::table parse_toml_file(const std::string& path, const char* what) {
-  const std::string text = read_file(path, what);
-  try {
-    return toml::parse(text, path);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << path << ":" << e.source().begin.line << ": " << e.description();
-    throw InputError(os.str());
-  }
+toml::table parse_toml_file(const std::string& path, const char* what) { return parse_toml_or_refuse(read_file(path, what), path); }
+
+std::string toml_file_text(const toml::table& t) {
+  std::ostringstream o;
+  o << t << "\n";
+  return o.str();
 }
 
 void write_toml(const std::string& path, const toml::table& t) {
-  write_atomically(path, [&](std::ostream& o) { o << t << "\n"; });
+  const std::string text = toml_file_text(t);
+  write_atomically(path, [&](std::ostream& o) { o << text; });
 }
 
 }  // namespace
 
-void write_provenance(const std::string& path, const Provenance& p) {
-  toml::array stages;
-  for (const StageTime& s : p.stages) stages.push_back(toml::table{{"name", s.name}, {"seconds", s.seconds}});
-  write_toml(path, toml::table{{"version", p.version},
-                               {"git_commit", p.git_commit},
-                               {"scenario_source", p.scenario_source},
-                               {"scenario_sha256", p.scenario_sha256},
-                               {"date_utc", p.date_utc},
-                               {"command", p.command},
-                               {"run_seconds", p.run_seconds},
-                               {"cpu_cores", p.cpu_cores},
-                               {"stages", stages}});
+namespace {
+
+// The one field list of each file, walked by its writer and its reader (io/toml_fields.hpp).
+using Pv = Provenance;
+using Ri = RenderInfo;
+const auto kStageFields = std::tuple{TomlField{"name", &StageTime::name}, TomlField{"seconds", &StageTime::seconds}};
+const auto kProvenanceFields = std::tuple{
+    TomlField{"version", &Pv::version}, TomlField{"git_commit", &Pv::git_commit},
+    TomlField{"scenario_source", &Pv::scenario_source}, TomlField{"scenario_sha256", &Pv::scenario_sha256},
+    TomlField{"date_utc", &Pv::date_utc}, TomlField{"command", &Pv::command}, TomlField{"run_seconds", &Pv::run_seconds},
+    TomlField{"cpu_cores", &Pv::cpu_cores}, TomlField{"stages", &Pv::stages}};
+const auto kRenderInfoFields = std::tuple{
+    TomlField{"frames", &Ri::frames}, TomlField{"seconds", &Ri::seconds}, TomlField{"renderer", &Ri::renderer},
+    TomlField{"video_written", &Ri::video_written}, TomlField{"every", &Ri::every}, TomlField{"mars_map", &Ri::mars_map},
+    TomlField{"width", nested(&Ri::size, &FrameSize::width)}, TomlField{"height", nested(&Ri::size, &FrameSize::height)}};
+
+}  // namespace
+
+// Provenance's stages: an array of tables (the non-tables in it skipped). Beside StageTime in
+// namespace marsadcs (not the anonymous one) for the field walk's argument-dependent lookup.
+static toml::array to_toml_value(const std::vector<StageTime>& stages) {
+  toml::array a;
+  for (const StageTime& s : stages) a.push_back(fields_to_toml(s, kStageFields));
+  return a;
+}
+static void from_toml_value(const toml::node& n, std::vector<StageTime>& stages) {
+  if (const toml::array* a = n.as_array())
+    for (const toml::node& e : *a)
+      if (const toml::table* t = e.as_table()) fields_from_toml(*t, stages.emplace_back(), kStageFields);
 }
 
+void write_provenance(const std::string& path, const Provenance& p) { write_toml(path, fields_to_toml(p, kProvenanceFields)); }
+
 Provenance read_provenance(const std::string& path) {
-  const toml::table t = parse_toml_file(path, "provenance");
   Provenance p;
-  p.version = t["version"].value_or(std::string());
-  p.git_commit = t["git_commit"].value_or(std::string());
-  p.scenario_source = t["scenario_source"].value_or(std::string());
-  p.scenario_sha256 = t["scenario_sha256"].value_or(std::string());
-  p.date_utc = t["date_utc"].value_or(std::string());
-  p.command = t["command"].value_or(std::string());
-  p.run_seconds = t["run_seconds"].value_or(0.0);
-  p.cpu_cores = static_cast<int>(t["cpu_cores"].value_or(std::int64_t{0}));
-  if (const toml::array* a = t["stages"].as_array())
-    for (const toml::node& n : *a)
-      if (const toml::table* s = n.as_table())
-        p.stages.push_back({(*s)["name"].value_or(std::string()), (*s)["seconds"].value_or(0.0)});
+  fields_from_toml(parse_toml_file(path, "provenance"), p, kProvenanceFields);
   return p;
 }
 
-void write_render_info(const std::string& path, const RenderInfo& r) {
-  write_toml(path, toml::table{{"frames", r.frames},
-                               {"seconds", r.seconds},
-                               {"renderer", r.renderer},
-                               {"video_written", r.video_written},
-                               {"every", r.every},
-                               {"width", r.width},
-                               {"height", r.height},
-                               {"mars_map", r.mars_map}});
+std::string render_info_text(const RenderInfo& r) { return toml_file_text(fields_to_toml(r, kRenderInfoFields)); }
+
+RenderInfo render_info_from_text(const std::string& text, const std::string& source) {
+  RenderInfo r;
+  fields_from_toml(parse_toml_or_refuse(text, source), r, kRenderInfoFields);
+  return r;
 }
+
+void write_render_info(const std::string& path, const RenderInfo& r) { write_toml(path, fields_to_toml(r, kRenderInfoFields)); }
 
 std::optional<RenderInfo> read_render_info(const std::string& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
-  const toml::table t = parse_toml_file(path, "render info");
-  RenderInfo r;
-  r.frames = static_cast<int>(t["frames"].value_or(std::int64_t{0}));
-  r.seconds = t["seconds"].value_or(0.0);
-  r.renderer = t["renderer"].value_or(std::string());
-  r.video_written = t["video_written"].value_or(false);
-  r.every = t["every"].value_or(0.0);
-  r.width = static_cast<int>(t["width"].value_or(std::int64_t{0}));
-  r.height = static_cast<int>(t["height"].value_or(std::int64_t{0}));
-  r.mars_map = t["mars_map"].value_or(std::string());
-  return r;
+  return render_info_from_text(read_file(path, "render info"), path);
 }
 
 void write_lines(const std::string& path, const std::vector<std::string>& lines) {
@@ -280,6 +275,7 @@ std::optional<OutputKind> output_kind_of(const std::string& dir) {
 }
 
 std::string output_kind_name(OutputKind kind) { return kind_name(kind); }
+std::string output_marker_name(OutputKind kind) { return marker_name(kind); }
 
 void check_output_folder(const std::string& dir, OutputKind kind, const std::vector<std::string>& inputs,
                          const std::string& option) {

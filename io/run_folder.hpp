@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/simulate.hpp"
+#include "io/frame_size.hpp"
 
 namespace marsadcs {
 
@@ -41,6 +42,7 @@ struct RunLayout {
 struct StageTime {
   std::string name;
   double seconds = 0.0;  // wall time [s]
+  bool operator==(const StageTime&) const = default;
 };
 
 /// Who made the run, from what, when.
@@ -53,6 +55,7 @@ struct Provenance {
   double run_seconds = 0.0;          // wall time of the whole run [s]
   int cpu_cores = 0;
   std::vector<StageTime> stages;
+  bool operator==(const Provenance&) const = default;
 };
 void write_provenance(const std::string& path, const Provenance& p);
 Provenance read_provenance(const std::string& path);  // InputError when missing or malformed
@@ -64,11 +67,16 @@ struct RenderInfo {
   std::string renderer;  // GL_RENDERER / GL_VERSION
   bool video_written = false;
   double every = 0.0;     // simulated seconds per frame
-  int width = 0, height = 0;
+  FrameSize size{0, 0};   // the frames' [px]
   std::string mars_map;   // "procedural" or the texture file used
+  bool operator==(const RenderInfo&) const = default;
 };
 void write_render_info(const std::string& path, const RenderInfo& r);
 std::optional<RenderInfo> read_render_info(const std::string& path);  // nullopt when absent
+/// render.toml's text, and a RenderInfo from such text (InputError "SOURCE:LINE: ..." when it
+/// is not TOML): the file's format, also for a render task handing its result to the pipeline.
+std::string render_info_text(const RenderInfo& r);
+RenderInfo render_info_from_text(const std::string& text, const std::string& source);
 
 /// Plot file names in display order (plots.txt, one a line).
 void write_lines(const std::string& path, const std::vector<std::string>& lines);
@@ -101,6 +109,7 @@ bool replaceable_output_dir(const std::string& dir, OutputKind kind);
 /// Which command wrote dir, by the same proof (a run's files, the others' marker), or none.
 std::optional<OutputKind> output_kind_of(const std::string& dir);
 std::string output_kind_name(OutputKind kind);  // "run", "plot", "render", "imgdiff", "mc", "compare"
+std::string output_marker_name(OutputKind kind);  // ".marsadcs-plot", ... (run folders have none)
 
 /// Applies that rule before any work, with the other refusals (InputError naming option, e.g.
 /// "--out"): an empty path, a symbolic link, a file, the current folder or one that holds it, a

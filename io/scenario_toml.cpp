@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "io/files.hpp"
+#include "io/toml_fields.hpp"
 #include "io/sha256.hpp"
 #include "io/scenario_keys.hpp"
 #include "engine/actuators/wheels.hpp"
@@ -486,13 +487,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
 }  // namespace
 
 toml::table parse_scenario_toml(std::string_view text, const std::string& source) {
-  try {
-    return toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << source << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
-    throw InputError(os.str());
-  }
+  return parse_toml_or_refuse(text, source, "TOML syntax error: ");
 }
 
 std::string did_you_mean(const std::string& key, const std::vector<std::string>& allowed) {

@@ -93,23 +93,19 @@ CasePlots case_plots_from(std::string_view task_output) {
   return p;
 }
 
-// RenderInfo's fields in the order of its declaration (io/run_folder.hpp).
+// The render info in render.toml's own text (its one field list), then the paths written.
 std::string to_task_output(const CaseRender& r) {
-  const RenderInfo& i = r.info;
-  std::vector<std::string> parts{std::to_string(i.frames), format_double(i.seconds), i.renderer,
-                                 i.video_written ? "1" : "0", format_double(i.every), std::to_string(i.width),
-                                 std::to_string(i.height), i.mars_map};
+  std::vector<std::string> parts{render_info_text(r.info)};
   parts.insert(parts.end(), r.written.begin(), r.written.end());
   return pack_strings(parts);
 }
 
 CaseRender case_render_from(std::string_view task_output) {
   const std::vector<std::string> parts = unpack_strings(task_output);
-  if (parts.size() < 8) throw std::runtime_error("a render task's output is incomplete");
+  if (parts.empty()) throw std::runtime_error("a render task's output is incomplete");
   CaseRender r;
-  r.info = {number_from<int>(parts[0]), number_from<double>(parts[1]), parts[2], parts[3] == "1",
-            number_from<double>(parts[4]), number_from<int>(parts[5]), number_from<int>(parts[6]), parts[7]};
-  r.written.assign(parts.begin() + 8, parts.end());
+  r.info = render_info_from_text(parts[0], "a render task's output");
+  r.written.assign(parts.begin() + 1, parts.end());
   return r;
 }
 
@@ -178,8 +174,7 @@ CasePlots plot_case(const RunLayout& L, const Scenario& s, Case c, const Traject
 
 CaseRender render_case(const RunLayout& L, const RunPlan& plan, Case c, const Trajectory& tr) {
   RenderOptions ro;
-  ro.width = plan.width;
-  ro.height = plan.height;
+  ro.size = plan.frame;
   ro.every = plan.video.every(c);
   ro.fps = plan.video.fps(c);
   ro.progress = false;
@@ -193,7 +188,7 @@ CaseRender render_case(const RunLayout& L, const RunPlan& plan, Case c, const Tr
     out.written.push_back(RunLayout::stills_dir(c) + "/" + k.file);
   }
   render_stills(plan.scenario, tr.samples, tr.events, shots, ro, frame_rows(tr));
-  out.info = {0, 0.0, "", false, ro.every, ro.width, ro.height, ""};
+  out.info = {0, 0.0, "", false, ro.every, ro.size, ""};
   if (plan.frames || plan.videos) {
     if (plan.videos) ro.video_path = L.path(RunLayout::video(c));
     if (plan.frames) {
@@ -201,7 +196,7 @@ CaseRender render_case(const RunLayout& L, const RunPlan& plan, Case c, const Tr
       fs::create_directories(ro.frames_dir);
     }
     const RenderStats st = render_frames(plan.scenario, tr.samples, tr.events, ro, frame_rows(tr));
-    out.info = {st.frames, st.seconds, st.renderer, st.video_written, ro.every, ro.width, ro.height, st.mars_map};
+    out.info = {st.frames, st.seconds, st.renderer, st.video_written, ro.every, ro.size, st.mars_map};
     if (plan.frames) {
       out.written.push_back(RunLayout::frames_dir(c));
       for (int k = 0; k < st.frames; ++k) out.written.push_back(RunLayout::frames_dir(c) + "/" + frame_file_name(std::size_t(k)));

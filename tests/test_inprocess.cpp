@@ -46,8 +46,7 @@ Scenario short_paper_scenario() {
 RunPlan small_plan(const std::string& out) {
   RunPlan plan;
   plan.scenario = short_paper_scenario();
-  plan.width = 160;
-  plan.height = 90;
+  plan.frame = {160, 90};
   plan.frames = false;
   plan.videos = false;
   plan.out = out;
@@ -161,10 +160,8 @@ TEST_CASE("run_mc: the pass counts are those of runs.csv, the worst run's folder
   plan.jobs = 2;
   plan.worst = 1;
   plan.frames = false;
-  plan.width = 160;
-  plan.height = 90;
-  plan.plot_width = 400;
-  plan.plot_height = 250;
+  plan.frame = {160, 90};
+  plan.plot = {400, 250};
   plan.command = "marsadcs mc --out " + plan.out;
   const McResult r = run_mc(plan, {});
 
