@@ -225,15 +225,15 @@ TEST_CASE("marsadcs compare: a run against itself, and against decay_time 100 s"
     CHECK_THAT(r.out, Catch::StartsWith("compare: SAME: 0 of ") && Catch::Contains(" 0 of ") &&
                           Catch::Contains("0 scenario keys changed"));
     const std::string html = slurp(dir + "/same/index.html");
-    CHECK(has(html, "<p class=\"verdict same\">SAME"));
-    CHECK(has(html, "Changed metrics (0)"));
-    CHECK(has(html, "Changed images (0 of "));
-    CHECK_FALSE(has(html, "class=\"flip\""));
     // Every plot (8 per case with a mode change, 7 otherwise) and 3 key frames of the 4 rendered
     // cases, listed collapsed.
-    CHECK(has(html, " unchanged images</summary>"));
-    CHECK(has(html, "<li><code>sun/plots/sigma_BR.png</code>"));
-    CHECK(has(html, "<li><code>mission/stills/settled.png</code>"));
+    for (const char* text : {"<p class=\"verdict same\">SAME", "Changed metrics (0)", "Changed images (0 of ",
+                             " unchanged images</summary>", "<li><code>sun/plots/sigma_BR.png</code>",
+                             "<li><code>mission/stills/settled.png</code>"}) {
+      INFO(text);
+      CHECK(has(html, text));
+    }
+    CHECK_FALSE(has(html, "class=\"flip\""));
     CHECK_FALSE(fs::exists(dir + "/same/images"));
     // Writing the same folder again replaces it (its marker proves it).
     CHECK(run_marsadcs({"compare", runs.a.string(), runs.a.string(), "--out", dir + "/same"}, dir).exit_code == 0);

@@ -242,19 +242,17 @@ TEST_CASE("campaign files: bad dispersions and requirements are refused with fil
                  Catch::Contains("did you mean 'spacecraft.inertia'"));
   CHECK_THAT(err("[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nsigma = 1.0\nsigam = 2\n"),
              Catch::Contains("c.toml:4") && Catch::Contains("unknown key 'sigam'"));
-  CHECK_THAT(err("[dispersions.spacecraft.inertia]\ndistribution = \"gauss\"\n"), Catch::Contains("unknown distribution 'gauss'"));
-  CHECK_THAT(err("[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nsigma = -1.0\n"),
-             Catch::Contains("sigma must be >= 0"));
-  CHECK_THAT(err("[dispersions.spacecraft.omega0]\ndistribution = \"uniform_attitude\"\n"),
-             Catch::Contains("for spacecraft.sigma0 only"));
-  CHECK_THAT(err("[dispersions.lmo.theta0]\ndistribution = \"uniform\"\nmin = 5.0\n"), Catch::Contains("needs min and max"));
-  CHECK_THAT(err("[dispersions.lmo.theta0]\ndistribution = \"uniform\"\nmin = 5.0\nmax = 1.0\n"),
-             Catch::Contains("min must not exceed max"));
-  CHECK_THAT(err("[dispersions.modes.gmo_secondary_axis]\ndistribution = \"uniform\"\nmin = 0\nmax = 1\n"),
-             Catch::Contains("is not numeric"));
-  CHECK_THAT(err("[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nsigma = [1.0, 2.0]\n"),
-             Catch::Contains("array of 3 numbers"));
-  CHECK_THAT(err("[dispersions]\nruns = 0\n"), Catch::Contains("dispersions.runs: must be in 1 .."));
+  const std::pair<const char*, const char*> refused[] = {
+      {"[dispersions.spacecraft.inertia]\ndistribution = \"gauss\"\n", "unknown distribution 'gauss'"},
+      {"[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nsigma = -1.0\n", "sigma must be >= 0"},
+      {"[dispersions.spacecraft.omega0]\ndistribution = \"uniform_attitude\"\n", "for spacecraft.sigma0 only"},
+      {"[dispersions.lmo.theta0]\ndistribution = \"uniform\"\nmin = 5.0\n", "needs min and max"},
+      {"[dispersions.lmo.theta0]\ndistribution = \"uniform\"\nmin = 5.0\nmax = 1.0\n", "min must not exceed max"},
+      {"[dispersions.modes.gmo_secondary_axis]\ndistribution = \"uniform\"\nmin = 0\nmax = 1\n", "is not numeric"},
+      {"[dispersions.spacecraft.inertia]\ndistribution = \"normal\"\nsigma = [1.0, 2.0]\n", "array of 3 numbers"},
+      {"[dispersions]\nruns = 0\n", "dispersions.runs: must be in 1 .."},
+  };
+  for (const auto& [text, message] : refused) CHECK_THAT(err(text), Catch::Contains(message));
   CHECK_THAT(err("[requirements]\nsettle = 400.0\n"),
              Catch::Contains("c.toml:2") && Catch::Contains("unknown metric") && Catch::Contains("did you mean 'settle_s'"));
   CHECK_THAT(err("[spacecraft]\ninertia = [1, 2]\n[dispersions]\nruns = 3\n"), Catch::Contains("c.toml:2"));

@@ -84,15 +84,12 @@ TEST_CASE("a sine's polyline lies where the axis formula puts it; legend names i
   CHECK(paths[0]->clip.x0 == r.x0);
   CHECK(paths[0]->clip.y1 == r.y1);
   CHECK(paths[0]->points.size() <= static_cast<size_t>(4 * (r.x1 - r.x0 + 1)));
-  CHECK(has_text(sc, "sine"));
-  CHECK(has_text(sc, "test signal"));
-  CHECK(has_text(sc, "t [s]"));
-  // Nice tick labels on both axes: 0, 50, ..., 200 s (step 50 for ~6 ticks) and -1.0 ... 1.0.
-  CHECK(has_text(sc, "0"));
-  CHECK(has_text(sc, "100"));
-  CHECK(has_text(sc, "200"));
-  CHECK(has_text(sc, "\u22121.0"));
-  CHECK(has_text(sc, "1.0"));
+  // The legend, title, axis label and nice tick labels on both axes: 0, 50, ..., 200 s (step 50
+  // for ~6 ticks) and -1.0 ... 1.0.
+  for (const char* text : {"sine", "test signal", "t [s]", "0", "100", "200", "\u22121.0", "1.0"}) {
+    INFO(text);
+    CHECK(has_text(sc, text));
+  }
 }
 
 TEST_CASE("a step is drawn as a vertical edge at the step time", "[plot]") {

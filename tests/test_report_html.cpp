@@ -251,11 +251,11 @@ TEST_CASE("report of a user scenario drops the paper's comparisons", "[report]")
   const fs::path dir = make_fixture("report-fixture-user", s, false);
   const RunAnalysis a = write_report(dir.string());
   const std::string html = slurp(dir / "index.html");
-  CHECK(has(html, "<td>3896.19</td>"));
-  CHECK(has(html, "<td>0.200000</td>"));  // P = 2 * 10 / 100
-  CHECK(has(html, "<td>100.00</td>"));    // T_1 = 2 I_1 / P
-  CHECK(has(html, "<td>50.00</td>"));
-  CHECK(has(html, "<td>75.00</td>"));
+  // r = 3896.19 km; P = 2 * 10 / 100; T_i = 2 I_i / P = 100, 50, 75 s.
+  for (const char* cell : {"<td>3896.19</td>", "<td>0.200000</td>", "<td>100.00</td>", "<td>50.00</td>", "<td>75.00</td>"}) {
+    INFO(cell);
+    CHECK(has(html, cell));
+  }
   CHECK_FALSE(has(html, "~1917"));
   CHECK(has(html, "its switch times do not apply"));
   CHECK_FALSE(has(html, "<video"));
