@@ -61,6 +61,17 @@ fs::path short_scenario(const fs::path& dir) {
   return p;
 }
 
+// A run under base that failed on cause: exit 1, one error line naming it (not a temporary
+// file), and nothing left named like its output folder "out".
+void check_failed_run(const CmdResult& r, const fs::path& base, const std::string& cause) {
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(error_lines(r.err) == 1);
+  CHECK(has(r.err, cause));
+  CHECK_FALSE(has(r.err, ".tmp"));
+  CHECK(named_like(base, "out").empty());
+}
+
 // `PREFIX marsadcs run FLAGS` of the short scenario into out at 160x90.
 CmdResult short_run(const std::string& prefix, const std::string& flags, const fs::path& scen, const fs::path& out,
                     const fs::path& base) {
@@ -436,12 +447,9 @@ TEST_CASE("run without ffmpeg stops before any work unless --no-video asks for a
   // /bin/sh and the program by absolute path need nothing from PATH.
   const std::string no_ffmpeg = "PATH=/nonexistent";
   CmdResult r = short_run(no_ffmpeg, "", scen, out, base);
-  INFO(r.err);
-  CHECK(r.exit_code == 1);
+  check_failed_run(r, base, "ffmpeg not found");
   CHECK(count_lines(r.err) == 1);
-  CHECK(has(r.err, "ffmpeg not found"));
   CHECK(has(r.err, "--no-video"));
-  CHECK(named_like(base, "out").empty());
   // A stale temporary folder of a process that no longer exists is removed by the next run,
   // one of a live process (this test) is not.
   const std::string stale = fs::path(temp_left_by_dead_process(out)).filename().string();
@@ -468,13 +476,7 @@ TEST_CASE("a failed render inside run is one error line naming the cause and the
   const fs::path scen = short_scenario(base);
   const std::string path = fake_ffmpeg(
       base / "fake", "printf 'xxxx' > \"$last\"\necho \"Error writing trailer of $last: No space left on device\" >&2\n");
-  const CmdResult r = short_run(path, "--no-frames", scen, base / "out", base);
-  INFO(r.err);
-  CHECK(r.exit_code == 1);
-  CHECK(error_lines(r.err) == 1);
-  CHECK(has(r.err, "No space left on device"));
-  CHECK_FALSE(has(r.err, ".tmp"));
-  CHECK(named_like(base, "out").empty());
+  check_failed_run(short_run(path, "--no-frames", scen, base / "out", base), base, "No space left on device");
 }
 
 TEST_CASE("write_atomically: a failed write is a runtime failure and leaves no file", "[io]") {

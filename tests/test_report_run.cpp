@@ -26,6 +26,19 @@ int temp_folders_beside(const fs::path& out) {
   return n;
 }
 
+// A scratch folder for one test with a scenario file in it, and the run's output folder there.
+struct ScenarioDir {
+  std::string dir, scen;
+  fs::path out;
+};
+ScenarioDir scenario_dir(const std::string& name, const std::string& file, const std::string& toml) {
+  ScenarioDir d{scratch_dir(name), "", {}};
+  d.scen = d.dir + "/" + file;
+  std::ofstream(d.scen) << toml;
+  d.out = fs::path(d.dir) / "out";
+  return d;
+}
+
 // A previous run: provenance.toml saying `marsadcs run`, index.html and scenario.toml (what
 // proves a run folder), and a sentinel file.
 void fake_previous_run(const fs::path& dir) {
@@ -39,12 +52,10 @@ void fake_previous_run(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("run with a user scenario: tables show its values; report re-assembles the page", "[cli]") {
-  const std::string dir = scratch_dir("run-user");
-  const std::string scen = dir + "/user.toml";
   // Changed orbit and gains, short runs.
-  std::ofstream(scen) << "[lmo]\naltitude = 500.0\n[control]\ndecay_time = 100.0\n"
-                         "[simulation]\nmission_duration = 900.0\nmode_duration = 150.0\n";
-  const fs::path out = fs::path(dir) / "out";
+  const auto [dir, scen, out] = scenario_dir("run-user", "user.toml",
+                                             "[lmo]\naltitude = 500.0\n[control]\ndecay_time = 100.0\n"
+                                             "[simulation]\nmission_duration = 900.0\nmode_duration = 150.0\n");
   fake_previous_run(out);
   const CmdResult r = run_marsadcs("run --scenario '" + scen + "' --out '" + out.string() + "'", dir);
   INFO(r.err);
@@ -157,14 +168,12 @@ TEST_CASE("run refuses bad input with one line and touches nothing", "[cli]") {
 }
 
 TEST_CASE("run --strict: a failed check exits 1 with one error line; the run folder is written", "[cli]") {
-  const std::string dir = scratch_dir("run-strict");
-  const std::string scen = dir + "/slow.toml";
   // Overdamped (xi_max = 5, T_max = 10 s): the slow root, about K / P = P / (25 I_min), settles
   // ~10x slower than the 1.25 x 3 T_max = 37.5 s bound, within the 100 s cases: checks fail.
   // Short cases and small frames keep the run to a few seconds.
-  std::ofstream(scen) << "[control]\ndecay_time = 10.0\ndamping = 5.0\n"
-                         "[simulation]\nmission_duration = 100.0\nmode_duration = 100.0\n";
-  const fs::path out = fs::path(dir) / "out";
+  const auto [dir, scen, out] = scenario_dir("run-strict", "slow.toml",
+                                             "[control]\ndecay_time = 10.0\ndamping = 5.0\n"
+                                             "[simulation]\nmission_duration = 100.0\nmode_duration = 100.0\n");
   const CmdResult r = run_marsadcs("run --strict --no-frames --size 160x90 --scenario '" + scen + "' --out '" +
                                        out.string() + "'",
                                    dir);
