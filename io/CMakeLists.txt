@@ -1,8 +1,17 @@
 # marsadcs_files: the version and commit (build_info.hpp), atomic writes, output-path checks, whole-file reads and the stop flag: the one
 # part of io/ that render/ needs, in a library of its own so render/ never links io's parsers.
-configure_file(build_info.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp @ONLY)
-add_library(marsadcs_files STATIC ${CMAKE_CURRENT_SOURCE_DIR}/files.cpp
-            ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+# build_info.cpp is written at configure time and refreshed at every build with the commit HEAD is
+# at then (io/build_info.cmake; rewritten only when the commit changed).
+set(MARSADCS_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+configure_file(build_info.cpp.in ${MARSADCS_BUILD_INFO} @ONLY)
+add_custom_target(marsadcs_build_info
+  COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/build_info.cpp.in -DOUT=${MARSADCS_BUILD_INFO}
+          -DSOURCE_DIR=${MARSADCS_ROOT} -DPROJECT_VERSION=${PROJECT_VERSION}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_info.cmake
+  BYPRODUCTS ${MARSADCS_BUILD_INFO}
+  VERBATIM)
+add_library(marsadcs_files STATIC ${CMAKE_CURRENT_SOURCE_DIR}/files.cpp ${MARSADCS_BUILD_INFO})
+add_dependencies(marsadcs_files marsadcs_build_info)
 target_link_libraries(marsadcs_files PUBLIC marsadcs_engine)
 # marsadcs_io: scenario TOML, trajectory/event CSV files, CCSDS messages, the run-folder model.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
