@@ -13,7 +13,9 @@ log="$build/sanitize-tests.log"
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DMARSADCS_SANITIZE=ON >/dev/null
-cmake --build "$build" -j"$jobs" >"$build/sanitize-build.log" 2>&1 || {
+# Only what the tests below run: the test program and what it depends on (the marsadcs binary,
+# the test and example plug-ins), not the Python module, the fifth-mode test build or the fuzzers.
+cmake --build "$build" -j"$jobs" --target marsadcs_tests >"$build/sanitize-build.log" 2>&1 || {
   tail -n 30 "$build/sanitize-build.log" >&2
   echo "sanitize: build FAILED (see $build/sanitize-build.log)"
   exit 1
