@@ -8,7 +8,7 @@
 
 using namespace marsadcs::test;
 
-TEST_CASE("--version names the source tree's HEAD commit, also after a commit without a reconfigure", "[cli]") {
+TEST_CASE("version: --version names the source tree's HEAD commit, also after a commit without a reconfigure", "[cli]") {
   const std::string dir = scratch_dir("build-info");
   const CmdResult head = run_binary_with("git", "", std::string("-C '") + MARSADCS_SOURCE_DIR + "' rev-parse --short=12 HEAD", dir);
   if (head.exit_code != 0) {
