@@ -61,10 +61,11 @@ void check_wheels(const Wheels& w, const Vec3& inertia) {
         fail("wheels.axes", "axes " + std::to_string(j + 1) + " and " + std::to_string(i + 1) +
                                 " are parallel; each wheel needs its own spin direction");
   }
-  // Rank 3: the smallest singular value of G_s against the largest (unit columns: largest >= 1).
-  const Eigen::JacobiSVD<Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxWheels>> svd(w.G_s);
-  const Vec3 sv = svd.singularValues();
-  if (!(sv[2] > 1e-6 * sv[0]))
+  // Rank 3: the smallest singular value of G_s against the largest (unit columns: largest >= 1),
+  // from the eigenvalues of the 3x3 G_s G_s^T (the squared singular values; this file already
+  // solves 3x3 symmetric eigenproblems, and an SVD of the 3xN G_s doubled its compile time).
+  const Vec3 sv2 = Eigen::SelfAdjointEigenSolver<Mat3>(w.G_s * w.G_s.transpose(), Eigen::EigenvaluesOnly).eigenvalues();
+  if (!(sv2.minCoeff() > 1e-12 * sv2.maxCoeff()))
     fail("wheels.axes", "the spin axes span fewer than three directions (coplanar); the wheels cannot "
                         "make a torque about every body axis: tilt an axis out of their plane");
   for (int i = 0; i < n; ++i) positive("wheels.inertia", w.J_s[i], "kg m^2");
