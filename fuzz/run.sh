@@ -14,6 +14,10 @@ flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,addre
        -fno-sanitize-recover=undefined -I"$root" -I"$root/include" $(pkg-config --cflags eigen3)
        -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1)
 libs=(-ltomlplusplus -ldl)  # libdl: the engine loads control-law plug-ins
+# Through ccache when installed, as the CMake trees (paths below the checkout hashed relative to
+# it, so a fresh clone on a machine that fuzzed before recompiles nothing).
+cc=("$cxx")
+if command -v ccache >/dev/null; then cc=(env CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1 ccache "$cxx"); fi
 
 # The sources of the two libraries the targets link, marsadcs_engine and marsadcs_io (every .cpp
 # of engine/ (with its rooms) and io/, as their CMakeLists glob them), compiled once for both; an object is
@@ -26,7 +30,7 @@ for src in "$root"/engine/**/*.cpp "$root"/io/*.cpp; do
   obj="$out/obj/${rel//\//_}"; obj=${obj%.cpp}.o
   objs+=("$obj")
   [[ "$obj" -nt "$src" && "$obj" -nt "$newest_header" ]] && continue
-  "$cxx" "${flags[@]}" -c "$src" -o "$obj" &
+  "${cc[@]}" "${flags[@]}" -c "$src" -o "$obj" &
   while (( $(jobs -r | wc -l) >= 2 )); do wait -n; done
 done
 wait
@@ -35,18 +39,33 @@ for t in scenario trajectory_csv ccsds; do
     -o "$out/fuzz_$t"
 done
 
-# Run each target; the working corpus grows in build-fuzz, the seeds in the repo stay as they are.
+# Run each target, FUZZ_JOBS (default 2: one per core) at a time: -max_total_time is wall time, and
+# each target is one process, so running them side by side gives each the same CPU as running
+# them in turn. The working corpus grows in build-fuzz, the seeds in the repo stay as they are.
+fuzz_jobs=${FUZZ_JOBS:-2}
+targets=(scenario:scenario:toml.dict trajectory_csv:csv:csv.dict ccsds:ccsds:ccsds.dict)
+run_target() {  # NAME SEEDS DICT: exit status of the fuzzer
+  local name=$1 seeds=$2 dict=$3 work="$out/corpus_$1"
+  mkdir -p "$work"
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    "$out/fuzz_$name" "$work" "$root/fuzz/corpus/$seeds" -dict="$root/fuzz/$dict" \
+      -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -print_final_stats=1 -artifact_prefix="$out/artifacts/${name}-" >"$out/fuzz_$name.log" 2>&1
+}
+pids=()
+for t in "${targets[@]}"; do
+  IFS=: read -r name seeds dict <<<"$t"
+  while (( $(jobs -rp | wc -l) >= fuzz_jobs )); do wait -n || true; done
+  run_target "$name" "$seeds" "$dict" &
+  pids+=($!)
+done
+# In the targets' order, whatever order they end in.
 summary=()
 status=0
-for t in scenario:scenario:toml.dict trajectory_csv:csv:csv.dict ccsds:ccsds:ccsds.dict; do
-  IFS=: read -r name seeds dict <<<"$t"
-  work="$out/corpus_$name"
-  mkdir -p "$work"
+for k in "${!targets[@]}"; do
+  name=${targets[$k]%%:*}
   log="$out/fuzz_$name.log"
-  if UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-     "$out/fuzz_$name" "$work" "$root/fuzz/corpus/$seeds" -dict="$root/fuzz/$dict" \
-       -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
-       -print_final_stats=1 -artifact_prefix="$out/artifacts/${name}-" >"$log" 2>&1; then
+  if wait "${pids[$k]}"; then
     execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
     summary+=("$name ${seconds}s ${execs:-?} execs ok")
   else
