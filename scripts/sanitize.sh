@@ -4,15 +4,23 @@
 # [cli] (but not [mpi]), [gl] and [plot] tests under it; [cli] tests run the sanitized binary as well. Exit 0
 # only when every test passes with no sanitizer report; prints one summary line.
 # -O1 -g1 (line tables: reports keep file:line), the usual ASan level: it builds in about 3/4 of
-# -O2 -g's time. The tests run as SANITIZE_JOBS processes at once, each every other test name.
+# -O2 -g's time; the test files themselves at -O0 (tests/CMakeLists.txt), and only those that hold
+# tests of the spec below. The tests run as SANITIZE_JOBS processes at once, each every other
+# test name.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
 jobs=${SANITIZE_JOBS:-2}
 log="$build/sanitize-tests.log"
 
+# Not the [mpi] tests: Open MPI's own start-up allocations would read as leaks, and mpirun of a
+# sanitized binary is not what is under test (the plain build runs them under ctest).
+spec='[engine],[io],[cli]~[mpi],[gl],[plot]'
+# The tags the spec runs: the tree compiles only the test files that name one (tests/CMakeLists.txt).
+tags=$(grep -oE '[^~]\[[a-z]+\]' <<<",$spec" | tr -d ',[]' | paste -sd';')
+
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DMARSADCS_SANITIZE=ON >/dev/null
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DMARSADCS_SANITIZE=ON -DMARSADCS_SANITIZE_TAGS="$tags" >/dev/null
 # Only what the tests below run: the test program and what it depends on (the marsadcs binary,
 # the test and example plug-ins), not the Python module, the fifth-mode test build or the fuzzers.
 cmake --build "$build" -j"$jobs" --target marsadcs_tests >"$build/sanitize-build.log" 2>&1 || {
@@ -28,12 +36,18 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detec
 export LSAN_OPTIONS=suppressions=$supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
-# Not the [mpi] tests: Open MPI's own start-up allocations would read as leaks, and mpirun of a
-# sanitized binary is not what is under test (the plain build runs them under ctest).
-spec='[engine],[io],[cli]~[mpi],[gl],[plot]'
-# The matching test names, escaped for Catch's test-name files (\ , [ ]), dealt out in turn.
-# (Catch 2 exits with the number of tests listed.)
-{ "$build/tests/marsadcs_tests" "$spec" --list-test-names-only || true; } | grep -v '^$' | sed -e 's/\\/\\\\/g' -e 's/[],[]/\\&/g' >"$build/sanitize-tests.txt"
+# The matching test names (Catch 2 exits with the number of tests listed). The plain build's
+# program, when there, must list the same ones: no test file of the spec was left out of this tree.
+list_tests() { { "$1" "$spec" --list-test-names-only || true; } | grep -v '^$' | sort; }
+list_tests "$build/tests/marsadcs_tests" >"$build/sanitize-names.txt"
+plain=$root/build/tests/marsadcs_tests
+if [[ -x "$plain" ]] && ! list_tests "$plain" | cmp -s - "$build/sanitize-names.txt"; then
+  list_tests "$plain" | diff - "$build/sanitize-names.txt" | head -n 20 >&2 || true
+  echo "sanitize: FAILED: build-sanitize's test program lacks tests of $spec that $plain has (< lines above)"
+  exit 1
+fi
+# Escaped for Catch's test-name files (\ , [ ]), dealt out in turn.
+sed -e 's/\\/\\\\/g' -e 's/[],[]/\\&/g' "$build/sanitize-names.txt" >"$build/sanitize-tests.txt"
 pids=()
 for ((k = 0; k < jobs; ++k)); do
   awk -v k="$k" -v n="$jobs" '(NR - 1) % n == k' "$build/sanitize-tests.txt" >"$build/sanitize-tests-$k.txt"

@@ -1,6 +1,33 @@
 find_package(Catch2 REQUIRED)
 include(Catch)
 file(GLOB TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The sanitizer tree runs only the tests tagged with one of MARSADCS_SANITIZE_TAGS (set by
+# scripts/sanitize.sh from its test spec): a test file that names none of those tags is not
+# compiled there (sanitize.sh then checks that the sanitized program lists the same tests as the
+# plain one). Files without a TEST_CASE are helpers and always kept. Any test file's edit
+# re-runs this selection.
+if(MARSADCS_SANITIZE AND MARSADCS_SANITIZE_TAGS)
+  set(MARSADCS_SANITIZED_TEST_SOURCES "")
+  foreach(src ${TEST_SOURCES})
+    file(READ ${src} text)
+    string(FIND "${text}" "TEST_CASE" has_tests)
+    set(keep FALSE)
+    if(has_tests EQUAL -1)
+      set(keep TRUE)
+    endif()
+    foreach(tag ${MARSADCS_SANITIZE_TAGS})
+      string(FIND "${text}" "[${tag}]" at)
+      if(NOT at EQUAL -1)
+        set(keep TRUE)
+      endif()
+    endforeach()
+    if(keep)
+      list(APPEND MARSADCS_SANITIZED_TEST_SOURCES ${src})
+    endif()
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TEST_SOURCES})
+  set(TEST_SOURCES ${MARSADCS_SANITIZED_TEST_SOURCES})
+endif()
 add_executable(marsadcs_tests ${TEST_SOURCES})
 target_link_libraries(marsadcs_tests PRIVATE marsadcs_mc marsadcs_render marsadcs_report marsadcs_io Catch2::Catch2WithMain)
 add_dependencies(marsadcs_tests marsadcs)
@@ -8,6 +35,12 @@ add_dependencies(marsadcs_tests marsadcs)
 # test build is most of the build (and is done twice in CI, plain and sanitized).
 target_precompile_headers(marsadcs_tests PRIVATE <catch2/catch.hpp> <Eigen/Dense> <filesystem> <fstream>
                           <string> <vector> <cmath>)
+# Under the sanitizers the test files themselves build at -O0: they are most of the files and
+# little of the run time (the code under test keeps the tree's -O1). Measured cold: the test
+# program builds in about a third less time, its tests run about a fifth longer.
+if(MARSADCS_SANITIZE)
+  target_compile_options(marsadcs_tests PRIVATE -O0)
+endif()
 target_compile_definitions(marsadcs_tests PRIVATE
   MARSADCS_BIN="$<TARGET_FILE:marsadcs>"
   MARSADCS_SOURCE_DIR="${MARSADCS_ROOT}"
