@@ -38,11 +38,13 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
 # The matching test names (Catch 2 exits with the number of tests listed). The plain build's
 # program, when there, must list the same ones: no test file of the spec was left out of this tree.
-list_tests() { { "$1" "$spec" --list-test-names-only || true; } | grep -v '^$' | sort; }
+# Dealt out below in the program's order (as before the check; its halves still differ: 307 s and
+# 226 s in one warm run, 230 s and 317 s sorted).
+list_tests() { { "$1" "$spec" --list-test-names-only || true; } | grep -v '^$'; }
 list_tests "$build/tests/marsadcs_tests" >"$build/sanitize-names.txt"
 plain=$root/build/tests/marsadcs_tests
-if [[ -x "$plain" ]] && ! list_tests "$plain" | cmp -s - "$build/sanitize-names.txt"; then
-  list_tests "$plain" | diff - "$build/sanitize-names.txt" | head -n 20 >&2 || true
+if [[ -x "$plain" ]] && ! diff <(list_tests "$plain" | sort) <(sort "$build/sanitize-names.txt") >"$build/sanitize-names.diff"; then
+  head -n 20 "$build/sanitize-names.diff" >&2
   echo "sanitize: FAILED: build-sanitize's test program lacks tests of $spec that $plain has (< lines above)"
   exit 1
 fi
