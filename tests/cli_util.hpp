@@ -8,6 +8,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "test_paths.hpp"
+
 namespace marsadcs::test {
 
 struct CmdResult {
@@ -60,6 +62,27 @@ inline int count_lines(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';
   return n;
+}
+
+/// Whether text holds what.
+inline bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+/// How often what occurs in text, overlapping occurrences included.
+inline int occurrences(const std::string& text, const std::string& what) {
+  int n = 0;
+  for (std::size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+/// Writes text to the file p (binary), creating its folder.
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+/// The path of the test plug-in tests/plugins/faulty.c built for FAULT (e.g. "hang").
+inline std::string faulty_plugin(const std::string& fault) {
+  return std::string(MARSADCS_TEST_PLUGINS_DIR) + "/faulty_" + fault + ".so";
 }
 
 }  // namespace marsadcs::test

@@ -11,6 +11,7 @@
 #include "render/frames/frames.hpp"
 #include "render/gl/image.hpp"
 #include "render/gl/imgdiff.hpp"
+#include "test_paths.hpp"
 
 namespace marsadcs::golden {
 

@@ -53,9 +53,7 @@ void write_csv(const fs::path& p, const std::vector<Sample>& samples) {
   write_trajectory_csv(out, samples);
 }
 
-void write_text(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-int lines_of(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 // A refusal as the README promises: exit code, one line on stderr naming the problem, no output.
 void check_refused(const marsadcs::test::CliResult& r, int exit_code, const std::string& fragment,
@@ -63,7 +61,7 @@ void check_refused(const marsadcs::test::CliResult& r, int exit_code, const std:
   INFO("stderr: " << r.err);
   CHECK(r.exit_code == exit_code);
   CHECK(r.err.find(fragment) != std::string::npos);
-  CHECK(lines_of(r.err) == 1);
+  CHECK(count_lines(r.err) == 1);
   CHECK(!fs::exists(output));
 }
 

@@ -88,7 +88,7 @@ std::size_t check_block(const std::vector<std::string>& lines, std::size_t i, co
 // A short simulated case of the paper's scenario.
 Trajectory short_case(Case c, double duration) { return simulate(paper_scenario(), c, duration); }
 
-std::string write_text(const std::function<void(std::ostream&)>& w) {
+std::string text_written_by(const std::function<void(std::ostream&)>& w) {
   std::ostringstream os;
   w(os);
   return os.str();
@@ -120,7 +120,7 @@ TEST_CASE("ccsds: ISO 8601 times, days and seconds on a uniform scale", "[io]") 
 
 TEST_CASE("ccsds: the written AEM and OEM follow the standards' keyword order and mandatory keys", "[io]") {
   const Trajectory tr = short_case(Case::full_mission(), 20.0);
-  const auto aem = lines_of(write_text([&](std::ostream& o) { write_aem(o, tr.samples, kDefaultEpoch); }));
+  const auto aem = lines_of(text_written_by([&](std::ostream& o) { write_aem(o, tr.samples, kDefaultEpoch); }));
   REQUIRE(aem.front() == "CCSDS_AEM_VERS = 2.0");
   std::size_t i = check_block(aem, 0, kAemHeader, "META_START");
   REQUIRE(i < aem.size());
@@ -139,13 +139,13 @@ TEST_CASE("ccsds: the written AEM and OEM follow the standards' keyword order an
   CHECK(rows == tr.samples.size());
   CHECK(i == aem.size() - 1);
   // The values ADM 2.0 asks for this content.
-  const std::string text = write_text([&](std::ostream& o) { write_aem(o, tr.samples, kDefaultEpoch); });
+  const std::string text = text_written_by([&](std::ostream& o) { write_aem(o, tr.samples, kDefaultEpoch); });
   for (const char* kv : {"ATTITUDE_TYPE = QUATERNION/ANGVEL", "ANGVEL_FRAME = SC_BODY_1", "REF_FRAME_A = MCI",
                          "REF_FRAME_B = SC_BODY_1", "TIME_SYSTEM = UTC", "START_TIME = 2000-01-01T12:00:00.0",
                          "STOP_TIME = 2000-01-01T12:00:20.0", "CENTER_NAME = MARS"})
     CHECK(text.find(std::string("\n") + kv + "\n") != std::string::npos);
 
-  const auto oem = lines_of(write_text([&](std::ostream& o) { write_oem(o, paper_scenario(), tr.samples, kDefaultEpoch); }));
+  const auto oem = lines_of(text_written_by([&](std::ostream& o) { write_oem(o, paper_scenario(), tr.samples, kDefaultEpoch); }));
   REQUIRE(oem.front() == "CCSDS_OEM_VERS = 2.0");
   i = check_block(oem, 0, kOemHeader, "META_START");
   std::vector<std::string> names;
@@ -211,7 +211,7 @@ TEST_CASE("ccsds: export and import give back sigma_BN at the samples, slerp bet
   // bound covers the neglected higher-order terms (omega x omega_dot h^3).
   std::vector<Sample> coarse;
   for (std::size_t k = 0; k < csv.size(); k += 10) coarse.push_back(csv[k]);
-  const Aem sparse = parse_aem(write_text([&](std::ostream& o) { write_aem(o, coarse, kDefaultEpoch); }), "sparse");
+  const Aem sparse = parse_aem(text_written_by([&](std::ostream& o) { write_aem(o, coarse, kDefaultEpoch); }), "sparse");
   double max_rate_change = 0;
   for (std::size_t k = 1; k < csv.size(); ++k)
     max_rate_change = std::max(max_rate_change, (csv[k].omega_BN_B - csv[k - 1].omega_BN_B).norm() / (csv[k].t - csv[k - 1].t));
@@ -229,8 +229,8 @@ TEST_CASE("ccsds: export and import give back sigma_BN at the samples, slerp bet
 
 TEST_CASE("ccsds: body axes drawn from the re-read AEM equal those drawn from the CSV", "[io][gl]") {
   const Trajectory tr = short_case(Case::single(Mode::sun), 60.0);
-  const Aem aem = parse_aem(write_text([&](std::ostream& o) { write_aem(o, tr.samples, kDefaultEpoch); }), "m.aem");
-  const Oem oem = parse_oem(write_text([&](std::ostream& o) { write_oem(o, paper_scenario(), tr.samples, kDefaultEpoch); }), "m.oem");
+  const Aem aem = parse_aem(text_written_by([&](std::ostream& o) { write_aem(o, tr.samples, kDefaultEpoch); }), "m.aem");
+  const Oem oem = parse_oem(text_written_by([&](std::ostream& o) { write_oem(o, paper_scenario(), tr.samples, kDefaultEpoch); }), "m.oem");
   std::vector<double> times;
   for (const Sample& x : tr.samples) times.push_back(x.t);
   const std::vector<Sample> re = ccsds_samples(aem, &oem, paper_scenario(), times);
@@ -377,7 +377,7 @@ TEST_CASE("ccsds: plot and render an imported AEM with its OEM; run writes CASE.
   CHECK(scenario_to_toml(paper_scenario()).find("epoch") == std::string::npos);
   Scenario s = parse_scenario("[simulation]\nepoch = \"2030-05-01T06:00:00\"\n", "e.toml");
   CHECK(parse_scenario(scenario_to_toml(s), "back").epoch == s.epoch);
-  CHECK(write_text([&](std::ostream& o) { write_aem(o, short_case(Case::free(), 2).samples, scenario_epoch(s)); })
+  CHECK(text_written_by([&](std::ostream& o) { write_aem(o, short_case(Case::free(), 2).samples, scenario_epoch(s)); })
             .find("START_TIME = 2030-05-01T06:00:00.0") != std::string::npos);
   // run: every case gets CASE/CASE.aem and CASE/CASE.oem beside its CSV, from the scenario's epoch.
   std::ofstream(dir + "/short.toml") << "[simulation]\nmission_duration = 120.0\nmode_duration = 60.0\n"

@@ -19,7 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
 NamedMetric num(const std::string& name, const std::string& kind, double x) { return {name, kind, {x, ""}}; }
 NamedMetric txt(const std::string& name, const std::string& kind, const std::string& t) {

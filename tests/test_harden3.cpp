@@ -28,7 +28,7 @@ const std::string kHeader = "metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_
 const std::string kRow = "settle_s,320.5,12.25,290,291,295,320,341,350,352,100,,\n";
 
 
-std::string refusal(const std::string& text) {
+std::string summary_refusal(const std::string& text) {
   return test::refusal_of([&] { parse_summary_csv(text, "s.csv"); });
 }
 
@@ -39,34 +39,34 @@ TEST_CASE("summary.csv reader: non-finite, hex, duplicate, too many and odd rows
   // Each cell spelled the ways strtod accepts and the writer never writes.
   for (const char* cell : {"nan", "NaN", "inf", "-inf", "infinity", "1e999", "-1e400", "0x1p3", "0x10", " 1", "1 ", "+1", "1,5"}) {
     INFO(cell);
-    const std::string msg = refusal(kHeader + "peak_u_Nm,0.1,0.2," + cell + ",,,,,,,3,,\n");
+    const std::string msg = summary_refusal(kHeader + "peak_u_Nm,0.1,0.2," + cell + ",,,,,,,3,,\n");
     CHECK_THAT(msg, Catch::StartsWith("s.csv:2: "));
   }
-  CHECK_THAT(refusal(kHeader + "settle_s,1,2,1e999,,,,,,,3,,\n"), Catch::Equals("s.csv:2: min: '1e999' is not a number (finite, decimal)"));
+  CHECK_THAT(summary_refusal(kHeader + "settle_s,1,2,1e999,,,,,,,3,,\n"), Catch::Equals("s.csv:2: min: '1e999' is not a number (finite, decimal)"));
   // A duplicate names the first line; a blank line between still counts as a line.
-  CHECK(refusal(kHeader + kRow + "\n" + kRow) == "s.csv:4: metric 'settle_s' again (first on line 2)");
+  CHECK(summary_refusal(kHeader + kRow + "\n" + kRow) == "s.csv:4: metric 'settle_s' again (first on line 2)");
   // n is a count, pass cells are fractions.
-  CHECK(refusal(kHeader + "pass,,,,,,,,,,2.5,1,1\n") == "s.csv:2: n: '2.5' must be a whole number >= 0");
-  CHECK(refusal(kHeader + "pass,,,,,,,,,,-1,1,1\n") == "s.csv:2: n: '-1' must be a whole number >= 0");
-  CHECK(refusal(kHeader + "pass,,,,,,,,,,4,1.5,1\n") == "s.csv:2: pass_fraction: '1.5' must be in [0, 1]");
-  CHECK(refusal(kHeader + "pass,,,,,,,,,,4,1,-0.1\n") == "s.csv:2: pass_lower95: '-0.1' must be in [0, 1]");
+  CHECK(summary_refusal(kHeader + "pass,,,,,,,,,,2.5,1,1\n") == "s.csv:2: n: '2.5' must be a whole number >= 0");
+  CHECK(summary_refusal(kHeader + "pass,,,,,,,,,,-1,1,1\n") == "s.csv:2: n: '-1' must be a whole number >= 0");
+  CHECK(summary_refusal(kHeader + "pass,,,,,,,,,,4,1.5,1\n") == "s.csv:2: pass_fraction: '1.5' must be in [0, 1]");
+  CHECK(summary_refusal(kHeader + "pass,,,,,,,,,,4,1,-0.1\n") == "s.csv:2: pass_lower95: '-0.1' must be in [0, 1]");
   // kMaxSummaryRows distinct rows are read; one more is refused on its own line.
   std::string many = kHeader;
   for (std::size_t i = 0; i < kMaxSummaryRows; ++i) many += "m" + std::to_string(i) + ",1,0,1,1,1,1,1,1,1,1,,\n";
   CHECK(parse_summary_csv(many, "s.csv").size() == kMaxSummaryRows);
-  CHECK_THAT(refusal(many + "extra,1,0,1,1,1,1,1,1,1,1,,\n"),
+  CHECK_THAT(summary_refusal(many + "extra,1,0,1,1,1,1,1,1,1,1,,\n"),
              Catch::StartsWith("s.csv:" + std::to_string(kMaxSummaryRows + 2) + ": more than 256 rows"));
   // A name with a terminal escape and a megabyte cell: the message is short and escape-free.
-  const std::string esc = refusal(kHeader + "bad\x1b[2Jname,1,,,,,,,,,1,,\n");
+  const std::string esc = summary_refusal(kHeader + "bad\x1b[2Jname,1,,,,,,,,,1,,\n");
   CHECK(esc.find('\x1b') == std::string::npos);
   CHECK_THAT(esc, Catch::StartsWith("s.csv:2: metric name 'bad\\x1B[2Jname' must be"));
-  const std::string huge = refusal(kHeader + "settle_s,1" + std::string(1 << 20, '7') + "x,,,,,,,,,1,,\n");
+  const std::string huge = summary_refusal(kHeader + "settle_s,1" + std::string(1 << 20, '7') + "x,,,,,,,,,1,,\n");
   CHECK_THAT(huge, Catch::StartsWith("s.csv:2: mean: '1777"));
   CHECK(huge.size() < 200);
-  CHECK(refusal(kHeader + "settle_s,1,2\n") == "s.csv:2: 3 cells, expected 13");
-  CHECK(refusal(kHeader + "settle_s" + std::string(13, ',') + "\n") == "s.csv:2: more than 14 cells, expected 13");
-  CHECK(refusal("") == "s.csv:1: empty file; rerun the campaign");
-  CHECK_THAT(refusal("metric,mean\n"), Catch::StartsWith("s.csv:1: header must be metric,mean,std,"));
+  CHECK(summary_refusal(kHeader + "settle_s,1,2\n") == "s.csv:2: 3 cells, expected 13");
+  CHECK(summary_refusal(kHeader + "settle_s" + std::string(13, ',') + "\n") == "s.csv:2: more than 14 cells, expected 13");
+  CHECK(summary_refusal("") == "s.csv:1: empty file; rerun the campaign");
+  CHECK_THAT(summary_refusal("metric,mean\n"), Catch::StartsWith("s.csv:1: header must be metric,mean,std,"));
   // Through the file reader: FILE:LINE with the path, and a file far over the cap refused whole.
   const std::string dir = scratch_dir("harden3-summary");
   { std::ofstream(dir + "/s.csv") << kHeader << kRow << "x,nan,,,,,,,,,1,,\n"; }
@@ -113,20 +113,6 @@ TEST_CASE("summary.csv: the writer's fullest summary reads back whole, within th
   const SummaryRow& req = rows[s.metrics.size() + s.not_exercised.size()];
   CHECK(*req.cells[kSummaryCsvPassFraction - 1] == 3.0 / 9.0);
 }
-
-namespace {
-
-std::string faulty_plugin(const std::string& fault) {
-  return std::string(MARSADCS_TEST_PLUGINS_DIR) + "/faulty_" + fault + ".so";
-}
-
-std::size_t occurrences(const std::string& text, const std::string& word) {
-  std::size_t n = 0;
-  for (std::size_t p = text.find(word); p != std::string::npos; p = text.find(word, p + 1)) ++n;
-  return n;
-}
-
-}  // namespace
 
 TEST_CASE("A plug-in's stdout goes to stderr; marsadcs' own output alone reaches stdout", "[cli]") {
   const std::string dir = scratch_dir("harden3-stdout");
@@ -183,7 +169,7 @@ std::string aem_with(const std::string& data, int stop_s = 100) {
          "\nANGVEL_FRAME = SC_BODY_1\nMETA_STOP\nDATA_START\n" + data + "DATA_STOP\n";
 }
 
-std::string aem_refusal(const std::string& text) {
+std::string aem_summary_refusal(const std::string& text) {
   return test::refusal_of([&] { parse_aem(text, "r.aem"); });
 }
 
@@ -225,16 +211,16 @@ TEST_CASE("ccsds: OEM lookups in many one-line segments of two interleaved objec
 
 TEST_CASE("ccsds: AEM rates beyond 1e6 deg/s and hexadecimal numbers refused at FILE:LINE", "[io]") {
   const std::string first = "2030-01-01T00:00:00 0 0 0 1 0 0 0\n";
-  CHECK(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 1e308 0 0\n")) ==
+  CHECK(aem_summary_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 1e308 0 0\n")) ==
         "r.aem:17: angular velocity gives a rate of 1E+308 deg/s, beyond 1E+06 deg/s");
-  CHECK_THAT(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 0 -2e6 0\n")),
+  CHECK_THAT(aem_summary_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 0 -2e6 0\n")),
              Catch::StartsWith("r.aem:17: angular velocity gives a rate of 2E+06 deg/s"));
   // A quaternion derivative of 1e308 per second: omega = 2 [B]^T q_dot, far beyond the bound.
   const std::string deriv = "COMMENT DERIV\n2030-01-01T00:00:00 0 0 0 1 0 0 0 0\n2030-01-01T00:01:40 0 0 0 1 1e308 0 0 0\n";
-  CHECK_THAT(aem_refusal(aem_with(deriv)), Catch::StartsWith("r.aem:18: quaternion derivative gives a rate of"));
+  CHECK_THAT(aem_summary_refusal(aem_with(deriv)), Catch::StartsWith("r.aem:18: quaternion derivative gives a rate of"));
   // A rate within the bound is read (1e5 deg/s), a hexadecimal quaternion component is not.
-  CHECK(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 1e5 0 0\n")) == "(no error)");
-  CHECK(aem_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 0x1p0 0 0 0\n")) ==
+  CHECK(aem_summary_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 1 1e5 0 0\n")) == "(no error)");
+  CHECK(aem_summary_refusal(aem_with(first + "2030-01-01T00:01:40 0 0 0 0x1p0 0 0 0\n")) ==
         "r.aem:17: field 5: '0x1p0' is not a finite decimal number");
 }
 
@@ -414,7 +400,7 @@ TEST_CASE("Round-2 leftovers: help without {false}, imgdiff names a bad file onc
                                     "--size", "160x90"}, dir);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(occurrences(slurp(dir + "/out/index.html"), "No video in this run folder") == pointing_modes().size() + 1);
+  CHECK(occurrences(slurp(dir + "/out/index.html"), "No video in this run folder") == int(pointing_modes().size()) + 1);
 }
 
 #if MARSADCS_HAVE_MPI

@@ -24,10 +24,10 @@ using marsadcs::test::edge_image;
 using marsadcs::test::noise_image;
 
 // A fresh scratch folder of this test.
-fs::path scratch_dir(const std::string& name) { return marsadcs::test::scratch_dir("imgdiff/" + name); }
+fs::path imgdiff_dir(const std::string& name) { return marsadcs::test::scratch_dir("imgdiff/" + name); }
 
 // Runs marsadcs with args in the test's scratch folder; exit code, stdout, stderr.
-int run_marsadcs(const std::string& args, const fs::path& scratch, std::string* out, std::string* err) {
+int run_capturing(const std::string& args, const fs::path& scratch, std::string* out, std::string* err) {
   const auto r = marsadcs::test::run_marsadcs(args, scratch.string());
   *out = r.out;
   *err = r.err;
@@ -153,7 +153,7 @@ TEST_CASE("diff_image: within-tolerance differences are blue, amplified", "[io]"
 }
 
 TEST_CASE("compare_paths: folders pair by relative path; one-sided files are differences", "[io]") {
-  const fs::path root = scratch_dir("folders");
+  const fs::path root = imgdiff_dir("folders");
   const fs::path e = root / "expected", a = root / "actual", diffs = root / "diffs";
   fs::create_directories(e / "sub");
   fs::create_directories(a / "sub");
@@ -191,7 +191,7 @@ TEST_CASE("compare_paths: folders pair by relative path; one-sided files are dif
 }
 
 TEST_CASE("compare_paths: bad inputs", "[io]") {
-  const fs::path root = scratch_dir("bad");
+  const fs::path root = imgdiff_dir("bad");
   write_png((root / "a.png").string(), make_image(4, 4));
   std::ofstream(root / "fake.png") << "text";
   fs::create_directories(root / "empty1");
@@ -211,7 +211,7 @@ TEST_CASE("compare_paths: bad inputs", "[io]") {
 }
 
 TEST_CASE("marsadcs imgdiff: files, exit codes and the diff image", "[cli]") {
-  const fs::path root = scratch_dir("cli_files");
+  const fs::path root = imgdiff_dir("cli_files");
   const Image a = edge_image(100, 60, 50);
   write_png((root / "a.png").string(), a);
   write_png((root / "a_copy.png").string(), a);
@@ -221,12 +221,12 @@ TEST_CASE("marsadcs imgdiff: files, exit codes and the diff image", "[cli]") {
   std::string out, err;
 
   SECTION("identical: exit 0, one OK line") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "a_copy.png"), root, &out, &err) == 0);
+    CHECK(run_capturing("imgdiff " + q(root / "a.png") + " " + q(root / "a_copy.png"), root, &out, &err) == 0);
     CHECK_THAT(out, Catch::StartsWith("OK ") && Catch::Contains("0.000 % of pixels over 16 levels"));
   }
   SECTION("shifted edge: exit 1, figures, diff image written") {
     const fs::path diff = root / "diff.png";
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "shifted.png") + " --diff " + q(diff),
+    CHECK(run_capturing("imgdiff " + q(root / "a.png") + " " + q(root / "shifted.png") + " --diff " + q(diff),
                        root, &out, &err) == 1);
     CHECK_THAT(out, Catch::StartsWith("DIFF ") && Catch::Contains("1.000 % of pixels over 16 levels") &&
                         Catch::Contains("(60 px") && Catch::Contains("worst pixel (50, 0)"));
@@ -236,39 +236,39 @@ TEST_CASE("marsadcs imgdiff: files, exit codes and the diff image", "[cli]") {
     CHECK(d.pixel(50, 59)[0] == 255);
   }
   SECTION("thresholds on the command line: 1 % allowed passes the shifted edge") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "shifted.png") +
+    CHECK(run_capturing("imgdiff " + q(root / "a.png") + " " + q(root / "shifted.png") +
                            " --max-fraction 0.01 --max-mean 3",
                        root, &out, &err) == 0);
   }
   SECTION("size mismatch: exit 1") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "taller.png"), root, &out, &err) == 1);
+    CHECK(run_capturing("imgdiff " + q(root / "a.png") + " " + q(root / "taller.png"), root, &out, &err) == 1);
     CHECK_THAT(out, Catch::Contains("size differs: expected 100x60, actual 100x61"));
   }
   SECTION("not a PNG: exit 2, one line on stderr") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "text.png"), root, &out, &err) == 2);
+    CHECK(run_capturing("imgdiff " + q(root / "a.png") + " " + q(root / "text.png"), root, &out, &err) == 2);
     CHECK_THAT(err, Catch::Contains("not a PNG file"));
     CHECK(marsadcs::test::count_lines(err) == 1);
   }
   SECTION("missing file: exit 2") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "nope.png"), root, &out, &err) == 2);
+    CHECK(run_capturing("imgdiff " + q(root / "a.png") + " " + q(root / "nope.png"), root, &out, &err) == 2);
     CHECK_THAT(err, Catch::Contains("no such file or folder"));
   }
   SECTION("bad threshold: exit 2") {
-    CHECK(run_marsadcs("imgdiff " + q(root / "a.png") + " " + q(root / "a.png") + " --max-fraction 5",
+    CHECK(run_capturing("imgdiff " + q(root / "a.png") + " " + q(root / "a.png") + " --max-fraction 5",
                        root, &out, &err) == 2);
     CHECK_THAT(err, Catch::Contains("--max-fraction"));
   }
 }
 
 TEST_CASE("marsadcs imgdiff: folders with a missing file exit 1 and list it", "[cli]") {
-  const fs::path root = scratch_dir("cli_folders");
+  const fs::path root = imgdiff_dir("cli_folders");
   fs::create_directories(root / "e");
   fs::create_directories(root / "a");
   const Image img = noise_image(16, 16, 1u);
   for (const char* n : {"x.png", "y.png"}) write_png((root / "e" / n).string(), img);
   write_png((root / "a/x.png").string(), img);
   std::string out, err;
-  CHECK(run_marsadcs("imgdiff " + q(root / "e") + " " + q(root / "a") + " --diff " + q(root / "d"), root,
+  CHECK(run_capturing("imgdiff " + q(root / "e") + " " + q(root / "a") + " --diff " + q(root / "d"), root,
                      &out, &err) == 1);
   CHECK_THAT(out, Catch::Contains("OK      x.png: ") &&
                       Catch::Contains("MISSING y.png: only in expected, not in actual") &&
@@ -276,7 +276,7 @@ TEST_CASE("marsadcs imgdiff: folders with a missing file exit 1 and list it", "[
   CHECK(fs::exists(root / "d/x.png"));
   // With the file present on both sides the folders agree.
   write_png((root / "a/y.png").string(), img);
-  CHECK(run_marsadcs("imgdiff " + q(root / "e") + " " + q(root / "a"), root, &out, &err) == 0);
+  CHECK(run_capturing("imgdiff " + q(root / "e") + " " + q(root / "a"), root, &out, &err) == 0);
 }
 
 namespace {
@@ -362,7 +362,7 @@ TEST_CASE("mean_ssim: Wang et al. 2004 on luminance, against a direct computatio
 }
 
 TEST_CASE("marsadcs imgdiff --min-ssim: a structural change the pixel rule lets through", "[cli]") {
-  const fs::path dir = scratch_dir("min-ssim");
+  const fs::path dir = imgdiff_dir("min-ssim");
   // Flat grey against the same grey with a +-12-level checkerboard: no channel over 16 levels,
   // mean |diff| 12 levels; with --max-mean 20 the pixel rule passes and only SSIM can object.
   const Image a = make_image(64, 48, 128, 128, 128);
@@ -376,14 +376,14 @@ TEST_CASE("marsadcs imgdiff --min-ssim: a structural change the pixel rule lets 
   REQUIRE(ssim < 0.9);
   std::string out, err;
   const std::string files = q(dir / "a.png") + " " + q(dir / "b.png") + " --max-mean 20";
-  CHECK(run_marsadcs("imgdiff " + files, dir, &out, &err) == 0);
+  CHECK(run_capturing("imgdiff " + files, dir, &out, &err) == 0);
   char limit[64];
   std::snprintf(limit, sizeof limit, " --min-ssim %.6f", ssim + 1e-3);
-  CHECK(run_marsadcs("imgdiff " + files + limit, dir, &out, &err) == 1);
+  CHECK(run_capturing("imgdiff " + files + limit, dir, &out, &err) == 1);
   CHECK_THAT(out, Catch::Contains("DIFF") && Catch::Contains("SSIM"));
   std::snprintf(limit, sizeof limit, " --min-ssim %.6f", ssim - 1e-3);
-  CHECK(run_marsadcs("imgdiff " + files + limit, dir, &out, &err) == 0);
-  CHECK(run_marsadcs("imgdiff " + files + " --min-ssim 1.5", dir, &out, &err) == 2);
+  CHECK(run_capturing("imgdiff " + files + limit, dir, &out, &err) == 0);
+  CHECK(run_capturing("imgdiff " + files + " --min-ssim 1.5", dir, &out, &err) == 2);
   CHECK_THAT(err, Catch::Contains("--min-ssim must lie in -1..1"));
   CHECK(marsadcs::test::count_lines(err) == 1);
 }

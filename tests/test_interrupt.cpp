@@ -166,10 +166,6 @@ TEST_CASE("a run killed with SIGKILL leaves a temporary folder that the next run
 
 namespace {
 
-std::string faulty_plugin(const std::string& fault) {
-  return std::string(MARSADCS_TEST_PLUGINS_DIR) + "/faulty_" + fault + ".so";
-}
-
 // A scenario naming a plug-in that logs to log_file; extra goes into [control].
 fs::path plugin_scenario(const fs::path& dir, const std::string& fault, const fs::path& log_file,
                          const std::string& extra = "") {

@@ -5,6 +5,7 @@
 #include "refusal_util.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
+#include "test_paths.hpp"
 
 using namespace marsadcs;
 

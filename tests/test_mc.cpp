@@ -60,7 +60,7 @@ double std_of(const std::vector<double>& v) {
   return std::sqrt(s / double(v.size() - 1));
 }
 
-std::string error_of(const std::string& text) {
+std::string campaign_error(const std::string& text) {
   try {
     parse_campaign(text, "c.toml", true);
   } catch (const InputError& e) {
@@ -217,7 +217,7 @@ sigma = 0.01
   const double mean_deg = sum / count, expected_deg = 0.01 * std::sqrt(kPi / 2.0) / kDeg;
   CHECK(std::abs(mean_deg - expected_deg) < 0.08 * expected_deg);
   // Refusals: no wheels, another distribution, a key the axes do not take.
-  CHECK_THAT(error_of("[dispersions.wheels.axes]\ndistribution = \"normal\"\nsigma = 0.01\n"),
+  CHECK_THAT(campaign_error("[dispersions.wheels.axes]\ndistribution = \"normal\"\nsigma = 0.01\n"),
              Catch::Contains("c.toml:1") && Catch::Contains("has no [wheels]"));
   auto with_wheels = [&](const std::string& t) {
     try {
@@ -236,7 +236,7 @@ sigma = 0.01
 }
 
 TEST_CASE("campaign files: bad dispersions and requirements are refused with file:line", "[mc]") {
-  auto err = [](const std::string& t) { return error_of(t); };
+  auto err = [](const std::string& t) { return campaign_error(t); };
   CHECK_THAT(err("[dispersions.spacecraft.inertai]\ndistribution = \"normal\"\nsigma = 1.0\n"),
              Catch::Contains("c.toml:1") && Catch::Contains("no scenario key spacecraft.inertai") &&
                  Catch::Contains("did you mean 'spacecraft.inertia'"));
@@ -655,7 +655,7 @@ TEST_CASE("mc: a plug-in law gives the same runs.csv at --jobs 1 and 2; compare 
 }
 
 TEST_CASE("campaign files: per-mode requirements are read with defaults and refused with file:line", "[mc]") {
-  auto err = [](const std::string& t) { return error_of(t); };
+  auto err = [](const std::string& t) { return campaign_error(t); };
   CHECK_THAT(err("[requirements.gmo]\nacuracy_deg = 1.0\n"),
              Catch::Contains("c.toml:2") && Catch::Contains("unknown key 'acuracy_deg'") &&
                  Catch::Contains("did you mean 'accuracy_deg'"));

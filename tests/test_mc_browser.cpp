@@ -12,11 +12,6 @@
 using namespace marsadcs::test;
 
 namespace {
-int occurrences(const std::string& s, const std::string& what) {
-  int n = 0;
-  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
-  return n;
-}
 
 // Six dispersed missions (one worst run, no frames) into SCRATCH/m; returns SCRATCH.
 std::string small_campaign(const std::string& name) {

@@ -10,6 +10,7 @@
 #include "render/plots/plots.hpp"
 #include "render/gl/png_io.hpp"
 #include "plot_util.hpp"
+#include "test_paths.hpp"
 
 using namespace marsadcs;
 

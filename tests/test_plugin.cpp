@@ -47,11 +47,6 @@ std::string plugin_scenario(const fs::path& dir, const std::string& plugin, cons
                         "\n[simulation]\nmission_duration = 20.0\nmode_duration = 20.0\n");
 }
 
-int count(const std::string& text, const std::string& word) {
-  int n = 0;
-  for (size_t p = text.find(word); p != std::string::npos; p = text.find(word, p + 1)) ++n;
-  return n;
-}
 
 }  // namespace
 
@@ -146,8 +141,8 @@ TEST_CASE("A plug-in is initialised once per simulation and freed on every exit 
   CHECK_THROWS_AS(simulate(with_plugin(faulty("return"), "log = '" + log + "'\n"), Case::single(Mode::sun), 10.0),
                   SimulationError);
   const std::string text = slurp(log);
-  CHECK(count(text, "init") == 2);
-  CHECK(count(text, "free") == 2);
+  CHECK(occurrences(text, "init") == 2);
+  CHECK(occurrences(text, "free") == 2);
 }
 
 TEST_CASE("A campaign loads its plug-in once: its draws are not loaded again, each run initialises it once",
@@ -158,15 +153,15 @@ TEST_CASE("A campaign loads its plug-in once: its draws are not loaded again, ea
                                         "'\n[dispersions.spacecraft.inertia]\ndistribution = 'normal'\n"
                                         "relative_sigma = 0.05\n",
                                     "campaign.toml", true);
-  CHECK(count(slurp(log), "init") == 1);  // the nominal scenario's check at load
+  CHECK(occurrences(slurp(log), "init") == 1);  // the nominal scenario's check at load
   std::vector<Scenario> drawn;
   for (std::uint64_t run = 1; run <= 5; ++run) drawn.push_back(draw_run(c, 7, run).scenario);
-  CHECK(count(slurp(log), "init") == 1);  // drawing changes numbers only
+  CHECK(occurrences(slurp(log), "init") == 1);  // drawing changes numbers only
   CHECK(drawn[0].plugin.sha256 == c.nominal.plugin.sha256);
   CHECK(drawn[0].inertia != c.nominal.inertia);
   simulate(drawn[0], Case::single(Mode::sun), 10.0);
-  CHECK(count(slurp(log), "init") == 2);
-  CHECK(count(slurp(log), "free") == 2);
+  CHECK(occurrences(slurp(log), "init") == 2);
+  CHECK(occurrences(slurp(log), "free") == 2);
 }
 
 TEST_CASE("[control] plugin and [control.params] read back from scenario_to_toml", "[io]") {
@@ -278,7 +273,7 @@ TEST_CASE("report and compare of a folder run no plug-in code and still read it 
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
   }
-  const int inits = count(slurp(log.string()), "init");
+  const int inits = occurrences(slurp(log.string()), "init");
   REQUIRE(inits > 0);
   // Rebuilt (here: other bytes) and then deleted: neither blocks reading the folders.
   std::ofstream(so, std::ios::binary) << "not the library any more";
@@ -292,7 +287,7 @@ TEST_CASE("report and compare of a folder run no plug-in code and still read it 
   r = run_marsadcs({"compare", run1, run2, "--out", (dir / "cmp").string()}, dir);
   INFO(r.err);
   CHECK(r.exit_code == 0);
-  CHECK(count(slurp(log.string()), "init") == inits);
+  CHECK(occurrences(slurp(log.string()), "init") == inits);
   // The recorded digest still names the law in the rebuilt report.
   CHECK(slurp(run1 + "/index.html").find("logging_law.so") != std::string::npos);
 }

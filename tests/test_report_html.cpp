@@ -95,7 +95,7 @@ std::vector<std::string> attribute_values(const std::string& html, const std::st
 // Every src="...", href="..." and poster="..." value of the page.
 std::vector<std::string> references(const std::string& html) { return attribute_values(html, "src|href|poster"); }
 
-bool has(const std::string& html, const std::string& text) { return html.find(text) != std::string::npos; }
+using marsadcs::test::has;
 
 }  // namespace
 

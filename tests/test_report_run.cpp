@@ -16,10 +16,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
 // Folders named OUT.tmp-* left beside out.
-int temp_folders_beside(const fs::path& out) {
+int temp_folder_count(const fs::path& out) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(out.parent_path()))
     n += e.path().filename().string().rfind(out.filename().string() + ".tmp-", 0) == 0;
@@ -75,7 +74,7 @@ TEST_CASE("run with a user scenario: tables show its values; report re-assembles
   CHECK(has(html, sha256_hex(slurp(scen))));
   // The previous run was replaced as a whole; no temporary folder is left.
   CHECK_FALSE(fs::exists(out / "sentinel.txt"));
-  CHECK(temp_folders_beside(out) == 0);
+  CHECK(temp_folder_count(out) == 0);
   for (const char* f : {"sun/sun.csv", "nadir/nadir.csv", "gmo/gmo.csv", "mission/mission.csv",
                         "mission/mission_events.csv", "free/free.csv", "scenario.toml", "report.css"})
     CHECK(fs::exists(out / f));
@@ -114,7 +113,7 @@ TEST_CASE("run interrupted midway by SIGTERM leaves the previous run folder as i
   CHECK(slurp((out / "sentinel.txt").string()) == "from the previous run");
   CHECK(slurp((out / "provenance.toml").string()) == "version = \"previous\"\ncommand = \"marsadcs run\"\n");
   CHECK(slurp((out / "index.html").string()) == "previous");
-  CHECK(temp_folders_beside(out) == 0);
+  CHECK(temp_folder_count(out) == 0);
 }
 
 TEST_CASE("the report's header says 'not settled' once per case that did not settle", "[cli][report]") {
@@ -155,7 +154,7 @@ TEST_CASE("run refuses bad input with one line and touches nothing", "[cli]") {
   CHECK(r.exit_code == 2);
   CHECK(count_lines(r.err) == 1);
   CHECK_FALSE(fs::exists(dir + "/o"));
-  CHECK(temp_folders_beside(fs::path(dir) / "o") == 0);
+  CHECK(temp_folder_count(fs::path(dir) / "o") == 0);
   // Bad size.
   r = run_marsadcs("run --size 10x10 --out '" + dir + "/o'", dir);
   CHECK(r.exit_code == 2);
@@ -187,5 +186,5 @@ TEST_CASE("run --strict: a failed check exits 1 with one error line; the run fol
   CHECK_FALSE(has(r.err, "check FAILED"));  // not repeated line by line
   CHECK(fs::exists(out / "index.html"));
   CHECK(has(slurp((out / "provenance.toml").string()), "--strict"));
-  CHECK(temp_folders_beside(out) == 0);
+  CHECK(temp_folder_count(out) == 0);
 }

@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // A CSV as header -> column and rows of cells (read here, not with the program's reader).
-struct Csv {
+struct TextCsv {
   std::map<std::string, std::size_t> col;
   std::vector<std::vector<std::string>> rows;
   const std::string& at(std::size_t r, const std::string& name) const { return rows[r].at(col.at(name)); }
@@ -40,8 +40,8 @@ std::vector<std::string> split(const std::string& line, char sep) {
   while (std::getline(in, cell, sep)) out.push_back(cell);
   return out;
 }
-Csv read_csv(const std::string& path) {
-  Csv c;
+TextCsv read_text_csv(const std::string& path) {
+  TextCsv c;
   std::istringstream in(slurp(path));
   std::string line;
   std::getline(in, line);
@@ -260,8 +260,8 @@ TEST_CASE("report time control in headless Chromium: slider, plot click, switch 
   const auto states = read_states(states_file, extra);
   INFO(slurp(states_file).substr(0, 3000));
 
-  const Csv csv = read_csv((out / "mission" / "mission.csv").string());
-  const Csv events = read_csv((out / "mission" / "mission_events.csv").string());
+  const TextCsv csv = read_text_csv((out / "mission" / "mission.csv").string());
+  const TextCsv events = read_text_csv((out / "mission" / "mission_events.csv").string());
   REQUIRE(!events.rows.empty());
   const double t0 = csv.num(0, "t"), t1 = csv.num(csv.rows.size() - 1, "t");
   // Video: frame k at t0 + k every, shown from k / fps.

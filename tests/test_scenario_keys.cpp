@@ -11,6 +11,7 @@
 #include "io/scenario_keys.hpp"
 #include "io/scenario_table.hpp"
 #include "io/scenario_toml.hpp"
+#include "test_paths.hpp"
 
 using namespace marsadcs;
 

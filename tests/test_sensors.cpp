@@ -21,6 +21,7 @@
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 #include "mc/campaign.hpp"
+#include "test_paths.hpp"
 
 using namespace marsadcs;
 
