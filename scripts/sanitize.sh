@@ -5,12 +5,14 @@
 # only when every test passes with no sanitizer report; prints one summary line.
 # -O1 -g1 (line tables: reports keep file:line), the usual ASan level: it builds in about 3/4 of
 # -O2 -g's time; the test files themselves at -O0 (tests/CMakeLists.txt), and only those that hold
-# tests of the spec below. The tests run as SANITIZE_JOBS processes at once, each every other
-# test name.
+# tests of the spec below. The tests run in chunks of SANITIZE_CHUNK (default 8) test names, one
+# process per chunk, SANITIZE_JOBS (default 2) at a time: whichever process ends takes the next
+# chunk, so both cores stay busy to the end.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${SANITIZE_BUILD_DIR:-$root/build-sanitize}
 jobs=${SANITIZE_JOBS:-2}
+chunk=${SANITIZE_CHUNK:-8}
 log="$build/sanitize-tests.log"
 
 # Not the [mpi] tests: Open MPI's own start-up allocations would read as leaks, and mpirun of a
@@ -38,8 +40,6 @@ export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 
 # The matching test names (Catch 2 exits with the number of tests listed). The plain build's
 # program, when there, must list the same ones: no test file of the spec was left out of this tree.
-# Dealt out below in the program's order (as before the check; its halves still differ: 307 s and
-# 226 s in one warm run, 230 s and 317 s sorted).
 list_tests() { { "$1" "$spec" --list-test-names-only || true; } | grep -v '^$'; }
 list_tests "$build/tests/marsadcs_tests" >"$build/sanitize-names.txt"
 plain=$root/build/tests/marsadcs_tests
@@ -48,20 +48,22 @@ if [[ -x "$plain" ]] && ! diff <(list_tests "$plain" | sort) <(sort "$build/sani
   echo "sanitize: FAILED: build-sanitize's test program lacks tests of $spec that $plain has (< lines above)"
   exit 1
 fi
-# Escaped for Catch's test-name files (\ , [ ]), dealt out in turn.
-sed -e 's/\\/\\\\/g' -e 's/[],[]/\\&/g' "$build/sanitize-names.txt" >"$build/sanitize-tests.txt"
-pids=()
-for ((k = 0; k < jobs; ++k)); do
-  awk -v k="$k" -v n="$jobs" '(NR - 1) % n == k' "$build/sanitize-tests.txt" >"$build/sanitize-tests-$k.txt"
-  "$build/tests/marsadcs_tests" -f "$build/sanitize-tests-$k.txt" >"$log.$k" 2>&1 &
-  pids+=($!)
-done
+# Escaped for Catch's test-name files (\ , [ ]), cut into chunks in the program's order and run as
+# a queue (dealing every other name to two processes left one core idle for about 80 s: the halves
+# took 307 s and 226 s). A chunk's process exits non-zero when one of its tests fails.
+chunks="$build/sanitize-chunks"
+rm -rf "$chunks" "$log".*
+mkdir -p "$chunks"
+sed -e 's/\\/\\\\/g' -e 's/[],[]/\\&/g' "$build/sanitize-names.txt" | split -l "$chunk" -d -a 3 - "$chunks/c"
+names=("$chunks"/c*)
 failed=0
-for ((k = 0; k < jobs; ++k)); do wait "${pids[$k]}" || failed=1; done
-cat "$log".* >"$log"
+# shellcheck disable=SC2016  # $0 and $1 are the child shell's
+printf '%s\n' "${names[@]}" |
+  xargs -P "$jobs" -I{} sh -c '"$0" -f "$1" >"$1.log" 2>&1' "$build/tests/marsadcs_tests" {} || failed=1
+cat "${names[@]/%/.log}" >"$log"
 if ((failed == 0)) && ! grep -qE 'ERROR: (Address|Leak)Sanitizer|runtime error:' "$log"; then
   counts=$(grep -ohE '[0-9]+ assertions in [0-9]+ test cases' "$log" | awk '{a += $1; t += $4} END {print a " assertions in " t " test cases"}')
-  echo "sanitize: ASan+UBSan clean, $counts ($spec, $jobs processes)"
+  echo "sanitize: ASan+UBSan clean, $counts ($spec, $jobs processes at a time)"
 else
   grep -E -B2 -A25 'ERROR: (Address|Leak)Sanitizer|runtime error:|FAILED' "$log" | head -n 80 >&2 || true
   echo "sanitize: FAILED under ASan+UBSan (see $log)"
