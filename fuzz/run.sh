@@ -10,7 +10,9 @@ seconds=${FUZZ_SECONDS:-40}
 cxx=${FUZZ_CXX:-clang++}
 mkdir -p "$out/obj" "$out/artifacts"
 
-flags=(-std=c++20 -O1 -g -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
+# -g1: line tables only (crash reports keep file:line), as the sanitizer tree; about a tenth faster
+# to compile than -g.
+flags=(-std=c++20 -O1 -g1 -fno-omit-frame-pointer -fsanitize=fuzzer-no-link,address,undefined
        -fno-sanitize-recover=undefined -I"$root" -I"$root/include" $(pkg-config --cflags eigen3)
        -DTOML_HEADER_ONLY=0 -DTOML_SHARED_LIB=1)
 libs=(-ltomlplusplus -ldl)  # libdl: the engine loads control-law plug-ins
@@ -24,16 +26,20 @@ if command -v ccache >/dev/null; then cc=(env CCACHE_BASEDIR="$root" CCACHE_NOHA
 # rebuilt when its source or any engine/io/include header is newer.
 shopt -s globstar nullglob  # engine/ has rooms of its own (engine/actuators/, ...)
 newest_header=$(ls -t "$root"/engine/**/*.hpp "$root"/io/*.hpp "$root"/include/marsadcs/*.h | head -1)
+# Waits until fewer than N background jobs run (their statuses are read later, by pid).
+wait_for_slot() { while (($(jobs -rp | wc -l) >= $1)); do wait -n || true; done; }
 objs=()
+compiles=()
 for src in "$root"/engine/**/*.cpp "$root"/io/*.cpp; do
   rel=${src#"$root"/}
   obj="$out/obj/${rel//\//_}"; obj=${obj%.cpp}.o
   objs+=("$obj")
   [[ "$obj" -nt "$src" && "$obj" -nt "$newest_header" ]] && continue
+  wait_for_slot 2
   "${cc[@]}" "${flags[@]}" -c "$src" -o "$obj" &
-  while (( $(jobs -r | wc -l) >= 2 )); do wait -n; done
+  compiles+=($!)
 done
-wait
+for pid in "${compiles[@]}"; do wait "$pid"; done  # set -e: a failed compile stops here
 for t in scenario trajectory_csv ccsds; do
   "$cxx" "${flags[@]}" -fsanitize=fuzzer "$root/fuzz/fuzz_$t.cpp" "${objs[@]}" "${libs[@]}" \
     -o "$out/fuzz_$t"
@@ -55,7 +61,7 @@ run_target() {  # NAME SEEDS DICT: exit status of the fuzzer
 pids=()
 for t in "${targets[@]}"; do
   IFS=: read -r name seeds dict <<<"$t"
-  while (( $(jobs -rp | wc -l) >= fuzz_jobs )); do wait -n || true; done
+  wait_for_slot "$fuzz_jobs"
   run_target "$name" "$seeds" "$dict" &
   pids+=($!)
 done
