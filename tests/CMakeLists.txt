@@ -139,6 +139,9 @@ get_target_property(MARSADCS_ENGINE_SOURCES marsadcs_engine SOURCES)
 add_library(marsadcs_engine_fifth_mode STATIC ${MARSADCS_ENGINE_SOURCES} modes/inertial_hold.cpp)
 target_include_directories(marsadcs_engine_fifth_mode PUBLIC ${MARSADCS_ROOT} ${MARSADCS_ROOT}/include)
 target_link_libraries(marsadcs_engine_fifth_mode PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS})
+# -O1: this copy of the engine only runs the few short cases of modes/test_fifth_mode.cpp, and
+# compiles in about 3/4 of the time -O3 takes (measured on engine/actuators/wheels.cpp: 27 s -> 19 s).
+target_compile_options(marsadcs_engine_fifth_mode PRIVATE -O1)
 # The row file by a name below tests/ (an include path): its compile commands name no folder of
 # the checkout (ccache, above).
 target_include_directories(marsadcs_engine_fifth_mode PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
