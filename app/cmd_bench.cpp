@@ -7,7 +7,7 @@
 #include "app/own_stdout.hpp"
 #include "engine/simulate.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_bench {
 namespace {
 
 struct BenchOptions {
@@ -118,4 +118,4 @@ void bind(CLI::App* sub, BenchOptions& o) {
 const RegisterCommand reg{90, "bench", "Print engine speed figures.", "", bind, run_bench};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_bench

@@ -12,7 +12,7 @@
 #include "pipeline/run.hpp"
 #include "paper_mc_embedded.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_bench_mc {
 namespace {
 
 struct BenchMcOptions {
@@ -63,4 +63,4 @@ int run_bench_mc(const BenchMcOptions& o) {
 const RegisterCommand reg{93, "bench-mc", "Print campaign speed figures (missions per second, memory).", "--runs 100000", bind, run_bench_mc};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_bench_mc

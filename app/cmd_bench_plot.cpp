@@ -9,7 +9,7 @@
 #include "render/plots/plot_draw.hpp"
 #include "render/plots/plots.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_bench_plot {
 namespace {
 
 struct BenchPlotOptions {
@@ -93,4 +93,4 @@ void bind(CLI::App* sub, BenchPlotOptions& o) {
 const RegisterCommand reg{92, "bench-plot", "Print the time to write all plots of the mission case.", "", bind, run_bench_plot};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_bench_plot

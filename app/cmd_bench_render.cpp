@@ -9,7 +9,7 @@
 #include "app/own_stdout.hpp"
 #include "render/frames/frames.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_bench_render {
 namespace {
 
 struct BenchRenderOptions {
@@ -63,4 +63,4 @@ int run_bench_render(const BenchRenderOptions& opt) {
 const RegisterCommand reg{91, "bench-render", "Print frames/s and peak memory of mission frame rendering (PNG writing included).", "--frames 1000", bind, run_bench_render};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_bench_render

@@ -7,7 +7,7 @@
 #include "io/files.hpp"
 #include "pipeline/compare.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_compare {
 namespace {
 
 struct CompareOptions {
@@ -39,4 +39,4 @@ int run_compare_command(const CompareOptions& o) {
 const RegisterCommand reg{82, "compare", "What changed between two run folders or two campaign folders: metrics with tolerances, scenario keys, images; writes DIR/index.html; exit 0 same, 1 different, 2 bad input.", "out_old out --out compare", bind, run_compare_command};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_compare

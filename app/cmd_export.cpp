@@ -7,7 +7,7 @@
 #include "io/files.hpp"
 #include "io/trajectory_csv.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_export {
 namespace {
 
 struct ExportOptions {
@@ -57,4 +57,4 @@ int run_export(const ExportOptions& opt) {
 const RegisterCommand reg{85, "export", "Write a trajectory CSV as CCSDS messages: the attitude as an AEM, the orbits as an OEM.", "--trajectory mission.csv --aem mission.aem --oem mission.oem", bind, run_export};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_export

@@ -14,7 +14,7 @@
 
 namespace fs = std::filesystem;
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_imgdiff {
 namespace {
 
 struct ImgdiffOptions {
@@ -105,4 +105,4 @@ int run_imgdiff(const ImgdiffOptions& opt) {
 const RegisterCommand reg{80, "imgdiff", "Compare two PNG files, or two folders of PNGs paired by relative path; exit 0 within tolerance, 1 different, 2 error.", "tests/golden out/plots --diff /tmp/diffs", bind, run_imgdiff};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_imgdiff

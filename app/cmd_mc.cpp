@@ -14,7 +14,7 @@
 #include "mc/campaign_run.hpp"
 #include "mc/mpi_campaign.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_mc {
 namespace {
 
 struct McOptions {
@@ -206,4 +206,4 @@ const RegisterCommand reg{84, "mc", "Monte Carlo campaign: draw dispersed scenar
                           "--scenario assets/scenarios/paper_mc.toml --runs 200 --out mc", bind, run_mc_command};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_mc

@@ -9,7 +9,7 @@
 #include "render/plots/plots.hpp"
 #include "io/run_folder.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_plot {
 namespace {
 
 struct PlotCmdOptions {
@@ -63,4 +63,4 @@ int run_plot(const PlotCmdOptions& opt) {
 const RegisterCommand reg{40, "plot", "Time-history plots (PNG) of a trajectory CSV: sigma_BN, omega_BN, sigma_BR, omega_BR, u, pointing_error, mode_timeline, summary.", "--trajectory mission.csv --out plots", bind, run_plot};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_plot

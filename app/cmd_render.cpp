@@ -10,7 +10,7 @@
 #include "render/frames/video.hpp"
 #include "io/run_folder.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_render {
 namespace {
 
 struct RenderCliOptions {
@@ -98,4 +98,4 @@ void bind(CLI::App* sub, RenderCliOptions& o) {
 const RegisterCommand reg{41, "render", "Render mission frames (PNG) and optionally an MP4 from a trajectory CSV.", "--trajectory m.csv --out frames --video m.mp4", bind, run_render};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_render

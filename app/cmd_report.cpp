@@ -6,7 +6,7 @@
 #include "io/run_folder.hpp"
 #include "report/html.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_report {
 namespace {
 
 struct ReportOptions {
@@ -35,4 +35,4 @@ void bind(CLI::App* sub, ReportOptions& o) {
 const RegisterCommand reg{50, "report", "Re-assemble DIR/index.html from the CSVs, plots, frames and videos of a run folder.", "--run out", bind, run_report};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_report

@@ -9,7 +9,7 @@
 #include "io/files.hpp"
 #include "pipeline/run.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_run {
 namespace {
 
 struct RunOptions {
@@ -77,4 +77,4 @@ int run_run(const RunOptions& o) {
 const RegisterCommand reg{10, "run", "The main job: simulate sun, nadir, gmo, mission and torque-free cases, write CSVs, plots, key frames, videos and DIR/index.html.", "--out out", bind, run_run};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_run

@@ -9,7 +9,7 @@
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 
-namespace marsadcs::app {
+namespace marsadcs::app::cmd_simulate {
 
 namespace {
 
@@ -86,4 +86,4 @@ int run_simulate(const SimulateOptions& opt) {
 const RegisterCommand reg{20, "simulate", "Simulate one case and write its trajectory CSV (stdout when no --out).", "--case mission --out mission.csv", bind, run_simulate};
 
 }  // namespace
-}  // namespace marsadcs::app
+}  // namespace marsadcs::app::cmd_simulate

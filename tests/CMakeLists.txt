@@ -28,44 +28,12 @@ if(MARSADCS_SANITIZE AND MARSADCS_SANITIZE_TAGS)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TEST_SOURCES})
   set(TEST_SOURCES ${MARSADCS_SANITIZED_TEST_SOURCES})
 endif()
-# The test files compile in batches of MARSADCS_TEST_BATCH (one translation unit includes each
-# batch's files in order): the inline Catch, Eigen and standard code they all use is then
-# compiled once per batch instead of once per file. Measured on six test files: 28 s -> 23 s
-# at -O3, 26 s -> 20 s under the sanitizers at -O0. The batch files include their test files by
-# a path relative to the build folder, so their text (and ccache's key) is the same in every
-# clone. A test file's helpers therefore share a namespace with its batch's other files: give
-# them names of their own, or take the shared ones of cli_util.hpp. MARSADCS_TEST_BATCH=1
-# compiles each file alone.
+# The test files compile MARSADCS_TEST_BATCH to a translation unit (marsadcs_batch_sources, in
+# the top-level CMakeLists.txt). Measured, the Release test program cold: 123 s -> 94 s. A test
+# file's helpers therefore share a namespace with its batch's other files: give them names of
+# their own, or take the shared ones of cli_util.hpp. MARSADCS_TEST_BATCH=1 compiles each file alone.
 set(MARSADCS_TEST_BATCH 6 CACHE STRING "test files per compiled batch (1: each file alone)")
-if(MARSADCS_TEST_BATCH GREATER 1)
-  set(batch_dir ${CMAKE_CURRENT_BINARY_DIR}/batches)
-  file(MAKE_DIRECTORY ${batch_dir})
-  set(batch_sources "")
-  set(text "")
-  set(in_batch 0)
-  list(LENGTH TEST_SOURCES left)
-  foreach(src ${TEST_SOURCES})
-    file(RELATIVE_PATH rel ${batch_dir} ${src})
-    string(APPEND text "#include \"${rel}\"\n")
-    math(EXPR in_batch "${in_batch} + 1")
-    math(EXPR left "${left} - 1")
-    if(in_batch EQUAL MARSADCS_TEST_BATCH OR left EQUAL 0)
-      list(LENGTH batch_sources k)
-      set(batch ${batch_dir}/batch_${k}.cpp)
-      set(old "")
-      if(EXISTS ${batch})
-        file(READ ${batch} old)
-      endif()
-      if(NOT old STREQUAL text)  # rewritten only when its list changed: no needless rebuild
-        file(WRITE ${batch} "${text}")
-      endif()
-      list(APPEND batch_sources ${batch})
-      set(text "")
-      set(in_batch 0)
-    endif()
-  endforeach()
-  set(TEST_SOURCES ${batch_sources})
-endif()
+marsadcs_batch_sources(TEST_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches ${MARSADCS_TEST_BATCH} ${TEST_SOURCES})
 add_executable(marsadcs_tests ${TEST_SOURCES})
 target_link_libraries(marsadcs_tests PRIVATE marsadcs_mc marsadcs_render marsadcs_report marsadcs_io Catch2::Catch2WithMain)
 add_dependencies(marsadcs_tests marsadcs)
