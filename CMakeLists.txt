@@ -49,28 +49,34 @@ if(NOT MARSADCS_GIT_COMMIT)
   set(MARSADCS_GIT_COMMIT "unknown")
 endif()
 
-# marsadcs_batch_sources(OUT DIR N SOURCES...): OUT = SOURCES compiled N to a translation unit.
-# DIR/batch_K.cpp includes its N files in order, by a path relative to DIR: the text of a batch
-# (and so ccache's key) is the same in every clone. The code all of them instantiate (Catch,
-# CLI11, Eigen, the standard library) is then compiled once per batch instead of once per file.
-# A batch file is rewritten only when its list changes. N <= 1: OUT = SOURCES.
-function(marsadcs_batch_sources out dir n)
+# marsadcs_batch_sources(OUT DIR COUNT SOURCES...): OUT = SOURCES compiled as COUNT translation
+# units ("batches" of consecutive files, as even as the count allows; COUNT 2 keeps both cores
+# of a -j2 build busy on one library). DIR/batch_K.cpp includes its files in order by a path
+# relative to DIR, so the text of a batch (and ccache's key) is the same in every clone. The code
+# the files all instantiate (Catch, CLI11, Eigen, the standard library) is then compiled once
+# per batch instead of once per file. The files of a batch share one translation unit: their
+# file-local helpers need names of their own. A batch file is rewritten only when its list
+# changes. -DMARSADCS_BATCHES=OFF compiles every file alone.
+option(MARSADCS_BATCHES "Compile the sources of app/, tests/ and most libraries in batches" ON)
+function(marsadcs_batch_sources out dir count)
   set(sources ${ARGN})
-  if(n LESS_EQUAL 1)
+  list(LENGTH sources total)
+  if(NOT MARSADCS_BATCHES OR count LESS_EQUAL 1 OR total LESS_EQUAL 1)
     set(${out} ${sources} PARENT_SCOPE)
     return()
   endif()
+  math(EXPR size "(${total} + ${count} - 1) / ${count}")
   file(MAKE_DIRECTORY ${dir})
   set(batches "")
   set(text "")
   set(in_batch 0)
-  list(LENGTH sources left)
+  set(left ${total})
   foreach(src ${sources})
     file(RELATIVE_PATH rel ${dir} ${src})
     string(APPEND text "#include \"${rel}\"\n")
     math(EXPR in_batch "${in_batch} + 1")
     math(EXPR left "${left} - 1")
-    if(in_batch EQUAL n OR left EQUAL 0)
+    if(in_batch EQUAL size OR left EQUAL 0)
       list(LENGTH batches k)
       set(batch ${dir}/batch_${k}.cpp)
       set(old "")

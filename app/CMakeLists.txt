@@ -5,12 +5,11 @@
 # test executable marsadcs_faultable.
 file(GLOB APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
-# Eight files to a translation unit (marsadcs_batch_sources, top-level CMakeLists.txt): most of a
-# cmd_*.cpp's compile time is CLI11's inline code, the same in each (a 38-line file took 6 s at
-# -O3, 10 s under the sanitizers). Each file keeps its helpers in a namespace of its own
-# (marsadcs::app::cmd_NAME), so the files of a batch do not collide.
-set(MARSADCS_APP_BATCH 8 CACHE STRING "app/ files per compiled batch (1: each file alone)")
-marsadcs_batch_sources(APP_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches ${MARSADCS_APP_BATCH} ${APP_SOURCES})
+# Two translation units (marsadcs_batch_sources, top-level CMakeLists.txt): most of a cmd_*.cpp's
+# compile time is CLI11's inline code, the same in each (a 38-line file took 6 s at -O3, 10 s
+# under the sanitizers); marsadcs_cli, Release, cold: 73 s -> 21 s. Each file keeps its helpers
+# in a namespace of its own (marsadcs::app::cmd_NAME), so the files of a batch do not collide.
+marsadcs_batch_sources(APP_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches 2 ${APP_SOURCES})
 add_library(marsadcs_cli OBJECT ${APP_SOURCES})
 target_link_libraries(marsadcs_cli PUBLIC marsadcs_mc marsadcs_pipeline marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
 # CLI11 is header-only and every cmd_*.cpp includes it (with Eigen, through app/command.hpp):

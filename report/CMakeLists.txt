@@ -1,6 +1,7 @@
 # marsadcs_report: pages only (the run report, the shared page parts the campaign page uses, the
 # compare page); the numbers come from analysis/.
 file(GLOB REPORT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+marsadcs_batch_sources(REPORT_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches 2 ${REPORT_SOURCES})  # two TUs (top-level CMakeLists.txt)
 add_library(marsadcs_report STATIC ${REPORT_SOURCES})
 target_link_libraries(marsadcs_report PUBLIC marsadcs_analysis marsadcs_gl marsadcs_plots marsadcs_io)
 # assets/report.css and assets/report.js are embedded (report/css_embedded.hpp, js_embedded.hpp in

@@ -28,12 +28,11 @@ if(MARSADCS_SANITIZE AND MARSADCS_SANITIZE_TAGS)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TEST_SOURCES})
   set(TEST_SOURCES ${MARSADCS_SANITIZED_TEST_SOURCES})
 endif()
-# The test files compile MARSADCS_TEST_BATCH to a translation unit (marsadcs_batch_sources, in
-# the top-level CMakeLists.txt). Measured, the Release test program cold: 123 s -> 94 s. A test
-# file's helpers therefore share a namespace with its batch's other files: give them names of
-# their own, or take the shared ones of cli_util.hpp. MARSADCS_TEST_BATCH=1 compiles each file alone.
-set(MARSADCS_TEST_BATCH 6 CACHE STRING "test files per compiled batch (1: each file alone)")
-marsadcs_batch_sources(TEST_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches ${MARSADCS_TEST_BATCH} ${TEST_SOURCES})
+# The test files compile as nine translation units (marsadcs_batch_sources, top-level
+# CMakeLists.txt). Measured, the Release test program cold: 123 s -> 94 s. A test file's helpers
+# therefore share a namespace with its batch's other files: give them names of their own, or
+# take the shared ones of cli_util.hpp.
+marsadcs_batch_sources(TEST_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches 9 ${TEST_SOURCES})
 add_executable(marsadcs_tests ${TEST_SOURCES})
 target_link_libraries(marsadcs_tests PRIVATE marsadcs_mc marsadcs_render marsadcs_report marsadcs_io Catch2::Catch2WithMain)
 add_dependencies(marsadcs_tests marsadcs)

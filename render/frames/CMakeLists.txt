@@ -17,6 +17,7 @@ foreach(f ${SHADER_FILES})
 endforeach()
 file(CONFIGURE OUTPUT ${SHADER_HEADER} CONTENT "${SHADER_TEXT}" @ONLY)
 
+marsadcs_batch_sources(FRAMES_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches 2 ${FRAMES_SOURCES})  # two TUs (top-level CMakeLists.txt)
 add_library(marsadcs_frames STATIC ${FRAMES_SOURCES})
 target_include_directories(marsadcs_frames PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(marsadcs_frames PUBLIC marsadcs_gl glm::glm PRIVATE PkgConfig::OSMESA Threads::Threads)
