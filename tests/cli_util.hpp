@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 #include "test_paths.hpp"
 
@@ -78,6 +79,15 @@ inline int occurrences(const std::string& text, const std::string& what) {
 inline void write_text(const std::filesystem::path& p, const std::string& text) {
   std::filesystem::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
+}
+
+/// Folders named TARGET.tmp* beside target (the temporary folders of a run into target).
+inline std::vector<std::filesystem::path> temp_folders_beside(const std::filesystem::path& target) {
+  std::vector<std::filesystem::path> found;
+  const std::string prefix = target.filename().string() + ".tmp";
+  for (auto& e : std::filesystem::directory_iterator(target.parent_path()))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) found.push_back(e.path());
+  return found;
 }
 
 /// The path of the test plug-in tests/plugins/faulty.c built for FAULT (e.g. "hang").

@@ -53,8 +53,6 @@ void write_csv(const fs::path& p, const std::vector<Sample>& samples) {
   write_trajectory_csv(out, samples);
 }
 
-
-
 // A refusal as the README promises: exit code, one line on stderr naming the problem, no output.
 void check_refused(const marsadcs::test::CliResult& r, int exit_code, const std::string& fragment,
                    const fs::path& output) {

@@ -19,7 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 NamedMetric num(const std::string& name, const std::string& kind, double x) { return {name, kind, {x, ""}}; }
 NamedMetric txt(const std::string& name, const std::string& kind, const std::string& t) {
   return {name, kind, {std::nullopt, t}};

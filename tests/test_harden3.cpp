@@ -27,7 +27,6 @@ namespace {
 const std::string kHeader = "metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95\n";
 const std::string kRow = "settle_s,320.5,12.25,290,291,295,320,341,350,352,100,,\n";
 
-
 std::string summary_refusal(const std::string& text) {
   return test::refusal_of([&] { parse_summary_csv(text, "s.csv"); });
 }

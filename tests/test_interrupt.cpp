@@ -22,19 +22,6 @@ using namespace marsadcs::test;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-namespace {
-
-// Folders named TARGET.tmp-* beside target (run's temporary folders).
-std::vector<fs::path> temp_folders_beside(const fs::path& target) {
-  std::vector<fs::path> found;
-  const std::string prefix = target.filename().string() + ".tmp";
-  for (auto& e : fs::directory_iterator(target.parent_path()))
-    if (e.path().filename().string().rfind(prefix, 0) == 0) found.push_back(e.path());
-  return found;
-}
-
-}  // namespace
-
 TEST_CASE("Ctrl-C during run removes its temporary folder and keeps the previous report",
           "[cli]") {
   for (int sig : {SIGINT}) {

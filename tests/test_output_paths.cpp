@@ -25,8 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
-
 // Lines of stderr that report an error (progress lines do not count).
 int error_lines(const std::string& err) {
   int n = 0;

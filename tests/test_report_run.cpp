@@ -16,15 +16,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
-// Folders named OUT.tmp-* left beside out.
-int temp_folder_count(const fs::path& out) {
-  int n = 0;
-  for (const auto& e : fs::directory_iterator(out.parent_path()))
-    n += e.path().filename().string().rfind(out.filename().string() + ".tmp-", 0) == 0;
-  return n;
-}
-
 // A scratch folder for one test with a scenario file in it, and the run's output folder there.
 struct ScenarioDir {
   std::string dir, scen;
@@ -74,7 +65,7 @@ TEST_CASE("run with a user scenario: tables show its values; report re-assembles
   CHECK(has(html, sha256_hex(slurp(scen))));
   // The previous run was replaced as a whole; no temporary folder is left.
   CHECK_FALSE(fs::exists(out / "sentinel.txt"));
-  CHECK(temp_folder_count(out) == 0);
+  CHECK(temp_folders_beside(out).empty());
   for (const char* f : {"sun/sun.csv", "nadir/nadir.csv", "gmo/gmo.csv", "mission/mission.csv",
                         "mission/mission_events.csv", "free/free.csv", "scenario.toml", "report.css"})
     CHECK(fs::exists(out / f));
@@ -113,7 +104,7 @@ TEST_CASE("run interrupted midway by SIGTERM leaves the previous run folder as i
   CHECK(slurp((out / "sentinel.txt").string()) == "from the previous run");
   CHECK(slurp((out / "provenance.toml").string()) == "version = \"previous\"\ncommand = \"marsadcs run\"\n");
   CHECK(slurp((out / "index.html").string()) == "previous");
-  CHECK(temp_folder_count(out) == 0);
+  CHECK(temp_folders_beside(out).empty());
 }
 
 TEST_CASE("the report's header says 'not settled' once per case that did not settle", "[cli][report]") {
@@ -154,7 +145,7 @@ TEST_CASE("run refuses bad input with one line and touches nothing", "[cli]") {
   CHECK(r.exit_code == 2);
   CHECK(count_lines(r.err) == 1);
   CHECK_FALSE(fs::exists(dir + "/o"));
-  CHECK(temp_folder_count(fs::path(dir) / "o") == 0);
+  CHECK(temp_folders_beside(fs::path(dir) / "o").empty());
   // Bad size.
   r = run_marsadcs("run --size 10x10 --out '" + dir + "/o'", dir);
   CHECK(r.exit_code == 2);
@@ -186,5 +177,5 @@ TEST_CASE("run --strict: a failed check exits 1 with one error line; the run fol
   CHECK_FALSE(has(r.err, "check FAILED"));  // not repeated line by line
   CHECK(fs::exists(out / "index.html"));
   CHECK(has(slurp((out / "provenance.toml").string()), "--strict"));
-  CHECK(temp_folder_count(out) == 0);
+  CHECK(temp_folders_beside(out).empty());
 }
