@@ -12,9 +12,8 @@ list(REMOVE_ITEM APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 marsadcs_batch_sources(APP_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches 2 ${APP_SOURCES})
 add_library(marsadcs_cli OBJECT ${APP_SOURCES})
 target_link_libraries(marsadcs_cli PUBLIC marsadcs_mc marsadcs_pipeline marsadcs_render marsadcs_report marsadcs_io CLI11::CLI11 Threads::Threads)
-# CLI11 is header-only and every cmd_*.cpp includes it (with Eigen, through app/command.hpp):
-# parsed once instead of per file (it was 20-40 s per file under the sanitizers).
-target_precompile_headers(marsadcs_cli PRIVATE <CLI/CLI.hpp> <Eigen/Dense> <functional> <string> <vector>)
+# No precompiled header for CLI11: the two batches parse it twice, and GCC's .gch holds the build
+# folder's path (every object using it missed ccache in a fresh clone).
 add_executable(marsadcs ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(marsadcs PRIVATE marsadcs_cli)
 # The binary lives at build/marsadcs (the README's commands use that path).

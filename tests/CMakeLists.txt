@@ -36,10 +36,8 @@ marsadcs_batch_sources(TEST_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/batches 9 ${TEST
 add_executable(marsadcs_tests ${TEST_SOURCES})
 target_link_libraries(marsadcs_tests PRIVATE marsadcs_mc marsadcs_render marsadcs_report marsadcs_io Catch2::Catch2WithMain)
 add_dependencies(marsadcs_tests marsadcs)
-# Catch2's single header, Eigen and the standard headers most test files use, parsed once: the
-# test build is most of the build (and is done twice in CI, plain and sanitized).
-target_precompile_headers(marsadcs_tests PRIVATE <catch2/catch.hpp> <Eigen/Dense> <filesystem> <fstream>
-                          <string> <vector> <cmath>)
+# No precompiled header: the batches parse Catch and Eigen nine times, not 51, and GCC's .gch
+# holds the build folder's path, so with one every test object missed ccache in a fresh clone.
 # Under the sanitizers the test files themselves build at -O0: they are most of the files and
 # little of the run time (the code under test keeps the tree's -O1). Measured cold: the test
 # program builds in about a third less time, its tests run about a fifth longer.
