@@ -95,7 +95,6 @@ const char* const test_plugins_dir = \"${CMAKE_CURRENT_BINARY_DIR}/plugins\";
 }  // namespace marsadcs::test::paths
 ")
 target_sources(marsadcs_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp)
-set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 # A fifth pointing mode (inertial hold) added in a test build through exactly its two places: its
 # row (tests/modes/inertial_hold.def, read after the paper's rows of include/marsadcs/modes.def)
 # and its reference function (tests/modes/inertial_hold.cpp). The engine is compiled a second
