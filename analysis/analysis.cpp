@@ -1,7 +1,10 @@
 #include "analysis/analysis.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "analysis/number_format.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 
@@ -46,30 +49,45 @@ std::vector<std::pair<std::string, double>> derived_values(const RunAnalysis& a)
 
 }  // namespace
 
-std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
-                                 const std::vector<SwitchEvent>& events) {
+std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                                 const ModeBoundsSet& bounds) {
   if (samples.empty()) return {};
   // The slew shown: the initial acquisition, or the mission's first switch.
   // The mission's window ends before the second switch's step (as in the report's slew table):
   // that step already has the next slew's large error.
   double t0 = samples.front().t;
   double t1 = samples.back().t;
-  CaseMetrics m;
   const std::vector<SlewMetrics> slews =
       c.mission ? slew_metrics(samples, events) : std::vector<SlewMetrics>{};
   if (!slews.empty()) {
     t0 = slews[0].event.t_step;
     t1 = slews[0].metrics.t_end;
-    m = slews[0].metrics;
-  } else {
-    m = window_metrics(samples, t0, t1);
   }
-  const double settled = t0 + m.settling_time.value_or(t1 - t0);
+  const auto first = std::lower_bound(samples.begin(), samples.end(), t0, [](const Sample& x, double t) { return x.t < t; });
+  // The mission's slew ends at the next switch's step (excluded: it has the next slew's error).
+  const auto last = slews.empty() ? samples.end()
+                                  : std::lower_bound(first, samples.end(), t1, [](const Sample& x, double t) { return x.t < t; });
+  const Mode mode = first == samples.end() ? Mode::none : first->mode;
+  const std::optional<ModeBounds>& b = bounds[std::size_t(mode)];
+  const std::optional<double> settle =
+      b ? settle_time(std::span<const Sample>(&*first, std::size_t(last - first)), t0, *b) : std::nullopt;
+  const double settled = settle ? t0 + *settle : t1;
   const double mid = 0.5 * (t0 + settled);
-  const bool first = !c.mission || events.empty();
+  const bool initial = !c.mission || events.empty();
+  std::string label;
+  if (!b) {
+    label = "End of the window";
+  } else {
+    char within_text[96];
+    std::snprintf(within_text, sizeof within_text, "%g deg and %g deg/s", b->accuracy_deg, b->stability_deg_s);
+    const std::string within = within_text;
+    label = settle ? std::string(initial ? "Settled" : "Settled after the first switch") + " (within " + within + ")"
+                   : "Not settled within " + within + " by " + reader_number(t1 - t0, 0) + " s" +
+                         (initial ? "" : " after the first switch");
+  }
   return {{"start.png", "Start", samples.front().t},
-          {"mid_slew.png", first ? "Mid-slew" : "Mid-slew after the first switch", mid},
-          {"settled.png", first ? "Settled (95 %)" : "Settled after the first switch", settled}};
+          {"mid_slew.png", initial ? "Mid-slew" : "Mid-slew after the first switch", mid},
+          {"settled.png", label, settled}};
 }
 
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
@@ -97,8 +115,8 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
     // The torque-free case stays torque-free: no environment in it.
     ca.metrics = window_metrics(ca.samples, ca.samples.front().t, acquisition_end(c, ca.samples, a.events),
                                 c.is_free() ? DisturbanceModel{} : disturbance);
-    ca.key_frames = key_frames(c, ca.samples, c.mission ? a.events
-                                                                 : std::vector<SwitchEvent>{});
+    ca.key_frames = key_frames(c, ca.samples, c.mission ? a.events : std::vector<SwitchEvent>{},
+                               s.requirements.run_bounds());
     if (auto e = estimates.find(c); e != estimates.end() && !e->second.empty()) {
       if (e->second.size() != ca.samples.size())
         throw InputError(std::string(case_name(c)) + ": " + std::to_string(e->second.size()) + " estimates for " +
@@ -112,7 +130,14 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
       ca.wheels = std::move(w->second);
       ca.unloading = unloading_phases(ca.samples, ca.wheels);
     }
+    if (!c.is_free()) ca.windows = mode_requirement_metrics(ca.samples, s.requirements.run_bounds());
     a.cases.emplace(c, std::move(ca));
+  }
+  {
+    const auto found = [&](Case c) { auto it = a.cases.find(c); return it == a.cases.end() ? nullptr : &it->second.windows; };
+    std::array<const ModeRequirementMetrics*, kModeCount> singles{};
+    for (Mode m : pointing_modes()) singles[std::size_t(m)] = found(Case::single(m));
+    a.verdicts = run_verdicts(s.requirements, found(Case::full_mission()), singles);
   }
   if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events, disturbance);
   a.switches = compare_switches(a.events, a.paper_orbits, a.paper);

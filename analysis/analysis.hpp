@@ -12,6 +12,7 @@
 #include "analysis/checks.hpp"
 #include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
+#include "analysis/verdicts.hpp"
 #include "analysis/wheel_metrics.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/run_folder.hpp"
@@ -28,10 +29,12 @@ struct KeyFrame {
   double t = 0.0;
 };
 /// Key frames of a case: start (t = 0), mid-slew and settled. Single-mode cases: the initial
-/// acquisition; mission: the slew after the first switch. Settled = the 95 % settling time,
-/// mid-slew = half of it (the end of the window when the case never settles).
-std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples,
-                                 const std::vector<SwitchEvent>& events);
+/// acquisition; mission: the slew after the first switch. Settled = the review's settling time
+/// against the mode's bounds (settle_time: within accuracy_deg and stability_deg_s and staying
+/// there), mid-slew = half of it; the end of the window, captioned "Not settled ...", when the
+/// case never settles.
+std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples, const std::vector<SwitchEvent>& events,
+                                 const ModeBoundsSet& bounds);
 
 /// End of the first acquisition: the last sample (single-mode cases) or just before the step of
 /// the mission's first switch.
@@ -47,6 +50,8 @@ struct CaseAnalysis {
   std::vector<WheelSample> wheels;             // with [wheels]: one per sample; else empty
   std::optional<WheelMetrics> wheel;           // of wheels, when there are any
   std::vector<UnloadingPhase> unloading;       // the unloading phases of wheels
+  /// Pointing cases: the mode windows against the run's requirements (Requirements::run_bounds).
+  ModeRequirementMetrics windows;
 };
 
 struct RunAnalysis {
@@ -62,8 +67,9 @@ struct RunAnalysis {
   std::vector<SlewMetrics> slews;
   std::vector<SwitchComparison> switches;
   Conservation conservation;
-  std::vector<Check> checks;
+  std::vector<Check> checks;           // the paper-reproduction and physics checks
   PaperValues paper;
+  RunVerdicts verdicts;                // the requirements per mode and of the mission
 };
 
 /// Reads DIR/scenario.toml and every CASE/CASE.csv (+ mission events); InputError naming the

@@ -6,8 +6,6 @@
 
 namespace marsadcs {
 
-ModeBounds default_mode_bounds(Mode) { return {600.0, 1.0, 0.99, 0.02}; }
-
 std::optional<double> weighted_quantile(std::span<const double> values, std::span<const double> weights, double q) {
   std::vector<std::pair<double, double>> vw;  // (value, weight > 0)
   vw.reserve(values.size());
@@ -69,6 +67,14 @@ struct Counted {
 
 }  // namespace
 
+std::optional<double> settle_time(std::span<const Sample> samples, double t0, const ModeBounds& b) {
+  for (std::size_t i = samples.size(); i-- > 0;) {
+    if (pointing_error_deg(samples[i]) <= b.accuracy_deg && rate_error_deg_s(samples[i]) <= b.stability_deg_s) continue;
+    return i + 1 < samples.size() ? std::optional<double>(samples[i + 1].t - t0) : std::nullopt;
+  }
+  return 0.0;
+}
+
 ModeRequirementMetrics mode_requirement_metrics(const std::vector<Sample>& samples, const ModeBoundsSet& bounds) {
   ModeRequirementMetrics out;
   std::array<Counted, kModeCount> per_mode;
@@ -90,6 +96,7 @@ ModeRequirementMetrics mode_requirement_metrics(const std::vector<Sample>& sampl
       per_mode[std::size_t(span.mode)].add(e, r, weight, *b);
     }
     w.stats = window.stats();
+    w.settle_s = settle_time(std::span<const Sample>(samples).subspan(first, k - first), span.t0, *b);
     in_spec += window.in_spec;
     total += window.total;
     out.windows.push_back(std::move(w));

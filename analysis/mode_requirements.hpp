@@ -14,24 +14,10 @@
 #include <span>
 #include <vector>
 
+#include "engine/requirements.hpp"
 #include "engine/simulate.hpp"
 
 namespace marsadcs {
-
-/// The requirement of one pointing mode.
-struct ModeBounds {
-  double settle_allowance_s = 0.0;  // after each switch into the mode, not counted [s]
-  double accuracy_deg = 0.0;        // pointing-error bound 4 atan |sigma_BR| [deg]
-  double accuracy_fraction = 0.99;  // share of the counted time that must be within each bound [-]
-  double stability_deg_s = 0.0;     // rate-error bound |omega_BR| [deg/s]
-};
-
-/// The run report's bounds (the README's defaults, "Pointing requirements per mode"): what a
-/// campaign's [requirements.MODE] key takes when not given.
-ModeBounds default_mode_bounds(Mode m);
-
-/// Bounds per mode, indexed by the Mode value; a mode without bounds is not judged.
-using ModeBoundsSet = std::array<std::optional<ModeBounds>, kModeCount>;
 
 /// Time-weighted numbers of some counted time. Everything but counted_s is nullopt when no time
 /// was counted.
@@ -46,10 +32,14 @@ struct PointingStats {
 };
 
 /// One mode window: [t_switch, t_end) in the mode, counted from t_count = t_switch + allowance.
+/// settle_s: the review's settling time, from t_switch to the moment after which both errors stay
+/// within their bounds up to the window's last sample (0 when they never leave them); nullopt when
+/// the window's last sample is out of bounds (not settled by t_end).
 struct ModeWindow {
   Mode mode = Mode::none;
   double t_switch = 0.0, t_count = 0.0, t_end = 0.0;  // [s]
   PointingStats stats;
+  std::optional<double> settle_s;  // [s]
 };
 
 struct ModeRequirementMetrics {
@@ -60,6 +50,11 @@ struct ModeRequirementMetrics {
 
 /// The metrics of a trajectory (samples in increasing time) against the bounds.
 ModeRequirementMetrics mode_requirement_metrics(const std::vector<Sample>& samples, const ModeBoundsSet& bounds);
+
+/// The review's settling time of the samples (one stretch of one mode, in time order) from t0 [s]:
+/// to the first sample after the last one outside either bound (0 when none is outside); nullopt
+/// when the last sample is outside (not settled by its end).
+std::optional<double> settle_time(std::span<const Sample> samples, double t0, const ModeBounds& b);
 
 /// Time-weighted quantile: the smallest value v such that the weights of the values <= v sum to
 /// at least q of the total (a share within 1e-12 of q counts as reaching it: the weights are

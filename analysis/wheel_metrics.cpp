@@ -21,10 +21,10 @@ WheelMetrics wheel_metrics(const std::vector<Sample>& samples, const std::vector
       if (!m.first_saturation_s) m.first_saturation_s = samples[k].t;
       m.saturated_s += step;
     }
-    if (momentum && x.unloading) {
-      m.unloads += k == 0 || !wheels[k - 1].unloading;
-      propellant += propellant_rate(*momentum, unloading_couple(*momentum, x.h_B)) * step;
-    }
+    if (momentum && x.unloading) m.unloads += k == 0 || !wheels[k - 1].unloading;
+    if (momentum && x.detumbling) m.detumble_s += step;
+    // Unloading and detumbling: the couple the step held (zero otherwise).
+    if (momentum) propellant += propellant_rate(*momentum, x.thruster_B) * step;
   }
   m.peak_speed = peak;
   m.peak_speed_pct = 100.0 * peak / w.max_speed;

@@ -8,8 +8,9 @@
 ///                   sample's state until the next sample,
 ///   unloads         the unloading phases begun (0 -> 1 of the `unloading` flag, or 1 at the
 ///                   first sample),
-///   propellant      sum over the samples while unloading of the thrusters' mass flow for the
-///                   couple held over the step that follows, times that step.
+///   propellant      sum over the samples while unloading or detumbling of the thrusters' mass
+///                   flow for the couple held over the step that follows (thruster_B), times that step,
+///   detumble        the time the thrusters detumbled the craft before the law took over.
 #include <optional>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct WheelMetrics {
   double saturated_s = 0.0;                  // [s]
   int unloads = 0;                           // with [momentum]; else 0
   double propellant_g = 0.0;                 // with [momentum]; else 0 [g]
+  double detumble_s = 0.0;                   // time the thrusters detumbled ([control] detumble_rate) [s]
 };
 
 /// The metrics of one case; wheels one per sample (InputError otherwise); momentum null

@@ -23,7 +23,8 @@ int run_report(const ReportOptions& o) {
   const RunAnalysis a = write_report(o.run);
   const std::string index = o.run + "/" + RunLayout::index();
   std::fprintf(own_stdout(), "report: %s  (%s)\n", index.c_str(), tally_text(print_failed_checks(a.checks, o.strict)).c_str());
-  strict_verdict(a.checks, o.strict, index);
+  std::fprintf(own_stdout(), "%s\n", verdicts_text(a.verdicts).c_str());
+  strict_verdict(a.checks, a.verdicts, o.strict, index);
   return 0;
 }
 

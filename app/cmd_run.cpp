@@ -55,6 +55,7 @@ void print_result(const RunResult& r, int jobs, bool strict) {
   ::getrusage(RUSAGE_SELF, &self);
   std::fprintf(own_stdout(), "report: %s/index.html  (%s, %zu switches)\n", r.out.c_str(),
               tally_text(print_failed_checks(r.checks, strict)).c_str(), r.switches);
+  std::fprintf(own_stdout(), "%s\n", verdicts_text(r.verdicts).c_str());
   std::fprintf(own_stdout(), "%-34s %9s\n", "stage", "wall [s]");
   for (const auto& st : r.stages) std::fprintf(own_stdout(), "%-34s %9.2f\n", st.name.c_str(), st.seconds);
   std::fprintf(own_stdout(), "%-34s %9.2f  (%d parallel jobs)\n", "plots + renders, wall", r.parallel_wall, jobs);
@@ -69,7 +70,7 @@ int run_run(const RunOptions& o) {
     const RunResult r = run_pipeline(plan, [&](const std::string& text) { progress.line(text); });
     progress.done();
     print_result(r, plan.jobs, o.strict);
-    strict_verdict(r.checks, o.strict, r.out + "/index.html");
+    strict_verdict(r.checks, r.verdicts, o.strict, r.out + "/index.html");
     return 0;
   });
 }

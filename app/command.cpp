@@ -34,7 +34,7 @@ std::string example_help(const std::string& name, const std::string& summary, co
 
 void add_strict_flag(CLI::App* sub, bool& strict) {
   sub->add_flag("--strict", strict,
-                "Exit 1 when a verification check fails (the report is still written); for CI");
+                "Exit 1 when a requirement is not met or a verification check fails (the report is still written); for CI");
 }
 
 CLI::Option* add_scenario_option(CLI::App* sub, std::string& path, const std::string& help) {
@@ -173,12 +173,15 @@ CheckTally print_failed_checks(const std::vector<Check>& checks, bool strict) {
   return tally(checks);
 }
 
-void strict_verdict(const std::vector<Check>& checks, bool strict, const std::string& report) {
+void strict_verdict(const std::vector<Check>& checks, const RunVerdicts& verdicts, bool strict, const std::string& report) {
   const CheckTally t = tally(checks);
-  if (!strict || t.fail == 0) return;
+  if (!strict || (t.fail == 0 && !verdicts.any_missed())) return;
   std::string failed;
   for (const Check& c : checks)
     if (c.status == CheckStatus::fail) failed += (failed.empty() ? "" : "; ") + c.name + ": " + c.measured;
+  if (verdicts.any_missed())
+    throw std::runtime_error("--strict: " + verdicts_text(verdicts) + (t.fail ? "; and checks failed: " + failed : "") +
+                             "; see the requirements table of " + report);
   throw std::runtime_error("--strict: " + std::to_string(t.fail) + " of " + std::to_string(t.pass + t.fail) +
                            " applicable checks failed (" + failed + "); see the verification table of " + report);
 }

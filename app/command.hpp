@@ -12,6 +12,7 @@
 #include "io/frame_size.hpp"
 
 #include "analysis/checks.hpp"
+#include "analysis/verdicts.hpp"
 
 namespace marsadcs::app {
 
@@ -140,8 +141,9 @@ int run_with_progress(const std::string& name, const std::string& out, const std
 /// in one line); returns how many pass, fail and do not apply.
 CheckTally print_failed_checks(const std::vector<Check>& checks, bool strict);
 
-/// --strict of run and report: when a check failed, throws the one-line error (exit 1) naming
-/// every failed check and the report that shows them. Call it after the report is written.
-void strict_verdict(const std::vector<Check>& checks, bool strict, const std::string& report);
+/// --strict of run and report: when a requirement is not met or a check failed, throws the
+/// one-line error (exit 1) naming each and the report that shows them. Call it after the report
+/// is written.
+void strict_verdict(const std::vector<Check>& checks, const RunVerdicts& verdicts, bool strict, const std::string& report);
 
 }  // namespace marsadcs::app

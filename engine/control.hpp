@@ -19,10 +19,17 @@ struct PdGains {
 /// How the gains are chosen: the design rule (largest decay time T_max, largest damping ratio
 /// xi_max), unless explicit values are given.
 struct ControlDesign {
+  /// The built-in law ([control] law): the paper's PD (Eq. 29) or the reaction-wheel tracking
+  /// law with the gyroscopic and feed-forward terms (pd_gyro_control).
+  enum class Law { pd, pd_gyro };
+  Law law = Law::pd;
   double decay_time = 120.0;  // T_max [s]
   double damping = 1.0;       // xi_max [-]
   std::optional<double> K;    // explicit K [N m] overrides the rule
   std::optional<double> P;    // explicit P [N m s] overrides the rule
+  /// [control] detumble_rate: with [wheels] and [momentum], the thrusters null the body rate
+  /// from t = 0 until |omega_BN_B| < detumble_rate, then the law takes over on the wheels [rad/s].
+  std::optional<double> detumble_rate;
 };
 
 /// Design rule: P = 2 I_max / T_max (the largest decay time is on the largest inertia), then
@@ -40,6 +47,25 @@ AxisResponse axis_response(const Vec3& inertia, const PdGains& gains);
 /// Eq. 29.
 inline Vec3 pd_control(const PdGains& g, const Vec3& sigma_BR, const Vec3& omega_BR_B) {
   return -g.K * sigma_BR - g.P * omega_BR_B;
+}
+
+/// What the reaction-wheel tracking law needs beyond the errors (all in B components).
+struct GyroTerms {
+  Vec3 omega_BN_B;        // the body rate the law acts on [rad/s]
+  Vec3 H_B;               // the craft's whole angular momentum [I_RW] omega + G_s h_s ([I] omega without wheels) [N m s]
+  Vec3 omega_RN_B;        // the reference rate [rad/s]
+  Vec3 omega_dot_RN_B;    // its inertial derivative, in B components [rad/s^2]
+  const Mat3* I_law;      // the inertia the feed-forward uses ([I_RW] with wheels, [I] without)
+};
+
+/// The reaction-wheel tracking law (Schaub & Junkins, "Analytical Mechanics of Space Systems",
+/// reaction-wheel feedback control; Lyapunov-stable for any K, P > 0):
+///   u = -K sigma_BR - P omega_BR + [I](omega_dot_RN - omega x omega_RN) + omega x H_B
+/// with H_B = [I_RW] omega + [G_s] h_s the momentum on board; the last term cancels the
+/// gyroscopic coupling that makes a craft with stored wheel momentum precess under the PD.
+inline Vec3 pd_gyro_control(const PdGains& g, const Vec3& sigma_BR, const Vec3& omega_BR_B, const GyroTerms& x) {
+  return pd_control(g, sigma_BR, omega_BR_B) +
+         *x.I_law * (x.omega_dot_RN_B - x.omega_BN_B.cross(x.omega_RN_B)) + x.omega_BN_B.cross(x.H_B);
 }
 
 /// A control law of the user's own in a shared library (include/marsadcs/controller.h, ABI 1),

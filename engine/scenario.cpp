@@ -129,6 +129,13 @@ void validate_values(const Scenario& s) {
   }
   if (s.plugin.path.empty() && !s.plugin.params.empty())
     fail("control.params", "is handed to a plug-in only; give control.plugin too, or remove [control.params]");
+  if (s.control.detumble_rate) {
+    positive("control.detumble_rate", *s.control.detumble_rate / kDeg, "deg/s");
+    if (!s.wheels || !s.momentum)
+      fail("control.detumble_rate", "detumbles on the thrusters of [momentum] and hands over to [wheels]; give both, or remove it");
+  }
+  if (!s.plugin.path.empty() && s.control.law != ControlDesign::Law::pd)
+    fail("control.law", "chooses a built-in law, and control.plugin replaces the built-in law; remove one of the two");
   if (s.max_torque)
     for (int i = 0; i < 3; ++i) positive("actuators.max_torque", (*s.max_torque)[i], "N m");
   if (s.disturbance_torque)

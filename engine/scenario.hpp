@@ -11,6 +11,7 @@
 #include "sensors/sensors.hpp"
 #include "orbit.hpp"
 #include "reference.hpp"
+#include "requirements.hpp"
 
 namespace marsadcs {
 
@@ -46,6 +47,8 @@ struct Scenario {
   Estimation estimation;  // [estimation]; read only with [sensors]
   /// Whether the craft estimates its attitude (sensors and filter "mekf"); else control on truth.
   bool has_estimator() const { return sensors.has_value() && estimation.filter == Estimation::Filter::mekf; }
+  /// [requirements.MODE] and [requirements.mission]: what the run is held to (no physics reads it).
+  Requirements requirements;
 };
 
 /// The paper's scenario.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "demand.hpp"
 #include "estimation/navigation.hpp"
 #include "mrp.hpp"
 
@@ -126,15 +127,17 @@ class StepModel {
       // The same errors from what the craft knows: the law acts on these.
       const Mat3 dcm_BN_hat = mrp_to_dcm(law.known->sigma_BN);
       const Vec3 omega_RN_B_hat = dcm_BN_hat * ref.omega_RN_N;
-      const LawView v{law.known->sigma_BN, law.known->omega_BN_B, dcm_to_mrp(dcm_BN_hat * ref.dcm_RN.transpose()),
-                      law.known->omega_BN_B - omega_RN_B_hat, omega_RN_B_hat};
-      out.u_B = law_.is_plugin() ? plugin_torque(t, h, out.mode, v, law) : pd_control(law_.gains(), v.sigma_BR, v.omega_BR_B);
+      out.u_B = law_torque(t, h, out.mode, ref, dcm_BN_hat,
+                           LawView{law.known->sigma_BN, law.known->omega_BN_B,
+                                   dcm_to_mrp(dcm_BN_hat * ref.dcm_RN.transpose()),
+                                   law.known->omega_BN_B - omega_RN_B_hat, omega_RN_B_hat},
+                           law);
     } else {
-      out.u_B = law_.is_plugin()
-                    ? plugin_torque(t, h, out.mode,
-                                    LawView{out.sigma_BN, out.omega_BN_B, out.sigma_BR, out.omega_BR_B,
-                                            dcm_BN * ref.omega_RN_N},
-                                    law)
+      out.u_B = law_.is_plugin() || s_.control.law != ControlDesign::Law::pd
+                    ? law_torque(t, h, out.mode, ref, dcm_BN,
+                                 LawView{out.sigma_BN, out.omega_BN_B, out.sigma_BR, out.omega_BR_B,
+                                         dcm_BN * ref.omega_RN_N},
+                                 law)
                     : pd_control(law_.gains(), out.sigma_BR, out.omega_BR_B);
     }
     out.saturated = s_.max_torque && clip_torque(out.u_B, *s_.max_torque);
@@ -170,6 +173,38 @@ class StepModel {
   struct LawView {
     Vec3 sigma_BN, omega_BN_B, sigma_BR, omega_BR_B, omega_RN_B;
   };
+
+  // The law's torque from the errors it is given (v), the reference and the [BN] they were formed with.
+  Vec3 law_torque(double t, double h, Mode mode, const Reference& ref, const Mat3& dcm_BN, const LawView& v,
+                  const LawInputs& law) {
+    if (law_.is_plugin()) return plugin_torque(t, h, mode, v, law);
+    switch (s_.control.law) {
+      case ControlDesign::Law::pd:
+        return pd_control(law_.gains(), v.sigma_BR, v.omega_BR_B);
+      case ControlDesign::Law::pd_gyro: {
+        const Vec3 H_B = law.plant ? Vec3(law.plant->I_RW() * v.omega_BN_B +
+                                          law.plant->momentum_B(WheelState{v.sigma_BN, v.omega_BN_B, *law.Omega}))
+                                   : Vec3(s_.inertia.cwiseProduct(v.omega_BN_B));
+        const Mat3 I_law = law.plant ? law.plant->I_RW() : Mat3(s_.inertia.asDiagonal());
+        return pd_gyro_control(law_.gains(), v.sigma_BR, v.omega_BR_B,
+                               GyroTerms{v.omega_BN_B, H_B, v.omega_RN_B, dcm_BN * omega_dot_RN_N(mode, t, ref), &I_law});
+      }
+    }
+    MARSADCS_DEMAND(false, "a ControlDesign::Law without a torque");
+  }
+
+  // d/dt omega_RN_N: zero for the inertially fixed Sun frame and for the nadir frame of a circular
+  // orbit (a constant rate about the fixed orbit normal); otherwise a central difference over
+  // +-kReferenceRateStep: the reference turns on the orbits' time scale (1e3-1e5 s), so the
+  // truncation (step^2 / 6 times the third derivative) is ~1e-8 of |omega_dot| and the round-off
+  // ~1e-16 |omega| / step.
+  Vec3 omega_dot_RN_N(Mode mode, double t, const Reference& ref) const {
+    if (ref.omega_RN_N.squaredNorm() == 0.0 || mode == Mode::nadir) return Vec3::Zero();
+    constexpr double kReferenceRateStep = 0.5;  // [s]
+    const Reference a = reference(mode, lmo_.at(t - kReferenceRateStep), t - kReferenceRateStep);
+    const Reference b = reference(mode, lmo_.at(t + kReferenceRateStep), t + kReferenceRateStep);
+    return (b.omega_RN_N - a.omega_RN_N) / (2.0 * kReferenceRateStep);
+  }
 
   Vec3 plugin_torque(double t, double h, Mode mode, const LawView& v, const LawInputs& law) {
     marsadcs_control_in in{};
@@ -214,18 +249,25 @@ class StepModel {
 };
 
 // The wheels make the law's torque (out.u_B on entry) for the step that follows: motor torques,
-// the torque they apply to the body, their momentum, and the unloading hysteresis.
-void drive_wheels(const WheelPlant& plant, const MomentumUnloading* momentum, const WheelState& x,
-                  bool& unloading, Sample& out, WheelSample& wheels) {
+// the torque they apply to the body, their momentum, and the unloading hysteresis. While the
+// thrusters detumble the craft (detumble: the body rate they null), the wheels idle and nothing
+// unloads. The thrusters' couple over the step is wheels.thruster_B.
+void drive_wheels(const WheelPlant& plant, const MomentumUnloading* momentum, const WheelState& x, const Vec3* detumble,
+                  const Vec3& inertia, double h, bool& unloading, Sample& out, WheelSample& wheels) {
   wheels.Omega = x.Omega;
-  if (momentum) unloading = unloading_active(*momentum, plant.wheels().max_speed, x.Omega, unloading);
-  wheels.unloading = unloading;
-  const bool idle = out.mode == Mode::none;
+  if (momentum && !detumble)
+    unloading = unloading_active(*momentum, plant.wheels(), x.Omega, plant.momentum_B(x), unloading);
+  wheels.unloading = unloading && !detumble;
+  wheels.detumbling = detumble != nullptr;
+  const bool idle = out.mode == Mode::none || detumble;
   const WheelDrive d = plant.drive(x, out.u_B, idle);
   wheels.h_B = d.h_B;
   wheels.u_s = d.u_s;
   if (!idle) out.saturated = d.saturated;
   out.u_B = d.u_B;
+  wheels.thruster_B = detumble ? detumble_couple(*momentum, inertia, *detumble, h)
+                      : wheels.unloading ? unloading_couple(*momentum, wheels.h_B)
+                                         : Vec3::Zero();
 }
 
 std::string format_time(double t) {
@@ -327,6 +369,8 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
   WheelVec Omega;
   bool unloading = false;
   const MomentumUnloading* momentum = s.momentum && !c.is_free() ? &*s.momentum : nullptr;
+  // [control] detumble_rate: the thrusters null the initial rate first (never in the torque-free case).
+  bool detumbling = momentum && s.control.detumble_rate.has_value();
   if constexpr (kWheels) {
     plant.emplace(*s.wheels, s.inertia);
     Omega = s.wheels->speed0;
@@ -343,7 +387,7 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
   // One RK4 step of the truth over [t0, t0 + h] with the torque held.
   auto advance = [&](double t0, double h) {
     if constexpr (kWheels) {
-      const Vec3 L_B = wheel_sample.unloading ? unloading_couple(*momentum, wheel_sample.h_B) : Vec3::Zero();
+      const Vec3& L_B = wheel_sample.thruster_B;
       const std::optional<StepEnvironment> env =
           model.has_environment() ? std::optional<StepEnvironment>(model.environment(t0, h)) : std::nullopt;
       const WheelState w = plant->rk4_step(WheelState{x.sigma_BN, x.omega_BN_B, Omega}, wheel_sample.u_s, L_B,
@@ -372,10 +416,15 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
       law.plant = &*plant;
       law.Omega = &Omega;
     }
-    model.template evaluate<kEstimate>(t, k < n ? std::min((k + 1) * s.dt, T) - t : s.dt, x, sample, law);
-    if constexpr (kWheels)
-      drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, unloading, sample,
-                   wheel_sample);
+    const double h_next = k < n ? std::min((k + 1) * s.dt, T) - t : s.dt;
+    model.template evaluate<kEstimate>(t, h_next, x, sample, law);
+    if constexpr (kWheels) {
+      // Detumbling on thrusters until the rate the craft knows first falls below detumble_rate.
+      const Vec3& omega_known = kEstimate ? known.omega_BN_B : x.omega_BN_B;
+      detumbling = detumbling && !(omega_known.norm() < *s.control.detumble_rate);
+      drive_wheels(*plant, momentum, WheelState{x.sigma_BN, x.omega_BN_B, Omega}, detumbling ? &omega_known : nullptr,
+                   s.inertia, h_next, unloading, sample, wheel_sample);
+    }
     if constexpr (kEstimate) navigation->log(x, estimate_sample);
     if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt);
     if (events && k > 0 && sample.mode != prev_mode) {

@@ -58,6 +58,8 @@ struct WheelSample {
   WheelVec u_s;               // motor torques held over the step that follows [N m]
   Vec3 h_B = Vec3::Zero();    // the wheels' momentum in B, G_s h_s [N m s]
   bool unloading = false;     // the thrusters unload over the step that follows
+  bool detumbling = false;    // the thrusters detumble the craft over the step that follows (wheels idle)
+  Vec3 thruster_B = Vec3::Zero();  // the thrusters' couple over the step that follows [N m]
 };
 
 /// A run of one mode: [t0, t1) in mode, t1 = the time of the first sample of the next run (of

@@ -139,6 +139,20 @@ std::vector<ScenarioKey> make_keys() {
                                                 "xi_max > 0: K = P^2 / (xi_max^2 I_min)"),
       row<&S::control, &ControlDesign::K>("control", "K", num, 1.0, "N m", "from the rule", "> 0: overrides the rule"),
       row<&S::control, &ControlDesign::P>("control", "P", num, 1.0, "N m s", "from the rule", "> 0: overrides the rule"),
+      {"control", "law", KeyType::string, 1.0, "-", "\"pd\"",
+       "\"pd\" (the paper's Eq. 29) or \"pd_gyro\" (with the gyroscopic and feed-forward terms: for wheels)",
+       [](const Scenario& s) -> std::optional<KeyValue> {
+         if (s.control.law == ControlDesign::Law::pd) return std::nullopt;  // the paper's scenario.toml as it was
+         return text_value("pd_gyro");
+       },
+       [](ScenarioDraft& d, const KeyValue& v, const KeyContext& ctx) {
+         if (v.text == "pd") d.s.control.law = ControlDesign::Law::pd;
+         else if (v.text == "pd_gyro") d.s.control.law = ControlDesign::Law::pd_gyro;
+         else ctx.fail(ctx.key + ": unknown law '" + excerpt(v.text.substr(0, 40)) + "' (allowed: \"pd\", \"pd_gyro\")");
+       }},
+      {"control", "detumble_rate", num, deg, "deg/s", "none (no detumble phase)",
+       "> 0, with [wheels] and [momentum]: the thrusters null the body rate from t = 0 until it is below this, then the law takes over",
+       get_leaf<&S::control, &ControlDesign::detumble_rate>, set_leaf<&S::control, &ControlDesign::detumble_rate>},
       {"control", "plugin", KeyType::path, 1.0, "-", "none (the built-in PD)",
        "a control-law shared library, relative to the scenario file ([Your own control law](#your-own-control-law))",
        [](const Scenario& s) -> std::optional<KeyValue> {
@@ -235,11 +249,18 @@ std::vector<ScenarioKey> make_keys() {
                                                  ">= 0: axial friction coulomb sign(Omega)"),
       row<&S::wheels, &Wheels::viscous_friction>("wheels", "viscous_friction", num, 1.0, "N m s/rad", "0",
                                                  ">= 0: axial friction viscous Omega"),
+      {"wheels", "friction_compensation", KeyType::boolean, 1.0, "-", "false",
+       "true or false: each motor command adds the friction model's torque at the wheel's speed (then clipped)",
+       [](const Scenario& s) -> std::optional<KeyValue> {
+         if (!s.wheels || !s.wheels->friction_compensation) return std::nullopt;
+         return KeyValue{{}, {}, true};
+       },
+       [](ScenarioDraft& d, const KeyValue& v, const KeyContext&) { make(d.s.wheels).friction_compensation = v.flag; }},
       row<&S::momentum, &MomentumUnloading::start>(
           "momentum", "start", num, 1.0, "-", "0.8",
           "unloading starts when any wheel reaches this fraction of max_speed, in (0, 1]"),
       row<&S::momentum, &MomentumUnloading::stop>("momentum", "stop", num, 1.0, "-", "0.2",
-                                                  "and stops when every wheel is below this fraction; < start"),
+                                                  "and stops when the wheels' momentum h_B falls below stop x J_s x max_speed of the largest wheel; < start"),
       row<&S::momentum, &MomentumUnloading::thruster_torque>("momentum", "thruster_torque", num, 1.0, "N m",
                                                              "(required)", "> 0: the couple per body axis"),
       row<&S::momentum, &MomentumUnloading::arm>("momentum", "arm", num, 1.0, "m", "(required)",

@@ -17,6 +17,7 @@
 #include "io/files.hpp"
 #include "io/toml_fields.hpp"
 #include "io/sha256.hpp"
+#include "io/requirements_toml.hpp"
 #include "io/scenario_keys.hpp"
 #include "engine/actuators/wheels.hpp"
 #include "engine/estimation/mekf.hpp"
@@ -480,6 +481,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
     const toml::node* n = root.at_path(p).node();
     return n ? n->source() : toml::source_region{};
   });
+  d.s.requirements = read_requirements(root, source);
   if (draft) *draft = d;
   return d.s;
 }
@@ -643,7 +645,7 @@ std::string scenario_to_toml(const Scenario& s) {
     }
     os << sub_table;
   }
-  return os.str();
+  return os.str() + requirements_to_toml(s.requirements);
 }
 
 }  // namespace marsadcs

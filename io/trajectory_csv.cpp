@@ -19,6 +19,7 @@ constexpr int kColumns = 2 + 7 * 3;
 constexpr const char* kSaturated = "saturated";
 // With wheels, the last column: 1 while the thrusters unload the wheels over the step that follows.
 constexpr const char* kUnloading = "unloading";
+constexpr const char* kDetumble = "detumble";
 
 Vec3 Sample::*const kFields[] = {&Sample::sigma_BN, &Sample::omega_BN_B, &Sample::sigma_BR,
                                  &Sample::omega_BR_B, &Sample::u_B, &Sample::r_LMO_N,
@@ -82,13 +83,16 @@ void for_each_line(const std::string& text, const std::string& source, F&& f) {
   }
 }
 
-// The wheel columns (after `saturated`): Omega_1..n [rpm], us_1..n [N m], h_B_1..3 [N m s], unloading.
+// The wheel columns (after `saturated`): Omega_1..n [rpm], us_1..n [N m], h_B_1..3 [N m s],
+// unloading, L_thr_B_1..3 (the thrusters' couple over the step that follows) [N m], detumble.
 std::vector<std::string> wheel_columns(int wheels) {
   std::vector<std::string> c;
   for (const char* name : {"Omega_", "us_"})
     for (int i = 1; i <= wheels; ++i) c.push_back(name + std::to_string(i));
   for (int i = 1; i <= 3; ++i) c.push_back("h_B_" + std::to_string(i));
   c.push_back(kUnloading);
+  for (int i = 1; i <= 3; ++i) c.push_back("L_thr_B_" + std::to_string(i));
+  c.push_back(kDetumble);
   return c;
 }
 
@@ -188,6 +192,8 @@ void write_rows(std::ostream& out, const std::vector<Sample>& samples, const std
       for (int i = 0; i < wheels; ++i) append_cell(line, w.u_s[i], s.t, [&] { return wheel_names[wheels + i]; });
       for (int i = 0; i < 3; ++i) append_cell(line, w.h_B[i], s.t, [&] { return wheel_names[2 * wheels + i]; });
       line += w.unloading ? ",1" : ",0";
+      for (int i = 0; i < 3; ++i) append_cell(line, w.thruster_B[i], s.t, [&] { return wheel_names[2 * wheels + 4 + i]; });
+      line += w.detumbling ? ",1" : ",0";
     }
     if (estimates) {
       const EstimateSample& e = (*estimate_rows)[k];
@@ -306,7 +312,7 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source) 
       header_seen = true;
       return;
     }
-    const size_t first_estimate = kColumns + saturated_column + (wheels > 0 ? 2 * wheels + 4 : 0);
+    const size_t first_estimate = kColumns + saturated_column + (wheels > 0 ? wheel_names.size() : 0);
     const size_t columns = first_estimate + (estimates ? estimate_names.size() : 0);
     if (cells.size() != columns)
       fail(source, number, "row has " + std::to_string(cells.size()) + " cells, expected " +
@@ -338,10 +344,13 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source) 
       for (int i = 0; i < n; ++i) w.Omega[i] = parse_number(cells[at + i], source, number, names[i]) * kRadPerSecPerRpm;
       for (int i = 0; i < n; ++i) w.u_s[i] = parse_number(cells[at + n + i], source, number, names[n + i]);
       for (int i = 0; i < 3; ++i) w.h_B[i] = parse_number(cells[at + 2 * n + i], source, number, names[2 * n + i]);
-      const std::string& u = cells[at + 2 * n + 3];
-      if (u != "0" && u != "1")
-        fail(source, number, std::string("column '") + kUnloading + "': '" + u.substr(0, 40) + "' must be 0 or 1");
-      w.unloading = u == "1";
+      auto flag = [&](const std::string& u, const char* name) {
+        if (u != "0" && u != "1") fail(source, number, std::string("column '") + name + "': '" + u.substr(0, 40) + "' must be 0 or 1");
+        return u == "1";
+      };
+      w.unloading = flag(cells[at + 2 * n + 3], kUnloading);
+      for (int i = 0; i < 3; ++i) w.thruster_B[i] = parse_number(cells[at + 2 * n + 4 + i], source, number, names[2 * n + 4 + i]);
+      w.detumbling = flag(cells[at + 2 * n + 7], kDetumble);
     }
     if (estimates) {
       EstimateSample& e = tr.estimates.emplace_back();

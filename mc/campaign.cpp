@@ -9,6 +9,7 @@
 #include "engine/mrp.hpp"
 #include "io/scenario_table.hpp"
 #include "io/scenario_toml.hpp"
+#include "io/requirements_toml.hpp"
 #include "mc/metrics.hpp"
 #include "engine/random.hpp"
 
@@ -255,53 +256,6 @@ Vec3 cone_mrp(RunStream& r, double max_rad) {
   return std::tan(theta / 4.0) * Vec3(rho * std::cos(phi), rho * std::sin(phi), z);
 }
 
-constexpr const char* kModeKeys[] = {"settle_allowance_s", "accuracy_deg", "accuracy_fraction", "stability_deg_s"};
-
-bool is_mode_key(const std::string& key) {
-  for (Mode m : pointing_modes())
-    if (key == mode_name(m)) return true;
-  return false;
-}
-
-std::string mode_tables_text() {
-  std::string list;
-  for (Mode m : pointing_modes()) list += std::string(list.empty() ? "" : ", ") + "[requirements." + mode_name(m) + "]";
-  return list + ", [requirements.mission]";
-}
-
-std::string list_text(std::span<const char* const> keys) {
-  std::string list;
-  for (const char* k : keys) list += std::string(list.empty() ? "" : ", ") + k;
-  return list;
-}
-
-// [requirements.MODE]: every key optional (the run report's defaults).
-void read_mode_bounds(Campaign& c, const CampaignReader& rd, const std::string& key, const toml::node& node) {
-  const std::string name = "requirements." + key;
-  const toml::table* t = node.as_table();
-  if (!t) rd.fail(node, name + ": must be a table [" + name + "] (keys " + list_text(kModeKeys) + ")");
-  const Mode mode = mode_from_name(key);
-  ModeBounds b = default_mode_bounds(mode);
-  for (auto&& [k, v] : *t) {
-    const std::string kk(k.str());
-    const std::string full = name + "." + kk;
-    double* field = kk == "settle_allowance_s" ? &b.settle_allowance_s
-                    : kk == "accuracy_deg"     ? &b.accuracy_deg
-                    : kk == "accuracy_fraction" ? &b.accuracy_fraction
-                    : kk == "stability_deg_s"  ? &b.stability_deg_s
-                                               : nullptr;
-    if (!field)
-      rd.fail(v, name + ": unknown key '" + kk + "'" +
-                     did_you_mean(kk, std::vector<std::string>(std::begin(kModeKeys), std::end(kModeKeys))) +
-                     "; allowed: " + list_text(kModeKeys));
-    *field = rd.number(v, full);
-    if (kk == "settle_allowance_s" && *field < 0) rd.fail(v, full + ": must be >= 0 s");
-    if ((kk == "accuracy_deg" || kk == "stability_deg_s") && !(*field > 0)) rd.fail(v, full + ": must be > 0");
-    if (kk == "accuracy_fraction" && !(*field > 0 && *field <= 1)) rd.fail(v, full + ": must be in (0, 1]");
-  }
-  c.mode_bounds[std::size_t(mode)] = b;
-}
-
 // The two requirements of every mode with bounds, in mode table order: the shares within the
 // accuracy and the stability bound, each at least accuracy_fraction.
 void add_mode_requirements(Campaign& c, const std::array<int, kModeCount>& lines) {
@@ -309,24 +263,6 @@ void add_mode_requirements(Campaign& c, const std::array<int, kModeCount>& lines
     if (const auto& b = c.mode_bounds[std::size_t(m)])
       for (ModeMetric k : {ModeMetric::accuracy_fraction, ModeMetric::stability_fraction})
         c.requirements.push_back({metric_info(mode_metric(m, k)).name, b->accuracy_fraction, true, lines[std::size_t(m)]});
-}
-
-// [requirements.mission] in_spec_fraction: a share of the counted time of the modes with bounds.
-void read_mission_requirement(Campaign& c, const CampaignReader& rd, const toml::node& node) {
-  const toml::table* t = node.as_table();
-  if (!t) rd.fail(node, "requirements.mission: must be a table [requirements.mission] (key in_spec_fraction)");
-  for (auto&& [k, v] : *t) {
-    const std::string kk(k.str());
-    if (kk != "in_spec_fraction")
-      rd.fail(v, "requirements.mission: unknown key '" + kk + "'" + did_you_mean(kk, {"in_spec_fraction"}) +
-                     "; allowed: in_spec_fraction");
-    if (std::none_of(c.mode_bounds.begin(), c.mode_bounds.end(), [](const auto& b) { return b.has_value(); }))
-      rd.fail(v, "requirements.mission.in_spec_fraction: in spec means within the bounds of a mode; add at least one "
-                 "[requirements.MODE] table (" + mode_tables_text() + ")");
-    const double f = rd.number(v, "requirements.mission.in_spec_fraction");
-    if (!(f > 0 && f <= 1)) rd.fail(v, "requirements.mission.in_spec_fraction: must be in (0, 1]");
-    c.requirements.push_back({"in_spec_fraction", f, true, int(v.source().begin.line)});
-  }
 }
 
 }  // namespace
@@ -414,19 +350,9 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
     std::vector<std::string> names;
     for (const MetricInfo& m : metric_table())
       if ((mission || !m.mission_only) && m.mode == Mode::none && !m.windowed) names.push_back(m.name);
-    std::array<int, kModeCount> mode_lines{};
-    const toml::node* mission_table = nullptr;
     for (auto&& [k, node] : *t) {
       const std::string key(k.str());
-      if (key == "mission") {
-        mission_table = &node;
-        continue;
-      }
-      if (is_mode_key(key)) {
-        read_mode_bounds(c, rd, key, node);
-        mode_lines[std::size_t(mode_from_name(key))] = int(node.source().begin.line);
-        continue;
-      }
+      if (is_requirement_table(key)) continue;  // read with the scenario (Scenario::requirements)
       const MetricInfo* m = find_metric(key);
       if (!m || (m->mission_only && !mission) || m->mode != Mode::none || m->windowed) {
         std::string list;
@@ -435,15 +361,17 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
                           (m && m->mission_only && !mission ? " for a single-mode case (it is a mission metric)"
                            : m ? " for [requirements] (per-mode requirements go in [requirements.MODE], the time in spec in [requirements.mission])"
                                : did_you_mean(key, names)) +
-                          "; allowed: " + list + ", and the tables " + mode_tables_text());
+                          "; allowed: " + list + ", and the tables " + requirement_tables_text());
       }
       const double v = rd.number(node, "requirements." + key);
       if (v < 0) rd.fail(node, "requirements." + key + ": a requirement is a maximum and must be >= 0");
       c.requirements.push_back({key, v, false, int(node.source().begin.line)});
     }
-    add_mode_requirements(c, mode_lines);
-    if (mission_table) read_mission_requirement(c, rd, *mission_table);
   }
+  const Requirements& given = c.nominal.requirements;
+  c.mode_bounds = given.given;
+  add_mode_requirements(c, given.lines);
+  if (given.in_spec_fraction) c.requirements.push_back({"in_spec_fraction", *given.in_spec_fraction, true, given.mission_line});
   return c;
 }
 

@@ -183,7 +183,7 @@ CaseRender render_case(const RunLayout& L, const RunPlan& plan, Case c, const Tr
   CaseRender out;
   out.written = {RunLayout::case_dir(c), RunLayout::stills_dir(c)};
   std::vector<std::pair<double, std::string>> shots;
-  for (const KeyFrame& k : key_frames(c, tr.samples, tr.events)) {
+  for (const KeyFrame& k : key_frames(c, tr.samples, tr.events, plan.scenario.requirements.run_bounds())) {
     shots.emplace_back(k.t, L.path(RunLayout::stills_dir(c) + "/" + k.file));
     out.written.push_back(RunLayout::stills_dir(c) + "/" + k.file);
   }
@@ -287,6 +287,7 @@ RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress) {
     write_report(folder.path(), model);
     result.stages.push_back({"report (index.html)", seconds_since(ts)});
     result.checks = model.analysis.checks;
+    result.verdicts = model.analysis.verdicts;
     result.switches = model.analysis.events.size();
     throw_if_stopped();
 

@@ -19,6 +19,7 @@
 #include "render/frames/frames.hpp"
 #include "render/plots/plots.hpp"
 #include "analysis/checks.hpp"
+#include "analysis/verdicts.hpp"
 
 namespace marsadcs {
 
@@ -56,6 +57,7 @@ struct RunResult {
   double total_seconds = 0.0;
   long max_task_rss_kb = 0;          // largest child's peak resident memory [kB]
   std::vector<Check> checks;         // the report's verification checks
+  RunVerdicts verdicts;              // the requirements per mode and of the mission
   std::size_t switches = 0;          // mission mode switches
 };
 

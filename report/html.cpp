@@ -199,31 +199,44 @@ std::string key_frame_alt(Case c, const KeyFrame& f) {
          "axes (solid) and the reference axes (dashed)";
 }
 
-// Per-mode accuracy and stability of every mode window, against the campaign defaults (README
-// "Pointing requirements per mode"), so one run and a campaign speak the same language.
-std::string mode_windows_html(const std::vector<Sample>& samples) {
-  ModeBoundsSet bounds;
-  for (Mode m : pointing_modes()) bounds[std::size_t(m)] = default_mode_bounds(m);
-  const ModeRequirementMetrics r = mode_requirement_metrics(samples, bounds);
+// Per-mode accuracy and stability of every mode window, against the run's requirements
+// ([requirements.MODE] or the defaults, README "Pointing requirements per mode"), so one run and a
+// campaign speak the same language.
+std::string mode_windows_html(const ModeRequirementMetrics& r, const ModeBoundsSet& bounds) {
   if (r.windows.empty()) return "";
-  const ModeBounds d = default_mode_bounds(r.windows.front().mode);
-  Table t{{"mode", "window [s]", "counted from [s]", "counted [s]", "pointing error p99 [deg]",
-           "within " + num(d.accuracy_deg, 1) + " deg", "rate error p99 [deg/s]", "within " + num(d.stability_deg_s, 2) + " deg/s"}};
+  Table t{{"mode", "window [s]", "counted from [s]", "counted [s]", "settled after [s]", "pointing error p99 [deg]",
+           "within bound", "rate error p99 [deg/s]", "within bound"}};
   auto share = [](const std::optional<double>& f) { return f ? num(100.0 * *f, 1) + " %" : std::string("&mdash;"); };
   auto opt = [](const std::optional<double>& v, int decimals) { return v ? num(*v, decimals) : std::string("&mdash;"); };
-  for (const ModeWindow& w : r.windows)
+  for (const ModeWindow& w : r.windows) {
+    const ModeBounds& b = *bounds[std::size_t(w.mode)];
     t.rows.push_back({mode_label(w.mode), num(w.t_switch, 0) + " &ndash; " + num(w.t_end, 0), num(w.t_count, 0),
-                      num(w.stats.counted_s, 0), opt(w.stats.accuracy_p99_deg, 3), share(w.stats.accuracy_fraction),
-                      opt(w.stats.stability_p99_deg_s, 4), share(w.stats.stability_fraction)});
+                      num(w.stats.counted_s, 0), w.settle_s ? num(*w.settle_s, 0) : std::string("not settled"),
+                      opt(w.stats.accuracy_p99_deg, 3), share(w.stats.accuracy_fraction) + " (&le; " + num(b.accuracy_deg, 2) + " deg)",
+                      opt(w.stats.stability_p99_deg_s, 4),
+                      share(w.stats.stability_fraction) + " (&le; " + num(b.stability_deg_s, 3) + " deg/s)"});
+  }
   std::ostringstream o;
-  o << "<h3>Pointing accuracy and stability per mode window</h3>\n<p>From " << num(d.settle_allowance_s, 0)
-    << " s after each switch into the mode (the slew's allowance) to the next switch: time-weighted p99 of the "
-       "pointing and rate error and the share of the counted time within " << num(d.accuracy_deg, 1) << " deg and "
-    << num(d.stability_deg_s, 2) << " deg/s, the defaults of a campaign's <code>[requirements.MODE]</code> (a window "
-       "shorter than the allowance counts nothing).";
+  o << "<h3>Pointing accuracy and stability per mode window</h3>\n<p>Each window from the switch into the mode to "
+       "the next switch; counted from the mode's settle allowance on (the verdicts above give each mode's bounds): "
+       "time-weighted p99 of the pointing and rate error and the share of the counted time within each bound; "
+       "settled after = the time from the switch until both errors enter their bounds and stay there to the "
+       "window's end (a window shorter than the allowance counts nothing).";
   if (r.in_spec_fraction) o << " In spec (both bounds) " << share(r.in_spec_fraction) << " of the counted time.";
   o << "</p>\n" << t.html();
   return o.str();
+}
+
+std::string verdict_badge(Verdict v) {
+  const char* cls = v == Verdict::met ? "pass" : v == Verdict::not_met ? "fail" : "na";
+  return std::string("<span class=\"badge ") + cls + "\">" + verdict_name(v) + "</span>";
+}
+
+// A share against its required fraction: "99.8 % (&ge; 99 %, +0.8 pp)".
+std::string share_vs(const std::optional<double>& share, double required) {
+  if (!share) return "&mdash;";
+  return num(100.0 * *share, 1) + " % (&ge; " + num(100.0 * required, 1) + " %, " + signed_num(100.0 * (*share - required), 1) +
+         " pp)";
 }
 
 class Page {
@@ -235,6 +248,7 @@ class Page {
     hero();
     nav();
     o_ << "<main>\n";
+    verdict_section();
     scenario_section();
     gains_section();
     glance_section();
@@ -287,8 +301,17 @@ class Page {
        << "; GMO secondary axis " << axis_name(s.modes.gmo_secondary_axis) << "; RK4 step "
        << num(s.dt, 0) << " s.</p>\n<div class=\"cards\">\n";
     // n/a checks (e.g. the paper's switch times for other orbits) neither pass nor fail.
+    int met = 0, missed = 0;
+    for (const ModeVerdict& m : a_.verdicts.modes) met += m.verdict == Verdict::met, missed += m.verdict == Verdict::not_met;
+    const bool mission_missed = a_.verdicts.mission.verdict == Verdict::not_met;
+    card(missed || mission_missed ? "fail" : "pass", "Requirements (modes met)",
+         std::to_string(met) + " / " + std::to_string(a_.verdicts.modes.size()),
+         (missed ? std::to_string(missed) + " not met" : std::string("every exercised mode met")) + "; mission in spec " +
+             (a_.verdicts.mission.in_spec_fraction ? num(100.0 * *a_.verdicts.mission.in_spec_fraction, 1) + " %" : "n/a") +
+             " (&ge; " + num(100.0 * a_.verdicts.mission.bound, 0) + " %)",
+         true);
     const CheckTally n = tally(a_.checks);
-    card(n.fail ? "fail" : "pass", "Verification",
+    card(n.fail ? "fail" : "pass", "Paper and physics checks",
          std::to_string(n.pass) + " / " + std::to_string(n.pass + n.fail),
          (n.fail ? std::to_string(n.fail) + " failed" : std::string("checks passed")) +
              (n.not_applicable ? ", " + std::to_string(n.not_applicable) + " n/a" : ""));
@@ -299,7 +322,7 @@ class Page {
         times.push_back(k->metrics.settling_time);
         names += (names.empty() ? "" : " / ") + std::string(mode_info(m).short_label);
       }
-    card("", "95 % settling, " + names, settling_card(times),
+    card("", "Paper's 95 % settling, " + names, settling_card(times),
          "3 T<sub>max</sub> = " + num(3 * a_.T_max, 0) + " s" +
              (limited() ? "; torque limit " + limit_text() + " mN m" : std::string()),
          true);
@@ -326,11 +349,54 @@ class Page {
 
   void nav() {
     o_ << "<nav class=\"toc\" aria-label=\"Sections\"><div class=\"wrap\">"
-          "<a href=\"#scenario\">Scenario</a><a href=\"#gains\">Gains</a>"
+          "<a href=\"#requirements\">Requirements</a><a href=\"#scenario\">Scenario</a><a href=\"#gains\">Gains</a>"
           "<a href=\"#glance\">At a glance</a><a href=\"#sun\">Sun</a><a href=\"#nadir\">Nadir</a>"
           "<a href=\"#gmo\">GMO</a><a href=\"#mission\">Mission</a>"
           "<a href=\"#verification\">Verification</a><a href=\"#provenance\">Provenance</a>"
           "</div></nav>\n";
+  }
+
+  // The first screen: one verdict per mode (met / not met / not exercised) with the value, the
+  // bound and the margin, and why when not met; the mission's share of time in spec.
+  void verdict_section() {
+    const RunVerdicts& v = a_.verdicts;
+    const bool file = a_.scenario.requirements.any();
+    o_ << "<section id=\"requirements\"><h2>Requirements: one verdict per mode</h2>\n<p>"
+       << (file ? "Held to the scenario's <code>[requirements.MODE]</code> and <code>[requirements.mission]</code> "
+                  "(a mode or key it does not give takes the default)."
+                : "The scenario gives no <code>[requirements]</code>: every mode is held to the defaults.")
+       << " Defaults: settled within 600 s of each switch, then the pointing error within 1 deg and the rate error "
+          "within 0.02 deg/s for 99 % of the counted time; the mission in spec 95 % of its counted time. A mode is "
+          "judged over its windows in the mission, where it is flown as designed; the single-mode cases are "
+          "acquisitions from the initial tumble, shown in the last column and not part of the verdict (README "
+          "\"Pointing requirements per mode\").</p>\n";
+    Table t{{"mode", "verdict", "requirement", "pointing error within bound", "rate error within bound",
+             "worst settling after a switch [s]", "mission windows", "why", "acquisition from t = 0 (single-mode case)"}};
+    for (const ModeVerdict& m : v.modes) {
+      const ModeBounds& b = m.bounds;
+      const std::string req = "&le; " + num(b.accuracy_deg, 2) + " deg, &le; " + num(b.stability_deg_s, 3) +
+                              " deg/s, settled by " + num(b.settle_allowance_s, 0) + " s" + (m.from_file ? "" : " (default)");
+      std::string settle = "&mdash;";
+      if (m.windows)
+        settle = (m.not_settled ? std::to_string(m.not_settled) + " of " + std::to_string(m.windows) + " not settled"
+                                : num(*m.worst_settle_s, 0) + " (allowance " + num(b.settle_allowance_s, 0) + ", " +
+                                      signed_num(*m.settle_margin_s(), 0) + ")");
+      t.rows.push_back({mode_label(m.mode), verdict_badge(m.verdict), req,
+                        share_vs(m.mission.accuracy_fraction, b.accuracy_fraction),
+                        share_vs(m.mission.stability_fraction, b.accuracy_fraction), settle, std::to_string(m.windows),
+                        m.reason.empty() ? (m.verdict == Verdict::not_exercised ? "no window as long as the allowance"
+                                                                                  : std::string("&mdash;"))
+                                         : html_escape(m.reason),
+                        !m.acquisition_run          ? std::string("not run")
+                        : m.acquisition_settle_s ? "settled after " + num(*m.acquisition_settle_s, 0) + " s"
+                                                 : "not settled by " + num(m.acquisition_end_s, 0) + " s"});
+    }
+    const MissionVerdict& mv = v.mission;
+    t.rows.push_back({"Mission", verdict_badge(mv.verdict),
+                      "in spec &ge; " + num(100.0 * mv.bound, 1) + " % of the counted time" + (mv.from_file ? "" : " (default)"),
+                      share_vs(mv.in_spec_fraction, mv.bound), "both bounds of the current mode", "&mdash;", "&mdash;",
+                      mv.verdict == Verdict::not_met ? "the modes' windows above" : "&mdash;", "&mdash;"});
+    o_ << t.html() << "</section>\n";
   }
 
   void scenario_section() {
@@ -697,7 +763,7 @@ class Page {
     o_ << "<h3>Slew after each switch</h3>\n<p>From the controller's switch step to the next switch "
           "(or the end); settled = 95 % of the pointing error at that step.</p>\n"
        << sl.html();
-    o_ << mode_windows_html(k->samples);
+    o_ << mode_windows_html(k->windows, a_.scenario.requirements.run_bounds());
     o_ << "<h3>Initial acquisition (t = 0 to the first switch)</h3>\n";
     metrics_table(k->metrics);
     const Sample& last = k->samples.back();

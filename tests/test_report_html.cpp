@@ -182,8 +182,12 @@ TEST_CASE("report from a fixture run folder: sections, values, links", "[report]
   }
   SECTION("verification table lists every check with a result") {
     CHECK(a.checks.size() == 8);
+    // In the verification section (the requirements section above it has badges of its own).
+    const std::size_t from = html.find("<section id=\"verification\"");
+    REQUIRE(from != std::string::npos);
+    const std::string section = html.substr(from, html.find("</section>", from) - from);
     std::size_t badges = 0;
-    for (std::size_t p = 0; (p = html.find("<span class=\"badge ", p)) != std::string::npos; ++p) ++badges;
+    for (std::size_t p = 0; (p = section.find("<span class=\"badge ", p)) != std::string::npos; ++p) ++badges;
     CHECK(badges == a.checks.size());
     CHECK(has(html, "Torque-free angular momentum"));
   }
@@ -307,11 +311,11 @@ TEST_CASE("replace_dir swaps in a finished run and refuses foreign folders", "[r
 
 namespace {
 
-// The value and note of the hero's "Verification" card.
+// The value and note of the hero's "Paper and physics checks" card.
 std::pair<std::string, std::string> verification_card(const std::string& html) {
   std::smatch m;
   const std::regex card(
-      R"(<span class=\"label\">Verification</span><span class=\"value\">([^<]*)</span><span class=\"sub\">([^<]*)</span>)");
+      R"(<span class=\"label\">Paper and physics checks</span><span class=\"value\">([^<]*)</span><span class=\"sub\">([^<]*)</span>)");
   REQUIRE(std::regex_search(html, m, card));
   return {m[1], m[2]};
 }

@@ -140,16 +140,20 @@ TEST_CASE("slew metrics split the mission at each switch step", "[report]") {
 }
 
 TEST_CASE("mission key frames: mid-slew and settled inside the first slew, before the next switch", "[report]") {
-  // The first slew (from t = 300 s, T = 60 s) settles after T ln 20 = 179.7 s, long before the
-  // second switch at 700 s whose step has a 20 deg error.
+  // The first slew (from t = 300 s, 40 deg decaying with T = 60 s, no rate error) enters and stays
+  // within the 1 deg bound at the first 1 s sample past T ln 40 = 221.3 s, long before the second
+  // switch at 700 s whose step has a 20 deg error.
   const auto samples = about_b1(two_switch_error, 1.0, 1201);
   const std::vector<SwitchEvent> ev = two_switch_events();
-  const auto frames = key_frames(Case::full_mission(), samples, ev);
+  ModeBoundsSet bounds;
+  bounds[std::size_t(Mode::sun)] = default_mode_bounds(Mode::sun);  // 1 deg, 0.02 deg/s
+  const auto frames = key_frames(Case::full_mission(), samples, ev, bounds);
   REQUIRE(frames.size() == 3);
   CHECK(frames[0].t == 0.0);
-  const double settled = 300.0 + 60.0 * std::log(20.0);
-  CHECK(frames[2].t == Approx(settled).margin(0.01));  // linear interpolation between 1 s samples
-  CHECK(frames[1].t == Approx(0.5 * (300.0 + settled)).margin(0.01));
+  const double settled = 300.0 + std::ceil(60.0 * std::log(40.0));  // the first sample within 1 deg
+  CHECK(frames[2].t == settled);
+  CHECK(frames[1].t == 0.5 * (300.0 + settled));
+  CHECK(frames[2].label == "Settled after the first switch (within 1 deg and 0.02 deg/s)");
 }
 
 TEST_CASE("all_finite finds a NaN anywhere in a sample", "[report]") {

@@ -135,6 +135,10 @@ struct DriveMath {
 
   VecN motor_torques(const Vec3& u_B, const VecN& Omega, bool& saturated) const {
     VecN u_s = -(G_pinv * u_B);
+    // Flight software that knows the friction model adds it to each motor command, so that the
+    // body gets the law's torque (clipped with the rest below).
+    if (w.friction_compensation)
+      for (int i = 0; i < u_s.size(); ++i) u_s[i] += axial_friction(w, Omega[i]);
     saturated = false;
     for (int i = 0; i < u_s.size(); ++i) {
       const double u = std::clamp(u_s[i], -w.max_torque, w.max_torque);
@@ -305,14 +309,21 @@ double WheelPlant::kinetic_energy(const WheelState& x) const {
   return 0.5 * x.omega_BN_B.dot(I_RW_ * x.omega_BN_B) + 0.5 * rel.dot(w_.J_s.cwiseProduct(rel));
 }
 
-bool unloading_active(const MomentumUnloading& m, double max_speed, const WheelVec& Omega, bool was_active) {
-  const double peak = Omega.cwiseAbs().maxCoeff();
-  return was_active ? !(peak < m.stop * max_speed) : peak >= m.start * max_speed;
+bool unloading_active(const MomentumUnloading& m, const Wheels& w, const WheelVec& Omega, const Vec3& h_B,
+                      bool was_active) {
+  // What the thrusters can remove is h_B; a speed in the null space of [G_s] is not.
+  const bool removable = !(h_B.norm() < m.stop * w.J_s.maxCoeff() * w.max_speed);
+  if (was_active) return removable;
+  return removable && Omega.cwiseAbs().maxCoeff() >= m.start * w.max_speed;
 }
 
 Vec3 unloading_couple(const MomentumUnloading& m, const Vec3& h_B) {
   return Vec3(-m.thruster_torque * sign(h_B[0]), -m.thruster_torque * sign(h_B[1]),
               -m.thruster_torque * sign(h_B[2]));
+}
+
+Vec3 detumble_couple(const MomentumUnloading& m, const Vec3& inertia, const Vec3& omega_BN_B, double h) {
+  return (-inertia.cwiseProduct(omega_BN_B) / h).cwiseMax(-m.thruster_torque).cwiseMin(m.thruster_torque);
 }
 
 double propellant_rate(const MomentumUnloading& m, const Vec3& couple) {

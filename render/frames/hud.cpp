@@ -257,7 +257,7 @@ HudEstimateFigures hud_estimate_figures(const EstimateSample& e) {
 std::vector<HudWheelBar> hud_wheel_bars(const WheelSample& w, const Wheels& model, const MomentumUnloading* momentum) {
   std::vector<HudWheelBar> bars;
   for (int i = 0; i < w.Omega.size(); ++i) {
-    // The engine's comparisons (unloading_active): |Omega_i| >= start max_speed, in rad/s.
+    // The engine's start comparison (unloading_active): |Omega_i| >= start max_speed, in rad/s.
     const double a = std::abs(w.Omega[i]);
     const bool alarm = a >= model.max_speed || (momentum && a >= momentum->start * model.max_speed);
     bars.push_back({w.Omega[i] / kRadPerSecPerRpm, std::clamp(w.Omega[i] / model.max_speed, -1.0, 1.0), alarm});

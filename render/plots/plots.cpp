@@ -351,7 +351,7 @@ std::vector<Panel> wheel_panels(const CaseContext& c, const std::vector<Sample>&
     char text[80];
     std::snprintf(text, sizeof text, "unloading start (%g max_speed)", momentum->start);
     add_levels(h, c, {momentum->start * h_max}, text, {200, 90, 20, 255});
-    std::snprintf(text, sizeof text, "unloading stop (%g max_speed)", momentum->stop);
+    std::snprintf(text, sizeof text, "unloading stops below (%g max_speed)", momentum->stop);
     add_levels(h, c, {momentum->stop * h_max}, text, {40, 120, 200, 255});
   }
   out.push_back(std::move(h));
