@@ -69,6 +69,17 @@ foreach(fault ${MARSADCS_FAULTY_PLUGINS})
   set_target_properties(faulty_${fault} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
   add_dependencies(marsadcs_tests faulty_${fault})
 endforeach()
+# Plug-ins that end the process (exit, _exit, quick_exit, abort) or take the stop signals away,
+# one library per way (tests/plugins/exits.c; tests/test_plugin.cpp runs them).
+set(MARSADCS_EXIT_PLUGINS ctor_exit abi_quick_exit init_exit control_exit free_abort init_sigign control_sigign)
+foreach(how ${MARSADCS_EXIT_PLUGINS})
+  add_library(exits_${how} MODULE plugins/exits.c)
+  string(TOUPPER ${how} HOW)
+  target_compile_definitions(exits_${how} PRIVATE HOW=HOW_${HOW})
+  target_include_directories(exits_${how} PRIVATE ${MARSADCS_ROOT}/include)
+  set_target_properties(exits_${how} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  add_dependencies(marsadcs_tests exits_${how})
+endforeach()
 # The same PD law built for plug-in ABI 1 and ABI 2 (tests/plugins/abi_probe.c).
 foreach(abi 1 2)
   add_library(abi${abi}_probe MODULE plugins/abi_probe.c)

@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 #include "cli_run.hpp"
+#include "process_util.hpp"
 #include "engine/simulate.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/sha256.hpp"
@@ -302,4 +304,139 @@ TEST_CASE("plugin_sha256 is compared without regard to the case of its hex digit
   sha[0] = sha[0] == 'A' ? 'B' : 'A';
   const std::string wrong = plugin_scenario(dir, example("pd.so"), "plugin_sha256 = '" + sha + "'\n");
   CHECK_THROWS_WITH(load_scenario(wrong), Catch::Contains("has SHA-256"));
+}
+
+namespace {
+
+// The test plug-in tests/plugins/exits.c built for HOW.
+std::string exits_plugin(const std::string& how) {
+  return std::string(MARSADCS_TEST_PLUGINS_DIR) + "/exits_" + how + ".so";
+}
+
+// A scenario for exits_HOW.so of mission_duration seconds (its log file in [control.params]).
+std::string exits_scenario(const fs::path& dir, const std::string& how, double duration = 20.0) {
+  return write_file(dir, "exits.toml",
+                    "[control]\nplugin = '" + exits_plugin(how) + "'\n\n[control.params]\nlog = '" +
+                        (dir / "plugin.log").string() + "'\n\n[simulation]\nmission_duration = " +
+                        std::to_string(duration) + "\nmode_duration = " + std::to_string(duration) + "\n");
+}
+
+// marsadcs run (no frames, no videos) or simulate into dir/out[.csv] with the scenario.
+std::vector<std::string> exits_args(const std::string& cmd, const std::string& scenario, const fs::path& out) {
+  if (cmd == "run")
+    return {"run", "--scenario", scenario, "--out", out.string(), "--size", "160x90", "--no-frames", "--no-video"};
+  return {"simulate", "--scenario", scenario, "--case", "mission", "--out", out.string()};
+}
+
+// The lines of text that hold what.
+int lines_with(const std::string& text, const std::string& what) {
+  int n = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    n += text.substr(start, end - start).find(what) != std::string::npos;
+    start = end + 1;
+  }
+  return n;
+}
+
+// Polls for the child's end for at most seconds; on time out it is killed and the test fails as
+// a hang. Returns the wait status.
+int exits_wait(pid_t pid, double seconds, const std::string& what) {
+  const auto t0 = std::chrono::steady_clock::now();
+  int status = 0;
+  while (::waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > seconds) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      FAIL("hang: " << what << " still running after " << seconds << " s (killed)");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return status;
+}
+
+}  // namespace
+
+TEST_CASE("A plug-in that ends the process (exit, _exit, quick_exit, abort) is exit 1 and one line naming it and "
+          "the phase, no temporary output left",
+          "[cli][plugin_exits]") {
+  const fs::path base = fresh_dir("plugin_exits");
+  struct Way {
+    std::string how, phase;
+  };
+  const Way ways[] = {
+      {"ctor_exit", "in its constructors (dlopen) ended the process (exit status 0)"},
+      {"abi_quick_exit", "in marsadcs_control_abi called quick_exit()"},
+      {"init_exit", "in marsadcs_control_init called exit()"},
+      {"control_exit", "in marsadcs_control at t = 5 s ended the process (exit status 0)"},
+      {"free_abort", "in marsadcs_control_free ended the process (killed by signal Aborted)"},
+  };
+  for (const Way& w : ways)
+    for (const std::string cmd : {"simulate", "run"}) {
+      INFO(w.how << " " << cmd);
+      const fs::path dir = base / (w.how + "_" + cmd);
+      fs::create_directories(dir);
+      const std::string scenario = exits_scenario(dir, w.how);
+      const fs::path out = dir / (cmd == "run" ? "out" : "out.csv");
+      const int status = exits_wait(spawn_marsadcs(exits_args(cmd, scenario, out), dir / "log"), 60.0, cmd);
+      const std::string err = slurp((dir / "log" / "stderr").string());
+      INFO(err);
+      REQUIRE(WIFEXITED(status));
+      CHECK(WEXITSTATUS(status) == 1);
+      CHECK(lines_with(err, exits_plugin(w.how)) == 1);
+      CHECK(lines_with(err, exits_plugin(w.how) + " " + w.phase) == 1);
+      // simulate prints nothing else; run at most its progress line.
+      CHECK(count_lines(err) <= (cmd == "run" ? 2 : 1));
+      CHECK(!fs::exists(out));
+      CHECK(temp_folders_beside(out).empty());
+    }
+}
+
+TEST_CASE("A plug-in that ignores SIGINT and SIGTERM in init is exit 1 naming it, and stops within a second",
+          "[cli][plugin_exits]") {
+  const fs::path dir = fresh_dir("plugin_init_sigign");
+  // 20 ms per call over 600 s: about a minute of work per case, were the run to go on.
+  const std::string scenario = exits_scenario(dir, "init_sigign", 600.0);
+  const fs::path out = dir / "out";
+  const pid_t pid = spawn_marsadcs(exits_args("run", scenario, out), dir / "log");
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  ::kill(pid, SIGINT);  // a no-op once it has ended
+  const int status = exits_wait(pid, 2.0, "run after SIGINT");
+  const std::string err = slurp((dir / "log" / "stderr").string());
+  INFO(err);
+  REQUIRE(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 1);
+  CHECK(lines_with(err, exits_plugin("init_sigign")) == 1);
+  CHECK(lines_with(err, "in marsadcs_control_init changed the disposition of SIGINT, SIGTERM") == 1);
+  CHECK(!fs::exists(out));
+  CHECK(temp_folders_beside(out).empty());
+}
+
+TEST_CASE("Ctrl-C and SIGTERM stop run and simulate within a second while a plug-in call ignores them and never "
+          "returns",
+          "[cli][plugin_exits]") {
+  const fs::path base = fresh_dir("plugin_control_sigign");
+  for (const auto& [cmd, sig] : {std::pair<std::string, int>{"run", SIGINT}, {"simulate", SIGTERM}}) {
+    INFO(cmd);
+    const fs::path dir = base / cmd;
+    fs::create_directories(dir);
+    const std::string scenario = exits_scenario(dir, "control_sigign");
+    const fs::path out = dir / (cmd == "run" ? "out" : "out.csv");
+    const pid_t pid = spawn_marsadcs(exits_args(cmd, scenario, out), dir / "log");
+    int status = 0;
+    REQUIRE(wait_for_event(pid, file_contains(dir / "plugin.log", "hang"), "the plug-in's call", &status,
+                           std::chrono::seconds(60)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));  // the signals are ignored by now
+    ::kill(pid, sig);
+    status = exits_wait(pid, 2.0, cmd + " after the signal");
+    const std::string err = slurp((dir / "log" / "stderr").string());
+    INFO(err);
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 128 + sig);
+    CHECK(lines_with(err, exits_plugin("control_sigign") + " in marsadcs_control at t = 5 s") == 1);
+    CHECK(!fs::exists(out));
+    CHECK(temp_folders_beside(out).empty());
+  }
 }
