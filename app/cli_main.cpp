@@ -9,6 +9,7 @@
 #include "app/cli_main.hpp"
 #include "app/command.hpp"
 #include "app/own_stdout.hpp"
+#include "engine/process_guard.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
 #include "io/launcher.hpp"
@@ -31,7 +32,9 @@ class HelpFormatter : public CLI::Formatter {
 
 namespace marsadcs::app {
 
-int run_cli(int argc, char** argv) {
+namespace {
+
+int run_command(int argc, char** argv) {
   // Before any user code can run: a plug-in's stdout goes to stderr, marsadcs' own to stdout.
   separate_stdout();
   CLI::App root{
@@ -95,6 +98,19 @@ int run_cli(int argc, char** argv) {
     }
   }
   return 2;
+}
+
+}  // namespace
+
+int run_cli(int argc, char** argv) {
+  // The work runs in a child process that the parent supervises (engine/process_guard.hpp): only
+  // the completion handshake below tells the parent the command finished, so a plug-in that ends
+  // the process (_exit, abort, ...) is an error naming it, never a silent exit 0. Under an MPI
+  // launcher each rank stays the launcher's own process (it tracks and signals the ranks).
+  if (launcher_world_size() <= 0) supervise_process();
+  const int rc = run_command(argc, argv);
+  finish_process(rc);
+  return rc;
 }
 
 }  // namespace marsadcs::app

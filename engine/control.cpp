@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "engine/process_guard.hpp"
 
@@ -34,6 +35,16 @@ namespace {
   throw InputError("control.plugin: " + path + ": " + what);
 }
 
+// Calls outside the steps have no simulated time.
+constexpr double kNoTime = std::numeric_limits<double>::quiet_NaN();
+
+// dlclose runs the library's destructors (and what its constructors registered with atexit):
+// user code like any call.
+void close_library(void* handle, const std::string& path, double timeout_s) {
+  const PluginCall call(path, "its destructors (dlclose)", kNoTime, timeout_s);
+  dlclose(handle);
+}
+
 }  // namespace
 
 ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin)
@@ -45,7 +56,11 @@ ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin)
   if (path_.empty()) return;
   // dlopen searches the library path for a bare name: a name without '/' is a file here.
   const std::string file = path_.find('/') == std::string::npos ? "./" + path_ : path_;
-  void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = nullptr;
+  {
+    const PluginCall call(path_, "its constructors (dlopen)", kNoTime, step_timeout_);
+    handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  }
   if (!handle) {
     const char* why = dlerror();
     plugin_error(path_, std::string("cannot load the plug-in (") + (why ? why : "unknown reason") +
@@ -54,8 +69,9 @@ ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin)
   // Releases the library when a check below fails; the destructor takes over at the end.
   struct Guard {
     void* h;
-    ~Guard() { if (h) dlclose(h); }
-  } guard{handle};
+    const ControlLaw& law;
+    ~Guard() { if (h) close_library(h, law.path_, law.step_timeout_); }
+  } guard{handle, *this};
   auto symbol = [&](const char* name, bool required) {
     void* p = dlsym(handle, name);
     if (!p && required)
@@ -69,13 +85,18 @@ ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin)
   auto* free_fn = reinterpret_cast<FreeFn>(symbol("marsadcs_control_free", false));
   // Version 1's fields are the first of version 2's struct, unchanged: a version 1 plug-in reads
   // the prefix it knows.
-  if (const int v = abi(); v != 1 && v != MARSADCS_CONTROLLER_ABI)
+  int v = 0;
+  {
+    const PluginCall call(path_, "marsadcs_control_abi", kNoTime, step_timeout_);
+    v = abi();
+  }
+  if (v != 1 && v != MARSADCS_CONTROLLER_ABI)
     plugin_error(path_, "marsadcs_control_abi() returned " + std::to_string(v) + ", this marsadcs takes 1 or " +
                             std::to_string(MARSADCS_CONTROLLER_ABI) +
                             "; rebuild the plug-in against its include/marsadcs/controller.h");
   void* state = nullptr;
   if (init) {
-    const PluginCall call(path_, "marsadcs_control_init", 0.0, step_timeout_);
+    const PluginCall call(path_, "marsadcs_control_init", kNoTime, step_timeout_);
     state = init(plugin.params.c_str());
     if (!state)
       plugin_error(path_, "marsadcs_control_init returned NULL (the plug-in refused its [control.params]"
@@ -91,10 +112,10 @@ ControlLaw::ControlLaw(const PdGains& gains, const ControlPlugin& plugin)
 ControlLaw::~ControlLaw() {
   if (!handle_) return;
   if (free_) {
-    const PluginCall call(path_, "marsadcs_control_free", 0.0, step_timeout_);
+    const PluginCall call(path_, "marsadcs_control_free", kNoTime, step_timeout_);
     free_(state_);
   }
-  dlclose(handle_);
+  close_library(handle_, path_, step_timeout_);
 }
 
 Vec3 ControlLaw::plugin_torque(const marsadcs_control_in& in) {

@@ -37,6 +37,7 @@ sem_t g_stop_sem;  // posted by the handler (sem_post is async-signal-safe), awa
 
 extern "C" void on_stop_signal(int sig) {
   g_stop = sig;
+  supervisor_note_stop(sig);  // the supervisor knows the work took it
   ::sem_post(&g_stop_sem);
 }
 
@@ -200,6 +201,7 @@ std::string quoted_excerpt(std::string_view text, std::size_t max_bytes) {
 }
 
 void register_temporary(const std::string& path) {
+  supervisor_note_temporary(path, true);
   auto* owned = new std::string(path);
   for (auto& t : g_temporaries) {
     std::string* expected = nullptr;
@@ -213,12 +215,14 @@ void forget_temporary(const std::string& path) {
     std::string* p = t.load();
     if (p && *p == path && t.compare_exchange_strong(p, nullptr)) {
       delete p;
-      return;
+      break;
     }
   }
+  supervisor_note_temporary(path, false);
 }
 
 void register_child_group(int pgid) {
+  supervisor_note_child_group(pgid, true);
   for (auto& g : g_child_groups) {
     int expected = 0;
     if (g.compare_exchange_strong(expected, pgid)) return;
@@ -228,8 +232,9 @@ void register_child_group(int pgid) {
 void forget_child_group(int pgid) {
   for (auto& g : g_child_groups) {
     int expected = pgid;
-    if (g.compare_exchange_strong(expected, 0)) return;
+    if (g.compare_exchange_strong(expected, 0)) break;
   }
+  supervisor_note_child_group(pgid, false);
 }
 
 void install_stop_handlers() {

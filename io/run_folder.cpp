@@ -1,5 +1,7 @@
 #include "run_folder.hpp"
 
+#include "engine/process_guard.hpp"
+
 #include <atomic>
 #include <cctype>
 #include <csignal>
@@ -135,7 +137,7 @@ std::string make_temp_dir_beside(const std::string& target) {
   fs::path t = fs::path(target);
   if (t.filename().empty()) t = t.parent_path();  // "out/" -> "out"
   for (int attempt = 0; attempt < 100; ++attempt) {
-    const std::string tmp = t.string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+    const std::string tmp = t.string() + ".tmp-" + std::to_string(owner_pid()) + "-" +
                             std::to_string(counter++);
     // Made as the hidden .TMP, marked, then renamed to TMP: a folder named TMP always holds its
     // marker, so a process killed at any moment never leaves an unmarked TMP the sweep must keep.
@@ -148,7 +150,7 @@ std::string make_temp_dir_beside(const std::string& target) {
       continue;
     }
     std::ofstream marker(fs::path(staged) / kTempMarker, std::ios::binary);
-    marker << temp_marker_text(::getpid(), t.filename().string());
+    marker << temp_marker_text(owner_pid(), t.filename().string());
     marker.close();
     if (!marker) {
       fs::remove_all(staged, ec);
@@ -229,7 +231,7 @@ std::vector<std::string> remove_stale_temp_dirs(const std::string& target) {
     // TARGET.tmp-PID-N, or its hidden stage .TARGET.tmp-PID-N (made, then marked, then renamed).
     const std::string name = e.path().filename().string();
     const pid_t pid = temp_pid(name.starts_with('.') ? name.substr(1) : name, prefix);
-    if (pid <= 0 || pid == ::getpid()) continue;
+    if (pid <= 0 || pid == owner_pid()) continue;
     // Only marsadcs' own: a real folder (not a link, never a file) of this user, holding the
     // marker written when it was made, for this PID and this target.
     struct stat st {};
