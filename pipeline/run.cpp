@@ -161,6 +161,7 @@ CasePlots plot_case(const RunLayout& L, const Scenario& s, Case c, const Traject
   po.torque_limit = s.max_torque;
   po.wheels = s.wheels;
   po.momentum = s.momentum;
+  if (!c.is_free()) po.requirements = s.requirements.run_bounds();
   CasePlots out;
   out.plots = write_plot_files(case_figures(tr.samples, tr.events, po, tr.estimates, tr.wheels), L.path(dir));
   std::vector<std::string> names;

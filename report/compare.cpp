@@ -65,6 +65,9 @@ const std::vector<MetricKind>& metric_kinds() {
       {"switch_modes", "", "the modes of each switch (text: must match)"},
       {"gain", "", "the PD gains K [N m] and P [N m s]"},
       {"drift", "-", "torque-free momentum and energy drift"},
+      {"verdict", "", "requirement verdicts per mode and of the mission (text: must match)"},
+      {"share", "-", "share of a mode's counted time within its accuracy or stability bound, of the mission's in spec"},
+      {"review_settle_s", "s", "worst review settling time after a switch into the mode (enter and stay within both bounds)"},
       {"check", "", "verification check verdicts (text: must match)"},
       {"pass_fraction", "-", "campaign pass fraction and its 95 % lower bound"},
       {"n", "-", "campaign run count"},
@@ -89,6 +92,8 @@ CompareTolerances default_tolerances() {
       {"final_rate_deg_s", {1e-6, 1e-3}},
       {"gain", {0.0, 1e-9}},
       {"drift", {1e-9, 0.0}},               // the check's own limit is 1e-6
+      {"share", {1e-6, 0.0}},               // of a fraction: 1e-6 of the counted time is a few ms of 6500 s
+      {"review_settle_s", {1e-3, 0.0}},     // a whole number of steps: any change is a step
       {"pass_fraction", {0.0, 0.0}},        // one run changing its verdict is a change
       {"n", {0.0, 0.0}},
   };
@@ -211,6 +216,17 @@ std::vector<NamedMetric> run_metrics(const ReportModel& m) {
     out.push_back({"free.momentum_drift", "drift", number(a.conservation.momentum_drift)});
     out.push_back({"free.energy_drift", "drift", number(a.conservation.energy_drift)});
   }
+  // The requirements: per mode its verdict, the two shares and the worst settling; the mission's.
+  for (const ModeVerdict& v : a.verdicts.modes) {
+    const std::string p = std::string("requirements.") + mode_name(v.mode);
+    out.push_back({p + ".verdict", "verdict", text(verdict_name(v.verdict))});
+    if (v.mission.accuracy_fraction) out.push_back({p + ".accuracy_fraction", "share", number(*v.mission.accuracy_fraction)});
+    if (v.mission.stability_fraction) out.push_back({p + ".stability_fraction", "share", number(*v.mission.stability_fraction)});
+    if (v.worst_settle_s) out.push_back({p + ".worst_settle_s", "review_settle_s", number(*v.worst_settle_s)});
+  }
+  out.push_back({"requirements.mission.verdict", "verdict", text(verdict_name(a.verdicts.mission.verdict))});
+  if (a.verdicts.mission.in_spec_fraction)
+    out.push_back({"requirements.mission.in_spec_fraction", "share", number(*a.verdicts.mission.in_spec_fraction)});
   for (const Check& c : a.checks) out.push_back({"check: " + c.name, "check", text(check_status_name(c.status))});
   return out;
 }

@@ -162,11 +162,13 @@ PlotText plot_text(Case c, const std::string& file) {
        "body rate omega_B/N, the three body-axis components [deg/s] vs time"},
       {"sigma_BR.png", "Attitude error &sigma;<sub>B/R</sub> (MRP)",
        "attitude error sigma_B/R, the three MRP components [-] vs time"},
-      {"omega_BR.png", "Rate error &omega;<sub>B/R</sub>",
-       "rate error omega_B/R, the three body-axis components [deg/s] vs time"},
+      {"omega_BR.png", "Rate error &omega;<sub>B/R</sub>, the stability bound in magenta",
+       "rate error omega_B/R, the three body-axis components [deg/s] vs time, with the mode's stability bound "
+       "(+-stability_deg_s) as magenta lines over each window's counted time"},
       {"u.png", "Control torque u<sub>B</sub>", "control torque u_B, the three body-axis components [N m] vs time"},
-      {"pointing_error.png", "Pointing error (principal angle of [BR])",
-       "pointing error 4 atan|sigma_B/R| [deg] vs time, log axis"},
+      {"pointing_error.png", "Pointing error (principal angle of [BR]), the accuracy bound in magenta",
+       "pointing error 4 atan|sigma_B/R| [deg] vs time, log axis, with the mode's accuracy bound (accuracy_deg) as a "
+       "magenta line over each window's counted time"},
       {"summary.png", "Summary of the six panels (click for full size)",
        "six panels vs time: sigma_B/N, omega_B/N, sigma_B/R, omega_B/R, torque u_B and the pointing error"},
       {"knowledge_error.png", "Attitude knowledge error &delta;&theta; per body axis with &plusmn;3&sigma; (star-tracker outages shaded)",
@@ -371,7 +373,7 @@ class Page {
           "acquisitions from the initial tumble, shown in the last column and not part of the verdict (README "
           "\"Pointing requirements per mode\").</p>\n";
     Table t{{"mode", "verdict", "requirement", "pointing error within bound", "rate error within bound",
-             "worst settling after a switch [s]", "mission windows", "why", "acquisition from t = 0 (single-mode case)"}};
+             "worst settling in the mission [s]", "mission windows", "why", "acquisition from t = 0 (single-mode case)"}};
     for (const ModeVerdict& m : v.modes) {
       const ModeBounds& b = m.bounds;
       const std::string req = "&le; " + num(b.accuracy_deg, 2) + " deg, &le; " + num(b.stability_deg_s, 3) +

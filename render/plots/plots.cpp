@@ -124,6 +124,32 @@ void add_torque_limits(Panel& p, const CaseContext& c, const Vec3& limit) {
   }
 }
 
+// A requirement's bound as a magenta step across each mode window's counted time: from the
+// switch plus the mode's settle allowance to the next switch (nothing where the window is shorter).
+void add_requirement(Panel& p, const CaseContext& c, const std::vector<Sample>& samples, const ModeBoundsSet& bounds,
+                     double ModeBounds::*bound, double scale, bool mirrored, const char* label) {
+  bool labelled = false;
+  for (const ModeSpan& span : mode_spans(samples)) {
+    const auto& b = bounds[std::size_t(span.mode)];
+    if (!b || !(span.t0 + b->settle_allowance_s < span.t1)) continue;
+    for (int k = 0; k < (mirrored ? 2 : 1); ++k) {
+      const double sign = k == 0 ? 1.0 : -1.0;
+      Series s;
+      if (!labelled) {
+        char text[96];
+        std::snprintf(text, sizeof text, "%s (after the %g s allowance)", label, b->settle_allowance_s);
+        s.label = text;
+        labelled = true;
+      }
+      s.color = {150, 0, 120, 255};  // apart from the three axes' red, green and blue
+      s.width = 1.5f;
+      s.x = {c.ta.at(span.t0 + b->settle_allowance_s), c.ta.at(span.t1)};
+      s.y = {sign * (*b.*bound) * scale, sign * (*b.*bound) * scale};
+      p.series.push_back(std::move(s));
+    }
+  }
+}
+
 Panel pointing_error_panel(const CaseContext& c, const std::vector<Sample>& samples) {
   Panel p = time_panel(c, "Pointing error \u03a6", "\u03a6 [deg]");
   p.y.scale = ScaleKind::log10;
@@ -445,9 +471,15 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   panels.push_back({"omega_BN.png", vector_panel(c, samples, &Sample::omega_BN_B, deg, "Angular velocity \u03c9_{B/N}", "\u03c9_{B/N} [deg/s]", "\u03c9")});
   panels.push_back({"sigma_BR.png", vector_panel(c, samples, &Sample::sigma_BR, 1.0, "Attitude error \u03c3_{B/R}", "\u03c3_{B/R} [-]", "\u03c3")});
   panels.push_back({"omega_BR.png", vector_panel(c, samples, &Sample::omega_BR_B, deg, "Rate error \u03c9_{B/R}", "\u03c9_{B/R} [deg/s]", "\u03c9")});
+  if (opt.requirements)
+    add_requirement(panels.back().panel, c, samples, *opt.requirements, &ModeBounds::stability_deg_s, 1.0, true,
+                    "requirement |\u03c9_{B/R}| \u2264 bound");
   panels.push_back({"u.png", vector_panel(c, samples, &Sample::u_B, 1.0, "Control torque u", "u [N m]", "u")});
   if (opt.torque_limit) add_torque_limits(panels.back().panel, c, *opt.torque_limit);
   panels.push_back({"pointing_error.png", pointing_error_panel(c, samples)});
+  if (opt.requirements)
+    add_requirement(panels.back().panel, c, samples, *opt.requirements, &ModeBounds::accuracy_deg, 1.0, false,
+                    "requirement \u03a6 \u2264 bound");
 
   std::vector<NamedFigure> out;
   const TimeScale time{c.ta.offset, c.ta.per_second};

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/estimation/navigation.hpp"
+#include "engine/requirements.hpp"
 #include "engine/simulate.hpp"
 #include "io/frame_size.hpp"
 #include "render/plots/plot_model.hpp"
@@ -26,6 +27,10 @@ struct PlotOptions {
   std::optional<Vec3> torque_limit;  // [N m] per axis ([actuators] max_torque): grey lines at +-limit on u
   std::optional<Wheels> wheels;      // [wheels]: their limits on the wheel plots
   std::optional<MomentumUnloading> momentum;  // [momentum]: its thresholds on the momentum plot
+  /// The run's requirements per mode (Requirements::run_bounds): each mode window's accuracy bound
+  /// on pointing_error.png and +-stability bound on omega_BR.png, drawn over the window's counted
+  /// time (from the settle allowance on). Unset (plot, the goldens): no requirement lines.
+  std::optional<ModeBoundsSet> requirements;
 };
 
 /// Writes every plot PNG of one case into out_dir (created when missing), with stable names:
