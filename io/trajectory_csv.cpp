@@ -155,49 +155,74 @@ std::string format_double(double v) {
 
 namespace {
 
-void write_rows(std::ostream& out, const std::vector<Sample>& samples, const std::vector<WheelSample>* wheel_rows,
-                const std::vector<EstimateSample>* estimate_rows, bool saturated_column) {
+// The column table of a trajectory (samples, and wheel and estimate rows when not null and not
+// empty), with the writer's checks of the rows.
+std::vector<TrajectoryColumn> columns_of(const std::vector<Sample>& samples, const std::vector<WheelSample>* wheel_rows,
+                                         const std::vector<EstimateSample>* estimate_rows, bool saturated_column) {
+  using Kind = TrajectoryColumn::Kind;
   const int wheels = wheel_rows && !wheel_rows->empty() ? int(wheel_rows->front().Omega.size()) : 0;
   const bool estimates = estimate_rows && !estimate_rows->empty();
   for (size_t rows : {wheels > 0 ? wheel_rows->size() : samples.size(), estimates ? estimate_rows->size() : samples.size()})
     if (rows != samples.size())
       throw SimulationError("the trajectory has " + std::to_string(rows) + " wheel or estimate rows for " +
                             std::to_string(samples.size()) + " samples");
-  out << trajectory_csv_header(saturated_column, wheels, estimates) << "\n";
-  const std::vector<std::string> wheel_names = wheel_columns(wheels);
-  const std::vector<std::string> estimate_names = estimate_columns();
-  std::string line;
-  for (size_t k = 0; k < samples.size(); ++k) {
-    const Sample& s = samples[k];
-    line.clear();
-    append_double(line, s.t);
-    line += ',';
-    line += mode_name(s.mode);
-    int c = 0;
-    for (auto field : kFields)
+  for (size_t k = 0; k < (wheels > 0 ? samples.size() : 0); ++k)
+    if ((*wheel_rows)[k].Omega.size() != wheels || (*wheel_rows)[k].u_s.size() != wheels)
+      throw SimulationError("the trajectory has no speeds of " + std::to_string(wheels) + " wheels at t = " +
+                            format_double(samples[k].t) + " s");
+  const Sample* first = samples.empty() ? nullptr : &samples.front();
+  std::vector<TrajectoryColumn> cols;
+  cols.push_back({"t", Kind::number, [&samples](size_t k) { return samples[k].t; }, first ? &first->t : nullptr});
+  cols.push_back({"mode", Kind::mode, [&samples](size_t k) { return double(int(samples[k].mode)); }});
+  for (int c = 0; c < 7; ++c)
+    for (int i = 0; i < 3; ++i)
+      cols.push_back({std::string(kVectors[c]) + "_" + std::to_string(i + 1), Kind::number,
+                      [&samples, f = kFields[c], i](size_t k) { return (samples[k].*f)[i]; },
+                      first ? &(first->*kFields[c])[i] : nullptr});
+  if (saturated_column || wheels > 0)
+    cols.push_back({kSaturated, Kind::flag, [&samples](size_t k) { return samples[k].saturated ? 1.0 : 0.0; }});
+  if (wheels > 0) {
+    const std::vector<std::string> names = wheel_columns(wheels);
+    const auto& w = *wheel_rows;
+    for (int i = 0; i < wheels; ++i)
+      cols.push_back({names[size_t(i)], Kind::number, [&w, i](size_t k) { return w[k].Omega[i] / kRadPerSecPerRpm; }});
+    for (int i = 0; i < wheels; ++i)
+      cols.push_back({names[size_t(wheels + i)], Kind::number, [&w, i](size_t k) { return w[k].u_s[i]; }});
+    for (int i = 0; i < 3; ++i)
+      cols.push_back({names[size_t(2 * wheels + i)], Kind::number, [&w, i](size_t k) { return w[k].h_B[i]; }});
+    cols.push_back({kUnloading, Kind::flag, [&w](size_t k) { return w[k].unloading ? 1.0 : 0.0; }});
+  }
+  if (estimates) {
+    const std::vector<std::string> names = estimate_columns();
+    const auto& e = *estimate_rows;
+    size_t c = 0;
+    for (const EstimateColumn& col : kEstimateColumns)
       for (int i = 0; i < 3; ++i, ++c)
-        append_cell(line, (s.*field)[i], s.t, [&] { return std::string(kVectors[c / 3]) + "_" + std::to_string(i + 1); });
-    if (saturated_column || wheels > 0) line += s.saturated ? ",1" : ",0";
-    if (wheels > 0) {
-      const WheelSample& w = (*wheel_rows)[k];
-      if (w.Omega.size() != wheels || w.u_s.size() != wheels)
-        throw SimulationError("the trajectory has no speeds of " + std::to_string(wheels) + " wheels at t = " +
-                              format_double(s.t) + " s");
-      for (int i = 0; i < wheels; ++i)
-        append_cell(line, w.Omega[i] / kRadPerSecPerRpm, s.t, [&] { return wheel_names[i]; });
-      for (int i = 0; i < wheels; ++i) append_cell(line, w.u_s[i], s.t, [&] { return wheel_names[wheels + i]; });
-      for (int i = 0; i < 3; ++i) append_cell(line, w.h_B[i], s.t, [&] { return wheel_names[2 * wheels + i]; });
-      line += w.unloading ? ",1" : ",0";
-    }
-    if (estimates) {
-      const EstimateSample& e = (*estimate_rows)[k];
-      int c = 0;
-      for (const EstimateColumn& col : kEstimateColumns)
-        for (int i = 0; i < 3; ++i, ++c)
-          append_cell(line, (e.*col.field)[i] * col.to_file, s.t, [&] { return estimate_names[size_t(c)]; });
-      append_cell(line, e.knowledge_B.norm() / kDeg, s.t, [] { return std::string(kKnowledgeAngle); });
-      append_cell(line, e.nees, s.t, [] { return std::string(kNees); });
-      line += e.star_tracker ? ",1" : ",0";
+        cols.push_back({names[c], Kind::number, [&e, f = col.field, to = col.to_file, i](size_t k) { return (e[k].*f)[i] * to; }});
+    cols.push_back({kKnowledgeAngle, Kind::number, [&e](size_t k) { return e[k].knowledge_B.norm() / kDeg; }});
+    cols.push_back({kNees, Kind::number, [&e](size_t k) { return e[k].nees; }});
+    cols.push_back({kStarTracker, Kind::flag, [&e](size_t k) { return e[k].star_tracker ? 1.0 : 0.0; }});
+  }
+  return cols;
+}
+
+void write_rows(std::ostream& out, const std::vector<Sample>& samples, const std::vector<WheelSample>* wheel_rows,
+                const std::vector<EstimateSample>* estimate_rows, bool saturated_column) {
+  const std::vector<TrajectoryColumn> cols = columns_of(samples, wheel_rows, estimate_rows, saturated_column);
+  std::string line;
+  for (const TrajectoryColumn& c : cols) line += (line.empty() ? "" : ",") + c.name;
+  out << line << "\n";
+  for (size_t k = 0; k < samples.size(); ++k) {
+    line.clear();
+    append_double(line, samples[k].t);
+    for (size_t j = 1; j < cols.size(); ++j) {
+      const TrajectoryColumn& c = cols[j];
+      const double v = c.value(k);
+      switch (c.kind) {
+        case TrajectoryColumn::Kind::number: append_cell(line, v, samples[k].t, [&] { return c.name; }); break;
+        case TrajectoryColumn::Kind::mode: line += ','; line += mode_name(Mode(int(v))); break;
+        case TrajectoryColumn::Kind::flag: line += v != 0.0 ? ",1" : ",0"; break;
+      }
     }
     line += '\n';
     out << line;
@@ -212,6 +237,10 @@ void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples,
 
 void write_trajectory_csv(std::ostream& out, const Trajectory& tr, bool saturated_column) {
   write_rows(out, tr.samples, &tr.wheels, &tr.estimates, saturated_column);
+}
+
+std::vector<TrajectoryColumn> trajectory_columns(const Trajectory& tr, bool saturated_column) {
+  return columns_of(tr.samples, &tr.wheels, &tr.estimates, saturated_column);
 }
 
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events) {
@@ -229,12 +258,8 @@ std::vector<UnloadingPhase> unloading_phases(const std::vector<Sample>& samples,
   return out;
 }
 
-void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events,
-                      const std::vector<UnloadingPhase>& phases) {
-  out << "t_located_s,t_step_s,from,to\n";
-  auto row = [&](double t_located, double t_step, const char* from, const char* to) {
-    out << format_double(t_located) << "," << format_double(t_step) << "," << from << "," << to << "\n";
-  };
+std::vector<EventRow> events_csv_rows(const std::vector<SwitchEvent>& events, const std::vector<UnloadingPhase>& phases) {
+  std::vector<EventRow> rows;
   // The unloading rows (time, start?) in time order, merged with the switches.
   std::vector<std::pair<double, bool>> marks;
   for (const UnloadingPhase& p : phases) {
@@ -244,14 +269,22 @@ void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events,
   size_t m = 0;
   auto marks_until = [&](double t) {
     for (; m < marks.size() && marks[m].first < t; ++m)
-      marks[m].second ? row(marks[m].first, marks[m].first, kWheelsPhase, kUnloadingPhase)
-                      : row(marks[m].first, marks[m].first, kUnloadingPhase, kWheelsPhase);
+      marks[m].second ? rows.push_back({marks[m].first, marks[m].first, kWheelsPhase, kUnloadingPhase})
+                      : rows.push_back({marks[m].first, marks[m].first, kUnloadingPhase, kWheelsPhase});
   };
   for (const auto& e : events) {
     marks_until(e.t_located);
-    row(e.t_located, e.t_step, mode_name(e.from), mode_name(e.to));
+    rows.push_back({e.t_located, e.t_step, mode_name(e.from), mode_name(e.to)});
   }
   marks_until(HUGE_VAL);
+  return rows;
+}
+
+void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events,
+                      const std::vector<UnloadingPhase>& phases) {
+  out << "t_located_s,t_step_s,from,to\n";
+  for (const EventRow& r : events_csv_rows(events, phases))
+    out << format_double(r.t_located) << "," << format_double(r.t_step) << "," << r.from << "," << r.to << "\n";
 }
 
 Trajectory parse_trajectory(const std::string& text, const std::string& source) {

@@ -5,6 +5,7 @@
 /// Switch events file (mission): header t_located_s,t_step_s,from,to; with [momentum] also the
 /// unloading phases (see write_events_csv).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -28,6 +29,24 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& tr, bool saturate
 /// The samples alone (no wheel columns).
 void write_trajectory_csv(std::ostream& out, const std::vector<Sample>& samples, bool saturated_column = false);
 
+/// One column of the trajectory CSV as the writer fills it: the one table behind its rows and
+/// the Python module's columns (names as in trajectory_csv_header).
+struct TrajectoryColumn {
+  enum class Kind { number, mode, flag };  // a number; the mode's name; 0 or 1
+  std::string name;
+  Kind kind = Kind::number;
+  /// Row k in the file's units (mode: the Mode as a number; flag: 0 or 1).
+  std::function<double(std::size_t k)> value;
+  /// A Sample member written unscaled: its address in sample 0 (row k lies k * sizeof(Sample)
+  /// bytes further; a view needs no copy); else null.
+  const double* sample_member = nullptr;
+};
+
+/// The columns write_trajectory_csv(out, tr, saturated_column) writes, in its order; they refer
+/// to tr, which must outlive them. SimulationError when the wheel or estimate rows do not match
+/// the samples (the writer's checks).
+std::vector<TrajectoryColumn> trajectory_columns(const Trajectory& tr, bool saturated_column = false);
+
 /// Whether the writer adds the `saturated` column for a scenario.
 inline bool csv_saturated_column(const Scenario& s) { return s.max_torque.has_value() || s.wheels.has_value(); }
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events);
@@ -49,6 +68,15 @@ struct UnloadingPhase {
 /// time order; empty without wheels.
 std::vector<UnloadingPhase> unloading_phases(const std::vector<Sample>& samples, const std::vector<WheelSample>& wheels);
 inline std::vector<UnloadingPhase> unloading_phases(const Trajectory& tr) { return unloading_phases(tr.samples, tr.wheels); }
+
+/// One row of the events file.
+struct EventRow {
+  double t_located, t_step;  // [s]
+  const char* from;
+  const char* to;
+};
+/// The rows write_events_csv(out, events, phases) writes after its header, in its order.
+std::vector<EventRow> events_csv_rows(const std::vector<SwitchEvent>& events, const std::vector<UnloadingPhase>& phases);
 
 /// The events file with unloading phases: the switch rows and, for each phase, a start row
 /// `t,t,wheels,unloading` and a stop row `t,t,unloading,wheels` (t_located_s = t_step_s = the
