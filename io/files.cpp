@@ -251,6 +251,9 @@ void throw_if_stopped() {
   if (g_stop) throw Interrupted(g_stop);
 }
 
+void raise_stop_flag(int sig) { g_stop = sig; }
+void lower_stop_flag() { g_stop = 0; }
+
 void write_all_atomically(const std::vector<std::pair<std::string, FileWriter>>& files) {
   std::vector<std::string> temps;
   // Every temporary is renamed or removed on the way out of here: none stays registered.

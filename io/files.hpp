@@ -34,6 +34,11 @@ void register_child_group(int pgid);
 void forget_child_group(int pgid);
 /// Throws Interrupted when the stop flag is up.
 void throw_if_stopped();
+/// Raises the stop flag as SIGINT / SIGTERM do, from ordinary code and without the watchdog, for
+/// a host that takes the signal itself (the Python module on KeyboardInterrupt); lower it once
+/// the interrupted work has wound down.
+void raise_stop_flag(int sig);
+void lower_stop_flag();
 
 /// A piece of a user's file for an error message: at most max_bytes of it, bytes outside
 /// printable ASCII as \xHH (an invisible character shows where it is, an escape sequence never
