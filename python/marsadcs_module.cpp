@@ -1,15 +1,22 @@
 // The marsadcs Python module: a thin layer over the C++ libraries (README "Python"). Scenarios
 // go through the scenario reader (same checks, same messages), simulations through the engine,
-// numbers through analysis/ and mc/, pixels through render/. An InputError becomes a ValueError
-// with the same text, any other failure a RuntimeError; an exception raised by a Python control
+// numbers through analysis/ and mc/, pixels through render/, output folders through the command
+// line's checks (io/run_folder.hpp). An InputError becomes a ValueError with the same text, a
+// missing input file a FileNotFoundError, an argument of the wrong type a TypeError (no bool,
+// str or float silently taken for a number or a flag), Ctrl-C during a long call a
+// KeyboardInterrupt, any other failure a RuntimeError; an exception raised by a Python control
 // law passes through unchanged (with its traceback).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <csignal>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -21,6 +28,8 @@
 #include "analysis/metrics.hpp"
 #include "engine/simulate.hpp"
 #include "io/build_info.hpp"
+#include "io/files.hpp"
+#include "io/run_folder.hpp"
 #include "io/scenario_table.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
@@ -36,7 +45,125 @@
 namespace py = pybind11;
 using namespace marsadcs;
 
+// ---------------------------------------------------------------------------------------------
+// Strict arguments: Strict<double> takes a float or an int (NumPy's too), Strict<int> (any
+// integer type) an int, Strict<std::string> a str, Path a str or os.PathLike; a bool (True is an
+// int in Python), a str for a number, a float for a count or bytes for a str is a TypeError
+// (pybind11's "incompatible function arguments") instead of a silent conversion. Flags use
+// py::arg().noconvert() (True or False only).
+
+template <class T>
+struct Strict {
+  T value{};
+  operator const T&() const { return value; }
+};
+struct Path {
+  std::string value;
+  operator const std::string&() const { return value; }
+};
+
+namespace pybind11::detail {
+
+inline bool is_bool_like(handle src) {
+  if (PyBool_Check(src.ptr())) return true;
+  const std::string type = str(handle(reinterpret_cast<PyObject*>(Py_TYPE(src.ptr()))).attr("__name__"));
+  return type == "bool_" || type == "bool";  // numpy.bool_ (numpy.bool in NumPy 2)
+}
+
+template <class T>
+struct type_caster<Strict<T>> {
+  PYBIND11_TYPE_CASTER(Strict<T>, const_name<std::is_floating_point_v<T>>(
+                                      const_name("float"), const_name<std::is_integral_v<T>>("int", "str")));
+  bool load(handle src, bool) {
+    if (!src) return false;
+    if constexpr (std::is_same_v<T, std::string>) {
+      if (!PyUnicode_Check(src.ptr())) return false;
+    } else {
+      if (is_bool_like(src) || PyUnicode_Check(src.ptr()) || PyBytes_Check(src.ptr())) return false;
+    }
+    // A float converts from an int (and NumPy's scalars); an integer loads without conversion
+    // from an int or what __index__ makes an int (NumPy's integers), never from a float.
+    object index;
+    if constexpr (std::is_integral_v<T>) {
+      if (!PyLong_Check(src.ptr())) {
+        if (!PyIndex_Check(src.ptr())) return false;
+        index = reinterpret_steal<object>(PyNumber_Index(src.ptr()));
+        if (!index) {
+          PyErr_Clear();
+          return false;
+        }
+        src = index;
+      }
+    }
+    make_caster<T> inner;
+    if (!inner.load(src, std::is_floating_point_v<T>)) return false;
+    value.value = cast_op<T>(std::move(inner));
+    return true;
+  }
+  static handle cast(const Strict<T>& v, return_value_policy policy, handle parent) {
+    return make_caster<T>::cast(v.value, policy, parent);
+  }
+};
+
+template <>
+struct type_caster<Path> {
+  PYBIND11_TYPE_CASTER(Path, const_name("Union[str, os.PathLike]"));
+  bool load(handle src, bool) {
+    if (!src || PyBytes_Check(src.ptr())) return false;
+    object fspath = reinterpret_steal<object>(PyOS_FSPath(src.ptr()));
+    if (!fspath) {
+      PyErr_Clear();
+      return false;
+    }
+    if (!PyUnicode_Check(fspath.ptr())) return false;
+    value.value = fspath.cast<std::string>();
+    return true;
+  }
+  static handle cast(const Path& p, return_value_policy, handle) { return str(p.value).release(); }
+};
+
+}  // namespace pybind11::detail
+
 namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Input files and Ctrl-C
+
+// FileNotFoundError (errno ENOENT, filename path) when nothing is at path; anything else wrong
+// with it (a folder, unreadable, too big) is left to the reader's own message.
+void require_input_file(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (std::filesystem::status(path, ec).type() != std::filesystem::file_type::not_found) return;
+  PyErr_SetObject(PyExc_FileNotFoundError,
+                  py::make_tuple(ENOENT, std::string(what) + " not found", path).ptr());
+  throw py::error_already_set();
+}
+
+// Thrown out of a long call when a Python signal handler raised (KeyboardInterrupt for Ctrl-C):
+// the exception is set in this thread's Python state; the caller, holding the GIL again,
+// throws py::error_already_set.
+struct PythonSignalRaised {};
+
+// Runs Python's signal handlers (Python's own C handler only notes a signal; its handler, which
+// raises KeyboardInterrupt, runs here) at most every 50 ms, taking the GIL for it. Cheap enough
+// to call once per simulation step.
+class SignalPoll {
+ public:
+  // True when a handler raised (the error is then set).
+  bool raised() {
+    if (++calls_ % 256 != 0 || std::chrono::steady_clock::now() - last_ < std::chrono::milliseconds(50)) return false;
+    return raised_now();
+  }
+  bool raised_now() {
+    last_ = std::chrono::steady_clock::now();
+    py::gil_scoped_acquire gil;
+    return PyErr_CheckSignals() != 0;
+  }
+
+ private:
+  unsigned calls_ = 0;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 // ---------------------------------------------------------------------------------------------
 // Scenario: the engine's Scenario plus its TOML form (every key, the scenario file's units),
@@ -212,43 +339,24 @@ struct PyTrajectory {
   std::shared_ptr<PyScenario> scenario;  // a snapshot of the scenario it was simulated with
   Case kase;
   Trajectory tr;
+  std::vector<TrajectoryColumn> columns;  // the CSV writer's table for tr (refers to tr)
+  std::vector<EventRow> events;           // the events CSV's rows: switches and unloading phases
+
+  PyTrajectory(std::shared_ptr<PyScenario> sc, Case c, Trajectory t)
+      : scenario(std::move(sc)), kase(c), tr(std::move(t)),
+        columns(trajectory_columns(tr, csv_saturated_column(scenario->s))),
+        events(events_csv_rows(tr.events, unloading_phases(tr))) {}
+  PyTrajectory(const PyTrajectory&) = delete;  // columns point into tr
+  PyTrajectory& operator=(const PyTrajectory&) = delete;
+
+  const TrajectoryColumn* column(const std::string& name) const {
+    for (const auto& c : columns)
+      if (c.name == name) return &c;
+    return nullptr;
+  }
 };
 
-// One CSV column: the vector member and component, or t.
-struct Column {
-  std::string name;
-  Vec3 Sample::*field = nullptr;  // null: t
-  int component = 0;
-};
-
-const std::vector<Column>& numeric_columns() {
-  static const std::vector<Column> cols = [] {
-    static const std::pair<const char*, Vec3 Sample::*> vectors[] = {
-        {"sigma_BN", &Sample::sigma_BN}, {"omega_BN_B", &Sample::omega_BN_B}, {"sigma_BR", &Sample::sigma_BR},
-        {"omega_BR_B", &Sample::omega_BR_B}, {"u_B", &Sample::u_B}, {"r_LMO_N", &Sample::r_LMO_N},
-        {"r_GMO_N", &Sample::r_GMO_N}};
-    std::vector<Column> out{{"t", nullptr, 0}};
-    for (const auto& [name, field] : vectors)
-      for (int i = 0; i < 3; ++i) out.push_back({std::string(name) + "_" + std::to_string(i + 1), field, i});
-    return out;
-  }();
-  return cols;
-}
-
-py::array column_view(const py::object& self, const Column& c) {
-  const auto& tr = self.cast<const PyTrajectory&>().tr;
-  const Sample& first = tr.samples.front();
-  const double* p = c.field ? &(first.*c.field)[c.component] : &first.t;
-  py::array a(py::dtype::of<double>(), {py::ssize_t(tr.samples.size())}, {py::ssize_t(sizeof(Sample))}, p, self);
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return a;
-}
-
-py::array vector_view(const py::object& self, Vec3 Sample::*field) {
-  const auto& tr = self.cast<const PyTrajectory&>().tr;
-  const double* p = &(tr.samples.front().*field)[0];
-  py::array a(py::dtype::of<double>(), {py::ssize_t(tr.samples.size()), py::ssize_t(3)},
-              {py::ssize_t(sizeof(Sample)), py::ssize_t(sizeof(double))}, p, self);
+py::array read_only(py::array a) {
   py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
   return a;
 }
@@ -268,14 +376,44 @@ py::array mode_column(const std::vector<Sample>& samples) {
 }
 
 template <class T, class F>
-py::array_t<T> gather(const std::vector<Sample>& samples, F&& f) {
-  py::array_t<T> a(py::ssize_t(samples.size()));
+py::array_t<T> gather(std::size_t n, F&& f) {
+  py::array_t<T> a(static_cast<py::ssize_t>(n));
   T* out = a.mutable_data();
-  for (std::size_t k = 0; k < samples.size(); ++k) out[k] = f(samples[k]);
+  for (std::size_t k = 0; k < n; ++k) out[k] = f(k);
   return a;
 }
 
-bool has_saturated_column(const PyTrajectory& t) { return t.scenario->s.max_torque.has_value(); }
+// One CSV column as NumPy: a read-only view of the samples for a Sample member written as it is
+// (keeping the trajectory alive), else filled from the writer's cells (the file's units).
+py::array column_array(const py::object& self, const TrajectoryColumn& c) {
+  const auto& t = self.cast<const PyTrajectory&>();
+  const std::size_t n = t.tr.samples.size();
+  if (c.sample_member)
+    return read_only(py::array(py::dtype::of<double>(), {py::ssize_t(n)}, {py::ssize_t(sizeof(Sample))},
+                               c.sample_member, self));
+  switch (c.kind) {
+    case TrajectoryColumn::Kind::mode: return mode_column(t.tr.samples);
+    case TrajectoryColumn::Kind::flag: return gather<bool>(n, [&](std::size_t k) { return c.value(k) != 0.0; });
+    case TrajectoryColumn::Kind::number: break;
+  }
+  return gather<double>(n, c.value);
+}
+
+// The sample vectors as N x 3 views, and their names.
+const std::vector<std::pair<const char*, Vec3 Sample::*>>& sample_vectors() {
+  static const std::vector<std::pair<const char*, Vec3 Sample::*>> v = {
+      {"sigma_BN", &Sample::sigma_BN}, {"omega_BN_B", &Sample::omega_BN_B}, {"sigma_BR", &Sample::sigma_BR},
+      {"omega_BR_B", &Sample::omega_BR_B}, {"u_B", &Sample::u_B}, {"r_LMO_N", &Sample::r_LMO_N},
+      {"r_GMO_N", &Sample::r_GMO_N}};
+  return v;
+}
+
+py::array vector_view(const py::object& self, Vec3 Sample::*field) {
+  const auto& tr = self.cast<const PyTrajectory&>().tr;
+  const double* p = &(tr.samples.front().*field)[0];
+  return read_only(py::array(py::dtype::of<double>(), {py::ssize_t(tr.samples.size()), py::ssize_t(3)},
+                             {py::ssize_t(sizeof(Sample)), py::ssize_t(sizeof(double))}, p, self));
+}
 
 // The estimator's rows as a dict of read-only views (N x 3 over EstimateSample's vectors, engine
 // units: rad, rad/s) and copies (nees, star_tracker); None without an estimator.
@@ -287,43 +425,27 @@ py::object estimates_dict(const py::object& self) {
       {"sigma_BN_hat", &EstimateSample::sigma_BN_hat}, {"omega_meas_B", &EstimateSample::omega_meas_B},
       {"bias_hat", &EstimateSample::bias_hat},         {"bias", &EstimateSample::bias},
       {"att_3sigma", &EstimateSample::sigma3},         {"knowledge_B", &EstimateSample::knowledge_B}};
-  for (const auto& [name, field] : vectors) {
-    py::array a(py::dtype::of<double>(), {py::ssize_t(rows.size()), py::ssize_t(3)},
-                {py::ssize_t(sizeof(EstimateSample)), py::ssize_t(sizeof(double))}, &(rows.front().*field)[0], self);
-    py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-    d[name] = a;
-  }
-  py::array_t<double> nees(py::ssize_t(rows.size()));
-  py::array_t<bool> seen(py::ssize_t(rows.size()));
-  for (std::size_t k = 0; k < rows.size(); ++k) nees.mutable_data()[k] = rows[k].nees, seen.mutable_data()[k] = rows[k].star_tracker;
-  d["nees"] = nees;
-  d["star_tracker"] = seen;
+  for (const auto& [name, field] : vectors)
+    d[name] = read_only(py::array(py::dtype::of<double>(), {py::ssize_t(rows.size()), py::ssize_t(3)},
+                                  {py::ssize_t(sizeof(EstimateSample)), py::ssize_t(sizeof(double))},
+                                  &(rows.front().*field)[0], self));
+  d["nees"] = gather<double>(rows.size(), [&](std::size_t k) { return rows[k].nees; });
+  d["star_tracker"] = gather<bool>(rows.size(), [&](std::size_t k) { return rows[k].star_tracker; });
   return d;
 }
 
 py::dict trajectory_dict(const py::object& self) {
-  const auto& t = self.cast<const PyTrajectory&>();
   py::dict d;
-  d["t"] = column_view(self, numeric_columns()[0]);
-  d["mode"] = mode_column(t.tr.samples);
-  for (std::size_t i = 1; i < numeric_columns().size(); ++i)
-    d[py::str(numeric_columns()[i].name)] = column_view(self, numeric_columns()[i]);
-  if (has_saturated_column(t))
-    d["saturated"] = gather<bool>(t.tr.samples, [](const Sample& s) { return s.saturated; });
+  for (const TrajectoryColumn& c : self.cast<const PyTrajectory&>().columns) d[py::str(c.name)] = column_array(self, c);
   return d;
 }
 
-// A switch with the events CSV's column names.
-py::dict event_dict(const SwitchEvent& e) {
-  return py::dict(py::arg("t_located_s") = e.t_located, py::arg("t_step_s") = e.t_step,
-                  py::arg("from") = mode_name(e.from), py::arg("to") = mode_name(e.to));
+// An events CSV row (or a switch) with the events CSV's column names.
+py::dict event_dict(double t_located, double t_step, const char* from, const char* to) {
+  return py::dict(py::arg("t_located_s") = t_located, py::arg("t_step_s") = t_step, py::arg("from") = from,
+                  py::arg("to") = to);
 }
-
-py::list events_list(const std::vector<SwitchEvent>& events) {
-  py::list out;
-  for (const auto& e : events) out.append(event_dict(e));
-  return out;
-}
+py::dict event_dict(const SwitchEvent& e) { return event_dict(e.t_located, e.t_step, mode_name(e.from), mode_name(e.to)); }
 
 // ---------------------------------------------------------------------------------------------
 // The control-law input: the plug-in ABI's marsadcs_control_in, field by field (a new ABI field
@@ -426,6 +548,11 @@ std::function<int(const marsadcs_control_in&, double*)> python_law(py::object f)
 
 Case case_arg(const std::string& name) { return case_from_name(name); }
 
+template <class T>
+std::optional<T> strict_opt(const std::optional<Strict<T>>& v) {
+  return v ? std::optional<T>(v->value) : std::nullopt;
+}
+
 // simulate's dt and duration: the CLI's --dt and --duration.
 Scenario with_overrides(Scenario s, Case c, std::optional<double> dt, std::optional<double> duration) {
   if (dt) {
@@ -440,25 +567,51 @@ Scenario with_overrides(Scenario s, Case c, std::optional<double> dt, std::optio
   return s;
 }
 
-std::shared_ptr<PyTrajectory> simulate_py(const PyScenario& sc, const std::string& case_name_,
-                                          std::optional<double> dt, std::optional<double> duration,
+// The engine's simulate() (its collector over simulate_each_log: the engine has no per-step
+// hook) with Python's signal handlers polled between steps: Ctrl-C stops a long run (with the
+// GIL released unless control, a Python law, needs it) within ~50 ms.
+Trajectory simulate_polling_signals(const Scenario& s, Case c) {
+  Trajectory tr;
+  tr.gains = scenario_gains(s);
+  if (const double T = case_duration(s, c); std::isfinite(T) && s.dt > 0.0) {
+    tr.samples.reserve(static_cast<std::size_t>(T / s.dt) + 2);
+    if (s.wheels) tr.wheels.reserve(tr.samples.capacity());
+    if (s.has_estimator()) tr.estimates.reserve(tr.samples.capacity());
+  }
+  SignalPoll poll;
+  simulate_each_log(s, c, std::nullopt,
+                    [&](const StepLog& log) {
+                      tr.samples.push_back(log.sample);
+                      if (log.wheels) tr.wheels.push_back(*log.wheels);
+                      if (log.estimate) tr.estimates.push_back(*log.estimate);
+                      if (poll.raised()) throw PythonSignalRaised{};
+                    },
+                    c.mission ? &tr.events : nullptr);
+  return tr;
+}
+
+std::shared_ptr<PyTrajectory> simulate_py(const PyScenario& sc, const Strict<std::string>& case_name_,
+                                          std::optional<Strict<double>> dt, std::optional<Strict<double>> duration,
                                           py::object control) {
   const Case c = case_arg(case_name_);
-  Scenario s = with_overrides(sc.s, c, dt, duration);
-  auto out = std::make_shared<PyTrajectory>();
-  out->scenario = std::make_shared<PyScenario>(s, sc.source, sc.campaign);
-  out->kase = c;
-  if (!control.is_none()) {
-    if (!PyCallable_Check(control.ptr())) throw py::type_error("control: must be a callable taking the step's input");
-    Scenario with_law = s;
-    with_law.plugin.path = "(Python control law)";
-    with_law.plugin.function = python_law(control);
-    out->tr = simulate(with_law, c);  // the callable needs the GIL: kept
-  } else {
-    py::gil_scoped_release release;
-    out->tr = simulate(s, c);
+  Scenario s = with_overrides(sc.s, c, strict_opt(dt), strict_opt(duration));
+  auto snapshot = std::make_shared<PyScenario>(s, sc.source, sc.campaign);
+  Trajectory tr;
+  try {
+    if (!control.is_none()) {
+      if (!PyCallable_Check(control.ptr())) throw py::type_error("control: must be a callable taking the step's input");
+      Scenario with_law = s;
+      with_law.plugin.path = "(Python control law)";
+      with_law.plugin.function = python_law(control);
+      tr = simulate_polling_signals(with_law, c);  // the callable needs the GIL: kept
+    } else {
+      py::gil_scoped_release release;
+      tr = simulate_polling_signals(s, c);
+    }
+  } catch (const PythonSignalRaised&) {
+    throw py::error_already_set();
   }
-  return out;
+  return std::make_shared<PyTrajectory>(std::move(snapshot), c, std::move(tr));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -536,8 +689,31 @@ struct PyCampaignResult {
   std::vector<RunRow> rows;
 };
 
-std::shared_ptr<PyCampaignResult> mc_py(const py::object& what, const std::string& case_name_,
-                                        std::optional<long> runs, std::optional<std::uint64_t> seed, int jobs) {
+// The runs of a batch, interruptible: Python's signal handlers are polled from run_batch's
+// progress (twice a second); when one raised, the stop flag the command line's Ctrl-C raises
+// stops the threads between runs, and the Python exception (KeyboardInterrupt) propagates.
+std::vector<RunRow> run_batch_polling_signals(const RunBatch& batch) {
+  SignalPoll poll;
+  bool raised = false;
+  std::vector<RunRow> rows;
+  {
+    py::gil_scoped_release release;
+    try {
+      rows = run_batch(batch, [&](long, long) {
+               if (!raised && poll.raised_now()) raised = true, raise_stop_flag(SIGINT);
+             }).rows;
+    } catch (const Interrupted&) {
+      if (!raised) throw;
+    }
+    if (raised) lower_stop_flag();
+  }
+  if (raised) throw py::error_already_set();
+  return rows;
+}
+
+std::shared_ptr<PyCampaignResult> mc_py(const py::object& what, const Strict<std::string>& case_name_,
+                                        std::optional<Strict<long>> runs, std::optional<Strict<std::uint64_t>> seed,
+                                        const Strict<int>& jobs) {
   const Case c = case_arg(case_name_);
   auto campaign = std::make_shared<Campaign>();
   if (py::isinstance<PyScenario>(what)) {
@@ -547,17 +723,22 @@ std::shared_ptr<PyCampaignResult> mc_py(const py::object& what, const std::strin
     if (!sc.campaign.empty()) text << "\n" << sc.campaign << "\n";
     *campaign = parse_campaign(text.str(), sc.source, c.mission);
   } else {
-    *campaign = load_campaign(py::str(what).cast<std::string>(), c.mission);
+    py::detail::make_caster<Path> path_arg;
+    if (!path_arg.load(what, false))
+      throw py::type_error("mc: campaign must be a campaign file's path (str or os.PathLike) or a Scenario, got " +
+                           std::string(py::str(py::type::handle_of(what).attr("__name__"))));
+    const std::string path = py::detail::cast_op<Path>(path_arg);
+    require_input_file(path, "campaign file");
+    *campaign = load_campaign(path, c.mission);
   }
   auto out = std::make_shared<PyCampaignResult>();
   out->campaign = campaign;
   out->kase = c;
-  out->seed = seed ? *seed : campaign->has_seed ? campaign->seed : 1;
-  const long n = runs ? *runs : campaign->has_runs ? campaign->runs : 100;
+  out->seed = seed ? seed->value : campaign->has_seed ? campaign->seed : 1;
+  const long n = runs ? runs->value : campaign->has_runs ? campaign->runs : 100;
   if (n < 1 || n > kMaxRuns) throw InputError("runs must be 1 .. " + std::to_string(kMaxRuns));
   if (jobs < 1) throw InputError("jobs must be >= 1");
-  py::gil_scoped_release release;
-  out->rows = run_batch(RunBatch{campaign.get(), c, out->seed, 1, n, jobs}, {}).rows;
+  out->rows = run_batch_polling_signals(RunBatch{campaign.get(), c, out->seed, 1, n, jobs});
   return out;
 }
 
@@ -614,7 +795,9 @@ py::dict summary_dict(const PyCampaignResult& r) {
 // ---------------------------------------------------------------------------------------------
 // Pictures and the main job
 
-FrameSize size_arg(const std::pair<int, int>& size) {
+using SizeArg = std::pair<Strict<int>, Strict<int>>;
+
+FrameSize size_arg(const SizeArg& size) {
   if (size.first < 1 || size.second < 1) throw InputError("size: width and height must be >= 1 px");
   return {size.first, size.second};
 }
@@ -632,8 +815,8 @@ py::array_t<std::uint8_t> rgb_array(const Image& img) {
   return a;
 }
 
-py::array_t<std::uint8_t> render_frame_py(const PyScenario& sc, const PyTrajectory& t, double time,
-                                          std::pair<int, int> size, bool procedural_mars) {
+py::array_t<std::uint8_t> render_frame_py(const PyScenario& sc, const PyTrajectory& t, const Strict<double>& time,
+                                          const SizeArg& size, bool procedural_mars) {
   RenderOptions ro;
   ro.size = size_arg(size);
   ro.progress = false;
@@ -646,18 +829,28 @@ py::array_t<std::uint8_t> render_frame_py(const PyScenario& sc, const PyTrajecto
   return rgb_array(img);
 }
 
-std::vector<std::string> plot_py(const PyTrajectory& t, const std::string& out_dir) {
+// The output folder rules of the command line (check_output_folder: not an existing folder with
+// someone else's files in it, not the working folder or one holding it, ...), the messages
+// naming the argument.
+void check_out_dir(const std::string& out_dir, OutputKind kind) { check_output_folder(out_dir, kind, {}, "out_dir"); }
+
+std::vector<std::string> plot_py(const PyTrajectory& t, const Path& out_dir) {
+  check_out_dir(out_dir, OutputKind::plot);
   PlotOptions po;
   po.title_prefix = case_title(t.kase);
   po.torque_limit = t.scenario->s.max_torque;
   py::gil_scoped_release release;
-  auto files = write_plots(t.tr.samples, t.tr.events, out_dir, po);
-  for (auto& f : files) f = out_dir + "/" + f;
+  // As `marsadcs plot`: written into a temporary folder beside out_dir, moved into place at the end.
+  OutputFolder folder(out_dir, OutputKind::plot);
+  auto files = write_plots(t.tr.samples, t.tr.events, folder.path(), po, t.tr.estimates);
+  folder.commit();
+  for (auto& f : files) f = folder.target() + "/" + f;
   return files;
 }
 
-py::dict run_py(const PyScenario& sc, const std::string& out_dir, int jobs, bool frames, bool videos,
-                std::pair<int, int> size) {
+py::dict run_py(const PyScenario& sc, const Path& out_dir, const Strict<int>& jobs, bool frames, bool videos,
+                const SizeArg& size) {
+  check_out_dir(out_dir, OutputKind::run);
   RunPlan plan;
   plan.scenario = sc.s;
   plan.scenario_source = sc.source == "scenario" ? "" : sc.source + " (from Python)";
@@ -683,16 +876,75 @@ py::dict run_py(const PyScenario& sc, const std::string& out_dir, int jobs, bool
 }
 
 // The engine's own time for simulate() of a case (no Python in the loop), for python/bench.py.
-double engine_seconds(const PyScenario& sc, const std::string& case_name_, std::optional<double> dt) {
+double engine_seconds(const PyScenario& sc, const Strict<std::string>& case_name_, std::optional<Strict<double>> dt) {
   const Case c = case_arg(case_name_);
-  const Scenario s = with_overrides(sc.s, c, dt, std::nullopt);
+  const Scenario s = with_overrides(sc.s, c, strict_opt(dt), std::nullopt);
   py::gil_scoped_release release;
   const auto t0 = std::chrono::steady_clock::now();
   const Trajectory tr = simulate(s, c);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-py::array_t<std::uint8_t> read_png_py(const std::string& path) { return rgb_array(read_png(path)); }
+py::array_t<std::uint8_t> read_png_py(const Path& path) {
+  require_input_file(path, "PNG file");
+  return rgb_array(read_png(path));
+}
+
+// inspect.signature() of a builtin function reads a text signature, "NAME(ARGS)\n--\n\n" at the
+// start of its docstring. pybind11's first line, "NAME(ARG: TYPE = DEFAULT, ...) -> TYPE", gives
+// it (names and defaults; a text signature has no types) and stays the docstring's first line.
+std::string text_signature(const std::string& doc) {
+  const std::size_t open = doc.find('(');
+  if (open == std::string::npos || doc.find('\n') < open) return "";
+  std::vector<std::string> args;
+  std::string arg;
+  int depth = 0;
+  char quote = 0;
+  for (std::size_t i = open + 1; i < doc.size(); ++i) {
+    const char ch = doc[i];
+    if (quote) {
+      if (ch == '\\') arg += doc[i++];
+      else if (ch == quote) quote = 0;
+    } else if (ch == '\'' || ch == '"') {
+      quote = ch;
+    } else if (ch == '(' || ch == '[' || ch == '{') {
+      ++depth;
+    } else if ((ch == ')' || ch == ']' || ch == '}') && depth > 0) {
+      --depth;
+    } else if ((ch == ',' || ch == ')') && depth == 0) {
+      // "name: type = default" -> "name=default"
+      const std::size_t colon = arg.find(':'), eq = arg.find(" = ");
+      std::string name = arg.substr(0, std::min(colon, eq));
+      name.erase(0, name.find_first_not_of(' '));
+      if (!name.empty()) args.push_back(eq == std::string::npos ? name : name + "=" + arg.substr(eq + 3));
+      arg.clear();
+      if (ch == ')') {
+        std::string out = doc.substr(0, open) + "(";
+        for (std::size_t k = 0; k < args.size(); ++k) out += (k ? ", " : "") + args[k];
+        return out + ")\n--\n\n";
+      }
+      continue;
+    }
+    arg += ch;
+  }
+  return "";
+}
+
+// Gives every function of the module its text signature.
+void add_text_signatures(py::module_& m) {
+  for (auto [name, f] : m.attr("__dict__").cast<py::dict>()) {
+    if (!PyCFunction_Check(f.ptr())) continue;
+    PyMethodDef* def = reinterpret_cast<PyCFunctionObject*>(f.ptr())->m_ml;
+    if (!def->ml_doc) continue;
+    const std::string doc = def->ml_doc, sig = text_signature(doc);
+    if (sig.empty() || doc.rfind(sig, 0) == 0) continue;
+    char* text = static_cast<char*>(std::malloc(sig.size() + doc.size() + 1));  // pybind11 frees it with free()
+    std::memcpy(text, sig.data(), sig.size());
+    std::memcpy(text + sig.size(), doc.c_str(), doc.size() + 1);
+    std::free(const_cast<char*>(def->ml_doc));
+    def->ml_doc = text;
+  }
+}
 
 }  // namespace
 
@@ -746,12 +998,14 @@ a bad value raises ValueError with the reader's message and leaves the scenario 
 The attribute list comes from the scenario key table, so new keys appear without changes here.)")
       .def_static("paper", [] { return std::make_shared<PyScenario>(paper_scenario(), "scenario"); },
                   "The paper's scenario (Table 1, Eq. 2-3, gains by Eq. 32-33).")
-      .def_static("load", [](const std::string& path) {
+      .def_static("load", [](const Path& path) {
+                    require_input_file(path, "scenario file");
                     return std::make_shared<PyScenario>(scenario_from_text(read_scenario_text(path), path, true));
                   }, py::arg("path"),
-                  "Reads a scenario (or campaign) TOML file. ValueError 'FILE:LINE: key: ...' when it is not valid; "
+                  "Reads a scenario (or campaign) TOML file. FileNotFoundError when there is none; "
+                  "ValueError 'FILE:LINE: key: ...' when it is not valid; "
                   "a campaign's [dispersions] and [requirements] are kept for mc(scenario).")
-      .def_static("from_toml", [](const std::string& text, const std::string& source) {
+      .def_static("from_toml", [](const Strict<std::string>& text, const Strict<std::string>& source) {
                     return std::make_shared<PyScenario>(scenario_from_text(text, source, false));
                   }, py::arg("text"), py::arg("source") = "scenario",
                   "Parses scenario TOML text (every key optional: a missing key keeps the paper's value); "
@@ -782,40 +1036,60 @@ The attribute list comes from the scenario key table, so new keys appear without
 
   auto traj = py::class_<PyTrajectory, std::shared_ptr<PyTrajectory>>(m, "Trajectory", R"(A simulated case.
 
-Columns are read-only NumPy arrays named like the trajectory CSV's (t, mode, sigma_BN_1 ..
-r_GMO_N_3, and saturated with a torque limit), viewing the engine's samples without a copy (a
-column keeps the trajectory alive). sigma_BN, omega_BN_B, sigma_BR, omega_BR_B, u_B, r_LMO_N
-and r_GMO_N are N x 3 views. Units: t [s], omega [rad/s], u [N m], r [km].)");
-  for (const Column& c : numeric_columns())
-    traj.def_property_readonly(c.name.c_str(), [c](py::object self) { return column_view(self, c); },
-                               ("The CSV column " + c.name + " (read-only view)").c_str());
-  for (const auto& [name, field] : std::vector<std::pair<const char*, Vec3 Sample::*>>{
-           {"sigma_BN", &Sample::sigma_BN}, {"omega_BN_B", &Sample::omega_BN_B}, {"sigma_BR", &Sample::sigma_BR},
-           {"omega_BR_B", &Sample::omega_BR_B}, {"u_B", &Sample::u_B}, {"r_LMO_N", &Sample::r_LMO_N},
-           {"r_GMO_N", &Sample::r_GMO_N}})
+Every column of the trajectory CSV `marsadcs simulate` writes for it is an attribute with the
+CSV's name and values (the writer's own column table): t, mode, sigma_BN_1 .. r_GMO_N_3;
+saturated with a torque limit or wheels; with [wheels] Omega_1..n [rpm], us_1..n [N m],
+h_B_1..3 [N m s], unloading; with an estimator its columns in the CSV's units (bias in deg/h,
+att_3sigma and knowledge in deg), knowledge_deg, nees, star_tracker. columns lists them in
+order, as_dict() gives them all. The sample columns are read-only NumPy views of the engine's
+samples (no copy; a column keeps the trajectory alive), the others read-only copies; flags are
+bool arrays, mode strings. sigma_BN, omega_BN_B, sigma_BR, omega_BR_B, u_B, r_LMO_N and r_GMO_N
+are N x 3 views. Units: t [s], omega [rad/s], u [N m], r [km].)");
+  for (const auto& [name, field] : sample_vectors())
     traj.def_property_readonly(name, [field = field](py::object self) { return vector_view(self, field); },
                                (std::string(name) + " as an N x 3 read-only view").c_str());
-  traj.def_property_readonly("mode", [](const PyTrajectory& t) { return mode_column(t.tr.samples); },
-                             "The mode column as strings ('sun', 'nadir', 'gmo', 'none').")
+  traj.def("__getattr__", [](py::object self, const std::string& name) -> py::object {
+        const auto& t = self.cast<const PyTrajectory&>();
+        if (const TrajectoryColumn* c = t.column(name)) return column_array(self, *c);
+        std::vector<std::string> names;
+        for (const auto& c : t.columns) names.push_back(c.name);
+        throw py::attribute_error("no column '" + name + "' in this trajectory" + did_you_mean(name, names) +
+                                  " (columns: see .columns)");
+      })
+      .def("__dir__", [](py::object self) {
+        py::list out = py::module_::import("builtins").attr("object").attr("__dir__")(self);
+        for (const auto& c : self.cast<const PyTrajectory&>().columns) out.append(c.name);
+        return out;
+      })
       .def_property_readonly("mode_code", [](const PyTrajectory& t) {
-            return gather<int>(t.tr.samples, [](const Sample& s) { return int(s.mode); });
+            return gather<int>(t.tr.samples.size(), [&](std::size_t k) { return int(t.tr.samples[k].mode); });
           }, "The mode as the plug-in ABI's numbers: 0 none, 1 sun, 2 nadir, 3 gmo.")
       .def_property_readonly("saturated", [](const PyTrajectory& t) {
-            return gather<bool>(t.tr.samples, [](const Sample& s) { return s.saturated; });
-          }, "True where the actuator limit clipped u_B (always False without [actuators] max_torque).")
-      .def_property_readonly("events", [](const PyTrajectory& t) { return events_list(t.tr.events); },
-                             "Mode switches (mission): dicts with the events CSV's columns t_located_s, t_step_s, from, to.")
+            return gather<bool>(t.tr.samples.size(), [&](std::size_t k) { return t.tr.samples[k].saturated; });
+          }, "True where the actuator limit clipped u_B (the CSV's column; all False, and no column, without a "
+             "torque limit or wheels).")
+      .def_property_readonly("events", [](const PyTrajectory& t) {
+            py::list out;
+            for (const EventRow& e : t.events) out.append(event_dict(e.t_located, e.t_step, e.from, e.to));
+            return out;
+          }, "The rows of the events CSV `marsadcs simulate` writes: dicts with its columns t_located_s, "
+             "t_step_s, from, to; the mode switches (mission) and, with [wheels], the unloading phases "
+             "(from 'wheels' to 'unloading' where one starts, back where it stops), in time order.")
+      .def_property_readonly("switches", [](const PyTrajectory& t) {
+            py::list out;
+            for (const SwitchEvent& e : t.tr.events) out.append(event_dict(e));
+            return out;
+          }, "The mode switches alone (mission), as the rows of events.")
       .def_property_readonly("case", [](const PyTrajectory& t) { return case_name(t.kase); }, "The case simulated.")
       .def_property_readonly("scenario", [](const PyTrajectory& t) { return std::make_shared<PyScenario>(*t.scenario); },
                              "The scenario it was simulated with (dt and duration overrides included).")
       .def_property_readonly("estimates", &estimates_dict,
                              "With [sensors] and the MEKF: dict of sigma_BN_hat, omega_meas_B [rad/s], bias_hat and "
-                             "bias [rad/s], att_3sigma and knowledge_B [rad] (N x 3 read-only views), nees and "
-                             "star_tracker (arrays); None without an estimator.")
+                             "bias [rad/s], att_3sigma and knowledge_B [rad] (N x 3 read-only views, engine units), "
+                             "nees and star_tracker (arrays); None without an estimator.")
       .def_property_readonly("columns", [](const PyTrajectory& t) {
-            std::vector<std::string> out{"t", "mode"};
-            for (std::size_t i = 1; i < numeric_columns().size(); ++i) out.push_back(numeric_columns()[i].name);
-            if (has_saturated_column(t)) out.push_back("saturated");
+            std::vector<std::string> out;
+            for (const auto& c : t.columns) out.push_back(c.name);
             return out;
           }, "The CSV's column names, in order.")
       .def("as_dict", &trajectory_dict, "Every CSV column by name, in CSV order: {name: numpy array}.")
@@ -863,8 +1137,9 @@ It is called once at the start of every step with a ControlInput (the C plug-in 
 and returns the torque u_B [N m] as 3 numbers, held over the step. An exception raised in it
 stops the run and propagates with its traceback; a non-finite torque is a RuntimeError.
 
-ValueError for a bad case, dt or duration (the command line's messages); RuntimeError when
-the integration diverges.)");
+ValueError for a bad case, dt or duration (the command line's messages); TypeError for an
+argument of the wrong type (dt="600", duration=True); RuntimeError when the integration
+diverges. Ctrl-C stops a long run: KeyboardInterrupt.)");
   m.def("analyse", &analyse_py, py::arg("trajectory"),
         R"(The report's numbers for one trajectory: settling_time [s] (95 %, None when not settled),
 initial/peak/final_error_deg, overshoot (per axis), peak_overshoot, peak_torque [N m],
@@ -880,7 +1155,9 @@ campaign: a campaign file's path, or a Scenario read from one (its [dispersions]
 [requirements] kept, its keys as changed in Python). runs and seed default to the file's
 [dispersions] runs and seed (else 100 and 1); jobs: threads. The result has runs (a dict of
 NumPy arrays with the columns of runs.csv: NaN where a metric is undefined), summary (the
-statistics of summary.csv as dicts) and draw(i), run i's scenario.)");
+statistics of summary.csv as dicts) and draw(i), run i's scenario. FileNotFoundError for a
+missing campaign file; TypeError for runs, seed or jobs that are not ints; Ctrl-C stops the
+campaign between runs: KeyboardInterrupt.)");
   py::class_<PyCampaignResult, std::shared_ptr<PyCampaignResult>>(m, "Campaign", "The result of mc().")
       .def_property_readonly("runs", &runs_dict, "runs.csv as {column: numpy array}, one entry per run 1..N.")
       .def_property_readonly("summary", &summary_dict,
@@ -889,29 +1166,35 @@ statistics of summary.csv as dicts) and draw(i), run i's scenario.)");
       .def_property_readonly("seed", [](const PyCampaignResult& r) { return r.seed; }, "The campaign seed used.")
       .def_property_readonly("columns", [](const PyCampaignResult& r) { return r.campaign->columns(); },
                              "The dispersed columns.")
-      .def("draw", [](const PyCampaignResult& r, long i) {
+      .def("draw", [](const PyCampaignResult& r, const Strict<long>& i) {
             if (i < 0) throw InputError("draw: the run number must be >= 0 (0 is the nominal)");
             return std::make_shared<PyScenario>(draw_run(*r.campaign, r.seed, std::uint64_t(i)).scenario,
                                                 r.campaign->source);
           }, py::arg("i"), "Run i's scenario (0: the nominal), as `marsadcs mc --draw i`.");
   m.def("render_frame", &render_frame_py, py::arg("scenario"), py::arg("trajectory"), py::arg("t"),
-        py::arg("size") = default_size_arg(), py::arg("procedural_mars") = false,
+        py::arg("size") = default_size_arg(), py::arg("procedural_mars").noconvert() = false,
         R"(The frame `marsadcs render` draws for the sample nearest time t [s] (overview, close-up and
 HUD), as RGB pixels: the same pixels as its PNG. procedural_mars: the built-in Mars map
 instead of the texture.)");
   m.def("plot", &plot_py, py::arg("trajectory"), py::arg("out_dir"),
         R"(Writes the case's plots (sigma_BN, omega_BN, sigma_BR, omega_BR, u, pointing_error,
-mode_timeline when the mode varies, summary) into out_dir, as `marsadcs plot` does.)");
-  m.def("run", &run_py, py::arg("scenario"), py::arg("out_dir"), py::arg("jobs") = 2, py::arg("frames") = true,
-        py::arg("videos") = true, py::arg("size") = default_size_arg(),
+mode_timeline when the mode varies, summary, and with an estimator its plots) into out_dir,
+as `marsadcs plot` does and by its rules: out_dir must not exist, be empty or hold an earlier
+plot output (ValueError otherwise, nothing touched); the plots are written beside it and moved
+into place when complete. Returns the files' paths.)");
+  m.def("run", &run_py, py::arg("scenario"), py::arg("out_dir"), py::arg("jobs") = 2,
+        py::arg("frames").noconvert() = true, py::arg("videos").noconvert() = true, py::arg("size") = default_size_arg(),
         R"(The main job, as `marsadcs run`: every case simulated, CSVs, plots, renders, videos and the
-HTML report in out_dir (written beside and moved into place when complete). Returns out,
-total_seconds, switches and the report's checks.)");
+HTML report in out_dir (written beside and moved into place when complete), by its rules:
+out_dir must not exist, be empty or hold an earlier run (ValueError otherwise, nothing
+touched). Returns out, total_seconds, switches and the report's checks.)");
   m.def("read_png", &read_png_py, py::arg("path"),
-        "read_png(path) -> numpy uint8 array H x W x 3: a PNG's RGB pixels through marsadcs's own reader.");
+        "A PNG's RGB pixels as a numpy uint8 array H x W x 3, through marsadcs's own reader "
+        "(FileNotFoundError when there is no such file).");
   m.def("_engine_seconds", &engine_seconds, py::arg("scenario"), py::arg("case") = "mission",
         py::arg("dt") = py::none(),
-        "_engine_seconds(scenario, case='mission', dt=None) -> float: wall time [s] of the engine's simulate() "
+        "Wall time [s] of the engine's simulate() "
         "alone, as simulate() would run it (for python/bench.py).");
   m.attr("__version__") = program_version();
+  add_text_signatures(m);
 }
