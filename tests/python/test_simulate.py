@@ -107,3 +107,72 @@ def test_estimates_equal_the_cli_csv_columns(tmp_path):
     # deg in the file: within 2 ulps of the radians times 180/pi.
     np.testing.assert_allclose(np.degrees(e["att_3sigma"][:, 2]), [float(c) for c in want["att_3sigma_3"]], rtol=1e-15)
     assert marsadcs.simulate(marsadcs.Scenario.paper(), case="nadir", duration=10.0).estimates is None
+
+
+def csv_rows(path):
+    """A CSV as (header, rows of text cells)."""
+    import csv
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    return rows[0], rows[1:]
+
+
+@pytest.mark.parametrize("scenario, case, duration", [
+    ("wheels_pyramid.toml", "mission", None),  # Omega_i, us_i, h_B_*, unloading; unloading events
+    ("sensors_mekf.toml", "mission", 2500.0),  # the estimator's columns (and a switch)
+    ("torque limit", "sun", 300.0),            # saturated, set while the limit clips
+])
+def test_every_csv_column_and_event_row_of_the_cli(tmp_path, scenario, case, duration):
+    from conftest import ROOT
+    path = ROOT / "assets" / "scenarios" / scenario
+    if scenario == "torque limit":
+        s = marsadcs.Scenario.paper()
+        s.actuators.max_torque = [0.002, 0.002, 0.002]
+        path = tmp_path / "limit.toml"
+        path.write_text(s.to_toml())
+    out = tmp_path / "x.csv"
+    args = ["simulate", "--scenario", path, "--case", case, "--out", out]
+    if duration:
+        args += ["--duration", duration]
+    cli(*args)
+    header, rows = csv_rows(out)
+    tr = marsadcs.simulate(marsadcs.Scenario.load(str(path)), case=case, duration=duration)
+    assert tr.columns == header
+    got = tr.as_dict()
+    assert list(got) == header
+    assert len(tr) == len(rows)
+    for j, name in enumerate(header):
+        cells = [r[j] for r in rows]
+        col = got[name]
+        assert np.array_equal(getattr(tr, name), col), name  # the attribute is the same column
+        if name == "mode":
+            assert list(col) == cells
+        elif set(cells) <= {"0", "1"} and col.dtype == np.bool_:  # a flag
+            assert list(col) == [c == "1" for c in cells], name
+        else:
+            # float() of the writer's round-trip text is the double it printed: equal bit for bit.
+            assert col.dtype == np.float64 and np.array_equal(bits(col), bits([float(c) for c in cells])), name
+    # The events file: written for the mission (none for the other cases: no rows).
+    events_csv = tmp_path / "x_events.csv"
+    ev_header, ev_rows = csv_rows(events_csv) if events_csv.exists() else (None, [])
+    assert events_csv.exists() == (case == "mission")
+    assert [list(e) for e in tr.events] == [ev_header] * len(tr.events)
+    assert [[e["t_located_s"], e["t_step_s"], e["from"], e["to"]] for e in tr.events] == \
+        [[float(r[0]), float(r[1]), r[2], r[3]] for r in ev_rows]
+    # What each scenario is there to exercise is in the CLI's files (else the test proves little).
+    if scenario.startswith("wheels"):
+        assert {"Omega_1", "us_1", "h_B_3", "unloading"} <= set(header)
+        assert any(r[2:] == ["wheels", "unloading"] for r in ev_rows)
+        assert any(r[2:] == ["unloading", "wheels"] for r in ev_rows)
+        assert len(tr.switches) == sum(r[2] not in ("wheels", "unloading") for r in ev_rows) > 0
+    elif scenario.startswith("sensors"):
+        assert {"sigma_BN_hat_1", "bias_hat_3", "knowledge_deg", "nees", "star_tracker"} <= set(header)
+        assert ev_rows and len(tr.switches) == len(ev_rows)
+    else:
+        assert "1" in [r[header.index("saturated")] for r in rows] and not ev_rows
+
+
+def test_an_unknown_column_is_an_attribute_error(mission):
+    with pytest.raises(AttributeError, match=r"no column 'sigma_BN_4'"):
+        mission.sigma_BN_4
+    assert "sigma_BN_1" in dir(mission) and "Omega_1" not in dir(mission)
