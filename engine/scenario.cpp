@@ -145,6 +145,7 @@ void validate_values(const Scenario& s) {
                                  "[wheels] and remove [actuators] max_torque, or remove [wheels] for the ideal "
                                  "torque clipped per body axis");
   if (s.wheels) check_wheels(*s.wheels, s.inertia);
+  if (s.wheels && std::isfinite(s.dt) && s.dt > 0.0) check_wheel_step(*s.wheels, s.dt);
   if (s.momentum && !s.wheels) fail("momentum", "unloads reaction wheels; give [wheels] too, or remove [momentum]");
   if (s.momentum) check_momentum(*s.momentum);
   positive("simulation.dt", s.dt, "s");

@@ -296,7 +296,11 @@ class Page {
     o_ << "<header class=\"hero\"><div class=\"wrap\">\n"
           "<p class=\"kicker\">marsadcs mission report</p>\n"
           "<h1>Attitude control of a nanosatellite in low Mars orbit</h1>\n"
-          "<p class=\"lede\">PD control on MRPs tracking Sun, nadir and GMO (communication) "
+          "<p class=\"lede\">"
+       << (s.control.law == ControlDesign::Law::pd_gyro ? "Reaction-wheel tracking control (PD with the gyroscopic and "
+                                                          "feed-forward terms)"
+                                                        : "PD control")
+       << " on MRPs tracking Sun, nadir and GMO (communication) "
           "references, with autonomous mode switching (Savidge, <em>Attitude Dynamics and "
           "Control of a Nano-Satellite Orbiting Mars</em>). Scenario: "
        << html_escape(p_.scenario_source.empty() ? "unknown" : p_.scenario_source)
@@ -334,7 +338,8 @@ class Page {
       card("", "Control law (plug-in)", std::filesystem::path(law.path).filename().string(),
            "SHA-256 " + law.sha256.substr(0, 12) + "...");
     else
-      card("", "PD gains (Eq. 29)", "P = " + num(a_.gains.P, 4) + " N m s", "K = " + num(a_.gains.K, 4) + " N m");
+      card("", a_.scenario.control.law == ControlDesign::Law::pd_gyro ? "Gains (law pd_gyro)" : "PD gains (Eq. 29)",
+           "P = " + num(a_.gains.P, 4) + " N m s", "K = " + num(a_.gains.K, 4) + " N m");
     o_ << "</div></div></header>\n";
   }
 
@@ -451,8 +456,20 @@ class Page {
       o_ << "<p>Control law: the plug-in <code>" << html_escape(std::filesystem::path(s.plugin.path).filename().string())
          << "</code> (SHA-256 <code>" << s.plugin.sha256 << "</code>, loaded from <code>" << html_escape(s.plugin.path)
          << "</code>). The built-in PD law below, with the scenario's gains, was not used in this run.</p>\n";
-    o_ << "<p>" << (s.plugin.path.empty() ? "Control law: the built-in PD, " : "Built-in PD law: ")
-       << "u<sub>B</sub> = &minus;K &sigma;<sub>B/R</sub> &minus; P &omega;<sub>B/R</sub> (Eq. 29). ";
+    if (s.control.law == ControlDesign::Law::pd_gyro)
+      o_ << "<p>Control law <code>pd_gyro</code> (Schaub &amp; Junkins' reaction-wheel tracking law): u<sub>B</sub> = "
+            "&minus;K &sigma;<sub>B/R</sub> &minus; P &omega;<sub>B/R</sub> + [I](&omega;&#775;<sub>R/N</sub> &minus; "
+            "&omega; &times; &omega;<sub>R/N</sub>) + &omega; &times; ([I<sub>RW</sub>] &omega; + [G<sub>s</sub>] "
+            "h<sub>s</sub>): the paper's PD plus the gyroscopic term of the momentum on board and the reference's "
+            "feed-forward. ";
+    else
+      o_ << "<p>" << (s.plugin.path.empty() ? "Control law: the built-in PD, " : "Built-in PD law: ")
+         << "u<sub>B</sub> = &minus;K &sigma;<sub>B/R</sub> &minus; P &omega;<sub>B/R</sub> (Eq. 29). ";
+    if (s.control.detumble_rate)
+      o_ << "First the thrusters detumble the craft until |&omega;<sub>B/N</sub>| &lt; "
+         << num(*s.control.detumble_rate / kDeg, 3) << " deg/s (wheels idle), then the law takes over. ";
+    if (s.wheels && s.wheels->friction_compensation)
+      o_ << "The motor commands compensate the wheels' friction model. ";
     if (rule)
       o_ << "Design rule (Eq. 32-33): the largest decay time is T<sub>max</sub> = " << num(s.control.decay_time, 0)
          << " s, so P = 2 I<sub>max</sub> / T<sub>max</sub>; the largest damping ratio is &xi;<sub>max</sub> = "
@@ -673,7 +690,8 @@ class Page {
               {"Time saturated", num(w.saturated_s, 1), "s"}};
     if (unloads) {
       t.rows.push_back({"Unloads (phases begun)", std::to_string(w.unloads), "-"});
-      t.rows.push_back({"Propellant used", num(w.propellant_g, 3), "g"});
+      if (a_.scenario.control.detumble_rate) t.rows.push_back({"Detumble on thrusters (wheels idle)", num(w.detumble_s, 0), "s"});
+      t.rows.push_back({"Propellant used (unloading and detumble)", num(w.propellant_g, 3), "g"});
     } else {
       const std::string why = a_.scenario.momentum ? "the torque-free case never unloads" : "no [momentum]";
       t.rows.push_back({"Unloads / propellant used", "&mdash; (" + why + ")", "-"});

@@ -87,7 +87,7 @@ TEST_CASE("Key table: a number set through its row is the scenario a file with t
   // its value (in the file's units), once through set_scenario_key and once as text for the file
   // reader: both scenarios must write the same scenario.toml (the writer is checked against the
   // reader by the round trip below).
-  const std::string base = "[wheels]\naxes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ninertia = 1e-4\nmax_torque = 0.01\n"
+  const std::string base = "[wheels]\naxes = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\ninertia = 6e-4\nmax_torque = 0.01\n"
                            "max_speed = 6000\n[momentum]\nthruster_torque = 5e-3\narm = 0.15\nisp = 70\n"
                            "[sensors]\n[sensors.gyro]\nrate = 10\narw = 0.15\n[sensors.star_tracker]\nrate = 2\n"
                            "noise = [10, 10, 60]\n[environment]\ntorque = [1e-6, 2e-6, 3e-6]\n";
@@ -142,7 +142,7 @@ TEST_CASE("Key table: every row reads back what the writer writes", "[io]") {
   const std::string text = "[control]\nK = 0.01\nP = 0.2\n[simulation]\nepoch = \"2030-01-02T03:04:05\"\n"
                            "[environment]\ngravity_gradient = true\n[modes]\ngmo_secondary_axis = \"n3\"\n"
                            "[wheels]\naxes = [[1, 0, 0], [0, 1, 0], [0, 0, 1], [0.6, 0.8, 0]]\n"
-                           "inertia = [1e-4, 2e-4, 3e-4, 4e-4]\nmax_torque = 0.01\nmax_speed = 6000\nspeed0 = 100\n"
+                           "inertia = [6e-4, 7e-4, 8e-4, 9e-4]\nmax_torque = 0.01\nmax_speed = 6000\nspeed0 = 100\n"
                            "[sensors]\nseed = 9007199254740992\nrun = 3\n[sensors.gyro]\n[sensors.star_tracker]\n"
                            "[estimation]\nfilter = \"truth\"\n";
   const std::string once = scenario_to_toml(parse_scenario(text, "all.toml"));
@@ -152,7 +152,7 @@ TEST_CASE("Key table: every row reads back what the writer writes", "[io]") {
   CHECK(once.find("epoch = \"2030-01-02T03:04:05\"\n") != std::string::npos);
   CHECK(once.find("\n[environment]\ngravity_gradient = true\n") != std::string::npos);
   CHECK(once.find("gmo_secondary_axis = \"n3\"\n") != std::string::npos);
-  CHECK(once.find("inertia = [1e-04, 2e-04, 3e-04, 4e-04]\n") != std::string::npos);
+  CHECK(once.find("inertia = [6e-04, 7e-04, 8e-04, 9e-04]\n") != std::string::npos);
   CHECK(once.find("speed0 = 100.0\n") != std::string::npos);  // rpm in, rpm out
   CHECK(once.find("seed = 9007199254740992\nrun = 3\n") != std::string::npos);
   CHECK(once.find("filter = \"truth\"\n") != std::string::npos);

@@ -286,7 +286,7 @@ TEST_CASE("report of a run with wheels: each wheel line and the momentum check r
       CHECK(cell_after(part, "Unloads / propellant used").find("never unloads") != std::string::npos);
     } else {
       CHECK(std::stoi(cell_after(part, "Unloads (phases begun)")) == e.unloads);
-      CHECK(std::fabs(std::stod(cell_after(part, "Propellant used")) - e.propellant_g) <= 5e-4 + 1e-9 * e.propellant_g);
+      CHECK(std::fabs(std::stod(cell_after(part, "Propellant used (unloading and detumble)")) - e.propellant_g) <= 5e-4 + 1e-9 * e.propellant_g);
       unloads += e.unloads;
     }
     // The wheel plots, with their geometry, listed for the page.

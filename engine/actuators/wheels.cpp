@@ -91,6 +91,33 @@ void check_wheels(const Wheels& w, const Vec3& inertia) {
   }
 }
 
+void check_wheel_step(const Wheels& w, double dt) {
+  if (!(w.coulomb_friction < w.max_torque)) {
+    std::ostringstream os;
+    os << "the Coulomb friction " << w.coulomb_friction << " N m reaches the motor limit wheels.max_torque = "
+       << w.max_torque << " N m: the motors could never turn the wheels against it";
+    fail("wheels.coulomb_friction", os.str());
+  }
+  for (int i = 0; i < w.count(); ++i) {
+    const double dOmega = w.max_torque * dt / w.J_s[i];
+    if (dOmega > 0.1 * w.max_speed) {
+      std::ostringstream os;
+      os << "wheel " << i + 1 << ": full motor torque changes its speed by " << dOmega / kRadPerSecPerRpm
+         << " rpm in one step of " << dt << " s, over 10 % of max_speed (" << 0.1 * w.max_speed / kRadPerSecPerRpm
+         << " rpm): one RK4 step cannot follow it; use simulation.dt <= " << 0.1 * w.max_speed * w.J_s[i] / w.max_torque
+         << " s, a larger J_s or a smaller wheels.max_torque";
+      fail("wheels.inertia", os.str());
+    }
+    if (w.viscous_friction > 0.0 && w.J_s[i] / w.viscous_friction < 2.0 * dt) {
+      std::ostringstream os;
+      os << "wheel " << i + 1 << ": the viscous time constant J_s / viscous_friction = " << w.J_s[i] / w.viscous_friction
+         << " s is below 2 steps of " << dt << " s: explicit RK4 cannot integrate it; use simulation.dt <= "
+         << 0.5 * w.J_s[i] / w.viscous_friction << " s or a smaller wheels.viscous_friction";
+      fail("wheels.viscous_friction", os.str());
+    }
+  }
+}
+
 void check_momentum(const MomentumUnloading& m) {
   auto fraction = [](const char* key, double v) {
     if (!std::isfinite(v) || !(v > 0.0) || v > 1.0) {

@@ -57,6 +57,12 @@ Mat3 inertia_without_wheels(const Vec3& inertia, const Wheels& w);
 /// "wheels.KEY: ..." (zero or parallel axes, fewer than three independent axes, J_s <= 0,
 /// limits <= 0, |speed0| > max_speed, negative friction, [I_RW] not positive definite).
 void check_wheels(const Wheels& w, const Vec3& inertia);
+/// The wheel set against the integration step dt [s]: InputError "wheels.KEY: ..." when a wheel's
+/// dynamics are faster than one RK4 step resolves: the motor's full torque changes its speed by
+/// more than 10 % of max_speed in one step (max_torque dt / J_s), the viscous time constant
+/// J_s / viscous is below 2 dt (explicit RK4 loses it), or the Coulomb friction reaches the motor
+/// limit (the motors could never overcome it).
+void check_wheel_step(const Wheels& w, double dt);
 /// InputError "momentum.KEY: ..." (fractions outside (0, 1], stop >= start, values <= 0).
 void check_momentum(const MomentumUnloading& m);
 
