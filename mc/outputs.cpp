@@ -23,12 +23,16 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
         ne.runs += r.metrics.status == RunStatus::ok && r.metrics.get(mode_metric(m, ModeMetric::counted_s)).value_or(0.0) == 0.0;
       s.not_exercised.push_back(ne);
     }
-  auto pass_stat = [&](std::string name, const Requirement* req, auto&& passed) {
-    PassStat p{std::move(name), req ? req->metric : "", req ? req->bound : 0.0, req && req->at_least, 0, rows.size()};
-    const MetricInfo* m = req ? find_metric(req->metric) : nullptr;
+  // Over the runs that exercised the requirement (n); the others are counted apart.
+  auto pass_stat = [&](std::string name, const Requirement* req, auto&& passed, auto&& exercised) {
+    PassStat p{std::move(name), req ? req->metric : "", req ? req->bound : 0.0, req && req->at_least};
     for (const RunRow& r : rows) {
+      if (!exercised(r)) {
+        ++p.not_exercised;
+        continue;
+      }
+      ++p.n;
       p.passed += passed(r);
-      p.not_exercised += m && m->windowed && r.metrics.status == RunStatus::ok && !r.metrics.get(m->metric);
     }
     p.fraction = p.n ? double(p.passed) / double(p.n) : 0.0;
     p.lower95 = clopper_pearson_lower(p.passed, p.n);
@@ -36,8 +40,10 @@ CampaignSummary summarize_campaign(const Campaign& c, Case kase, const std::vect
   };
   for (std::size_t k = 0; k < c.requirements.size(); ++k)
     s.requirements.push_back(pass_stat("req_" + c.requirements[k].metric, &c.requirements[k],
-                                       [k](const RunRow& r) { return r.req[k]; }));
-  s.requirements.push_back(pass_stat("pass", nullptr, [](const RunRow& r) { return r.pass; }));
+                                       [k](const RunRow& r) { return r.req[k]; },
+                                       [&c, k](const RunRow& r) { return requirement_exercised(c, r, k); }));
+  s.requirements.push_back(pass_stat("pass", nullptr, [](const RunRow& r) { return r.pass; },
+                                     [&c](const RunRow& r) { return run_exercised(c, r); }));
   if (c.nominal.has_estimator()) {
     // Filter consistency: N times the mean over the ok runs of their time-averaged NEES against
     // the two-sided 95 % interval of chi-square with 6 N degrees of freedom.
@@ -85,8 +91,12 @@ void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::ve
         case RunsColumn::Kind::metric:
           if (auto v = r.metrics.get(col.metric)) o << format_double(*v);
           break;
-        case RunsColumn::Kind::requirement: o << (r.req[col.index] ? 1 : 0); break;
-        case RunsColumn::Kind::pass: o << (r.pass ? 1 : 0); break;
+        case RunsColumn::Kind::requirement:  // empty: not exercised
+          if (requirement_exercised(c, r, col.index)) o << (r.req[col.index] ? 1 : 0);
+          break;
+        case RunsColumn::Kind::pass:
+          if (run_exercised(c, r)) o << (r.pass ? 1 : 0);
+          break;
         case RunsColumn::Kind::status: o << status_name(r.metrics.status); break;
       }
     }
@@ -108,12 +118,12 @@ void write_summary_csv(std::ostream& o, const CampaignSummary& s) {
   }
   for (const NotExercised& ne : s.not_exercised)
     o << SummaryCsvLine(std::string("not_exercised_") + mode_name(ne.mode)).set("n", count(ne.runs)).str();
-  for (const PassStat& p : s.requirements)
-    o << SummaryCsvLine(p.name)
-             .set("n", count(p.n))
-             .set("pass_fraction", format_double(p.fraction))
-             .set("pass_lower95", format_double(p.lower95))
-             .str();
+  for (const PassStat& p : s.requirements) {
+    SummaryCsvLine line(p.name);
+    line.set("n", count(p.n));  // the runs that exercised it; no pass cells when none did
+    if (p.n > 0) line.set("pass_fraction", format_double(p.fraction)).set("pass_lower95", format_double(p.lower95));
+    o << line.str();
+  }
   // With an estimator: the campaign's mean NEES, the interval in min and max, pass 0/1.
   if (s.filter)
     o << SummaryCsvLine("filter_consistency")

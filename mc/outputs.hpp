@@ -16,9 +16,10 @@ struct PassStat {
   std::string metric;      // the metric ("" for pass)
   double bound = 0.0;      // the requirement [metric's unit]
   bool at_least = false;   // metric >= bound (else <=)
-  std::size_t passed = 0, n = 0;
-  std::size_t not_exercised = 0;  // per-mode and mission requirements: ok runs that counted no time
-  double fraction = 0.0, lower95 = 0.0;
+  std::size_t passed = 0;
+  std::size_t n = 0;              // runs that exercised it (pass: that exercised some requirement)
+  std::size_t not_exercised = 0;  // the other runs: ok runs that counted no time in its modes
+  double fraction = 0.0, lower95 = 0.0;  // passed / n and its bound over the n runs (0 when n = 0)
 };
 
 /// Runs that never counted time in a mode with bounds.
@@ -58,13 +59,13 @@ struct RunsColumn {
 std::vector<RunsColumn> runs_columns(const Campaign& c, Case kase);
 
 /// runs.csv: the columns of runs_columns. Shortest round-trip numbers; an undefined metric (not
-/// settled, run not ok) is an empty cell.
+/// settled, run not ok) is an empty cell, and so is a requirement (or pass) not exercised.
 void write_runs_csv(std::ostream& o, const Campaign& c, Case kase, const std::vector<RunRow>& rows);
 
 /// summary.csv: metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95. Metric
 /// rows leave the pass cells empty; not_exercised_MODE rows (per mode with bounds) fill only n,
-/// the runs that counted no time in it; requirement rows (req_NAME, pass) fill only n and the
-/// pass cells; with an estimator a last row filter_consistency: mean = the mean NEES, min and
+/// the runs that counted no time in it; requirement rows (req_NAME, pass) fill only n (the runs
+/// that exercised it; the others did not) and the pass cells over those n runs; with an estimator a last row filter_consistency: mean = the mean NEES, min and
 /// max = the 95 % interval, n = the runs, pass_fraction = 1 when inside, else 0.
 void write_summary_csv(std::ostream& o, const CampaignSummary& s);
 

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <chrono>
 #include <exception>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -16,6 +17,26 @@ double campaign_duration(const Campaign& c, Case kase) { return case_duration(c.
 
 Envelopes campaign_envelopes(const RunBatch& b) {
   return Envelopes(campaign_duration(*b.campaign, b.kase), b.time_bins, b.kase.mission);
+}
+
+bool requirement_exercised(const Campaign& c, const RunRow& r, std::size_t k) {
+  if (r.metrics.status != RunStatus::ok) return true;
+  const MetricInfo* m = find_metric(c.requirements[k].metric);
+  return !(m && m->windowed && !r.metrics.get(m->metric));
+}
+
+std::optional<double> requirement_miss(const Campaign& c, const RunRow& r, std::size_t k) {
+  if (r.req[k] || !requirement_exercised(c, r, k)) return std::nullopt;
+  const Requirement& q = c.requirements[k];
+  const auto v = r.metrics.status == RunStatus::ok ? r.metrics.get(find_metric(q.metric)->metric) : std::nullopt;
+  if (!v) return std::numeric_limits<double>::infinity();
+  return q.at_least ? q.bound - *v : *v - q.bound;
+}
+
+bool run_exercised(const Campaign& c, const RunRow& r) {
+  for (std::size_t k = 0; k < c.requirements.size(); ++k)
+    if (requirement_exercised(c, r, k)) return true;
+  return c.requirements.empty();
 }
 
 RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Trajectory& buffer, Envelopes* env) {
@@ -48,12 +69,15 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Traje
     if (env) env->add_run(buffer.samples);
   }
   row.pass = row.metrics.status == RunStatus::ok;
-  for (const Requirement& r : c.requirements) {
+  for (std::size_t k = 0; k < c.requirements.size(); ++k) {
+    const Requirement& r = c.requirements[k];
     const auto v = row.metrics.get(find_metric(r.metric)->metric);
     const bool ok = row.metrics.status == RunStatus::ok && v && r.meets(*v);
     row.req.push_back(ok);
-    row.pass = row.pass && ok;
+    // A requirement the run did not exercise neither passes nor fails it.
+    if (requirement_exercised(c, row, k)) row.pass = row.pass && ok;
   }
+  row.pass = row.pass && run_exercised(c, row);
   return row;
 }
 

@@ -5,6 +5,7 @@
 /// integer counts, so the result is the same for any number of jobs. No trajectory is kept.
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,21 @@ struct RunRow {
   std::uint64_t key = 0;        // run_key(seed, run)
   std::vector<double> values;   // drawn value per dispersed column
   RunMetrics metrics;
-  std::vector<bool> req;        // per requirement of the campaign
-  bool pass = false;            // every requirement met (and the run ok)
+  std::vector<bool> req;        // per requirement of the campaign: exercised and met
+  bool pass = false;            // ok, exercised some requirement, and met every one it exercised
 };
+
+/// Whether run r exercised requirement k of c: every run does, except an ok run whose metric is
+/// measured over mode windows (MODE_accuracy_fraction, MODE_stability_fraction,
+/// in_spec_fraction) and undefined because it counted no time there. A run that is not ok
+/// exercised every requirement (and failed it).
+bool requirement_exercised(const Campaign& c, const RunRow& r, std::size_t k);
+/// By how much run r misses requirement k of c, in the metric's unit (> 0, +infinity when the
+/// run is not ok or the metric is undefined, e.g. not settled); nullopt when it meets it or did
+/// not exercise it.
+std::optional<double> requirement_miss(const Campaign& c, const RunRow& r, std::size_t k);
+/// Whether run r exercised at least one requirement of c (every run when c has none).
+bool run_exercised(const Campaign& c, const RunRow& r);
 
 /// Runs first..last (inclusive) of a campaign.
 struct RunBatch {
