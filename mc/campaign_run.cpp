@@ -130,17 +130,38 @@ std::string workers_text(const McPlan& plan) {
   return std::to_string(plan.jobs) + (plan.jobs == 1 ? " job" : " jobs");
 }
 
-std::vector<long> worst_runs(const std::vector<RunRow>& rows, int k) {
+std::vector<long> worst_runs(const Campaign& c, const std::vector<RunRow>& rows, int k) {
+  const double inf = std::numeric_limits<double>::infinity();
+  // Per requirement, its failing ok runs, the largest miss first, ties by the lower run.
+  std::vector<std::vector<std::pair<double, long>>> failing(c.requirements.size());
+  for (std::size_t q = 0; q < c.requirements.size(); ++q) {
+    for (const RunRow& r : rows)
+      if (r.metrics.status == RunStatus::ok)
+        if (auto miss = requirement_miss(c, r, q)) failing[q].emplace_back(*miss, r.run);
+    std::stable_sort(failing[q].begin(), failing[q].end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  }
+  std::vector<long> out;
+  auto take = [&](long run) {
+    if (int(out.size()) < k && std::find(out.begin(), out.end(), run) == out.end()) out.push_back(run);
+  };
+  // Round by round: each failing requirement's next worst run not already taken.
+  std::vector<std::size_t> next(c.requirements.size(), 0);
+  for (bool more = true; more && int(out.size()) < k;) {
+    more = false;
+    for (std::size_t q = 0; q < failing.size() && int(out.size()) < k; ++q) {
+      auto& f = failing[q];
+      while (next[q] < f.size() && std::find(out.begin(), out.end(), f[next[q]].second) != out.end()) ++next[q];
+      if (next[q] < f.size()) take(f[next[q]++].second), more = true;
+    }
+  }
+  // Then the other ok runs by settle_s, the longest first (unsettled: infinite), ties by run.
   std::vector<const RunRow*> ok;
   for (const RunRow& r : rows)
     if (r.metrics.status == RunStatus::ok) ok.push_back(&r);
-  const double inf = std::numeric_limits<double>::infinity();
   std::stable_sort(ok.begin(), ok.end(), [&](const RunRow* a, const RunRow* b) {
-    if (a->pass != b->pass) return !a->pass;
     return a->metrics.get(Metric::settle_s).value_or(inf) > b->metrics.get(Metric::settle_s).value_or(inf);
   });
-  std::vector<long> out;
-  for (std::size_t i = 0; i < ok.size() && int(i) < k; ++i) out.push_back(ok[i]->run);
+  for (const RunRow* r : ok) take(r->run);
   return out;
 }
 
@@ -223,7 +244,7 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
   });
   result.stats_seconds = seconds_since(ts);
   result.summary = summarize_campaign(c, plan.kase, br.rows);
-  result.worst = worst_runs(br.rows, plan.worst);
+  result.worst = worst_runs(c, br.rows, plan.worst);
 
   OutputFolder folder(result.out, OutputKind::mc);
   const std::string dir = folder.path();

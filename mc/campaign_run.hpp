@@ -58,10 +58,13 @@ McPlan plan_from_text(const std::string& text);
 /// Who does the runs, for the page and the output: "2 jobs" or "4 MPI ranks".
 std::string workers_text(const McPlan& plan);
 
-/// The K worst runs: failing runs first, then by settle_s, largest first (unsettled counts as
-/// infinite), ties by run; runs that diverged or failed are not rendered (they have nothing to
+/// The K worst runs, chosen per failing requirement: in rounds, each requirement in table order
+/// with failing runs adds its next run by the largest miss (requirement_miss; ties by the lower
+/// run) not already chosen, so each failing requirement's worst run comes first; when the
+/// failing runs are exhausted, the other runs by settle_s, largest first (unsettled counts as
+/// infinite), ties by run. Runs that diverged or failed are not rendered (they have nothing to
 /// draw: their scenario is reproduced by `mc --draw`).
-std::vector<long> worst_runs(const std::vector<RunRow>& rows, int k);
+std::vector<long> worst_runs(const Campaign& c, const std::vector<RunRow>& rows, int k);
 
 /// The checks made before any run: the output folder may be written (the output-folder rule) and
 /// ffmpeg is there when videos are asked for. InputError / std::runtime_error otherwise.

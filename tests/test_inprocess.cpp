@@ -183,16 +183,20 @@ TEST_CASE("run_mc: the pass counts are those of runs.csv, the worst run's folder
     ++checked;
   }
   CHECK(checked == 3);  // req_settle_s, req_peak_u_Nm and pass
-  // The worst run by the README's rule, from runs.csv: of the ok runs, failing ones first, then
-  // the longest settling time (none: not settled, the longest), ties by the lower run.
+  // The worst run by the README's rule, from runs.csv: the ok run that misses the first
+  // requirement with failures in the table's order (peak_u_Nm, then settle_s) by the most (not
+  // settled: the most), ties by the lower run.
   REQUIRE(r.worst.size() == 1);
-  auto key = [&](std::size_t i) {
-    const std::string& s = runs.at(i, "settle_s");
-    return std::make_pair(runs.at(i, "pass") == "0", s.empty() ? INFINITY : std::stod(s));
-  };
   std::optional<std::size_t> worst;
-  for (std::size_t i = 0; i < runs.rows.size(); ++i)
-    if (runs.at(i, "status") == "ok" && (!worst || key(i) > key(*worst))) worst = i;
+  for (const auto& [name, bound] : {std::pair<std::string, double>{"peak_u_Nm", 0.012}, {"settle_s", 330.0}}) {
+    auto miss = [&](std::size_t i) {
+      const std::string& s = runs.at(i, name);
+      return s.empty() ? INFINITY : std::stod(s) - bound;
+    };
+    for (std::size_t i = 0; i < runs.rows.size(); ++i)
+      if (runs.at(i, "status") == "ok" && runs.at(i, "req_" + name) == "0" && (!worst || miss(i) > miss(*worst))) worst = i;
+    if (worst) break;
+  }
   REQUIRE(worst);
   CHECK(r.worst[0] == std::stol(runs.at(*worst, "run")));
   bool found = false;
