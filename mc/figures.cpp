@@ -168,8 +168,13 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
   f.height = int(in.size.height * 0.55 * ((cols.size() + f.cols - 1) / f.cols));
   const MetricInfo& mi = metric_info(m);
   f.title = std::string(mi.label) + " against each dispersed parameter";
-  f.legend = {{LegendItem::patch, rgba(palette::axis2), "pass"}, {LegendItem::patch, rgba(palette::axis1), "fail"}};
-  const std::vector<std::size_t> shown = scatter_rows(*in.rows, m);
+  // Coloured by the requirement on the y axis, whose bound is a line; without one, one colour.
+  const std::optional<std::size_t> q = axis_requirement(*in.campaign, m);
+  if (q)
+    f.legend = {{LegendItem::patch, rgba(palette::axis2), "meets " + mi.name},
+                {LegendItem::patch, rgba(palette::axis1), "misses " + mi.name},
+                {LegendItem::line, {200, 40, 40, 230}, "requirement", 1.5f}};
+  const std::vector<std::size_t> shown = scatter_rows(*in.rows, m, q);
   for (std::size_t k = 0; k < cols.size(); ++k) {
     Panel p;
     p.title = cols[k];
@@ -179,9 +184,15 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
     Series pass{"", {}, {}, rgba(palette::axis2, 200), 2.0f, true}, fail{"", {}, {}, rgba(palette::axis1, 220), 2.5f, true};
     for (std::size_t i : shown) {
       const RunRow& r = (*in.rows)[i];
-      Series& s = r.pass ? pass : fail;
+      Series& s = !q || r.req[*q] ? pass : fail;
       s.x.push_back(r.values[k]);
       s.y.push_back(*r.metrics.get(m));
+    }
+    if (q) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (const RunRow& r : *in.rows) lo = std::min(lo, r.values[k]), hi = std::max(hi, r.values[k]);
+      const double bound = in.campaign->requirements[*q].bound;
+      if (lo <= hi) p.series.push_back({"", {lo, hi}, {bound, bound}, {200, 40, 40, 230}, 1.5f, false});
     }
     p.series.push_back(std::move(pass));
     p.series.push_back(std::move(fail));
@@ -192,24 +203,31 @@ Figure scatter_figure(const CampaignFigureInput& in, Metric m) {
 
 }  // namespace
 
-std::vector<std::size_t> scatter_rows(const std::vector<RunRow>& rows, Metric m) {
+std::optional<std::size_t> axis_requirement(const Campaign& c, Metric m) {
+  for (std::size_t q = 0; q < c.requirements.size(); ++q)
+    if (c.requirements[q].metric == metric_info(m).name) return q;
+  return std::nullopt;
+}
+
+std::vector<std::size_t> scatter_rows(const std::vector<RunRow>& rows, Metric m, std::optional<std::size_t> req) {
   // At most kMaxScatterPoints per colour (every stride-th run of that colour): more dots only
   // overprint, and drawing 1e5 of them would take far more memory than the campaign itself.
+  const auto meets = [&](const RunRow& r) { return !req || r.req[*req]; };
   std::size_t n_pass = 0, n_fail = 0;
   for (const RunRow& r : rows)
-    if (r.metrics.get(m)) ++(r.pass ? n_pass : n_fail);
+    if (r.metrics.get(m)) ++(meets(r) ? n_pass : n_fail);
   const std::size_t stride_pass = 1 + n_pass / kMaxScatterPoints, stride_fail = 1 + n_fail / kMaxScatterPoints;
   std::size_t i_pass = 0, i_fail = 0;
   std::vector<std::size_t> out;
   for (std::size_t i = 0; i < rows.size(); ++i)
-    if (rows[i].metrics.get(m) && (rows[i].pass ? i_pass++ % stride_pass : i_fail++ % stride_fail) == 0) out.push_back(i);
+    if (rows[i].metrics.get(m) && (meets(rows[i]) ? i_pass++ % stride_pass : i_fail++ % stride_fail) == 0) out.push_back(i);
   return out;
 }
 
 Metric deciding_metric(const CampaignSummary& s) {
   const PassStat* worst = nullptr;
   for (const PassStat& p : s.requirements)
-    if (!p.metric.empty() && (!worst || p.fraction < worst->fraction)) worst = &p;
+    if (!p.metric.empty() && p.n > 0 && (!worst || p.fraction < worst->fraction)) worst = &p;
   return worst ? find_metric(worst->metric)->metric : Metric::settle_s;
 }
 
