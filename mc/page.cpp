@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "engine/modes.hpp"
@@ -27,7 +28,8 @@ std::string figure_caption(const std::string& f) {
   if (f == "histograms.png")
     return "Histogram of every metric over the runs (log x when its values span more than two decades), with the "
            "requirement as a red dashed line labelled with its value";
-  return "Scatter plots of the deciding metric against each dispersed parameter, passing runs green, failing red";
+  return "Scatter plots of the deciding metric against each dispersed parameter, runs that meet its requirement green, "
+         "runs that miss it red, the requirement as a red line";
 }
 
 std::string num(double x, int decimals = 3) { return reader_number(x, decimals); }
@@ -39,42 +41,50 @@ std::string pct(double f, int decimals = 1) { return reader_number(100.0 * f, de
 
 std::string unit_of(const MetricInfo& m) { return std::string(m.unit) == "-" ? "" : std::string(" ") + m.unit; }
 
-// A requirement line of the table (HTML): what is bounded, and what the passing runs do.
+// A requirement of the table (HTML): what is bounded, and the bound.
 struct RequirementText {
-  std::string what, statement;
+  std::string what, bound;
 };
 
 RequirementText requirement_text(const Campaign& c, const PassStat& p, const MetricInfo* m) {
-  if (!m) return {"all requirements", "meet every requirement"};
+  if (!m) return {"all requirements", "every requirement the run exercised"};
   if (m->metric == Metric::in_spec_fraction)
-    return {"in spec &ge; " + pct(p.bound) + " of the counted time",
-            "are in spec (both bounds of the current mode) for at least " + pct(p.bound) +
-                " of the time counted in the modes with requirements"};
-  if (m->mode == Mode::none)
-    return {m->name + " &le; " + num(p.bound) + html_escape(unit_of(*m)),
-            "have " + subscripts(m->label) + " within " + num(p.bound) + html_escape(unit_of(*m))};
+    return {"in spec (both bounds of the current mode)", "&ge; " + pct(p.bound) + " of the counted time"};
+  if (m->mode == Mode::none) return {html_escape(m->name), "&le; " + num(p.bound) + html_escape(unit_of(*m))};
   const ModeBounds& b = *c.mode_bounds[std::size_t(m->mode)];
   const bool accuracy = m->metric == mode_metric(m->mode, ModeMetric::accuracy_fraction);
   const std::string mode = html_escape(mode_info(m->mode).short_label);
-  const std::string bound = accuracy ? "pointing error &le; " + num(b.accuracy_deg) + " deg"
-                                     : "rate error &le; " + num(b.stability_deg_s, 4) + " deg/s";
-  return {mode + (accuracy ? " accuracy: " : " stability: ") + bound + ", &ge; " + pct(p.bound),
-          "keep the " + bound + " for at least " + pct(p.bound) + " of the time counted in " + mode + " (from " +
-              num(b.settle_allowance_s, 0) + " s after each switch into it)"};
+  return {mode + (accuracy ? " accuracy: pointing error &le; " + num(b.accuracy_deg) + " deg"
+                           : " stability: rate error &le; " + num(b.stability_deg_s, 4) + " deg/s"),
+          "&ge; " + pct(p.bound) + " of the counted time (from " + num(b.settle_allowance_s, 0) + " s after each switch)"};
 }
 
-// Links to the rendered worst runs (worst first) that fail requirement k (the last: all of them).
-std::string failing_worst_links(const McPageInput& in, std::size_t k) {
-  std::string links;
-  const std::size_t reqs = in.summary->requirements.size() - 1;
+// The link to the rendered run that misses requirement k by the most (the last row, all
+// requirements: the first rendered failing run).
+std::string worst_link(const McPageInput& in, std::size_t k) {
+  const Campaign& c = in.plan->campaign;
+  std::optional<long> best;
+  double most = -1.0;
   for (long run : in.worst) {
     const RunRow& r = (*in.rows)[std::size_t(run - 1)];
-    const bool fails = k < reqs ? !(k < r.req.size() && r.req[k]) : !r.pass;
-    if (fails)
-      links += (links.empty() ? "" : ", ") + std::string("<a href=\"worst/") + worst_dir_name(run, in.summary->runs) +
-               "/\">run " + std::to_string(run) + "</a>";
+    const std::optional<double> miss =
+        k < c.requirements.size() ? requirement_miss(c, r, k)
+                                  : (run_exercised(c, r) && !r.pass ? std::optional<double>(0.0) : std::nullopt);
+    if (miss && (!best || *miss > most || (*miss == most && run < *best))) best = run, most = *miss;
+    if (best && k >= c.requirements.size()) break;
   }
-  return links.empty() ? (in.worst.empty() ? "none rendered" : "none among the rendered") : links;
+  if (!best) return in.worst.empty() ? "none rendered" : "none among the rendered";
+  return "<a href=\"worst/" + worst_dir_name(*best, in.summary->runs) + "/\">run " + std::to_string(*best) + "</a>";
+}
+
+// " (pass)", " (fails settle_s, gmo_accuracy_fraction)", or " (exercised no requirement)".
+std::string verdict_text(const Campaign& c, const RunRow& r) {
+  if (r.pass) return " (pass)";
+  if (!run_exercised(c, r)) return " (exercised no requirement)";
+  std::string fails;
+  for (std::size_t k = 0; k < c.requirements.size(); ++k)
+    if (requirement_miss(c, r, k)) fails += (fails.empty() ? "" : ", ") + html_escape(c.requirements[k].metric);
+  return " (fails " + (fails.empty() ? std::string("the run") : fails) + ")";
 }
 
 std::string campaign_command(const McPlan& plan) {
@@ -92,12 +102,13 @@ std::string campaign_points_script(const McPageInput& in, const std::string& sca
                   json_string(mi.name) + ",\"points\":[";
   const auto& rows = *in.rows;
   bool first = true;
-  for (std::size_t i : scatter_rows(rows, m)) {
+  const std::optional<std::size_t> q = axis_requirement(in.plan->campaign, m);
+  for (std::size_t i : scatter_rows(rows, m, q)) {
     const RunRow& r = rows[i];
-    std::string text = r.pass ? "pass" : "fail";
+    std::string text = q ? std::string(r.req[*q] ? "meets " : "misses ") + metric_info(m).name : "";
     for (const auto& [metric, st] : in.summary->metrics)
       if (const auto v = r.metrics.get(metric))
-        text += std::string(", ") + metric_info(metric).name + " " + num(*v) + unit_of(metric_info(metric));
+        text += std::string(text.empty() ? "" : ", ") + metric_info(metric).name + " " + num(*v) + unit_of(metric_info(metric));
     o += std::string(first ? "" : ",") + "{\"run\":" + std::to_string(r.run) + ",\"x\":[";
     for (std::size_t k = 0; k < r.values.size(); ++k) o += (k ? "," : "") + json_double(r.values[k]);
     o += "],\"y\":" + json_double(*r.metrics.get(m)) + ",\"text\":" + json_string(text);
@@ -134,7 +145,8 @@ std::string campaign_html(const McPageInput& in) {
   };
   if (!c.requirements.empty())
     card(all.passed == all.n ? "pass" : "fail", "All requirements", pct(all.fraction),
-         "at least " + pct(all.lower95) + " with 95 % confidence");
+         "of " + std::to_string(all.n) + " runs, at least " + pct(all.lower95) + " with 95 % confidence" +
+             (all.not_exercised ? "; " + std::to_string(all.not_exercised) + " exercised none" : ""));
   card("", "Runs", std::to_string(s.runs), std::to_string(s.ok) + " ok, " + std::to_string(s.runs - s.ok) + " diverged or failed");
   card("", "Statistics part", num(in.stats_seconds, 2) + " s",
        num(in.stats_seconds > 0 ? double(s.runs) / in.stats_seconds : 0.0, 0) + " runs/s on " + workers_text(plan));
@@ -147,20 +159,23 @@ std::string campaign_html(const McPageInput& in) {
   } else {
     o << "<p>A run passes a whole-run requirement when its metric does not exceed the maximum, a per-mode requirement "
          "when the share of the mode's counted time (after each switch's settle allowance) within the bound is at "
-         "least the required share. A run that diverged fails every requirement; a run that counted no time in a "
-         "mode with a requirement is <em>not exercised</em> there, counted on its own and not a pass. The lower bound "
-         "is the one-sided 95 % Clopper-Pearson bound: with 95 % confidence the true pass probability is at least "
-         "that.</p>\n<div class=\"table-wrap\"><table class=\"checks\"><thead><tr><th>requirement</th>"
-         "<th>passed</th><th>not exercised</th><th>pass fraction</th><th>95 % lower bound</th><th>statement</th><th>worst failing runs</th></tr></thead><tbody>\n";
+         "least the required share. A run that counted no time in a mode with a requirement did not "
+         "<em>exercise</em> it: it is counted apart and left out of that requirement's pass rate, which is over the "
+         "runs that exercised it. A run that diverged exercised and failed every requirement. A run passes all "
+         "requirements when it met every requirement it exercised; a run that exercised none is counted apart. The "
+         "lower bound is the one-sided 95 % Clopper-Pearson bound over the exercised runs: with 95 % confidence the "
+         "true pass probability is at least that. The worst run is the rendered run that misses the requirement by "
+         "the most.</p>\n<div class=\"table-wrap\"><table class=\"checks\"><thead><tr><th>requirement</th>"
+         "<th>bound</th><th>pass rate (exercised)</th><th>not exercised</th><th>worst run</th></tr></thead><tbody>\n";
     for (std::size_t k = 0; k < s.requirements.size(); ++k) {
       const PassStat& p = s.requirements[k];
       const MetricInfo* m = p.metric.empty() ? nullptr : find_metric(p.metric);
       const RequirementText t = requirement_text(c, p, m);
-      o << "<tr><th>" << t.what << "</th><td>" << p.passed << " / " << p.n << "</td><td>"
-        << (m && m->windowed ? std::to_string(p.not_exercised) : std::string("-")) << "</td><td>" << pct(p.fraction)
-        << "</td><td>" << pct(p.lower95) << "</td><td>" << pct(p.fraction) << " of " << p.n << " runs " << t.statement
-        << (p.not_exercised ? " (" + std::to_string(p.not_exercised) + " runs counted no time there: not exercised, no pass)" : "")
-        << "; at least " << pct(p.lower95) << " with 95 % confidence</td><td>" << failing_worst_links(in, k) << "</td></tr>\n";
+      o << "<tr><th>" << t.what << "</th><td>" << t.bound << "</td><td>"
+        << (p.n ? pct(p.fraction) + " of " + std::to_string(p.n) + " (&ge; " + pct(p.lower95) + " at 95 %)"
+                : std::string("none exercised"))
+        << "</td><td>" << p.not_exercised << "</td><td>" << worst_link(in, k)
+        << "</td></tr>\n";
     }
     o << "</tbody></table></div>\n";
   }
@@ -226,7 +241,7 @@ std::string campaign_html(const McPageInput& in) {
       const auto settle = r.metrics.get(Metric::settle_s);
       o << "<figure><a href=\"" << dir << cname << "/plots/summary.png\"><img src=\"" << dir << cname
         << "/stills/settled.png\" alt=\"Run " << run << " at its settling time\" loading=\"lazy\"></a><figcaption>Run " << run
-        << (r.pass ? " (pass)" : " (fail)") << ": settling " << (settle ? num(*settle, 1) + " s" : std::string("not settled"))
+        << verdict_text(c, r) << ": settling " << (settle ? num(*settle, 1) + " s" : std::string("not settled"))
         << ". <a href=\"" << dir << "scenario.toml\">scenario</a> &middot; <a href=\"" << dir << cname << "/" << cname
         << ".csv\">trajectory</a>";
       if (plan.frames) o << " &middot; <a href=\"" << dir << cname << "/" << cname << ".mp4\">video</a>";

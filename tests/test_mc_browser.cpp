@@ -48,10 +48,11 @@ TEST_CASE("mc: the campaign page names a scatter point on hover and gives its co
   INFO(states);
   // The hovered point is the first worst run's (check_page.mjs picks it): run N.
   std::smatch m;
-  REQUIRE(std::regex_search(states, m, std::regex("hover\t([0-9]+)\trun ([0-9]+): (pass|fail)")));
-  const std::string run = m[1];
+  REQUIRE(std::regex_search(states, m, std::regex("hover\t([0-9]+)\trun ([0-9]+): (meets|misses) ([a-z_0-9]+)")));
+  const std::string run = m[1], verdict = m[3], axis = m[4];
   CHECK(m[2] == run);
-  // runs.csv: that run's pass column and settling time, as the tip says them.
+  // runs.csv: that run's column of the requirement on the scatter axis and its settling time,
+  // as the tip says them.
   const std::string csv = slurp(dir + "/m/runs.csv");
   std::istringstream lines(csv);
   std::string header, line, row;
@@ -68,7 +69,7 @@ TEST_CASE("mc: the campaign page names a scatter point on hover and gives its co
     FAIL("no column " << name);
     return std::string();
   };
-  CHECK(m[3] == (cell("pass") == "1" ? "pass" : "fail"));
+  CHECK(verdict == (cell("req_" + axis) == "1" ? "meets" : "misses"));
   REQUIRE(std::regex_search(states, m, std::regex("settle_s ([0-9.]+) s")));
   CHECK(std::fabs(std::stod(m[1]) - std::stod(cell("settle_s"))) <= 0.0005 * std::stod(cell("settle_s")));  // 3+ digits
   // The click: the command that reproduces the run, and its folder (a worst run).
