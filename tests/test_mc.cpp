@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <numeric>
 #include <optional>
@@ -686,7 +687,7 @@ TEST_CASE("campaign files: per-mode requirements are read with defaults and refu
   CHECK(c.requirements.back().at_least);
 }
 
-TEST_CASE("mc: per-mode requirements give their columns, byte-identical at --jobs 1 and 2; not exercised is no pass", "[mc][cli]") {
+TEST_CASE("mc: per-mode requirements give their columns, byte-identical at --jobs 1 and 2; not exercised is counted apart", "[mc][cli]") {
   // The small campaign (2500 s missions, the orbit phase dispersed: some runs never reach every
   // mode) with a requirement per mode and the mission's time in spec.
   const std::string dir = scratch_dir("mc_modes");
@@ -709,7 +710,7 @@ TEST_CASE("mc: per-mode requirements give their columns, byte-identical at --job
                           "req_sun_accuracy_fraction", "req_gmo_stability_fraction", "req_in_spec_fraction"})
     CHECK(idx.count(col) == 1);
   // Each requirement column follows from its metric and bound; a mode without counted time has
-  // empty metric cells and fails. Count those runs per mode as summary.csv must.
+  // empty metric and requirement cells (not exercised). Count those runs per mode as summary.csv must.
   std::map<std::string, std::size_t> not_exercised;
   const std::map<std::string, double> share = {{"sun", 0.99}, {"nadir", 0.99}, {"gmo", 0.95}};
   std::size_t rows = 0;
@@ -723,19 +724,241 @@ TEST_CASE("mc: per-mode requirements give their columns, byte-identical at --job
       for (const char* kind : {"accuracy", "stability"}) {
         const std::string v = row[idx.at(mode + "_" + kind + "_fraction")];
         CHECK(v.empty() == (std::stod(counted) == 0.0));
-        CHECK(row[idx.at("req_" + mode + "_" + kind + "_fraction")] == (!v.empty() && std::stod(v) >= f ? "1" : "0"));
+        CHECK(row[idx.at("req_" + mode + "_" + kind + "_fraction")] == (v.empty() ? "" : std::stod(v) >= f ? "1" : "0"));
       }
       not_exercised[mode] += std::stod(counted) == 0.0;
     }
     const std::string in_spec = row[idx.at("in_spec_fraction")];
-    CHECK(row[idx.at("req_in_spec_fraction")] == (!in_spec.empty() && std::stod(in_spec) >= 0.9 ? "1" : "0"));
+    CHECK(row[idx.at("req_in_spec_fraction")] == (in_spec.empty() ? "" : std::stod(in_spec) >= 0.9 ? "1" : "0"));
   }
   CHECK(rows == 24);
   for (const auto& [mode, n] : not_exercised)
     CHECK_THAT(summary, Catch::Contains("\nnot_exercised_" + mode + ",,,,,,,,,," + std::to_string(n) + ",,\n"));
-  // A single-mode campaign never enters the other modes: every run not exercised there, none passing.
+  // A single-mode campaign never enters the other modes: every run not exercised there, no pass rate.
   REQUIRE(run_marsadcs("mc --scenario '" + c + "' --case sun --runs 6 --jobs 2 --worst 0 --out '" + dir + "/sun'", dir).exit_code == 0);
   const std::string sun = slurp(dir + "/sun/summary.csv");
-  CHECK_THAT(sun, Catch::Contains("\nnot_exercised_gmo,,,,,,,,,,6,,\n") && Catch::Contains("\nreq_gmo_accuracy_fraction,,,,,,,,,,6,0,0\n"));
+  CHECK_THAT(sun, Catch::Contains("\nnot_exercised_gmo,,,,,,,,,,6,,\n") && Catch::Contains("\nreq_gmo_accuracy_fraction,,,,,,,,,,0,,\n"));
   CHECK_THAT(slurp(dir + "/sun/index.html"), Catch::Contains("GMO accuracy"));
+}
+
+// Campaign verdicts: a requirement's pass rate is over the runs that exercised it, with the runs
+// that did not counted apart; a run passes when it meets every requirement it exercised; the
+// worst runs are chosen per failing requirement by the largest miss; the scatter points take
+// the colour of the requirement on their axis.
+namespace test_mc_verdicts {
+
+// P(X >= k) for X ~ Binomial(n, p), summed term by term in logs.
+double upper_tail(long k, long n, double p) {
+  double sum = 0.0;
+  for (long j = k; j <= n; ++j)
+    sum += std::exp(std::lgamma(double(n + 1)) - std::lgamma(double(j + 1)) - std::lgamma(double(n - j + 1)) +
+                    double(j) * std::log(p) + double(n - j) * std::log1p(-p));
+  return sum;
+}
+
+// The one-sided 95 % Clopper-Pearson lower bound: the p where P(X >= k | n, p) = 0.05.
+double cp_lower(long k, long n) {
+  if (k == 0) return 0.0;
+  double lo = 1e-300, hi = 1.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-17; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (upper_tail(k, n, mid) < 0.05 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// The example campaign: 6500 s missions, any orbit phase, so some runs never count GMO time
+// (16 runs: 2 of them, checked below).
+std::string example_campaign() { return std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/paper_mc.toml"; }
+
+// The small campaign's 2500 s missions with a GMO table.
+std::string campaign_file(const std::string& dir) {
+  const std::string c = dir + "/c.toml";
+  std::ofstream(c) << kSmallCampaign << "[requirements.gmo]\nsettle_allowance_s = 300.0\naccuracy_fraction = 0.9\n";
+  return c;
+}
+
+struct Req {
+  std::string metric;
+  double bound;
+  bool at_least;
+  bool windowed;  // undefined when the mode counted no time: not exercised
+};
+// The example's requirements, read here from its file's values.
+const Req kReqs[] = {{"settle_s", 400.0, false, false},
+                     {"peak_u_Nm", 0.02, false, false},
+                     {"sun_accuracy_fraction", 0.99, true, true},
+                     {"sun_stability_fraction", 0.99, true, true},
+                     {"nadir_accuracy_fraction", 0.99, true, true},
+                     {"nadir_stability_fraction", 0.99, true, true},
+                     {"gmo_accuracy_fraction", 0.99, true, true},
+                     {"gmo_stability_fraction", 0.99, true, true},
+                     {"in_spec_fraction", 0.99, true, true}};
+
+}  // namespace test_mc_verdicts
+
+
+TEST_CASE("mc verdicts: pass rates over the exercised runs, not exercised apart, a run passes what it exercised",
+          "[mc][cli]") {
+  const std::string dir = scratch_dir("mc_verdicts");
+  const std::string c = test_mc_verdicts::example_campaign();
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --runs 16 --jobs 2 --worst 0 --out '" + dir + "/m'", dir).exit_code == 0);
+  const CsvTable runs = read_csv_table(dir + "/m/runs.csv");
+  const CsvTable summary = read_csv_table(dir + "/m/summary.csv");
+  const std::string page = slurp(dir + "/m/index.html");
+  REQUIRE(runs.rows.size() == 16);
+  std::map<std::string, std::size_t> row_of;
+  for (std::size_t r = 0; r < summary.rows.size(); ++r) row_of[summary.rows[r][0]] = r;
+
+  // Per run and requirement, from the metric cells and the bounds alone: exercised, met.
+  const std::size_t n_runs = runs.rows.size();
+  std::vector<bool> any_exercised(n_runs, false), all_met(n_runs, true);
+  std::size_t gmo_unexercised = 0;
+  for (const test_mc_verdicts::Req& q : test_mc_verdicts::kReqs) {
+    INFO(q.metric);
+    long passed = 0, exercised = 0, not_exercised = 0;
+    for (std::size_t i = 0; i < n_runs; ++i) {
+      const bool ok = runs.at(i, "status") == "ok";
+      const std::string v = runs.at(i, q.metric);
+      const bool ex = !ok || !q.windowed || !v.empty();
+      const bool met = ok && !v.empty() && (q.at_least ? std::stod(v) >= q.bound : std::stod(v) <= q.bound);
+      CHECK(runs.at(i, "req_" + q.metric) == (ex ? (met ? "1" : "0") : ""));
+      if (!ex) {
+        ++not_exercised;
+        continue;
+      }
+      ++exercised, passed += met;
+      any_exercised[i] = true;
+      all_met[i] = all_met[i] && met;
+    }
+    if (q.metric == "gmo_accuracy_fraction") gmo_unexercised = std::size_t(not_exercised);
+    REQUIRE(row_of.count("req_" + q.metric) == 1);
+    const std::size_t row = row_of.at("req_" + q.metric);
+    CHECK(summary.at(row, "n") == std::to_string(exercised));
+    CHECK(exercised + not_exercised == long(n_runs));
+    if (exercised > 0) {
+      CHECK(std::stod(summary.at(row, "pass_fraction")) == double(passed) / double(exercised));
+      CHECK(std::stod(summary.at(row, "pass_lower95")) == Approx(test_mc_verdicts::cp_lower(passed, exercised)).epsilon(1e-12));
+    }
+  }
+  // The campaign must have both kinds of GMO run, else it proves nothing about the split.
+  REQUIRE(gmo_unexercised > 0);
+  REQUIRE(gmo_unexercised < n_runs);
+  CHECK_THAT(summary.at(row_of.at("not_exercised_gmo"), "n"), Catch::Equals(std::to_string(gmo_unexercised)));
+
+  // Overall: a run passes when it met every requirement it exercised (here every run exercised
+  // settle_s and peak_u_Nm, so none is left out).
+  long passed = 0, exercised = 0;
+  int unexercised_passing = 0;  // runs passing overall although GMO was not exercised
+  for (std::size_t i = 0; i < n_runs; ++i) {
+    CHECK(runs.at(i, "pass") == (any_exercised[i] ? (all_met[i] ? "1" : "0") : ""));
+    exercised += any_exercised[i];
+    passed += any_exercised[i] && all_met[i];
+    unexercised_passing += all_met[i] && runs.at(i, "req_gmo_accuracy_fraction").empty();
+  }
+  CHECK(summary.at(row_of.at("pass"), "n") == std::to_string(exercised));
+  CHECK(std::stod(summary.at(row_of.at("pass"), "pass_fraction")) == double(passed) / double(exercised));
+  CHECK(std::stod(summary.at(row_of.at("pass"), "pass_lower95")) == Approx(test_mc_verdicts::cp_lower(passed, exercised)).epsilon(1e-12));
+  // Under the old rule these runs failed; the new one must count them as passing.
+  CHECK(unexercised_passing > 0);
+
+  // The page's table: one row per requirement with the not-exercised count in its own cell.
+  const std::size_t table = page.find("<table class=\"checks\">");
+  REQUIRE(table != std::string::npos);
+  const std::string rows = page.substr(table, page.find("</table>", table) - table);
+  CHECK(occurrences(rows, "</td></tr>") == int(std::size(test_mc_verdicts::kReqs)) + 1);  // and "all requirements"
+  CHECK_THAT(rows, Catch::Contains("<th>not exercised</th>") && Catch::Contains("<th>worst run</th>"));
+  CHECK_THAT(rows, Catch::Contains("GMO accuracy: pointing error &le; 1.000 deg</th><td>&ge; 99.0 % of the counted time"));
+  const std::size_t gmo_row = rows.find("GMO accuracy");
+  const std::string gmo = rows.substr(gmo_row, rows.find("</tr>", gmo_row) - gmo_row);
+  CHECK_THAT(gmo, Catch::Contains("<td>" + std::to_string(gmo_unexercised) + "</td>"));
+  CHECK_THAT(gmo, Catch::Contains(" of " + std::to_string(n_runs - gmo_unexercised) + " (&ge; "));
+}
+
+TEST_CASE("mc verdicts: a requirement no run exercised has no pass rate", "[mc][cli]") {
+  // The sun case never enters GMO: every run leaves the GMO requirements unexercised, but
+  // exercises settle_s and peak_u_Nm, so its overall verdict is over all of them.
+  const std::string dir = scratch_dir("mc_verdicts_none");
+  const std::string c = test_mc_verdicts::campaign_file(dir);
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --case sun --runs 6 --jobs 2 --worst 0 --out '" + dir + "/m'", dir)
+              .exit_code == 0);
+  const std::string summary = slurp(dir + "/m/summary.csv");
+  CHECK_THAT(summary, Catch::Contains("\nreq_gmo_accuracy_fraction,,,,,,,,,,0,,\n"));
+  CHECK_THAT(summary, Catch::Contains("\nnot_exercised_gmo,,,,,,,,,,6,,\n"));
+  CHECK_THAT(summary, Catch::Contains("\npass,,,,,,,,,,6,"));
+  CHECK_THAT(slurp(dir + "/m/index.html"), Catch::Contains("none exercised</td><td>6</td>"));
+}
+
+TEST_CASE("mc verdicts: the worst runs, per failing requirement by the largest miss, ties by run", "[mc]") {
+  const Campaign c = parse_campaign(std::string(kSmallCampaign) + "[requirements.gmo]\n", "verdicts campaign", true);
+  REQUIRE(c.requirements.size() >= 3);
+  REQUIRE(c.requirements[0].metric == "peak_u_Nm");  // the table's order
+  REQUIRE(c.requirements[1].metric == "settle_s");
+  const Metric settle = Metric::settle_s, peak = Metric::peak_u_Nm;
+  // run: settle_s (nullopt: not settled), peak_u_Nm, ok. Bounds 330 s and 0.012 N m; the GMO
+  // requirements are not exercised (no GMO metric), so they neither choose nor block a run.
+  struct Spec {
+    long run;
+    std::optional<double> settle;
+    double peak;
+    bool ok;
+  };
+  const Spec specs[] = {{1, 400.0, 0.010, true},  {2, 500.0, 0.010, true},      {3, 300.0, 0.020, true},
+                        {4, std::nullopt, 0.010, true}, {5, 320.0, 0.011, true}, {6, 900.0, 0.050, false},
+                        {7, std::nullopt, 0.013, true}, {8, 250.0, 0.013, true}};
+  std::vector<RunRow> rows;
+  for (const Spec& s : specs) {
+    RunRow r;
+    r.run = s.run;
+    r.metrics.status = s.ok ? RunStatus::ok : RunStatus::diverged;
+    if (s.ok) {
+      r.metrics.value[std::size_t(settle)] = s.settle;
+      r.metrics.value[std::size_t(peak)] = s.peak;
+    }
+    for (const Requirement& q : c.requirements) {
+      const auto v = r.metrics.get(find_metric(q.metric)->metric);
+      r.req.push_back(s.ok && v && q.meets(*v));
+    }
+    rows.push_back(r);
+  }
+  // peak_u_Nm misses: 3 by 0.008, then 7 and 8 by 0.001 each (7 first); settle_s: 4 and 7
+  // unsettled (infinite, 4 first), 2 by 170 s, 1 by 70 s; run 6 diverged (not rendered).
+  // Rounds: (3, 4), (7, then settle_s skips the chosen 7: 2), (8, 1); then by settling time: 5
+  // (320 s), none more.
+  CHECK(worst_runs(c, rows, 1) == std::vector<long>{3});
+  CHECK(worst_runs(c, rows, 2) == std::vector<long>{3, 4});
+  CHECK(worst_runs(c, rows, 4) == std::vector<long>{3, 4, 7, 2});
+  CHECK(worst_runs(c, rows, 6) == std::vector<long>{3, 4, 7, 2, 8, 1});
+  CHECK(worst_runs(c, rows, 20) == std::vector<long>{3, 4, 7, 2, 8, 1, 5});
+  CHECK(worst_runs(c, rows, 0).empty());
+}
+
+TEST_CASE("mc verdicts: the scatter points take the colour of the requirement on their axis", "[mc][cli]") {
+  const std::string dir = scratch_dir("mc_verdicts_scatter");
+  const std::string c = test_mc_verdicts::example_campaign();
+  REQUIRE(run_marsadcs("mc --scenario '" + c + "' --runs 16 --jobs 2 --worst 0 --out '" + dir + "/m'", dir).exit_code == 0);
+  const CsvTable runs = read_csv_table(dir + "/m/runs.csv");
+  const CsvTable summary = read_csv_table(dir + "/m/summary.csv");
+  // The axis: the requirement with the lowest pass fraction (the first of equals).
+  std::string axis;
+  double lowest = 2.0;
+  for (std::size_t r = 0; r < summary.rows.size(); ++r) {
+    const std::string name = summary.rows[r][0];
+    const std::string f = summary.at(r, "pass_fraction");
+    if (name.rfind("req_", 0) == 0 && !f.empty() && std::stod(f) < lowest) lowest = std::stod(f), axis = name.substr(4);
+  }
+  REQUIRE_FALSE(axis.empty());
+  const std::string points = slurp(dir + "/m/campaign_points.js");
+  int meets = 0, misses = 0;
+  for (std::size_t i = 0; i < runs.rows.size(); ++i) {
+    if (runs.at(i, axis).empty()) continue;
+    const std::string verdict = runs.at(i, "req_" + axis) == "1" ? "meets " : "misses ";
+    INFO("run " << runs.at(i, "run"));
+    const std::string head = "{\"run\":" + runs.at(i, "run") + ",";
+    const std::size_t at = points.find(head);
+    REQUIRE(at != std::string::npos);
+    CHECK(points.substr(points.find("\"text\":\"", at) + 8, verdict.size() + axis.size()) == verdict + axis);
+    ++(verdict == "meets " ? meets : misses);
+  }
+  CHECK(meets + misses > 0);
 }
