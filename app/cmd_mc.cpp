@@ -103,8 +103,9 @@ int run_plan(const McPlan& plan, const McParts& parts, bool strict) {
     const PassStat& all = r.summary.requirements.back();
     std::fprintf(own_stdout(), "campaign: %s/index.html  (%zu runs, %zu ok", r.out.c_str(), r.summary.runs, r.summary.ok);
     if (!plan.campaign.requirements.empty())
-      std::fprintf(own_stdout(), "; all requirements met by %zu = %.2f %%, at least %.2f %% with 95 %% confidence", all.passed,
-                  100 * all.fraction, 100 * all.lower95);
+      std::fprintf(own_stdout(), "; all requirements met by %zu of %zu = %.2f %%, at least %.2f %% with 95 %% confidence%s",
+                   all.passed, all.n, 100 * all.fraction, 100 * all.lower95,
+                   all.not_exercised ? ("; " + std::to_string(all.not_exercised) + " exercised none").c_str() : "");
     std::fprintf(own_stdout(), ")\nstatistics: %.2f s (%.0f runs/s on %s); total %.2f s\n", r.stats_seconds,
                 r.stats_seconds > 0 ? double(r.summary.runs) / r.stats_seconds : 0.0, workers_text(plan).c_str(), r.total_seconds);
     std::fflush(own_stdout());
