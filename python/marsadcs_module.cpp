@@ -676,6 +676,33 @@ py::dict analyse_py(const PyTrajectory& t) {
   }
   d["switches"] = switches;
   d["checks"] = checks_list(a.checks);
+  // The run page's requirements: per mode its verdict and numbers (the names of runs.csv's
+  // per-mode metrics), then the mission's share in spec.
+  py::dict requirements;
+  for (const ModeVerdict& v : a.verdicts.modes) {
+    py::dict r;
+    r["verdict"] = verdict_name(v.verdict);
+    r["reason"] = v.reason;
+    r["settle_allowance_s"] = v.bounds.settle_allowance_s;
+    r["accuracy_deg"] = v.bounds.accuracy_deg;
+    r["accuracy_fraction_required"] = v.bounds.accuracy_fraction;
+    r["stability_deg_s"] = v.bounds.stability_deg_s;
+    r["counted_s"] = v.mission.counted_s;
+    r["accuracy_fraction"] = opt(v.mission.accuracy_fraction);
+    r["stability_fraction"] = opt(v.mission.stability_fraction);
+    r["accuracy_p99_deg"] = opt(v.mission.accuracy_p99_deg);
+    r["stability_p99_deg_s"] = opt(v.mission.stability_p99_deg_s);
+    r["worst_settle_s"] = opt(v.worst_settle_s);
+    r["windows"] = v.windows;
+    r["not_settled"] = v.not_settled;
+    requirements[py::str(mode_name(v.mode))] = r;
+  }
+  py::dict mission;
+  mission["verdict"] = verdict_name(a.verdicts.mission.verdict);
+  mission["in_spec_fraction"] = opt(a.verdicts.mission.in_spec_fraction);
+  mission["in_spec_fraction_required"] = a.verdicts.mission.bound;
+  requirements["mission"] = mission;
+  d["requirements"] = requirements;
   return d;
 }
 
@@ -1147,7 +1174,11 @@ final_rate_error_deg_s, samples, saturated_share, peak_disturbance, steady_error
 first acquisition (mission: until the first switch); the gains K, P and the per-axis
 decay_time, damping, natural_frequency, T_max; orbit periods; for the mission the slews (each
 switch with the metrics of the slew after it) and switches (against the paper's times); and
-the report's checks (name, requirement, measured, status).)");
+the report's checks (name, requirement, measured, status); requirements, the run page's
+verdicts: per mode (sun, nadir, gmo) verdict ("met", "not met", "not exercised"), reason, its
+bounds, counted_s, accuracy_fraction, stability_fraction, accuracy_p99_deg, stability_p99_deg_s,
+worst_settle_s, windows, not_settled, judged over the mode windows of a mission trajectory (a
+single-mode trajectory judges nothing); and mission (verdict, in_spec_fraction).)");
   m.def("mc", &mc_py, py::arg("campaign"), py::arg("case") = "mission", py::arg("runs") = py::none(),
         py::arg("seed") = py::none(), py::arg("jobs") = 1,
         R"(Runs a Monte Carlo campaign, as `marsadcs mc` does for its statistics (no folder written).
