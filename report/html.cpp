@@ -89,6 +89,25 @@ std::string card_html(std::string_view cls, std::string_view label, std::string_
          (note_is_html ? std::string(note) : html_escape(note)) + "</span></div>\n";
 }
 
+std::string Table::html() const {
+  std::ostringstream o;
+  o << "<div class=\"table-wrap\"><table" << (cls.empty() ? "" : " class=\"" + cls + "\"") << "><thead><tr>";
+  for (const auto& h : head) o << "<th scope=\"col\">" << h << "</th>";
+  o << "</tr></thead><tbody>\n";
+  for (const auto& r : rows) {
+    o << "<tr>";
+    for (std::size_t i = 0; i < r.size(); ++i)
+      o << (i == 0 ? "<th scope=\"row\">" : "<td>") << r[i] << (i == 0 ? "</th>" : "</td>");
+    o << "</tr>\n";
+  }
+  o << "</tbody></table></div>\n";
+  return o.str();
+}
+
+std::string verdict_badge(Verdict v) {
+  const char* cls = v == Verdict::met ? "pass" : v == Verdict::not_met ? "fail" : "na";
+  return std::string("<span class=\"badge ") + cls + "\">" + verdict_name(v) + "</span>";
+}
 
 namespace {
 
@@ -121,28 +140,6 @@ std::string vec3(const Vec3& v, int decimals, double scale = 1.0) {
 
 const char* mode_label(Mode m) { return mode_info(m).short_label; }
 
-// A table; cells are HTML already (callers escape text).
-struct Table {
-  explicit Table(std::vector<std::string> h, std::string c = "") : head(std::move(h)), cls(std::move(c)) {}
-  std::vector<std::string> head;
-  std::string cls;
-  std::vector<std::vector<std::string>> rows;
-  std::string html() const {
-    std::ostringstream o;
-    o << "<div class=\"table-wrap\"><table" << (cls.empty() ? "" : " class=\"" + cls + "\"")
-      << "><thead><tr>";
-    for (const auto& h : head) o << "<th scope=\"col\">" << h << "</th>";
-    o << "</tr></thead><tbody>\n";
-    for (const auto& r : rows) {
-      o << "<tr>";
-      for (std::size_t i = 0; i < r.size(); ++i)
-        o << (i == 0 ? "<th scope=\"row\">" : "<td>") << r[i] << (i == 0 ? "</th>" : "</td>");
-      o << "</tr>\n";
-    }
-    o << "</tbody></table></div>\n";
-    return o.str();
-  }
-};
 
 std::string badge(CheckStatus s) {
   const char* cls = s == CheckStatus::pass ? "pass" : s == CheckStatus::fail ? "fail" : "na";
@@ -229,10 +226,6 @@ std::string mode_windows_html(const ModeRequirementMetrics& r, const ModeBoundsS
   return o.str();
 }
 
-std::string verdict_badge(Verdict v) {
-  const char* cls = v == Verdict::met ? "pass" : v == Verdict::not_met ? "fail" : "na";
-  return std::string("<span class=\"badge ") + cls + "\">" + verdict_name(v) + "</span>";
-}
 
 // A share against its required fraction: "99.8 % (&ge; 99 %, +0.8 pp)".
 std::string share_vs(const std::optional<double>& share, double required) {

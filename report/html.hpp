@@ -5,6 +5,8 @@
 /// The script only adds the time controls: without JavaScript the page shows all its content.
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "report/model.hpp"
 
@@ -30,6 +32,19 @@ std::string page_head(std::string_view title);
 /// One summary card of a page's header: label, value and a note (escaped unless note_is_html).
 std::string card_html(std::string_view cls, std::string_view label, std::string_view value, std::string_view note,
                       bool note_is_html = false);
+
+/// A table; head and cells are HTML already (callers escape text). The first cell of a row is
+/// its header (th scope=row).
+struct Table {
+  explicit Table(std::vector<std::string> h, std::string c = "") : head(std::move(h)), cls(std::move(c)) {}
+  std::vector<std::string> head;
+  std::string cls;  // the table's class ("" = none)
+  std::vector<std::vector<std::string>> rows;
+  std::string html() const;
+};
+
+/// A requirement verdict as the report's badge: met (pass), not met (fail), not exercised (n/a).
+std::string verdict_badge(Verdict v);
 
 /// The page as a string, a pure function of the model (files referenced relative to the run
 /// folder; only files the model lists are linked).
