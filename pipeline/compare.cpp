@@ -5,9 +5,13 @@
 #include <filesystem>
 #include <thread>
 
+#include "analysis/metrics.hpp"
 #include "engine/types.hpp"
 #include "io/files.hpp"
 #include "io/run_folder.hpp"
+#include "pipeline/pool.hpp"
+#include "render/plots/plots.hpp"
+#include "report/html.hpp"
 
 namespace fs = std::filesystem;
 
@@ -15,18 +19,20 @@ namespace marsadcs {
 
 namespace {
 
-// What one side contributes: its metrics and the relative paths of its files.
+// What one side contributes: its metrics, the relative paths of its files and, for a run, its
+// report model (the trajectories the overlays draw).
 struct Side {
   std::vector<NamedMetric> metrics;
   std::set<std::string> files;
+  std::optional<ReportModel> model;
 };
 
 Side load_side(const std::string& dir, FolderKind kind) {
   Side s;
   if (kind == FolderKind::run) {
-    ReportModel m = load_report_model(dir);
-    s.metrics = run_metrics(m);
-    s.files = std::move(m.files);
+    s.model = load_report_model(dir);
+    s.metrics = run_metrics(*s.model);
+    s.files = s.model->files;
     return s;
   }
   s.metrics = campaign_metrics((fs::path(dir) / "summary.csv").string());
@@ -84,6 +90,43 @@ std::vector<ImageComparison> compare_images_of(const ComparePlan& plan, const st
   return results;
 }
 
+// The pointing error of every controlled case both runs have, base grey under new in colour;
+// each figure's case and file (relative to the page) are added to overlays.
+std::vector<NamedFigure> overlay_figures(const ReportModel& base, const ReportModel& now,
+                                         std::vector<CurveOverlay>& overlays) {
+  std::vector<NamedFigure> out;
+  for (const auto& [c, b] : base.analysis.cases) {
+    const auto n = now.analysis.cases.find(c);
+    if (c.is_free() || n == now.analysis.cases.end() || b.samples.empty() || n->second.samples.empty()) continue;
+    Panel p;
+    p.title = "Pointing error \u03a6, " + case_title(c) + ": base and new";
+    p.x.label = "t [s]";
+    p.y.label = "\u03a6 [deg]";
+    p.y.scale = ScaleKind::log10;
+    const auto curve = [](const std::vector<Sample>& samples, const char* label, Rgba color, float width) {
+      Series s;
+      s.label = label;
+      s.color = color;
+      s.width = width;
+      for (const Sample& x : samples) {
+        s.x.push_back(x.t);
+        s.y.push_back(pointing_error_deg(x));
+      }
+      return s;
+    };
+    p.series.push_back(curve(b.samples, "base", {150, 150, 150, 255}, 3.0f));
+    p.series.push_back(curve(n->second.samples, "new", {193, 68, 14, 255}, 1.5f));
+    NamedFigure f;
+    overlays.push_back({case_name(c), overlay_file(case_name(c))});
+    f.file = fs::path(overlays.back().file).filename().string();
+    f.figure.width = 1000;
+    f.figure.height = 500;
+    f.figure.panels.push_back(std::move(p));
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+
 }  // namespace
 
 CompareModel run_compare(const ComparePlan& plan) {
@@ -120,8 +163,17 @@ CompareModel run_compare(const ComparePlan& plan) {
 
   install_stop_handlers();
   OutputFolder folder(plan.out, OutputKind::compare);
+  if (base.model && now.model) {
+    // Drawn in a child (its own GL context), before the image threads start (pipeline/pool.hpp).
+    const std::vector<NamedFigure> figs = overlay_figures(*base.model, *now.model, m.overlays);
+    if (!figs.empty()) {
+      const std::string dir = (fs::path(folder.path()) / fs::path(m.overlays.front().file).parent_path()).string();
+      run_tasks({{"compare overlays", [&] { write_figures(figs, dir); }, 1.0}}, 1, {});
+    }
+  }
   m.images = compare_images_of(plan, names, in_base, in_new, m.tolerances.images, folder.path());
   throw_if_stopped();
+  write_report_css(folder.path());
   write_atomically((fs::path(folder.path()) / "index.html").string(), [&](std::ostream& o) { o << compare_html(m); });
   folder.commit();
   return m;

@@ -248,6 +248,41 @@ std::optional<double> MetricDelta::delta() const {
   return std::nullopt;
 }
 
+std::optional<double> MetricDelta::relative_change() const {
+  const std::optional<double> d = delta();
+  if (!d || *base->number == 0.0 || !std::isfinite(*base->number) || !std::isfinite(*d)) return std::nullopt;
+  return *d / std::abs(*base->number);
+}
+
+std::string metric_unit(const std::string& kind) {
+  for (const MetricKind& k : metric_kinds())
+    if (kind == k.name) return k.unit;
+  return "";
+}
+
+std::vector<VerdictChange> verdict_changes(const std::vector<MetricDelta>& metrics) {
+  static const std::string prefix = "requirements.";
+  std::vector<VerdictChange> out;
+  const auto text = [](const std::optional<MetricValue>& v) { return v ? v->text : std::string("(absent)"); };
+  for (const MetricDelta& d : metrics) {
+    if (!d.name.starts_with(prefix)) continue;
+    const std::size_t dot = d.name.find('.', prefix.size());
+    if (dot == std::string::npos) continue;
+    const std::string what = d.name.substr(prefix.size(), dot - prefix.size()), field = d.name.substr(dot + 1);
+    auto it = std::find_if(out.begin(), out.end(), [&](const VerdictChange& v) { return v.what == what; });
+    if (it == out.end()) it = out.insert(out.end(), VerdictChange{what, "(absent)", "(absent)", {}});
+    if (field == "verdict") {
+      it->base = text(d.base);
+      it->now = text(d.now);
+    } else {
+      it->figures.push_back(&d);
+    }
+  }
+  return out;
+}
+
+std::string overlay_file(const std::string& kase) { return "overlays/" + kase + "_pointing_error.png"; }
+
 namespace {
 
 bool agrees(const MetricValue& b, const MetricValue& n, const MetricTolerance& t) {
@@ -451,33 +486,6 @@ std::vector<std::string> difference_lines(const CompareModel& m) {
 
 namespace {
 
-constexpr const char* kCompareCss = R"css(
-:root { color-scheme: light dark; --fg: #1b1f24; --bg: #ffffff; --muted: #59636e; --line: #d0d7de;
-        --bad: #b3261e; --good: #1a7f37; --panel: #f6f8fa; }
-@media (prefers-color-scheme: dark) { :root { --fg: #e6edf3; --bg: #0d1117; --muted: #9198a1; --line: #3d444d;
-        --bad: #ff7b72; --good: #3fb950; --panel: #161b22; } }
-body { font: 15px/1.45 system-ui, sans-serif; color: var(--fg); background: var(--bg); margin: 0 auto;
-       max-width: 1500px; padding: 1rem 1.5rem 3rem; }
-h1 { font-size: 1.5rem; margin: .2rem 0 .6rem; } h2 { font-size: 1.2rem; margin-top: 2rem; }
-.verdict { font-size: 1.25rem; font-weight: 600; padding: .6rem 1rem; border-radius: 6px; border: 2px solid; }
-.verdict.same { color: var(--good); } .verdict.different { color: var(--bad); }
-.meta { color: var(--muted); } code { font-size: .92em; }
-.table-wrap { overflow-x: auto; } .changed-metrics .table-wrap { max-height: 26rem; overflow-y: auto; }
-table { border-collapse: collapse; margin: .4rem 0; } th, td { border-bottom: 1px solid var(--line);
-        padding: .25rem .6rem; text-align: left; vertical-align: top; } td.num { text-align: right;
-        font-variant-numeric: tabular-nums; }
-.bad { color: var(--bad); font-weight: 600; } .good { color: var(--good); }
-.pair { border: 1px solid var(--line); border-radius: 6px; padding: .6rem; margin: 1rem 0; background: var(--panel); }
-.pair h3 { font-size: 1rem; margin: 0 0 .3rem; } .figures { color: var(--muted); font-size: .85rem; margin: 0 0 .5rem; }
-.row { display: flex; flex-wrap: wrap; gap: .6rem; } .row figure { margin: 0; flex: 1 1 300px; max-width: 100%; }
-figure img { width: 100%; height: auto; display: block; border: 1px solid var(--line); }
-figcaption { font-size: .85rem; color: var(--muted); }
-.stack { position: relative; cursor: pointer; } .stack img.new { position: absolute; left: 0; top: 0; opacity: 0; }
-.flip-controls { display: flex; gap: .6rem; align-items: center; font-size: .85rem; margin-top: .3rem; }
-.flip-controls input { flex: 1; }
-details { margin: .6rem 0; } summary { cursor: pointer; }
-)css";
-
 // Drives every .flip: the slider sets the new image's opacity (0 = base, 100 = new); the button
 // and a click on the picture flip between the two. data-showing says which one is on top.
 constexpr const char* kFlipScript = R"js(
@@ -506,18 +514,83 @@ std::string side_line(const char* label, const std::string& dir, const Provenanc
   return s + "</li>\n";
 }
 
+// "+12.5 %" for the relative change, "&mdash;" without one (base 0 or not a number).
+std::string percent_text(const MetricDelta& d) {
+  const std::optional<double> r = d.relative_change();
+  if (!r) return "&mdash;";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%+.3g %%", 100.0 * *r);
+  return buf;
+}
+
 std::string metric_rows(const std::vector<MetricDelta>& ds, bool exceeded) {
-  std::string rows;
-  for (const MetricDelta& d : ds) {
-    if (d.exceeded != exceeded) continue;
-    rows += "<tr><th scope=\"row\"><code>" + html_escape(d.name) + "</code></th><td class=\"num\">" +
-            html_escape(value_text(d.base)) + "</td><td class=\"num\">" + html_escape(value_text(d.now)) +
-            "</td><td class=\"num\">" + delta_text(d) + "</td><td class=\"num\">" + tolerance_text(d) + "</td><td>" +
-            (d.exceeded ? "<span class=\"bad\">over</span>" : "<span class=\"good\">within</span>") + "</td></tr>\n";
+  Table t{{"metric", "base", "new", "unit", "delta", "delta %", "tolerance", "verdict"}};
+  t.cell_cls = {"", "num", "num", "", "num", "num", "num", ""};
+  for (const MetricDelta& d : ds)
+    if (d.exceeded == exceeded)
+      t.rows.push_back({"<code>" + html_escape(d.name) + "</code>", html_escape(value_text(d.base)),
+                        html_escape(value_text(d.now)), html_escape(metric_unit(d.kind)), delta_text(d),
+                        percent_text(d), tolerance_text(d),
+                        d.exceeded ? "<span class=\"bad\">over</span>" : "<span class=\"good\">within</span>"});
+  return t.html();
+}
+
+std::string verdict_cell(const std::string& text) {
+  for (Verdict v : {Verdict::met, Verdict::not_met, Verdict::not_exercised})
+    if (text == verdict_name(v)) return verdict_badge(v);
+  return html_escape(text);
+}
+
+// One share or settling time of a requirement: "accuracy share: 99.8 % / 97.1 % (-2.7 pp)".
+std::string requirement_figure(const MetricDelta& d) {
+  const std::string field = d.name.substr(d.name.rfind('.') + 1);
+  const bool share = d.kind == "share";
+  const auto side = [&](const std::optional<MetricValue>& v) {
+    if (!v || !v->number) return std::string("&mdash;");
+    char buf[48];
+    std::snprintf(buf, sizeof buf, share ? "%.4g %%" : "%.4g s", share ? 100.0 * *v->number : *v->number);
+    return std::string(buf);
+  };
+  std::string s = html_escape(field) + ": " + side(d.base) + " / " + side(d.now);
+  if (const std::optional<double> x = d.delta()) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, share ? " (%+.3g pp)" : " (%+.3g s)", share ? 100.0 * *x : *x);
+    s += d.exceeded ? "<span class=\"bad\">" + std::string(buf) + "</span>" : std::string(buf);
   }
-  return "<div class=\"table-wrap\"><table><thead><tr><th scope=\"col\">metric</th><th scope=\"col\">base</th>"
-         "<th scope=\"col\">new</th><th scope=\"col\">delta</th><th scope=\"col\">tolerance</th>"
-         "<th scope=\"col\">verdict</th></tr></thead><tbody>\n" + rows + "</tbody></table></div>\n";
+  return s;
+}
+
+std::string verdict_section(const std::vector<VerdictChange>& vs) {
+  std::ostringstream o;
+  o << "<section id=\"requirements\"><h2>Requirements per mode</h2>\n";
+  if (vs.empty()) return o.str() + "<p class=\"note\">Neither folder holds requirement verdicts.</p></section>\n";
+  for (const VerdictChange& v : vs)
+    if (v.regressed())
+      o << "<p class=\"headline bad\">" << html_escape(v.what) << ": met in base, not met in new</p>\n";
+  o << "<p class=\"note\">Each mode's verdict and the mission's (the run report's requirements), base and new; "
+       "the shares of the counted time within the bounds and the worst review settling, base / new (delta).</p>\n";
+  Table t{{"requirement", "base", "new", "changed", "shares and settling: base / new (delta)"}};
+  for (const VerdictChange& v : vs) {
+    std::string figures;
+    for (const MetricDelta* d : v.figures) figures += (figures.empty() ? "" : "<br>") + requirement_figure(*d);
+    t.rows.push_back({html_escape(v.what), verdict_cell(v.base), verdict_cell(v.now),
+                      v.regressed()  ? "<span class=\"bad\">yes: met &rarr; not met</span>"
+                      : v.changed() ? "<span class=\"bad\">yes</span>"
+                                    : "<span class=\"good\">no</span>",
+                      figures.empty() ? "&mdash;" : figures});
+  }
+  return o.str() + t.html() + "</section>\n";
+}
+
+std::string overlay_section(const std::vector<CurveOverlay>& overlays) {
+  if (overlays.empty()) return "";
+  std::string s = "<section id=\"overlays\"><h2>Pointing error, base and new</h2>\n<p class=\"note\">Each case's "
+                  "pointing error &Phi; of both folders on one axis: base grey, new in colour.</p>\n<div class=\"row\">";
+  for (const CurveOverlay& c : overlays)
+    s += "<figure><img src=\"" + html_escape(c.file) + "\" alt=\"" + html_escape(c.kase) +
+         ": pointing error, base (grey) and new (colour)\" loading=\"lazy\"><figcaption>" + html_escape(c.kase) +
+         "</figcaption></figure>";
+  return s + "</div></section>\n";
 }
 
 std::string figure(const std::string& src, const std::string& caption, const std::string& alt) {
@@ -555,16 +628,31 @@ std::string changed_image(const ImageComparison& i) {
 std::string compare_html(const CompareModel& m) {
   std::ostringstream o;
   const bool differs = m.differs();
-  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">"
-       "<title>marsadcs compare: " << (differs ? "DIFFERENT" : "SAME") << "</title><style>" << kCompareCss
-    << "</style></head><body>\n<h1>marsadcs compare (" << folder_kind_name(m.kind) << " folders)</h1>\n";
-  o << "<section id=\"verdict\"><p class=\"verdict " << (differs ? "different\">DIFFERENT" : "same\">SAME") << ": "
-    << html_escape(compare_summary(m).substr(compare_summary(m).find(": ", 9) + 2)) << "</p>\n<ul class=\"meta\">"
+  const std::vector<VerdictChange> verdicts = verdict_changes(m.metrics);
+  int changed = 0, regressed = 0;
+  for (const VerdictChange& v : verdicts) changed += v.changed(), regressed += v.regressed();
+  const std::string summary = compare_summary(m);
+  o << page_head(std::string("marsadcs compare: ") + (differs ? "DIFFERENT" : "SAME"));
+  o << "<header class=\"hero\"><div class=\"wrap\">\n<p class=\"kicker\">marsadcs compare (" << folder_kind_name(m.kind)
+    << " folders)</p>\n<h1 class=\"verdict " << (differs ? "different\">DIFFERENT" : "same\">SAME") << "</h1>\n"
+    << "<p class=\"lede\">" << html_escape(summary.substr(summary.find(": ", 9) + 2)) << ".</p>\n<ul class=\"lede\">"
     << side_line("base", m.base_dir, m.base_provenance) << side_line("new", m.new_dir, m.new_provenance) << "<li>tolerances: "
     << (m.tolerances.source.empty() ? std::string("built-in defaults") : "<code>" + html_escape(m.tolerances.source) + "</code>")
     << "; images: imgdiff's rule (" << html_escape(m.image_rule) << ")"
-    << (m.frames ? "; animation frames included" : "; animation frames not compared (--frames)") << "</li></ul></section>\n";
+    << (m.frames ? "; animation frames included" : "; animation frames not compared (--frames)") << "</li></ul>\n"
+    << "<div class=\"cards\">\n";
+  std::string regressions;
+  for (const VerdictChange& v : verdicts)
+    if (v.regressed()) regressions += (regressions.empty() ? "" : ", ") + v.what;
+  o << card_html(regressed ? "fail" : changed ? "" : "pass", "Requirement verdicts changed",
+                 std::to_string(changed) + " / " + std::to_string(verdicts.size()),
+                 regressed ? "met -> not met: " + regressions : changed ? "none met -> not met" : "every verdict as in base");
+  o << card_html(m.metrics_exceeded() ? "fail" : "pass", "Metrics over tolerance",
+                 std::to_string(m.metrics_exceeded()) + " / " + std::to_string(m.metrics.size()), "");
+  o << card_html(m.images_changed() ? "fail" : "pass", "Images changed",
+                 std::to_string(m.images_changed()) + " / " + std::to_string(m.images.size()), m.image_rule);
+  o << card_html("", "Scenario keys changed", std::to_string(m.scenario.size()), "the cause, not counted as a difference");
+  o << "</div></div></header>\n<main>\n" << verdict_section(verdicts);
 
   o << "<section id=\"metrics\"><h2>Changed metrics (" << m.metrics_exceeded() << ")</h2>\n";
   if (m.metrics_exceeded() > 0)
@@ -580,23 +668,20 @@ std::string compare_html(const CompareModel& m) {
   if (m.scenario.empty()) {
     o << "<p>The two scenario.toml files hold the same keys and values.</p>\n";
   } else {
-    o << "<div class=\"table-wrap\"><table><thead><tr><th scope=\"col\">key</th><th scope=\"col\">base</th>"
-         "<th scope=\"col\">new</th></tr></thead><tbody>\n";
-    for (const ScenarioKeyDiff& k : m.scenario)
-      o << "<tr><th scope=\"row\"><code>" << html_escape(k.key) << "</code></th><td><code>"
-        << html_escape(k.base.empty() ? "(absent)" : k.base) << "</code></td><td><code>"
-        << html_escape(k.now.empty() ? "(absent)" : k.now) << "</code></td></tr>\n";
-    o << "</tbody></table></div>\n";
+    Table t{{"key", "base", "new"}};
+    const auto code = [](const std::string& v) { return "<code>" + html_escape(v.empty() ? "(absent)" : v) + "</code>"; };
+    for (const ScenarioKeyDiff& k : m.scenario) t.rows.push_back({code(k.key), code(k.base), code(k.now)});
+    o << t.html();
   }
-  o << "</section>\n<section id=\"images\"><h2>Changed images (" << m.images_changed() << " of " << m.images.size()
-    << ")</h2>\n";
+  o << "</section>\n" << overlay_section(m.overlays) << "<section id=\"images\"><h2>Changed images ("
+    << m.images_changed() << " of " << m.images.size() << ")</h2>\n";
   for (const ImageComparison& i : m.images)
     if (i.pair.status != PairStatus::within) o << changed_image(i);
   o << "<details><summary>" << int(m.images.size()) - m.images_changed() << " unchanged images</summary><ul>\n";
   for (const ImageComparison& i : m.images)
     if (i.pair.status == PairStatus::within)
       o << "<li><code>" << html_escape(i.pair.name) << "</code>: " << html_escape(i.figures) << "</li>\n";
-  o << "</ul></details></section>\n<script>" << kFlipScript << "</script>\n</body></html>\n";
+  o << "</ul></details></section>\n</main>\n<script>" << kFlipScript << "</script>\n</body></html>\n";
   return o.str();
 }
 

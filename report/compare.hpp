@@ -79,6 +79,9 @@ struct NamedMetric {
 /// the switch times and modes; the gains; the torque-free drifts; the verification checks.
 std::vector<NamedMetric> run_metrics(const ReportModel& m);
 
+/// The unit of a metric kind as metric_kinds lists it ("s", "N m"; "" for a text or an unknown kind).
+std::string metric_unit(const std::string& kind);
+
 /// Every number of a campaign's summary.csv (header
 /// metric,mean,std,min,p01,p05,p50,p95,p99,max,n,pass_fraction,pass_lower95): "ROW.COLUMN",
 /// kind ROW for the statistics, "n" for the count, "pass_fraction" for the two pass columns.
@@ -91,6 +94,8 @@ struct MetricDelta {
   MetricTolerance tol;
   bool exceeded = false;
   std::optional<double> delta() const;  // now - base when both are numbers
+  /// (now - base) / |base| when both are numbers and base is not 0 (finite); else nullopt.
+  std::optional<double> relative_change() const;
 };
 
 /// Pairs the metrics by name (base order first, then those only in new) and judges each one.
@@ -128,6 +133,30 @@ struct ImageComparison {
   std::string figures;
 };
 
+/// One requirement of the run (a mode, or the mission) on both sides, from the metrics
+/// run_metrics names requirements.WHAT.*: its verdict, and its shares and review settling.
+struct VerdictChange {
+  std::string what;                          // "sun", "nadir", "gmo", "mission"
+  std::string base, now;                     // "met", "not met", "not exercised"; "(absent)" on one side only
+  std::vector<const MetricDelta*> figures;   // its accuracy / stability / in-spec shares, worst settling
+  bool changed() const { return base != now; }
+  /// The headline: met in base, not met in new.
+  bool regressed() const { return base == "met" && now == "not met"; }
+};
+
+/// The requirements in the order of the metrics (modes in mode table order, then the mission).
+/// The pointers point into metrics. Empty for campaign folders.
+std::vector<VerdictChange> verdict_changes(const std::vector<MetricDelta>& metrics);
+
+/// A plot drawn by the caller over both folders' data (pipeline/compare.hpp): the pointing error
+/// of one case, base and new curves on one axis.
+struct CurveOverlay {
+  std::string kase;  // case_name: "sun", "mission"
+  std::string file;  // relative to the page: overlay_file(kase)
+};
+/// "overlays/CASE_pointing_error.png".
+std::string overlay_file(const std::string& kase);
+
 /// Everything the comparison page shows.
 struct CompareModel {
   FolderKind kind = FolderKind::run;
@@ -136,6 +165,7 @@ struct CompareModel {
   std::vector<ScenarioKeyDiff> scenario;  // changed keys only
   std::vector<MetricDelta> metrics;       // every metric compared
   std::vector<ImageComparison> images;    // every image pair (status within = unchanged)
+  std::vector<CurveOverlay> overlays;     // drawn by the caller; shown beside the image pairs
   CompareTolerances tolerances;
   std::string image_rule;                 // the image tolerance in words (describe_rule)
   bool frames = false;
@@ -153,9 +183,13 @@ std::string compare_summary(const CompareModel& m);
 /// One line per difference (each metric over tolerance, changed image and changed key).
 std::vector<std::string> difference_lines(const CompareModel& m);
 
-/// The page (DIR/index.html): the verdict, the changed metrics (base, new, delta, tolerance,
-/// verdict), the changed scenario keys, each changed image as base, new and difference side by
-/// side with a control that flips between base and new (click or slider), the unchanged
+/// The page (DIR/index.html, with the run report's report.css beside it, write_report_css):
+/// a header with the overall verdict and its counts as cards, then the requirements per mode and
+/// of the mission (base and new verdict, changed?, shares base / new with their delta; a verdict
+/// met -> not met is the headline), the changed metrics (base, new, unit, delta, delta %,
+/// tolerance, verdict), the changed scenario keys, the curve overlays, each changed image as
+/// base, new and difference side by side with a control that flips between base and new (click
+/// or slider), the unchanged
 /// metrics and images listed collapsed. Images are linked at image_copies(name); one small
 /// inline script drives the flip controls.
 std::string compare_html(const CompareModel& m);

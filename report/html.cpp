@@ -96,8 +96,10 @@ std::string Table::html() const {
   o << "</tr></thead><tbody>\n";
   for (const auto& r : rows) {
     o << "<tr>";
-    for (std::size_t i = 0; i < r.size(); ++i)
-      o << (i == 0 ? "<th scope=\"row\">" : "<td>") << r[i] << (i == 0 ? "</th>" : "</td>");
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const std::string c = i < cell_cls.size() && !cell_cls[i].empty() ? " class=\"" + cell_cls[i] + "\"" : "";
+      o << (i == 0 ? "<th scope=\"row\"" + c + ">" : "<td" + c + ">") << r[i] << (i == 0 ? "</th>" : "</td>");
+    }
     o << "</tr>\n";
   }
   o << "</tbody></table></div>\n";

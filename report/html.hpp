@@ -39,6 +39,7 @@ struct Table {
   explicit Table(std::vector<std::string> h, std::string c = "") : head(std::move(h)), cls(std::move(c)) {}
   std::vector<std::string> head;
   std::string cls;  // the table's class ("" = none)
+  std::vector<std::string> cell_cls;  // the class of column i's cells ("" or missing = none)
   std::vector<std::vector<std::string>> rows;
   std::string html() const;
 };
