@@ -11,6 +11,7 @@
 #include "engine/types.hpp"
 #include "image_util.hpp"
 #include "render/gl/png_io.hpp"
+#include "report/model.hpp"
 #include "report/compare.hpp"
 
 using namespace marsadcs;
@@ -225,7 +226,7 @@ TEST_CASE("marsadcs compare: a run against itself, and against decay_time 100 s"
     const std::string html = slurp(dir + "/same/index.html");
     // Every plot (8 per case with a mode change, 7 otherwise) and 3 key frames of the 4 rendered
     // cases, listed collapsed.
-    for (const char* text : {"<p class=\"verdict same\">SAME", "Changed metrics (0)", "Changed images (0 of ",
+    for (const char* text : {"<h1 class=\"verdict same\">SAME", "Changed metrics (0)", "Changed images (0 of ",
                              " unchanged images</summary>", "<li><code>sun/plots/sigma_BR.png</code>",
                              "<li><code>mission/stills/settled.png</code>"}) {
       INFO(text);
@@ -291,6 +292,110 @@ TEST_CASE("marsadcs compare: a run against itself, and against decay_time 100 s"
     CHECK_FALSE(has(r.out, "metric sun.settle_s:"));
     CHECK(has(r.out, "metric nadir.settle_s:"));
   }
+}
+
+namespace compare_review_test {
+
+// 100 (new - base) / |base| written out from two numbers.
+double percent(double base, double now) { return 100.0 * (now - base) / std::abs(base); }
+
+// The number in the "delta %" cell of METRIC's row ("+12.5 %"), or nullopt when that cell is "&mdash;".
+std::optional<double> delta_percent_cell(const std::string& html, const std::string& metric) {
+  const std::regex row("<code>" + std::regex_replace(metric, std::regex("\\."), "\\.") +
+                       "</code></th>(?:<td[^>]*>[^<]*</td>){4}<td class=\"num\">([^<]*)</td>");
+  std::smatch m;
+  if (!std::regex_search(html, m, row)) FAIL("no row " << metric);
+  if (m[1] == "&mdash;") return std::nullopt;
+  return std::stod(m[1]);
+}
+
+double accuracy_fraction(const ReportModel& m, Mode mode) {
+  for (const ModeVerdict& v : m.analysis.verdicts.modes)
+    if (v.mode == mode && v.mission.accuracy_fraction) return *v.mission.accuracy_fraction;
+  FAIL("no accuracy fraction of " << mode_info(mode).name);
+  return 0.0;
+}
+
+}  // namespace compare_review_test
+
+TEST_CASE("compare page: delta % beside the delta, a dash when base is 0 or a text; the units", "[report]") {
+  using namespace compare_review_test;
+  CompareModel m;
+  m.metrics = compare_metrics({num("sun.settle_s", "settle_s", 320.0), num("gains.K", "gain", 0.0),
+                               num("sun.peak_u_Nm.x", "peak_u_Nm", -0.008), txt("check: x", "check", "pass")},
+                              {num("sun.settle_s", "settle_s", 280.0), num("gains.K", "gain", 0.5),
+                               num("sun.peak_u_Nm.x", "peak_u_Nm", -0.006), txt("check: x", "check", "fail")},
+                              default_tolerances());
+  const std::string html = compare_html(m);
+  REQUIRE(delta_percent_cell(html, "sun.settle_s"));
+  CHECK(*delta_percent_cell(html, "sun.settle_s") == Approx(percent(320.0, 280.0)).epsilon(1e-3));
+  CHECK(*delta_percent_cell(html, "sun.peak_u_Nm.x") == Approx(percent(-0.008, -0.006)).epsilon(1e-3));  // +25 %
+  CHECK_FALSE(delta_percent_cell(html, "gains.K"));
+  CHECK_FALSE(delta_percent_cell(html, "check: x"));
+  // The unit column (metric_kinds): seconds for a settling time, N m for a torque.
+  CHECK(has(html, "<code>sun.settle_s</code></th><td class=\"num\">320</td><td class=\"num\">280</td><td>s</td>"));
+  CHECK(has(html, "<code>sun.peak_u_Nm.x</code></th><td class=\"num\">-0.008</td><td class=\"num\">-0.006</td><td>N m</td>"));
+  // The page is the run report's: its stylesheet by a relative link, no style of its own.
+  CHECK(has(html, "<link rel=\"stylesheet\" href=\"report.css\">"));
+  CHECK(has(html, "<header class=\"hero\">"));
+  CHECK_FALSE(has(html, "<style>"));
+}
+
+TEST_CASE("marsadcs compare: the requirement verdicts first, a tighter sun requirement is the headline", "[cli]") {
+  using namespace compare_review_test;
+  const std::string dir = scratch_dir("compare-review");
+  write(dir + "/tight.toml", "[requirements.sun]\naccuracy_deg = 1e-4\n");
+  for (const auto& [out, scenario] : {std::pair{"A", ""}, std::pair{"B", "tight.toml"}}) {
+    std::vector<std::string> args = {"run", "--out", dir + "/" + out, "--no-video", "--no-frames", "--size", "320x180"};
+    if (*scenario) args.insert(args.end(), {"--scenario", dir + "/" + scenario});
+    const CliResult run = run_marsadcs(args, dir);
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+  }
+  const CliResult r = run_marsadcs({"compare", dir + "/A", dir + "/B", "--out", dir + "/cmp"}, dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  const std::string html = slurp(dir + "/cmp/index.html");
+
+  // The first section is the requirements: sun met -> not met (the headline), nadir and gmo unchanged.
+  const std::size_t first = html.find("<section");
+  REQUIRE(first != std::string::npos);
+  const std::string requirements = "<section id=\"requirements\">";
+  CHECK(html.compare(first, requirements.size(), requirements) == 0);
+  CHECK(html.find("<p class=\"headline bad\">sun: met in base, not met in new</p>") < html.find("<section id=\"metrics\">"));
+  const std::string badge_met = "<span class=\"badge pass\">met</span>", badge_not = "<span class=\"badge fail\">not met</span>";
+  CHECK(has(html, "<tr><th scope=\"row\">sun</th><td>" + badge_met + "</td><td>" + badge_not +
+                      "</td><td><span class=\"bad\">yes: met &rarr; not met</span></td>"));
+  for (const std::string mode : {"nadir", "gmo"}) {
+    INFO(mode);
+    CHECK(has(html, "<tr><th scope=\"row\">" + mode + "</th><td>" + badge_met + "</td><td>" + badge_met +
+                        "</td><td><span class=\"good\">no</span></td>"));
+  }
+  CHECK(has(html, "<tr><th scope=\"row\">mission</th>"));
+
+  // The delta % of the sun's accuracy share, from the two runs' own analyses.
+  const double b = accuracy_fraction(load_report_model(dir + "/A"), Mode::sun);
+  const double n = accuracy_fraction(load_report_model(dir + "/B"), Mode::sun);
+  REQUIRE(b > 0.0);
+  REQUIRE(n < b);
+  const std::optional<double> shown = delta_percent_cell(html, "requirements.sun.accuracy_fraction");
+  REQUIRE(shown);
+  CHECK(*shown == Approx(percent(b, n)).epsilon(2e-3));
+
+  // The stylesheet beside the page is the run report's.
+  CHECK(slurp(dir + "/cmp/report.css") == slurp(dir + "/A/report.css"));
+  // One pointing-error overlay per controlled case, named on the page by a relative link.
+  for (const std::string c : {"sun", "nadir", "gmo", "mission"}) {
+    const std::string file = overlay_file(c);
+    INFO(file);
+    REQUIRE(fs::exists(dir + "/cmp/" + file));
+    const Image png = read_png(dir + "/cmp/" + file);
+    CHECK(png.width > 0);
+    CHECK(has(html, "<img src=\"" + file + "\""));
+  }
+  CHECK_FALSE(fs::exists(dir + "/cmp/" + overlay_file("free")));
+  CHECK_FALSE(has(html, "src=\"/"));
+  CHECK_FALSE(has(html, "href=\"/"));
 }
 
 TEST_CASE("marsadcs compare: campaign folders (summary statistics, pass fractions, plots)", "[cli]") {
@@ -382,6 +487,6 @@ TEST_CASE("compare page opens in headless Chromium: images load, the flip contro
   CHECK(n >= 12);  // at least the 3 plots x 4 cases the [cli] test names
   int images = 0;
   for (std::size_t p = 0; (p = json.find("\"naturalWidth\"", p)) != std::string::npos; ++p) ++images;
-  CHECK(images == 5 * n);
+  CHECK(images == 5 * n + 4);  // and the pointing-error overlay of each controlled case
   CHECK(fs::file_size(shot) > 10000);
 }
