@@ -94,7 +94,7 @@ async function checkFlips(sessionId) {
   const state = (i) => evaluate(`(() => { const f = document.querySelectorAll('.flip')[${i}];
     return { opacity: Number(getComputedStyle(f.querySelector('img.new')).opacity), showing: f.dataset.showing }; })()`);
   const centre = (i, what) => evaluate(`(() => { const e = document.querySelectorAll('.flip')[${i}].querySelector('${what}');
-    e.scrollIntoView({ block: 'center' }); const r = e.getBoundingClientRect();
+    e.scrollIntoView({ block: 'center', behavior: 'instant' }); const r = e.getBoundingClientRect();
     return { x: r.left + r.width / 2, y: r.top + r.height / 2 }; })()`);
   const click = async ({ x, y }) => {
     for (const type of ['mousePressed', 'mouseReleased'])
