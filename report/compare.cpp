@@ -582,20 +582,18 @@ std::string verdict_section(const std::vector<VerdictChange>& vs) {
   return o.str() + t.html() + "</section>\n";
 }
 
+std::string figure(const std::string& src, const std::string& caption, const std::string& alt) {
+  return "<figure><img src=\"" + html_escape(src) + "\" alt=\"" + html_escape(alt) + "\" loading=\"lazy\"><figcaption>" +
+         caption + "</figcaption></figure>";
+}
+
 std::string overlay_section(const std::vector<CurveOverlay>& overlays) {
   if (overlays.empty()) return "";
   std::string s = "<section id=\"overlays\"><h2>Pointing error, base and new</h2>\n<p class=\"note\">Each case's "
                   "pointing error &Phi; of both folders on one axis: base grey, new in colour.</p>\n<div class=\"row\">";
   for (const CurveOverlay& c : overlays)
-    s += "<figure><img src=\"" + html_escape(c.file) + "\" alt=\"" + html_escape(c.kase) +
-         ": pointing error, base (grey) and new (colour)\" loading=\"lazy\"><figcaption>" + html_escape(c.kase) +
-         "</figcaption></figure>";
+    s += figure(c.file, html_escape(c.kase), c.kase + ": pointing error, base (grey) and new (colour)");
   return s + "</div></section>\n";
-}
-
-std::string figure(const std::string& src, const std::string& caption, const std::string& alt) {
-  return "<figure><img src=\"" + html_escape(src) + "\" alt=\"" + html_escape(alt) + "\" loading=\"lazy\"><figcaption>" +
-         caption + "</figcaption></figure>";
 }
 
 std::string changed_image(const ImageComparison& i) {
