@@ -30,6 +30,7 @@
 #include "io/build_info.hpp"
 #include "io/files.hpp"
 #include "io/run_folder.hpp"
+#include "io/requirements_toml.hpp"
 #include "io/scenario_table.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
@@ -182,10 +183,23 @@ struct PyScenario {
   std::string to_toml() const { return scenario_to_toml(s); }
 };
 
+// [dispersions] and the campaign's own [requirements] keys (the whole-run metric maxima): the
+// [requirements.MODE] and [requirements.mission] tables are the scenario's (Scenario::requirements,
+// written by to_toml), so they are left out here.
 toml::table campaign_sections(const toml::table& root) {
   toml::table out;
-  for (const auto& [k, v] : root)
-    if (is_campaign_section(std::string(k.str()))) out.insert(k, v);
+  for (const auto& [k, v] : root) {
+    const std::string key(k.str());
+    if (!is_campaign_section(key)) continue;
+    if (key != "requirements" || !v.is_table()) {
+      out.insert(k, v);
+      continue;
+    }
+    toml::table metrics;
+    for (const auto& [kk, vv] : *v.as_table())
+      if (!is_requirement_table(std::string(kk.str()))) metrics.insert(kk, vv);
+    if (!metrics.empty()) out.insert(k, std::move(metrics));
+  }
   return out;
 }
 
@@ -785,8 +799,15 @@ py::dict runs_dict(const PyCampaignResult& r) {
       case RunsColumn::Kind::metric:
         fill(py::array_t<double>(n), [&](const RunRow& x) { return x.metrics.get(col.metric).value_or(NAN); });
         break;
-      case RunsColumn::Kind::requirement: fill(py::array_t<bool>(n), [&](const RunRow& x) { return bool(x.req[col.index]); }); break;
-      case RunsColumn::Kind::pass: fill(py::array_t<bool>(n), [](const RunRow& x) { return x.pass; }); break;
+      // As runs.csv: 1 met, 0 not met, empty (NaN) when the run did not exercise it.
+      case RunsColumn::Kind::requirement:
+        fill(py::array_t<double>(n), [&](const RunRow& x) {
+          return requirement_exercised(*r.campaign, x, col.index) ? double(x.req[col.index]) : NAN;
+        });
+        break;
+      case RunsColumn::Kind::pass:
+        fill(py::array_t<double>(n), [&](const RunRow& x) { return run_exercised(*r.campaign, x) ? double(x.pass) : NAN; });
+        break;
       case RunsColumn::Kind::status: {
         py::list status;
         for (const auto& row : rows) status.append(status_name(row.metrics.status));
@@ -1185,7 +1206,8 @@ single-mode trajectory judges nothing); and mission (verdict, in_spec_fraction).
 campaign: a campaign file's path, or a Scenario read from one (its [dispersions] and
 [requirements] kept, its keys as changed in Python). runs and seed default to the file's
 [dispersions] runs and seed (else 100 and 1); jobs: threads. The result has runs (a dict of
-NumPy arrays with the columns of runs.csv: NaN where a metric is undefined), summary (the
+NumPy arrays with the columns of runs.csv: NaN where a metric is undefined; the req_* and pass
+columns 1.0 met, 0.0 not met, NaN not exercised), summary (the
 statistics of summary.csv as dicts) and draw(i), run i's scenario. FileNotFoundError for a
 missing campaign file; TypeError for runs, seed or jobs that are not ints; Ctrl-C stops the
 campaign between runs: KeyboardInterrupt.)");

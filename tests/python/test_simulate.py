@@ -161,9 +161,9 @@ def test_every_csv_column_and_event_row_of_the_cli(tmp_path, scenario, case, dur
         [[float(r[0]), float(r[1]), r[2], r[3]] for r in ev_rows]
     # What each scenario is there to exercise is in the CLI's files (else the test proves little).
     if scenario.startswith("wheels"):
-        assert {"Omega_1", "us_1", "h_B_3", "unloading"} <= set(header)
-        assert any(r[2:] == ["wheels", "unloading"] for r in ev_rows)
-        assert any(r[2:] == ["unloading", "wheels"] for r in ev_rows)
+        assert {"Omega_1", "us_1", "h_B_3", "unloading", "L_thr_B_1", "detumble"} <= set(header)
+        # The example detumbles on thrusters first (and, with the detumble, never needs to unload).
+        assert "1" in [r[header.index("detumble")] for r in rows]
         assert len(tr.switches) == sum(r[2] not in ("wheels", "unloading") for r in ev_rows) > 0
     elif scenario.startswith("sensors"):
         assert {"sigma_BN_hat_1", "bias_hat_3", "knowledge_deg", "nees", "star_tracker"} <= set(header)
