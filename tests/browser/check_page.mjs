@@ -215,6 +215,14 @@ async function timelineStates(sessionId, C, at, page) {
   loaded = false;
   await send('Page.navigate', { url: pathToFileURL(resolve(page)).href + `#${C}&t=${at}` }, sessionId);
   for (let i = 0; i < 300 && !loaded; ++i) await sleep(50);
+  // The load event may be about:blank's arriving late (under load): wait for the report's own
+  // time control too (bounded; an evaluation in a context being replaced just tries again).
+  for (let i = 0; i < 300; ++i) {
+    let there = false;
+    try { there = await evaluate(`!!document.querySelector('.tl[data-case="${C}"]')`); } catch (e) { there = false; }
+    if (there) break;
+    await sleep(50);
+  }
   await evaluate(`(async () => { const v = document.querySelector('video source[src="${C}/${C}.mp4"]')?.closest('video');
     for (let i = 0; v && i < 250 && v.readyState < 1; ++i) await new Promise((r) => setTimeout(r, 20)); return true; })()`);
   lines.push(['scrolled', 'fragment', await evaluate(`document.querySelector('.tl[data-case="${C}"]').getBoundingClientRect().top`)].join('\t'));
