@@ -164,11 +164,12 @@ CompareModel run_compare(const ComparePlan& plan) {
   install_stop_handlers();
   OutputFolder folder(plan.out, OutputKind::compare);
   if (base.model && now.model) {
-    // Drawn in a child (its own GL context), before the image threads start (pipeline/pool.hpp).
+    // Drawn in this process (its own GL context), before the image threads start: a forked child
+    // of a process with threads can inherit a lock held by one of them (seen with ASan's allocator).
     const std::vector<NamedFigure> figs = overlay_figures(*base.model, *now.model, m.overlays);
     if (!figs.empty()) {
       const std::string dir = (fs::path(folder.path()) / fs::path(m.overlays.front().file).parent_path()).string();
-      run_tasks({{"compare overlays", [&] { write_figures(figs, dir); }, 1.0}}, 1, {});
+      write_figures(figs, dir);
     }
   }
   m.images = compare_images_of(plan, names, in_base, in_new, m.tolerances.images, folder.path());
