@@ -94,6 +94,7 @@ function(marsadcs_batch_sources out dir count)
   set(${out} ${batches} PARENT_SCOPE)
 endfunction()
 
+add_subdirectory(process)
 add_subdirectory(engine)
 add_subdirectory(io)
 add_subdirectory(analysis)

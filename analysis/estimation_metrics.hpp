@@ -4,8 +4,7 @@
 /// and their estimates (Trajectory::estimates, one per sample). For the report and the plots.
 #include <vector>
 
-#include "engine/estimation/navigation.hpp"
-#include "engine/simulate.hpp"
+#include "engine/run_data.hpp"
 
 namespace marsadcs {
 

@@ -5,6 +5,7 @@
 
 #include "engine/dynamics.hpp"
 #include "engine/mrp.hpp"
+#include "engine/step/torques.hpp"
 
 namespace marsadcs {
 
@@ -58,7 +59,7 @@ double overshoot(std::span<const double> y, std::optional<double> reference) {
 CaseMetrics window_metrics(const std::vector<Sample>& samples, double t_begin, double t_end,
                            const DisturbanceModel& disturbance) {
   std::optional<TorqueSet> environment;
-  if (disturbance.scenario && disturbance.scenario->has_environment()) environment.emplace(*disturbance.scenario, false);
+  if (disturbance.scenario && any_environment_torque(*disturbance.scenario)) environment.emplace(*disturbance.scenario, false);
   CaseMetrics m;
   m.t_begin = t_begin;
   m.t_end = t_end;

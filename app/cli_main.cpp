@@ -9,10 +9,10 @@
 #include "app/cli_main.hpp"
 #include "app/command.hpp"
 #include "app/own_stdout.hpp"
-#include "engine/process_guard.hpp"
+#include "process/process_guard.hpp"
 #include "engine/types.hpp"
-#include "io/files.hpp"
-#include "io/launcher.hpp"
+#include "process/files.hpp"
+#include "process/launcher.hpp"
 
 namespace {
 
@@ -103,7 +103,7 @@ int run_command(int argc, char** argv) {
 }  // namespace
 
 int run_cli(int argc, char** argv) {
-  // The work runs in a child process that the parent supervises (engine/process_guard.hpp): only
+  // The work runs in a child process that the parent supervises (process/process_guard.hpp): only
   // the completion handshake below tells the parent the command finished, so a plug-in that ends
   // the process (_exit, abort, ...) is an error naming it, never a silent exit 0. Under an MPI
   // launcher each rank stays the launcher's own process (it tracks and signals the ranks).

@@ -4,7 +4,7 @@
 
 #include "app/command.hpp"
 #include "app/own_stdout.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "pipeline/compare.hpp"
 
 namespace marsadcs::app::cmd_compare {

@@ -4,7 +4,7 @@
 
 #include "app/command.hpp"
 #include "io/ccsds.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/trajectory_csv.hpp"
 
 namespace marsadcs::app::cmd_export {

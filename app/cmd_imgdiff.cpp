@@ -8,7 +8,7 @@
 #include "app/command.hpp"
 #include "app/own_stdout.hpp"
 #include "engine/types.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "render/gl/imgdiff.hpp"
 #include "io/run_folder.hpp"
 

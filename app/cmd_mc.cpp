@@ -9,7 +9,7 @@
 #include "app/command.hpp"
 #include "engine/modes.hpp"
 #include "app/own_stdout.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "mc/campaign_run.hpp"
 #include "mc/mpi_campaign.hpp"

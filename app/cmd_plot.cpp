@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "app/command.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/plots/plots.hpp"
 #include "io/run_folder.hpp"

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "app/command.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/frames/frames.hpp"
 #include "render/frames/video.hpp"

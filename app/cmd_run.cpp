@@ -6,7 +6,7 @@
 
 #include "app/command.hpp"
 #include "app/own_stdout.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "mc/campaign.hpp"
 #include "pipeline/run.hpp"
 

@@ -5,7 +5,7 @@
 #include <optional>
 
 #include "app/command.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 

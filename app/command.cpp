@@ -15,7 +15,7 @@
 #include "engine/orbit.hpp"
 #include "engine/types.hpp"
 #include "io/ccsds.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/frames/frames.hpp"
@@ -97,9 +97,7 @@ FrameSize parse_size(const std::string& text) {
   char x = 0, extra = 0;
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
     throw InputError("--size '" + text + "': expected WIDTHxHEIGHT, e.g. " + default_frame_size());
-  if (w < 16 || h < 16 || w > 8192 || h > 8192)
-    throw InputError("--size '" + text + "': width and height must lie in 16..8192 pixels");
-  return {w, h};
+  return FrameSize{w, h}.checked("--size '" + text + "'");
 }
 
 Scenario scenario_or_paper(const std::string& path) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/simulate.hpp"
-#include "io/frame_size.hpp"
+#include "render/frame_size.hpp"
 
 #include "analysis/checks.hpp"
 #include "analysis/verdicts.hpp"

@@ -1,5 +1,5 @@
 # marsadcs_engine: the physics. Depends on Eigen only (no GL, GLM, ImGui, no file formats), and on
-# libdl to load control-law plug-ins (engine/control.cpp). Rooms: step/ (the step state, the one
+# libdl to load control-law plug-ins (engine/control.cpp, guarded by process/process_guard.*). Rooms: step/ (the step state, the one
 # RK4, the body's equations, the torque contributor table), environment/ (one file per torque or
 # model of the world), actuators/, sensors/, estimation/ (plants and filters), flight/ (flight
 # software beside the law: allocation, momentum management).
@@ -10,7 +10,7 @@ file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_library(marsadcs_engine STATIC ${ENGINE_SOURCES})
 # include/: the public C header of control-law plug-ins (marsadcs/controller.h).
 target_include_directories(marsadcs_engine PUBLIC ${MARSADCS_ROOT} ${MARSADCS_ROOT}/include)
-target_link_libraries(marsadcs_engine PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_link_libraries(marsadcs_engine PUBLIC marsadcs_process Eigen3::Eigen ${CMAKE_DL_LIBS})
 # The per-step loop crosses several small functions (mrp_rate, state_rate, ...): let the
 # optimiser inline across files in optimised builds.
 include(CheckIPOSupported)

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "engine/process_guard.hpp"
+#include "process/process_guard.hpp"
 
 namespace marsadcs {
 

@@ -34,4 +34,9 @@ inline Vec3 mrp_rate(const Vec3& sigma_BN, const Vec3& omega_BN_B) {
 /// Principal rotation angle [rad] of an MRP: 4 atan(|sigma|), in [0, pi] for |sigma| <= 1.
 double mrp_angle(const Vec3& sigma);
 
+/// exp(-[phi x]): the DCM of a rotation by the vector phi (Rodrigues), the frame turned by phi.
+Mat3 rotation_dcm(const Vec3& phi);
+/// The inverse: phi with exp(-[phi x]) = C (through the MRP, 4 atan|sigma| sigma/|sigma|).
+Vec3 rotation_vector(const Mat3& C);
+
 }  // namespace marsadcs

@@ -38,10 +38,6 @@ struct Scenario {
   std::optional<Vec3> max_torque;    // [actuators] per body axis [N m]: u_i clipped to +-max_i
   bool gravity_gradient = false;     // [environment] L_gg = 3 mu / |R|^5 (R_B x [I] R_B)
   std::optional<Vec3> disturbance_torque;  // [environment] torque: constant, body-fixed [N m]
-  /// Whether any environment torque acts (the torque contributors of engine/step/torques.cpp).
-  bool has_environment() const {
-    return gravity_gradient || disturbance_torque.has_value() || environment.solar_pressure || environment.drag;
-  }
   /// [environment] shadow, moons, sun, solar_pressure, drag, density_scale, j2 (the Mars
   /// environment of engine/environment/; all off by default).
   Environment environment;

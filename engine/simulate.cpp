@@ -376,12 +376,17 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
     allocation.emplace(*s.wheels);
   }
   // With an estimator: one gyro sample (and filter propagation) per sub-step of a step.
+  // The sensors see the truth and measure; the filter takes only their measurements; the log
+  // judges the filter against the truth.
+  std::optional<SensorSuite> sensor_suite;
   std::optional<Navigation> navigation;
   long ticks_per_step = 1;
   AttitudeState known;
   if (s.has_estimator()) {
-    navigation.emplace(*s.sensors, s.estimation, s.mars_radius);
-    navigation->start(attitude(x), model.r_LMO_N(0.0));
+    sensor_suite.emplace(*s.sensors, s.mars_radius);
+    navigation.emplace(s.estimation, s.sensors->gyro, sensor_suite->tracker_covariance_B());
+    navigation->start(drawn_prior_dcm_BN(*s.sensors, s.estimation, x.sigma_BN),
+                      sensor_suite->start(attitude(x), model.r_LMO_N(0.0)));
     ticks_per_step = gyro_ticks_per_step(*s.sensors, s.dt);
   }
   // Why a step of length h failed: the model beyond the rigid body to blame (engine/diagnosis.hpp),
@@ -425,7 +430,7 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
     } else {
       held.L_B = sample.u_B;
     }
-    if (navigation) navigation->log(attitude(x), estimate_sample);
+    if (navigation) log_estimate(*navigation, sensor_suite->last(), attitude(x), estimate_sample);
     if (log_environment) env_sample = environment_sample(s, torques, sample.r_LMO_N, t, h_next, x.sigma_BN);
     if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt, advice(FailedQuantity::u_B, h_next));
     if (events && k > 0 && sample.mode != prev_mode) {
@@ -458,7 +463,7 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
       for (long j = 0; j < ticks; ++j) {
         const double t0 = t + double(j) * hs;
         advance(t0, hs);
-        navigation->tick(attitude(x), model.r_LMO_N(t0 + hs), hs);
+        navigation->tick(sensor_suite->tick(attitude(x), model.r_LMO_N(t0 + hs)), hs);
       }
     } else {
       advance(t, h);
@@ -492,18 +497,6 @@ void simulate_each_log(const Scenario& s, Case c, std::optional<double> duration
                        const std::function<void(const StepLog&)>& sink,
                        std::vector<SwitchEvent>* events) {
   run_step_loop(s, c, duration, sink, events);
-}
-
-std::vector<ModeSpan> mode_spans(const std::vector<Sample>& samples) {
-  std::vector<ModeSpan> spans;
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const double t_next = k + 1 < samples.size() ? samples[k + 1].t : samples[k].t;
-    if (spans.empty() || spans.back().mode != samples[k].mode)
-      spans.push_back({samples[k].t, t_next, samples[k].mode});
-    else
-      spans.back().t1 = t_next;
-  }
-  return spans;
 }
 
 Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration) {

@@ -1,5 +1,5 @@
-# marsadcs_files: the version and commit (build_info.hpp), atomic writes, output-path checks, whole-file reads and the stop flag: the one
-# part of io/ that render/ needs, in a library of its own so render/ never links io's parsers.
+# marsadcs_io: scenario TOML, trajectory/event CSV files, CCSDS messages, the run-folder model, and
+# the version and commit of the build (build_info.hpp).
 # build_info.cpp is written at configure time and refreshed at every build with the commit HEAD is
 # at then (io/build_info.cmake; rewritten only when the commit changed).
 set(MARSADCS_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
@@ -10,11 +10,7 @@ add_custom_target(marsadcs_build_info
           -P ${CMAKE_CURRENT_SOURCE_DIR}/build_info.cmake
   BYPRODUCTS ${MARSADCS_BUILD_INFO}
   VERBATIM)
-add_library(marsadcs_files STATIC ${CMAKE_CURRENT_SOURCE_DIR}/files.cpp ${MARSADCS_BUILD_INFO})
-add_dependencies(marsadcs_files marsadcs_build_info)
-target_link_libraries(marsadcs_files PUBLIC marsadcs_engine)
-# marsadcs_io: scenario TOML, trajectory/event CSV files, CCSDS messages, the run-folder model.
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(REMOVE_ITEM IO_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/files.cpp)
-add_library(marsadcs_io STATIC ${IO_SOURCES})
-target_link_libraries(marsadcs_io PUBLIC marsadcs_files marsadcs_engine tomlplusplus::tomlplusplus)
+add_library(marsadcs_io STATIC ${IO_SOURCES} ${MARSADCS_BUILD_INFO})
+add_dependencies(marsadcs_io marsadcs_build_info)
+target_link_libraries(marsadcs_io PUBLIC marsadcs_process marsadcs_engine tomlplusplus::tomlplusplus)

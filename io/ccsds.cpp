@@ -11,7 +11,7 @@
 #include "engine/mrp.hpp"
 #include "engine/orbit.hpp"
 #include "engine/units.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/run_folder.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "engine/simulate.hpp"
-#include "io/frame_size.hpp"
+#include "render/frame_size.hpp"
 
 namespace marsadcs {
 
@@ -38,6 +38,19 @@ struct RunLayout {
   static std::string index() { return "index.html"; }
 };
 
+/// Paths inside a campaign folder (marsadcs mc), beside the run folder's RunLayout (its
+/// scenario.toml, provenance.toml, report.css and index.html are named as a run's).
+struct CampaignLayout {
+  static std::string runs_csv() { return "runs.csv"; }
+  static std::string summary_csv() { return "summary.csv"; }
+  static std::string plots_dir() { return "plots"; }
+  static std::string points_script() { return "campaign_points.js"; }
+  /// "run_007": a worst run's folder name, zero-padded to the digits of the campaign's run count.
+  static std::string worst_run(long run, long runs);
+  /// "worst/run_007".
+  static std::string worst_dir(long run, long runs) { return "worst/" + worst_run(run, runs); }
+};
+
 /// Where the time of one stage went.
 struct StageTime {
   std::string name;
@@ -57,6 +70,12 @@ struct Provenance {
   std::vector<StageTime> stages;
   bool operator==(const Provenance&) const = default;
 };
+/// The one provenance builder of a run and of a campaign: this program's version and commit,
+/// the scenario's source and the SHA-256 of hashed_bytes (the source file's bytes, or the
+/// scenario as written when built in), the time now (UTC), the command, this machine's cores,
+/// the stages and the wall time.
+Provenance make_provenance(std::string scenario_source, const std::string& hashed_bytes, std::string command,
+                           std::vector<StageTime> stages, double run_seconds);
 void write_provenance(const std::string& path, const Provenance& p);
 Provenance read_provenance(const std::string& path);  // InputError when missing or malformed
 

@@ -9,8 +9,9 @@
 #include "engine/estimation/mekf.hpp"
 #include "engine/reference.hpp"
 #include "engine/sensors/sensors.hpp"
+#include "engine/step/torques.hpp"
 #include "io/ccsds.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 
 namespace marsadcs {
 
@@ -330,7 +331,7 @@ std::vector<ScenarioKey> make_keys() {
        },
        [](ScenarioDraft& d, const KeyValue& v, const KeyContext&) { d.s.environment.density_scale = v.numbers[0]; }},
       environment_flag<&Environment::j2>("j2", "true or false: secular J2 of Mars on both orbits (node regression, argument-of-latitude rate)"),
-      {"wheels", "axes", KeyType::axes, 1.0, "-", "absent (no wheels)",
+      {"wheels", "axes", KeyType::axes, 1.0, "-", "(required)",
        "3 to 8 rows [x, y, z]: each wheel's spin axis in B, normalised on reading; zero, parallel or coplanar axes refused",
        [](const Scenario& s) -> std::optional<KeyValue> {
          if (!s.wheels) return std::nullopt;
@@ -450,7 +451,7 @@ const std::vector<ScenarioSection>& scenario_sections() {
       {"simulation", [](const Scenario&) { return true; }},
       // Beyond the paper: written only when set, so the paper's scenario.toml stays as it was.
       {"actuators", [](const Scenario& s) { return s.max_torque.has_value(); }},
-      {"environment", [](const Scenario& s) { return s.has_environment() || s.environment.any(); }},
+      {"environment", [](const Scenario& s) { return any_environment_torque(s) || s.environment.any(); }},
       {"wheels", [](const Scenario& s) { return s.wheels.has_value(); }},
       {"momentum", [](const Scenario& s) { return s.momentum.has_value(); }},
       {"sensors", [](const Scenario& s) { return s.sensors.has_value(); }},

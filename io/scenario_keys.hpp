@@ -67,6 +67,10 @@ struct ScenarioKey {
   /// too): a message about it is placed at the first of itself and these that the file gives.
   std::vector<std::string_view> located_by = {};
   std::string path() const;  // "lmo.altitude"
+  /// A key its section cannot go without (its default column reads "(required)"): the reader
+  /// refuses the section when it is missing, naming every required key of the section.
+  bool required() const { return default_text == kRequiredText; }
+  static constexpr std::string_view kRequiredText = "(required)";
 };
 
 struct ScenarioSection {

@@ -14,7 +14,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/toml_fields.hpp"
 #include "io/sha256.hpp"
 #include "io/requirements_toml.hpp"
@@ -312,10 +312,19 @@ class TableReader {
     known_keys(*n->as_table(), section);
     return n->as_table();
   }
-  void require(const toml::table& t, const char* section, std::initializer_list<const char*> keys, const char* give) const {
-    for (const char* key : keys)
-      if (!t.contains(key))
-        rd_.fail(t.source(), std::string(section) + ": missing key '" + key + "' (" + give + ")");
+  // The section's required keys (ScenarioKey::required) present, else "SECTION: missing key 'K'
+  // (give A [unit], B [unit] and C [unit])" with every required key of the section named.
+  void require(const toml::table& t, const std::string& section) const {
+    std::vector<const ScenarioKey*> keys;
+    for (const ScenarioKey& row : scenario_keys())
+      if (row.section == section && row.required()) keys.push_back(&row);
+    std::string give = "give ";
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      give += (i == 0 ? "" : i + 1 == keys.size() ? " and " : ", ") + std::string(keys[i]->key);
+      if (keys[i]->unit != "-") give += " [" + std::string(keys[i]->unit) + "]";
+    }
+    for (const ScenarioKey* row : keys)
+      if (!t.contains(row->key)) rd_.fail(t.source(), section + ": missing key '" + std::string(row->key) + "' (" + give + ")");
   }
 
  private:
@@ -332,13 +341,12 @@ bool read_last(const std::string& section) {
 
 void read_wheels_and_sensors(const toml::table& root, const TableReader& tr, ScenarioDraft& d) {
   if (const toml::table* m = root["momentum"].as_table()) {
-    tr.require(*m, "momentum", {"thruster_torque", "arm", "isp"}, "give start, stop, thruster_torque [N m], arm [m] and isp [s]");
+    tr.require(*m, "momentum");
     d.s.momentum.emplace();
     tr.read_section(*m, "momentum");
   }
   if (const toml::table* w = root["wheels"].as_table()) {
-    tr.require(*w, "wheels", {"axes", "inertia", "max_torque", "max_speed"},
-               "give axes, inertia [kg m^2], max_torque [N m] and max_speed [rpm]");
+    tr.require(*w, "wheels");
     d.s.wheels.emplace();
     tr.read_section(*w, "wheels");
   }
@@ -370,7 +378,7 @@ void read_surfaces(const toml::node& n, const TableReader& tr, ScenarioDraft& d)
   for (const toml::node& e : *plates) {
     const toml::table& t = *e.as_table();
     tr.known_keys(t, "spacecraft.surface");
-    tr.require(t, "spacecraft.surface", {"normal", "area"}, "give each plate its outward normal and area [m^2]");
+    tr.require(t, "spacecraft.surface");
     d.s.surfaces.emplace_back();
     tr.read_section(t, "spacecraft.surface");
   }

@@ -5,7 +5,7 @@
 #include <map>
 
 #include "engine/types.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 
 namespace marsadcs {
 

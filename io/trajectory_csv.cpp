@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "files.hpp"
+#include "process/files.hpp"
 
 namespace marsadcs {
 
@@ -313,17 +313,6 @@ std::vector<TrajectoryColumn> trajectory_columns(const Trajectory& tr, bool satu
 
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events) {
   write_events_csv(out, events, {});
-}
-
-std::vector<UnloadingPhase> unloading_phases(const std::vector<Sample>& samples, const std::vector<WheelSample>& wheels) {
-  std::vector<UnloadingPhase> out;
-  const size_t n = std::min(samples.size(), wheels.size());
-  for (size_t k = 0; k < n; ++k) {
-    const bool was = k > 0 && wheels[k - 1].unloading;
-    if (wheels[k].unloading && !was) out.push_back({samples[k].t, std::nullopt});
-    if (!wheels[k].unloading && was) out.back().t_stop = samples[k].t;
-  }
-  return out;
 }
 
 std::vector<EventRow> events_csv_rows(const std::vector<SwitchEvent>& events, const std::vector<UnloadingPhase>& phases) {

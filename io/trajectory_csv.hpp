@@ -69,19 +69,6 @@ void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events)
 inline constexpr const char* kWheelsPhase = "wheels";
 inline constexpr const char* kUnloadingPhase = "unloading";
 
-/// One momentum-unloading phase: from the first sample whose `unloading` flag is 1 to the next
-/// sample whose flag is 0 (none when the run ends unloading) [s].
-struct UnloadingPhase {
-  double t_start = 0.0;
-  std::optional<double> t_stop;
-  double end(double t_last) const { return t_stop.value_or(t_last); }
-};
-
-/// The unloading phases of a trajectory with wheels (Trajectory::wheels, one per sample), in
-/// time order; empty without wheels.
-std::vector<UnloadingPhase> unloading_phases(const std::vector<Sample>& samples, const std::vector<WheelSample>& wheels);
-inline std::vector<UnloadingPhase> unloading_phases(const Trajectory& tr) { return unloading_phases(tr.samples, tr.wheels); }
-
 /// One row of the events file.
 struct EventRow {
   double t_located, t_step;  // [s]

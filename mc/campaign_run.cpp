@@ -1,6 +1,8 @@
 #include "io/build_info.hpp"
 #include "mc/campaign_run.hpp"
 
+#include "engine/demand.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,7 +12,7 @@
 #include <toml++/toml.h>
 #include <thread>
 
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/sha256.hpp"
 #include "io/toml_fields.hpp"
@@ -213,15 +215,18 @@ std::string renders_progress_text(int done, int total, const std::vector<std::st
          (names.empty() ? "" : "; running: " + names);
 }
 
-std::vector<StageTime> render_in_pool(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
-                                      const RunProgress& say) {
+CampaignRendersDone render_in_pool(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
+                                   const RunProgress& say) {
   for (const WorstJob& job : jobs) local.push_back(worst_task(plan, job));
   const auto done = run_tasks(std::move(local), std::max(1, plan.jobs), [&](int n, int total, const std::vector<std::string>& running) {
     if (say) say(renders_progress_text(n, total, running));
   });
-  std::vector<StageTime> stages;
-  for (const TaskResult& r : done) stages.push_back({r.name, r.seconds});
-  return stages;
+  CampaignRendersDone out;
+  for (const TaskResult& r : done) {
+    out.stages.push_back({r.name, r.seconds});
+    out.outputs[r.name] = r.output;
+  }
+  return out;
 }
 
 McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& parts) {
@@ -250,8 +255,8 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
   const std::string dir = folder.path();
   in_output_folder(dir, result.out, [&] {
     write_atomically(dir + "/scenario.toml", [&](std::ostream& o) { o << campaign_text_as_run(c, plan.runs, plan.seed); });
-    write_atomically(dir + "/runs.csv", [&](std::ostream& o) { write_runs_csv(o, c, plan.kase, br.rows); });
-    write_atomically(dir + "/summary.csv", [&](std::ostream& o) { write_summary_csv(o, result.summary); });
+    write_atomically(dir + "/" + CampaignLayout::runs_csv(), [&](std::ostream& o) { write_runs_csv(o, c, plan.kase, br.rows); });
+    write_atomically(dir + "/" + CampaignLayout::summary_csv(), [&](std::ostream& o) { write_summary_csv(o, result.summary); });
 
     // Figures and worst runs in forked children (each its own GL context).
     const CampaignFigureInput fin{&c, plan.kase, &br.rows, &br.envelopes, &nominal.samples, plan.plot};
@@ -259,31 +264,32 @@ McResult run_mc(const McPlan& plan, const RunProgress& progress, const McParts& 
     std::vector<std::string> plot_files;
     for (const auto& f : figs) plot_files.push_back(f.file);
     std::vector<Task> local;
-    local.push_back({"campaign plots", [&] { write_figures(figs, dir + "/plots"); }, 1.0});
+    // The campaign plots hand back the scatter plot's axes geometry (its NAME.json text).
+    const char* const kCampaignPlotsTask = "campaign plots";
+    local.push_back({kCampaignPlotsTask, [&] {
+                       for (const PlotFile& f : write_plot_files(figs, dir + "/" + CampaignLayout::plots_dir()))
+                         if (f.file == "scatter.png") return f.geometry_json;
+                       return std::string();
+                     }, 1.0});
     std::vector<WorstJob> jobs;
-    for (long run : result.worst) jobs.push_back({run, dir + "/worst/" + worst_dir_name(run, plan.runs)});
-    const std::vector<StageTime> render_stages = parts.renders(plan, std::move(local), jobs, say);
+    for (long run : result.worst) jobs.push_back({run, dir + "/" + CampaignLayout::worst_dir(run, plan.runs)});
+    const CampaignRendersDone renders = parts.renders(plan, std::move(local), jobs, say);
     throw_if_stopped();
 
-    Provenance pv;
-    pv.version = program_version();
-    pv.git_commit = git_commit();
-    pv.scenario_source = c.source;
-    pv.scenario_sha256 = sha256_hex(c.text);
-    pv.date_utc = utc_now_iso();
-    pv.command = plan.command;
-    pv.cpu_cores = int(std::thread::hardware_concurrency());
-    pv.stages = {{"statistics (" + std::to_string(plan.runs) + " runs)", result.stats_seconds}};
-    pv.stages.insert(pv.stages.end(), render_stages.begin(), render_stages.end());
-    pv.run_seconds = seconds_since(t0);
+    std::vector<StageTime> stages = {{"statistics (" + std::to_string(plan.runs) + " runs)", result.stats_seconds}};
+    stages.insert(stages.end(), renders.stages.begin(), renders.stages.end());
+    const Provenance pv = make_provenance(c.source, c.text, plan.command, std::move(stages), seconds_since(t0));
     write_provenance(dir + "/" + RunLayout::provenance(), pv);
     McPageInput page{&plan, &br.rows, &result.summary, plot_files, result.worst, result.stats_seconds};
     const std::string html = campaign_html(page);
     write_atomically(dir + "/" + RunLayout::index(), [&](std::ostream& o) { o << html; });
     write_report_css(dir);
     if (std::find(plot_files.begin(), plot_files.end(), "scatter.png") != plot_files.end()) {
-      const std::string points = campaign_points_script(page, read_file(dir + "/plots/scatter.json", "scatter plot geometry"));
-      write_atomically(dir + "/" + kCampaignPointsScript, [&](std::ostream& o) { o << points; });
+      const auto geometry = renders.outputs.find(kCampaignPlotsTask);
+      MARSADCS_DEMAND(geometry != renders.outputs.end() && !geometry->second.empty(),
+                      "the campaign plots task hands back the scatter plot's geometry");
+      const std::string points = campaign_points_script(page, geometry->second);
+      write_atomically(dir + "/" + CampaignLayout::points_script(), [&](std::ostream& o) { o << points; });
       write_report_js(dir);
     }
     folder.commit();

@@ -8,6 +8,7 @@
 ///   DIR/runs.csv, DIR/summary.csv, DIR/plots/{envelope,histograms,scatter}.png
 ///   DIR/worst/run_NNN/ scenario.toml, CASE/CASE.csv (+ events), CASE/plots, CASE/stills, CASE/CASE.mp4
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -96,17 +97,25 @@ void write_worst_run(const McPlan& plan, const WorstJob& job);
 /// write_worst_run as a task for the pool (named "worst run N", weighted by its frame count).
 Task worst_task(const McPlan& plan, const WorstJob& job);
 
+/// What the renders part hands back: each task's wall time as a provenance stage, and what each
+/// local task returned (TaskResult::output), by task name.
+struct CampaignRendersDone {
+  std::vector<StageTime> stages;
+  std::map<std::string, std::string> outputs;
+};
+
 /// The figures and worst runs: local are the tasks only this process can do (the campaign plots:
-/// they need every row); returns each task's wall time as a provenance stage.
-using CampaignRenders = std::function<std::vector<StageTime>(const McPlan&, std::vector<Task> local,
-                                                             const std::vector<WorstJob>&, const RunProgress&)>;
+/// they need every row; they hand back the scatter plot's axes geometry through the pool, so the
+/// page never reads its own file back).
+using CampaignRenders = std::function<CampaignRendersDone(const McPlan&, std::vector<Task> local,
+                                                          const std::vector<WorstJob>&, const RunProgress&)>;
 
 /// The progress line of the renders part: "mc: plots and worst runs 2/4 done; running: A, B".
 std::string renders_progress_text(int done, int total, const std::vector<std::string>& running);
 
 /// CampaignRenders in this process's pool, plan.jobs children at a time.
-std::vector<StageTime> render_in_pool(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
-                                      const RunProgress& say);
+CampaignRendersDone render_in_pool(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
+                                   const RunProgress& say);
 
 /// Who does the two parts of a campaign: threads and this process's pool, or the MPI ranks.
 struct McParts {

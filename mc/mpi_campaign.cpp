@@ -18,7 +18,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "io/files.hpp"
+#include "process/files.hpp"
 
 namespace marsadcs {
 
@@ -393,8 +393,8 @@ void MpiCampaign::work(const RunBatch& b) {
   finalize_ = true;
 }
 
-std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
-                                            const RunProgress& say) {
+CampaignRendersDone MpiCampaign::renders(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
+                                         const RunProgress& say) {
   struct Held {
     long run = -1;             // the worst run it writes (-1: none)
     Clock::time_point since = Clock::now();
@@ -405,6 +405,7 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
   int active = size_ - 1;
   std::deque<WorstJob> queue(jobs.begin(), jobs.end());  // worst first
   std::vector<StageTime> stages;
+  std::map<std::string, std::string> outputs;  // of rank 0's own tasks, by name
   const int total = int(local.size() + jobs.size());
   std::vector<std::string> own_running;
   int own_done = 0;  // rank 0's tasks finished (their stages are added at the end)
@@ -477,7 +478,10 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
                                  report();
                                },
                                serve);
-    for (const TaskResult& r : own) stages.push_back({r.name, r.seconds});
+    for (const TaskResult& r : own) {
+      stages.push_back({r.name, r.seconds});
+      outputs[r.name] = r.output;
+    }
     own_done = 0;
     own_running.clear();
     while (active > 0) {
@@ -496,7 +500,7 @@ std::vector<StageTime> MpiCampaign::renders(const McPlan& plan, std::vector<Task
                              interrupt_cause(e));
   }
   finalize_ = true;
-  return stages;
+  return {std::move(stages), std::move(outputs)};
 }
 
 void MpiCampaign::render_jobs(const McPlan& plan) {

@@ -19,7 +19,7 @@
 #include <exception>
 #include <string>
 
-#include "io/launcher.hpp"
+#include "process/launcher.hpp"
 #include "mc/campaign_run.hpp"
 
 namespace marsadcs {
@@ -73,7 +73,7 @@ class MpiCampaign {
   /// Rank 0: CampaignRenders over every rank. Rank 0 runs the local tasks, then worst runs, one
   /// child at a time when there are other ranks (a rank is a core; plan.jobs when alone); the
   /// other ranks take worst runs as they ask. Stages are named "worst run N on rank R".
-  std::vector<StageTime> renders(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
+  CampaignRendersDone renders(const McPlan& plan, std::vector<Task> local, const std::vector<WorstJob>& jobs,
                                  const RunProgress& say);
   /// Ranks > 0, after work: writes worst runs handed out by rank 0 until there are none.
   void render_jobs(const McPlan& plan);

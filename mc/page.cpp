@@ -7,30 +7,22 @@
 #include <sstream>
 
 #include "engine/modes.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/run_folder.hpp"
 #include "mc/figures.hpp"
 #include "report/html.hpp"
 #include "analysis/number_format.hpp"
 #include "io/trajectory_csv.hpp"
+#include "render/plots/plot_table.hpp"
 
 namespace marsadcs {
 
 namespace {
 
-// The caption (and alt text) of a campaign figure, by its file name.
+// The caption (and alt text) of a campaign figure: its row of the plot table.
 std::string figure_caption(const std::string& f) {
-  if (f == "envelope.png")
-    return "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, "
-           "nominal modes shaded and as a strip along the top";
-  if (f == "envelope_modes.png")
-    return "Pointing error envelope per mode window: for each pointing mode, every window of every run over the time "
-           "since the switch into the mode, so the slews line up (median, 90 % and 99 % bands, full range, log axis)";
-  if (f == "histograms.png")
-    return "Histogram of every metric over the runs (log x when its values span more than two decades), with the "
-           "requirement as a red dashed line labelled with its value";
-  return "Scatter plots of the deciding metric against each dispersed parameter, runs that meet its requirement green, "
-         "runs that miss it red, the requirement as a red line";
+  const PlotRow* row = plot_row(f);
+  return row ? row->caption : f;
 }
 
 std::string num(double x, int decimals = 3) { return reader_number(x, decimals); }
@@ -75,7 +67,7 @@ std::string worst_link(const McPageInput& in, std::size_t k) {
     if (best && k >= c.requirements.size()) break;
   }
   if (!best) return in.worst.empty() ? "none rendered" : "none among the rendered";
-  return "<a href=\"worst/" + worst_dir_name(*best, in.summary->runs) + "/\">run " + std::to_string(*best) + "</a>";
+  return "<a href=\"" + CampaignLayout::worst_dir(*best, in.summary->runs) + "/\">run " + std::to_string(*best) + "</a>";
 }
 
 // " (pass)", " (fails settle_s, gmo_accuracy_fraction)", or " (exercised no requirement)".
@@ -114,17 +106,11 @@ std::string campaign_points_script(const McPageInput& in, const std::string& sca
     for (std::size_t k = 0; k < r.values.size(); ++k) o += (k ? "," : "") + json_double(r.values[k]);
     o += "],\"y\":" + json_double(*r.metrics.get(m)) + ",\"text\":" + json_string(text);
     const bool worst = std::find(in.worst.begin(), in.worst.end(), r.run) != in.worst.end();
-    if (worst) o += ",\"folder\":" + json_string("worst/" + worst_dir_name(r.run, in.summary->runs));
+    if (worst) o += ",\"folder\":" + json_string(CampaignLayout::worst_dir(r.run, in.summary->runs));
     o += "}";
     first = false;
   }
   return o + "]};\n";
-}
-
-std::string worst_dir_name(long run, long runs) {
-  std::string digits = std::to_string(run), width = std::to_string(runs);
-  if (digits.size() < width.size()) digits.insert(0, width.size() - digits.size(), '0');
-  return "run_" + digits;
 }
 
 std::string campaign_html(const McPageInput& in) {
@@ -238,7 +224,7 @@ std::string campaign_html(const McPageInput& in) {
     const std::string cname = case_name(plan.kase);
     for (long run : in.worst) {
       const RunRow& r = rows[std::size_t(run - 1)];
-      const std::string dir = "worst/" + worst_dir_name(run, s.runs) + "/";
+      const std::string dir = CampaignLayout::worst_dir(run, s.runs) + "/";
       const auto settle = r.metrics.get(Metric::settle_s);
       o << "<figure><a href=\"" << dir << cname << "/plots/summary.png\"><img src=\"" << dir << cname
         << "/stills/settled.png\" alt=\"Run " << run << " at its settling time\" loading=\"lazy\"></a><figcaption>Run " << run
@@ -265,7 +251,7 @@ std::string campaign_html(const McPageInput& in) {
     << " &middot; <code>" << html_escape(plan.command) << "</code></div></footer>\n";
   // The scatter plot's hover and click (report.js); without JavaScript the page is whole.
   if (std::find(in.plots.begin(), in.plots.end(), "scatter.png") != in.plots.end())
-    o << "<script src=\"" << kCampaignPointsScript << "\"></script>\n<script src=\"" << kReportScript << "\"></script>\n";
+    o << "<script src=\"" << CampaignLayout::points_script() << "\"></script>\n<script src=\"" << kReportScript << "\"></script>\n";
   o << "</body>\n</html>\n";
   return o.str();
 }

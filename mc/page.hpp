@@ -18,17 +18,13 @@ struct McPageInput {
   double stats_seconds = 0.0;
 };
 
-/// "run_007": zero-padded to the digits of the campaign's run count.
-std::string worst_dir_name(long run, long runs);
-
 std::string campaign_html(const McPageInput& in);
 
 /// The scatter plot's points for the page's hover and click (assets/report.js), written as
-/// DIR/campaign_points.js (a script assigning window.marsadcsCampaign: a page opened from disk may
+/// DIR/campaign_points.js (CampaignLayout::points_script; a script assigning window.marsadcsCampaign: a page opened from disk may
 /// not fetch files): the plot's geometry (plots/scatter.json), the reproduce command, and per drawn
 /// point (mc/figures.hpp scatter_rows) the run, its drawn values, the deciding metric, a text of
 /// its metrics and, for a rendered worst run, its folder.
 std::string campaign_points_script(const McPageInput& in, const std::string& scatter_geometry);
-inline constexpr const char* kCampaignPointsScript = "campaign_points.js";
 
 }  // namespace marsadcs

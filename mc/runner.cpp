@@ -7,7 +7,7 @@
 #include <mutex>
 #include <thread>
 
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "engine/random.hpp"
 #include "analysis/metrics.hpp"
 

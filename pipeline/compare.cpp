@@ -7,7 +7,7 @@
 
 #include "analysis/metrics.hpp"
 #include "engine/types.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/run_folder.hpp"
 #include "pipeline/pool.hpp"
 #include "render/plots/plots.hpp"
@@ -35,7 +35,7 @@ Side load_side(const std::string& dir, FolderKind kind) {
     s.files = s.model->files;
     return s;
   }
-  s.metrics = campaign_metrics((fs::path(dir) / "summary.csv").string());
+  s.metrics = campaign_metrics((fs::path(dir) / CampaignLayout::summary_csv()).string());
   std::error_code ec;
   for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
        it.increment(ec))

@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "io/files.hpp"  // Interrupted, install_stop_handlers, throw_if_stopped
+#include "process/files.hpp"  // Interrupted, install_stop_handlers, throw_if_stopped
 
 namespace marsadcs {
 

@@ -9,7 +9,7 @@
 #include <thread>
 
 #include "io/ccsds.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/run_folder.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/sha256.hpp"
@@ -275,16 +275,10 @@ RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress) {
     // written above is read back).
     ts = Clock::now();
     say("writing the report");
-    Provenance p;
-    p.version = program_version();
-    p.git_commit = git_commit();
-    p.scenario_source = plan.scenario_source.empty() ? "built-in (paper)" : plan.scenario_source;
-    p.scenario_sha256 = sha256_hex(plan.scenario_source.empty() ? scenario_to_toml(plan.scenario) : plan.scenario_source_text);
-    p.date_utc = utc_now_iso();
-    p.command = plan.command;
-    p.cpu_cores = int(std::thread::hardware_concurrency());
-    p.stages = result.stages;
-    p.run_seconds = seconds_since(t0);
+    const bool built_in = plan.scenario_source.empty();
+    Provenance p = make_provenance(built_in ? "built-in (paper)" : plan.scenario_source,
+                                   built_in ? scenario_to_toml(plan.scenario) : plan.scenario_source_text, plan.command,
+                                   result.stages, seconds_since(t0));
     write_provenance(L.path(RunLayout::provenance()), p);
     written.push_back(RunLayout::provenance());
     const ReportModel model = model_in_memory(folder.path(), plan.scenario, std::move(traj), std::move(p), plots, renders, written);

@@ -28,7 +28,7 @@
 #include "analysis/metrics.hpp"
 #include "engine/simulate.hpp"
 #include "io/build_info.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/run_folder.hpp"
 #include "io/requirements_toml.hpp"
 #include "io/scenario_table.hpp"

@@ -8,7 +8,7 @@
 #include <toml++/toml.h>
 
 #include "engine/types.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/summary_csv.hpp"
 #include "report/html.hpp"
 
@@ -34,7 +34,7 @@ FolderKind folder_kind(const std::string& dir) {
   const std::optional<OutputKind> kind = output_kind_of(dir);
   if (kind == OutputKind::run) return FolderKind::run;  // its provenance.toml, index.html and scenario.toml
   if (kind == OutputKind::mc) {
-    for (const std::string& file : {std::string("summary.csv"), RunLayout::scenario()})
+    for (const std::string& file : {CampaignLayout::summary_csv(), RunLayout::scenario()})
       if (!regular(d / file))
         throw InputError(dir + ": a campaign folder without " + file + "; give a complete folder (rerun the command that wrote it)");
     return FolderKind::campaign;

@@ -10,7 +10,7 @@
 #include <tuple>
 #include <vector>
 
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "report/css_embedded.hpp"
 #include "report/js_embedded.hpp"
 #include "report/timeline.hpp"
@@ -18,6 +18,8 @@
 #include "io/trajectory_csv.hpp"
 #include "io/sha256.hpp"
 #include "analysis/mode_requirements.hpp"
+#include "engine/step/torques.hpp"
+#include "render/plots/plot_table.hpp"
 
 namespace fs = std::filesystem;
 
@@ -149,53 +151,13 @@ std::string badge(CheckStatus s) {
 }
 
 // Caption (HTML) and alternative text (plain: what the image shows, for a reader who cannot
-// see it) of the plot files write_plots produces.
+// see it) of a plot file: its row of the plot table, the case's title before the alt text.
 struct PlotText {
   std::string caption, alt;
 };
 PlotText plot_text(Case c, const std::string& file) {
-  static const std::tuple<const char*, const char*, const char*> known[] = {
-      {"sigma_BN.png", "Attitude &sigma;<sub>B/N</sub> (MRP)",
-       "attitude sigma_B/N, the three MRP components [-] vs time"},
-      {"omega_BN.png", "Body rate &omega;<sub>B/N</sub>",
-       "body rate omega_B/N, the three body-axis components [deg/s] vs time"},
-      {"sigma_BR.png", "Attitude error &sigma;<sub>B/R</sub> (MRP)",
-       "attitude error sigma_B/R, the three MRP components [-] vs time"},
-      {"omega_BR.png", "Rate error &omega;<sub>B/R</sub>, the stability bound in magenta",
-       "rate error omega_B/R, the three body-axis components [deg/s] vs time, with the mode's stability bound "
-       "(+-stability_deg_s) as magenta lines over each window's counted time"},
-      {"u.png", "Control torque u<sub>B</sub>", "control torque u_B, the three body-axis components [N m] vs time"},
-      {"pointing_error.png", "Pointing error (principal angle of [BR]), the accuracy bound in magenta",
-       "pointing error 4 atan|sigma_B/R| [deg] vs time, log axis, with the mode's accuracy bound (accuracy_deg) as a "
-       "magenta line over each window's counted time"},
-      {"summary.png", "Summary of the six panels (click for full size)",
-       "six panels vs time: sigma_B/N, omega_B/N, sigma_B/R, omega_B/R, torque u_B and the pointing error"},
-      {"knowledge_error.png", "Attitude knowledge error &delta;&theta; per body axis with &plusmn;3&sigma; (star-tracker outages shaded)",
-       "attitude knowledge error dtheta (estimate vs truth), one panel per body axis, with the filter's +-3 sigma "
-       "bounds [arcsec or deg] vs time, star-tracker outages shaded"},
-      {"knowledge_log.png", "Knowledge error |&delta;&theta;| on a log axis with its 3&sigma; bound (star-tracker outages shaded)",
-       "angle of the attitude knowledge error |dtheta| [arcsec] vs time on a log axis, with the filter's 3-sigma bound "
-       "3 sqrt(trace P_att), star-tracker outages shaded"},
-      {"gyro_bias.png", "Gyro bias: estimate b&#770; against the true b (star-tracker outages shaded)",
-       "gyro bias estimate and true bias, one panel per body axis [deg/h] vs time, star-tracker outages shaded"},
-      {"wheel_speeds.png", "Wheel speeds &Omega;<sub>i</sub> with &plusmn;max_speed (unloading shaded)",
-       "reaction wheel speeds Omega_i relative to the body [rpm] vs time, grey lines at +-max_speed, unloading phases shaded"},
-      {"wheel_torques.png", "Wheel motor torques u<sub>s,i</sub> with &plusmn;max_torque (unloading shaded)",
-       "reaction wheel motor torques u_s,i [mN m] vs time, grey lines at +-max_torque, unloading phases shaded"},
-      {"wheel_momentum.png", "Wheel momentum |h<sub>B</sub>| with the unloading thresholds (unloading shaded)",
-       "magnitude of the wheels' momentum h_B [mN m s] vs time, with the unloading start and stop thresholds "
-       "(J_s x fraction x max_speed of the largest wheel), unloading phases shaded"},
-      {"lit_fraction.png", "Lit fraction &nu; of the Sun's disc (umbra and penumbra shaded)",
-       "lit fraction nu of the Sun's disc seen from the craft [-] vs time, Mars' umbra and penumbra shaded"},
-      {"disturbance_torques.png", "Disturbance torques |L| per source (log axis)",
-       "magnitude of each environmental disturbance torque [N m] on a log axis vs time, umbra and penumbra shaded"},
-      {"disturbance_momentum.png", "Momentum each source puts into the craft |&int; L dt| (in N)",
-       "magnitude of the running integral in N of each disturbance torque [N m s] vs time, umbra and penumbra shaded"},
-      {"mode_timeline.png", "Mode timeline",
-       "mode timeline: when Sun, nadir and GMO pointing are active, each switch marked with its time"}};
   const std::string prefix = std::string(case_title(c)) + ": ";
-  for (const auto& [f, caption, alt] : known)
-    if (file == f) return {caption, prefix + alt};
+  if (const PlotRow* row = plot_row(file)) return {row->caption, prefix + row->alt};
   const std::string stem = fs::path(file).stem().string();
   return {html_escape(stem), prefix + "plot " + stem};
 }
@@ -276,7 +238,7 @@ class Page {
   bool exists(const std::string& rel) const { return m_.has(rel); }
   // The optional models beyond the paper: their rows and columns appear only when set.
   bool limited() const { return a_.scenario.max_torque.has_value(); }
-  bool disturbed() const { return a_.scenario.has_environment(); }
+  bool disturbed() const { return any_environment_torque(a_.scenario); }
   std::string limit_text() const { return vec3(*a_.scenario.max_torque, 3, 1e3); }
   const CaseAnalysis* kase(Case c) const {
     auto it = a_.cases.find(c);
@@ -633,8 +595,13 @@ class Page {
            text.caption + "</figcaption></figure>\n";
   }
 
-  // The estimation part's plots: the knowledge error beside the control error, then the bias.
-  static constexpr const char* kEstimationPlots[] = {"knowledge_error.png", "knowledge_log.png", "sigma_BR.png", "gyro_bias.png"};
+  // A section's plots of the plot table that the case's folder holds, as a grid (or nothing).
+  std::string section_figures(Case c, PlotSection section) const {
+    std::string figs;
+    for (const std::string& f : plot_files(section))
+      if (exists(RunLayout::plots_dir(c) + "/" + f)) figs += plot_figure(c, f);
+    return figs.empty() ? "" : "<div class=\"grid plots\">\n" + figs + "</div>\n";
+  }
 
   // A NEES verdict as a badge: consistent (pass), pessimistic or optimistic (fail).
   static std::string consistency_badge(const std::optional<NeesVerdict>& v) {
@@ -749,14 +716,8 @@ class Page {
                    num(kNeesLo, 3) + ", " + num(kNeesHi, 3) + "]",
                num(e.nees_mean, 2) + "; " + num(100 * e.nees_inside, 1) + " %", "-; %"}};
     o_ << t.html();
-    std::string figs;
-    for (const char* f : kEstimationPlots)
-      if (exists(RunLayout::plots_dir(c) + "/" + f)) figs += plot_figure(c, f);
-    if (!figs.empty()) o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
+    o_ << section_figures(c, PlotSection::estimation);
   }
-
-  // The wheel part's plots.
-  static constexpr const char* kWheelPlots[] = {"wheel_speeds.png", "wheel_torques.png", "wheel_momentum.png"};
 
   // The reaction wheels of a case (with [wheels]): peak speed, saturation, unloading and
   // propellant, then the wheel plots.
@@ -785,15 +746,8 @@ class Page {
       t.rows.push_back({"Unloads / propellant used", "&mdash; (" + why + ")", "-"});
     }
     o_ << t.html();
-    std::string figs;
-    for (const char* f : kWheelPlots)
-      if (exists(RunLayout::plots_dir(c) + "/" + f)) figs += plot_figure(c, f);
-    if (!figs.empty()) o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
+    o_ << section_figures(c, PlotSection::wheels);
   }
-
-  // The environment part's plots.
-  static constexpr const char* kEnvironmentPlots[] = {"lit_fraction.png", "disturbance_torques.png",
-                                                      "disturbance_momentum.png"};
 
   // The Mars environment of a case (with its keys): the eclipse table from the lit column, the
   // beta angle, each disturbance's peak and momentum, what the wheels must store, the plots.
@@ -836,10 +790,7 @@ class Page {
            << " % of the largest wheel's J<sub>s</sub> &times; max_speed (" << num(capacity, 3) << " N m s).</p>\n";
       }
     }
-    std::string figs;
-    for (const char* f : kEnvironmentPlots)
-      if (exists(RunLayout::plots_dir(c) + "/" + f)) figs += plot_figure(c, f);
-    if (!figs.empty()) o_ << "<div class=\"grid plots\">\n" << figs << "</div>\n";
+    o_ << section_figures(c, PlotSection::environment);
   }
 
   // Plot images of a case in the plotter's display order (skip: shown elsewhere).
@@ -852,16 +803,11 @@ class Page {
     const bool estimated = kase(c) && kase(c)->estimation;
     for (const auto& f : files) {
       if (f == skip || !exists(RunLayout::plots_dir(c) + "/" + f)) continue;
-      // With an estimator its plots are in the estimation part already (sigma_BR.png stays here too).
-      if (estimated && f != "sigma_BR.png" &&
-          std::find(std::begin(kEstimationPlots), std::end(kEstimationPlots), f) != std::end(kEstimationPlots))
-        continue;
-      // With wheels their plots are in the wheel part.
-      if (kase(c) && kase(c)->wheel && std::find(std::begin(kWheelPlots), std::end(kWheelPlots), f) != std::end(kWheelPlots))
-        continue;
-      // With the environment its plots are in the environment part.
-      if (kase(c) && kase(c)->environment_metrics &&
-          std::find(std::begin(kEnvironmentPlots), std::end(kEnvironmentPlots), f) != std::end(kEnvironmentPlots))
+      // A model's plots are in the model's part of the case when the case has the model.
+      const PlotRow* row = plot_row(f);
+      const PlotSection section = row ? row->section : PlotSection::attitude;
+      if ((section == PlotSection::estimation && estimated) || (section == PlotSection::wheels && kase(c) && kase(c)->wheel) ||
+          (section == PlotSection::environment && kase(c) && kase(c)->environment_metrics))
         continue;
       (f == "summary.png" ? summary : figs) += plot_figure(c, f);
     }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/sha256.hpp"
 #include "render/plots/plots.hpp"
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/trajectory_csv.hpp"
 #include "report/html.hpp"
 

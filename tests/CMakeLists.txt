@@ -106,7 +106,7 @@ target_sources(marsadcs_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/test_paths.cpp
 get_target_property(MARSADCS_ENGINE_SOURCES marsadcs_engine SOURCES)
 add_library(marsadcs_engine_fifth_mode STATIC ${MARSADCS_ENGINE_SOURCES} modes/inertial_hold.cpp)
 target_include_directories(marsadcs_engine_fifth_mode PUBLIC ${MARSADCS_ROOT} ${MARSADCS_ROOT}/include)
-target_link_libraries(marsadcs_engine_fifth_mode PUBLIC Eigen3::Eigen ${CMAKE_DL_LIBS})
+target_link_libraries(marsadcs_engine_fifth_mode PUBLIC marsadcs_process Eigen3::Eigen ${CMAKE_DL_LIBS})
 # -O1: this copy of the engine only runs the few short cases of modes/test_fifth_mode.cpp, and
 # compiles in about 3/4 of the time -O3 takes (measured on engine/actuators/wheels.cpp: 27 s -> 19 s).
 target_compile_options(marsadcs_engine_fifth_mode PRIVATE -O1)

@@ -1,6 +1,30 @@
 #include "engine/environment/drag_torque.hpp"
 
+#include <vector>
+
+#include "engine/environment/environment.hpp"
+#include "engine/orbit.hpp"
+
 namespace marsadcs {
+
+namespace {
+
+class DragTorque final : public TorqueContributor {
+ public:
+  explicit DragTorque(const Scenario& s);
+  /// The velocity relative to the air (in N) and the density at the three stage times.
+  void begin_step(double t, double h) override;
+  Vec3 torque(int stage, const Mat3& dcm_BN) const override;
+
+ private:
+  Orbit lmo_;
+  double mars_radius_, density_scale_;
+  std::vector<Plate> plates_;
+  Vec3 v_rel_N_[3];  // [m/s]
+  double rho_[3];    // [kg/m^3]
+};
+
+}  // namespace
 
 DragTorque::DragTorque(const Scenario& s)
     : lmo_(scenario_orbit(s, s.lmo)),

@@ -1,6 +1,32 @@
 #include "engine/environment/solar_pressure_torque.hpp"
 
+#include <vector>
+
+#include "engine/environment/environment.hpp"
+#include "engine/orbit.hpp"
+
 namespace marsadcs {
+
+namespace {
+
+class SolarPressureTorque final : public TorqueContributor {
+ public:
+  explicit SolarPressureTorque(const Scenario& s);
+  /// The Sun, the craft -> Sun direction and the lit fraction at the three stage times.
+  void begin_step(double t, double h) override;
+  Vec3 torque(int stage, const Mat3& dcm_BN) const override;
+
+ private:
+  Orbit lmo_;
+  Environment env_;
+  double mars_radius_;
+  std::vector<Plate> plates_;
+  Vec3 s_N_[3];      // unit craft -> Sun
+  double flux_[3];   // [W/m^2]
+  double lit_[3];    // [-]
+};
+
+}  // namespace
 
 SolarPressureTorque::SolarPressureTorque(const Scenario& s)
     : lmo_(scenario_orbit(s, s.lmo)), env_(s.environment), mars_radius_(s.mars_radius), plates_(s.surfaces) {}

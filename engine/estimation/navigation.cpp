@@ -35,67 +35,54 @@ void check_navigation(const Sensors& sensors, const Estimation& estimation, doub
   }
 }
 
-Navigation::Navigation(const Sensors& sensors, const Estimation& estimation, double mars_radius)
-    : sensors_(sensors),
-      estimation_(estimation),
-      mars_radius_(mars_radius),
-      gyro_(sensors.gyro, sensors.seed, sensors.run),
-      tracker_(sensors.star_tracker, sensors.seed, sensors.run),
-      mekf_(Mat3::Identity(), Vec3::Zero(), estimation.sigma0, estimation.bias_sigma0, sensors.gyro.arw,
-            sensors.gyro.rrw),
-      ticks_per_solution_(gyro_ticks_per_star_tracker(sensors)) {}
+Navigation::Navigation(const Estimation& estimation, const GyroModel& gyro, const Mat3& tracker_R_B)
+    : estimation_(estimation),
+      gyro_(gyro),
+      R_B_(tracker_R_B),
+      mekf_(Mat3::Identity(), Vec3::Zero(), estimation.sigma0, estimation.bias_sigma0, gyro.arw, gyro.rrw) {}
 
-void Navigation::start(const AttitudeState& x, const Vec3& r_LMO_N) {
-  RunStream stream(sensors_.seed, sensors_.run, "noise:estimation.initial");
+Mat3 drawn_prior_dcm_BN(const Sensors& sensors, const Estimation& estimation, const Vec3& sigma_BN) {
+  RunStream stream(sensors.seed, sensors.run, "noise:estimation.initial");
   Vec3 e0;
-  for (int i = 0; i < 3; ++i) e0[i] = estimation_.sigma0 * stream.normal();
+  for (int i = 0; i < 3; ++i) e0[i] = estimation.sigma0 * stream.normal();
   // [BN] = exp(-[e0 x]) [B^N], so [B^N] = exp(+[e0 x]) [BN].
-  const Mat3 dcm_BN_hat = rotation_dcm(-e0) * mrp_to_dcm(x.sigma_BN);
-  mekf_ = Mekf(dcm_BN_hat, Vec3::Zero(), estimation_.sigma0, estimation_.bias_sigma0, sensors_.gyro.arw,
-               sensors_.gyro.rrw);
-  tick_ = 0;
-  // At t = 0 no period has passed: the first reading is of the rate at t = 0.
-  observe(x.omega_BN_B, x, r_LMO_N);
+  return rotation_dcm(-e0) * mrp_to_dcm(sigma_BN);
 }
 
-void Navigation::tick(const AttitudeState& x, const Vec3& r_LMO_N, double h) {
-  ++tick_;
-  observe(0.5 * (omega_prev_ + x.omega_BN_B), x, r_LMO_N);
+void Navigation::start(const Mat3& dcm_BN_prior, const Measurements& m) {
+  mekf_ = Mekf(dcm_BN_prior, Vec3::Zero(), estimation_.sigma0, estimation_.bias_sigma0, gyro_.arw, gyro_.rrw);
+  take(m);
+}
+
+void Navigation::tick(const Measurements& m, double h) {
+  omega_meas_ = m.omega_meas_B;
   mekf_.propagate(omega_meas_, h);
-  update(x, r_LMO_N);
+  take(m);
 }
 
-void Navigation::observe(const Vec3& omega_mean, const AttitudeState& x, const Vec3& r_LMO_N) {
-  bias_at_meas_ = gyro_.bias();
-  omega_meas_ = gyro_.measure(omega_mean);
-  omega_prev_ = x.omega_BN_B;
-  if (tick_ == 0) update(x, r_LMO_N);
-}
-
-void Navigation::update(const AttitudeState& x, const Vec3& r_LMO_N) {
-  const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
-  blinding_ = tracker_.blinding(dcm_BN, r_LMO_N, mars_radius_);
-  tracker_sees_ = blinding_ == Blinding::none;
-  if (tick_ % ticks_per_solution_ == 0 && tracker_sees_) mekf_.update(tracker_.measure(dcm_BN), tracker_.covariance_B());
+void Navigation::take(const Measurements& m) {
+  omega_meas_ = m.omega_meas_B;
+  if (m.dcm_BN_meas) mekf_.update(*m.dcm_BN_meas, R_B_);
 }
 
 AttitudeState Navigation::control_state() const {
   return {mekf_.sigma_BN_hat(), omega_meas_ - mekf_.bias_hat()};
 }
 
-void Navigation::log(const AttitudeState& x, EstimateSample& out) const {
-  out.sigma_BN_hat = mekf_.sigma_BN_hat();
-  out.omega_meas_B = omega_meas_;
-  out.bias_hat = mekf_.bias_hat();
-  out.bias = bias_at_meas_;
-  out.sigma3 = 3.0 * mekf_.P().diagonal().head<3>().cwiseSqrt();
-  const Vec6 e = mekf_.error(mrp_to_dcm(x.sigma_BN), bias_at_meas_);
+void log_estimate(const Navigation& nav, const Measurements& m, const AttitudeState& x, EstimateSample& out) {
+  const Mekf& f = nav.filter();
+  out.sigma_BN_hat = f.sigma_BN_hat();
+  out.omega_meas_B = nav.omega_meas();
+  out.bias_hat = f.bias_hat();
+  out.bias = m.bias_true_B;
+  out.sigma3 = 3.0 * f.P().diagonal().head<3>().cwiseSqrt();
+  const Vec6 e = f.error(mrp_to_dcm(x.sigma_BN), m.bias_true_B);
   out.knowledge_B = e.head<3>();
-  out.nees = mekf_.nees(e);
-  out.nees_att = Mekf::block_nees(e.head<3>(), mekf_.P().topLeftCorner<3, 3>());
-  out.nees_bias = Mekf::block_nees(e.tail<3>(), mekf_.P().bottomRightCorner<3, 3>());
-  out.star_tracker = tracker_sees_;
-  out.blinding = blinding_;
+  out.nees = f.nees(e);
+  out.nees_att = Mekf::block_nees(e.head<3>(), f.P().topLeftCorner<3, 3>());
+  out.nees_bias = Mekf::block_nees(e.tail<3>(), f.P().bottomRightCorner<3, 3>());
+  out.star_tracker = m.tracker_sees;
+  out.blinding = m.blinding;
 }
 
 }  // namespace marsadcs

@@ -78,20 +78,6 @@ Mat3 star_tracker_dcm_SB(const Vec3& boresight_B) {
   return dcm_SB;
 }
 
-Mat3 rotation_dcm(const Vec3& phi) {
-  const double a = phi.norm();
-  const Mat3 K = tilde(phi);
-  if (a < 1e-8) return Mat3::Identity() - K + 0.5 * K * K;
-  return Mat3::Identity() - std::sin(a) / a * K + (1.0 - std::cos(a)) / (a * a) * K * K;
-}
-
-Vec3 rotation_vector(const Mat3& C) {
-  const Vec3 sigma = dcm_to_mrp(C);
-  const double s = sigma.norm();
-  if (s < 1e-12) return 4.0 * sigma;
-  return 4.0 * std::atan(s) / s * sigma;
-}
-
 Gyro::Gyro(const GyroModel& m, std::uint64_t seed, std::uint64_t run)
     : m_(m),
       dt_(1.0 / m.rate),

@@ -100,9 +100,4 @@ class StarTracker {
   RunStream stream_;
 };
 
-/// exp(-[phi x]): the DCM of a rotation by the vector phi (Rodrigues), the frame turned by phi.
-Mat3 rotation_dcm(const Vec3& phi);
-/// The inverse: phi with exp(-[phi x]) = C (through the MRP, 4 atan|sigma| sigma/|sigma|).
-Vec3 rotation_vector(const Mat3& C);
-
 }  // namespace marsadcs

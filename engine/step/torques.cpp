@@ -39,6 +39,12 @@ TorqueSet::TorqueSet(const Scenario& s, bool torque_free) {
     }
 }
 
+bool any_environment_torque(const Scenario& s) {
+  for (const TorqueRow& row : kTorqueRows)
+    if (row.make(s)) return true;
+  return false;
+}
+
 Vec3 TorqueSet::at(int stage, const Vec3& sigma_BN) const {
   const Mat3 dcm_BN = needs_attitude_ ? mrp_to_dcm(sigma_BN) : Mat3::Identity();
   Vec3 L = sources_.front().model->torque(stage, dcm_BN);

@@ -3,6 +3,7 @@
 /// each is evaluated at every RK4 stage from that stage's attitude and time, unlike the held
 /// commands. A new torque is one contributor file (engine/environment/) and one row of the table
 /// in engine/step/torques.cpp.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ struct TorqueSource {
   std::unique_ptr<TorqueContributor> model;
 };
 
+/// Whether any environment torque acts on the scenario's craft (outside the torque-free case):
+/// asked of the contributor table itself, the one home of which torques a scenario turns on.
+bool any_environment_torque(const Scenario& s);
+
 /// The environment torques of a scenario's case, summed in table order (never any in the
 /// torque-free case).
 class TorqueSet {
@@ -43,8 +48,13 @@ class TorqueSet {
   TorqueSet(const Scenario& s, bool torque_free);
   bool empty() const { return sources_.empty(); }
   const std::vector<TorqueSource>& sources() const { return sources_; }
+  /// Each contributor's begin_step; a second call for the same step (the log's, then the
+  /// step's own) does nothing, since what begin_step tabulates depends on (t, h) alone.
   void begin_step(double t, double h) {
+    if (t == begun_t_ && h == begun_h_) return;
     for (TorqueSource& src : sources_) src.model->begin_step(t, h);
+    begun_t_ = t;
+    begun_h_ = h;
   }
   /// The sum at the stage for the attitude sigma_BN [N m].
   Vec3 at(int stage, const Vec3& sigma_BN) const;
@@ -52,6 +62,7 @@ class TorqueSet {
  private:
   std::vector<TorqueSource> sources_;
   bool needs_attitude_ = false;
+  double begun_t_ = std::numeric_limits<double>::quiet_NaN(), begun_h_ = 0.0;  // the step begun last
 };
 
 }  // namespace marsadcs

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "render/gl/gl_context.hpp"
 #include "render/frames/gl_draw.hpp"
 #include "render/frames/hud.hpp"

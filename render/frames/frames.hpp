@@ -10,7 +10,7 @@
 
 #include "engine/scenario.hpp"
 #include "engine/simulate.hpp"
-#include "io/frame_size.hpp"
+#include "render/frame_size.hpp"
 #include "render/frames/scene.hpp"
 #include "render/gl/image.hpp"
 

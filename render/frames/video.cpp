@@ -15,7 +15,7 @@
 #include <stdexcept>
 
 #include "engine/types.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 
 namespace marsadcs {
 

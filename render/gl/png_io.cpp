@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/types.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 
 namespace marsadcs {
 

@@ -12,9 +12,9 @@
 #include "engine/scenario.hpp"
 #include "render/gl/palette.hpp"
 #include "render/plots/plot_draw.hpp"
+#include "render/plots/plot_table.hpp"
 #include "render/gl/png_io.hpp"
-#include "io/files.hpp"
-#include "io/trajectory_csv.hpp"
+#include "process/files.hpp"
 
 namespace marsadcs {
 
@@ -149,7 +149,7 @@ void add_requirement(Panel& p, const CaseContext& c, const std::vector<Sample>& 
 }
 
 Panel pointing_error_panel(const CaseContext& c, const std::vector<Sample>& samples) {
-  Panel p = time_panel(c, "Pointing error \u03a6", "\u03a6 [deg]");
+  Panel p = time_panel(c, plot_title("pointing_error.png"), "\u03a6 [deg]");
   p.y.scale = ScaleKind::log10;
   Series s;
   s.label = "\u03a6 = 4 arctan|\u03c3_{B/R}|";
@@ -162,7 +162,7 @@ Panel pointing_error_panel(const CaseContext& c, const std::vector<Sample>& samp
 
 // Mode timeline: one bar row per mode, switches marked and labelled with their time.
 Panel mode_timeline_panel(const CaseContext& c) {
-  Panel p = time_panel(c, "Pointing mode", "");
+  Panel p = time_panel(c, plot_title("mode_timeline.png"), "");
   p.bands.clear();
   std::vector<Mode> shown;
   for (const ModeInfo& row : mode_table())
@@ -250,7 +250,7 @@ std::vector<Panel> knowledge_panels(const CaseContext& c, const std::vector<Esti
 // it, 3 sqrt(trace P_att) = |sigma3| (the norm of the per-axis 3-sigma), outages shaded.
 Panel knowledge_log_panel(const CaseContext& c, const std::vector<EstimateSample>& est, const std::vector<Outage>& outages) {
   const double arcsec = 3600.0 / kDeg;
-  Panel p = time_panel(c, "Knowledge error |\u03b4\u03b8| and its 3\u03c3 bound", "|\u03b4\u03b8| [arcsec]");
+  Panel p = time_panel(c, plot_title("knowledge_log.png"), "|\u03b4\u03b8| [arcsec]");
   shade_outages(p, c, outages);
   p.y.scale = ScaleKind::log10;
   Series bound, angle;
@@ -350,7 +350,7 @@ void shade_shadow(Panel& p, const CaseContext& c, const std::vector<ShadowInterv
 std::vector<Panel> environment_panels(const CaseContext& c, const std::vector<Sample>& samples,
                                       const std::vector<EnvironmentSample>& env) {
   std::vector<Panel> out;
-  Panel lit = time_panel(c, "Lit fraction ν of the Sun's disc", "ν [-]");
+  Panel lit = time_panel(c, plot_title("lit_fraction.png"), "ν [-]");
   lit.y.range = linear_range(0.0, 1.0, 0.05);
   Series nu;
   nu.label = "ν";
@@ -359,9 +359,9 @@ std::vector<Panel> environment_panels(const CaseContext& c, const std::vector<Sa
   for (const EnvironmentSample& e : env) nu.y.push_back(e.lit);
   lit.series.push_back(std::move(nu));
   out.push_back(std::move(lit));
-  Panel torque = time_panel(c, "Disturbance torques |L| per source", "|L| [N m]");
+  Panel torque = time_panel(c, plot_title("disturbance_torques.png"), "|L| [N m]");
   torque.y.scale = ScaleKind::log10;
-  Panel momentum = time_panel(c, "Momentum from each source |∫ L dt| (in N)", "|H_{N}| [N m s]");
+  Panel momentum = time_panel(c, plot_title("disturbance_momentum.png"), "|H_{N}| [N m s]");
   for (int i = 0; i < kDisturbanceSources; ++i) {
     const auto d = DisturbanceSource(i);
     Series L;
@@ -430,11 +430,11 @@ std::vector<Panel> wheel_panels(const CaseContext& c, const std::vector<Sample>&
   const double t_last = samples.back().t;
   const double rpm = 1.0 / kRadPerSecPerRpm, max_rpm = w.max_speed * rpm;
   std::vector<Panel> out;
-  out.push_back(per_wheel_panel(c, wheels, &WheelSample::Omega, rpm, "Wheel speeds \u03a9_{i}", "\u03a9 [rpm]", "\u03a9"));
+  out.push_back(per_wheel_panel(c, wheels, &WheelSample::Omega, rpm, plot_title("wheel_speeds.png"), "\u03a9 [rpm]", "\u03a9"));
   add_levels(out.back(), c, {max_rpm, -max_rpm}, limit_text("max_speed", max_rpm, "rpm"));
-  out.push_back(per_wheel_panel(c, wheels, &WheelSample::u_s, 1e3, "Wheel motor torques u_{s,i}", "u_{s} [mN m]", "u_{s}"));
+  out.push_back(per_wheel_panel(c, wheels, &WheelSample::u_s, 1e3, plot_title("wheel_torques.png"), "u_{s} [mN m]", "u_{s}"));
   add_levels(out.back(), c, {1e3 * w.max_torque, -1e3 * w.max_torque}, limit_text("max_torque", 1e3 * w.max_torque, "mN m"));
-  Panel h = time_panel(c, "Wheel momentum |h_{B}|", "|h_{B}| [mN m s]");
+  Panel h = time_panel(c, plot_title("wheel_momentum.png"), "|h_{B}| [mN m s]");
   Series s;
   s.label = "|h_{B}|";
   s.color = {25, 25, 25, 255};
@@ -538,14 +538,14 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
     Panel panel;
   };
   std::vector<Named> panels;
-  panels.push_back({"sigma_BN.png", vector_panel(c, samples, &Sample::sigma_BN, 1.0, "Attitude \u03c3_{B/N}", "\u03c3_{B/N} [-]", "\u03c3")});
-  panels.push_back({"omega_BN.png", vector_panel(c, samples, &Sample::omega_BN_B, deg, "Angular velocity \u03c9_{B/N}", "\u03c9_{B/N} [deg/s]", "\u03c9")});
-  panels.push_back({"sigma_BR.png", vector_panel(c, samples, &Sample::sigma_BR, 1.0, "Attitude error \u03c3_{B/R}", "\u03c3_{B/R} [-]", "\u03c3")});
-  panels.push_back({"omega_BR.png", vector_panel(c, samples, &Sample::omega_BR_B, deg, "Rate error \u03c9_{B/R}", "\u03c9_{B/R} [deg/s]", "\u03c9")});
+  panels.push_back({"sigma_BN.png", vector_panel(c, samples, &Sample::sigma_BN, 1.0, plot_title("sigma_BN.png"), "\u03c3_{B/N} [-]", "\u03c3")});
+  panels.push_back({"omega_BN.png", vector_panel(c, samples, &Sample::omega_BN_B, deg, plot_title("omega_BN.png"), "\u03c9_{B/N} [deg/s]", "\u03c9")});
+  panels.push_back({"sigma_BR.png", vector_panel(c, samples, &Sample::sigma_BR, 1.0, plot_title("sigma_BR.png"), "\u03c3_{B/R} [-]", "\u03c3")});
+  panels.push_back({"omega_BR.png", vector_panel(c, samples, &Sample::omega_BR_B, deg, plot_title("omega_BR.png"), "\u03c9_{B/R} [deg/s]", "\u03c9")});
   if (opt.requirements)
     add_requirement(panels.back().panel, c, samples, *opt.requirements, &ModeBounds::stability_deg_s, 1.0, true,
                     "requirement |\u03c9_{B/R}| \u2264 bound");
-  panels.push_back({"u.png", vector_panel(c, samples, &Sample::u_B, 1.0, "Control torque u", "u [N m]", "u")});
+  panels.push_back({"u.png", vector_panel(c, samples, &Sample::u_B, 1.0, plot_title("u.png"), "u [N m]", "u")});
   if (opt.torque_limit) add_torque_limits(panels.back().panel, c, *opt.torque_limit);
   panels.push_back({"pointing_error.png", pointing_error_panel(c, samples)});
   if (opt.requirements)
@@ -581,7 +581,7 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   summary.width = opt.size.width * 3 / 2;
   summary.height = opt.size.height * 2 * rows / 3;
   summary.cols = 2;
-  summary.title = opt.title_prefix.empty() ? "Attitude control time histories" : opt.title_prefix;
+  summary.title = opt.title_prefix.empty() ? plot_title("summary.png") : opt.title_prefix;
   summary.style = style_for(summary.width / 2.0, summary.height / double(rows));
   for (auto& n : panels) {
     summary.panels.push_back(n.panel);
@@ -589,10 +589,10 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   }
   for (Panel& p : extra) summary.panels.push_back(std::move(p));
   if (!estimates.empty()) {
-    out.push_back({"knowledge_error.png", stacked_figure(opt, titled(opt, "Attitude knowledge error (estimate vs truth)"),
+    out.push_back({"knowledge_error.png", stacked_figure(opt, titled(opt, plot_title("knowledge_error.png")),
                                                          knowledge_panels(c, estimates, outages)), time});
     out.push_back({"knowledge_log.png", single_figure(opt, knowledge_log_panel(c, estimates, outages)), time});
-    out.push_back({"gyro_bias.png", stacked_figure(opt, titled(opt, "Gyro bias: estimate and truth"),
+    out.push_back({"gyro_bias.png", stacked_figure(opt, titled(opt, plot_title("gyro_bias.png")),
                                                    bias_panels(c, estimates, outages)), time});
   }
   const char* const wheel_files[] = {"wheel_speeds.png", "wheel_torques.png", "wheel_momentum.png"};

@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/estimation/navigation.hpp"
+#include "engine/run_data.hpp"
 #include "engine/requirements.hpp"
 #include "engine/simulate.hpp"
-#include "io/frame_size.hpp"
+#include "render/frame_size.hpp"
 #include "render/plots/plot_model.hpp"
 #include "render/plots/plot_scene.hpp"
 

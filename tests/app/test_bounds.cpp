@@ -18,7 +18,7 @@
 #include "tests/cli_run.hpp"
 #include "engine/mrp.hpp"
 #include "engine/simulate.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/frames/frames.hpp"
 #include "render/plots/plot_scene.hpp"

@@ -15,7 +15,7 @@
 
 #include "tests/cli_run.hpp"
 #include "engine/types.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "render/frames/video.hpp"
 #include "io/run_folder.hpp"
 

@@ -13,7 +13,7 @@
 #include "tests/cli_run.hpp"
 #include "tests/refusal_util.hpp"
 #include "io/ccsds.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/run_folder.hpp"
 
 using namespace marsadcs;

@@ -15,7 +15,7 @@
 #include <Eigen/Dense>
 
 #include "tests/cli_util.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 #include "render/plots/plots.hpp"

@@ -12,7 +12,7 @@
 
 #include "tests/cli_util.hpp"
 #include "engine/mrp.hpp"
-#include "io/files.hpp"
+#include "process/files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/trajectory_csv.hpp"
 #include "report/html.hpp"

@@ -1,4 +1,4 @@
-#include "engine/process_guard.hpp"
+#include "process/process_guard.hpp"
 
 #include <pthread.h>
 #include <sys/mman.h>

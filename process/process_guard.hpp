@@ -51,7 +51,7 @@ int owner_pid();
 void finish_process(int code);
 
 /// What the supervisor undoes when the child ended without the handshake (the mirrors of
-/// io/files' registries; each registration is matched by one forget).
+/// process/files' registries; each registration is matched by one forget).
 void supervisor_note_temporary(const std::string& path, bool add);
 void supervisor_note_child_group(int pgid, bool add);
 /// From the stop signal handler (async-signal-safe): the child has taken the signal.

@@ -1,4 +1,4 @@
-#include "files.hpp"
+#include "process/files.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -23,9 +23,9 @@
 #include <sys/wait.h>
 #include <thread>
 
-#include "engine/process_guard.hpp"
+#include "process/process_guard.hpp"
 #include "engine/types.hpp"
-#include "io/launcher.hpp"
+#include "process/launcher.hpp"
 
 namespace fs = std::filesystem;
 
