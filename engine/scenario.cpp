@@ -6,6 +6,7 @@
 
 #include "diagnosis.hpp"
 #include "estimation/navigation.hpp"
+#include "flight/null_space.hpp"
 #include "simulate.hpp"
 
 namespace marsadcs {
@@ -209,6 +210,7 @@ void validate_values(const Scenario& s) {
                                  "torque clipped per body axis");
   if (s.wheels) check_wheels(*s.wheels, s.inertia);
   if (s.wheels && std::isfinite(s.dt) && s.dt > 0.0) check_wheel_step(*s.wheels, s.dt);
+  if (s.wheels) check_null_space(*s.wheels, s.dt);
   if (s.momentum && !s.wheels) fail("momentum", "unloads reaction wheels; give [wheels] too, or remove [momentum]");
   if (s.momentum) check_momentum(*s.momentum);
   positive("simulation.dt", s.dt, "s");

@@ -73,6 +73,7 @@ template <WheelVec Wheels::*F>
 void set_per_wheel(ScenarioDraft& d, const KeyValue& v, const KeyContext& ctx) {
   Wheels& w = make(d.s.wheels);
   const int n = w.count();
+  if ((w.*F).size() != n) (w.*F).setZero(n);  // a list set_axes does not size (null_target)
   if (v.numbers.size() != 1 && int(v.numbers.size()) != n)
     ctx.fail(ctx.key + ": gives " + std::to_string(v.numbers.size()) + " values for " + std::to_string(n) +
              " wheels (wheels.axes has " + std::to_string(n) + " rows); give one value or " + std::to_string(n));
@@ -359,6 +360,18 @@ std::vector<ScenarioKey> make_keys() {
          return KeyValue{{}, {}, true};
        },
        [](ScenarioDraft& d, const KeyValue& v, const KeyContext&) { make(d.s.wheels).friction_compensation = v.flag; }},
+      row<&S::wheels, &Wheels::null_time_constant>(
+          "wheels", "null_time_constant", num, 1.0, "s", "absent (off)",
+          "> 0 and >= 2 x simulation.dt, 4 or more wheels of equal inertia: the wheel speeds' part in the null space of "
+          "G_s decays to null_target's with this time constant, by motor torques that put no torque on the body"),
+      {"wheels", "null_target", KeyType::numbers, rpm, "rpm", "0",
+       "with null_time_constant: the speeds whose null-space part is the target, one number or one per wheel, each "
+       "within +-max_speed and in the null space of G_s (e.g. [1000, -1000, 1000, -1000] for the pyramid)",
+       [](const Scenario& s) -> std::optional<KeyValue> {
+         if (!s.wheels || s.wheels->null_target.size() == 0) return std::nullopt;
+         return value_of(s.wheels->null_target);
+       },
+       set_per_wheel<&Wheels::null_target>},
       row<&S::momentum, &MomentumUnloading::start>(
           "momentum", "start", num, 1.0, "-", "0.8",
           "unloading starts when any wheel reaches this fraction of max_speed, in (0, 1]"),

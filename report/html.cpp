@@ -478,6 +478,12 @@ class Page {
          << num(*s.control.detumble_rate / kDeg, 3) << " deg/s (wheels idle), then the law takes over. ";
     if (s.wheels && s.wheels->friction_compensation)
       o_ << "The motor commands compensate the wheels' friction model. ";
+    if (s.wheels && s.wheels->null_time_constant)
+      o_ << "Null-space management: the wheel speeds' part in the null space of [G<sub>s</sub>] is driven to its "
+            "target with a time constant of "
+         << num(*s.wheels->null_time_constant, 0)
+         << " s, by motor torques in that null space (no torque on the body), within the headroom the body's "
+            "command leaves. ";
     if (rule)
       o_ << "Design rule (Eq. 32-33): the largest decay time is T<sub>max</sub> = " << num(s.control.decay_time, 0)
          << " s, so P = 2 I<sub>max</sub> / T<sub>max</sub>; the largest damping ratio is &xi;<sub>max</sub> = "

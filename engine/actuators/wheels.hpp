@@ -10,6 +10,8 @@
 /// Omega_i is wheel i's speed relative to the body; u_s the motor torques (held over a step),
 /// friction the Coulomb + viscous axial torque (evaluated at every RK4 stage, like physics).
 /// The total angular momentum H = [I_RW] omega + G_s h_s changes only by L.
+#include <optional>
+
 #include <Eigen/Dense>
 
 #include "engine/step/step_state.hpp"
@@ -32,6 +34,9 @@ struct Wheels {
   double coulomb_friction = 0.0;  // [N m]
   double viscous_friction = 0.0;  // [N m s/rad]
   bool friction_compensation = false;  // the motor commands add the friction model's torque
+  // Null-space management (flight software: engine/flight/null_space.hpp), off when absent.
+  std::optional<double> null_time_constant;  // tau of the null-space speeds' decay [s]
+  WheelVec null_target;                       // speeds whose null-space part is the target [rad/s]; empty: 0
   int count() const { return static_cast<int>(G_s.cols()); }
 };
 

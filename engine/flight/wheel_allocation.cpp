@@ -10,6 +10,7 @@ namespace marsadcs {
 WheelAllocation::WheelAllocation(const Wheels& w) : w_(w) {
   const Mat3 GGt = w.G_s * w.G_s.transpose();
   G_pinv_ = w.G_s.transpose() * GGt.inverse();
+  if (w.null_time_constant) null_space_.emplace(w);
 }
 
 namespace {
@@ -44,13 +45,16 @@ WheelVec allocate(const Wheels& w, const WheelPinv& pinv, const Vec3& u_B, const
 WheelVec WheelAllocation::motor_torques(const Vec3& u_B, const WheelVec& Omega, bool& saturated) const {
   MARSADCS_DEMAND(Omega.size() == w_.count() && w_.count() >= 1 && w_.count() <= kMaxWheels,
                   "one wheel speed per wheel, 1 to kMaxWheels wheels");
+  WheelVec u_s;
   switch (w_.count()) {
-    case 3: return allocate<3>(w_, G_pinv_, u_B, Omega, saturated);
-    case 4: return allocate<4>(w_, G_pinv_, u_B, Omega, saturated);
-    case 5: return allocate<5>(w_, G_pinv_, u_B, Omega, saturated);
-    case 6: return allocate<6>(w_, G_pinv_, u_B, Omega, saturated);
-    default: return allocate<Eigen::Dynamic>(w_, G_pinv_, u_B, Omega, saturated);
+    case 3: u_s = allocate<3>(w_, G_pinv_, u_B, Omega, saturated); break;
+    case 4: u_s = allocate<4>(w_, G_pinv_, u_B, Omega, saturated); break;
+    case 5: u_s = allocate<5>(w_, G_pinv_, u_B, Omega, saturated); break;
+    case 6: u_s = allocate<6>(w_, G_pinv_, u_B, Omega, saturated); break;
+    default: u_s = allocate<Eigen::Dynamic>(w_, G_pinv_, u_B, Omega, saturated); break;
   }
+  if (null_space_) null_space_->add_within_headroom(u_s, Omega);
+  return u_s;
 }
 
 }  // namespace marsadcs

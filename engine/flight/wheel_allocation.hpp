@@ -2,7 +2,10 @@
 /// Flight software: the wheels' torque allocation (README "Reaction wheels and momentum
 /// unloading"). From the law's desired body torque to the motor commands held over the step;
 /// the plant (engine/actuators/wheels.hpp) only integrates what it is given.
+#include <optional>
+
 #include "engine/actuators/wheels.hpp"
+#include "engine/flight/null_space.hpp"
 
 namespace marsadcs {
 
@@ -14,12 +17,16 @@ class WheelAllocation {
   /// Motor torques for the desired body torque u_B [N m]: u_s = -G_s^+ u_B (minimum norm,
   /// G_s^+ = G_s^T (G_s G_s^T)^-1), plus the friction model's torque at the speeds Omega with
   /// friction_compensation, each clipped to +-max_torque; a wheel at or beyond +-max_speed gets no
-  /// torque that would spin it faster (set to 0). saturated: any of the two.
+  /// torque that would spin it faster (set to 0). saturated: any of the two. With
+  /// wheels.null_time_constant, the null-space rule's torques are added within the headroom the
+  /// clipped body command leaves (NullSpaceManagement::add_within_headroom): the body's torque is
+  /// unchanged, saturated still says whether the body got what the law asked.
   WheelVec motor_torques(const Vec3& u_B, const WheelVec& Omega, bool& saturated) const;
 
  private:
   Wheels w_;
   WheelPinv G_pinv_;
+  std::optional<NullSpaceManagement> null_space_;
 };
 
 }  // namespace marsadcs
