@@ -118,8 +118,9 @@ TEST_CASE("null space: the allocation adds it within the headroom, the body's to
 
 TEST_CASE("null space: the null-space speed decays to the target as the held-torque closed form says", "[engine]") {
   // dz/dt = -z / tau with u_null held over each step h: z_k+1 = (1 - h / tau) z_k exactly (RK4 is
-  // exact for a constant rate); the continuous curve exp(-t / tau) differs by t h / (2 tau^2)
-  // relative (ln(1 - x) = -x - x^2 / 2 ...). 23 % of max speed along n, decaying to a 300 rpm bias.
+  // exact for a constant rate). The continuous curve exp(-t / tau) lies above it by a relative
+  // 1 - exp(-t h / (2 tau (tau - h))) at most (ln(1 - x) >= -x - x^2 / (2 (1 - x)), x = h / tau).
+  // 23 % of max speed along n, decaying to a 300 rpm bias, at the paper's dt = 1 s.
   const double tau = 60.0;
   const Scenario s = at_rest(parse(pyramid_text("[1380, -1380, 1380, -1380]",
                                                 "null_time_constant = 60\nnull_target = [300, -300, 300, -300]\n")));
@@ -133,10 +134,10 @@ TEST_CASE("null space: the null-space speed decays to the target as the held-tor
     const double z = null_coordinate(tr.wheels[k].Omega) - target;
     const double t = tr.samples[k].t;
     worst_held = std::max(worst_held, std::abs(z - held * z0) / std::abs(z0));
-    // Against the analytic curve, within its known distance from the held-torque one (x1.01).
+    // Against the analytic curve, within that distance (and the rounding allowed below).
     const double h = s.dt;
-    worst_exp = std::max(worst_exp, std::abs(z - std::exp(-t / tau) * z0) / std::abs(z0) /
-                                        (1.01 * t * h / (2.0 * tau * tau) * std::exp(-t / tau) + 1e-12));
+    const double bound = (1.0 - std::exp(-t * h / (2.0 * tau * (tau - h)))) * std::exp(-t / tau);
+    worst_exp = std::max(worst_exp, std::abs(z - std::exp(-t / tau) * z0) / std::abs(z0) / (bound + 1e-11));
   }
   std::printf("null space: |z - (1 - h/tau)^k z0| / |z0| <= %.3g; exp(-t/tau) within %.3g of its bound\n",
               worst_held, worst_exp);
@@ -155,8 +156,10 @@ TEST_CASE("null space: with and without the key the body moves the same and tota
   // enter the body's equation (G_s h_s has no null-space part), so omega_BN_B differs by rounding
   // alone; no external torque, so H_N is constant with the motor torques internal.
   const std::string speed0 = "[1380, -1380, 1380, -1380]";
-  Scenario with = parse("[control]\nlaw = \"pd_gyro\"\n" + pyramid_text(speed0, "null_time_constant = 60\n"));
-  Scenario without = parse("[control]\nlaw = \"pd_gyro\"\n" + pyramid_text(speed0, ""));
+  // At dt = 0.1 s, where the wheel test bounds RK4's drift of H_N by 1e-10.
+  const std::string head = "[control]\nlaw = \"pd_gyro\"\n[simulation]\ndt = 0.1\n";
+  Scenario with = parse(head + pyramid_text(speed0, "null_time_constant = 60\n"));
+  Scenario without = parse(head + pyramid_text(speed0, ""));
   with.momentum.reset();
   without.momentum.reset();
   const Trajectory a = simulate(with, Case::single(Mode::sun), 600.0);
@@ -211,9 +214,17 @@ TEST_CASE("null space: the issue's pyramid with 23 % of max speed in the null sp
   // The detumble fires the same couples (the wheels idle then, the null rule too).
   CHECK(thrust_a == thrust_b);
   REQUIRE(thrust_a > 0.0);
-  // Without the key the null-space speed stays at 1380 rpm (to rounding); with it, e^-14 of it.
+  // Without the key the null-space coordinate stays at 2760 rpm (n . Omega, to rounding); with it,
+  // from the end of the detumble (no null torque before), (1 - dt / tau) a step of it.
+  const double z0 = null_coordinate(b.wheels.front().Omega);
   CHECK(std::abs(null_coordinate(b.wheels.back().Omega) / kRpm - 1380.0 * 2.0) < 1e-6);
-  CHECK(std::abs(null_coordinate(a.wheels.back().Omega)) / kRpm < 1e-3);
+  std::size_t k = 0;
+  while (a.wheels[k].detumbling) ++k;
+  REQUIRE(a.samples[k].t > 10.0);
+  const double steps = (a.samples.back().t - a.samples[k].t) / with.dt;
+  const double expected = z0 * std::pow(1.0 - with.dt / 100.0, steps);
+  CHECK(std::abs(null_coordinate(a.wheels.back().Omega) - expected) < 1e-9 * std::abs(z0));
+  CHECK(std::abs(expected) < 1e-6 * std::abs(z0));
 }
 
 TEST_CASE("null space: refused where it cannot work, and round-tripped through scenario.toml", "[io]") {
