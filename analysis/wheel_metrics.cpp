@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "engine/flight/null_space.hpp"
+
 namespace marsadcs {
 
 WheelMetrics wheel_metrics(const std::vector<Sample>& samples, const std::vector<WheelSample>& wheels,
@@ -29,6 +31,11 @@ WheelMetrics wheel_metrics(const std::vector<Sample>& samples, const std::vector
   m.peak_speed = peak;
   m.peak_speed_pct = 100.0 * peak / w.max_speed;
   m.propellant_g = 1000.0 * propellant;
+  if (w.null_time_constant && !wheels.empty()) {
+    const NullSpaceManagement null_space(w);
+    m.null_speed_start = null_space.speed_error(wheels.front().Omega).norm();
+    m.null_speed_end = null_space.speed_error(wheels.back().Omega).norm();
+  }
   return m;
 }
 

@@ -27,6 +27,9 @@ struct WheelMetrics {
   int unloads = 0;                           // with [momentum]; else 0
   double propellant_g = 0.0;                 // with [momentum]; else 0 [g]
   double detumble_s = 0.0;                   // time the thrusters detumbled ([control] detumble_rate) [s]
+  // With wheels.null_time_constant: the null-space speed error |P_N (Omega - Omega_target)| at the
+  // first and the last sample [rad/s] (engine/flight/null_space.hpp); else absent.
+  std::optional<double> null_speed_start, null_speed_end;
 };
 
 /// The metrics of one case; wheels one per sample (InputError otherwise); momentum null

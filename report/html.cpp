@@ -782,6 +782,10 @@ class Page {
                "rpm (%)"},
               {"Time to the first saturation", w.first_saturation_s ? num(*w.first_saturation_s, 1) : "never", "s"},
               {"Time saturated", num(w.saturated_s, 1), "s"}};
+    if (w.null_speed_start && w.null_speed_end)
+      t.rows.push_back({"Null-space speed error |P<sub>N</sub> (&Omega; &minus; &Omega;<sub>target</sub>)|, first / last sample",
+                        num(*w.null_speed_start / kRadPerSecPerRpm, 1) + " / " + num(*w.null_speed_end / kRadPerSecPerRpm, 3),
+                        "rpm"});
     if (unloads) {
       t.rows.push_back({"Unloads (phases begun)", std::to_string(w.unloads), "-"});
       if (a_.scenario.control.detumble_rate) t.rows.push_back({"Detumble on thrusters (wheels idle)", num(w.detumble_s, 0), "s"});
