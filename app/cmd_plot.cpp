@@ -47,7 +47,9 @@ int run_plot(const PlotCmdOptions& opt) {
   po.title_prefix = opt.title.empty() ? title_for(fs::path(opt.in.primary()).stem().string()) : opt.title;
   install_stop_handlers();
   OutputFolder folder(opt.out, OutputKind::plot);
-  const auto names = write_plots(samples, events, folder.path(), po, tr.estimates);
+  // The plots of `run` (case_figures): the estimator's and the environment's columns when the CSV
+  // has them (the wheel plots need the scenario's [wheels], which plot does not read).
+  const auto names = write_plots(samples, events, folder.path(), po, tr.estimates, tr.wheels, tr.environment);
   throw_if_stopped();  // Ctrl-C while drawing: the temporary folder goes, exit 128 + signal
   folder.commit();
 

@@ -70,8 +70,9 @@ int run_render(const RenderCliOptions& opt) {
   r.progress = !opt.quiet;
   if (!opt.in.aem.empty()) r.banner = "ATTITUDE FROM AEM (angles from N)";
   // The wheel and estimator columns are drawn when the scenario has their models ([wheels],
-  // [sensors]); without them the frames are those of the samples alone.
-  const RenderStats st = render_frames(s, tr.samples, tr.events, r, {&tr.wheels, &tr.estimates});
+  // [sensors]), the environment's (lit, sun_N) whenever the CSV has them (Mars' shadow with the
+  // scenario's [environment] shadow); without them the frames are those of the samples alone.
+  const RenderStats st = render_frames(s, tr.samples, tr.events, r, {&tr.wheels, &tr.estimates, &tr.environment});
   folder.commit();
   std::fprintf(stderr, "%s: %d frames %dx%d in %.1f s (%.1f frames/s), Mars map: %s, renderer: %s\n",
                opt.out.c_str(), st.frames, size.width, size.height, st.seconds, st.frames / std::max(st.seconds, 1e-9),

@@ -151,6 +151,7 @@ LoadedTrajectory TrajectoryInput::load(const Scenario& s, double every) const {
   out.samples = std::move(tr.samples);
   out.estimates = std::move(tr.estimates);
   out.wheels = std::move(tr.wheels);
+  out.environment = std::move(tr.environment);
   out.events_path = events;
   if (out.events_path.empty() && std::filesystem::exists(events_path_for(trajectory)))
     out.events_path = events_path_for(trajectory);
@@ -161,7 +162,9 @@ LoadedTrajectory TrajectoryInput::load(const Scenario& s, double every) const {
 void check_trajectory_orbits(const Scenario& s, const std::vector<Sample>& samples,
                              const std::string& csv, const std::string& scenario_name) {
   if (samples.empty()) return;
-  const Orbit lmo(s.lmo, s.mu), gmo(s.gmo, s.mu);
+  // The orbits as the run flew them (with [environment] j2 their node regresses: 18.6 km off the
+  // two-body LMO after 1800 s in the Mars-environment example).
+  const Orbit lmo = scenario_orbit(s, s.lmo), gmo = scenario_orbit(s, s.gmo);
   // The CSV holds the simulator's positions in shortest round-trip form (exact doubles); the
   // same orbit recomputed differs by libm rounding, ~1e-15 of the radius even at t = 1e9 s
   // (phase error ~1e-16 x theta_dot t). 1e-6 of the radius (4 mm on the paper's LMO) also

@@ -99,6 +99,7 @@ struct LoadedTrajectory {
   std::string events_path;  // empty when no events file was read
   std::vector<EstimateSample> estimates;  // a trajectory CSV with the estimator's columns: one per sample
   std::vector<WheelSample> wheels;        // a trajectory CSV with the wheel columns: one per sample
+  std::vector<EnvironmentSample> environment;  // a trajectory CSV with the environment's columns: one per sample
 };
 
 /// The input of plot and render: --trajectory FILE (and --events FILE), or --aem FILE (and

@@ -956,7 +956,7 @@ std::vector<std::string> plot_py(const PyTrajectory& t, const Path& out_dir) {
   py::gil_scoped_release release;
   // As `marsadcs plot`: written into a temporary folder beside out_dir, moved into place at the end.
   OutputFolder folder(out_dir, OutputKind::plot);
-  auto files = write_plots(t.tr.samples, t.tr.events, folder.path(), po, t.tr.estimates);
+  auto files = write_plots(t.tr.samples, t.tr.events, folder.path(), po, t.tr.estimates, t.tr.wheels, t.tr.environment);
   folder.commit();
   for (auto& f : files) f = folder.target() + "/" + f;
   return files;

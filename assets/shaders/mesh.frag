@@ -1,5 +1,6 @@
 // Materials: 0 Mars (equirectangular map, lon from n1 towards n2, soft terminator, thin sunlit limb glow), 1 lit
-// (Lambert + Blinn specular, two-sided), 2 unlit, 3 glow (soft halo, additive blending).
+// (Lambert + Blinn specular, two-sided; u_sunlight < 1, the lit fraction in Mars' shadow, dims it), 2 unlit,
+// 3 glow (soft halo, additive blending).
 #version 330 core
 in vec3 v_world;
 in vec3 v_normal;
@@ -9,6 +10,7 @@ uniform vec4 u_color;
 uniform vec3 u_sun;    // unit vector to the Sun
 uniform vec3 u_eye;    // camera position [world]
 uniform float u_spin;  // Mars rotation about n3 [rad]: shifts the map in longitude
+uniform float u_sunlight;  // the Sun reaching the item (lit fraction nu, 1 in full Sun)
 uniform sampler2D u_map;
 out vec4 o_color;
 const float PI = 3.14159265358979;
@@ -30,6 +32,10 @@ void main() {
     vec3 h = normalize(u_sun + V);
     float spec = ndl > 0.0 ? pow(max(dot(n, h), 0.0), 40.0) : 0.0;
     vec3 c = u_color.rgb * (0.28 + 0.82 * ndl) + vec3(0.35) * spec;
+    // In penumbra and umbra the direct light and the glint scale with nu and the ambient falls
+    // from 0.28 to 0.08 (no Sun: the night side's faint light). Full Sun keeps the line above.
+    if (u_sunlight < 1.0)
+      c = u_color.rgb * (0.08 + 0.20 * u_sunlight + 0.82 * ndl * u_sunlight) + vec3(0.35) * spec * u_sunlight;
     o_color = vec4(c, u_color.a);
   } else if (u_material == 2) {
     o_color = u_color;

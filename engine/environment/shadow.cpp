@@ -34,6 +34,11 @@ double lit_fraction_cylindrical(const Vec3& r_sc, const Vec3& r_sun, const Vec3&
   return (rel - along * s).norm() < R_body ? 0.0 : 1.0;
 }
 
+UmbraCone umbra_cone(double R_body, double sun_distance, double R_sun) {
+  const double dR = R_sun - R_body;  // > 0 for Mars and its moons
+  return {R_body * sun_distance / dR, std::asin(std::min(1.0, dR / sun_distance))};
+}
+
 double lit_fraction_conical(const Vec3& r_sc, const Vec3& r_sun, const std::vector<Occulter>& bodies,
                             double R_sun) {
   std::vector<double> covered;

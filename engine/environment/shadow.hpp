@@ -25,6 +25,17 @@ double lit_fraction_conical(const Vec3& r_sc, const Vec3& r_sun, const Vec3& r_b
 /// and within R_body of the body-Sun line, else 1 (the Sun's radius is not used).
 double lit_fraction_cylindrical(const Vec3& r_sc, const Vec3& r_sun, const Vec3& r_body, double R_body);
 
+/// The umbra of a sphere of radius R_body lit by the Sun (radius R_sun) at distance sun_distance
+/// (centre to centre, all in km): a cone behind the body, on its anti-Sun axis, whose surface
+/// touches both spheres. Similar triangles give the apex distance from the body's centre,
+/// length = R_body d / (R_sun - R_body), and the half-angle, sin(half_angle) = (R_sun - R_body) / d
+/// (Mars at 1.52368 AU: 1.118e6 km and 0.174 deg). The frames draw it (render/frames/scene.hpp).
+struct UmbraCone {
+  double length;      // apex distance from the body's centre [km]
+  double half_angle;  // [rad]
+};
+UmbraCone umbra_cone(double R_body, double sun_distance, double R_sun = kSunRadius);
+
 /// One occulting body at one instant.
 struct Occulter {
   Vec3 r_N;       // centre [km]

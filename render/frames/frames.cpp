@@ -48,7 +48,8 @@ class FrameRenderer {
     drawer_.draw(f.overview, width_, height_);
     drawer_.draw(f.closeup, width_, height_);
     const HudInput in{&samples_[i], samples_.front().t, samples_.back().t, &spans_, &events_,
-                      builder_.estimate(i), builder_.wheels(i), builder_.wheel_model(), builder_.momentum()};
+                      builder_.estimate(i), builder_.wheels(i), builder_.wheel_model(), builder_.momentum(),
+                      builder_.environment(i)};
     draw_hud(ui_, f, in, width_, height_, banner_);
   }
 

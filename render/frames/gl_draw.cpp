@@ -286,12 +286,14 @@ struct GlDrawer::Impl {
     const GLint loc_normal = glGetUniformLocation(mesh_prog, "u_normal_matrix");
     const GLint loc_color = glGetUniformLocation(mesh_prog, "u_color");
     const GLint loc_material = glGetUniformLocation(mesh_prog, "u_material");
+    const GLint loc_sunlight = glGetUniformLocation(mesh_prog, "u_sunlight");
     for (const MeshItem& m : items) {
       const glm::mat3 normal = glm::inverseTranspose(glm::mat3(m.model));
       glUniformMatrix4fv(loc_model, 1, GL_FALSE, glm::value_ptr(m.model));
       glUniformMatrix3fv(loc_normal, 1, GL_FALSE, glm::value_ptr(normal));
       glUniform4fv(loc_color, 1, glm::value_ptr(m.color));
       glUniform1i(loc_material, int(m.material));
+      glUniform1f(loc_sunlight, m.sunlight);
       // Spheres are closed and wound counter-clockwise seen from outside: their back halves are
       // culled before rasterization.
       const bool sphere = m.kind == MeshKind::sphere;

@@ -106,7 +106,7 @@ constexpr float kRow = 24;                                   // a figure row [px
 // Top-left panel: time, mode label, the three figures (and the filter's three with an estimate).
 // Returns the panel's bottom edge [px].
 float draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, const EstimateSample* est,
-                 const std::string& banner, float k) {
+                 const EnvironmentSample* env, const std::string& banner, float k) {
   const Face big = face(ui, 24 * k);
   const Face mid = face(ui, 18 * k);
   const float px = kPanelX * k, py = kPanelY * k, w = kPanelW * k;
@@ -121,6 +121,16 @@ float draw_panel(ImDrawList* dl, ImGuiHeadless& ui, const Sample& x, const Estim
   const float ly = py + 34 * k;
   dl->AddRectFilled(ImVec2(px, ly), ImVec2(px + sz.x + 16 * k, ly + sz.y + 8 * k), col(mode_color(x.mode)), 5 * k);
   dl->AddText(mid.font, mid.size, ImVec2(px + 8 * k, ly + 4 * k), IM_COL32(10, 10, 14, 255), label);
+  // Mars' shadow: a slate tag right of the mode label (umbra dark, penumbra lighter).
+  if (const char* word = env ? hud_shadow_word(env->lit) : ""; *word) {
+    const bool umbra = word[0] == 'E';
+    const float tx = px + sz.x + 26 * k;
+    const ImVec2 tsz = text_size(mid, word);
+    dl->AddRectFilled(ImVec2(tx, ly), ImVec2(tx + tsz.x + 16 * k, ly + tsz.y + 8 * k),
+                      umbra ? IM_COL32(46, 52, 86, 255) : IM_COL32(118, 124, 160, 255), 5 * k);
+    dl->AddRect(ImVec2(tx, ly), ImVec2(tx + tsz.x + 16 * k, ly + tsz.y + 8 * k), IM_COL32(210, 215, 240, 220), 5 * k);
+    dl->AddText(mid.font, mid.size, ImVec2(tx + 8 * k, ly + 4 * k), IM_COL32(240, 242, 255, 255), word);
+  }
   // Figures.
   const HudFigures f = hud_figures(x);
   const char* names[3] = {"pointing error", "|\xCF\x89 B/R|", "|u|"};  // omega
@@ -195,10 +205,10 @@ void draw_wheel_panel(ImDrawList* dl, ImGuiHeadless& ui, const HudInput& in, flo
 }
 
 // Overview legend (bottom left, above the timeline).
-void draw_legend(ImDrawList* dl, ImGuiHeadless& ui, int width, int height, float k) {
+void draw_legend(ImDrawList* dl, ImGuiHeadless& ui, int width, int height, float k, bool environment) {
   const Face small = face(ui, 14 * k);
   const float x = width - 330 * k;
-  float y = height - 150 * k;
+  float y = height - (environment ? 168 : 150) * k;
   const auto entry = [&](ImU32 c, bool dashed, const char* s) {
     if (dashed) {
       for (int d = 0; d < 3; ++d)
@@ -211,8 +221,16 @@ void draw_legend(ImDrawList* dl, ImGuiHeadless& ui, int width, int height, float
   };
   entry(col(palette::lmo_orbit), false, "LMO orbit, travelled arc coloured by mode");
   entry(col(palette::gmo_orbit), false, "GMO orbit");
-  entry(IM_COL32(200, 200, 200, 255), true, "dashed: eclipse half-space r\xE2\x82\x82 \xE2\x89\xA4 0");
-  entry(col(palette::sunlight), false, "Sun direction n\xE2\x82\x82");
+  if (!environment) {
+    entry(IM_COL32(200, 200, 200, 255), true, "dashed: eclipse half-space r\xE2\x82\x82 \xE2\x89\xA4 0");
+    entry(col(palette::sunlight), false, "Sun direction n\xE2\x82\x82");
+    return;
+  }
+  // The run's Sun (sun_N) and Mars' umbra (translucent slate, as drawn).
+  entry(IM_COL32(200, 200, 200, 255), true, "dashed: night half-space r \xC2\xB7 s \xE2\x89\xA4 0");
+  entry(col(palette::sunlight), false, "Sun direction s (the run's sun_N)");
+  dl->AddRectFilled(ImVec2(x, y + 3 * k), ImVec2(x + 24 * k, y + 13 * k), col(palette::umbra), 2 * k);
+  text(dl, small, ImVec2(x + 32 * k, y), IM_COL32(220, 220, 220, 255), "Mars' umbra (craft dark in it)");
 }
 
 }  // namespace
@@ -250,6 +268,11 @@ HudFigures hud_figures(const Sample& x) {
   return {mrp_angle(x.sigma_BR) * kRadToDeg, x.omega_BR_B.norm() * kRadToDeg, x.u_B.norm()};
 }
 
+const char* hud_shadow_word(double lit) {
+  if (!std::isfinite(lit) || lit >= 1.0) return "";
+  return lit <= 0.0 ? "ECLIPSE" : "PENUMBRA";
+}
+
 HudEstimateFigures hud_estimate_figures(const EstimateSample& e) {
   return {e.knowledge_B.norm() * kRadToDeg, e.sigma3.norm() * kRadToDeg, e.star_tracker};
 }
@@ -284,9 +307,9 @@ void draw_hud(ImGuiHeadless& ui, const FrameScenes& scenes, const HudInput& in, 
   if (text_size(small, cap).x > float(v.w) - 12 * k) cap = "close-up:  b solid,  r dashed";
   dl->AddRectFilled(ImVec2(v.x, v.y + v.h - 20 * k), ImVec2(v.x + v.w, v.y + v.h), IM_COL32(0, 0, 0, 150));
   text(dl, small, ImVec2(v.x + 6 * k, v.y + v.h - 18 * k), IM_COL32(230, 230, 230, 255), cap);
-  const float panel_bottom = draw_panel(dl, ui, *in.sample, in.estimate, banner, k);
+  const float panel_bottom = draw_panel(dl, ui, *in.sample, in.estimate, in.environment, banner, k);
   if (in.wheels && in.wheel_model) draw_wheel_panel(dl, ui, in, panel_bottom, k);
-  draw_legend(dl, ui, width, height, k);
+  draw_legend(dl, ui, width, height, k, in.environment != nullptr);
   draw_timeline(dl, ui, in, width, height, k);
   ui.end_and_draw();
 }

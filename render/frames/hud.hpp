@@ -3,7 +3,9 @@
 /// label, pointing error 4 atan|sigma_BR| [deg], |omega_B/R| [deg/s], |u| [N m], the mode
 /// timeline strip with the current time, the scene labels (projected world points), the inset
 /// frame and a legend. Colours from render/gl/palette.hpp. With an estimator: the knowledge
-/// error and the filter's state; with reaction wheels: a wheel panel (one speed bar a wheel).
+/// error and the filter's state; with reaction wheels: a wheel panel (one speed bar a wheel); with
+/// environment rows: ECLIPSE / PENUMBRA beside the mode label while the craft is in Mars' umbra /
+/// penumbra, and the umbra in the legend.
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +25,12 @@ struct HudInput {
   const WheelSample* wheels = nullptr;            // the sample's wheel states (with wheels)
   const Wheels* wheel_model = nullptr;            // the scenario's [wheels] (with wheels)
   const MomentumUnloading* momentum = nullptr;    // the scenario's [momentum], if any
+  const EnvironmentSample* environment = nullptr; // the sample's environment row (with [environment] keys)
 };
+
+/// The HUD's shadow state word for a lit fraction nu: "ECLIPSE" at nu = 0 (umbra), "PENUMBRA" for
+/// 0 < nu < 1, "" in full Sun (nu = 1) and for a non-finite nu.
+const char* hud_shadow_word(double lit);
 
 /// The filter's figures the HUD prints for an estimate.
 struct HudEstimateFigures {

@@ -51,20 +51,23 @@ std::vector<glm::vec3> orbit_curve(const CircularOrbit& el, double mu) {
   return pts;
 }
 
-// Splits a closed curve into sunlit (n2 > 0) and eclipse half-space (n2 <= 0) runs.
-std::vector<std::pair<bool, std::vector<glm::vec3>>> split_by_sunlight(const std::vector<glm::vec3>& closed) {
+// Splits a closed curve into sunlit (p . sun > 0) and eclipse half-space (p . sun <= 0) runs; sun
+// is n2 but with environment rows (the row's sun_N). For sun = n2, p . sun is p.y exactly.
+std::vector<std::pair<bool, std::vector<glm::vec3>>> split_by_sunlight(const std::vector<glm::vec3>& closed,
+                                                                       const glm::vec3& sun) {
   std::vector<std::pair<bool, std::vector<glm::vec3>>> runs;
   const std::size_t n = closed.size();
+  const auto day = [&](const glm::vec3& p) { return sun == glm::vec3(0, 1, 0) ? p.y > 0 : glm::dot(p, sun) > 0; };
   // Start at a sunlit/eclipse transition so no run wraps around the first point.
   std::size_t start = 0;
   for (std::size_t k = 0; k < n; ++k)
-    if ((closed[k].y > 0) != (closed[(k + n - 1) % n].y > 0)) {
+    if (day(closed[k]) != day(closed[(k + n - 1) % n])) {
       start = k;
       break;
     }
   for (std::size_t j = 0; j <= n; ++j) {
     const glm::vec3& p = closed[(start + j) % n];
-    const bool lit = p.y > 0;
+    const bool lit = day(p);
     if (runs.empty() || runs.back().first != lit) {
       if (!runs.empty()) runs.back().second.push_back(p);  // close the gap between runs
       runs.push_back({lit, {}});
@@ -76,9 +79,13 @@ std::vector<std::pair<bool, std::vector<glm::vec3>>> split_by_sunlight(const std
 
 void add_mesh(Scene& sc, MeshKind kind, const glm::vec3& pos, const glm::mat3& axes,
               const glm::vec3& scale, const glm::vec4& color, Material m = Material::lit,
-              MeshRole role = MeshRole::other) {
-  sc.meshes.push_back({kind, placed(pos, axes, scale), color, m, role});
+              MeshRole role = MeshRole::other, float sunlight = 1.0f) {
+  sc.meshes.push_back({kind, placed(pos, axes, scale), color, m, role, sunlight});
 }
+
+// Mars' umbra in the overview: the palette's slate blue, translucent, so it reads over black space
+// and dims the orbit arcs inside it.
+constexpr float kUmbraAlpha = 0.16f;
 
 // A translucent unlit cone with its apex at apex, opening along the unit vector dir with the
 // given half-angle [rad] (0..pi/2), of slant length `slant` (so a 90 deg cone is a disc of that
@@ -158,7 +165,9 @@ SceneBuilder::SceneBuilder(const Scenario& s, const std::vector<Sample>& samples
       lmo_orbit_(orbit_curve(s.lmo, s.mu)),
       gmo_orbit_(orbit_curve(s.gmo, s.mu)),
       lmo_normal_(to_glm(Orbit(s.lmo, s.mu).dcm_ON(0.0).row(2).transpose())),
-      gmo_radius_(s.gmo.radius / kWorldUnitKm) {
+      gmo_radius_(s.gmo.radius / kWorldUnitKm),
+      env_model_(s.environment),
+      mars_radius_km_(s.mars_radius) {
   const auto one_per_sample = [&](std::size_t n, const char* what) {
     if (n != samples.size())
       throw std::invalid_argument(std::string("frames: ") + std::to_string(n) + " " + what + " rows for " +
@@ -179,6 +188,10 @@ SceneBuilder::SceneBuilder(const Scenario& s, const std::vector<Sample>& samples
     wheel_model_ = s.wheels;
     momentum_ = s.momentum;
   }
+  if (rows.environment && !rows.environment->empty()) {
+    one_per_sample(rows.environment->size(), "environment");
+    environment_ = rows.environment;
+  }
 }
 
 const EstimateSample* SceneBuilder::estimate(std::size_t i) const {
@@ -187,6 +200,15 @@ const EstimateSample* SceneBuilder::estimate(std::size_t i) const {
 
 const WheelSample* SceneBuilder::wheels(std::size_t i) const {
   return wheels_ ? &(*wheels_)[std::min(i, wheels_->size() - 1)] : nullptr;
+}
+
+const EnvironmentSample* SceneBuilder::environment(std::size_t i) const {
+  return environment_ ? &(*environment_)[std::min(i, environment_->size() - 1)] : nullptr;
+}
+
+float SceneBuilder::craft_sunlight(std::size_t i) const {
+  const EnvironmentSample* e = environment(i);
+  return e ? float(std::clamp(e->lit, 0.0, 1.0)) : 1.0f;
 }
 
 Viewport SceneBuilder::closeup_viewport(int width, int height) {
@@ -200,7 +222,7 @@ Viewport SceneBuilder::closeup_viewport(int width, int height) {
 void SceneBuilder::add_orbit(Scene& sc, const std::vector<glm::vec3>& orbit, const glm::vec4& color,
                              float width_px, float dash) const {
   // Sunlit runs solid, eclipse half-space (n2 <= 0) runs dashed and dimmer.
-  for (auto& [lit, pts] : split_by_sunlight(orbit)) {
+  for (auto& [lit, pts] : split_by_sunlight(orbit, sc.sun_dir)) {
     LineItem line;
     line.points = std::move(pts);
     line.colors = {lit ? color : glm::vec4(glm::vec3(color) * 0.75f, color.a)};
@@ -210,11 +232,12 @@ void SceneBuilder::add_orbit(Scene& sc, const std::vector<glm::vec3>& orbit, con
   }
 }
 
-void SceneBuilder::add_nanosat(Scene& sc, const Sample& x, float s) const {
+void SceneBuilder::add_nanosat(Scene& sc, const Sample& x, float s, float sunlight) const {
   const glm::vec3 c = to_world(x.r_LMO_N);
   const auto b = body_axes_N(x);
   const glm::mat3 NB(b[0], b[1], b[2]);  // columns b1 b2 b3 in N components = [NB]
   const auto at = [&](float u1, float u2, float u3) { return c + s * (u1 * b[0] + u2 * b[1] + u3 * b[2]); };
+  const std::size_t first = sc.meshes.size();
   // Bus: 1.0 x 0.8 x 0.6 model units, gold foil.
   add_mesh(sc, MeshKind::box, c, NB, s * glm::vec3(1.0f, 0.8f, 0.6f), {0.80f, 0.62f, 0.25f, 1});
   // Two coplanar solar panels in the plane b3 = +0.3 (normal b3), along +-b2.
@@ -234,6 +257,29 @@ void SceneBuilder::add_nanosat(Scene& sc, const Sample& x, float s) const {
            {0.7f, 0.7f, 0.7f, 1});
   add_mesh(sc, MeshKind::cone, at(-1.02f, 0, 0), axes_along(b[0]), s * glm::vec3(0.5f, 0.5f, 0.2f),
            {0.93f, 0.93f, 0.90f, 1});
+  for (std::size_t k = first; k < sc.meshes.size(); ++k) {
+    sc.meshes[k].role = MeshRole::nanosat;
+    sc.meshes[k].sunlight = sunlight;
+  }
+}
+
+void SceneBuilder::add_umbra(Scene& sc, std::size_t i) const {
+  if (!environment(i) || env_model_.shadow == ShadowModel::none) return;
+  const glm::vec3 night = -sc.sun_dir;
+  if (env_model_.shadow == ShadowModel::conical) {
+    // The cone touching Mars and the Sun: apex umbra_cone().length behind Mars' centre, radius
+    // length tan(half_angle) at the centre (Mars' radius / cos(half_angle)); the base disc lies
+    // inside the opaque globe.
+    const UmbraCone u = umbra_cone(mars_radius_km_, environment_sun(env_model_, samples_[i].t).distance);
+    const float length = float(u.length / kWorldUnitKm), radius = float(u.length * std::tan(u.half_angle) / kWorldUnitKm);
+    add_mesh(sc, MeshKind::cone, glm::vec3(0), axes_along(night), glm::vec3(radius, radius, length),
+             rgba(palette::umbra, kUmbraAlpha), Material::unlit, MeshRole::umbra);
+  } else {
+    // The shadow cylinder of Mars' radius, drawn out past the overview's far plane.
+    const float length = float(8.0 * gmo_radius_);
+    add_mesh(sc, MeshKind::cylinder, glm::vec3(0), axes_along(night), glm::vec3(mars_radius_, mars_radius_, length),
+             rgba(palette::umbra, kUmbraAlpha), Material::unlit, MeshRole::umbra);
+  }
 }
 
 void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
@@ -256,10 +302,12 @@ void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
   arc.colors.push_back(rgba(mode_color(x.mode)));
   arc.width_px = 4.0f;
   if (arc.points.size() >= 2) sc.lines.push_back(std::move(arc));
-  // Sun direction from Mars' sunlit pole of light (+n2).
-  add_arrow(sc, ArrowRole::sun, -1, glm::vec3(0, mars_radius_ * 1.25f, 0),
-            glm::vec3(0, mars_radius_ * 2.6f, 0), rgba(palette::sunlight), 0.09f, false);
-  sc.labels.push_back({glm::vec3(0, mars_radius_ * 2.75f, 0), "to Sun (n2)", rgba(palette::sunlight), 18, false, true});
+  add_umbra(sc, i);
+  // Sun direction from Mars' sunlit pole of light (+n2, the row's sun_N with environment rows).
+  add_arrow(sc, ArrowRole::sun, -1, sc.sun_dir * (mars_radius_ * 1.25f), sc.sun_dir * (mars_radius_ * 2.6f),
+            rgba(palette::sunlight), 0.09f, false);
+  sc.labels.push_back({sc.sun_dir * (mars_radius_ * 2.75f), environment(i) ? "to Sun" : "to Sun (n2)",
+                       rgba(palette::sunlight), 18, false, true});
   // The active mode's pointing cue (its row in the mode table): the whole LMO -> GMO line of
   // sight, or the nadir line down to the ground.
   switch (mode_info(x.mode).cue) {
@@ -274,7 +322,7 @@ void SceneBuilder::add_overview(Scene& sc, std::size_t i) const {
   // The nanosat (enlarged), its marker and body triad (none in a gap of an imported attitude).
   const float s = craft_scale_overview();
   if (has_attitude(x)) {
-    add_nanosat(sc, x, s);
+    add_nanosat(sc, x, s, craft_sunlight(i));
     const auto b = body_axes_N(x);
     for (int k = 0; k < 3; ++k)
       add_arrow(sc, ArrowRole::body, k, r_lmo, r_lmo + 3.2f * s * b[k], rgba(axis_color(k)), 0.07f * s, false);
@@ -300,7 +348,7 @@ void SceneBuilder::add_closeup(Scene& sc, std::size_t i) const {
   // Mars fills the lower background.
   add_mesh(sc, MeshKind::sphere, glm::vec3(0), glm::mat3(1), glm::vec3(mars_radius_), {1, 1, 1, 1},
            Material::mars);
-  if (has_attitude(x)) add_nanosat(sc, x, s);
+  if (has_attitude(x)) add_nanosat(sc, x, s, craft_sunlight(i));
   // Body axes: solid lit arrows; reference axes: dashed, thinner, translucent cones.
   const auto b = body_axes_N(x);
   const auto r = reference_axes_N(x);
@@ -394,12 +442,15 @@ FrameScenes SceneBuilder::build(std::size_t i, int width, int height) const {
   o.camera = look_from(glm::vec3(0), glm::vec3(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el)),
                        float(gmo_radius_ * 2.6), glm::vec3(0, 0, 1), 0.62f, 1.0f, float(gmo_radius_ * 8));
   o.ndc_shift = {-0.17f, -0.1f};
+  if (const EnvironmentSample* e = environment(i); e && e->sun_N.allFinite() && e->sun_N.norm() > 0)
+    o.sun_dir = glm::normalize(to_glm(e->sun_N));
   add_overview(o, i);
   // Close-up inset.
   Scene& c = f.closeup;
   c.viewport = closeup_viewport(width, height);
   c.background = {0.02f, 0.025f, 0.045f, 1};
   c.mars_spin = o.mars_spin;
+  c.sun_dir = o.sun_dir;
   c.occluder_radius = mars_radius_;
   add_closeup(c, i);
   return f;

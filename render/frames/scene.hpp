@@ -29,7 +29,7 @@ enum class MeshKind { sphere, box, cylinder, cone };
 enum class Material { mars, lit, unlit, glow };
 
 /// What a mesh stands for when a test or the HUD must find it (most are `other`).
-enum class MeshRole { other, tracker_fov, sun_exclusion };
+enum class MeshRole { other, tracker_fov, sun_exclusion, nanosat, umbra };
 
 struct MeshItem {
   MeshKind kind;
@@ -37,6 +37,9 @@ struct MeshItem {
   glm::vec4 color;   // linear RGBA in [0, 1]; alpha < 1 is drawn translucent after opaque items
   Material material;
   MeshRole role = MeshRole::other;
+  /// The Sun reaching the item (Material::lit only): the lit fraction nu at the craft, 1 in full
+  /// Sun; below 1 its direct light and glint scale with nu and its ambient falls (dark in umbra).
+  float sunlight = 1.0f;
 };
 
 /// A polyline drawn width_px pixels wide; dashed when dash_period > 0 (world units along it).
@@ -97,7 +100,7 @@ struct Scene {
   Camera camera;
   Viewport viewport;
   glm::vec2 ndc_shift{0.0f};       // image-plane shift of the projection centre (NDC units)
-  glm::vec3 sun_dir{0, 1, 0};      // unit vector to the Sun (n2)
+  glm::vec3 sun_dir{0, 1, 0};      // unit vector to the Sun (n2; the run's sun_N with environment rows)
   glm::vec4 background{0, 0, 0, 1};
   float mars_spin = 0.0f;          // rotation of the map about n3 [rad]
   std::vector<MeshItem> meshes;
@@ -124,13 +127,15 @@ bool hidden_by_mars(const Scene& s, const glm::vec3& p);
 /// an imported AEM): its frame shows no nanosat and no axes.
 bool has_attitude(const Sample& x);
 
-/// The rows a run carries beside its samples (Trajectory::wheels, Trajectory::estimates), read in
-/// place, never copied: each null or empty (the run has none) or one row per sample.
+/// The rows a run carries beside its samples (Trajectory::wheels, Trajectory::estimates,
+/// Trajectory::environment), read in place, never copied: each null or empty (the run has none)
+/// or one row per sample.
 struct FrameRows {
   const std::vector<WheelSample>* wheels = nullptr;
   const std::vector<EstimateSample>* estimates = nullptr;
+  const std::vector<EnvironmentSample>* environment = nullptr;
 };
-inline FrameRows frame_rows(const Trajectory& tr) { return {&tr.wheels, &tr.estimates}; }
+inline FrameRows frame_rows(const Trajectory& tr) { return {&tr.wheels, &tr.estimates, &tr.environment}; }
 
 /// Display choice: the drawn half-angle of the star tracker's field of view [deg] (a tracker's
 /// field is some 8 to 20 deg across; the scenario has no key for it).
@@ -146,8 +151,13 @@ struct FrameScenes {
 /// of one sample. Scales: the nanosat is drawn enlarged (craft_scale world units per model unit).
 /// With estimator rows and the scenario's [sensors] the close-up shows the star tracker (boresight,
 /// field of view and Sun exclusion cones, red at samples without a solution); with wheel rows and
-/// the scenario's [wheels] each wheel's spin axis. Rows not of the samples' length (or wheel rows
-/// of another wheel count than the scenario's): std::invalid_argument.
+/// the scenario's [wheels] each wheel's spin axis. With environment rows (the Mars environment's
+/// `lit` and `sun_N` columns) both views are lit from the row's Sun direction sun_N (Mars'
+/// terminator, the craft's shading, the overview's Sun arrow and night half-space), the nanosat is
+/// drawn with sunlight = its lit fraction (dark in umbra) and, with the scenario's [environment]
+/// shadow, the overview shows Mars' umbra: the cone of engine umbra_cone (conical) or the shadow
+/// cylinder of Mars' radius (cylindrical), translucent, anti-sunward. Rows not of the samples'
+/// length (or wheel rows of another wheel count than the scenario's): std::invalid_argument.
 class SceneBuilder {
  public:
   SceneBuilder(const Scenario& s, const std::vector<Sample>& samples, FrameRows rows = {});
@@ -156,6 +166,7 @@ class SceneBuilder {
   /// The rows drawn at sample i (null when the run has none, or the scenario has no model for them).
   const EstimateSample* estimate(std::size_t i) const;
   const WheelSample* wheels(std::size_t i) const;
+  const EnvironmentSample* environment(std::size_t i) const;
   /// The scenario's models of the drawn rows (null when not drawn).
   const Wheels* wheel_model() const { return wheels_ ? &*wheel_model_ : nullptr; }
   const MomentumUnloading* momentum() const { return wheels_ && momentum_ ? &*momentum_ : nullptr; }
@@ -179,7 +190,9 @@ class SceneBuilder {
  private:
   void add_orbit(Scene& sc, const std::vector<glm::vec3>& orbit, const glm::vec4& color,
                  float width_px, float dash) const;
-  void add_nanosat(Scene& sc, const Sample& x, float scale) const;
+  void add_nanosat(Scene& sc, const Sample& x, float scale, float sunlight) const;
+  void add_umbra(Scene& sc, std::size_t i) const;
+  float craft_sunlight(std::size_t i) const;  // the row's lit fraction, 1 without environment rows
   void add_overview(Scene& sc, std::size_t i) const;
   void add_closeup(Scene& sc, std::size_t i) const;
   void add_star_tracker(Scene& sc, std::size_t i) const;
@@ -192,6 +205,9 @@ class SceneBuilder {
   double gmo_radius_;                      // [world units]
   const std::vector<EstimateSample>* estimates_ = nullptr;  // drawn rows, else null
   const std::vector<WheelSample>* wheels_ = nullptr;
+  const std::vector<EnvironmentSample>* environment_ = nullptr;
+  Environment env_model_;                   // the scenario's [environment] (shadow model, Sun)
+  double mars_radius_km_;
   std::optional<StarTrackerModel> tracker_;
   std::optional<Wheels> wheel_model_;
   std::optional<MomentumUnloading> momentum_;

@@ -27,6 +27,7 @@ constexpr Rgb sunlight{255, 236, 160};   // Sun direction arrow
 constexpr Rgb star_tracker{120, 235, 225};  // star-tracker boresight and field of view (solution)
 constexpr Rgb blinded{255, 25, 25};      // star tracker without a solution (exclusion cones)
 constexpr Rgb wheel_ok{70, 200, 110};    // wheel speed bar below the unloading start
+constexpr Rgb umbra{77, 87, 128};        // Mars' umbra (frames: translucent cone; HUD: its legend swatch)
 /// Reaction wheels w1, w2, ... (cycled beyond eight): their spin axes in the frames and their
 /// curves in the plots, one colour per wheel everywhere. Apart from the body-axis colours, and
 /// mid-tones that read on the frames' dark sky and on the plots' white alike.

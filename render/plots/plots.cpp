@@ -568,9 +568,15 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
     extra.insert(extra.end(), wheel.begin(), wheel.end());
   }
   std::vector<Panel> env;
+  // Every time panel shows the shadow (the estimation figures' too, below); the environment's own
+  // panels follow the wheels'.
+  std::vector<ShadowInterval> shadow;
+  const auto shaded = [&](std::vector<Panel> ps) {
+    for (Panel& p : ps) shade_shadow(p, c, shadow);
+    return ps;
+  };
   if (!environment.empty()) {
-    // Every time panel shows the shadow; the environment's own panels follow the wheels'.
-    const std::vector<ShadowInterval> shadow = shadow_intervals(samples, environment);
+    shadow = shadow_intervals(samples, environment);
     env = environment_panels(c, samples, environment);
     for (auto& n : panels) shade_shadow(n.panel, c, shadow);
     for (Panel& p : extra) shade_shadow(p, c, shadow);
@@ -590,10 +596,12 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   for (Panel& p : extra) summary.panels.push_back(std::move(p));
   if (!estimates.empty()) {
     out.push_back({"knowledge_error.png", stacked_figure(opt, titled(opt, "Attitude knowledge error (estimate vs truth)"),
-                                                         knowledge_panels(c, estimates, outages)), time});
-    out.push_back({"knowledge_log.png", single_figure(opt, knowledge_log_panel(c, estimates, outages)), time});
+                                                         shaded(knowledge_panels(c, estimates, outages))), time});
+    Panel log_panel = knowledge_log_panel(c, estimates, outages);
+    shade_shadow(log_panel, c, shadow);
+    out.push_back({"knowledge_log.png", single_figure(opt, std::move(log_panel)), time});
     out.push_back({"gyro_bias.png", stacked_figure(opt, titled(opt, "Gyro bias: estimate and truth"),
-                                                   bias_panels(c, estimates, outages)), time});
+                                                   shaded(bias_panels(c, estimates, outages))), time});
   }
   const char* const wheel_files[] = {"wheel_speeds.png", "wheel_torques.png", "wheel_momentum.png"};
   for (std::size_t i = 0; i < wheel.size(); ++i) out.push_back({wheel_files[i], single_figure(opt, std::move(wheel[i])), time});
