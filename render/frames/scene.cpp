@@ -52,7 +52,7 @@ std::vector<glm::vec3> orbit_curve(const CircularOrbit& el, double mu) {
 }
 
 // Splits a closed curve into sunlit (p . sun > 0) and eclipse half-space (p . sun <= 0) runs; sun
-// is n2 but with environment rows (the row's sun_N). For sun = n2, p . sun is p.y exactly.
+// is n2 but with environment rows (the row's sun_N). For sun = n2 the paper's test p.y > 0 stays.
 std::vector<std::pair<bool, std::vector<glm::vec3>>> split_by_sunlight(const std::vector<glm::vec3>& closed,
                                                                        const glm::vec3& sun) {
   std::vector<std::pair<bool, std::vector<glm::vec3>>> runs;
@@ -221,7 +221,7 @@ Viewport SceneBuilder::closeup_viewport(int width, int height) {
 
 void SceneBuilder::add_orbit(Scene& sc, const std::vector<glm::vec3>& orbit, const glm::vec4& color,
                              float width_px, float dash) const {
-  // Sunlit runs solid, eclipse half-space (n2 <= 0) runs dashed and dimmer.
+  // Sunlit runs solid, eclipse half-space (r . s <= 0, s = the scene's Sun) runs dashed and dimmer.
   for (auto& [lit, pts] : split_by_sunlight(orbit, sc.sun_dir)) {
     LineItem line;
     line.points = std::move(pts);
