@@ -93,16 +93,15 @@ std::vector<KeyFrame> key_frames(Case c, const std::vector<Sample>& samples, con
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
                     std::vector<SwitchEvent> events, std::map<Case, std::vector<EstimateSample>> estimates,
                     std::map<Case, std::vector<WheelSample>> wheels,
-                    std::map<Case, std::vector<EnvironmentSample>> environment) {
+                    std::map<Case, std::vector<EnvironmentSample>> environment,
+                    std::map<Case, std::vector<BudgetSample>> budget) {
   RunAnalysis a;
   a.scenario = s;
   a.gains = scenario_gains(s);
   a.axes = axis_response(s.inertia, a.gains);
   a.T_max = a.axes.decay_time.maxCoeff();
-  // 2 pi sqrt(r^3 / mu), as r sqrt(r / mu) so that r^3 does not overflow first.
-  auto period = [&](const CircularOrbit& o) { return 2 * M_PI * o.radius * std::sqrt(o.radius / s.mu); };
-  a.lmo_period = period(s.lmo);
-  a.gmo_period = period(s.gmo);
+  a.lmo_period = orbit_period(s.lmo, s.mu);
+  a.gmo_period = orbit_period(s.gmo, s.mu);
   a.paper_orbits = has_paper_orbits(s);
   a.paper_control = has_paper_control(s);
   a.events = std::move(events);
@@ -135,6 +134,10 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
       ca.environment_metrics = environment_metrics(ca.samples, e->second);  // checks one row per sample
       ca.environment = std::move(e->second);
     }
+    if (auto b = budget.find(c); s.has_budgets() && b != budget.end() && !b->second.empty()) {
+      ca.budget_metrics = budget_metrics(s, ca.samples, b->second, a.lmo_period);  // checks one row per sample
+      ca.budget = std::move(b->second);
+    }
     if (!c.is_free()) ca.windows = mode_requirement_metrics(ca.samples, s.requirements.run_bounds());
     if (!ca.estimates.empty() && s.sensors)
       ca.verdicts = estimation_verdicts(ca.samples, ca.estimates, ca.windows.windows, *s.sensors);
@@ -146,6 +149,12 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
     for (Mode m : pointing_modes()) singles[std::size_t(m)] = found(Case::single(m));
     a.verdicts = run_verdicts(s.requirements, found(Case::full_mission()), singles);
   }
+  // The mission's budgets, else (a single case analysed alone, as from Python) that case's.
+  const auto closing = a.cases.count(Case::full_mission()) ? a.cases.find(Case::full_mission())
+                       : a.cases.size() == 1                ? a.cases.begin()
+                                                            : a.cases.end();
+  if (closing != a.cases.end() && closing->second.budget_metrics)
+    a.mission_close = budget_rows(*closing->second.budget_metrics, s.requirements.budget);
   if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events, disturbance);
   a.switches = compare_switches(a.events, a.paper_orbits, a.paper);
 
@@ -179,15 +188,17 @@ RunAnalysis analyse_run(const std::string& dir) {
   std::map<Case, std::vector<EstimateSample>> estimates;
   std::map<Case, std::vector<WheelSample>> wheels;
   std::map<Case, std::vector<EnvironmentSample>> environment;
+  std::map<Case, std::vector<BudgetSample>> budget;
   for (Case c : all_cases()) {
     Trajectory tr = read_trajectory(L.path(RunLayout::csv(c)));
     trajectories[c] = std::move(tr.samples);
     estimates[c] = std::move(tr.estimates);
     wheels[c] = std::move(tr.wheels);
     environment[c] = std::move(tr.environment);
+    budget[c] = std::move(tr.budget);
   }
   RunAnalysis a = analyse(s, std::move(trajectories), read_events_csv(L.path(RunLayout::events())), std::move(estimates),
-                          std::move(wheels), std::move(environment));
+                          std::move(wheels), std::move(environment), std::move(budget));
   a.dir = dir;
   return a;
 }

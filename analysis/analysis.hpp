@@ -14,6 +14,7 @@
 #include "analysis/estimation_verdicts.hpp"
 #include "analysis/metrics.hpp"
 #include "analysis/verdicts.hpp"
+#include "analysis/budget_metrics.hpp"
 #include "analysis/environment_metrics.hpp"
 #include "analysis/wheel_metrics.hpp"
 #include "io/trajectory_csv.hpp"
@@ -55,6 +56,8 @@ struct CaseAnalysis {
   std::vector<UnloadingPhase> unloading;       // the unloading phases of wheels
   std::vector<EnvironmentSample> environment;  // with [environment] keys: one per sample; else empty
   std::optional<EnvironmentMetrics> environment_metrics;  // of environment, when there are any
+  std::vector<BudgetSample> budget;            // with [power], [link] or [science]: one per sample; else empty
+  std::optional<BudgetMetrics> budget_metrics; // of budget, when there are any
   /// Pointing cases: the mode windows against the run's requirements (Requirements::run_bounds).
   ModeRequirementMetrics windows;
 };
@@ -75,6 +78,9 @@ struct RunAnalysis {
   std::vector<Check> checks;           // the paper-reproduction and physics checks
   PaperValues paper;
   RunVerdicts verdicts;                // the requirements per mode and of the mission
+  /// "Does the mission close": the mission case's budget rows (budget_rows), empty without
+  /// budgets; other sources (the momentum budget) append their rows.
+  std::vector<MissionRow> mission_close;
 };
 
 /// Reads DIR/scenario.toml and every CASE/CASE.csv (+ mission events); InputError naming the
@@ -85,9 +91,11 @@ RunAnalysis analyse_run(const std::string& dir);
 /// estimates: the estimator's log of the cases that have one (one per sample).
 /// wheels: the wheel rows of the cases of a scenario with [wheels] (one per sample).
 /// environment: the environment rows of the cases of a scenario with [environment] keys.
+/// budget: the budget rows of the cases of a scenario with [power], [link] or [science].
 RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> trajectories,
                     std::vector<SwitchEvent> events, std::map<Case, std::vector<EstimateSample>> estimates = {},
                     std::map<Case, std::vector<WheelSample>> wheels = {},
-                    std::map<Case, std::vector<EnvironmentSample>> environment = {});
+                    std::map<Case, std::vector<EnvironmentSample>> environment = {},
+                    std::map<Case, std::vector<BudgetSample>> budget = {});
 
 }  // namespace marsadcs

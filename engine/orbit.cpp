@@ -4,6 +4,8 @@
 
 namespace marsadcs {
 
+double orbit_period(const CircularOrbit& o, double mu) { return 2 * M_PI * o.radius * std::sqrt(o.radius / mu); }
+
 Orbit::Orbit(const CircularOrbit& elements, double mu, const J2Secular& j2)
     : el_(elements),
       theta_dot_(std::sqrt(mu / (elements.radius * elements.radius * elements.radius))),

@@ -33,6 +33,10 @@ struct J2Secular {
   double body_radius = 0.0;  // R [km]
 };
 
+/// The period 2 pi sqrt(r^3 / mu) of the circular orbit o [s], as 2 pi r sqrt(r / mu) so that r^3
+/// does not overflow first.
+double orbit_period(const CircularOrbit& o, double mu);
+
 /// A circular orbit about a body of gravitational parameter mu, with the trigonometry of the
 /// fixed angles cached. theta(t) = theta_dot t + theta0, theta_dot = sqrt(mu / r^3) (Eq. 8).
 class Orbit {

@@ -3,7 +3,9 @@
 /// plain numbers the analysis holds a run to (analysis/mode_requirements.hpp computes against
 /// them); nothing in the engine's physics reads them. README "Pointing requirements per mode".
 #include <array>
+#include <limits>
 #include <optional>
+#include <vector>
 
 #include "modes.hpp"
 
@@ -28,12 +30,38 @@ using ModeBoundsSet = std::array<std::optional<ModeBounds>, kModeCount>;
 /// ([requirements.mission] in_spec_fraction).
 inline constexpr double kDefaultInSpecFraction = 0.95;
 
+/// The mission's budget requirements ([requirements.mission]; README "Power, the relay link and
+/// science time"): each a lower bound on a number of the run's budgets, judged when given.
+struct BudgetRequirements {
+  std::optional<double> min_soc;                    // lowest state of charge [-]
+  std::optional<double> energy_margin;              // energy in over energy out, minus 1 [-]
+  std::optional<double> link_minutes_per_sol;       // [min]
+  std::optional<double> data_mbit_per_sol;          // [Mbit]
+  std::optional<double> science_minutes_per_orbit;  // [min]
+};
+
+/// Which budget a requirement is about (the scenario section it needs).
+enum class BudgetNeed { power, link, science };
+
+/// One key of BudgetRequirements: its name in [requirements.mission], its field, unit, the
+/// section it needs and the values allowed (lo, hi], hi = inf for no upper bound. The one
+/// table the reader, the writer, the checks and the report's rows read.
+struct BudgetRequirementKey {
+  const char* key;
+  std::optional<double> BudgetRequirements::*field;
+  const char* unit;
+  BudgetNeed need;
+  double lo, hi;
+};
+const std::vector<BudgetRequirementKey>& budget_requirement_keys();
+
 /// What the scenario file gives, with the lines its tables start on (0: not given).
 struct Requirements {
   ModeBoundsSet given;                           // [requirements.MODE] tables in the file
   std::optional<double> in_spec_fraction;        // [requirements.mission] in_spec_fraction [-]
   std::array<int, kModeCount> lines{};           // of each [requirements.MODE] table
   int mission_line = 0;                          // of in_spec_fraction
+  BudgetRequirements budget;                     // [requirements.mission] budget keys
   bool any() const;
   /// What a single run is held to: each mode's table, else the defaults (every pointing mode).
   ModeBoundsSet run_bounds() const;

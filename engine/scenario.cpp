@@ -133,6 +133,59 @@ void check_environment(const Scenario& s) {
   }
 }
 
+// [power], [link], [science] (README "Power, the relay link and science time").
+void check_budgets(const Scenario& s) {
+  const auto unit_vector = [](const std::string& key, const Vec3& v) {
+    for (int k = 0; k < 3; ++k) finite(key, v[k]);
+    if (!(v.norm() > 0.5)) fail(key, "has zero length; give its direction in B");  // normalised on reading
+  };
+  const auto fraction = [](const std::string& key, double v, bool zero_allowed) {
+    if (!std::isfinite(v) || !(zero_allowed ? v >= 0.0 : v > 0.0) || v > 1.0) {
+      std::ostringstream os;
+      os << "must lie in " << (zero_allowed ? "[0, 1]" : "(0, 1]") << ", got " << v;
+      fail(key, os.str());
+    }
+  };
+  if (const std::optional<Power>& p = s.power) {
+    unit_vector("power.array_normal", p->array_normal_B);
+    positive("power.array_area", p->array_area, "m^2");
+    fraction("power.array_efficiency", p->array_efficiency, false);
+    positive("power.battery_capacity", p->battery_capacity / 3600.0, "Wh");
+    fraction("power.soc0", p->soc0, false);
+    for (const ModeInfo& m : mode_table()) {
+      const double w = p->load[std::size_t(m.mode)];
+      if (!std::isfinite(w) || w < 0.0) {
+        std::ostringstream os;
+        os << "the load of mode " << m.name << " must be a finite number >= 0 W, got " << w;
+        fail("power.load", os.str());
+      }
+    }
+    if (!std::isfinite(p->wheel_power) || p->wheel_power < 0.0) fail("power.wheel_power", "must be a finite number >= 0 W");
+    fraction("power.motor_efficiency", p->motor_efficiency, false);
+  }
+  if (const std::optional<Link>& l = s.link) {
+    unit_vector("link.antenna", l->antenna_B);
+    angle_range("link.half_angle", l->half_angle, 0.0, 180.0);
+    positive("link.max_range", l->max_range, "km");
+    positive("link.rate", l->rate, "kbit/s");
+  }
+  if (const std::optional<Science>& sc = s.science) {
+    unit_vector("science.sensor", sc->sensor_B);
+    angle_range("science.half_angle", sc->half_angle, 0.0, 180.0);
+  }
+  // A budget requirement needs the budget it is about.
+  for (const BudgetRequirementKey& k : budget_requirement_keys()) {
+    if (!(s.requirements.budget.*k.field)) continue;
+    const char* section = k.need == BudgetNeed::power ? "power" : k.need == BudgetNeed::link ? "link" : "science";
+    const bool has = k.need == BudgetNeed::power ? s.power.has_value()
+                     : k.need == BudgetNeed::link ? s.link.has_value()
+                                                  : s.science.has_value();
+    if (!has)
+      fail(std::string("requirements.mission.") + k.key,
+           std::string("holds the run's [") + section + "] budget; give a [" + section + "] table, or remove the requirement");
+  }
+}
+
 }  // namespace
 
 void validate(const Scenario& s) {
@@ -203,6 +256,7 @@ void validate_values(const Scenario& s) {
   if (s.disturbance_torque)
     for (int i = 0; i < 3; ++i) finite("environment.torque", (*s.disturbance_torque)[i]);
   check_environment(s);
+  check_budgets(s);
   if (s.wheels && s.max_torque)
     fail("actuators.max_torque", "[wheels] makes the torque and limits it (wheels.max_torque per motor); keep "
                                  "[wheels] and remove [actuators] max_torque, or remove [wheels] for the ideal "

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "actuators/wheels.hpp"
+#include "budget/budget.hpp"
 #include "environment/environment.hpp"
 #include "units.hpp"
 #include "control.hpp"
@@ -58,6 +59,12 @@ struct Scenario {
   Estimation estimation;  // [estimation]; read only with [sensors]
   /// Whether the craft estimates its attitude (sensors and filter "mekf"); else control on truth.
   bool has_estimator() const { return sensors.has_value() && estimation.filter == Estimation::Filter::mekf; }
+  /// [power], [link], [science]: the mission's budgets (engine/budget/budget.hpp), logged per
+  /// step; none of them acts on the attitude.
+  std::optional<Power> power;
+  std::optional<Link> link;
+  std::optional<Science> science;
+  bool has_budgets() const { return power.has_value() || link.has_value() || science.has_value(); }
   /// [requirements.MODE] and [requirements.mission]: what the run is held to (no physics reads it).
   Requirements requirements;
 };

@@ -362,6 +362,10 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
   EnvironmentSample env_sample;
   // With the Mars environment's keys: the lit fraction, each torque and the Sun logged per step.
   const bool log_environment = s.environment.any();
+  // With [power], [link] or [science]: the budgets at the start of each step, held over it.
+  std::optional<BudgetModel> budget;
+  BudgetSample budget_sample;
+  if (s.has_budgets()) budget.emplace(s);
   HeldCommand held;
   // With [wheels]: their speeds are states of the same RK4 step; unloading never in the
   // torque-free case (its couple is external).
@@ -427,6 +431,7 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
     }
     if (navigation) navigation->log(attitude(x), estimate_sample);
     if (log_environment) env_sample = environment_sample(s, torques, sample.r_LMO_N, t, h_next, x.sigma_BN);
+    if (budget) budget_sample = budget->step(sample, plant ? &wheel_sample : nullptr, h_next);
     if (!sample.u_B.allFinite()) non_finite(t, "u_B", s.dt, advice(FailedQuantity::u_B, h_next));
     if (events && k > 0 && sample.mode != prev_mode) {
       // Locate the crossing inside the step just taken.
@@ -438,7 +443,7 @@ void step_loop(const Scenario& s, Case c, double T, const Sink& sink, std::vecto
     }
     prev_mode = sample.mode;
     sink(StepLog{sample, plant ? &wheel_sample : nullptr, navigation ? &estimate_sample : nullptr,
-                 log_environment ? &env_sample : nullptr});
+                 log_environment ? &env_sample : nullptr, budget ? &budget_sample : nullptr});
     if (k >= n) break;
     const double t_next = std::min((k + 1) * s.dt, T);
     // |omega| h > limit, compared squared: no sqrt per step.
@@ -515,6 +520,7 @@ Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration) {
     if (s.wheels) tr.wheels.reserve(tr.samples.capacity());
     if (s.has_estimator()) tr.estimates.reserve(tr.samples.capacity());
     if (s.environment.any()) tr.environment.reserve(tr.samples.capacity());
+    if (s.has_budgets()) tr.budget.reserve(tr.samples.capacity());
   }
   run_step_loop(s, c, duration,
                 [&](const StepLog& log) {
@@ -522,6 +528,7 @@ Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration) {
                   if (log.wheels) tr.wheels.push_back(*log.wheels);
                   if (log.estimate) tr.estimates.push_back(*log.estimate);
                   if (log.environment) tr.environment.push_back(*log.environment);
+                  if (log.budget) tr.budget.push_back(*log.budget);
                 },
                 c.mission ? &tr.events : nullptr);
   return tr;

@@ -99,6 +99,7 @@ struct Trajectory {
   std::vector<WheelSample> wheels;  // with [wheels]: one per sample; else empty
   std::vector<EstimateSample> estimates;  // with an estimator ([sensors]): one per sample; else empty
   std::vector<EnvironmentSample> environment;  // with the Mars environment's keys: one per sample; else empty
+  std::vector<BudgetSample> budget;  // with [power], [link] or [science]: one per sample; else empty
 };
 
 /// What the step loop hands its sink for one step: the sample and, when the scenario has them,
@@ -108,6 +109,7 @@ struct StepLog {
   const WheelSample* wheels = nullptr;
   const EstimateSample* estimate = nullptr;
   const EnvironmentSample* environment = nullptr;
+  const BudgetSample* budget = nullptr;
 };
 
 /// Mode of Table 2 at time t from the two orbits alone.

@@ -102,11 +102,29 @@ Requirements read_requirements(const toml::table& root, const std::string& sourc
   if (mission) {
     const toml::table* mt = mission->as_table();
     if (!mt) fail(source, *mission, "requirements.mission: must be a table [requirements.mission] (key in_spec_fraction)");
+    std::vector<std::string> allowed{"in_spec_fraction"};
+    std::string allowed_text = "in_spec_fraction";
+    for (const BudgetRequirementKey& b : budget_requirement_keys()) {
+      allowed.emplace_back(b.key);
+      allowed_text += std::string(", ") + b.key;
+    }
     for (auto&& [k, v] : *mt) {
       const std::string kk(k.str());
+      const BudgetRequirementKey* budget = nullptr;
+      for (const BudgetRequirementKey& b : budget_requirement_keys())
+        if (kk == b.key) budget = &b;
+      if (budget) {
+        const std::string name = "requirements.mission." + kk;
+        const double x = number(source, v, name.c_str());
+        if (!(x > budget->lo && x <= budget->hi))
+          fail(source, v, name + ": must be " + (budget->lo < -0.5 ? "> -1" : ">= 0") +
+                              (budget->hi == 1.0 ? " and <= 1" : "") + ", got " + float_text(x));
+        r.budget.*budget->field = x;
+        continue;
+      }
       if (kk != "in_spec_fraction")
-        fail(source, v, "requirements.mission: unknown key '" + kk + "'" + did_you_mean(kk, {"in_spec_fraction"}) +
-                            "; allowed: in_spec_fraction");
+        fail(source, v, "requirements.mission: unknown key '" + kk + "'" + did_you_mean(kk, allowed) +
+                            "; allowed: " + allowed_text);
       if (std::none_of(r.given.begin(), r.given.end(), [](const auto& b) { return b.has_value(); }))
         fail(source, v, "requirements.mission.in_spec_fraction: in spec means within the bounds of a mode; add at least one "
                         "[requirements.MODE] table (" + requirement_tables_text() + ")");
@@ -126,7 +144,12 @@ std::string requirements_to_toml(const Requirements& r) {
       os << "\n[requirements." << mode_name(m) << "]\nsettle_allowance_s = " << float_text(b->settle_allowance_s)
          << "\naccuracy_deg = " << float_text(b->accuracy_deg) << "\naccuracy_fraction = " << float_text(b->accuracy_fraction)
          << "\nstability_deg_s = " << float_text(b->stability_deg_s) << "\n";
-  if (r.in_spec_fraction) os << "\n[requirements.mission]\nin_spec_fraction = " << float_text(*r.in_spec_fraction) << "\n";
+  bool budget = false;
+  for (const BudgetRequirementKey& b : budget_requirement_keys()) budget = budget || (r.budget.*b.field).has_value();
+  if (r.in_spec_fraction || budget) os << "\n[requirements.mission]\n";
+  if (r.in_spec_fraction) os << "in_spec_fraction = " << float_text(*r.in_spec_fraction) << "\n";
+  for (const BudgetRequirementKey& b : budget_requirement_keys())
+    if (const std::optional<double>& x = r.budget.*b.field) os << b.key << " = " << float_text(*x) << "\n";
   return os.str();
 }
 

@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <sstream>
+
+#include <toml++/toml.h>
 
 #include "engine/actuators/wheels.hpp"
 #include "engine/estimation/mekf.hpp"
+#include "engine/modes.hpp"
 #include "engine/reference.hpp"
 #include "engine/sensors/sensors.hpp"
 #include "io/ccsds.hpp"
@@ -179,6 +185,60 @@ void set_plate_normal(ScenarioDraft& d, const KeyValue& v, const KeyContext& ctx
   const double len = n.stableNorm();
   if (!(len > 1e-9)) ctx.fail(ctx.key + ": the plate's outward normal has zero length; give its direction in B");
   p.normal_B = n / len;
+}
+
+// A direction in B at the end of a member chain, normalised on reading ([power] array_normal,
+// [link] antenna, [science] sensor).
+template <auto... M>
+void set_direction(ScenarioDraft& d, const KeyValue& v, const KeyContext& ctx) {
+  const Vec3 n(v.numbers[0], v.numbers[1], v.numbers[2]);
+  const double len = n.stableNorm();
+  if (!(len > 1e-9)) ctx.fail(ctx.key + ": has zero length; give its direction in B");
+  leaf_mut<M...>(d.s) = n / len;
+}
+template <auto... M>
+ScenarioKey direction_row(std::string_view section, std::string_view key, std::string_view default_text,
+                          std::string_view allowed) {
+  return {section, key, KeyType::vec3, 1.0, "-", default_text, allowed, get_leaf<M...>, set_direction<M...>};
+}
+
+// [power] load: a table of the mode table's names, each a load [W] (every mode given).
+std::optional<KeyValue> get_load(const Scenario& s) {
+  if (!s.power) return std::nullopt;
+  std::ostringstream os;
+  for (const ModeInfo& m : mode_table()) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", s.power->load[std::size_t(m.mode)]);
+    std::string t = buf;
+    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+    os << m.name << " = " << t << "\n";
+  }
+  return text_value(os.str());
+}
+void set_load(ScenarioDraft& d, const KeyValue& v, const KeyContext& ctx) {
+  Power& p = make(d.s.power);
+  toml::table t;
+  try {
+    t = toml::parse(v.text);
+  } catch (const toml::parse_error&) {
+    ctx.fail(ctx.key + ": must be a table of loads per mode, e.g. { none = 6, sun = 8 }");
+  }
+  std::string names;
+  for (const ModeInfo& m : mode_table()) names += std::string(names.empty() ? "" : ", ") + m.name;
+  for (auto&& [k, node] : t) {
+    const std::string key(k.str());
+    const ModeInfo* row = nullptr;
+    for (const ModeInfo& m : mode_table())
+      if (key == m.name) row = &m;
+    if (!row) ctx.fail(ctx.key + ": unknown mode '" + excerpt(key.substr(0, 40)) + "' (the modes: " + names + ")");
+    const std::optional<double> w = node.value<double>();
+    if (!w || !std::isfinite(*w) || *w < 0.0)
+      ctx.fail(ctx.key + "." + key + ": must be a finite number >= 0 W");
+    p.load[std::size_t(row->mode)] = *w;
+  }
+  for (const ModeInfo& m : mode_table())
+    if (!t.contains(m.name))
+      ctx.fail(ctx.key + ": gives no load for mode '" + m.name + "'; give one for every mode (" + names + ")");
 }
 
 std::vector<ScenarioKey> make_keys() {
@@ -420,6 +480,30 @@ std::vector<ScenarioKey> make_keys() {
                                                "(0, 180]: initial attitude uncertainty, 1-sigma per axis"),
       row<&S::estimation, &Estimation::bias_sigma0>("estimation", "bias_sigma0", num, deg_h, "deg/h", "10",
                                                     "> 0: initial bias uncertainty, 1-sigma per axis"),
+      direction_row<&S::power, &Power::array_normal_B>("power", "array_normal", "[0, 0, 1] (b3)",
+                                                       "in B, any length > 0, normalised on reading: the arrays' outward normal (one-sided)"),
+      row<&S::power, &Power::array_area>("power", "array_area", num, 1.0, "m^2", "(required)", "> 0: A, both arrays"),
+      row<&S::power, &Power::array_efficiency>("power", "array_efficiency", num, 1.0, "-", "(required)",
+                                               "(0, 1]: eta, cell and conversion efficiency"),
+      row<&S::power, &Power::battery_capacity>("power", "battery_capacity", num, 3600.0, "Wh", "(required)", "> 0"),
+      row<&S::power, &Power::soc0>("power", "soc0", num, 1.0, "-", "1", "(0, 1]: state of charge at t = 0"),
+      {"power", "load", KeyType::table, 1.0, "W", "0 in every mode",
+       "a table { none = 6, sun = 8, ... }: a load >= 0 for every mode of the mode table",
+       get_load, set_load},
+      row<&S::power, &Power::wheel_power>("power", "wheel_power", num, 1.0, "W", "0",
+                                          ">= 0, with [wheels]: per wheel at rest, plus abs(u_s Omega) / motor_efficiency"),
+      row<&S::power, &Power::motor_efficiency>("power", "motor_efficiency", num, 1.0, "-", "1",
+                                               "(0, 1]: mechanical over electrical power of a wheel's motor"),
+      direction_row<&S::link, &Link::antenna_B>("link", "antenna", "[-1, 0, 0] (-b1)",
+                                                "in B, any length > 0, normalised on reading: the antenna's boresight"),
+      row<&S::link, &Link::half_angle>("link", "half_angle", num, deg, "deg", "(required)",
+                                       "[0, 180]: the GMO within this angle of the boresight"),
+      row<&S::link, &Link::max_range>("link", "max_range", num, 1.0, "km", "(required)", "> 0: the longest range the link closes"),
+      row<&S::link, &Link::rate>("link", "rate", num, 1.0, "kbit/s", "(required)", "> 0: data rate while the link is up"),
+      direction_row<&S::science, &Science::sensor_B>("science", "sensor", "[1, 0, 0] (b1)",
+                                                     "in B, any length > 0, normalised on reading: the sensor's boresight"),
+      row<&S::science, &Science::half_angle>("science", "half_angle", num, deg, "deg", "(required)",
+                                             "[0, 180]: nadir within this angle of the boresight counts as science time"),
   };
   k.insert(k.end(), rest.begin(), rest.end());
   auto located = [&](std::string_view path, std::vector<std::string_view> by) {
@@ -457,6 +541,9 @@ const std::vector<ScenarioSection>& scenario_sections() {
       {"sensors.gyro", [](const Scenario& s) { return s.sensors.has_value(); }},
       {"sensors.star_tracker", [](const Scenario& s) { return s.sensors.has_value(); }},
       {"estimation", [](const Scenario& s) { return s.sensors.has_value(); }},  // read only with [sensors]
+      {"power", [](const Scenario& s) { return s.power.has_value(); }},
+      {"link", [](const Scenario& s) { return s.link.has_value(); }},
+      {"science", [](const Scenario& s) { return s.science.has_value(); }},
   };
   return sections;
 }

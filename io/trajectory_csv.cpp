@@ -171,10 +171,33 @@ std::vector<EnvironmentCell> environment_cells(const EnvironmentColumns& env) {
   return cells;
 }
 
+// The budgets' columns (after the environment's), in the file's order; group: the
+// EnvironmentColumns flag that adds the column.
+struct BudgetColumn {
+  const char* name;
+  double BudgetSample::*number;  // null: a flag
+  bool BudgetSample::*flag;
+  bool EnvironmentColumns::*group;
+};
+const BudgetColumn kBudgetColumns[] = {
+    {"P_in", &BudgetSample::P_in, nullptr, &EnvironmentColumns::power},
+    {"P_load", &BudgetSample::P_load, nullptr, &EnvironmentColumns::power},
+    {"soc", &BudgetSample::soc, nullptr, &EnvironmentColumns::power},
+    {"link_up", nullptr, &BudgetSample::link_up, &EnvironmentColumns::link},
+    {"science", nullptr, &BudgetSample::science, &EnvironmentColumns::science},
+};
+std::vector<const BudgetColumn*> budget_cells(const EnvironmentColumns& env) {
+  std::vector<const BudgetColumn*> cells;
+  for (const BudgetColumn& c : kBudgetColumns)
+    if (env.*c.group) cells.push_back(&c);
+  return cells;
+}
+
 }  // namespace
 
 EnvironmentColumns csv_environment_columns(const Scenario& s) {
-  return {s.gravity_gradient, s.environment.solar_pressure, s.environment.drag, s.environment.sun == SunModel::ephemeris};
+  return {s.gravity_gradient, s.environment.solar_pressure, s.environment.drag, s.environment.sun == SunModel::ephemeris,
+          s.power.has_value(), s.link.has_value(), s.science.has_value()};
 }
 
 std::string trajectory_csv_header(bool saturated_column, int wheels, bool estimates) {
@@ -215,15 +238,17 @@ namespace {
 std::vector<TrajectoryColumn> columns_of(const std::vector<Sample>& samples, const std::vector<WheelSample>* wheel_rows,
                                          const std::vector<EstimateSample>* estimate_rows, bool saturated_column,
                                          const std::vector<EnvironmentSample>* environment_rows = nullptr,
-                                         const EnvironmentColumns& env = {}) {
+                                         const EnvironmentColumns& env = {},
+                                         const std::vector<BudgetSample>* budget_rows = nullptr) {
   using Kind = TrajectoryColumn::Kind;
   const int wheels = wheel_rows && !wheel_rows->empty() ? int(wheel_rows->front().Omega.size()) : 0;
   const bool estimates = estimate_rows && !estimate_rows->empty();
   const bool environment = environment_rows && !environment_rows->empty();
+  const bool budget = budget_rows && !budget_rows->empty();
   for (size_t rows : {wheels > 0 ? wheel_rows->size() : samples.size(), estimates ? estimate_rows->size() : samples.size(),
-                      environment ? environment_rows->size() : samples.size()})
+                      environment ? environment_rows->size() : samples.size(), budget ? budget_rows->size() : samples.size()})
     if (rows != samples.size())
-      throw SimulationError("the trajectory has " + std::to_string(rows) + " wheel, estimate or environment rows for " +
+      throw SimulationError("the trajectory has " + std::to_string(rows) + " wheel, estimate, environment or budget rows for " +
                             std::to_string(samples.size()) + " samples");
   for (size_t k = 0; k < (wheels > 0 ? samples.size() : 0); ++k)
     if ((*wheel_rows)[k].Omega.size() != wheels || (*wheel_rows)[k].u_s.size() != wheels)
@@ -273,6 +298,12 @@ std::vector<TrajectoryColumn> columns_of(const std::vector<Sample>& samples, con
     for (EnvironmentCell& cell : environment_cells(env))
       cols.push_back({cell.name, Kind::number, [&e, cell](size_t k) { return cell.get(e[k]); }});
   }
+  if (budget) {
+    const auto& b = *budget_rows;
+    for (const BudgetColumn* c : budget_cells(env))
+      cols.push_back({c->name, c->number ? Kind::number : Kind::flag,
+                      [&b, c](size_t k) { return c->number ? b[k].*c->number : b[k].*c->flag ? 1.0 : 0.0; }});
+  }
   return cols;
 }
 
@@ -308,7 +339,7 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& tr, bool saturate
 }
 
 std::vector<TrajectoryColumn> trajectory_columns(const Trajectory& tr, bool saturated_column, const EnvironmentColumns& env) {
-  return columns_of(tr.samples, &tr.wheels, &tr.estimates, saturated_column, &tr.environment, env);
+  return columns_of(tr.samples, &tr.wheels, &tr.estimates, saturated_column, &tr.environment, env, &tr.budget);
 }
 
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events) {
@@ -368,6 +399,7 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source, 
   bool environment = false;
   EnvironmentColumns env;
   std::vector<EnvironmentCell> environment_names;
+  std::vector<const BudgetColumn*> budget_names;
   std::vector<std::string> expected = split(trajectory_csv_header());
   for_each_line(text, source, [&](const std::string& line, size_t number) {
     const auto cells = split(line);
@@ -415,6 +447,17 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source, 
         for (const EnvironmentCell& c : environment_names) names.push_back(c.name);
         expect_columns(names);
       }
+      {
+        // The budgets' groups, each there when its first column is (expect_columns checks the order).
+        auto has = [&](const char* name) { return std::find(cells.begin() + long(next), cells.end(), name) != cells.end(); };
+        env.power = has("P_in");
+        env.link = has("link_up");
+        env.science = has("science");
+        budget_names = budget_cells(env);
+        std::vector<std::string> names;
+        for (const BudgetColumn* c : budget_names) names.push_back(c->name);
+        expect_columns(names);
+      }
       if (cells.size() > next)
         fail(source, number, "unknown extra column " + quoted_excerpt(cells[next], 40));
       header_seen = true;
@@ -422,7 +465,8 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source, 
     }
     const size_t first_estimate = kColumns + saturated_column + (wheels > 0 ? wheel_names.size() : 0);
     const size_t first_environment = first_estimate + (estimates ? estimate_names.size() : 0);
-    const size_t columns = first_environment + environment_names.size();
+    const size_t first_budget = first_environment + environment_names.size();
+    const size_t columns = first_budget + budget_names.size();
     if (cells.size() != columns)
       fail(source, number, "row has " + std::to_string(cells.size()) + " cells, expected " +
                                std::to_string(columns) + " (truncated file?)");
@@ -487,6 +531,20 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source, 
       EnvironmentSample& e = tr.environment.emplace_back();
       for (size_t j = 0; j < environment_names.size(); ++j)
         environment_names[j].set(e, parse_number(cells[first_environment + j], source, number, environment_names[j].name));
+    }
+    if (!budget_names.empty()) {
+      BudgetSample& b = tr.budget.emplace_back();
+      for (size_t j = 0; j < budget_names.size(); ++j) {
+        const BudgetColumn& col = *budget_names[j];
+        const std::string& cell = cells[first_budget + j];
+        if (col.number) {
+          b.*col.number = parse_number(cell, source, number, col.name);
+        } else {
+          if (cell != "0" && cell != "1")
+            fail(source, number, std::string("column '") + col.name + "': '" + cell.substr(0, 40) + "' must be 0 or 1");
+          b.*col.flag = cell == "1";
+        }
+      }
     }
     if (!samples.empty() && !(s.t > samples.back().t))
       fail(source, number, "column 't': times must increase (" + format_double(s.t) +

@@ -27,10 +27,14 @@ std::string trajectory_csv_header(bool saturated_column = false, int wheels = 0,
 /// `lit` (the lit fraction nu [-]) always, then `L_gg_B_1..3` with gravity_gradient,
 /// `L_srp_B_1..3` with solar_pressure, `L_drag_B_1..3` and `rho` [kg/m^3] with drag (torques
 /// [N m]), `Ls_deg` [deg] and `sun_N_1..3` (unit Mars -> Sun in N) with sun = "ephemeris".
+/// The budgets' columns (after the environment's, written only when the trajectory carries budget
+/// rows, Trajectory::budget): `P_in`, `P_load` [W] and `soc` [-] with [power], `link_up` (0/1)
+/// with [link], `science` (0/1) with [science]; their flags ride in the same struct.
 struct EnvironmentColumns {
   bool gravity_gradient = false, solar_pressure = false, drag = false, ephemeris = false;
+  bool power = false, link = false, science = false;  // the budgets' groups
 };
-/// The environment column groups a scenario's CSV carries (with its environment rows).
+/// The environment and budget column groups a scenario's CSV carries (with its rows).
 EnvironmentColumns csv_environment_columns(const Scenario& s);
 
 /// saturated_column: add the `saturated` column (0/1: the actuator limit clipped u_B), written
@@ -112,10 +116,11 @@ std::vector<Sample> read_trajectory_csv(const std::string& path);
 std::vector<Sample> parse_trajectory_csv(const std::string& text, const std::string& source);
 
 /// Largest trajectory CSV read: one row per step of the longest run a scenario may ask for
-/// (kMaxSteps + 1 rows) at 2000 bytes a row (the writer's longest: 582 without wheels, 23 numbers
+/// (kMaxSteps + 1 rows) at 2100 bytes a row (the writer's longest: 582 without wheels, 23 numbers
 /// of at most 24 characters, a mode name and the commas; 8 wheels add 19 numbers and two flags,
-/// the estimator 20 numbers and a flag, the environment 15 numbers: 77 numbers, about 1950).
-inline constexpr std::uint64_t kMaxTrajectoryCsvBytes = (kMaxSteps + 2) * 2000;
+/// the estimator 20 numbers and a flag, the environment 15 numbers: 77 numbers, about 1950; the
+/// budgets 3 numbers and two flags more, about 2030).
+inline constexpr std::uint64_t kMaxTrajectoryCsvBytes = (kMaxSteps + 2) * 2100;
 /// Largest events CSV read: at most one switch and one unloading row per step, 72 bytes a row
 /// (two times of at most 24 characters, "unloading,wheels" and the commas).
 inline constexpr std::uint64_t kMaxEventsCsvBytes = (kMaxSteps + 2) * 2 * 72;

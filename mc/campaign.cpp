@@ -439,6 +439,9 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
   c.mode_bounds = given.given;
   add_mode_requirements(c, given.lines);
   if (given.in_spec_fraction) c.requirements.push_back({"in_spec_fraction", *given.in_spec_fraction, true, given.mission_line});
+  // The budgets' lower bounds, each on the metric of its name.
+  for (const BudgetRequirementKey& k : budget_requirement_keys())
+    if (const std::optional<double>& b = given.budget.*k.field) c.requirements.push_back({k.key, *b, true, given.mission_line});
   return c;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "analysis/analysis.hpp"
+#include "analysis/budget_metrics.hpp"
 #include "analysis/environment_metrics.hpp"
 #include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
@@ -63,6 +64,18 @@ const std::vector<MetricInfo>& metric_table() {
     t.push_back({model_metric(ModelMetric::srp_momentum), "srp_momentum", "solar-pressure momentum", "N m s", false,
                  "|\u222b L_{srp} dt| in N over the run: the momentum solar pressure puts into the craft", Mode::none, false,
                  N::environment});
+    // The budgets: each named as its [requirements.mission] key, a lower bound.
+    t.push_back({model_metric(ModelMetric::min_soc), "min_soc", "minimum state of charge", "-", false,
+                 "lowest state of charge of the battery over the run", Mode::none, false, N::power});
+    t.push_back({model_metric(ModelMetric::energy_margin), "energy_margin", "energy margin", "-", false,
+                 "array energy over load energy over the run, minus 1", Mode::none, false, N::power});
+    t.push_back({model_metric(ModelMetric::link_minutes_per_sol), "link_minutes_per_sol", "link time per sol", "min", false,
+                 "time the relay link is up, scaled to one sol", Mode::none, false, N::link});
+    t.push_back({model_metric(ModelMetric::data_mbit_per_sol), "data_mbit_per_sol", "data per sol", "Mbit", false,
+                 "link rate times the time up, scaled to one sol", Mode::none, false, N::link});
+    t.push_back({model_metric(ModelMetric::science_minutes_per_orbit), "science_minutes_per_orbit",
+                 "science time per orbit", "min", false, "time the sensor is on nadir, scaled to one LMO orbit",
+                 Mode::none, false, N::science});
     // The table is indexed by Metric (metric_info): row i must be Metric i.
     for (std::size_t i = 0; i < t.size(); ++i) MARSADCS_DEMAND(int(t[i].metric) == int(i), "metric table row i is Metric i");
     return t;
@@ -77,7 +90,8 @@ Metric mode_metric(Mode m, ModeMetric k) {
 }
 
 MetricScope metric_scope(const Scenario& s) {
-  return {s.has_estimator(), s.wheels.has_value(), s.momentum.has_value(), s.environment.any()};
+  return {s.has_estimator(), s.wheels.has_value(), s.momentum.has_value(), s.environment.any(),
+          s.power.has_value(), s.link.has_value(), s.science.has_value()};
 }
 
 Metric model_metric(ModelMetric k) {
@@ -95,7 +109,9 @@ std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds, const
     if (m.mode != Mode::none && !bounds[std::size_t(m.mode)]) continue;
     using N = MetricInfo::Needs;
     if ((m.needs == N::estimator && !scope.estimator) || (m.needs == N::wheels && !scope.wheels) ||
-        (m.needs == N::momentum && !scope.momentum) || (m.needs == N::environment && !scope.environment))
+        (m.needs == N::momentum && !scope.momentum) || (m.needs == N::environment && !scope.environment) ||
+        (m.needs == N::power && !scope.power) || (m.needs == N::link && !scope.link) ||
+        (m.needs == N::science && !scope.science))
       continue;
     out.push_back(m.metric);
   }
@@ -150,6 +166,19 @@ RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const Mo
     const EnvironmentMetrics envm = environment_metrics(samples, tr.environment);
     set(model_metric(ModelMetric::eclipse_s), envm.shadow_s);
     set(model_metric(ModelMetric::srp_momentum), envm.source[std::size_t(DisturbanceSource::solar_pressure)].secular_Nms);
+  }
+  if (!tr.budget.empty()) {
+    const BudgetMetrics bm = budget_metrics(s, samples, tr.budget, orbit_period(s.lmo, s.mu));
+    if (bm.power) {
+      set(model_metric(ModelMetric::min_soc), bm.min_soc);
+      // No loads: no margin to speak of (infinite), not a number runs.csv can hold.
+      if (std::isfinite(bm.energy_margin)) set(model_metric(ModelMetric::energy_margin), bm.energy_margin);
+    }
+    if (bm.link) {
+      set(model_metric(ModelMetric::link_minutes_per_sol), bm.link_minutes_per_sol);
+      set(model_metric(ModelMetric::data_mbit_per_sol), bm.data_mbit_per_sol);
+    }
+    if (bm.science) set(model_metric(ModelMetric::science_minutes_per_orbit), bm.science_minutes_per_orbit);
   }
   if (c.mission) {
     set(Metric::n_switches, double(events.size()));

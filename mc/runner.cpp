@@ -50,6 +50,7 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Traje
   buffer.wheels.clear();
   buffer.estimates.clear();
   buffer.environment.clear();
+  buffer.budget.clear();
   try {
     simulate_each_log(d.scenario, kase, std::nullopt,
                       [&](const StepLog& x) {
@@ -57,6 +58,7 @@ RunRow run_one(const Campaign& c, Case kase, std::uint64_t seed, long run, Traje
                         if (x.wheels) buffer.wheels.push_back(*x.wheels);
                         if (x.estimate) buffer.estimates.push_back(*x.estimate);
                         if (x.environment) buffer.environment.push_back(*x.environment);
+                        if (x.budget) buffer.budget.push_back(*x.budget);
                       },
                       kase.mission ? &buffer.events : nullptr);
   } catch (const SimulationError& e) {

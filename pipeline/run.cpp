@@ -49,16 +49,18 @@ ReportModel model_in_memory(const std::string& dir, const Scenario& s, std::map<
   std::map<Case, std::vector<EstimateSample>> estimates;
   std::map<Case, std::vector<WheelSample>> wheels;
   std::map<Case, std::vector<EnvironmentSample>> environment;
+  std::map<Case, std::vector<BudgetSample>> budget;
   std::vector<SwitchEvent> events;
   for (auto& [c, tr] : traj) {
     samples[c] = std::move(tr.samples);
     estimates[c] = std::move(tr.estimates);
     wheels[c] = std::move(tr.wheels);
     environment[c] = std::move(tr.environment);
+    budget[c] = std::move(tr.budget);
     if (c.mission) events = std::move(tr.events);
   }
   m.analysis = analyse(s, std::move(samples), std::move(events), std::move(estimates), std::move(wheels),
-                       std::move(environment));
+                       std::move(environment), std::move(budget));
   m.analysis.dir = dir;
   m.provenance = std::move(p);
   m.files.insert(written.begin(), written.end());
@@ -165,8 +167,9 @@ CasePlots plot_case(const RunLayout& L, const Scenario& s, Case c, const Traject
   po.wheels = s.wheels;
   po.momentum = s.momentum;
   if (!c.is_free()) po.requirements = s.requirements.run_bounds();
+  po.budgets = {s.power.has_value(), s.link.has_value(), s.science.has_value()};
   CasePlots out;
-  out.plots = write_plot_files(case_figures(tr.samples, tr.events, po, tr.estimates, tr.wheels, tr.environment), L.path(dir));
+  out.plots = write_plot_files(case_figures(tr.samples, tr.events, po, tr.estimates, tr.wheels, tr.environment, tr.budget), L.path(dir));
   std::vector<std::string> names;
   for (const PlotFile& f : out.plots) names.push_back(f.file);
   write_lines(L.path(RunLayout::plots_list(c)), names);

@@ -603,6 +603,7 @@ Trajectory simulate_polling_signals(const Scenario& s, Case c) {
                       if (log.wheels) tr.wheels.push_back(*log.wheels);
                       if (log.estimate) tr.estimates.push_back(*log.estimate);
                       if (log.environment) tr.environment.push_back(*log.environment);
+                      if (log.budget) tr.budget.push_back(*log.budget);
                       if (poll.raised()) throw PythonSignalRaised{};
                     },
                     c.mission ? &tr.events : nullptr);
@@ -717,8 +718,11 @@ py::dict analyse_py(const PyTrajectory& t) {
   std::map<Case, std::vector<EstimateSample>> estimates;
   std::map<Case, std::vector<WheelSample>> wheels;
   if (!t.tr.estimates.empty()) estimates[t.kase] = t.tr.estimates;
+  std::map<Case, std::vector<BudgetSample>> budget;
   if (!t.tr.wheels.empty()) wheels[t.kase] = t.tr.wheels;
-  const RunAnalysis a = analyse(t.scenario->s, {{t.kase, t.tr.samples}}, t.tr.events, std::move(estimates), std::move(wheels));
+  if (!t.tr.budget.empty()) budget[t.kase] = t.tr.budget;
+  const RunAnalysis a = analyse(t.scenario->s, {{t.kase, t.tr.samples}}, t.tr.events, std::move(estimates), std::move(wheels),
+                                {}, std::move(budget));
   const CaseAnalysis& ca = a.cases.at(t.kase);
   py::dict d = metrics_dict(ca.metrics);
   d["case"] = case_name(t.kase);
@@ -782,6 +786,31 @@ py::dict analyse_py(const PyTrajectory& t) {
   d["knowledge_p99_deg"] = ca.estimation ? py::object(py::float_(ca.estimation->knowledge_p99_deg)) : py::none();
   d["nees_mean"] = ca.estimation ? py::object(py::float_(ca.estimation->nees_mean)) : py::none();
   d["estimation"] = ca.verdicts ? py::object(estimation_dict(*ca.verdicts)) : py::object(py::none());
+  // The budgets (None without [power], [link], [science]): runs.csv's names for what mc
+  // measures, and the run page's "Does the mission close" rows.
+  py::object budget_out = py::none();
+  if (const std::optional<BudgetMetrics>& b = ca.budget_metrics) {
+    py::dict bd;
+    bd["energy_in_per_orbit_Wh"] = b->power ? py::object(py::float_(b->energy_in_per_orbit_Wh)) : py::none();
+    bd["energy_out_per_orbit_Wh"] = b->power ? py::object(py::float_(b->energy_out_per_orbit_Wh)) : py::none();
+    bd["energy_margin"] = b->power ? py::object(py::float_(b->energy_margin)) : py::none();
+    bd["min_soc"] = b->power ? py::object(py::float_(b->min_soc)) : py::none();
+    bd["spilled_Wh"] = b->power ? py::object(py::float_(b->spilled_Wh)) : py::none();
+    bd["missing_Wh"] = b->power ? py::object(py::float_(b->missing_Wh)) : py::none();
+    bd["link_minutes_per_orbit"] = b->link ? py::object(py::float_(b->link_minutes_per_orbit)) : py::none();
+    bd["link_minutes_per_sol"] = b->link ? py::object(py::float_(b->link_minutes_per_sol)) : py::none();
+    bd["data_mbit_per_orbit"] = b->link ? py::object(py::float_(b->data_mbit_per_orbit)) : py::none();
+    bd["data_mbit_per_sol"] = b->link ? py::object(py::float_(b->data_mbit_per_sol)) : py::none();
+    bd["science_minutes_per_orbit"] = b->science ? py::object(py::float_(b->science_minutes_per_orbit)) : py::none();
+    py::list rows;
+    for (const MissionRow& r : a.mission_close)
+      rows.append(py::dict(py::arg("quantity") = r.quantity, py::arg("value") = r.value, py::arg("unit") = r.unit,
+                           py::arg("key") = r.key, py::arg("requirement") = opt(r.requirement),
+                           py::arg("pass") = r.pass ? py::object(py::bool_(*r.pass)) : py::none()));
+    bd["mission_close"] = rows;
+    budget_out = bd;
+  }
+  d["budget"] = budget_out;
   return d;
 }
 

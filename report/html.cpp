@@ -191,6 +191,8 @@ PlotText plot_text(Case c, const std::string& file) {
        "magnitude of each environmental disturbance torque [N m] on a log axis vs time, umbra and penumbra shaded"},
       {"disturbance_momentum.png", "Momentum each source puts into the craft |&int; L dt| (in N)",
        "magnitude of the running integral in N of each disturbance torque [N m s] vs time, umbra and penumbra shaded"},
+      {"power.png", "Array power and load, battery state of charge",
+       "array power P_in and load P_load [W] vs time over the battery's state of charge [-] vs time"},
       {"mode_timeline.png", "Mode timeline",
        "mode timeline: when Sun, nadir and GMO pointing are active, each switch marked with its time"}};
   const std::string prefix = std::string(case_title(c)) + ": ";
@@ -254,6 +256,7 @@ class Page {
     hero();
     nav();
     o_ << "<main>\n";
+    closing_section();
     verdict_section();
     scenario_section();
     gains_section();
@@ -362,13 +365,34 @@ class Page {
   // case_name).
   void nav() {
     o_ << "<nav class=\"toc\" aria-label=\"Sections\"><div class=\"wrap\">"
-          "<a href=\"#requirements\">Requirements</a><a href=\"#scenario\">Scenario</a><a href=\"#gains\">Gains</a>"
+       << (a_.mission_close.empty() ? "" : "<a href=\"#closing\">Budgets</a>")
+       << "<a href=\"#requirements\">Requirements</a><a href=\"#scenario\">Scenario</a><a href=\"#gains\">Gains</a>"
           "<a href=\"#glance\">At a glance</a>";
     for (Mode m : pointing_modes())
       o_ << "<a href=\"#" << case_name(Case::single(m)) << "\">" << mode_info(m).short_label << "</a>";
     o_ << "<a href=\"#mission\">Mission</a>"
           "<a href=\"#verification\">Verification</a><a href=\"#provenance\">Provenance</a>"
           "</div></nav>\n";
+  }
+
+  // The first screen, with budgets: "Does the mission close", one row per budget number (and any
+  // other source's rows) with its [requirements.mission] bound and verdict.
+  void closing_section() {
+    const std::vector<MissionRow>& rows = a_.mission_close;
+    if (rows.empty()) return;
+    o_ << "<section id=\"closing\"><h2>Does the mission close</h2>\n<p>The mission's budgets over the run ("
+       << num(a_.lmo_period, 0) << " s per LMO orbit, " << num(kSolSeconds, 0)
+       << " s per sol, each scaled from the run's totals), each held to its <code>[requirements.mission]</code> "
+          "bound when the scenario gives one (README \"Power, the relay link and science time\").</p>\n";
+    Table t{{"quantity", "value", "requirement", "verdict"}};
+    for (const MissionRow& r : rows) {
+      const std::string unit = r.unit == "-" ? "" : " " + r.unit;
+      t.rows.push_back({html_escape(r.quantity), num(r.value, r.digits) + unit,
+                        r.requirement ? "&ge; " + num(*r.requirement, r.digits) + unit + " (<code>" + r.key + "</code>)"
+                                      : std::string("&mdash;"),
+                        r.pass ? verdict_badge(*r.pass ? Verdict::met : Verdict::not_met) : std::string("&mdash;")});
+    }
+    o_ << t.html() << "</section>\n";
   }
 
   // The first screen: one verdict per mode (met / not met / not exercised) with the value, the

@@ -188,6 +188,45 @@ Panel mode_timeline_panel(const CaseContext& c) {
   return p;
 }
 
+// The budgets' windows (BudgetSample::*flag, each sample's flag held until the next) as a strip
+// of bars at height y of the mode timeline, labelled on its axis.
+void add_window_strip(Panel& p, const CaseContext& c, const std::vector<BudgetSample>& budget, bool BudgetSample::*flag,
+                      double y, const char* name, Rgba color) {
+  p.y.categories.push_back({y, name});
+  for (std::size_t k = 0; k < budget.size(); ++k) {
+    if (!(budget[k].*flag)) continue;
+    const std::size_t first = k;
+    while (k + 1 < budget.size() && budget[k + 1].*flag) ++k;
+    p.bars.push_back({c.t[first], c.t[std::min(k + 1, budget.size() - 1)], y - 0.3, y + 0.3, color, ""});
+  }
+}
+
+// Array power and load [W] over the battery's state of charge [-].
+std::vector<Panel> power_panels(const CaseContext& c, const std::vector<BudgetSample>& budget) {
+  Panel power = time_panel(c, "Array power P_{in} and load P_{load}", "P [W]");
+  Series in, load;
+  in.label = "P_{in}";
+  in.color = {230, 140, 20, 255};
+  load.label = "P_{load}";
+  load.color = {40, 70, 160, 255};
+  in.x = load.x = c.t;
+  for (const BudgetSample& b : budget) {
+    in.y.push_back(b.P_in);
+    load.y.push_back(b.P_load);
+  }
+  power.series.push_back(std::move(in));
+  power.series.push_back(std::move(load));
+  Panel soc = time_panel(c, "Battery state of charge", "state of charge [-]");
+  soc.y.range = linear_range(0.0, 1.0, 0.05);
+  Series e;
+  e.label = "soc";
+  e.color = {25, 25, 25, 255};
+  e.x = c.t;
+  for (const BudgetSample& b : budget) e.y.push_back(b.soc);
+  soc.series.push_back(std::move(e));
+  return {std::move(power), std::move(soc)};
+}
+
 // The star tracker's outages as shaded bands (the only shading of the estimation panels).
 void shade_outages(Panel& p, const CaseContext& c, const std::vector<Outage>& outages) {
   p.bands.clear();
@@ -515,8 +554,12 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const std::vector<SwitchEvent>& events,
                                       const PlotOptions& opt, const std::vector<EstimateSample>& estimates,
                                       const std::vector<WheelSample>& wheels,
-                                      const std::vector<EnvironmentSample>& environment) {
+                                      const std::vector<EnvironmentSample>& environment,
+                                      const std::vector<BudgetSample>& budget) {
   if (samples.empty()) throw InputError("empty trajectory: nothing to plot");
+  if (!budget.empty() && budget.size() != samples.size())
+    throw InputError(std::to_string(budget.size()) + " budget rows for " + std::to_string(samples.size()) +
+                     " samples: the simulation logs one per sample");
   if (!estimates.empty() && estimates.size() != samples.size())
     throw InputError(std::to_string(estimates.size()) + " estimates for " + std::to_string(samples.size()) +
                      " samples: the estimator logs one per sample");
@@ -599,12 +642,24 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   for (std::size_t i = 0; i < wheel.size(); ++i) out.push_back({wheel_files[i], single_figure(opt, std::move(wheel[i])), time});
   const char* const environment_files[] = {"lit_fraction.png", "disturbance_torques.png", "disturbance_momentum.png"};
   for (std::size_t i = 0; i < env.size(); ++i) out.push_back({environment_files[i], single_figure(opt, std::move(env[i])), time});
-  if (c.modes_vary) {
+  if (!budget.empty() && opt.budgets.power)
+    out.push_back({"power.png", stacked_figure(opt, titled(opt, "Power budget"), power_panels(c, budget)), time});
+  const bool strips = !budget.empty() && (opt.budgets.link || opt.budgets.science);
+  if (c.modes_vary || strips) {
     Figure f;
     f.width = opt.size.width;
-    f.height = std::max(240, opt.size.height * 45 / 100);
+    f.height = std::max(240, opt.size.height * (strips ? 60 : 45) / 100);
     f.style = style_for(f.width, opt.size.height);
     f.panels.push_back(mode_timeline_panel(c));
+    if (strips) {
+      // Under the modes (rows 1 .. n): the link's windows, then the science time.
+      Panel& p = f.panels.back();
+      double y = 0.0;
+      if (opt.budgets.link) add_window_strip(p, c, budget, &BudgetSample::link_up, y--, "link up", {30, 150, 70, 255});
+      if (opt.budgets.science) add_window_strip(p, c, budget, &BudgetSample::science, y--, "science", {150, 60, 150, 255});
+      p.y.range.lo = y + 0.4;
+      p.title = "Pointing mode, link and science windows";
+    }
     f.panels.back().title = titled(opt, f.panels.back().title);
     out.push_back({"mode_timeline.png", std::move(f), time});
   }

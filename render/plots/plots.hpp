@@ -31,6 +31,11 @@ struct PlotOptions {
   /// on pointing_error.png and +-stability bound on omega_BR.png, drawn over the window's counted
   /// time (from the settle allowance on). Unset (plot, the goldens): no requirement lines.
   std::optional<ModeBoundsSet> requirements;
+  /// Which budgets the run has ([power], [link], [science]; their rows are Trajectory::budget):
+  /// power.png with [power], the link and science strips under the mode timeline with the others.
+  struct Budgets {
+    bool power = false, link = false, science = false;
+  } budgets = {};
 };
 
 /// Writes every plot PNG of one case into out_dir (created when missing), with stable names:
@@ -47,8 +52,10 @@ struct PlotOptions {
 /// with environment rows (Trajectory::environment: a run with [environment] keys) Mars' umbra
 /// and penumbra shaded on every time plot and lit_fraction.png (nu [-]),
 /// disturbance_torques.png (|L| of each source that acts, one log axis [N m]) and
-/// disturbance_momentum.png (|H_N| = |int [NB] L_B dt| of each source [N m s]), then
-/// mode_timeline.png (only when the mode varies or events exist) and summary.png (the six panels, then one panel each of the
+/// disturbance_momentum.png (|H_N| = |int [NB] L_B dt| of each source [N m s]), then with budget
+/// rows and opt.budgets.power power.png (P_in and P_load [W] over the state of charge [-]), then
+/// mode_timeline.png (only when the mode varies or events exist, or with opt.budgets.link or
+/// science: their windows as strips under the modes) and summary.png (the six panels, then one panel each of the
 /// knowledge error, the gyro bias and the three wheel plots when they exist). Returns the
 /// file names written (no folder part), in display order; each PNG has its axes geometry
 /// beside it (NAME.json, see figure_geometry_json). InputError for an empty trajectory.
@@ -100,7 +107,8 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
                                       const std::vector<SwitchEvent>& events,
                                       const PlotOptions& opt, const std::vector<EstimateSample>& estimates = {},
                                       const std::vector<WheelSample>& wheels = {},
-                                     const std::vector<EnvironmentSample>& environment = {});
+                                     const std::vector<EnvironmentSample>& environment = {},
+                                     const std::vector<BudgetSample>& budget = {});
 
 /// One plot written by write_plot_files: its PNG name (no folder part) and its axes geometry,
 /// the text of the NAME.json written beside it.
