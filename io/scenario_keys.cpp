@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -208,8 +208,8 @@ std::optional<KeyValue> get_load(const Scenario& s) {
   std::ostringstream os;
   for (const ModeInfo& m : mode_table()) {
     char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", s.power->load[std::size_t(m.mode)]);
-    std::string t = buf;
+    const auto r = std::to_chars(buf, buf + sizeof buf, s.power->load[std::size_t(m.mode)]);  // shortest round trip
+    std::string t(buf, r.ptr);
     if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
     os << m.name << " = " << t << "\n";
   }

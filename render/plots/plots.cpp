@@ -657,7 +657,7 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
       double y = 0.0;
       if (opt.budgets.link) add_window_strip(p, c, budget, &BudgetSample::link_up, y--, "link up", {30, 150, 70, 255});
       if (opt.budgets.science) add_window_strip(p, c, budget, &BudgetSample::science, y--, "science", {150, 60, 150, 255});
-      p.y.range.lo = y + 0.4;
+      p.y.range->lo = y + 0.4;
       p.title = "Pointing mode, link and science windows";
     }
     f.panels.back().title = titled(opt, f.panels.back().title);
