@@ -51,7 +51,8 @@ RequirementText requirement_text(const Campaign& c, const PassStat& p, const Met
   if (!m) return {"all requirements", "every requirement the run exercised"};
   if (m->metric == Metric::in_spec_fraction)
     return {"in spec (both bounds of the current mode)", "&ge; " + pct(p.bound) + " of the counted time"};
-  if (m->mode == Mode::none) return {html_escape(m->name), "&le; " + num(p.bound) + html_escape(unit_of(*m))};
+  if (m->mode == Mode::none)
+    return {html_escape(m->name), (p.at_least ? "&ge; " : "&le; ") + num(p.bound) + html_escape(unit_of(*m))};
   const ModeBounds& b = *c.mode_bounds[std::size_t(m->mode)];
   const bool accuracy = m->metric == mode_metric(m->mode, ModeMetric::accuracy_fraction);
   const std::string mode = html_escape(mode_info(m->mode).short_label);
@@ -166,7 +167,13 @@ std::string campaign_html(const McPageInput& in) {
          "requirements when it met every requirement it exercised; a run that exercised none is counted apart. The "
          "lower bound is the one-sided 95 % Clopper-Pearson bound over the exercised runs: with 95 % confidence the "
          "true pass probability is at least that. The worst run is the rendered run that misses the requirement by "
-         "the most.</p>\n<div class=\"table-wrap\"><table class=\"checks\"><thead><tr><th>requirement</th>"
+         "the most."
+      << (std::any_of(c.requirements.begin(), c.requirements.end(),
+                      [](const Requirement& r) { return r.at_least && r.metric != "in_spec_fraction"; })
+              ? " A budget's <code>[requirements.mission]</code> bound is a minimum: the run passes when its metric "
+                "is at least the bound."
+              : "")
+      << "</p>\n<div class=\"table-wrap\"><table class=\"checks\"><thead><tr><th>requirement</th>"
          "<th>bound</th><th>pass rate (exercised)</th><th>not exercised</th><th>worst run</th></tr></thead><tbody>\n";
     for (std::size_t k = 0; k < s.requirements.size(); ++k) {
       const PassStat& p = s.requirements[k];
