@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "analysis/number_format.hpp"
 #include "engine/types.hpp"
 
 namespace marsadcs {
@@ -75,6 +76,24 @@ std::vector<MissionRow> budget_rows(const BudgetMetrics& m, const BudgetRequirem
 
 bool any_row_missed(const std::vector<MissionRow>& rows) {
   return std::any_of(rows.begin(), rows.end(), [](const MissionRow& r) { return r.pass && !*r.pass; });
+}
+
+std::string mission_close_text(const std::vector<MissionRow>& rows) {
+  int judged = 0, met = 0;
+  std::string missed;
+  for (const MissionRow& r : rows) {
+    if (!r.pass) continue;
+    ++judged;
+    if (*r.pass) {
+      ++met;
+      continue;
+    }
+    missed += (missed.empty() ? "" : ", ") + r.key + " " + reader_number(r.value, r.digits) + " < " +
+              reader_number(*r.requirement, r.digits);
+  }
+  if (judged == 0) return "";
+  return "budgets: " + std::to_string(met) + " of " + std::to_string(judged) + " requirements met" +
+         (missed.empty() ? "" : " (not met: " + missed + ")");
 }
 
 }  // namespace marsadcs

@@ -55,4 +55,8 @@ std::vector<MissionRow> budget_rows(const BudgetMetrics& m, const BudgetRequirem
 /// Whether any row with a requirement misses it.
 bool any_row_missed(const std::vector<MissionRow>& rows);
 
+/// One line: "budgets: 5 of 5 requirements met", naming each one missed ("min_soc 0.25 < 0.3");
+/// "" when no row has a requirement.
+std::string mission_close_text(const std::vector<MissionRow>& rows);
+
 }  // namespace marsadcs

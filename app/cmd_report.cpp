@@ -24,7 +24,8 @@ int run_report(const ReportOptions& o) {
   const std::string index = o.run + "/" + RunLayout::index();
   std::fprintf(own_stdout(), "report: %s  (%s)\n", index.c_str(), tally_text(print_failed_checks(a.checks, o.strict)).c_str());
   std::fprintf(own_stdout(), "%s\n", verdicts_text(a.verdicts).c_str());
-  strict_verdict(a.checks, a.verdicts, o.strict, index);
+  if (const std::string b = mission_close_text(a.mission_close); !b.empty()) std::fprintf(own_stdout(), "%s\n", b.c_str());
+  strict_verdict(a.checks, a.verdicts, o.strict, index, a.mission_close);
   return 0;
 }
 

@@ -63,6 +63,7 @@ void print_result(const RunResult& r, int jobs, bool strict) {
   std::fprintf(own_stdout(), "report: %s/index.html  (%s, %zu switches)\n", r.out.c_str(),
               tally_text(print_failed_checks(r.checks, strict)).c_str(), r.switches);
   std::fprintf(own_stdout(), "%s\n", verdicts_text(r.verdicts).c_str());
+  if (const std::string b = mission_close_text(r.mission_close); !b.empty()) std::fprintf(own_stdout(), "%s\n", b.c_str());
   for (const std::string& line : r.estimation) std::fprintf(own_stdout(), "estimation %s\n", line.c_str());
   std::fprintf(own_stdout(), "%-34s %9s\n", "stage", "wall [s]");
   for (const auto& st : r.stages) std::fprintf(own_stdout(), "%-34s %9.2f\n", st.name.c_str(), st.seconds);
@@ -78,7 +79,7 @@ int run_run(const RunOptions& o) {
     const RunResult r = run_pipeline(plan, [&](const std::string& text) { progress.line(text); });
     progress.done();
     print_result(r, plan.jobs, o.strict);
-    strict_verdict(r.checks, r.verdicts, o.strict, r.out + "/index.html");
+    strict_verdict(r.checks, r.verdicts, o.strict, r.out + "/index.html", r.mission_close);
     return 0;
   });
 }

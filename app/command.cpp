@@ -188,8 +188,12 @@ CheckTally print_failed_checks(const std::vector<Check>& checks, bool strict) {
   return tally(checks);
 }
 
-void strict_verdict(const std::vector<Check>& checks, const RunVerdicts& verdicts, bool strict, const std::string& report) {
+void strict_verdict(const std::vector<Check>& checks, const RunVerdicts& verdicts, bool strict, const std::string& report,
+                    const std::vector<MissionRow>& mission_close) {
   const CheckTally t = tally(checks);
+  if (strict && any_row_missed(mission_close))
+    throw std::runtime_error("--strict: " + mission_close_text(mission_close) +
+                             "; see the \"Does the mission close\" table of " + report);
   if (!strict || (t.fail == 0 && !verdicts.any_missed())) return;
   std::string failed;
   for (const Check& c : checks)

@@ -12,6 +12,7 @@
 #include "io/frame_size.hpp"
 
 #include "analysis/checks.hpp"
+#include "analysis/budget_metrics.hpp"
 #include "analysis/verdicts.hpp"
 
 namespace marsadcs::app {
@@ -149,6 +150,8 @@ CheckTally print_failed_checks(const std::vector<Check>& checks, bool strict);
 /// --strict of run and report: when a requirement is not met or a check failed, throws the
 /// one-line error (exit 1) naming each and the report that shows them. Call it after the report
 /// is written.
-void strict_verdict(const std::vector<Check>& checks, const RunVerdicts& verdicts, bool strict, const std::string& report);
+/// With budgets (mission_close), a budget requirement not met counts too.
+void strict_verdict(const std::vector<Check>& checks, const RunVerdicts& verdicts, bool strict, const std::string& report,
+                    const std::vector<MissionRow>& mission_close = {});
 
 }  // namespace marsadcs::app

@@ -325,13 +325,19 @@ std::vector<Requirement> read_whole_run_requirements(const toml::table& root, co
   if (const toml::node* req = root.get("requirements")) {
     const toml::table* t = req->as_table();
     if (!t) rd.fail(*req, "requirements: must be a table [requirements]");
+    using N = MetricInfo::Needs;
+    // The budgets' metrics are minima, held in [requirements.mission]: not maxima here.
+    const auto budget = [](const MetricInfo& m) { return m.needs == N::power || m.needs == N::link || m.needs == N::science; };
     std::vector<std::string> names;
     for (const MetricInfo& m : metric_table())
-      if ((mission || !m.mission_only) && m.mode == Mode::none && !m.windowed) names.push_back(m.name);
+      if ((mission || !m.mission_only) && m.mode == Mode::none && !m.windowed && !budget(m)) names.push_back(m.name);
     for (auto&& [k, node] : *t) {
       const std::string key(k.str());
       if (is_requirement_table(key)) continue;  // read with the scenario (Scenario::requirements)
       const MetricInfo* m = find_metric(key);
+      if (m && budget(*m))
+        rd.fail(node, "requirements." + key + ": a budget's requirement is a minimum, not a maximum; give it in "
+                      "[requirements.mission] (" + key + " = the least the run must reach)");
       if (!m || (m->mission_only && !mission) || m->mode != Mode::none || m->windowed) {
         std::string list;
         for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
@@ -342,7 +348,6 @@ std::vector<Requirement> read_whole_run_requirements(const toml::table& root, co
                           "; allowed: " + list + ", and the tables " + requirement_tables_text());
       }
       // A metric of a model the set-up lacks is never defined: every run would fail it.
-      using N = MetricInfo::Needs;
       const MetricScope scope = metric_scope(nominal);
       const char* missing = m->needs == N::estimator && !scope.estimator ? "an attitude estimator ([sensors] with "
                                                                            "[estimation] filter = \"mekf\")"

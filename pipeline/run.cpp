@@ -295,6 +295,7 @@ RunResult run_pipeline(const RunPlan& plan, const RunProgress& progress) {
     result.stages.push_back({"report (index.html)", seconds_since(ts)});
     result.checks = model.analysis.checks;
     result.verdicts = model.analysis.verdicts;
+    result.mission_close = model.analysis.mission_close;
     result.switches = model.analysis.events.size();
     for (const auto& [c, ca] : model.analysis.cases)
       if (ca.verdicts) result.estimation.push_back(std::string(case_name(c)) + ": " + estimation_verdicts_text(*ca.verdicts));

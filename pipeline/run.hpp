@@ -19,6 +19,7 @@
 #include "render/frames/frames.hpp"
 #include "render/plots/plots.hpp"
 #include "analysis/checks.hpp"
+#include "analysis/budget_metrics.hpp"
 #include "analysis/verdicts.hpp"
 
 namespace marsadcs {
@@ -58,6 +59,7 @@ struct RunResult {
   long max_task_rss_kb = 0;          // largest child's peak resident memory [kB]
   std::vector<Check> checks;         // the report's verification checks
   RunVerdicts verdicts;              // the requirements per mode and of the mission
+  std::vector<MissionRow> mission_close;  // "Does the mission close" (empty without budgets)
   std::size_t switches = 0;          // mission mode switches
   /// With an estimator: per case "CASE: " + estimation_verdicts_text, in the report's case order.
   std::vector<std::string> estimation;

@@ -74,6 +74,11 @@ TEST_CASE("Budget metrics are sums of held steps scaled per orbit and per sol", 
     }
   CHECK(judged == 4);
   CHECK(missed == 2);
+  // The line run and report print, naming what is missed.
+  const std::string line = mission_close_text(rows);
+  CHECK(line.rfind("budgets: 2 of 4 requirements met (not met: min_soc ", 0) == 0);
+  CHECK(line.find(", science_minutes_per_orbit ") != std::string::npos);
+  CHECK(mission_close_text(budget_rows(m, BudgetRequirements{})).empty());
   // A mismatch of rows and samples is refused.
   std::vector<BudgetSample> short_rows(tr.budget.begin(), tr.budget.end() - 1);
   CHECK_THROWS_AS(budget_metrics(s, tr.samples, short_rows, orbit), InputError);
