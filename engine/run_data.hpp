@@ -1,6 +1,6 @@
 #pragma once
 /// The run's data in memory, one home: what the step loop logs per step (Sample and, beside it
-/// when the scenario has the models, WheelSample, EstimateSample, EnvironmentSample), the mode
+/// when the scenario has the models, WheelSample, EstimateSample, EnvironmentSample, BudgetSample), the mode
 /// switches and unloading phases, and the Trajectory that holds them. Every later stage (analysis,
 /// plots, frames, report, the CSV writer) reads these; none needs the filter's or the CSV's header.
 #include <optional>
@@ -68,6 +68,18 @@ struct EstimateSample {
   Blinding blinding = Blinding::none;   // why not (none when it has one)
 };
 
+/// The budgets at one logged step (Trajectory::budget, one per sample, with any of the keys).
+/// Powers are held over the step that follows; soc, spilled and missing are at t.
+struct BudgetSample {
+  double P_in = 0.0;     // array power eta A S nu max(0, n . s) [W] (0 without [power])
+  double P_load = 0.0;   // the mode's load plus the wheels' [W]
+  double soc = 0.0;      // battery energy over capacity at t [-]
+  double spilled = 0.0;  // energy the full battery could not take, from 0 to t [J]
+  double missing = 0.0;  // energy the empty battery could not give, from 0 to t [J]
+  bool link_up = false;  // the link's three conditions hold at t
+  bool science = false;  // the sensor is within its cone of nadir at t
+};
+
 /// A run of one mode: [t0, t1) in mode, t1 = the time of the first sample of the next run (of
 /// the last sample for the last run).
 struct ModeSpan {
@@ -105,6 +117,7 @@ struct Trajectory {
   std::vector<WheelSample> wheels;  // with [wheels]: one per sample; else empty
   std::vector<EstimateSample> estimates;  // with an estimator ([sensors]): one per sample; else empty
   std::vector<EnvironmentSample> environment;  // with the Mars environment's keys: one per sample; else empty
+  std::vector<BudgetSample> budget;  // with [power], [link] or [science]: one per sample; else empty
 };
 
 /// unloading_phases of a whole trajectory.
@@ -117,6 +130,7 @@ struct StepLog {
   const WheelSample* wheels = nullptr;
   const EstimateSample* estimate = nullptr;
   const EnvironmentSample* environment = nullptr;
+  const BudgetSample* budget = nullptr;
 };
 
 }  // namespace marsadcs

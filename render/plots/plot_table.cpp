@@ -82,6 +82,10 @@ const std::vector<PlotRow>& plot_table() {
      "Momentum each source puts into the craft |&int; L dt| (in N)",
      "magnitude of the running integral in N of each disturbance torque [N m s] vs time, umbra and penumbra shaded",
      PlotSection::environment},
+    {"power.png", "Power budget",
+     "Array power and load, battery state of charge",
+     "array power P_in and load P_load [W] vs time over the battery's state of charge [-] vs time",
+     PlotSection::attitude},
     {"envelope.png", "", "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, "
      "nominal modes shaded and as a strip along the top",
      "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, "
