@@ -341,12 +341,10 @@ bool read_last(const std::string& section) {
 
 void read_wheels_and_sensors(const toml::table& root, const TableReader& tr, ScenarioDraft& d) {
   if (const toml::table* m = root["momentum"].as_table()) {
-    tr.require(*m, "momentum");
     d.s.momentum.emplace();
     tr.read_section(*m, "momentum");
   }
   if (const toml::table* w = root["wheels"].as_table()) {
-    tr.require(*w, "wheels");
     d.s.wheels.emplace();
     tr.read_section(*w, "wheels");
   }
@@ -486,6 +484,7 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
               "unknown section [" + section + "]" + suggestion(section, section_names) + "; allowed: " + join(section_names));
     if (!tbl)
       rd.fail(section_node.source(), section + ": must be a table written [" + section + "], got " + rd.type_name(section_node));
+    tr.require(*tbl, section);  // the key table's required keys of the section
     for (auto&& [k, node] : *tbl) {
       const std::string key(k.str());
       tr.check_key(section, key, node);

@@ -63,11 +63,15 @@ TEST_CASE("key table: each numeric default text is the paper scenario's value", 
 
 TEST_CASE("key table: the required keys are the ones a section cannot go without", "[io]") {
   // What the reader asked for by hand before the table knew (a plate's normal and area; the
-  // wheels' axes, inertia and limits; the thrusters' couple, arm and isp).
+  // wheels' axes, inertia and limits; the thrusters' couple, arm and isp), and the budgets'
+  // sizes without which a budget means nothing (the array's area and efficiency, the battery's
+  // capacity; the link's beam, range and rate; the science cone).
   std::set<std::string> required;
   for (const ScenarioKey& row : scenario_keys())
     if (row.required()) required.insert(row.path());
   CHECK(required == std::set<std::string>{"spacecraft.surface.normal", "spacecraft.surface.area", "wheels.axes",
                                           "wheels.inertia", "wheels.max_torque", "wheels.max_speed",
-                                          "momentum.thruster_torque", "momentum.arm", "momentum.isp"});
+                                          "momentum.thruster_torque", "momentum.arm", "momentum.isp",
+                                          "power.array_area", "power.array_efficiency", "power.battery_capacity",
+                                          "link.half_angle", "link.max_range", "link.rate", "science.half_angle"});
 }

@@ -17,18 +17,31 @@ using namespace marsadcs;
 
 namespace {
 
-// Every run plot the writer can draw: the mission (modes vary) of the example with every model on
-// (wheels, sensors and the Mars environment), short enough to stay quick.
-std::vector<NamedFigure> plot_table_every_figure() {
-  const Scenario s = load_scenario(std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/mars_environment.toml");
+// The figures of a short mission (modes vary) of an example scenario, with every option its
+// keys turn on, as `run` sets them.
+std::vector<NamedFigure> plot_table_figures_of(const std::string& example) {
+  const Scenario s = load_scenario(std::string(MARSADCS_SOURCE_DIR) + "/assets/scenarios/" + example);
   const Trajectory tr = simulate(s, Case::full_mission(), 120.0);
   PlotOptions opt;
   opt.size = {320, 200};
   opt.wheels = s.wheels;
   opt.momentum = s.momentum;
+  opt.budgets = {s.power.has_value(), s.link.has_value(), s.science.has_value()};
   std::vector<SwitchEvent> events = tr.events;
   if (events.empty()) events.push_back({60.0, 60.0, Mode::sun, Mode::nadir});  // a mode timeline needs a switch
-  return case_figures(tr.samples, events, opt, tr.estimates, tr.wheels, tr.environment);
+  return case_figures(tr.samples, events, opt, tr.estimates, tr.wheels, tr.environment, tr.budget);
+}
+
+// Every run plot the writer can draw: the example with every model on (wheels, sensors and the
+// Mars environment) and the budgets' example.
+std::vector<NamedFigure> plot_table_every_figure() {
+  std::vector<NamedFigure> figs = plot_table_figures_of("mars_environment.toml");
+  for (NamedFigure& f : plot_table_figures_of("mars_budget.toml")) {
+    bool seen = false;
+    for (const NamedFigure& g : figs) seen = seen || g.file == f.file;
+    if (!seen) figs.push_back(std::move(f));
+  }
+  return figs;
 }
 
 }  // namespace
