@@ -2,11 +2,13 @@
 # libdl to load control-law plug-ins (engine/control.cpp, guarded by process/process_guard.*). Rooms: step/ (the step state, the one
 # RK4, the body's equations, the torque contributor table), environment/ (one file per torque or
 # model of the world), actuators/, sensors/, estimation/ (plants and filters), flight/ (flight
-# software beside the law: allocation, momentum management).
+# software beside the law: allocation, momentum management), guidance/ (planned slews: the reference
+# the law tracks at a mode switch).
 file(GLOB ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/step/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/environment/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/flight/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/actuators/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/estimation/*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/sensors/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/estimation/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/guidance/*.cpp)
 add_library(marsadcs_engine STATIC ${ENGINE_SOURCES})
 # include/: the public C header of control-law plug-ins (marsadcs/controller.h).
 target_include_directories(marsadcs_engine PUBLIC ${MARSADCS_ROOT} ${MARSADCS_ROOT}/include)

@@ -26,6 +26,11 @@ struct Sample {
   Vec3 r_LMO_N;      // [km]
   Vec3 r_GMO_N;      // [km]
   bool saturated = false;  // the actuator limit clipped an axis of u_B (never without a limit)
+  // With [guidance] slew = "eigenaxis": whether a planned slew runs over the step that follows,
+  // and the frame the law tracks (the plan while it runs, else the reference itself).
+  bool slew = false;
+  Vec3 sigma_PN = Vec3::Zero();    // [-]
+  Vec3 omega_PN_N = Vec3::Zero();  // [rad/s]
   // With [wheels] u_B above is the torque the wheels applied to the body at t, -G_s (u_s -
   // friction), and saturated a motor limit (torque or speed); their own states are in WheelSample.
 };

@@ -7,6 +7,7 @@
 #include "diagnosis.hpp"
 #include "estimation/navigation.hpp"
 #include "flight/null_space.hpp"
+#include "guidance/guidance.hpp"
 #include "simulate.hpp"
 
 namespace marsadcs {
@@ -242,6 +243,7 @@ void validate_values(const Scenario& s) {
     fail("simulation.dt", os.str());
   }
   check_models_for_step(s);
+  check_guidance(s);
   if (s.sensors) {
     // The sensors and the filter as one set-up (a singular filter is refused here, not met mid-run).
     check_navigation(*s.sensors, s.estimation, std::min(s.mission_duration, s.mode_duration));

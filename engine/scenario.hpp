@@ -11,6 +11,7 @@
 #include "units.hpp"
 #include "control.hpp"
 #include "estimation/mekf.hpp"
+#include "guidance/slew_plan.hpp"
 #include "sensors/sensors.hpp"
 #include "orbit.hpp"
 #include "reference.hpp"
@@ -54,6 +55,8 @@ struct Scenario {
   Estimation estimation;  // [estimation]; read only with [sensors]
   /// Whether the craft estimates its attitude (sensors and filter "mekf"); else control on truth.
   bool has_estimator() const { return sensors.has_value() && estimation.filter == Estimation::Filter::mekf; }
+  /// [guidance]: planned slews at the mode switches (default "step": the paper's reference step).
+  SlewGuidance guidance;
   /// [requirements.MODE] and [requirements.mission]: what the run is held to (no physics reads it).
   Requirements requirements;
 };

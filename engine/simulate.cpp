@@ -9,6 +9,7 @@
 #include "estimation/navigation.hpp"
 #include "flight/momentum_management.hpp"
 #include "flight/wheel_allocation.hpp"
+#include "guidance/guidance.hpp"
 #include "mrp.hpp"
 #include "step/body.hpp"
 #include "step/torques.hpp"
@@ -103,7 +104,9 @@ class StepModel {
         lmo_(scenario_orbit(s, s.lmo)),
         gmo_(scenario_orbit(s, s.gmo)),
         law_(scenario_gains(s), s.plugin),
-        cos_comm_angle_(std::cos(s.modes.comm_angle)) {}
+        cos_comm_angle_(std::cos(s.modes.comm_angle)) {
+    if (s.guidance.slew != SlewGuidance::Slew::step) guide_.emplace(s);
+  }
 
   /// h: the length of the step that follows (the plug-in's dt).
   /// The logged errors are the truth's; the torque comes from what the law is given (law): with
@@ -129,21 +132,39 @@ class StepModel {
     const Mat3 dcm_BN = mrp_to_dcm(x.sigma_BN);
     out.sigma_BR = dcm_to_mrp(dcm_BN * ref.dcm_RN.transpose());
     out.omega_BR_B = x.omega_BN_B - dcm_BN * ref.omega_RN_N;
+    // [guidance] slew = "eigenaxis": the law tracks the plan P (from what the craft knows); the
+    // logged errors stay the reference's.
+    std::optional<PlannedReference> planned;
+    if (guide_) {
+      const Mat3 dcm_BN_known = law.known ? mrp_to_dcm(law.known->sigma_BN) : dcm_BN;
+      planned = guide_->track(t, h, out.mode, dcm_BN_known, law.known ? law.known->omega_BN_B : x.omega_BN_B, ref,
+                              omega_dot_RN_N(out.mode, t, ref));
+      out.slew = guide_->slewing();
+      out.sigma_PN = dcm_to_mrp(planned->ref.dcm_RN);
+      out.omega_PN_N = planned->ref.omega_RN_N;
+    }
+    const Reference& track = planned ? planned->ref : ref;
     if (law.known) {
       // The same errors from what the craft knows: the law acts on these.
       const Mat3 dcm_BN_hat = mrp_to_dcm(law.known->sigma_BN);
-      const Vec3 omega_RN_B_hat = dcm_BN_hat * ref.omega_RN_N;
-      out.u_B = law_torque(t, h, out.mode, ref, dcm_BN_hat,
+      const Vec3 omega_RN_B_hat = dcm_BN_hat * track.omega_RN_N;
+      out.u_B = law_torque(t, h, out.mode, track, dcm_BN_hat,
                            LawView{law.known->sigma_BN, law.known->omega_BN_B,
-                                   dcm_to_mrp(dcm_BN_hat * ref.dcm_RN.transpose()),
+                                   dcm_to_mrp(dcm_BN_hat * track.dcm_RN.transpose()),
                                    law.known->omega_BN_B - omega_RN_B_hat, omega_RN_B_hat},
-                           law);
+                           law, planned);
+    } else if (planned) {
+      // The errors to the plan (the reference's are logged above).
+      const Vec3 omega_PN_B = dcm_BN * track.omega_RN_N;
+      const Vec3 sigma_BP = dcm_to_mrp(dcm_BN * track.dcm_RN.transpose()), omega_BP_B = x.omega_BN_B - omega_PN_B;
+      out.u_B = law_torque(t, h, out.mode, track, dcm_BN,
+                           LawView{out.sigma_BN, out.omega_BN_B, sigma_BP, omega_BP_B, omega_PN_B}, law, planned);
     } else {
       out.u_B = law_.is_plugin() || s_.control.law != ControlDesign::Law::pd
                     ? law_torque(t, h, out.mode, ref, dcm_BN,
                                  LawView{out.sigma_BN, out.omega_BN_B, out.sigma_BR, out.omega_BR_B,
                                          dcm_BN * ref.omega_RN_N},
-                                 law)
+                                 law, planned)
                     : pd_control(law_.gains(), out.sigma_BR, out.omega_BR_B);
     }
     out.saturated = s_.max_torque && clip_torque(out.u_B, *s_.max_torque);
@@ -168,9 +189,10 @@ class StepModel {
     Vec3 sigma_BN, omega_BN_B, sigma_BR, omega_BR_B, omega_RN_B;
   };
 
-  // The law's torque from the errors it is given (v), the reference and the [BN] they were formed with.
+  // The law's torque from the errors it is given (v), the reference and the [BN] they were formed with;
+  // planned: the plan the reference is (its acceleration for the feed-forward), else none.
   Vec3 law_torque(double t, double h, Mode mode, const Reference& ref, const Mat3& dcm_BN, const LawView& v,
-                  const LawInputs& law) {
+                  const LawInputs& law, const std::optional<PlannedReference>& planned) {
     if (law_.is_plugin()) return plugin_torque(t, h, mode, v, law);
     switch (s_.control.law) {
       case ControlDesign::Law::pd:
@@ -181,7 +203,9 @@ class StepModel {
                                    : Vec3(s_.inertia.cwiseProduct(v.omega_BN_B));
         const Mat3 I_law = law.plant ? law.plant->I_RW() : Mat3(s_.inertia.asDiagonal());
         return pd_gyro_control(law_.gains(), v.sigma_BR, v.omega_BR_B,
-                               GyroTerms{v.omega_BN_B, H_B, v.omega_RN_B, dcm_BN * omega_dot_RN_N(mode, t, ref), &I_law});
+                               GyroTerms{v.omega_BN_B, H_B, v.omega_RN_B,
+                                         dcm_BN * (planned ? planned->omega_dot_RN_N : omega_dot_RN_N(mode, t, ref)),
+                                         &I_law});
       }
     }
     MARSADCS_DEMAND(false, "a ControlDesign::Law without a torque");
@@ -240,6 +264,7 @@ class StepModel {
   Orbit lmo_, gmo_;
   ControlLaw law_;
   double cos_comm_angle_;
+  std::optional<SlewGuide> guide_;  // with [guidance] slew = "eigenaxis"
 };
 
 // The wheels' flight software and plant at the start of a step: from the law's torque (out.u_B

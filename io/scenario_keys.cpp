@@ -150,6 +150,7 @@ void set_choice(ScenarioDraft& d, const KeyValue& v, const KeyContext& ctx) {
 ShadowModel& shadow_of(Scenario& s) { return s.environment.shadow; }
 SunModel& sun_of(Scenario& s) { return s.environment.sun; }
 SunRule& sun_rule_of(Scenario& s) { return s.modes.sun_rule; }
+SlewGuidance::Slew& slew_of(Scenario& s) { return s.guidance.slew; }
 
 // A key of one [[spacecraft.surface]] table. The reader makes the plate before it reads the
 // table's keys (the last plate is the one being read); the writer writes each plate from a
@@ -283,6 +284,26 @@ std::vector<ScenarioKey> make_keys() {
          else if (v.text == "n3") d.s.modes.gmo_secondary_axis = SecondaryAxis::n3;
          else ctx.fail(ctx.key + ": unknown axis '" + v.text + "' (allowed: \"n2\", \"n3\")");
        }},
+      {"guidance", "slew", KeyType::string, 1.0, "-", "\"step\"",
+       "\"step\" (the paper's reference step at a switch) or \"eigenaxis\" (a planned rest-to-rest eigenaxis slew the law tracks)",
+       get_choice<SlewGuidance::Slew, slew_of, slew_name, SlewGuidance::Slew::step, SlewGuidance::Slew::step,
+                  SlewGuidance::Slew::eigenaxis>,
+       set_choice<SlewGuidance::Slew, slew_of, slew_name, SlewGuidance::Slew::step, SlewGuidance::Slew::step,
+                  SlewGuidance::Slew::eigenaxis>},
+      row<&S::guidance, &SlewGuidance::max_rate>("guidance", "max_rate", num, deg, "deg/s", "1",
+                                                 "> 0: the plan's coast rate limit on the body rate"),
+      row<&S::guidance, &SlewGuidance::max_accel>(
+          "guidance", "max_accel", num, deg, "deg/s^2", "half the actuators' limit; ideal actuators: 2 max_rate / decay_time",
+          "> 0, at most min_i tau_i / I_i of the wheels or [actuators] max_torque: the plan's acceleration"),
+      {"guidance", "keep_out", KeyType::boolean, 1.0, "-", "false",
+       "true or false, with a star tracker's exclusion cone: plan around the Sun and Mars exclusion cones",
+       [](const Scenario& s) -> std::optional<KeyValue> {
+         if (!s.guidance.keep_out) return std::nullopt;
+         return KeyValue{{}, {}, true};
+       },
+       [](ScenarioDraft& d, const KeyValue& v, const KeyContext&) { d.s.guidance.keep_out = v.flag; }},
+      row<&S::guidance, &SlewGuidance::margin>("guidance", "margin", num, deg, "deg", "5",
+                                               "[0, 45]: added to each exclusion half-angle while planning"),
       row<&S::dt>("simulation", "dt", num, 1.0, "s", "1.0", "> 0, RK4 step"),
       row<&S::mission_duration>("simulation", "mission_duration", num, 1.0, "s", "6500", "> 0"),
       row<&S::mode_duration>("simulation", "mode_duration", num, 1.0, "s", "600", "> 0, single-mode cases"),
@@ -461,6 +482,11 @@ const std::vector<ScenarioSection>& scenario_sections() {
       {"spacecraft.surface", [](const Scenario& s) { return !s.surfaces.empty(); }},  // [[spacecraft.surface]], one a plate
       {"control", [](const Scenario&) { return true; }},
       {"modes", [](const Scenario&) { return true; }},
+      {"guidance", [](const Scenario& s) {  // beyond the paper: written only when not the default
+         const SlewGuidance d;
+         return s.guidance.slew != d.slew || s.guidance.max_rate != d.max_rate || s.guidance.max_accel ||
+                s.guidance.keep_out != d.keep_out || s.guidance.margin != d.margin;
+       }},
       {"simulation", [](const Scenario&) { return true; }},
       // Beyond the paper: written only when set, so the paper's scenario.toml stays as it was.
       {"actuators", [](const Scenario& s) { return s.max_torque.has_value(); }},

@@ -57,4 +57,10 @@ WheelVec WheelAllocation::motor_torques(const Vec3& u_B, const WheelVec& Omega, 
   return u_s;
 }
 
+Vec3 WheelAllocation::max_body_torque() const {
+  Vec3 tau;
+  for (int j = 0; j < 3; ++j) tau[j] = w_.max_torque / G_pinv_.col(j).cwiseAbs().maxCoeff();
+  return tau;
+}
+
 }  // namespace marsadcs

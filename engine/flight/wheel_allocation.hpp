@@ -23,6 +23,10 @@ class WheelAllocation {
   /// unchanged, saturated still says whether the body got what the law asked.
   WheelVec motor_torques(const Vec3& u_B, const WheelVec& Omega, bool& saturated) const;
 
+  /// Per body axis j the largest torque along it that motor_torques gives without clipping a
+  /// motor: max_torque / max_i |(G_s^+)_ij| [N m].
+  Vec3 max_body_torque() const;
+
  private:
   Wheels w_;
   WheelPinv G_pinv_;
