@@ -110,6 +110,7 @@ struct Trajectory {
   std::vector<WheelSample> wheels;  // with [wheels]: one per sample; else empty
   std::vector<EstimateSample> estimates;  // with an estimator ([sensors]): one per sample; else empty
   std::vector<EnvironmentSample> environment;  // with the Mars environment's keys: one per sample; else empty
+  bool planned = false;  // [guidance] slew = "eigenaxis": the samples' slew, sigma_PN and omega_PN_N mean something
 };
 
 /// unloading_phases of a whole trajectory.

@@ -527,6 +527,7 @@ void simulate_each_log(const Scenario& s, Case c, std::optional<double> duration
 Trajectory simulate(const Scenario& s, Case c, std::optional<double> duration) {
   Trajectory tr;
   tr.gains = scenario_gains(s);
+  tr.planned = s.guidance.slew != SlewGuidance::Slew::step;
   const double T = duration ? *duration : case_duration(s, c);
   if (std::isfinite(T) && s.dt > 0.0) {
     tr.samples.reserve(static_cast<size_t>(T / s.dt) + 2);

@@ -119,6 +119,18 @@ constexpr const char* kNeesAtt = "nees_att";
 constexpr const char* kNeesBias = "nees_bias";
 constexpr const char* kBlinding = "star_tracker_blinding";  // Blinding's code: 0 none, 1 Sun, 2 Mars, 3 both
 
+// With [guidance] slew = "eigenaxis", the last columns: `slew` (0/1), then the frame the law
+// tracks (the plan while a slew runs, else the reference): sigma_PN_1..3 [-], omega_PN_N_1..3 [rad/s].
+constexpr const char* kSlew = "slew";
+Vec3 Sample::*const kPlannedFields[] = {&Sample::sigma_PN, &Sample::omega_PN_N};
+const char* const kPlannedVectors[] = {"sigma_PN", "omega_PN_N"};
+std::vector<std::string> planned_columns() {
+  std::vector<std::string> c{kSlew};
+  for (const char* v : kPlannedVectors)
+    for (int i = 1; i <= 3; ++i) c.push_back(std::string(v) + "_" + std::to_string(i));
+  return c;
+}
+
 std::vector<std::string> estimate_columns() {
   std::vector<std::string> c;
   for (const EstimateColumn& e : kEstimateColumns)
@@ -215,7 +227,7 @@ namespace {
 std::vector<TrajectoryColumn> columns_of(const std::vector<Sample>& samples, const std::vector<WheelSample>* wheel_rows,
                                          const std::vector<EstimateSample>* estimate_rows, bool saturated_column,
                                          const std::vector<EnvironmentSample>* environment_rows = nullptr,
-                                         const EnvironmentColumns& env = {}) {
+                                         const EnvironmentColumns& env = {}, bool planned = false) {
   using Kind = TrajectoryColumn::Kind;
   const int wheels = wheel_rows && !wheel_rows->empty() ? int(wheel_rows->front().Omega.size()) : 0;
   const bool estimates = estimate_rows && !estimate_rows->empty();
@@ -273,6 +285,15 @@ std::vector<TrajectoryColumn> columns_of(const std::vector<Sample>& samples, con
     for (EnvironmentCell& cell : environment_cells(env))
       cols.push_back({cell.name, Kind::number, [&e, cell](size_t k) { return cell.get(e[k]); }});
   }
+  if (planned) {
+    const std::vector<std::string> names = planned_columns();
+    cols.push_back({kSlew, Kind::flag, [&samples](size_t k) { return samples[k].slew ? 1.0 : 0.0; }});
+    for (int c = 0; c < 2; ++c)
+      for (int i = 0; i < 3; ++i)
+        cols.push_back({names[size_t(1 + 3 * c + i)], Kind::number,
+                        [&samples, f = kPlannedFields[c], i](size_t k) { return (samples[k].*f)[i]; },
+                        first ? &(first->*kPlannedFields[c])[i] : nullptr});
+  }
   return cols;
 }
 
@@ -308,7 +329,7 @@ void write_trajectory_csv(std::ostream& out, const Trajectory& tr, bool saturate
 }
 
 std::vector<TrajectoryColumn> trajectory_columns(const Trajectory& tr, bool saturated_column, const EnvironmentColumns& env) {
-  return columns_of(tr.samples, &tr.wheels, &tr.estimates, saturated_column, &tr.environment, env);
+  return columns_of(tr.samples, &tr.wheels, &tr.estimates, saturated_column, &tr.environment, env, tr.planned);
 }
 
 void write_events_csv(std::ostream& out, const std::vector<SwitchEvent>& events) {
@@ -354,6 +375,7 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source, 
   std::vector<std::string> wheel_names;  // with wheels: their column names
   bool estimates = false;
   const std::vector<std::string> estimate_names = estimate_columns();
+  const std::vector<std::string> planned_names = planned_columns();
   bool environment = false;
   EnvironmentColumns env;
   std::vector<EnvironmentCell> environment_names;
@@ -404,6 +426,10 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source, 
         for (const EnvironmentCell& c : environment_names) names.push_back(c.name);
         expect_columns(names);
       }
+      if (next < cells.size() && cells[next] == kSlew) {
+        tr.planned = true;
+        expect_columns(planned_names);
+      }
       if (cells.size() > next)
         fail(source, number, "unknown extra column " + quoted_excerpt(cells[next], 40));
       header_seen = true;
@@ -411,7 +437,8 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source, 
     }
     const size_t first_estimate = kColumns + saturated_column + (wheels > 0 ? wheel_names.size() : 0);
     const size_t first_environment = first_estimate + (estimates ? estimate_names.size() : 0);
-    const size_t columns = first_environment + environment_names.size();
+    const size_t first_planned = first_environment + environment_names.size();
+    const size_t columns = first_planned + (tr.planned ? planned_names.size() : 0);
     if (cells.size() != columns)
       fail(source, number, "row has " + std::to_string(cells.size()) + " cells, expected " +
                                std::to_string(columns) + " (truncated file?)");
@@ -476,6 +503,15 @@ Trajectory parse_trajectory(const std::string& text, const std::string& source, 
       EnvironmentSample& e = tr.environment.emplace_back();
       for (size_t j = 0; j < environment_names.size(); ++j)
         environment_names[j].set(e, parse_number(cells[first_environment + j], source, number, environment_names[j].name));
+    }
+    if (tr.planned) {
+      const std::string& flag = cells[first_planned];
+      if (flag != "0" && flag != "1")
+        fail(source, number, std::string("column '") + kSlew + "': '" + flag.substr(0, 40) + "' must be 0 or 1");
+      s.slew = flag == "1";
+      size_t at = first_planned + 1;
+      for (auto field : kPlannedFields)
+        for (int i = 0; i < 3; ++i, ++at) (s.*field)[i] = parse_number(cells[at], source, number, planned_names[at - first_planned]);
     }
     if (!samples.empty() && !(s.t > samples.back().t))
       fail(source, number, "column 't': times must increase (" + format_double(s.t) +
