@@ -348,6 +348,7 @@ std::vector<Requirement> read_whole_run_requirements(const toml::table& root, co
                                                                            "[estimation] filter = \"mekf\")"
                             : m->needs == N::wheels && !scope.wheels     ? "reaction wheels ([wheels])"
                             : m->needs == N::momentum && !scope.momentum ? "momentum-unloading thrusters ([momentum])"
+                            : m->needs == N::planned && !scope.planned   ? "planned slews ([guidance] slew = \"eigenaxis\")"
                                                                          : nullptr;
       if (missing)
         rd.fail(node, "requirements." + key + ": the scenario cannot produce this metric: it needs " + missing +

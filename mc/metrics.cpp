@@ -63,6 +63,12 @@ const std::vector<MetricInfo>& metric_table() {
     t.push_back({model_metric(ModelMetric::srp_momentum), "srp_momentum", "solar-pressure momentum", "N m s", false,
                  "|\u222b L_{srp} dt| in N over the run: the momentum solar pressure puts into the craft", Mode::none, false,
                  N::environment});
+    t.push_back({model_metric(ModelMetric::blinded_s), "blinded_s", "star tracker blinded", "s", false,
+                 "time without a star-tracker solution (Sun or Mars in an exclusion cone) over the run", Mode::none, false,
+                 N::estimator});
+    t.push_back({model_metric(ModelMetric::slew_time_s), "slew_time_s", "longest planned slew", "s", false,
+                 "the longest planned slew flown ([guidance] slew = \"eigenaxis\"): a run of samples with the slew flag",
+                 Mode::none, false, N::planned});
     // The table is indexed by Metric (metric_info): row i must be Metric i.
     for (std::size_t i = 0; i < t.size(); ++i) MARSADCS_DEMAND(int(t[i].metric) == int(i), "metric table row i is Metric i");
     return t;
@@ -77,7 +83,8 @@ Metric mode_metric(Mode m, ModeMetric k) {
 }
 
 MetricScope metric_scope(const Scenario& s) {
-  return {s.has_estimator(), s.wheels.has_value(), s.momentum.has_value(), s.environment.any()};
+  return {s.has_estimator(), s.wheels.has_value(), s.momentum.has_value(), s.environment.any(),
+          s.guidance.slew != SlewGuidance::Slew::step};
 }
 
 Metric model_metric(ModelMetric k) {
@@ -95,7 +102,8 @@ std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds, const
     if (m.mode != Mode::none && !bounds[std::size_t(m.mode)]) continue;
     using N = MetricInfo::Needs;
     if ((m.needs == N::estimator && !scope.estimator) || (m.needs == N::wheels && !scope.wheels) ||
-        (m.needs == N::momentum && !scope.momentum) || (m.needs == N::environment && !scope.environment))
+        (m.needs == N::momentum && !scope.momentum) || (m.needs == N::environment && !scope.environment) ||
+        (m.needs == N::planned && !scope.planned))
       continue;
     out.push_back(m.metric);
   }
@@ -137,6 +145,18 @@ RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const Mo
     const EstimationMetrics em = estimation_metrics(samples, tr.estimates);
     set(model_metric(ModelMetric::knowledge_p99_deg), em.knowledge_p99_deg);
     set(model_metric(ModelMetric::nees_mean), em.nees_mean);
+    set(model_metric(ModelMetric::blinded_s), em.outage_total_s);
+  }
+  if (tr.planned) {
+    // Each sample's flag holds until the next sample.
+    double longest = 0.0, start = 0.0;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const bool on = samples[k].slew, was = k > 0 && samples[k - 1].slew;
+      if (on && !was) start = samples[k].t;
+      if (!on && was) longest = std::max(longest, samples[k].t - start);
+    }
+    if (!samples.empty() && samples.back().slew) longest = std::max(longest, samples.back().t - start);
+    set(model_metric(ModelMetric::slew_time_s), longest);
   }
   if (s.wheels && tr.wheels.size() == samples.size()) {
     const WheelMetrics wm = wheel_metrics(samples, tr.wheels, *s.wheels, s.momentum ? &*s.momentum : nullptr);
