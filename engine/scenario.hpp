@@ -12,6 +12,7 @@
 #include "units.hpp"
 #include "control.hpp"
 #include "estimation/mekf.hpp"
+#include "guidance/slew_plan.hpp"
 #include "sensors/sensors.hpp"
 #include "orbit.hpp"
 #include "reference.hpp"
@@ -61,6 +62,8 @@ struct Scenario {
   std::optional<Link> link;
   std::optional<Science> science;
   bool has_budgets() const { return power.has_value() || link.has_value() || science.has_value(); }
+  /// [guidance]: planned slews at the mode switches (default "step": the paper's reference step).
+  SlewGuidance guidance;
   /// [requirements.MODE] and [requirements.mission]: what the run is held to (no physics reads it).
   Requirements requirements;
 };
