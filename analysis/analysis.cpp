@@ -99,10 +99,8 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
   a.gains = scenario_gains(s);
   a.axes = axis_response(s.inertia, a.gains);
   a.T_max = a.axes.decay_time.maxCoeff();
-  // 2 pi sqrt(r^3 / mu), as r sqrt(r / mu) so that r^3 does not overflow first.
-  auto period = [&](const CircularOrbit& o) { return 2 * M_PI * o.radius * std::sqrt(o.radius / s.mu); };
-  a.lmo_period = period(s.lmo);
-  a.gmo_period = period(s.gmo);
+  a.lmo_period = circular_period(s.lmo, s.mu);
+  a.gmo_period = circular_period(s.gmo, s.mu);
   a.paper_orbits = has_paper_orbits(s);
   a.paper_control = has_paper_control(s);
   a.events = std::move(events);
@@ -135,6 +133,8 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
       ca.environment_metrics = environment_metrics(ca.samples, e->second);  // checks one row per sample
       ca.environment = std::move(e->second);
     }
+    if (s.wheels && !c.is_free() && !ca.wheels.empty() && !ca.environment.empty() && ca.samples.size() >= 2)
+      ca.momentum_budget = momentum_budget(s, ca.samples, ca.wheels, ca.environment);
     if (!c.is_free()) ca.windows = mode_requirement_metrics(ca.samples, s.requirements.run_bounds());
     if (!ca.estimates.empty() && s.sensors)
       ca.verdicts = estimation_verdicts(ca.samples, ca.estimates, ca.windows.windows, *s.sensors);

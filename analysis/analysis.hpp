@@ -15,6 +15,7 @@
 #include "analysis/metrics.hpp"
 #include "analysis/verdicts.hpp"
 #include "analysis/environment_metrics.hpp"
+#include "analysis/momentum_budget.hpp"
 #include "analysis/wheel_metrics.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/run_folder.hpp"
@@ -55,6 +56,8 @@ struct CaseAnalysis {
   std::vector<UnloadingPhase> unloading;       // the unloading phases of wheels
   std::vector<EnvironmentSample> environment;  // with [environment] keys: one per sample; else empty
   std::optional<EnvironmentMetrics> environment_metrics;  // of environment, when there are any
+  /// With [wheels] and environment rows (not the torque-free case): the momentum budget.
+  std::optional<MomentumBudget> momentum_budget;
   /// Pointing cases: the mode windows against the run's requirements (Requirements::run_bounds).
   ModeRequirementMetrics windows;
 };

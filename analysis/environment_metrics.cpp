@@ -78,13 +78,16 @@ const Vec3& disturbance_torque(const EnvironmentSample& e, DisturbanceSource d) 
 std::vector<Vec3> disturbance_momentum_N(const std::vector<Sample>& samples, const std::vector<EnvironmentSample>& env,
                                          DisturbanceSource d) {
   check_environment_rows(samples, env);
+  std::vector<Vec3> L_N(samples.size());
+  for (std::size_t k = 0; k < samples.size(); ++k)
+    L_N[k] = mrp_to_dcm(samples[k].sigma_BN).transpose() * disturbance_torque(env[k], d);
+  return running_integral(samples, L_N);
+}
+
+std::vector<Vec3> running_integral(const std::vector<Sample>& samples, const std::vector<Vec3>& L) {
   std::vector<Vec3> H(samples.size(), Vec3::Zero());
-  Vec3 prev = Vec3::Zero();
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    const Vec3 L_N = mrp_to_dcm(samples[k].sigma_BN).transpose() * disturbance_torque(env[k], d);
-    if (k > 0) H[k] = H[k - 1] + 0.5 * (samples[k].t - samples[k - 1].t) * (prev + L_N);
-    prev = L_N;
-  }
+  for (std::size_t k = 1; k < samples.size() && k < L.size(); ++k)
+    H[k] = H[k - 1] + 0.5 * (samples[k].t - samples[k - 1].t) * (L[k - 1] + L[k]);
   return H;
 }
 

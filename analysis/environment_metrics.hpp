@@ -47,6 +47,10 @@ const char* disturbance_column(DisturbanceSource d);
 /// The torque of source d in row e [N m, B].
 const Vec3& disturbance_torque(const EnvironmentSample& e, DisturbanceSource d);
 
+/// The running trapezoid integral of L (one per sample) at the samples' times, H(t_0) = 0 [N m s
+/// for N m]: the one home of a torque's momentum (this file's H_N, the momentum budget's H_B).
+std::vector<Vec3> running_integral(const std::vector<Sample>& samples, const std::vector<Vec3>& L);
+
 /// The running momentum H_N(t_k) of source d at every sample (H_N(t_0) = 0) [N m s].
 std::vector<Vec3> disturbance_momentum_N(const std::vector<Sample>& samples, const std::vector<EnvironmentSample>& env,
                                          DisturbanceSource d);

@@ -1,6 +1,8 @@
 #pragma once
 /// Circular two-body orbits (paper sections III-IV, Eq. 4-8, [ON] of docs/paper-errata.md erratum 2),
 /// optionally with the secular J2 drift of a circular orbit (README "The Mars environment").
+#include <cmath>
+
 #include "types.hpp"
 
 namespace marsadcs {
@@ -12,6 +14,9 @@ struct CircularOrbit {
   double raan = 0.0;         // Omega [rad]
   double theta0 = 0.0;       // argument of latitude at t = 0 [rad]
 };
+
+/// The two-body period 2 pi sqrt(r^3 / mu) [s], as r sqrt(r / mu) so that r^3 does not overflow first.
+inline double circular_period(const CircularOrbit& o, double mu) { return 2 * kPi * o.radius * std::sqrt(o.radius / mu); }
 
 /// Orbit frame O = {i_r, i_theta, i_h}, position and velocity at one time.
 struct OrbitPoint {

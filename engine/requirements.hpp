@@ -34,6 +34,10 @@ struct Requirements {
   std::optional<double> in_spec_fraction;        // [requirements.mission] in_spec_fraction [-]
   std::array<int, kModeCount> lines{};           // of each [requirements.MODE] table
   int mission_line = 0;                          // of in_spec_fraction
+  /// [requirements.mission] momentum_margin: the least margin of |h_B| to the wheels' envelope [-]
+  /// and propellant_g_per_year: the most propellant per Mars year (analysis/momentum_budget.hpp).
+  std::optional<double> momentum_margin, propellant_g_per_year;
+  int momentum_margin_line = 0, propellant_line = 0;  // of those keys
   bool any() const;
   /// What a single run is held to: each mode's table, else the defaults (every pointing mode).
   ModeBoundsSet run_bounds() const;

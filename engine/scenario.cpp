@@ -213,6 +213,10 @@ void validate_values(const Scenario& s) {
   if (s.wheels) check_null_space(*s.wheels, s.dt);
   if (s.momentum && !s.wheels) fail("momentum", "unloads reaction wheels; give [wheels] too, or remove [momentum]");
   if (s.momentum) check_momentum(*s.momentum);
+  if (s.requirements.momentum_margin && !s.wheels)
+    fail("requirements.mission.momentum_margin", "is the margin of the wheels' momentum to their envelope; give [wheels] too, or remove it");
+  if (s.requirements.propellant_g_per_year && !s.momentum)
+    fail("requirements.mission.propellant_g_per_year", "is the unloading thrusters' propellant; give [wheels] and [momentum] too, or remove it");
   positive("simulation.dt", s.dt, "s");
   positive("simulation.mission_duration", s.mission_duration, "s");
   positive("simulation.mode_duration", s.mode_duration, "s");

@@ -15,5 +15,7 @@ inline constexpr double kArwUnit = kPi / 180.0 / 60.0;                    // ARW
 inline constexpr double kRrwUnit = kPi / 180.0 / 216000.0;                // RRW: deg/h/sqrt(h) -> rad/s/sqrt(s)
 inline constexpr double kG0 = 9.80665;                                    // standard gravity [m/s^2]
 inline constexpr double kSecondsPerHour = 3600.0;                         // h -> s
+inline constexpr double kSecondsPerSol = 88775.244;                       // Mars' mean solar day, 24 h 39 min 35.244 s
+inline constexpr double kSolsPerMarsYear = 668.5991;                      // 686.9799 Earth days
 
 }  // namespace marsadcs

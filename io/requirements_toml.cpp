@@ -82,6 +82,10 @@ std::string requirement_tables_text() {
   return list + ", [requirements.mission]";
 }
 
+namespace {
+constexpr const char* kMissionKeys = "in_spec_fraction, momentum_margin, propellant_g_per_year";
+}  // namespace
+
 Requirements read_requirements(const toml::table& root, const std::string& source) {
   Requirements r;
   const toml::node* req = root.get("requirements");
@@ -101,12 +105,29 @@ Requirements read_requirements(const toml::table& root, const std::string& sourc
   }
   if (mission) {
     const toml::table* mt = mission->as_table();
-    if (!mt) fail(source, *mission, "requirements.mission: must be a table [requirements.mission] (key in_spec_fraction)");
+    if (!mt) fail(source, *mission, "requirements.mission: must be a table [requirements.mission] (keys " + std::string(kMissionKeys) + ")");
     for (auto&& [k, v] : *mt) {
       const std::string kk(k.str());
+      if (kk == "momentum_margin") {
+        const double f = number(source, v, "requirements.mission.momentum_margin");
+        if (!(f >= 0 && f < 1))
+          fail(source, v, "requirements.mission.momentum_margin: must be in [0, 1) (the least share of the wheels' envelope left free)");
+        r.momentum_margin = f;
+        r.momentum_margin_line = int(v.source().begin.line);
+        continue;
+      }
+      if (kk == "propellant_g_per_year") {
+        const double g = number(source, v, "requirements.mission.propellant_g_per_year");
+        if (!(g > 0 && std::isfinite(g)))
+          fail(source, v, "requirements.mission.propellant_g_per_year: must be a positive number of grams per Mars year");
+        r.propellant_g_per_year = g;
+        r.propellant_line = int(v.source().begin.line);
+        continue;
+      }
       if (kk != "in_spec_fraction")
-        fail(source, v, "requirements.mission: unknown key '" + kk + "'" + did_you_mean(kk, {"in_spec_fraction"}) +
-                            "; allowed: in_spec_fraction");
+        fail(source, v, "requirements.mission: unknown key '" + kk + "'" +
+                            did_you_mean(kk, {"in_spec_fraction", "momentum_margin", "propellant_g_per_year"}) +
+                            "; allowed: " + kMissionKeys);
       if (std::none_of(r.given.begin(), r.given.end(), [](const auto& b) { return b.has_value(); }))
         fail(source, v, "requirements.mission.in_spec_fraction: in spec means within the bounds of a mode; add at least one "
                         "[requirements.MODE] table (" + requirement_tables_text() + ")");
@@ -126,7 +147,10 @@ std::string requirements_to_toml(const Requirements& r) {
       os << "\n[requirements." << mode_name(m) << "]\nsettle_allowance_s = " << float_text(b->settle_allowance_s)
          << "\naccuracy_deg = " << float_text(b->accuracy_deg) << "\naccuracy_fraction = " << float_text(b->accuracy_fraction)
          << "\nstability_deg_s = " << float_text(b->stability_deg_s) << "\n";
-  if (r.in_spec_fraction) os << "\n[requirements.mission]\nin_spec_fraction = " << float_text(*r.in_spec_fraction) << "\n";
+  if (r.in_spec_fraction || r.momentum_margin || r.propellant_g_per_year) os << "\n[requirements.mission]\n";
+  if (r.in_spec_fraction) os << "in_spec_fraction = " << float_text(*r.in_spec_fraction) << "\n";
+  if (r.momentum_margin) os << "momentum_margin = " << float_text(*r.momentum_margin) << "\n";
+  if (r.propellant_g_per_year) os << "propellant_g_per_year = " << float_text(*r.propellant_g_per_year) << "\n";
   return os.str();
 }
 

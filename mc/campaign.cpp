@@ -439,6 +439,9 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
   c.mode_bounds = given.given;
   add_mode_requirements(c, given.lines);
   if (given.in_spec_fraction) c.requirements.push_back({"in_spec_fraction", *given.in_spec_fraction, true, given.mission_line});
+  if (given.momentum_margin) c.requirements.push_back({"momentum_margin", *given.momentum_margin, true, given.momentum_margin_line});
+  if (given.propellant_g_per_year)
+    c.requirements.push_back({"propellant_g_per_year", *given.propellant_g_per_year, false, given.propellant_line});
   return c;
 }
 

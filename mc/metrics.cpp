@@ -9,6 +9,7 @@
 #include "analysis/environment_metrics.hpp"
 #include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
+#include "analysis/momentum_budget.hpp"
 #include "analysis/wheel_metrics.hpp"
 #include "engine/modes.hpp"
 #include "mc/stats.hpp"
@@ -63,6 +64,12 @@ const std::vector<MetricInfo>& metric_table() {
     t.push_back({model_metric(ModelMetric::srp_momentum), "srp_momentum", "solar-pressure momentum", "N m s", false,
                  "|\u222b L_{srp} dt| in N over the run: the momentum solar pressure puts into the craft", Mode::none, false,
                  N::environment});
+    t.push_back({model_metric(ModelMetric::momentum_margin), "momentum_margin", "momentum margin", "-", false,
+                 "least margin over the run of |h_B| to the wheel array's envelope along h_B, 1 - |h_B| / extent",
+                 Mode::none, false, N::budget});
+    t.push_back({model_metric(ModelMetric::propellant_g_per_year), "propellant_g_per_year", "propellant per Mars year", "g",
+                 false, "unloading propellant per Mars year extrapolated from the disturbances' secular rate",
+                 Mode::none, false, N::budget});
     // The table is indexed by Metric (metric_info): row i must be Metric i.
     for (std::size_t i = 0; i < t.size(); ++i) MARSADCS_DEMAND(int(t[i].metric) == int(i), "metric table row i is Metric i");
     return t;
@@ -77,7 +84,9 @@ Metric mode_metric(Mode m, ModeMetric k) {
 }
 
 MetricScope metric_scope(const Scenario& s) {
-  return {s.has_estimator(), s.wheels.has_value(), s.momentum.has_value(), s.environment.any()};
+  const bool asked = s.requirements.momentum_margin || s.requirements.propellant_g_per_year;
+  return {s.has_estimator(), s.wheels.has_value(), s.momentum.has_value(), s.environment.any(),
+          s.wheels && s.environment.any() && asked};
 }
 
 Metric model_metric(ModelMetric k) {
@@ -95,7 +104,8 @@ std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds, const
     if (m.mode != Mode::none && !bounds[std::size_t(m.mode)]) continue;
     using N = MetricInfo::Needs;
     if ((m.needs == N::estimator && !scope.estimator) || (m.needs == N::wheels && !scope.wheels) ||
-        (m.needs == N::momentum && !scope.momentum) || (m.needs == N::environment && !scope.environment))
+        (m.needs == N::momentum && !scope.momentum) || (m.needs == N::environment && !scope.environment) ||
+        (m.needs == N::budget && !scope.budget))
       continue;
     out.push_back(m.metric);
   }
@@ -150,6 +160,12 @@ RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const Mo
     const EnvironmentMetrics envm = environment_metrics(samples, tr.environment);
     set(model_metric(ModelMetric::eclipse_s), envm.shadow_s);
     set(model_metric(ModelMetric::srp_momentum), envm.source[std::size_t(DisturbanceSource::solar_pressure)].secular_Nms);
+  }
+  if (metric_scope(s).budget && !c.is_free() && tr.wheels.size() == samples.size() &&
+      tr.environment.size() == samples.size() && samples.size() >= 2) {
+    const MomentumBudget b = momentum_budget(s, tr);
+    set(model_metric(ModelMetric::momentum_margin), b.margin);
+    if (s.momentum) set(model_metric(ModelMetric::propellant_g_per_year), b.propellant_g_per_year);
   }
   if (c.mission) {
     set(Metric::n_switches, double(events.size()));

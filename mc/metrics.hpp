@@ -30,7 +30,7 @@ struct MetricInfo {
   Mode mode = Mode::none;   // a per-mode metric's mode
   bool windowed = false;    // measured over mode windows: defined only when they counted time
   /// What the scenario must have for the metric to be defined.
-  enum class Needs { nothing, estimator, wheels, momentum, environment } needs = Needs::nothing;
+  enum class Needs { nothing, estimator, wheels, momentum, environment, budget } needs = Needs::nothing;
 };
 
 /// The optional models of a campaign's scenario that add metrics.
@@ -39,6 +39,9 @@ struct MetricScope {
   bool wheels = false;     // [wheels]
   bool momentum = false;   // [momentum]
   bool environment = false;  // any [environment] key (the environment rows)
+  /// [wheels], the environment rows and [requirements.mission] momentum_margin or
+  /// propellant_g_per_year (the momentum budget's metrics: only when a campaign asks for them).
+  bool budget = false;
 };
 MetricScope metric_scope(const Scenario& s);
 /// The metrics in column order (index = Metric value).
@@ -48,8 +51,10 @@ const MetricInfo& metric_info(Metric m);
 inline int metric_count() { return int(metric_table().size()); }
 /// The optional models' metrics, after the per-mode ones in the table: the estimator's
 /// knowledge_p99_deg and nees_mean; the wheels' peak_wheel_speed_pct; the unloading's unloads
-/// and propellant_g; the Mars environment's eclipse_s and srp_momentum.
-enum class ModelMetric : int { knowledge_p99_deg, nees_mean, peak_wheel_speed_pct, unloads, propellant_g, eclipse_s, srp_momentum };
+/// and propellant_g; the Mars environment's eclipse_s and srp_momentum; the momentum budget's
+/// momentum_margin and propellant_g_per_year (analysis/momentum_budget.hpp).
+enum class ModelMetric : int { knowledge_p99_deg, nees_mean, peak_wheel_speed_pct, unloads, propellant_g, eclipse_s, srp_momentum,
+                               momentum_margin, propellant_g_per_year };
 Metric model_metric(ModelMetric k);
 
 /// The metrics of a case (the mission has the two switch metrics too) and, when some mode has
@@ -84,7 +89,9 @@ struct RunMetrics {
 /// the unloading phases begun, and propellant_g = 1000 sum over the unloading steps of
 /// propellant_rate(couple) h [g]. With the environment's keys (analysis/environment_metrics.hpp):
 /// eclipse_s, the time with the lit fraction below 1, and srp_momentum, |int [NB] L_srp_B dt| at
-/// the end [N m s].
+/// the end [N m s]. With the budget's scope: momentum_margin, the least margin of |h_B| to the
+/// wheels' envelope [-], and (with [momentum]) propellant_g_per_year, extrapolated from the
+/// secular rate [g per Mars year].
 RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const ModeBoundsSet& bounds = {});
 
 }  // namespace marsadcs

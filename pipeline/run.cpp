@@ -1,6 +1,8 @@
 #include "io/build_info.hpp"
 #include "pipeline/run.hpp"
 
+#include "analysis/momentum_budget.hpp"
+
 #include <sys/resource.h>
 
 #include <charconv>
@@ -165,6 +167,10 @@ CasePlots plot_case(const RunLayout& L, const Scenario& s, Case c, const Traject
   po.wheels = s.wheels;
   po.momentum = s.momentum;
   if (!c.is_free()) po.requirements = s.requirements.run_bounds();
+  // The momentum budget's plots, as the run page's section (analysis/analysis.cpp).
+  if (s.wheels && !c.is_free() && tr.samples.size() >= 2 && tr.wheels.size() == tr.samples.size() &&
+      tr.environment.size() == tr.samples.size())
+    po.momentum_budget = momentum_budget(s, tr);
   CasePlots out;
   out.plots = write_plot_files(case_figures(tr.samples, tr.events, po, tr.estimates, tr.wheels, tr.environment), L.path(dir));
   std::vector<std::string> names;

@@ -713,12 +713,55 @@ py::dict estimation_dict(const EstimationVerdicts& v) {
   return d;
 }
 
+// The run page's momentum budget: per source its secular rates and cyclic amplitudes, the first
+// unload, the unload cycle, the envelope, and the rows (quantity, value, unit, requirement, pass).
+py::dict momentum_budget_dict(const MomentumBudget& b, const Requirements& r) {
+  auto v3 = [](const Vec3& v) { return py::make_tuple(v[0], v[1], v[2]); };
+  auto opt_s = [](const std::optional<double>& v) { return v ? py::object(py::float_(*v)) : py::object(py::none()); };
+  py::dict d;
+  py::list sources;
+  for (const SourceBudget& src : b.sources) {
+    py::dict e;
+    e["source"] = src.label;
+    e["secular_B"] = v3(src.secular_B);
+    e["secular_N"] = v3(src.secular_N);
+    e["cyclic_B"] = v3(src.cyclic_B);
+    e["cyclic_N"] = v3(src.cyclic_N);
+    sources.append(e);
+  }
+  d["sources"] = sources;
+  d["window_s"] = b.window_s;
+  d["whole_orbits"] = b.whole_orbits;
+  d["secular_B"] = v3(b.secular_B);
+  d["secular_N"] = v3(b.secular_N);
+  d["predicted_first_unload_s"] = opt_s(b.predicted_first_unload_s);
+  d["simulated_first_unload_s"] = opt_s(b.simulated_first_unload_s);
+  d["cycle_s"] = opt_s(b.cycle_s);
+  d["propellant_per_unload_g"] = b.propellant_per_unload_g;
+  d["unloads_per_sol"] = b.unloads_per_sol;
+  d["unloads_per_year"] = b.unloads_per_year;
+  d["propellant_g_per_sol"] = b.propellant_g_per_sol;
+  d["propellant_g_per_year"] = b.propellant_g_per_year;
+  d["envelope_axes"] = py::make_tuple(b.envelope_axes[0], b.envelope_axes[1], b.envelope_axes[2]);
+  d["peak_h_Nms"] = b.peak_h_Nms;
+  d["envelope_at_peak"] = b.envelope_at_peak;
+  d["margin"] = b.margin;
+  py::list rows;
+  for (const BudgetRow& row : momentum_budget_rows(b, r))
+    rows.append(py::make_tuple(row.quantity, row.value, row.unit, opt_s(row.requirement), row.pass()));
+  d["rows"] = rows;
+  return d;
+}
+
 py::dict analyse_py(const PyTrajectory& t) {
   std::map<Case, std::vector<EstimateSample>> estimates;
   std::map<Case, std::vector<WheelSample>> wheels;
   if (!t.tr.estimates.empty()) estimates[t.kase] = t.tr.estimates;
   if (!t.tr.wheels.empty()) wheels[t.kase] = t.tr.wheels;
-  const RunAnalysis a = analyse(t.scenario->s, {{t.kase, t.tr.samples}}, t.tr.events, std::move(estimates), std::move(wheels));
+  std::map<Case, std::vector<EnvironmentSample>> environment;
+  if (!t.tr.environment.empty()) environment[t.kase] = t.tr.environment;
+  const RunAnalysis a = analyse(t.scenario->s, {{t.kase, t.tr.samples}}, t.tr.events, std::move(estimates), std::move(wheels),
+                                std::move(environment));
   const CaseAnalysis& ca = a.cases.at(t.kase);
   py::dict d = metrics_dict(ca.metrics);
   d["case"] = case_name(t.kase);
@@ -782,6 +825,13 @@ py::dict analyse_py(const PyTrajectory& t) {
   d["knowledge_p99_deg"] = ca.estimation ? py::object(py::float_(ca.estimation->knowledge_p99_deg)) : py::none();
   d["nees_mean"] = ca.estimation ? py::object(py::float_(ca.estimation->nees_mean)) : py::none();
   d["estimation"] = ca.verdicts ? py::object(estimation_dict(*ca.verdicts)) : py::object(py::none());
+  // The momentum budget (None without [wheels] and the environment's rows): runs.csv's
+  // momentum_margin and propellant_g_per_year, then the rest of the run page's section.
+  d["momentum_margin"] = ca.momentum_budget ? py::object(py::float_(ca.momentum_budget->margin)) : py::none();
+  d["propellant_g_per_year"] =
+      ca.momentum_budget && t.scenario->s.momentum ? py::object(py::float_(ca.momentum_budget->propellant_g_per_year)) : py::none();
+  d["momentum_budget"] = ca.momentum_budget ? py::object(momentum_budget_dict(*ca.momentum_budget, t.scenario->s.requirements))
+                                            : py::object(py::none());
   return d;
 }
 

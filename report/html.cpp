@@ -803,6 +803,41 @@ class Page {
     o_ << section_figures(c, PlotSection::environment);
   }
 
+  // The momentum budget of a case (with [wheels] and the environment's rows): secular and cyclic
+  // momentum per source, the first unload, the unload cycle extrapolated, the envelope margin;
+  // its rows (quantity, value, unit, requirement, pass) as momentum_budget_rows gives them.
+  void momentum_budget_section(Case c) {
+    const auto* k = kase(c);
+    if (!k || !k->momentum_budget) return;
+    const MomentumBudget& b = *k->momentum_budget;
+    o_ << "<h3>Momentum budget</h3>\n<p>Secular = the mean rate over " ;
+    if (b.whole_orbits >= 1) o_ << b.whole_orbits << " whole orbit" << (b.whole_orbits > 1 ? "s" : "") << " (" << num(b.window_s, 0) << " s)";
+    else o_ << "the run (" << num(b.window_s, 0) << " s, shorter than one orbit)";
+    o_ << "; cyclic = half the peak-to-peak per axis of what is left (README \"Momentum budget\").</p>\n";
+    auto vec = [&](const Vec3& v, int digits) {
+      return "(" + num(v[0], digits) + ", " + num(v[1], digits) + ", " + num(v[2], digits) + ")";
+    };
+    Table t{{"Source", "Secular in B [N m]", "Secular in N [N m]", "Cyclic in B [N m s]", "Cyclic in N [N m s]"}};
+    for (const SourceBudget& src : b.sources)
+      t.rows.push_back({src.label, vec(src.secular_B, 3), vec(src.secular_N, 3), vec(src.cyclic_B, 3), vec(src.cyclic_N, 3)});
+    t.rows.push_back({"all sources", vec(b.secular_B, 3), vec(b.secular_N, 3), "", ""});
+    o_ << t.html();
+    Table r{{"Quantity", "Value", "Unit", "Requirement", "Pass"}};
+    for (const BudgetRow& row : momentum_budget_rows(b, a_.scenario.requirements))
+      r.rows.push_back({row.quantity, num(row.value, 4), row.unit,
+                        row.requirement ? std::string(row.at_least ? "&ge; " : "&le; ") + num(*row.requirement, 4) : "&mdash;",
+                        row.requirement ? verdict_badge(row.pass() ? Verdict::met : Verdict::not_met) : "&mdash;"});
+    o_ << r.html();
+    o_ << "<p>Envelope of the wheel array (J<sub>s</sub> &times; max_speed per wheel) along b<sub>1</sub>, b<sub>2</sub>, "
+          "b<sub>3</sub>: " << num(b.envelope_axes[0], 4) << ", " << num(b.envelope_axes[1], 4) << ", "
+       << num(b.envelope_axes[2], 4) << " N m s; peak |h<sub>B</sub>| " << num(b.peak_h_Nms, 4)
+       << " N m s; the least margin " << num(b.margin, 4) << " (|h<sub>B</sub>| " << num(b.peak_h_B.norm(), 4)
+       << " N m s against " << num(b.envelope_at_peak, 4) << " N m s along it).";
+    if (b.simulated_first_unload_s) o_ << " The run's first unload: " << num(*b.simulated_first_unload_s, 1) << " s.";
+    o_ << "</p>\n";
+    o_ << section_figures(c, PlotSection::momentum_budget);
+  }
+
   // Plot images of a case in the plotter's display order (skip: shown elsewhere).
   void plots(Case c, const std::string& skip) {
     const auto listed = m_.plots.find(c);
@@ -817,7 +852,8 @@ class Page {
       const PlotRow* row = plot_row(f);
       const PlotSection section = row ? row->section : PlotSection::attitude;
       if ((section == PlotSection::estimation && estimated) || (section == PlotSection::wheels && kase(c) && kase(c)->wheel) ||
-          (section == PlotSection::environment && kase(c) && kase(c)->environment_metrics))
+          (section == PlotSection::environment && kase(c) && kase(c)->environment_metrics) ||
+          (section == PlotSection::momentum_budget && kase(c) && kase(c)->momentum_budget))
         continue;
       (f == "summary.png" ? summary : figs) += plot_figure(c, f);
     }
@@ -840,6 +876,7 @@ class Page {
     estimation_section(c);
     wheels_section(c);
     environment_section(c);
+    momentum_budget_section(c);
     media(c);
     o_ << "</section>\n";
   }
@@ -894,6 +931,7 @@ class Page {
     estimation_section(Case::full_mission());
     wheels_section(Case::full_mission());
     environment_section(Case::full_mission());
+    momentum_budget_section(Case::full_mission());
     media(Case::full_mission());
     o_ << "</section>\n";
   }

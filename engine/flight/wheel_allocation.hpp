@@ -13,6 +13,8 @@ class WheelAllocation {
  public:
   explicit WheelAllocation(const Wheels& w);
   const Wheels& wheels() const { return w_; }
+  /// G_s^+ = G_s^T (G_s G_s^T)^-1: the minimum-norm wheel momenta for a body momentum.
+  const WheelPinv& G_pinv() const { return G_pinv_; }
 
   /// Motor torques for the desired body torque u_B [N m]: u_s = -G_s^+ u_B (minimum norm,
   /// G_s^+ = G_s^T (G_s G_s^T)^-1), plus the friction model's torque at the speeds Omega with

@@ -82,6 +82,16 @@ const std::vector<PlotRow>& plot_table() {
      "Momentum each source puts into the craft |&int; L dt| (in N)",
      "magnitude of the running integral in N of each disturbance torque [N m s] vs time, umbra and penumbra shaded",
      PlotSection::environment},
+    {"momentum_budget.png", "Momentum budget",
+     "Momentum budget: each source's momentum in N with its secular part, and the cyclic part",
+     "momentum budget: magnitude of each disturbance source's momentum in N [N m s] vs time with its secular part "
+       "(mean rate over whole orbits times time, thin line), and below the cyclic part left [N m s]",
+     PlotSection::momentum_budget},
+    {"momentum_envelope.png", "Wheel momentum envelope",
+     "Wheel momentum envelope (b1-b2 and b1-b3 cuts) with the run's h<sub>B</sub>",
+     "the wheel array's momentum envelope cut by the b1-b2 and b1-b3 planes [N m s], with the run's wheel momentum "
+       "h_B projected on each plane",
+     PlotSection::momentum_budget},
     {"envelope.png", "", "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, "
      "nominal modes shaded and as a strip along the top",
      "Pointing error envelope over time: median, 90 % and 99 % bands and the full range per time bin, log axis, "

@@ -15,6 +15,7 @@ enum class PlotSection {
   estimation,   // a run's case with [sensors]: the estimation part
   wheels,       // a run's case with [wheels]: the wheel part
   environment,  // a run's case with the Mars environment's keys: the environment part
+  momentum_budget,  // a run's case with [wheels] and the environment's rows: the momentum budget part
   campaign,     // a campaign's page
 };
 

@@ -385,6 +385,75 @@ std::vector<Panel> environment_panels(const CaseContext& c, const std::vector<Sa
   return out;
 }
 
+// The momentum budget's panels (analysis/momentum_budget.hpp): per source |H_N| with its secular
+// part |r_N| (t - t0) (thin, same colour), and the cyclic part |H_N - r_N (t - t0)| [N m s].
+std::vector<Panel> momentum_budget_panels(const CaseContext& c, const std::vector<Sample>& samples,
+                                          const MomentumBudget& b) {
+  Panel total = time_panel(c, "Momentum per source in N and its secular part (thin)", "|H_{N}| [N m s]");
+  Panel cyclic = time_panel(c, "Cyclic part per source |H_{N} - r_{N} (t - t_{0})|", "[N m s]");
+  const double t0 = samples.front().t;
+  for (std::size_t i = 0; i < b.sources.size(); ++i) {
+    const SourceBudget& src = b.sources[i];
+    Series H, secular, left;
+    H.label = src.label;
+    secular.label = src.label + " secular";
+    H.color = secular.color = left.color = rgba(axis_color(int(i)));
+    secular.width = 1.0f;
+    left.label = src.label;
+    H.x = secular.x = left.x = c.t;
+    for (std::size_t k = 0; k < samples.size(); ++k) {
+      const double dt = samples[k].t - t0;
+      H.y.push_back(src.H_N[k].norm());
+      secular.y.push_back(src.secular_N.norm() * dt);
+      left.y.push_back((src.H_N[k] - src.secular_N * dt).norm());
+    }
+    total.series.push_back(std::move(H));
+    total.series.push_back(std::move(secular));
+    cyclic.series.push_back(std::move(left));
+  }
+  return {std::move(total), std::move(cyclic)};
+}
+
+// The wheel array's envelope cut by the plane of body axes (i, j), as dots every 0.5 deg, with
+// the run's h_B projected on the plane (dots, at most ~3000) [N m s].
+Panel momentum_envelope_panel(const std::vector<WheelSample>& wheels, const Wheels& w, int i, int j) {
+  Panel p;
+  const std::string bi = std::to_string(i + 1), bj = std::to_string(j + 1);
+  p.title = "Wheel momentum envelope, b_{" + bi + "}-b_{" + bj + "} cut, with the run's h_{B}";
+  p.x.label = "h_{B," + bi + "} [N m s]";
+  p.y.label = "h_{B," + bj + "} [N m s]";
+  Series edge, path;
+  edge.label = "envelope (J_{s} max_speed per wheel)";
+  edge.color = kLimitColor;
+  edge.markers = true;
+  edge.width = 1.0f;
+  double reach = 0.0;
+  for (int k = 0; k < 720; ++k) {
+    const double a = kPi * k / 360.0;
+    Vec3 d = Vec3::Zero();
+    d[i] = std::cos(a);
+    d[j] = std::sin(a);
+    const double r = momentum_envelope(w, d);
+    reach = std::max(reach, r);
+    edge.x.push_back(r * d[i]);
+    edge.y.push_back(r * d[j]);
+  }
+  path.label = "h_{B} of the run";
+  path.color = rgba(axis_color(0));
+  path.markers = true;
+  path.width = 1.5f;
+  const std::size_t every = std::max<std::size_t>(1, wheels.size() / 3000);
+  for (std::size_t k = 0; k < wheels.size(); k += every) {
+    path.x.push_back(wheels[k].h_B[i]);
+    path.y.push_back(wheels[k].h_B[j]);
+  }
+  p.x.range = linear_range(-reach, reach, 0.08);
+  p.y.range = linear_range(-reach, reach, 0.08);
+  p.series.push_back(std::move(edge));
+  p.series.push_back(std::move(path));
+  return p;
+}
+
 // Grey horizontal lines at each value across the run, the first one labelled.
 void add_levels(Panel& p, const CaseContext& c, const std::vector<double>& levels, const std::string& label,
                 Rgba color = kLimitColor) {
@@ -599,6 +668,18 @@ std::vector<NamedFigure> case_figures(const std::vector<Sample>& samples,
   for (std::size_t i = 0; i < wheel.size(); ++i) out.push_back({wheel_files[i], single_figure(opt, std::move(wheel[i])), time});
   const char* const environment_files[] = {"lit_fraction.png", "disturbance_torques.png", "disturbance_momentum.png"};
   for (std::size_t i = 0; i < env.size(); ++i) out.push_back({environment_files[i], single_figure(opt, std::move(env[i])), time});
+  if (opt.momentum_budget && opt.wheels && !wheels.empty()) {
+    std::vector<Panel> budget = momentum_budget_panels(c, samples, *opt.momentum_budget);
+    if (!environment.empty()) {
+      const std::vector<ShadowInterval> shadow = shadow_intervals(samples, environment);
+      for (Panel& p : budget) shade_shadow(p, c, shadow);
+    }
+    out.push_back({"momentum_budget.png", stacked_figure(opt, titled(opt, plot_title("momentum_budget.png")), std::move(budget)), time});
+    out.push_back({"momentum_envelope.png",
+                   stacked_figure(opt, titled(opt, plot_title("momentum_envelope.png")),
+                                  {momentum_envelope_panel(wheels, *opt.wheels, 0, 1), momentum_envelope_panel(wheels, *opt.wheels, 0, 2)}),
+                   std::nullopt});
+  }
   if (c.modes_vary) {
     Figure f;
     f.width = opt.size.width;

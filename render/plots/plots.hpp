@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/run_data.hpp"
+#include "analysis/momentum_budget.hpp"
 #include "engine/requirements.hpp"
 #include "engine/simulate.hpp"
 #include "render/frame_size.hpp"
@@ -31,6 +32,9 @@ struct PlotOptions {
   /// on pointing_error.png and +-stability bound on omega_BR.png, drawn over the window's counted
   /// time (from the settle allowance on). Unset (plot, the goldens): no requirement lines.
   std::optional<ModeBoundsSet> requirements;
+  /// The case's momentum budget (analysis/momentum_budget.hpp; with [wheels] and environment
+  /// rows): momentum_budget.png and momentum_envelope.png. Unset: neither.
+  std::optional<MomentumBudget> momentum_budget;
 };
 
 /// Writes every plot PNG of one case into out_dir (created when missing), with stable names:
@@ -48,6 +52,10 @@ struct PlotOptions {
 /// and penumbra shaded on every time plot and lit_fraction.png (nu [-]),
 /// disturbance_torques.png (|L| of each source that acts, one log axis [N m]) and
 /// disturbance_momentum.png (|H_N| = |int [NB] L_B dt| of each source [N m s]), then
+/// with opt.momentum_budget momentum_budget.png (per source |H_N| [N m s] with its secular part
+/// |r_N| (t - t0) as a thin line, and the cyclic part |H_N - r_N (t - t0)| [N m s]) and
+/// momentum_envelope.png (the envelope's cuts by the b1-b2 and b1-b3 planes [N m s] with the
+/// run's h_B projected on each), then
 /// mode_timeline.png (only when the mode varies or events exist) and summary.png (the six panels, then one panel each of the
 /// knowledge error, the gyro bias and the three wheel plots when they exist). Returns the
 /// file names written (no folder part), in display order; each PNG has its axes geometry
