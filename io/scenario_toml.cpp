@@ -505,12 +505,13 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
   const bool plugin_checked =
       checked_plugin && d.s.plugin.path == checked_plugin->path && d.s.plugin.params == checked_plugin->params;
   read_plugin(root, rd, d, recorded, plugin_checked ? checked_plugin : nullptr);
+  // Read before the physical checks: a requirement can need a model (momentum_margin: [wheels]).
+  d.s.requirements = read_requirements(root, source);
   // Physical checks, reported at the line of the offending key when it is in the file.
   check_values(d, plugin_checked || recorded, source, [&](const std::string& p) {
     const toml::node* n = root.at_path(p).node();
     return n ? n->source() : toml::source_region{};
   });
-  d.s.requirements = read_requirements(root, source);
   if (draft) *draft = d;
   return d.s;
 }

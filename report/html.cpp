@@ -812,7 +812,8 @@ class Page {
     const MomentumBudget& b = *k->momentum_budget;
     o_ << "<h3>Momentum budget</h3>\n<p>Secular = the mean rate over " ;
     if (b.whole_orbits >= 1) o_ << b.whole_orbits << " whole orbit" << (b.whole_orbits > 1 ? "s" : "") << " (" << num(b.window_s, 0) << " s)";
-    else o_ << "the run (" << num(b.window_s, 0) << " s, shorter than one orbit)";
+    else o_ << "the run (" << num(b.window_s, 0) << " s, shorter than one orbit: the rate still holds part of the "
+               "cyclic momentum, so the extrapolations below are estimates; a run of whole orbits separates them)";
     o_ << "; cyclic = half the peak-to-peak per axis of what is left (README \"Momentum budget\").</p>\n";
     auto vec = [&](const Vec3& v, int digits) {
       return "(" + num(v[0], digits) + ", " + num(v[1], digits) + ", " + num(v[2], digits) + ")";
@@ -824,7 +825,7 @@ class Page {
     o_ << t.html();
     Table r{{"Quantity", "Value", "Unit", "Requirement", "Pass"}};
     for (const BudgetRow& row : momentum_budget_rows(b, a_.scenario.requirements))
-      r.rows.push_back({row.quantity, num(row.value, 4), row.unit,
+      r.rows.push_back({row.quantity, row.unit == "s" ? num(row.value, 0) : num(row.value, 4), row.unit,
                         row.requirement ? std::string(row.at_least ? "&ge; " : "&le; ") + num(*row.requirement, 4) : "&mdash;",
                         row.requirement ? verdict_badge(row.pass() ? Verdict::met : Verdict::not_met) : "&mdash;"});
     o_ << r.html();

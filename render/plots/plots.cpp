@@ -396,7 +396,7 @@ std::vector<Panel> momentum_budget_panels(const CaseContext& c, const std::vecto
     const SourceBudget& src = b.sources[i];
     Series H, secular, left;
     H.label = src.label;
-    secular.label = src.label + " secular";
+    // The secular line keeps no legend entry of its own: the title says thin is secular.
     H.color = secular.color = left.color = rgba(axis_color(int(i)));
     secular.width = 1.0f;
     left.label = src.label;
