@@ -26,6 +26,7 @@ std::vector<NamedFigure> plot_table_every_figure() {
   opt.size = {320, 200};
   opt.wheels = s.wheels;
   opt.momentum = s.momentum;
+  opt.momentum_budget = momentum_budget(s, tr);  // the run's momentum budget (wheels and environment rows)
   std::vector<SwitchEvent> events = tr.events;
   if (events.empty()) events.push_back({60.0, 60.0, Mode::sun, Mode::nadir});  // a mode timeline needs a switch
   return case_figures(tr.samples, events, opt, tr.estimates, tr.wheels, tr.environment);
