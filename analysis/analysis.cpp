@@ -100,8 +100,8 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
   a.gains = scenario_gains(s);
   a.axes = axis_response(s.inertia, a.gains);
   a.T_max = a.axes.decay_time.maxCoeff();
-  a.lmo_period = orbit_period(s.lmo, s.mu);
-  a.gmo_period = orbit_period(s.gmo, s.mu);
+  a.lmo_period = circular_period(s.lmo, s.mu);
+  a.gmo_period = circular_period(s.gmo, s.mu);
   a.paper_orbits = has_paper_orbits(s);
   a.paper_control = has_paper_control(s);
   a.events = std::move(events);
@@ -138,6 +138,8 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
       ca.budget_metrics = budget_metrics(s, ca.samples, b->second, a.lmo_period);  // checks one row per sample
       ca.budget = std::move(b->second);
     }
+    if (s.wheels && !c.is_free() && !ca.wheels.empty() && !ca.environment.empty() && ca.samples.size() >= 2)
+      ca.momentum_budget = momentum_budget(s, ca.samples, ca.wheels, ca.environment);
     if (!c.is_free()) ca.windows = mode_requirement_metrics(ca.samples, s.requirements.run_bounds());
     if (!ca.estimates.empty() && s.sensors)
       ca.verdicts = estimation_verdicts(ca.samples, ca.estimates, ca.windows.windows, *s.sensors);

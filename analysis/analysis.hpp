@@ -16,6 +16,7 @@
 #include "analysis/verdicts.hpp"
 #include "analysis/budget_metrics.hpp"
 #include "analysis/environment_metrics.hpp"
+#include "analysis/momentum_budget.hpp"
 #include "analysis/wheel_metrics.hpp"
 #include "io/trajectory_csv.hpp"
 #include "io/run_folder.hpp"
@@ -58,6 +59,8 @@ struct CaseAnalysis {
   std::optional<EnvironmentMetrics> environment_metrics;  // of environment, when there are any
   std::vector<BudgetSample> budget;            // with [power], [link] or [science]: one per sample; else empty
   std::optional<BudgetMetrics> budget_metrics; // of budget, when there are any
+  /// With [wheels] and environment rows (not the torque-free case): the momentum budget.
+  std::optional<MomentumBudget> momentum_budget;
   /// Pointing cases: the mode windows against the run's requirements (Requirements::run_bounds).
   ModeRequirementMetrics windows;
 };

@@ -102,14 +102,30 @@ Requirements read_requirements(const toml::table& root, const std::string& sourc
   if (mission) {
     const toml::table* mt = mission->as_table();
     if (!mt) fail(source, *mission, "requirements.mission: must be a table [requirements.mission] (key in_spec_fraction)");
-    std::vector<std::string> allowed{"in_spec_fraction"};
-    std::string allowed_text = "in_spec_fraction";
+    std::vector<std::string> allowed{"in_spec_fraction", "momentum_margin", "propellant_g_per_year"};
+    std::string allowed_text = "in_spec_fraction, momentum_margin, propellant_g_per_year";
     for (const BudgetRequirementKey& b : budget_requirement_keys()) {
       allowed.emplace_back(b.key);
       allowed_text += std::string(", ") + b.key;
     }
     for (auto&& [k, v] : *mt) {
       const std::string kk(k.str());
+      if (kk == "momentum_margin") {
+        const double f = number(source, v, "requirements.mission.momentum_margin");
+        if (!(f >= 0 && f < 1))
+          fail(source, v, "requirements.mission.momentum_margin: must be in [0, 1) (the least share of the wheels' envelope left free)");
+        r.momentum_margin = f;
+        r.momentum_margin_line = int(v.source().begin.line);
+        continue;
+      }
+      if (kk == "propellant_g_per_year") {
+        const double g = number(source, v, "requirements.mission.propellant_g_per_year");
+        if (!(g > 0 && std::isfinite(g)))
+          fail(source, v, "requirements.mission.propellant_g_per_year: must be a positive number of grams per Mars year");
+        r.propellant_g_per_year = g;
+        r.propellant_line = int(v.source().begin.line);
+        continue;
+      }
       const BudgetRequirementKey* budget = nullptr;
       for (const BudgetRequirementKey& b : budget_requirement_keys())
         if (kk == b.key) budget = &b;
@@ -144,12 +160,14 @@ std::string requirements_to_toml(const Requirements& r) {
       os << "\n[requirements." << mode_name(m) << "]\nsettle_allowance_s = " << float_text(b->settle_allowance_s)
          << "\naccuracy_deg = " << float_text(b->accuracy_deg) << "\naccuracy_fraction = " << float_text(b->accuracy_fraction)
          << "\nstability_deg_s = " << float_text(b->stability_deg_s) << "\n";
-  bool budget = false;
+  bool budget = r.momentum_margin || r.propellant_g_per_year;
   for (const BudgetRequirementKey& b : budget_requirement_keys()) budget = budget || (r.budget.*b.field).has_value();
   if (r.in_spec_fraction || budget) os << "\n[requirements.mission]\n";
   if (r.in_spec_fraction) os << "in_spec_fraction = " << float_text(*r.in_spec_fraction) << "\n";
   for (const BudgetRequirementKey& b : budget_requirement_keys())
     if (const std::optional<double>& x = r.budget.*b.field) os << b.key << " = " << float_text(*x) << "\n";
+  if (r.momentum_margin) os << "momentum_margin = " << float_text(*r.momentum_margin) << "\n";
+  if (r.propellant_g_per_year) os << "propellant_g_per_year = " << float_text(*r.propellant_g_per_year) << "\n";
   return os.str();
 }
 

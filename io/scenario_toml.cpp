@@ -504,7 +504,8 @@ Scenario parse(const toml::table& root, const std::string& source, bool require_
   const bool plugin_checked =
       checked_plugin && d.s.plugin.path == checked_plugin->path && d.s.plugin.params == checked_plugin->params;
   read_plugin(root, rd, d, recorded, plugin_checked ? checked_plugin : nullptr);
-  // Before the checks: a budget requirement is checked against the budget it holds.
+  // Read before the physical checks: a budget requirement is checked against the budget it holds,
+  // and a requirement can need a model (momentum_margin: [wheels]).
   d.s.requirements = read_requirements(root, source);
   // Physical checks, reported at the line of the offending key when it is in the file.
   check_values(d, plugin_checked || recorded, source, [&](const std::string& p) {

@@ -448,6 +448,9 @@ Campaign parse_campaign(const std::string& text, const std::string& source, bool
   // The budgets' lower bounds, each on the metric of its name.
   for (const BudgetRequirementKey& k : budget_requirement_keys())
     if (const std::optional<double>& b = given.budget.*k.field) c.requirements.push_back({k.key, *b, true, given.mission_line});
+  if (given.momentum_margin) c.requirements.push_back({"momentum_margin", *given.momentum_margin, true, given.momentum_margin_line});
+  if (given.propellant_g_per_year)
+    c.requirements.push_back({"propellant_g_per_year", *given.propellant_g_per_year, false, given.propellant_line});
   return c;
 }
 

@@ -10,6 +10,7 @@
 #include "analysis/environment_metrics.hpp"
 #include "analysis/estimation_metrics.hpp"
 #include "analysis/metrics.hpp"
+#include "analysis/momentum_budget.hpp"
 #include "analysis/wheel_metrics.hpp"
 #include "engine/modes.hpp"
 #include "mc/stats.hpp"
@@ -82,6 +83,12 @@ const std::vector<MetricInfo>& metric_table() {
     t.push_back({model_metric(ModelMetric::science_minutes_per_orbit), "science_minutes_per_orbit",
                  "science time per orbit", "min", false, "time the sensor is on nadir, scaled to one LMO orbit",
                  Mode::none, false, N::science});
+    t.push_back({model_metric(ModelMetric::momentum_margin), "momentum_margin", "momentum margin", "-", false,
+                 "least margin over the run of |h_B| to the wheel array's envelope along h_B, 1 - |h_B| / extent",
+                 Mode::none, false, N::budget});
+    t.push_back({model_metric(ModelMetric::propellant_g_per_year), "propellant_g_per_year", "propellant per Mars year", "g",
+                 false, "unloading propellant per Mars year extrapolated from the disturbances' secular rate",
+                 Mode::none, false, N::budget});
     // The table is indexed by Metric (metric_info): row i must be Metric i.
     for (std::size_t i = 0; i < t.size(); ++i) MARSADCS_DEMAND(int(t[i].metric) == int(i), "metric table row i is Metric i");
     return t;
@@ -96,8 +103,10 @@ Metric mode_metric(Mode m, ModeMetric k) {
 }
 
 MetricScope metric_scope(const Scenario& s) {
+  const bool asked = s.requirements.momentum_margin || s.requirements.propellant_g_per_year;
   return {s.has_estimator(), s.wheels.has_value(), s.momentum.has_value(), s.environment.any(),
-          s.power.has_value(), s.link.has_value(), s.science.has_value(), s.guidance.slew != SlewGuidance::Slew::step};
+          s.power.has_value(), s.link.has_value(), s.science.has_value(), s.guidance.slew != SlewGuidance::Slew::step,
+          s.wheels && s.environment.any() && asked};
 }
 
 Metric model_metric(ModelMetric k) {
@@ -117,7 +126,8 @@ std::vector<Metric> case_metrics_list(Case c, const ModeBoundsSet& bounds, const
     if ((m.needs == N::estimator && !scope.estimator) || (m.needs == N::wheels && !scope.wheels) ||
         (m.needs == N::momentum && !scope.momentum) || (m.needs == N::environment && !scope.environment) ||
         (m.needs == N::power && !scope.power) || (m.needs == N::link && !scope.link) ||
-        (m.needs == N::science && !scope.science) || (m.needs == N::planned && !scope.planned))
+        (m.needs == N::science && !scope.science) || (m.needs == N::planned && !scope.planned) ||
+        (m.needs == N::budget && !scope.budget))
       continue;
     out.push_back(m.metric);
   }
@@ -186,7 +196,7 @@ RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const Mo
     set(model_metric(ModelMetric::srp_momentum), envm.source[std::size_t(DisturbanceSource::solar_pressure)].secular_Nms);
   }
   if (!tr.budget.empty()) {
-    const BudgetMetrics bm = budget_metrics(s, samples, tr.budget, orbit_period(s.lmo, s.mu));
+    const BudgetMetrics bm = budget_metrics(s, samples, tr.budget, circular_period(s.lmo, s.mu));
     if (bm.power) {
       set(model_metric(ModelMetric::min_soc), bm.min_soc);
       // No loads: no margin to speak of (infinite), not a number runs.csv can hold.
@@ -197,6 +207,12 @@ RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const Mo
       set(model_metric(ModelMetric::data_mbit_per_sol), bm.data_mbit_per_sol);
     }
     if (bm.science) set(model_metric(ModelMetric::science_minutes_per_orbit), bm.science_minutes_per_orbit);
+  }
+  if (metric_scope(s).budget && !c.is_free() && tr.wheels.size() == samples.size() &&
+      tr.environment.size() == samples.size() && samples.size() >= 2) {
+    const MomentumBudget b = momentum_budget(s, tr);
+    set(model_metric(ModelMetric::momentum_margin), b.margin);
+    if (s.momentum) set(model_metric(ModelMetric::propellant_g_per_year), b.propellant_g_per_year);
   }
   if (c.mission) {
     set(Metric::n_switches, double(events.size()));

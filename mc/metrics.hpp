@@ -30,7 +30,7 @@ struct MetricInfo {
   Mode mode = Mode::none;   // a per-mode metric's mode
   bool windowed = false;    // measured over mode windows: defined only when they counted time
   /// What the scenario must have for the metric to be defined.
-  enum class Needs { nothing, estimator, wheels, momentum, environment, power, link, science, planned } needs = Needs::nothing;
+  enum class Needs { nothing, estimator, wheels, momentum, environment, power, link, science, planned, budget } needs = Needs::nothing;
 };
 
 /// The optional models of a campaign's scenario that add metrics.
@@ -41,6 +41,9 @@ struct MetricScope {
   bool environment = false;  // any [environment] key (the environment rows)
   bool power = false, link = false, science = false;  // [power], [link], [science] (the budget rows)
   bool planned = false;      // [guidance] slew = "eigenaxis"
+  /// [wheels], the environment rows and [requirements.mission] momentum_margin or
+  /// propellant_g_per_year (the momentum budget's metrics: only when a campaign asks for them).
+  bool budget = false;
 };
 MetricScope metric_scope(const Scenario& s);
 /// The metrics in column order (index = Metric value).
@@ -53,10 +56,12 @@ inline int metric_count() { return int(metric_table().size()); }
 /// and propellant_g; the Mars environment's eclipse_s and srp_momentum; the star tracker's
 /// blinded_s (with an estimator); the planned slews' slew_time_s; the budgets' min_soc and
 /// energy_margin ([power]), link_minutes_per_sol and data_mbit_per_sol ([link]) and
-/// science_minutes_per_orbit ([science]), named as their [requirements.mission] keys.
+/// science_minutes_per_orbit ([science]), named as their [requirements.mission] keys; the momentum
+/// budget's momentum_margin and propellant_g_per_year (analysis/momentum_budget.hpp).
 enum class ModelMetric : int {
   knowledge_p99_deg, nees_mean, peak_wheel_speed_pct, unloads, propellant_g, eclipse_s, srp_momentum,
-  blinded_s, slew_time_s, min_soc, energy_margin, link_minutes_per_sol, data_mbit_per_sol, science_minutes_per_orbit
+  blinded_s, slew_time_s, min_soc, energy_margin, link_minutes_per_sol, data_mbit_per_sol, science_minutes_per_orbit,
+  momentum_margin, propellant_g_per_year
 };
 Metric model_metric(ModelMetric k);
 
@@ -95,6 +100,9 @@ struct RunMetrics {
 /// the end [N m s]. With an estimator blinded_s, the star tracker's outages over the run [s]; with
 /// planned slews slew_time_s, the longest run of samples with the slew flag [s]. With budget rows
 /// (analysis/budget_metrics.hpp): the budgets' metrics.
+/// With the momentum budget's scope: momentum_margin, the least margin of |h_B| to the
+/// wheels' envelope [-], and (with [momentum]) propellant_g_per_year, extrapolated from the
+/// secular rate [g per Mars year].
 RunMetrics measure_run(Case c, const Trajectory& tr, const Scenario& s, const ModeBoundsSet& bounds = {});
 
 }  // namespace marsadcs

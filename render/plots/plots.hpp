@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "engine/run_data.hpp"
+#include "analysis/momentum_budget.hpp"
 #include "engine/requirements.hpp"
 #include "engine/simulate.hpp"
 #include "render/frame_size.hpp"
@@ -36,6 +37,9 @@ struct PlotOptions {
   struct Budgets {
     bool power = false, link = false, science = false;
   } budgets = {};
+  /// The case's momentum budget (analysis/momentum_budget.hpp; with [wheels] and environment
+  /// rows): momentum_budget.png and momentum_envelope.png. Unset: neither.
+  std::optional<MomentumBudget> momentum_budget;
 };
 
 /// Writes every plot PNG of one case into out_dir (created when missing), with stable names:
@@ -56,6 +60,12 @@ struct PlotOptions {
 /// rows and opt.budgets.power power.png (P_in and P_load [W] over the state of charge [-]), then
 /// mode_timeline.png (only when the mode varies or events exist, or with opt.budgets.link or
 /// science: their windows as strips under the modes) and summary.png (the six panels, then one panel each of the
+/// and
+/// with opt.momentum_budget momentum_budget.png (per source |H_N| [N m s] with its secular part
+/// |r_N| (t - t0) as a thin line, and the cyclic part |H_N - r_N (t - t0)| [N m s]) and
+/// momentum_envelope.png (the envelope's cuts by the b1-b2 and b1-b3 planes [N m s] with the
+/// run's h_B projected on each), then
+/// mode_timeline.png (only when the mode varies or events exist) and summary.png (the six panels, then one panel each of the
 /// knowledge error, the gyro bias and the three wheel plots when they exist). Returns the
 /// file names written (no folder part), in display order; each PNG has its axes geometry
 /// beside it (NAME.json, see figure_geometry_json). InputError for an empty trajectory.
