@@ -157,6 +157,11 @@ RunAnalysis analyse(const Scenario& s, std::map<Case, std::vector<Sample>> traje
                                                             : a.cases.end();
   if (closing != a.cases.end() && closing->second.budget_metrics)
     a.mission_close = budget_rows(*closing->second.budget_metrics, s.requirements.budget);
+  // The momentum budget's rows join the same table ("Does the mission close").
+  if (closing != a.cases.end() && closing->second.momentum_budget)
+    for (const BudgetRow& r : momentum_budget_rows(*closing->second.momentum_budget, s.requirements))
+      a.mission_close.push_back({r.quantity, r.value, r.unit, r.unit == "s" ? 0 : 3, r.key, r.requirement,
+                                 r.requirement ? std::optional<bool>(r.pass()) : std::nullopt, r.at_least});
   if (a.cases.count(Case::full_mission())) a.slews = slew_metrics(a.cases[Case::full_mission()].samples, a.events, disturbance);
   a.switches = compare_switches(a.events, a.paper_orbits, a.paper);
 

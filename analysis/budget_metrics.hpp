@@ -43,8 +43,9 @@ struct MissionRow {
   std::string unit;                  // "Wh"
   int digits = 1;                    // decimals shown
   std::string key;                   // the [requirements.mission] key it is held to ("" none)
-  std::optional<double> requirement; // lower bound, when given
-  std::optional<bool> pass;          // value >= requirement, when a requirement is given
+  std::optional<double> requirement; // the bound, when given
+  std::optional<bool> pass;          // value within the bound, when a requirement is given
+  bool at_least = true;              // the bound is a lower bound (else an upper bound)
 };
 
 /// The budgets' rows in the table's order: energy in and out per orbit, energy margin, minimum

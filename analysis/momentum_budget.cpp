@@ -183,13 +183,14 @@ MomentumBudget momentum_budget(const Scenario& s, const std::vector<Sample>& sam
 
 std::vector<BudgetRow> momentum_budget_rows(const MomentumBudget& b, const Requirements& r) {
   std::vector<BudgetRow> rows;
-  rows.push_back({"momentum margin to the wheels' envelope", b.margin, "-", r.momentum_margin, true});
+  rows.push_back({"momentum margin to the wheels' envelope", b.margin, "-", r.momentum_margin, true, "momentum_margin"});
   if (b.predicted_first_unload_s) rows.push_back({"time to first unload (predicted)", *b.predicted_first_unload_s, "s", {}, true});
   // 0 without an unload cycle (no [momentum] or no secular rate).
   rows.push_back({"unloads per sol", b.unloads_per_sol, "1/sol", {}, true});
   rows.push_back({"unloads per Mars year", b.unloads_per_year, "1/year", {}, true});
   rows.push_back({"propellant per sol", b.propellant_g_per_sol, "g/sol", {}, true});
-  rows.push_back({"propellant per Mars year", b.propellant_g_per_year, "g/year", r.propellant_g_per_year, false});
+  rows.push_back({"propellant per Mars year", b.propellant_g_per_year, "g/year", r.propellant_g_per_year, false,
+                  "propellant_g_per_year"});
   return rows;
 }
 

@@ -53,6 +53,7 @@ struct BudgetRow {
   std::string unit;
   std::optional<double> requirement;  // none: not held to one
   bool at_least = true;               // the requirement is a lower bound (else an upper bound)
+  std::string key = {};               // its [requirements.mission] key ("" none)
   bool pass() const { return !requirement || (at_least ? value >= *requirement : value <= *requirement); }
 };
 

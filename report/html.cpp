@@ -340,7 +340,8 @@ class Page {
   void closing_section() {
     const std::vector<MissionRow>& rows = a_.mission_close;
     if (rows.empty()) return;
-    o_ << "<section id=\"closing\"><h2>Does the mission close</h2>\n<p>The mission's budgets over the run ("
+    o_ << "<section id=\"closing\"><h2>Does the mission close</h2>\n<p>The mission's budgets (power, link, science, "
+          "momentum) over the run ("
        << num(a_.lmo_period, 0) << " s per LMO orbit, " << num(kSolSeconds, 0)
        << " s per sol, each scaled from the run's totals), each held to its <code>[requirements.mission]</code> "
           "bound when the scenario gives one (README \"Power, the relay link and science time\").</p>\n";
@@ -348,7 +349,7 @@ class Page {
     for (const MissionRow& r : rows) {
       const std::string unit = r.unit == "-" ? "" : " " + r.unit;
       t.rows.push_back({html_escape(r.quantity), num(r.value, r.digits) + unit,
-                        r.requirement ? "&ge; " + num(*r.requirement, r.digits) + unit + " (<code>" + r.key + "</code>)"
+                        r.requirement ? (r.at_least ? "&ge; " : "&le; ") + num(*r.requirement, r.digits) + unit + " (<code>" + r.key + "</code>)"
                                       : std::string("&mdash;"),
                         r.pass ? verdict_badge(*r.pass ? Verdict::met : Verdict::not_met) : std::string("&mdash;")});
     }

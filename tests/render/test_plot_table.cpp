@@ -27,7 +27,8 @@ std::vector<NamedFigure> plot_table_figures_of(const std::string& example) {
   opt.wheels = s.wheels;
   opt.momentum = s.momentum;
   opt.budgets = {s.power.has_value(), s.link.has_value(), s.science.has_value()};
-  opt.momentum_budget = momentum_budget(s, tr);  // the run's momentum budget (wheels and environment rows)
+  if (s.wheels && !tr.environment.empty())
+    opt.momentum_budget = momentum_budget(s, tr);  // the run's momentum budget (wheels and environment rows)
   std::vector<SwitchEvent> events = tr.events;
   if (events.empty()) events.push_back({60.0, 60.0, Mode::sun, Mode::nadir});  // a mode timeline needs a switch
   return case_figures(tr.samples, events, opt, tr.estimates, tr.wheels, tr.environment, tr.budget);
