@@ -21,16 +21,17 @@ libs=(-ltomlplusplus -ldl)  # libdl: the engine loads control-law plug-ins
 cc=("$cxx")
 if command -v ccache >/dev/null; then cc=(env CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1 ccache "$cxx"); fi
 
-# The sources of the two libraries the targets link, marsadcs_engine and marsadcs_io (every .cpp
-# of engine/ (with its rooms) and io/, as their CMakeLists glob them), compiled once for both; an object is
-# rebuilt when its source or any engine/io/include header is newer.
+# The sources of the libraries the targets link, marsadcs_process, marsadcs_engine and marsadcs_io
+# (every .cpp of process/, engine/ (with its rooms) and io/, as their CMakeLists glob them), compiled
+# once for all targets; an object is rebuilt when its source or any process/engine/io/include header
+# is newer.
 shopt -s globstar nullglob  # engine/ has rooms of its own (engine/actuators/, ...)
-newest_header=$(ls -t "$root"/engine/**/*.hpp "$root"/io/*.hpp "$root"/include/marsadcs/*.h | head -1)
+newest_header=$(ls -t "$root"/process/*.hpp "$root"/engine/**/*.hpp "$root"/io/*.hpp "$root"/include/marsadcs/*.h | head -1)
 # Waits until fewer than N background jobs run (their statuses are read later, by pid).
 wait_for_slot() { while (($(jobs -rp | wc -l) >= $1)); do wait -n || true; done; }
 objs=()
 compiles=()
-for src in "$root"/engine/**/*.cpp "$root"/io/*.cpp; do
+for src in "$root"/process/*.cpp "$root"/engine/**/*.cpp "$root"/io/*.cpp; do
   rel=${src#"$root"/}
   obj="$out/obj/${rel//\//_}"; obj=${obj%.cpp}.o
   objs+=("$obj")

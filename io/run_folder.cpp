@@ -13,14 +13,11 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
 #include <sys/stat.h>
 #include <toml++/toml.h>
 #include <unistd.h>
 
 #include "process/files.hpp"
-#include "io/build_info.hpp"
-#include "io/sha256.hpp"
 #include "io/toml_fields.hpp"
 
 namespace fs = std::filesystem;
@@ -117,21 +114,6 @@ std::string CampaignLayout::worst_run(long run, long runs) {
   std::string digits = std::to_string(run), width = std::to_string(runs);
   if (digits.size() < width.size()) digits.insert(0, width.size() - digits.size(), '0');
   return "run_" + digits;
-}
-
-Provenance make_provenance(std::string scenario_source, const std::string& hashed_bytes, std::string command,
-                           std::vector<StageTime> stages, double run_seconds) {
-  Provenance p;
-  p.version = program_version();
-  p.git_commit = git_commit();
-  p.scenario_source = std::move(scenario_source);
-  p.scenario_sha256 = sha256_hex(hashed_bytes);
-  p.date_utc = utc_now_iso();
-  p.command = std::move(command);
-  p.cpu_cores = int(std::thread::hardware_concurrency());
-  p.stages = std::move(stages);
-  p.run_seconds = run_seconds;
-  return p;
 }
 
 std::string utc_now_iso() {

@@ -70,12 +70,6 @@ struct Provenance {
   std::vector<StageTime> stages;
   bool operator==(const Provenance&) const = default;
 };
-/// The one provenance builder of a run and of a campaign: this program's version and commit,
-/// the scenario's source and the SHA-256 of hashed_bytes (the source file's bytes, or the
-/// scenario as written when built in), the time now (UTC), the command, this machine's cores,
-/// the stages and the wall time.
-Provenance make_provenance(std::string scenario_source, const std::string& hashed_bytes, std::string command,
-                           std::vector<StageTime> stages, double run_seconds);
 void write_provenance(const std::string& path, const Provenance& p);
 Provenance read_provenance(const std::string& path);  // InputError when missing or malformed
 

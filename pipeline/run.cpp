@@ -26,6 +26,22 @@ namespace fs = std::filesystem;
 
 namespace marsadcs {
 
+Provenance make_provenance(std::string scenario_source, const std::string& hashed_bytes, std::string command,
+                           std::vector<StageTime> stages, double run_seconds) {
+  Provenance p;
+  p.version = program_version();
+  p.git_commit = git_commit();
+  p.scenario_source = std::move(scenario_source);
+  p.scenario_sha256 = sha256_hex(hashed_bytes);
+  p.date_utc = utc_now_iso();
+  p.command = std::move(command);
+  p.cpu_cores = int(std::thread::hardware_concurrency());
+  p.stages = std::move(stages);
+  p.run_seconds = run_seconds;
+  return p;
+}
+
+
 namespace {
 
 using Clock = std::chrono::steady_clock;

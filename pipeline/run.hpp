@@ -115,4 +115,11 @@ std::string to_task_output(const CaseRender& r);
 CasePlots case_plots_from(std::string_view task_output);
 CaseRender case_render_from(std::string_view task_output);
 
+/// The one provenance builder of a run and of a campaign: this program's version and commit,
+/// the scenario's source and the SHA-256 of hashed_bytes (the source file's bytes, or the
+/// scenario as written when built in), the time now (UTC), the command, this machine's cores,
+/// the stages and the wall time.
+Provenance make_provenance(std::string scenario_source, const std::string& hashed_bytes, std::string command,
+                           std::vector<StageTime> stages, double run_seconds);
+
 }  // namespace marsadcs
